@@ -1,0 +1,79 @@
+# Every dependency the project uses, found once, each with a message naming the
+# Debian package that provides it (scripts/install-deps.sh installs them all).
+
+function(pvr_missing what package)
+  message(FATAL_ERROR
+    "PVR: ${what} not found. Install the Debian package '${package}' "
+    "(or run scripts/install-deps.sh, which installs everything PVR needs).")
+endfunction()
+
+find_package(OpenMP)
+if(NOT OpenMP_CXX_FOUND)
+  pvr_missing("OpenMP for C++" "g++ (libgomp)")
+endif()
+
+find_package(MPI COMPONENTS CXX)
+if(NOT MPI_CXX_FOUND)
+  pvr_missing("MPI (OpenMPI)" "libopenmpi-dev")
+endif()
+
+# pkg-config rather than OpenImageIO's CMake config: Debian 12's config names
+# OpenCV and PyImath files that only optional packages install.
+find_package(PkgConfig)
+if(NOT PKG_CONFIG_FOUND)
+  pvr_missing("pkg-config" "pkg-config")
+endif()
+pkg_check_modules(OIIO IMPORTED_TARGET OpenImageIO)
+if(NOT OIIO_FOUND)
+  pvr_missing("OpenImageIO" "libopenimageio-dev")
+endif()
+add_library(OpenImageIO::OpenImageIO ALIAS PkgConfig::OIIO)
+set(OpenImageIO_VERSION ${OIIO_VERSION})
+
+find_package(glm CONFIG QUIET)
+if(NOT glm_FOUND)
+  pvr_missing("GLM" "libglm-dev")
+endif()
+
+find_package(CGAL CONFIG QUIET)
+if(NOT CGAL_FOUND)
+  pvr_missing("CGAL" "libcgal-dev")
+endif()
+
+find_package(CLI11 CONFIG QUIET)
+if(NOT CLI11_FOUND)
+  pvr_missing("CLI11" "libcli11-dev")
+endif()
+
+find_package(nlohmann_json 3 CONFIG QUIET)
+if(NOT nlohmann_json_FOUND)
+  pvr_missing("nlohmann-json" "nlohmann-json3-dev")
+endif()
+
+find_package(TCL QUIET)
+if(NOT TCL_FOUND OR NOT TK_FOUND)
+  pvr_missing("Tcl/Tk 8.6 development files" "tcl8.6-dev and tk8.6-dev")
+endif()
+
+find_path(TETGEN_INCLUDE_DIR tetgen.h)
+find_library(TETGEN_LIBRARY NAMES tet)
+if(NOT TETGEN_INCLUDE_DIR OR NOT TETGEN_LIBRARY)
+  pvr_missing("TetGen (tetgen.h, libtet)" "libtet1.5-dev")
+endif()
+add_library(TetGen::tet UNKNOWN IMPORTED)
+set_target_properties(TetGen::tet PROPERTIES
+  IMPORTED_LOCATION "${TETGEN_LIBRARY}"
+  INTERFACE_INCLUDE_DIRECTORIES "${TETGEN_INCLUDE_DIR}"
+  INTERFACE_COMPILE_DEFINITIONS TETLIBRARY)
+
+find_package(GTest CONFIG QUIET)
+if(NOT GTest_FOUND)
+  find_package(GTest QUIET)
+endif()
+if(NOT GTest_FOUND AND NOT GTEST_FOUND)
+  pvr_missing("GoogleTest" "libgtest-dev")
+endif()
+
+message(STATUS "PVR dependencies: OpenMP ${OpenMP_CXX_VERSION}, MPI ${MPI_CXX_VERSION}, "
+               "OpenImageIO ${OpenImageIO_VERSION}, GLM, CGAL ${CGAL_VERSION}, CLI11, "
+               "nlohmann_json ${nlohmann_json_VERSION}, Tcl/Tk, TetGen, GoogleTest")

@@ -1,0 +1,27 @@
+#pragma once
+// Raw voxel payloads: element types, byte orders, and checked reads.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "pvr/core/volume.hpp"
+
+namespace pvr {
+
+enum class ScalarType { U8, I8, U16, I16, U32, I32, F32, F64 };
+enum class ByteOrder { Little, Big };
+
+std::size_t scalar_size(ScalarType type);
+std::string scalar_type_name(ScalarType type);
+
+// Whole file as bytes; throws InputError if it cannot be read.
+std::vector<std::uint8_t> read_file_bytes(const std::string& path);
+
+// Converts `count` elements starting at bytes[offset] into volume.values.
+// Checks first that the payload is all there ("truncated: expected ... found ...")
+// and, for float types, that every value is finite (naming the offset of the first that is not).
+// With exact_size, bytes beyond the payload are also an error: the header lied about the size.
+void decode_voxels(const std::vector<std::uint8_t>& bytes, std::uint64_t offset, ScalarType type, ByteOrder order,
+                   Volume& volume, const std::string& file, bool exact_size);
+
+}  // namespace pvr

@@ -1,0 +1,47 @@
+#pragma once
+// The knobs of the regular-grid ray caster. Each one trades speed for accuracy
+// and is measured against the reference mode in docs/performance.md.
+#include <cstdint>
+#include <string>
+
+#include "pvr/core/optical_model.hpp"
+
+namespace pvr {
+
+// None: emission-absorption only ("light", a few operations a sample).
+// Phong: central-difference gradient, 6 extra trilinear samples ("medium").
+// PhongSobel: 3x3x3 Sobel gradient, 26 extra samples ("heavy"): smoother
+// normals on noisy data, and the heavy load of the dissertation's Figure 12.
+enum class Shading { None, Phong, PhongSobel };
+
+struct RenderSettings {
+  double step = 0.5;         // sample spacing, voxel units (the smallest voxel spacing)
+  bool presence = true;      // PARC: sample only inside full supervoxels
+  int supervoxel = 4;        // supervoxel edge k in voxel cells
+  ExponentialModel exponential = ExponentialModel::Exact;
+  double ert = 0.98;         // early ray termination once opacity reaches this; >= 1 disables
+  Shading shading = Shading::None;
+  bool reference = false;    // see reference(): the yardstick for every fast mode
+
+  // The reference mode: double precision, step <= 1/16 voxel, exact
+  // exponentials, exact transfer-function evaluation (no table), no early
+  // termination and no presence acceleration (it must not depend on what it judges).
+  RenderSettings reference_version() const;
+  // Throws InputError when a knob is out of range.
+  void validate() const;
+};
+
+struct FrameStats {
+  std::uint64_t rays = 0;                  // rays that met the volume's box
+  std::uint64_t samples = 0;               // trilinear samples taken
+  std::uint64_t rays_terminated_early = 0;
+  std::uint64_t full_supervoxels = 0;
+  std::uint64_t supervoxels = 0;
+  double wall_seconds = 0;
+  double cpu_seconds = 0;
+};
+
+std::string to_string(Shading s);
+std::string to_string(ExponentialModel m);
+
+}  // namespace pvr

@@ -1,0 +1,53 @@
+#pragma once
+// PARC presence acceleration (sections 2.4, 3.2): the volume grouped into
+// supervoxels of k^3 voxel cells. Supervoxel c covers index coordinates
+// [c*k, (c+1)*k] along each axis, and its min/max spans the voxels
+// c*k .. c*k+k *inclusive*: every trilinear sample inside the supervoxel
+// interpolates only those voxels, so its value lies in [min, max].
+// A supervoxel is *full* when [min, max] meets the transfer function's
+// nonzero-opacity range; a sample in a supervoxel that is not full has zero
+// opacity, which is why skipping it changes nothing.
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include "pvr/core/volume.hpp"
+
+namespace pvr {
+
+class SupervoxelGrid {
+ public:
+  SupervoxelGrid(const Volume& volume, int k);
+
+  // Marks each supervoxel full when opacity_nonzero(min, max).
+  void classify(const std::function<bool(float lo, float hi)>& opacity_nonzero);
+
+  int k() const { return k_; }
+  glm::ivec3 counts() const { return counts_; }
+  std::size_t size() const { return full_.size(); }
+  std::size_t index(glm::ivec3 c) const { return (std::size_t(c.z) * counts_.y + c.y) * counts_.x + c.x; }
+  bool full(glm::ivec3 c) const { return full_[index(c)] != 0; }
+  const std::uint8_t* full_flags() const { return full_.data(); }  // x fastest, as index()
+  float min_value(glm::ivec3 c) const { return min_[index(c)]; }
+  float max_value(glm::ivec3 c) const { return max_[index(c)]; }
+
+  std::size_t full_count() const { return full_count_; }
+  std::vector<glm::ivec3> full_positions() const;
+  // Full supervoxels with index in [lo, hi) (supervoxel coordinates): for load balancing.
+  std::size_t full_count_in(glm::ivec3 lo, glm::ivec3 hi) const;
+
+  // The voxel-index range a supervoxel's samples interpolate from (inclusive).
+  glm::ivec3 first_voxel(glm::ivec3 c) const { return c * k_; }
+  glm::ivec3 last_voxel(glm::ivec3 c) const { return glm::min(c * k_ + k_, dims_ - 1); }
+
+  std::size_t bytes() const { return min_.size() * sizeof(float) * 2 + full_.size(); }
+
+ private:
+  int k_;
+  glm::ivec3 dims_, counts_;
+  std::vector<float> min_, max_;
+  std::vector<std::uint8_t> full_;
+  std::size_t full_count_ = 0;
+};
+
+}  // namespace pvr

@@ -1,0 +1,73 @@
+#!/usr/bin/python3
+"""Plots for the benchmark CSV files: plot_bench.py regular DIR."""
+import csv
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+
+def rows(path):
+    with open(path, newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def parc_vs_naive(directory):
+    data = rows(f"{directory}/regular_parc_vs_naive.csv")
+    datasets = sorted({r["dataset"] for r in data})
+    shadings = ["none", "phong", "phong-sobel"]
+    labels = {"none": "light (none)", "phong": "medium (Phong)", "phong-sobel": "heavy (Sobel Phong)"}
+    fig, axes = plt.subplots(1, len(datasets), figsize=(6 * len(datasets), 4.5), squeeze=False)
+    for ax, ds in zip(axes[0], datasets):
+        for offset, mode in ((-0.2, "parc"), (0.2, "naive")):
+            ms = [next(float(r["median_ms"]) for r in data if r["dataset"] == ds and r["shading"] == s and r["mode"] == mode)
+                  for s in shadings]
+            ax.bar([i + offset for i in range(len(shadings))], ms, width=0.4, label=mode.upper() if mode == "parc" else "naive")
+        ax.set_xticks(range(len(shadings)), [labels[s] for s in shadings])
+        dims = next(r["dims"] for r in data if r["dataset"] == ds)
+        ax.set_title(f"{ds.split('/')[-1]} ({dims}) at 512x512")
+        ax.set_ylabel("ms per frame (median)")
+        ax.legend()
+    fig.suptitle("PARC versus naive ray casting (cf. the dissertation's Figure 12)")
+    fig.tight_layout()
+    fig.savefig(f"{directory}/regular_parc_vs_naive.png", dpi=100)
+
+
+def pareto(directory):
+    data = [r for r in rows(f"{directory}/regular_tradeoff.csv") if r["exponential"] != "reference"]
+    pts = [(float(r["median_ms"]), float(r["rms_255"]), r) for r in data]
+    front, best = [], float("inf")
+    for ms, rms, r in sorted(pts, key=lambda p: (p[0], p[1])):
+        if rms < best:
+            front.append((ms, rms, r))
+            best = rms
+    fig, ax = plt.subplots(figsize=(8, 5.5))
+    for exp, marker in (("exact", "o"), ("taylor", "^")):
+        sel = [p for p in pts if p[2]["exponential"] == exp]
+        ax.scatter([p[0] for p in sel], [p[1] for p in sel], marker=marker, alpha=0.5, label=f"{exp} exponential")
+    ax.plot([p[0] for p in front], [p[1] for p in front], "k-", lw=1, label="Pareto front")
+    for ms, rms, r in front:
+        ax.annotate(f"step {r['step']}, ert {r['ert']}, k {r['supervoxel']}", (ms, rms), fontsize=7,
+                    xytext=(4, 4), textcoords="offset points")
+    ax.axhline(2.0, color="r", ls=":", lw=1, label="2/255 target")
+    ax.set_xlabel("ms per frame (median, neghip 512x512)")
+    ax.set_ylabel("RMS error vs reference (x/255)")
+    ax.set_yscale("log")
+    ax.legend()
+    ax.set_title("Speed/accuracy trade-off: step x exponential x ERT x supervoxel")
+    fig.tight_layout()
+    fig.savefig(f"{directory}/regular_pareto.png", dpi=100)
+
+
+def main():
+    if len(sys.argv) != 3 or sys.argv[1] != "regular":
+        sys.exit("usage: plot_bench.py regular DIR")
+    parc_vs_naive(sys.argv[2])
+    pareto(sys.argv[2])
+    print(f"plots in {sys.argv[2]}")
+
+
+if __name__ == "__main__":
+    main()

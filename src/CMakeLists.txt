@@ -1,0 +1,38 @@
+# libpvr: every algorithm, in modules that depend downward only
+# (core <- io <- regular); programs in apps/ are thin.
+add_library(pvr
+  core/error.cpp
+  core/volume.cpp
+  core/transfer_function.cpp
+  core/transfer_table.cpp
+  core/camera.cpp
+  core/image.cpp
+  core/progress.cpp
+  io/binary_data.cpp
+  io/header_lines.cpp
+  io/scalar_type_names.cpp
+  io/slc_reader.cpp
+  io/nrrd_reader.cpp
+  io/metaimage_reader.cpp
+  io/vtk_reader.cpp
+  io/procedural_volume.cpp
+  io/read_volume.cpp
+  io/image_io.cpp
+  regular/supervoxel_grid.cpp
+  regular/render_settings.cpp
+  regular/ray_caster.cpp
+  regular/render_job.cpp
+)
+target_include_directories(pvr PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(pvr
+  PUBLIC glm::glm OpenMP::OpenMP_CXX
+  PRIVATE OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json)
+target_compile_options(pvr PRIVATE -O3)
+
+add_executable(pvr_cli apps/pvr.cpp)
+set_target_properties(pvr_cli PROPERTIES OUTPUT_NAME pvr RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+target_link_libraries(pvr_cli PRIVATE pvr CLI11::CLI11)
+
+add_executable(pvr_bench bench/regular_bench.cpp)
+set_target_properties(pvr_bench PROPERTIES OUTPUT_NAME pvr-bench RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+target_link_libraries(pvr_bench PRIVATE pvr CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -1,0 +1,41 @@
+#include "pvr/core/volume.hpp"
+
+#include <algorithm>
+#include <limits>
+
+#include "pvr/core/error.hpp"
+
+namespace pvr {
+
+double Volume::voxel_unit() const {
+  return std::min({spacing.x, spacing.y, spacing.z});
+}
+
+void Volume::update_range() {
+  if (values.empty()) {
+    min_value = max_value = 0.0f;
+    return;
+  }
+  auto [lo, hi] = std::minmax_element(values.begin(), values.end());
+  min_value = *lo;
+  max_value = *hi;
+}
+
+void allocate_volume(Volume& volume, glm::ivec3 dims, const std::string& source) {
+  for (int axis = 0; axis < 3; ++axis) {
+    if (dims[axis] < 2) {
+      throw input_error(source, "dimension " + std::to_string(axis) + " is " + std::to_string(dims[axis]) +
+                                    ", expected at least 2 voxels along each axis");
+    }
+  }
+  // Refuse sizes whose element count overflows or exceeds what a process can address.
+  const double count = double(dims.x) * double(dims.y) * double(dims.z);
+  if (count > double(std::numeric_limits<std::ptrdiff_t>::max()) / sizeof(float)) {
+    throw input_error(source, "dimensions " + std::to_string(dims.x) + "x" + std::to_string(dims.y) + "x" +
+                                  std::to_string(dims.z) + " are too large to address");
+  }
+  volume.dims = dims;
+  volume.values.assign(volume.voxel_count(), 0.0f);
+}
+
+}  // namespace pvr

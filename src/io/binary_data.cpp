@@ -1,0 +1,119 @@
+#include "pvr/io/binary_data.hpp"
+
+#include <bit>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+
+#include "pvr/core/error.hpp"
+
+namespace pvr {
+namespace {
+
+template <class T>
+T load(const std::uint8_t* p, bool swap) {
+  std::uint8_t b[sizeof(T)];
+  std::memcpy(b, p, sizeof(T));
+  if (swap) {
+    for (std::size_t i = 0; i < sizeof(T) / 2; ++i) std::swap(b[i], b[sizeof(T) - 1 - i]);
+  }
+  T v;
+  std::memcpy(&v, b, sizeof(T));
+  return v;
+}
+
+template <class T>
+void convert(const std::uint8_t* src, std::size_t count, bool swap, float* dst, const std::string& file,
+             std::uint64_t offset) {
+  for (std::size_t i = 0; i < count; ++i) {
+    const T v = load<T>(src + i * sizeof(T), swap);
+    if constexpr (std::is_floating_point_v<T>) {
+      if (!std::isfinite(v)) {
+        throw input_error_at_offset(file, offset + i * sizeof(T),
+                                    std::string("voxel ") + std::to_string(i) + " is " +
+                                        (std::isnan(v) ? "NaN" : "infinite") + ", expected a finite value");
+      }
+      if (std::abs(double(v)) > 3.0e38) {
+        throw input_error_at_offset(file, offset + i * sizeof(T), "voxel value does not fit a 32-bit float");
+      }
+    }
+    dst[i] = float(v);
+  }
+}
+
+}  // namespace
+
+std::size_t scalar_size(ScalarType type) {
+  switch (type) {
+    case ScalarType::U8:
+    case ScalarType::I8: return 1;
+    case ScalarType::U16:
+    case ScalarType::I16: return 2;
+    case ScalarType::U32:
+    case ScalarType::I32:
+    case ScalarType::F32: return 4;
+    case ScalarType::F64: return 8;
+  }
+  return 1;
+}
+
+std::string scalar_type_name(ScalarType type) {
+  switch (type) {
+    case ScalarType::U8: return "uint8";
+    case ScalarType::I8: return "int8";
+    case ScalarType::U16: return "uint16";
+    case ScalarType::I16: return "int16";
+    case ScalarType::U32: return "uint32";
+    case ScalarType::I32: return "int32";
+    case ScalarType::F32: return "float32";
+    case ScalarType::F64: return "float64";
+  }
+  return "?";
+}
+
+std::vector<std::uint8_t> read_file_bytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary | std::ios::ate);
+  if (!in) throw input_error(path, "cannot open file");
+  const std::streamoff size = in.tellg();
+  if (size < 0) throw input_error(path, "cannot determine file size");
+  std::vector<std::uint8_t> bytes(static_cast<std::size_t>(size));
+  in.seekg(0);
+  if (size > 0 && !in.read(reinterpret_cast<char*>(bytes.data()), size)) throw input_error(path, "read failed");
+  return bytes;
+}
+
+void decode_voxels(const std::vector<std::uint8_t>& bytes, std::uint64_t offset, ScalarType type, ByteOrder order,
+                   Volume& volume, const std::string& file, bool exact_size) {
+  const std::uint64_t need = std::uint64_t(volume.voxel_count()) * scalar_size(type);
+  const std::uint64_t have = bytes.size() > offset ? bytes.size() - offset : 0;
+  const std::string layout = std::to_string(volume.dims.x) + "x" + std::to_string(volume.dims.y) + "x" +
+                             std::to_string(volume.dims.z) + " " + scalar_type_name(type);
+  if (have < need) {
+    throw input_error_at_offset(file, offset,
+                                "truncated: expected " + std::to_string(need) + " bytes of " + layout +
+                                    " data, found " + std::to_string(have));
+  }
+  if (exact_size && have > need) {
+    throw input_error_at_offset(file, offset,
+                                "size mismatch: " + layout + " needs " + std::to_string(need) +
+                                    " bytes but the file holds " + std::to_string(have) +
+                                    " (the header's dimensions or type do not match the data)");
+  }
+  const bool swap = (order == ByteOrder::Big) != (std::endian::native == std::endian::big);
+  const std::uint8_t* src = bytes.data() + offset;
+  float* dst = volume.values.data();
+  const std::size_t n = volume.voxel_count();
+  switch (type) {
+    case ScalarType::U8: convert<std::uint8_t>(src, n, swap, dst, file, offset); break;
+    case ScalarType::I8: convert<std::int8_t>(src, n, swap, dst, file, offset); break;
+    case ScalarType::U16: convert<std::uint16_t>(src, n, swap, dst, file, offset); break;
+    case ScalarType::I16: convert<std::int16_t>(src, n, swap, dst, file, offset); break;
+    case ScalarType::U32: convert<std::uint32_t>(src, n, swap, dst, file, offset); break;
+    case ScalarType::I32: convert<std::int32_t>(src, n, swap, dst, file, offset); break;
+    case ScalarType::F32: convert<float>(src, n, swap, dst, file, offset); break;
+    case ScalarType::F64: convert<double>(src, n, swap, dst, file, offset); break;
+  }
+  volume.update_range();
+}
+
+}  // namespace pvr

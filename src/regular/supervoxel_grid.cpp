@@ -1,0 +1,68 @@
+#include "pvr/regular/supervoxel_grid.hpp"
+
+#include <algorithm>
+#include <limits>
+
+#include "pvr/core/error.hpp"
+
+namespace pvr {
+
+SupervoxelGrid::SupervoxelGrid(const Volume& volume, int k) : k_(k), dims_(volume.dims) {
+  if (k < 1) throw InputError("supervoxel size must be at least 1, found " + std::to_string(k));
+  // Cells span [0, n-1]: ceil((n-1)/k) supervoxels per axis.
+  counts_ = (dims_ - 1 + k - 1) / k;
+  const std::size_t n = std::size_t(counts_.x) * counts_.y * counts_.z;
+  min_.assign(n, std::numeric_limits<float>::max());
+  max_.assign(n, std::numeric_limits<float>::lowest());
+  full_.assign(n, 0);
+#pragma omp parallel for schedule(dynamic, 1) collapse(2)
+  for (int cz = 0; cz < counts_.z; ++cz) {
+    for (int cy = 0; cy < counts_.y; ++cy) {
+      for (int cx = 0; cx < counts_.x; ++cx) {
+        const glm::ivec3 c(cx, cy, cz), a = first_voxel(c), b = last_voxel(c);
+        float lo = std::numeric_limits<float>::max(), hi = std::numeric_limits<float>::lowest();
+        for (int z = a.z; z <= b.z; ++z) {
+          for (int y = a.y; y <= b.y; ++y) {
+            const float* row = &volume.values[volume.index(0, y, z)];
+            for (int x = a.x; x <= b.x; ++x) {
+              lo = std::min(lo, row[x]);
+              hi = std::max(hi, row[x]);
+            }
+          }
+        }
+        min_[index(c)] = lo;
+        max_[index(c)] = hi;
+      }
+    }
+  }
+}
+
+void SupervoxelGrid::classify(const std::function<bool(float, float)>& opacity_nonzero) {
+  full_count_ = 0;
+  for (std::size_t i = 0; i < full_.size(); ++i) {
+    full_[i] = opacity_nonzero(min_[i], max_[i]) ? 1 : 0;
+    full_count_ += full_[i];
+  }
+}
+
+std::vector<glm::ivec3> SupervoxelGrid::full_positions() const {
+  std::vector<glm::ivec3> out;
+  out.reserve(full_count_);
+  for (int z = 0; z < counts_.z; ++z)
+    for (int y = 0; y < counts_.y; ++y)
+      for (int x = 0; x < counts_.x; ++x)
+        if (full({x, y, z})) out.emplace_back(x, y, z);
+  return out;
+}
+
+std::size_t SupervoxelGrid::full_count_in(glm::ivec3 lo, glm::ivec3 hi) const {
+  lo = glm::clamp(lo, glm::ivec3(0), counts_);
+  hi = glm::clamp(hi, glm::ivec3(0), counts_);
+  std::size_t count = 0;
+  for (int z = lo.z; z < hi.z; ++z)
+    for (int y = lo.y; y < hi.y; ++y)
+      for (int x = lo.x; x < hi.x; ++x) count += full_[index({x, y, z})];
+  return count;
+}
+
+}  // namespace pvr

@@ -1,0 +1,98 @@
+// `pvr` as a user runs it: exit codes and one-line messages for bad input.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+
+#include "test_support.hpp"
+
+namespace pvr {
+namespace {
+
+struct Result {
+  int exit_code;
+  std::string err;
+};
+
+// Runs pvr with the arguments (a shell fragment), capturing stderr.
+Result run_pvr(const std::string& args) {
+  const std::string cmd = std::string(PVR_EXECUTABLE) + " " + args + " 2>&1 >/dev/null";
+  FILE* pipe = ::popen(cmd.c_str(), "r");
+  if (!pipe) return {-1, "popen failed"};
+  std::string out;
+  std::array<char, 4096> buf{};
+  while (std::size_t n = std::fread(buf.data(), 1, buf.size(), pipe)) out.append(buf.data(), n);
+  const int status = ::pclose(pipe);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+std::string tf_path() { return std::string(PVR_SOURCE_DIR) + "/data/tf/neghip.tf"; }
+
+void expect_one_line_error(const std::string& args, const std::vector<std::string>& fragments) {
+  const Result r = run_pvr(args);
+  EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.err;
+  ASSERT_FALSE(r.err.empty()) << args;
+  EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << "not a single line: " << r.err;
+  EXPECT_EQ(r.err.rfind("pvr: ", 0), 0u) << r.err;
+  for (const auto& f : fragments) EXPECT_NE(r.err.find(f), std::string::npos) << "missing '" << f << "' in: " << r.err;
+}
+
+TEST(PvrCli, RendersAnAnimationAndWritesStats) {
+  test::TempDir dir;
+  const Result r = run_pvr("render gen:blobs:24 --tf " + std::string(PVR_SOURCE_DIR) + "/data/tf/blobs.tf --size 40x30 --out " +
+                           dir.file("f%03d.png") + " --rotate 0,1,0 0,360:3 --stats " + dir.file("s.json") + " --quiet");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  for (const char* f : {"f000.png", "f001.png", "f002.png", "s.json"}) EXPECT_TRUE(std::filesystem::exists(dir.file(f))) << f;
+  const Result exr = run_pvr("render gen:blobs:16 --tf " + tf_path() + " --size 8x8 --out " + dir.file("a.exr") + " --quiet --reference");
+  EXPECT_EQ(exr.exit_code, 0) << exr.err;
+  const Result cmp = run_pvr("compare " + dir.file("f000.png") + " " + dir.file("f000.png") + " --max-abs 0");
+  EXPECT_EQ(cmp.exit_code, 0) << cmp.err;
+}
+
+TEST(PvrCli, BadArgumentsGiveExitTwoAndOneLine) {
+  const std::string base = "render gen:blobs:8 --tf " + tf_path() + " --out /tmp/pvr-cli-x.png ";
+  expect_one_line_error("render", {"dataset"});
+  expect_one_line_error(base + "--bogus 3", {"--bogus"});
+  expect_one_line_error(base + "--size 0x5", {"--size", "0x5"});
+  expect_one_line_error(base + "--size big", {"--size", "big"});
+  expect_one_line_error(base + "--step -1", {"step"});
+  expect_one_line_error(base + "--step abc", {"--step"});
+  expect_one_line_error(base + "--presence maybe", {"--presence", "maybe"});
+  expect_one_line_error(base + "--exp cubic", {"--exp"});
+  expect_one_line_error(base + "--shading toon", {"--shading"});
+  expect_one_line_error(base + "--supervoxel 0", {"supervoxel"});
+  expect_one_line_error(base + "--ert 0", {"early-termination"});
+  expect_one_line_error(base + "--rotate 0,1 0,360:72", {"rotation axis", "X,Y,Z"});
+  expect_one_line_error(base + "--rotate 0,1,0 0,360", {"rotation range", "S,E:N"});
+  expect_one_line_error(base + "--rotate 0,0,0 0,360:4", {"0,0,0"});
+  expect_one_line_error(base + "--rotate 0,1,0 0,360:0", {"frame count"});
+  expect_one_line_error(base + "--perspective 200", {"field of view"});
+  expect_one_line_error(base + "--eye 0,1,0 --center 0,0,0 --up 0,1,0", {"parallel"});
+  expect_one_line_error("render gen:blobs:8 --tf " + tf_path() + " --out '/tmp/a%d%d.png'", {"--out", "one"});
+  expect_one_line_error("render gen:blobs:8 --tf " + tf_path() + " --out '/tmp/a%s.png'", {"--out", "integer conversion"});
+  expect_one_line_error("render gen:blobs:8 --tf " + tf_path() + " --out /tmp/a.png --rotate 0,1,0 0,360:4", {"frame-number"});
+}
+
+TEST(PvrCli, BadInputFilesGiveExitTwoAndWhere) {
+  test::TempDir dir;
+  const std::string out = " --out " + dir.file("x.png");
+  expect_one_line_error("render /nonexistent/v.slc --tf " + tf_path() + out, {"/nonexistent/v.slc", "cannot open"});
+  expect_one_line_error("render v.abc --tf " + tf_path() + out, {"unknown volume format"});
+  expect_one_line_error("render gen:blobs:8 --tf /nonexistent/t.tf" + out, {"/nonexistent/t.tf", "cannot open"});
+  const std::string bad_tf = dir.write("bad.tf", "10 0 0 1 0\n20 0 0 1\n");
+  expect_one_line_error("render gen:blobs:8 --tf " + bad_tf + out, {"bad.tf", "line 2", "expected 5 numbers"});
+  const std::string trunc = dir.write("t.nrrd", "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 4 4 4\nencoding: raw\n\nabc");
+  expect_one_line_error("render " + trunc + " --tf " + tf_path() + out, {"t.nrrd", "offset", "truncated", "expected 64 bytes"});
+  expect_one_line_error("render gen:blobs:8 --tf '{1 2 3}'" + out, {"groups of 5"});
+}
+
+TEST(PvrCli, HelpExitsZero) {
+  const std::string cmd = std::string(PVR_EXECUTABLE) + " render --help >/dev/null 2>&1";
+  EXPECT_EQ(WEXITSTATUS(std::system(cmd.c_str())), 0);
+}
+
+}  // namespace
+}  // namespace pvr

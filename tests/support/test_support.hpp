@@ -1,0 +1,70 @@
+#pragma once
+// Helpers shared by the test suites: temporary files, the shared datasets.
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "pvr/core/error.hpp"
+
+namespace pvr::test {
+
+inline std::string data_dir() {
+  if (const char* env = std::getenv("PVR_DATA_DIR")) return env;
+  return PVR_TEST_DATA_DIR;
+}
+
+// Path of a file under ../shared/data (CI always has it beside the clone).
+inline std::string shared_data(const std::string& relative) {
+  const std::string p = data_dir() + "/" + relative;
+  if (!std::filesystem::exists(p)) ADD_FAILURE() << "shared dataset missing: " << p << " (set PVR_DATA_DIR)";
+  return p;
+}
+
+// A fresh directory per test, removed afterwards.
+class TempDir {
+ public:
+  TempDir() {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    path_ = std::filesystem::temp_directory_path() /
+            ("pvr-test-" + std::string(info->test_suite_name()) + "-" + info->name() + "-" +
+             std::to_string(::getpid()));
+    std::filesystem::remove_all(path_);
+    std::filesystem::create_directories(path_);
+  }
+  ~TempDir() { std::filesystem::remove_all(path_); }
+  std::string file(const std::string& name) const { return (path_ / name).string(); }
+  std::string write(const std::string& name, const std::string& bytes) const {
+    const std::string p = file(name);
+    std::ofstream(p, std::ios::binary) << bytes;
+    return p;
+  }
+  std::string write(const std::string& name, const std::vector<std::uint8_t>& bytes) const {
+    return write(name, std::string(bytes.begin(), bytes.end()));
+  }
+
+ private:
+  std::filesystem::path path_;
+};
+
+// Runs f, expecting an InputError whose message contains every fragment.
+template <class F>
+void expect_input_error(F&& f, const std::vector<std::string>& fragments) {
+  try {
+    f();
+    ADD_FAILURE() << "expected an InputError containing '" << fragments.front() << "'";
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    for (const auto& fragment : fragments) {
+      EXPECT_NE(what.find(fragment), std::string::npos) << "message: " << what << "\nmissing: " << fragment;
+    }
+    EXPECT_EQ(what.find('\n'), std::string::npos) << "message is not one line: " << what;
+  }
+}
+
+}  // namespace pvr::test

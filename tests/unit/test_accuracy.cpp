@@ -1,0 +1,68 @@
+// Every fast mode against the reference mode on neghip, each within the RMS
+// bound stated here and in docs/performance.md (RMS over RGB, 8-bit images,
+// in units of full scale; 1/255 = 0.0039).
+#include <gtest/gtest.h>
+
+#include "pvr/io/image_io.hpp"
+#include "pvr/io/volume_readers.hpp"
+#include "pvr/regular/ray_caster.hpp"
+#include "test_support.hpp"
+
+namespace pvr {
+namespace {
+
+struct FastMode {
+  const char* name;
+  RenderSettings settings;
+  double rms_bound;
+};
+
+RenderSettings with(void (*change)(RenderSettings&)) {
+  RenderSettings s;
+  change(s);
+  return s;
+}
+
+std::vector<FastMode> fast_modes() {
+  return {
+      {"default: step 0.5, exact, ert 0.98, k=4", RenderSettings{}, 2.0 / 255},
+      {"naive (no presence)", with([](RenderSettings& s) { s.presence = false; }), 2.0 / 255},
+      {"step 1", with([](RenderSettings& s) { s.step = 1.0; }), 3.0 / 255},
+      {"step 2", with([](RenderSettings& s) { s.step = 2.0; }), 6.0 / 255},
+      {"step 0.25", with([](RenderSettings& s) { s.step = 0.25; }), 2.0 / 255},
+      {"taylor", with([](RenderSettings& s) { s.exponential = ExponentialModel::Taylor; }), 6.0 / 255},
+      {"ert 0.9", with([](RenderSettings& s) { s.ert = 0.9; }), 4.0 / 255},
+      {"ert off", with([](RenderSettings& s) { s.ert = 1.0; }), 2.0 / 255},
+      {"supervoxel 8", with([](RenderSettings& s) { s.supervoxel = 8; }), 2.0 / 255},
+      {"supervoxel 16", with([](RenderSettings& s) { s.supervoxel = 16; }), 2.0 / 255},
+  };
+}
+
+TEST(Accuracy, FastModesStayWithinTheirBoundsOfTheReference) {
+  const Volume v = read_volume(test::shared_data("volumes/neghip.slc"));
+  const TransferFunction tf = TransferFunction::read_file(std::string(PVR_SOURCE_DIR) + "/data/tf/neghip.tf");
+  std::vector<CameraSpec> views(2);
+  views[1].rotation_axis = {1, 2, 3};
+  views[1].rotation_degrees = 130;
+  for (Shading shading : {Shading::None, Shading::Phong}) {
+    RenderSettings ref_settings;
+    ref_settings.shading = shading;
+    ref_settings.reference = true;
+    const RayCaster reference(v, tf, ref_settings);
+    ASSERT_LE(reference.settings().step, 1.0 / 16);
+    for (const CameraSpec& view : views) {
+      const Image ref = reference.render(reference.camera(view, 128, 128));
+      for (FastMode mode : fast_modes()) {
+        mode.settings.shading = shading;
+        const RayCaster fast(v, tf, mode.settings);
+        const ImageDifference d = compare_rgb8(fast.render(fast.camera(view, 128, 128)), ref);
+        EXPECT_LE(d.rms, mode.rms_bound) << mode.name << ", shading " << to_string(shading);
+        std::printf("[accuracy] %-40s shading %-5s view %.0f: rms %.2f/255 max %.0f/255\n", mode.name,
+                    to_string(shading).c_str(), view.rotation_degrees, d.rms * 255, d.max_abs * 255);
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace pvr
