@@ -52,6 +52,7 @@ int main(int argc, char** argv) {
   render->add_option("--ert", job.settings.ert, "Early ray termination opacity (1 disables)")->capture_default_str();
   render->add_option("--shading", shading, "Shading model")->check(CLI::IsMember({"none", "phong", "phong-sobel"}))->capture_default_str();
   render->add_option("--perspective", fov, "Perspective projection with this vertical field of view (degrees)");
+  render->add_option("--zoom", job.camera.zoom, "Magnification (1 frames the volume's bounding sphere)")->capture_default_str();
   render->add_option("--eye", eye, "Look-at view: eye position X,Y,Z (replaces the rotation's view)");
   render->add_option("--center", center, "Look-at view: point looked at")->capture_default_str();
   render->add_option("--up", up, "Look-at view: up direction")->capture_default_str();

@@ -68,6 +68,11 @@ std::vector<Measured> side_by_side(const std::vector<const RayCaster*>& casters,
   return out;
 }
 
+// Files by their name alone (the CSV should not carry this machine's paths).
+std::string display_name(const std::string& spec) {
+  return spec.rfind("gen:", 0) == 0 ? spec : std::filesystem::path(spec).filename().string();
+}
+
 std::ofstream open_csv(const std::string& dir, const std::string& name, const std::string& header) {
   std::ofstream out(dir + "/" + name);
   if (!out) throw Error("cannot write " + dir + "/" + name);
@@ -100,11 +105,11 @@ void parc_vs_naive(const std::string& dir, const std::vector<BenchDataset>& data
       for (int i = 0; i < 2; ++i) {
         const double ms = median(m[i].ms);
         const double spf = double(m[i].samples) / m[i].frames;
-        csv << spec << ',' << dims << ',' << image_size << ',' << to_string(shading) << ',' << (i ? "naive" : "parc")
+        csv << display_name(spec) << ',' << dims << ',' << image_size << ',' << to_string(shading) << ',' << (i ? "naive" : "parc")
             << ',' << ms << ',' << spf << ',' << spf / (ms * 1e-3) << ',' << double(m[i].full) / m[i].supervoxels << ','
             << (i ? 1.0 : speedup) << '\n';
       }
-      std::printf("%-28s %-12s parc %8.1f ms  naive %8.1f ms  speedup %.2f  samples %.2fx\n", spec.c_str(),
+      std::printf("%-16s %-12s parc %8.1f ms  naive %8.1f ms  speedup %.2f  samples %.2fx\n", display_name(spec).c_str(),
                   to_string(shading).c_str(), median(m[0].ms), median(m[1].ms), speedup,
                   double(m[1].samples) / double(std::max<std::uint64_t>(1, m[0].samples)));
       std::fflush(stdout);
@@ -187,7 +192,7 @@ void memory(const std::string& dir, const std::vector<BenchDataset>& datasets) {
       RenderSettings s;
       s.supervoxel = k;
       const RayCaster caster(volume, tf, s);
-      csv << spec << ',' << volume.voxel_count() << ',' << k << ',' << volume.bytes() << ',' << caster.bytes() << ','
+      csv << display_name(spec) << ',' << volume.voxel_count() << ',' << k << ',' << volume.bytes() << ',' << caster.bytes() << ','
           << double(volume.bytes() + caster.bytes()) / volume.voxel_count() << '\n';
     }
   }

@@ -25,6 +25,7 @@ Camera::Camera(const CameraSpec& spec, double radius, int width, int height)
     : projection_(spec.projection), width_(width), height_(height) {
   if (width < 1 || height < 1) throw InputError("image size must be at least 1x1");
   if (!(radius > 0.0)) throw InputError("camera: volume has no extent");
+  if (!(spec.zoom > 0.0) || !std::isfinite(spec.zoom)) throw InputError("zoom must be a positive number");
   if (spec.projection == Projection::Perspective && !(spec.fov_degrees > 0.0 && spec.fov_degrees < 180.0)) {
     throw InputError("perspective field of view must be in (0, 180) degrees");
   }
@@ -52,7 +53,7 @@ Camera::Camera(const CameraSpec& spec, double radius, int width, int height)
 
   const double aspect = double(width) / double(height);
   // Fit the sphere into the shorter image side.
-  const double half_short = spec.projection == Projection::Perspective ? std::tan(half_fov) : radius;
+  const double half_short = (spec.projection == Projection::Perspective ? std::tan(half_fov) : radius) / spec.zoom;
   if (aspect >= 1.0) {
     half_height_ = half_short;
     half_width_ = half_short * aspect;

@@ -171,8 +171,13 @@ int run_render_job(const RenderJob& job) {
     out << doc.dump(2) << '\n';
   }
   if (!job.quiet) {
-    std::fprintf(stderr, "pvr: wrote %zu frame%s to %s\n", angles.size(), angles.size() == 1 ? "" : "s",
-                 format_frame_path(job.out_pattern, 0).c_str());
+    const std::string first = format_frame_path(job.out_pattern, 0);
+    if (angles.size() == 1) {
+      std::fprintf(stderr, "pvr: wrote %s\n", first.c_str());
+    } else {
+      std::fprintf(stderr, "pvr: wrote %zu frames, %s .. %s\n", angles.size(), first.c_str(),
+                   format_frame_path(job.out_pattern, int(angles.size()) - 1).c_str());
+    }
   }
   return int(angles.size());
 }

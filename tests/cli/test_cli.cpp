@@ -70,6 +70,7 @@ TEST(PvrCli, BadArgumentsGiveExitTwoAndOneLine) {
   expect_one_line_error(base + "--rotate 0,0,0 0,360:4", {"0,0,0"});
   expect_one_line_error(base + "--rotate 0,1,0 0,360:0", {"frame count"});
   expect_one_line_error(base + "--perspective 200", {"field of view"});
+  expect_one_line_error(base + "--zoom 0", {"zoom"});
   expect_one_line_error(base + "--eye 0,1,0 --center 0,0,0 --up 0,1,0", {"parallel"});
   expect_one_line_error("render gen:blobs:8 --tf " + tf_path() + " --out '/tmp/a%d%d.png'", {"--out", "one"});
   expect_one_line_error("render gen:blobs:8 --tf " + tf_path() + " --out '/tmp/a%s.png'", {"--out", "integer conversion"});

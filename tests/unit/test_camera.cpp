@@ -23,6 +23,13 @@ TEST(Camera, DefaultLooksDownMinusZ) {
   EXPECT_NEAR(c.ray(50, 0).origin.y, 10.0, 1e-12);  // row 0 is the top
 }
 
+TEST(Camera, ZoomShrinksTheFramedRegion) {
+  CameraSpec spec;
+  spec.zoom = 2.0;
+  const Camera c(spec, 10.0, 100, 100);
+  EXPECT_NEAR(c.ray(0, 50).origin.x, -5.0, 1e-12);
+}
+
 TEST(Camera, RotationAboutYTurnsTheView) {
   CameraSpec spec;
   spec.rotation_degrees = 90;

@@ -172,6 +172,39 @@ TEST(RayCaster, AnisotropicSpacingAndShading) {
   }
 }
 
+TEST(RayCaster, ImageDoesNotDependOnTheUnitOfLength) {
+  // Huge and tiny coordinates: the same volume in metres, micrometres and megametres.
+  Volume v = read_volume(test::shared_data("volumes/neghip.slc"));
+  const TransferFunction tf = neghip_tf();
+  const CameraSpec view = eight_views()[7];
+  const RayCaster unit(v, tf, RenderSettings{});
+  const Image expected = unit.render(unit.camera(view, 96, 96));
+  for (double scale : {1e-6, 1e6, 1e9}) {
+    Volume scaled = v;
+    scaled.spacing = glm::dvec3(scale);
+    const RayCaster caster(scaled, tf, RenderSettings{});
+    EXPECT_LE(compare_rgb8(caster.render(caster.camera(view, 96, 96)), expected).max_abs, 1.0 / 255 + 1e-9)
+        << "spacing " << scale;
+  }
+}
+
+TEST(RayCaster, ExtremeAnisotropyStaysFinite) {
+  // Voxels 1 : 100,000 in size.
+  Volume v = read_volume("gen:blobs:24");
+  v.spacing = {1e5, 1e5, 1.0};
+  const TransferFunction tf = TransferFunction::read_file(std::string(PVR_SOURCE_DIR) + "/data/tf/blobs.tf");
+  RenderSettings parc, naive;
+  naive.presence = false;
+  parc.shading = naive.shading = Shading::Phong;
+  const RayCaster a(v, tf, parc), b(v, tf, naive);
+  CameraSpec view;
+  view.rotation_axis = {1, 0, 0};
+  view.rotation_degrees = 0.0;  // down the short axis
+  const Image ia = a.render(a.camera(view, 24, 24)), ib = b.render(b.camera(view, 24, 24));
+  for (const Pixel& p : ia.pixels()) ASSERT_TRUE(std::isfinite(p.r) && std::isfinite(p.a) && p.a <= 1.0f);
+  EXPECT_LE(compare_rgb8(ia, ib).max_abs, 1.0 / 255 + 1e-9);
+}
+
 TEST(RayCaster, RejectsBadSettings) {
   const Volume v = constant_volume({4, 4, 4}, 1.0f);
   const TransferFunction tf({{0.0, glm::dvec3(1.0), 0.5}});

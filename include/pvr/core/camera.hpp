@@ -26,6 +26,7 @@ struct CameraSpec {
   glm::dvec3 rotation_axis{0, 1, 0};
   double rotation_degrees = 0.0;
   std::optional<LookAt> look_at;  // when set, replaces the rotation
+  double zoom = 1.0;              // > 1 magnifies: the framed region shrinks by this factor
 };
 
 struct Ray {

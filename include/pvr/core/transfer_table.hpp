@@ -17,7 +17,7 @@ namespace pvr {
 
 class TransferTable {
  public:
-  static constexpr int kEntries = 4096;
+  static constexpr int kEntries = 1024;  // 16 KiB: stays in L1 beside the volume's cache lines
   struct Entry {
     float r, g, b, alpha;
   };
