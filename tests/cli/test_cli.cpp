@@ -88,6 +88,21 @@ TEST(PvrCli, BadInputFilesGiveExitTwoAndWhere) {
   const std::string trunc = dir.write("t.nrrd", "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 4 4 4\nencoding: raw\n\nabc");
   expect_one_line_error("render " + trunc + " --tf " + tf_path() + out, {"t.nrrd", "offset", "truncated", "expected 64 bytes"});
   expect_one_line_error("render gen:blobs:8 --tf '{1 2 3}'" + out, {"groups of 5"});
+  // Each kind of bad volume from item 4, through the program: exit 2, file and place named.
+  const std::string head = "NRRD0004\ndimension: 3\nencoding: raw\nendian: little\n";
+  const std::string nan = dir.write("nan.nrrd", head + "type: float\nsizes: 2 2 2\n\n" +
+                                                    std::string("\0\0\0\0\0\0\xc0\x7f", 8) + std::string(24, '\0'));
+  expect_one_line_error("render " + nan + " --tf " + tf_path() + out, {"nan.nrrd", "offset", "voxel 1 is NaN"});
+  const std::string lies = dir.write("lies.nrrd", head + "type: uchar\nsizes: 2 2 2\n\n" + std::string(9, 'x'));
+  expect_one_line_error("render " + lies + " --tf " + tf_path() + out, {"lies.nrrd", "size mismatch"});
+  const std::string zero = dir.write("zero.nrrd", head + "type: uchar\nsizes: 2 0 2\n\n");
+  expect_one_line_error("render " + zero + " --tf " + tf_path() + out, {"zero.nrrd", "line 6", "size 0"});
+  const std::string type = dir.write("type.mhd", "NDims = 3\nDimSize = 2 2 2\nElementType = MET_LONG_LONG\n");
+  expect_one_line_error("render " + type + " --tf " + tf_path() + out, {"type.mhd", "line 3", "unknown ElementType"});
+  const std::string dims = dir.write("dims.vtk", "# vtk DataFile Version 3.0\nx\nBINARY\nDATASET STRUCTURED_POINTS\nDIMENSIONS 2 2\n");
+  expect_one_line_error("render " + dims + " --tf " + tf_path() + out, {"dims.vtk", "line 5", "DIMENSIONS nx ny nz"});
+  const std::string slc = dir.write("cut.slc", "11111\n4 4 4 8\n1 1 1\n1 6 0 1\n0 0 X3 X\x03");
+  expect_one_line_error("render " + slc + " --tf " + tf_path() + out, {"cut.slc", "offset", "slice 0"});
 }
 
 TEST(PvrCli, HelpExitsZero) {
