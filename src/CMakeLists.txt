@@ -2,6 +2,7 @@
 # (core <- io <- regular); programs in apps/ are thin.
 add_library(pvr
   core/error.cpp
+  core/number_parsing.cpp
   core/volume.cpp
   core/transfer_function.cpp
   core/transfer_table.cpp

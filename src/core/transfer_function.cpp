@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "pvr/core/error.hpp"
+#include "pvr/core/number_parsing.hpp"
 
 namespace pvr {
 namespace {
@@ -14,14 +15,9 @@ std::string describe_point(std::size_t index) { return "control point " + std::t
 
 // Parses one number; returns false for anything that is not entirely a finite number.
 bool parse_number(const std::string& token, double& out) {
-  if (token.empty()) return false;
-  std::size_t used = 0;
-  try {
-    out = std::stod(token, &used);
-  } catch (...) {
-    return false;
-  }
-  return used == token.size() && std::isfinite(out);
+  const auto v = parse_finite_real(token);
+  if (v) out = *v;
+  return v.has_value();
 }
 
 ControlPoint point_from_numbers(const double* v) {

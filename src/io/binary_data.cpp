@@ -82,6 +82,16 @@ std::vector<std::uint8_t> read_file_bytes(const std::string& path) {
   return bytes;
 }
 
+std::uint64_t payload_offset(const std::vector<std::uint8_t>& data, std::uint64_t start, long long skip,
+                             std::uint64_t payload_bytes, const std::string& file) {
+  if (skip != -1) return start + std::uint64_t(skip);
+  if (data.size() < payload_bytes) {
+    throw input_error(file, "truncated: expected " + std::to_string(payload_bytes) + " bytes of data, found " +
+                                std::to_string(data.size()));
+  }
+  return data.size() - payload_bytes;
+}
+
 void decode_voxels(const std::vector<std::uint8_t>& bytes, std::uint64_t offset, ScalarType type, ByteOrder order,
                    Volume& volume, const std::string& file, bool exact_size) {
   const std::uint64_t need = std::uint64_t(volume.voxel_count()) * scalar_size(type);

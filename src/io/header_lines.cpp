@@ -1,9 +1,9 @@
 #include "pvr/io/header_lines.hpp"
 
 #include <cctype>
-#include <charconv>
-#include <cmath>
 #include <sstream>
+
+#include "pvr/core/number_parsing.hpp"
 
 namespace pvr {
 
@@ -25,26 +25,34 @@ std::vector<std::string> HeaderLines::fields(const std::string& line) {
 }
 
 long long HeaderLines::to_integer(const std::string& token, const std::string& what) const {
-  long long v = 0;
-  auto [end, ec] = std::from_chars(token.data(), token.data() + token.size(), v);
-  if (ec != std::errc() || end != token.data() + token.size()) {
-    throw error("expected an integer for " + what + ", found '" + token + "'");
-  }
-  return v;
+  const auto v = parse_integer(token);
+  if (!v) throw error("expected an integer for " + what + ", found '" + token + "'");
+  return *v;
 }
 
 double HeaderLines::to_real(const std::string& token, const std::string& what) const {
-  std::size_t used = 0;
-  double v = 0;
-  try {
-    v = std::stod(token, &used);
-  } catch (...) {
-    used = 0;
+  const auto v = parse_finite_real(token);
+  if (!v) throw error("expected a finite number for " + what + ", found '" + token + "'");
+  return *v;
+}
+
+glm::ivec3 HeaderLines::to_dims(const std::vector<std::string>& f, std::size_t first, const std::string& what) const {
+  glm::ivec3 d;
+  for (int a = 0; a < 3; ++a) {
+    const long long v = to_integer(f.at(first + a), what);
+    if (v <= 0 || v > (1 << 24)) throw error(what + " " + f[first + a] + " is out of range, expected a positive size");
+    d[a] = int(v);
   }
-  if (used != token.size() || token.empty() || !std::isfinite(v)) {
-    throw error("expected a finite number for " + what + ", found '" + token + "'");
+  return d;
+}
+
+glm::dvec3 HeaderLines::to_spacing(const std::vector<std::string>& f, std::size_t first, const std::string& what) const {
+  glm::dvec3 s;
+  for (int a = 0; a < 3; ++a) {
+    s[a] = to_real(f.at(first + a), what);
+    if (!(s[a] > 0)) throw error(what + " must be positive, found " + f[first + a]);
   }
-  return v;
+  return s;
 }
 
 std::string to_lower(std::string s) {

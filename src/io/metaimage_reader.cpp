@@ -46,19 +46,10 @@ Volume read_metaimage(const std::string& path) {
       if (header.to_integer(value, "NDims") != 3) throw header.error("NDims " + value + " is not supported, expected 3");
     } else if (key == "DimSize") {
       if (f.size() != 3) throw header.error("expected 3 values for DimSize, found " + std::to_string(f.size()));
-      glm::ivec3 d;
-      for (int a = 0; a < 3; ++a) {
-        const long long v = header.to_integer(f[a], "DimSize");
-        if (v <= 0 || v > (1 << 24)) throw header.error("DimSize " + f[a] + " is out of range, expected a positive size");
-        d[a] = int(v);
-      }
-      dims = d;
+      dims = header.to_dims(f, 0, "DimSize");
     } else if (key == "ElementSpacing" || (key == "ElementSize" && spacing == glm::dvec3(1.0))) {
       if (f.size() != 3) throw header.error("expected 3 values for " + key);
-      for (int a = 0; a < 3; ++a) {
-        spacing[a] = header.to_real(f[a], key);
-        if (!(spacing[a] > 0)) throw header.error(key + " must be positive, found " + f[a]);
-      }
+      spacing = header.to_spacing(f, 0, key);
     } else if (key == "ElementType") {
       type = metaimage_scalar_type(value);
       if (!type) throw header.error("unknown ElementType '" + value + "', expected MET_UCHAR, MET_SHORT, MET_USHORT, MET_FLOAT, ...");
@@ -90,17 +81,8 @@ Volume read_metaimage(const std::string& path) {
   const std::string data_path = local ? path : join_path(directory_of(path), data_file);
   const std::vector<std::uint8_t> detached = local ? std::vector<std::uint8_t>{} : read_file_bytes(data_path);
   const std::vector<std::uint8_t>& data = local ? bytes : detached;
-  std::uint64_t offset = local ? header.offset() : 0;
-  const std::uint64_t payload = std::uint64_t(volume.voxel_count()) * scalar_size(*type);
-  if (header_size == -1) {
-    if (data.size() < payload) {
-      throw input_error(data_path, "truncated: expected " + std::to_string(payload) + " bytes of data, found " +
-                                       std::to_string(data.size()));
-    }
-    offset = data.size() - payload;
-  } else {
-    offset += std::uint64_t(header_size);
-  }
+  const std::uint64_t offset = payload_offset(data, local ? header.offset() : 0, header_size,
+                                              std::uint64_t(volume.voxel_count()) * scalar_size(*type), data_path);
   decode_voxels(data, offset, *type, order, volume, data_path, /*exact_size=*/true);
   volume.description = path;
   return volume;

@@ -47,19 +47,10 @@ Volume read_nrrd(const std::string& path) {
       if (dimension != 3) throw header.error("dimension " + value + " is not supported, expected 3");
     } else if (field == "sizes") {
       if (f.size() != 3) throw header.error("expected 3 sizes, found " + std::to_string(f.size()));
-      glm::ivec3 s;
-      for (int a = 0; a < 3; ++a) {
-        const long long v = header.to_integer(f[a], "sizes");
-        if (v <= 0 || v > (1 << 24)) throw header.error("size " + f[a] + " is out of range, expected a positive size");
-        s[a] = int(v);
-      }
-      sizes = s;
+      sizes = header.to_dims(f, 0, "size");
     } else if (field == "spacings") {
       if (f.size() != 3) throw header.error("expected 3 spacings, found " + std::to_string(f.size()));
-      for (int a = 0; a < 3; ++a) {
-        spacing[a] = header.to_real(f[a], "spacings");
-        if (!(spacing[a] > 0)) throw header.error("spacing must be positive, found " + f[a]);
-      }
+      spacing = header.to_spacing(f, 0, "spacing");
     } else if (field == "space directions") {
       // "(a,b,c) (d,e,f) (g,h,i)": each axis' spacing is its vector's length.
       if (f.size() != 3) throw header.error("expected 3 space direction vectors");
@@ -124,18 +115,8 @@ Volume read_nrrd(const std::string& path) {
   for (long long i = 0; i < line_skip; ++i) {
     if (!skipper.next(line)) throw input_error(data_path, "truncated: fewer lines than 'line skip' asks to skip");
   }
-  offset = skipper.offset();
-  const std::uint64_t payload = std::uint64_t(volume.voxel_count()) * scalar_size(*type);
-  if (byte_skip == -1) {
-    // The payload is the file's last bytes.
-    if (data.size() < payload) {
-      throw input_error(data_path, "truncated: expected " + std::to_string(payload) + " bytes of data, found " +
-                                       std::to_string(data.size()));
-    }
-    offset = data.size() - payload;
-  } else {
-    offset += std::uint64_t(byte_skip);
-  }
+  offset = payload_offset(data, skipper.offset(), byte_skip,
+                          std::uint64_t(volume.voxel_count()) * scalar_size(*type), data_path);
   decode_voxels(data, offset, *type, order.value_or(ByteOrder::Little), volume, data_path, /*exact_size=*/true);
   volume.description = path;
   return volume;

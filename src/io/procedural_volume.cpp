@@ -5,6 +5,7 @@
 #include <cstdint>
 
 #include "pvr/core/error.hpp"
+#include "pvr/core/number_parsing.hpp"
 #include "pvr/io/header_lines.hpp"
 
 namespace pvr {
@@ -95,9 +96,8 @@ Volume make_procedural_volume(const std::string& spec) {
   if (parts.size() != 1 && parts.size() != 3) throw input_error(spec, "size '" + size + "', expected N or NXxNYxNZ");
   for (int a = 0; a < 3; ++a) {
     const std::string& t = parts[parts.size() == 1 ? 0 : a];
-    char* end = nullptr;
-    const long v = std::strtol(t.c_str(), &end, 10);
-    if (t.empty() || *end != '\0' || v < 2 || v > 8192) {
+    const long long v = parse_integer(t).value_or(0);
+    if (v < 2 || v > 8192) {
       throw input_error(spec, "size '" + t + "', expected an integer in 2..8192");
     }
     dims[a] = int(v);

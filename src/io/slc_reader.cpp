@@ -8,6 +8,7 @@
 #include <string>
 
 #include "pvr/core/error.hpp"
+#include "pvr/core/number_parsing.hpp"
 #include "pvr/io/binary_data.hpp"
 #include "pvr/io/header_lines.hpp"
 #include "pvr/io/volume_readers.hpp"
@@ -33,27 +34,15 @@ class TokenScanner {
   }
   long long integer(const std::string& expected) {
     const std::string t = token(expected);
-    std::size_t used = 0;
-    long long v = 0;
-    try {
-      v = std::stoll(t, &used);
-    } catch (...) {
-      used = 0;
-    }
-    if (used != t.size()) throw error("expected " + expected + ", found '" + t + "'");
-    return v;
+    const auto v = parse_integer(t);
+    if (!v) throw error("expected " + expected + ", found '" + t + "'");
+    return *v;
   }
   double real(const std::string& expected) {
     const std::string t = token(expected);
-    std::size_t used = 0;
-    double v = 0;
-    try {
-      v = std::stod(t, &used);
-    } catch (...) {
-      used = 0;
-    }
-    if (used != t.size() || !std::isfinite(v)) throw error("expected " + expected + ", found '" + t + "'");
-    return v;
+    const auto v = parse_finite_real(t);
+    if (!v) throw error("expected " + expected + ", found '" + t + "'");
+    return *v;
   }
   // A marker that binary data follows immediately, so it is matched byte for byte.
   void expect(const std::string& literal) {

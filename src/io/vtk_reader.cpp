@@ -80,19 +80,10 @@ Volume read_vtk_structured_points(const std::string& path) {
       dataset_seen = true;
     } else if (key == "dimensions") {
       if (f.size() != 4) throw header.error("expected DIMENSIONS nx ny nz");
-      glm::ivec3 d;
-      for (int a = 0; a < 3; ++a) {
-        const long long v = header.to_integer(f[a + 1], "DIMENSIONS");
-        if (v <= 0 || v > (1 << 24)) throw header.error("dimension " + f[a + 1] + " is out of range, expected a positive size");
-        d[a] = int(v);
-      }
-      dims = d;
+      dims = header.to_dims(f, 1, "dimension");
     } else if (key == "spacing" || key == "aspect_ratio") {
       if (f.size() != 4) throw header.error("expected " + f[0] + " sx sy sz");
-      for (int a = 0; a < 3; ++a) {
-        spacing[a] = header.to_real(f[a + 1], f[0]);
-        if (!(spacing[a] > 0)) throw header.error(f[0] + " must be positive, found " + f[a + 1]);
-      }
+      spacing = header.to_spacing(f, 1, f[0]);
     } else if (key == "origin") {
       // The origin does not change the rendered image: volumes are centred.
     } else if (key == "point_data") {

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "pvr/core/error.hpp"
+#include "pvr/core/number_parsing.hpp"
 #include "pvr/core/progress.hpp"
 #include "pvr/core/transfer_function.hpp"
 #include "pvr/io/image_io.hpp"
@@ -22,17 +23,9 @@ std::vector<double> parse_numbers(const std::string& text, char separator, const
   while (true) {
     const auto sep = text.find(separator, start);
     const std::string part = text.substr(start, sep == std::string::npos ? std::string::npos : sep - start);
-    std::size_t used = 0;
-    double v = 0;
-    try {
-      v = std::stod(part, &used);
-    } catch (...) {
-      used = 0;
-    }
-    if (part.empty() || used != part.size() || !std::isfinite(v)) {
-      throw InputError(what + ": expected a number, found '" + part + "' in '" + text + "'");
-    }
-    out.push_back(v);
+    const auto v = parse_finite_real(part);
+    if (!v) throw InputError(what + ": expected a number, found '" + part + "' in '" + text + "'");
+    out.push_back(*v);
     if (sep == std::string::npos) break;
     start = sep + 1;
   }
@@ -63,9 +56,8 @@ Rotation parse_rotation(const std::string& axis, const std::string& range) {
   const auto se = parse_numbers(range.substr(0, colon), ',', "rotation range");
   if (se.size() != 2) throw InputError("rotation range: expected S,E:N, found '" + range + "'");
   const std::string n = range.substr(colon + 1);
-  char* end = nullptr;
-  const long frames = std::strtol(n.c_str(), &end, 10);
-  if (n.empty() || *end != '\0' || frames < 1 || frames > 1000000) {
+  const long long frames = parse_integer(n).value_or(0);
+  if (frames < 1 || frames > 1000000) {
     throw InputError("rotation range: frame count N must be an integer in 1..1000000, found '" + n + "'");
   }
   r.start_degrees = se[0];

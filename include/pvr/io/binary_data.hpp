@@ -17,6 +17,11 @@ std::string scalar_type_name(ScalarType type);
 // Whole file as bytes; throws InputError if it cannot be read.
 std::vector<std::uint8_t> read_file_bytes(const std::string& path);
 
+// Where a payload of `payload_bytes` starts: `skip` bytes after `start`, or,
+// with skip -1 (NRRD's byte skip, MetaImage's HeaderSize), at the end of the data.
+std::uint64_t payload_offset(const std::vector<std::uint8_t>& data, std::uint64_t start, long long skip,
+                             std::uint64_t payload_bytes, const std::string& file);
+
 // Converts `count` elements starting at bytes[offset] into volume.values.
 // Checks first that the payload is all there ("truncated: expected ... found ...")
 // and, for float types, that every value is finite (naming the offset of the first that is not).

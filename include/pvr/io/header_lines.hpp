@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include <glm/glm.hpp>
+
 #include "pvr/core/error.hpp"
 
 namespace pvr {
@@ -28,6 +30,9 @@ class HeaderLines {
   // Number parsing that names the line and the field on failure.
   long long to_integer(const std::string& token, const std::string& what) const;
   double to_real(const std::string& token, const std::string& what) const;
+  // Three sizes in 1..2^24, or three positive spacings, from fields[first..first+2].
+  glm::ivec3 to_dims(const std::vector<std::string>& fields, std::size_t first, const std::string& what) const;
+  glm::dvec3 to_spacing(const std::vector<std::string>& fields, std::size_t first, const std::string& what) const;
 
  private:
   const std::vector<std::uint8_t>& bytes_;

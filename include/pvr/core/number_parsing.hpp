@@ -1,0 +1,12 @@
+#pragma once
+// Whole-token number parsing for headers, lists and arguments: a token is a
+// number only if all of it is (no trailing junk), and reals must be finite.
+#include <optional>
+#include <string_view>
+
+namespace pvr {
+
+std::optional<double> parse_finite_real(std::string_view token);
+std::optional<long long> parse_integer(std::string_view token);
+
+}  // namespace pvr
