@@ -96,6 +96,13 @@ TEST(NrrdReader, DetachedHeaderWithByteSkip) {
   dir.write("v.raw", "JUNK" + payload(ScalarType::I16, ByteOrder::Big, 24));
   const std::string p = dir.write("v.nhdr", nrrd_header(ScalarType::I16, ByteOrder::Big, "byte skip: 4\ndata file: v.raw\n"));
   expect_values(read_volume(p), ScalarType::I16);
+  // byte skip -1: the payload is the file's last bytes, whatever precedes it.
+  dir.write("end.raw", "ANY LENGTH OF JUNK" + payload(ScalarType::U16, ByteOrder::Little, 24));
+  const std::string end = dir.write("end.nhdr", nrrd_header(ScalarType::U16, ByteOrder::Little, "byte skip: -1\ndata file: end.raw\n"));
+  expect_values(read_volume(end), ScalarType::U16);
+  dir.write("tiny.raw", "abc");
+  const std::string tiny = dir.write("tiny.nhdr", nrrd_header(ScalarType::U16, ByteOrder::Little, "byte skip: -1\ndata file: tiny.raw\n"));
+  expect_input_error([&] { read_volume(tiny); }, {"tiny.raw", "truncated", "expected 48 bytes"});
 }
 
 TEST(NrrdReader, SpaceDirectionsGiveSpacing) {
