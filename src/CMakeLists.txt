@@ -21,6 +21,7 @@ add_library(pvr
   io/image_io.cpp
   regular/supervoxel_grid.cpp
   regular/render_settings.cpp
+  regular/partition.cpp
   regular/ray_caster.cpp
   regular/render_job.cpp
 )

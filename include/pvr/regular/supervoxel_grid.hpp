@@ -24,6 +24,7 @@ class SupervoxelGrid {
 
   int k() const { return k_; }
   glm::ivec3 counts() const { return counts_; }
+  glm::ivec3 volume_dims() const { return dims_; }
   std::size_t size() const { return full_.size(); }
   std::size_t index(glm::ivec3 c) const { return (std::size_t(c.z) * counts_.y + c.y) * counts_.x + c.x; }
   bool full(glm::ivec3 c) const { return full_[index(c)] != 0; }
