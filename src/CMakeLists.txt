@@ -8,6 +8,7 @@ add_library(pvr
   core/transfer_table.cpp
   core/camera.cpp
   core/image.cpp
+  core/sub_image.cpp
   core/progress.cpp
   io/binary_data.cpp
   io/header_lines.cpp
@@ -22,6 +23,7 @@ add_library(pvr
   regular/supervoxel_grid.cpp
   regular/render_settings.cpp
   regular/partition.cpp
+  regular/view_order.cpp
   regular/ray_caster.cpp
   regular/render_job.cpp
 )

@@ -139,7 +139,7 @@ void tradeoff(const std::string& dir, const std::string& spec, const std::string
                       "step,exponential,ert,supervoxel,median_ms,rms_255,psnr_db,max_abs_255,samples_per_frame");
   csv << reference.settings().step << ",reference,1,0," << median(ref_ms) << ",0,inf,0,0\n";
   const std::vector<double> steps = quick ? std::vector<double>{0.5, 1.0} : std::vector<double>{0.25, 0.5, 1.0, 2.0};
-  const std::vector<double> erts = quick ? std::vector<double>{0.98} : std::vector<double>{0.9, 0.98, 1.0};
+  const std::vector<double> erts = quick ? std::vector<double>{0.995} : std::vector<double>{0.9, 0.98, 0.995, 1.0};
   const std::vector<int> ks = quick ? std::vector<int>{4} : std::vector<int>{2, 4, 8};
   for (double step : steps) {
     // One row of casters per step, measured side by side.

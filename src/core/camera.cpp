@@ -70,4 +70,16 @@ Ray Camera::ray(double x, double y) const {
   return {eye_, glm::normalize(forward_ + right_ * u + up_ * v)};
 }
 
+std::optional<glm::dvec2> Camera::project(glm::dvec3 point) const {
+  const glm::dvec3 q = point - eye_;
+  double u = glm::dot(q, right_), v = glm::dot(q, up_);
+  if (projection_ == Projection::Perspective) {
+    const double z = glm::dot(q, forward_);
+    if (!(z > 1e-12)) return std::nullopt;
+    u /= z;
+    v /= z;
+  }
+  return glm::dvec2((u / half_width_ + 1.0) * 0.5 * width_, (1.0 - v / half_height_) * 0.5 * height_);
+}
+
 }  // namespace pvr

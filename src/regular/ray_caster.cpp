@@ -41,16 +41,19 @@ struct ExactClassifier {
   }
 };
 
-// Parameter interval of the ray inside [0, hi] (voxel-index box); false if it misses.
-bool clip_to_box(const glm::dvec3& o, const glm::dvec3& d, const glm::dvec3& hi, double& t0, double& t1) {
+// Parameter interval of the ray inside the box [lo, hi]; false if it misses.
+// closed_hi[a]: hi is the volume's last face, which belongs to the region
+// (otherwise it belongs to the neighbour, for rays lying in the face).
+bool clip_to_box(const glm::dvec3& o, const glm::dvec3& d, const glm::dvec3& lo, const glm::dvec3& hi,
+                 const glm::bvec3& closed_hi, double& t0, double& t1) {
   t0 = 0.0;  // nothing behind the ray's origin
   t1 = std::numeric_limits<double>::infinity();
   for (int a = 0; a < 3; ++a) {
     if (d[a] == 0.0) {
-      if (o[a] < 0.0 || o[a] > hi[a]) return false;
+      if (o[a] < lo[a] || o[a] > hi[a] || (o[a] == hi[a] && !closed_hi[a])) return false;
       continue;
     }
-    double ta = (0.0 - o[a]) / d[a], tb = (hi[a] - o[a]) / d[a];
+    double ta = (lo[a] - o[a]) / d[a], tb = (hi[a] - o[a]) / d[a];
     if (ta > tb) std::swap(ta, tb);
     t0 = std::max(t0, ta);
     t1 = std::min(t1, tb);
@@ -83,8 +86,36 @@ inline void phong(Real& r, Real& g, Real& b, const Real grad[3], const Real dir[
 
 }  // namespace
 
-RayCaster::RayCaster(const Volume& volume, const TransferFunction& tf, const RenderSettings& settings)
+VolumeBlock VolumeBlock::for_region(glm::ivec3 global_dims, glm::ivec3 region_lo, glm::ivec3 region_hi) {
+  VolumeBlock b;
+  b.global_dims = global_dims;
+  b.region_lo = region_lo;
+  b.region_hi = region_hi;
+  b.offset = glm::max(region_lo - 1, glm::ivec3(0));
+  return b;
+}
+
+glm::ivec3 VolumeBlock::block_dims() const { return glm::min(region_hi + 2, global_dims) - offset; }
+
+Volume extract_block(const Volume& whole, const VolumeBlock& block) {
+  Volume out;
+  const glm::ivec3 n = block.block_dims();
+  allocate_volume(out, n, whole.description + " block");
+  out.spacing = whole.spacing;
+  for (int z = 0; z < n.z; ++z)
+    for (int y = 0; y < n.y; ++y) {
+      const float* src = &whole.values[whole.index(block.offset.x, block.offset.y + y, block.offset.z + z)];
+      std::copy(src, src + n.x, &out.values[out.index(0, y, z)]);
+    }
+  out.update_range();
+  out.description = whole.description;
+  return out;
+}
+
+RayCaster::RayCaster(const Volume& volume, const TransferFunction& tf, const RenderSettings& settings,
+                     std::optional<VolumeBlock> block)
     : volume_(volume),
+      block_(block.value_or(VolumeBlock::whole(volume.dims))),
       tf_(tf),
       settings_(settings.reference ? settings.reference_version() : settings),
       table_(tf, settings_.step, settings_.exponential),
@@ -93,7 +124,30 @@ RayCaster::RayCaster(const Volume& volume, const TransferFunction& tf, const Ren
   grid_.classify([this](float lo, float hi) { return table_.opacity_nonzero_in(lo, hi); });
 }
 
-double RayCaster::bounding_radius() const { return 0.5 * glm::length(volume_.physical_extent()); }
+double RayCaster::bounding_radius() const {
+  return 0.5 * glm::length(glm::dvec3(block_.global_dims - 1) * volume_.spacing);
+}
+
+PixelRect RayCaster::footprint(const Camera& camera) const {
+  const PixelRect image{0, 0, camera.width(), camera.height()};
+  const glm::dvec3 half = glm::dvec3(block_.global_dims - 1) * 0.5;
+  double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
+  for (int corner = 0; corner < 8; ++corner) {
+    const glm::dvec3 index((corner & 1) ? block_.region_hi.x : block_.region_lo.x,
+                           (corner & 2) ? block_.region_hi.y : block_.region_lo.y,
+                           (corner & 4) ? block_.region_hi.z : block_.region_lo.z);
+    const auto p = camera.project((index - half) * volume_.spacing);
+    if (!p) return image;  // part of the region is behind the eye: take the whole image
+    x0 = std::min(x0, p->x);
+    y0 = std::min(y0, p->y);
+    x1 = std::max(x1, p->x);
+    y1 = std::max(y1, p->y);
+  }
+  const auto to_int = [](double v) { return int(std::clamp(v, -1e6, 1e6)); };
+  return PixelRect{to_int(std::floor(x0)) - 1, to_int(std::floor(y0)) - 1, to_int(std::ceil(x1)) + 1,
+                   to_int(std::ceil(y1)) + 1}
+      .intersect(image);
+}
 
 Camera RayCaster::camera(const CameraSpec& spec, int width, int height) const {
   return Camera(spec, bounding_radius(), width, height);
@@ -102,11 +156,17 @@ Camera RayCaster::camera(const CameraSpec& spec, int width, int height) const {
 std::size_t RayCaster::bytes() const { return table_.bytes() + grid_.bytes(); }
 
 Image RayCaster::render(const Camera& camera, FrameStats* stats, const ProgressCallback& progress) const {
+  return render_rect(camera, PixelRect{0, 0, camera.width(), camera.height()}, stats, progress);
+}
+
+Image RayCaster::render_rect(const Camera& camera, PixelRect rect, FrameStats* stats,
+                             const ProgressCallback& progress) const {
   const auto wall_start = std::chrono::steady_clock::now();
   const double cpu_start = process_cpu_seconds();
-  Image image(camera.width(), camera.height());
+  rect = rect.intersect(PixelRect{0, 0, camera.width(), camera.height()});
+  Image image(rect.width(), rect.height());
   FrameStats s;
-  dispatch_render(camera, image, s, progress);
+  if (!rect.empty()) dispatch_render(camera, rect, image, s, progress);
   s.full_supervoxels = grid_.full_count();
   s.supervoxels = grid_.size();
   s.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
@@ -115,14 +175,14 @@ Image RayCaster::render(const Camera& camera, FrameStats* stats, const ProgressC
   return image;
 }
 
-void RayCaster::dispatch_render(const Camera& camera, Image& image, FrameStats& s,
+void RayCaster::dispatch_render(const Camera& camera, PixelRect rect, Image& image, FrameStats& s,
                                 const ProgressCallback& progress) const {
   // One instantiation per mode, so the per-sample loop carries no mode tests.
   const auto by_shading = [&]<class Real, class Classifier, bool kPresence>(const Classifier& classify) {
     switch (settings_.shading) {
-      case Shading::None: render_tiles<Real, Classifier, Shading::None, kPresence>(camera, classify, image, s, progress); break;
-      case Shading::Phong: render_tiles<Real, Classifier, Shading::Phong, kPresence>(camera, classify, image, s, progress); break;
-      case Shading::PhongSobel: render_tiles<Real, Classifier, Shading::PhongSobel, kPresence>(camera, classify, image, s, progress); break;
+      case Shading::None: render_tiles<Real, Classifier, Shading::None, kPresence>(camera, rect, classify, image, s, progress); break;
+      case Shading::Phong: render_tiles<Real, Classifier, Shading::Phong, kPresence>(camera, rect, classify, image, s, progress); break;
+      case Shading::PhongSobel: render_tiles<Real, Classifier, Shading::PhongSobel, kPresence>(camera, rect, classify, image, s, progress); break;
     }
   };
   if (settings_.reference) {
@@ -135,12 +195,16 @@ void RayCaster::dispatch_render(const Camera& camera, Image& image, FrameStats& 
 }
 
 template <class Real, class Classifier, Shading kShading, bool kPresence>
-void RayCaster::render_tiles(const Camera& camera, const Classifier& classify, Image& image, FrameStats& stats,
-                             const ProgressCallback& progress) const {
-  const VolumeSampler<Real> sampler(volume_);
-  const glm::dvec3 half_extent = glm::dvec3(volume_.dims - 1) * 0.5;
+void RayCaster::render_tiles(const Camera& camera, PixelRect rect, const Classifier& classify, Image& image,
+                             FrameStats& stats, const ProgressCallback& progress) const {
+  // All ray geometry is in *global* voxel-index coordinates, so every block of
+  // a partitioned volume computes the same parameters and sample positions.
+  const VolumeSampler<Real> sampler(volume_, block_.offset, block_.global_dims);
+  const glm::dvec3 half_extent = glm::dvec3(block_.global_dims - 1) * 0.5;
   const glm::dvec3 inv_spacing = 1.0 / volume_.spacing;
-  const glm::dvec3 box_hi = glm::dvec3(volume_.dims - 1);
+  const glm::dvec3 region_lo(block_.region_lo), region_hi(block_.region_hi);
+  const glm::dvec3 block_offset(block_.offset);
+  const glm::bvec3 closed_hi = glm::equal(block_.region_hi, block_.global_dims - 1);
   const double dt = settings_.step * volume_.voxel_unit();  // world units between samples
   const bool use_ert = settings_.ert < 1.0;
   const Real ert = Real(settings_.ert);
@@ -156,13 +220,14 @@ void RayCaster::render_tiles(const Camera& camera, const Classifier& classify, I
     const int x1 = std::min(x0 + kTile, image.width()), y1 = std::min(y0 + kTile, image.height());
     for (int py = y0; py < y1; ++py) {
       for (int px = x0; px < x1; ++px) {
-        const Ray ray = camera.ray(px + 0.5, py + 0.5);
-        const glm::dvec3 o = ray.origin * inv_spacing + half_extent;  // voxel-index space
+        const Ray ray = camera.ray(rect.x0 + px + 0.5, rect.y0 + py + 0.5);
+        const glm::dvec3 o = ray.origin * inv_spacing + half_extent;  // global voxel-index space
         const glm::dvec3 d = ray.direction * inv_spacing;
         double t_enter, t_exit;
-        if (!clip_to_box(o, d, box_hi, t_enter, t_exit)) continue;
+        if (!clip_to_box(o, d, region_lo, region_hi, closed_hi, t_enter, t_exit)) continue;
         ++rays;
-        const long k_first = long(std::ceil(t_enter / dt - 0.5)), k_last = long(std::floor(t_exit / dt - 0.5));
+        // Samples with t in [t_enter, t_exit): a shared face's sample goes to one side only.
+        const long k_first = long(std::ceil(t_enter / dt - 0.5)), k_last = long(std::ceil(t_exit / dt - 0.5)) - 1;
         const Real ox = Real(o.x), oy = Real(o.y), oz = Real(o.z);
         const Real dx = Real(d.x), dy = Real(d.y), dz = Real(d.z);
         const Real world_dir[3] = {Real(ray.direction.x), Real(ray.direction.y), Real(ray.direction.z)};
@@ -204,7 +269,7 @@ void RayCaster::render_tiles(const Camera& camera, const Classifier& classify, I
 
         if constexpr (kPresence) {
           long next_k = k_first;
-          for_each_full_interval(grid_, o, d, t_enter, t_exit, [&](double ta, double tb) {
+          for_each_full_interval(grid_, o - block_offset, d, t_enter, t_exit, [&](double ta, double tb) {
             // Widen by a hair so a sample on a shared face is never lost to rounding.
             const long ka = std::max(next_k, long(std::ceil(ta / dt - 0.5 - 1e-6)));
             const long kb = std::min(k_last, long(std::floor(tb / dt - 0.5 + 1e-6)));

@@ -25,7 +25,8 @@ RenderSettings with(void (*change)(RenderSettings&)) {
 
 std::vector<FastMode> fast_modes() {
   return {
-      {"default: step 0.5, exact, ert 0.98, k=4", RenderSettings{}, 2.0 / 255},
+      {"default: step 0.5, exact, ert 0.995, k=4", RenderSettings{}, 2.0 / 255},
+      {"ert 0.98", with([](RenderSettings& s) { s.ert = 0.98; }), 2.0 / 255},
       {"naive (no presence)", with([](RenderSettings& s) { s.presence = false; }), 2.0 / 255},
       {"step 1", with([](RenderSettings& s) { s.step = 1.0; }), 3.0 / 255},
       {"step 2", with([](RenderSettings& s) { s.step = 2.0; }), 6.0 / 255},

@@ -126,6 +126,7 @@ TEST(EarlyRayTermination, OpaqueRegionsStopRays) {
   const Volume slab = constant_volume({17, 17, 65}, 1.0f);
   const TransferFunction opaque({{0.0, glm::dvec3(1.0), 0.9}, {2.0, glm::dvec3(1.0), 0.9}});
   RenderSettings on, off;
+  on.ert = 0.98;
   off.ert = 1.0;
   const RayCaster a(slab, opaque, on), b(slab, opaque, off);
   FrameStats sa, sb;

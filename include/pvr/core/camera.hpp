@@ -42,6 +42,11 @@ class Camera {
   // Ray through pixel (x, y), with (0, 0) the top-left pixel's corner; pass
   // x + 0.5, y + 0.5 for pixel centres.
   Ray ray(double x, double y) const;
+  // Pixel coordinates of a world point (the inverse of ray()); nullopt for a
+  // point at or behind a perspective camera's eye plane.
+  std::optional<glm::dvec2> project(glm::dvec3 point) const;
+  glm::dvec3 right() const { return right_; }
+  glm::dvec3 up() const { return up_; }
 
   int width() const { return width_; }
   int height() const { return height_; }

@@ -1,5 +1,6 @@
 #pragma once
 // A float RGBA image with colours premultiplied by alpha; row 0 is the top.
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -8,6 +9,17 @@
 namespace pvr {
 
 using Pixel = PremultipliedRgba<float>;
+
+// A rectangle of pixels, [x0, x1) x [y0, y1).
+struct PixelRect {
+  int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+  int width() const { return x1 > x0 ? x1 - x0 : 0; }
+  int height() const { return y1 > y0 ? y1 - y0 : 0; }
+  bool empty() const { return width() == 0 || height() == 0; }
+  PixelRect intersect(const PixelRect& o) const {
+    return {std::max(x0, o.x0), std::max(y0, o.y0), std::min(x1, o.x1), std::min(y1, o.y1)};
+  }
+};
 
 class Image {
  public:

@@ -9,6 +9,7 @@
 // sub-volume renders all take the same samples where they take any.
 #include <functional>
 #include <memory>
+#include <optional>
 
 #include "pvr/core/camera.hpp"
 #include "pvr/core/image.hpp"
@@ -22,14 +23,43 @@ namespace pvr {
 
 using ProgressCallback = std::function<void(std::size_t done, std::size_t total)>;
 
+// The part of a larger volume a caster holds (a BSP leaf on a rendering rank):
+// its voxels are global voxels offset.., and it samples only the region
+// [region_lo, region_hi] of global voxel coordinates. A sample on a face shared
+// with a neighbouring region belongs to exactly one of them: along each ray the
+// region is the parameter interval [t_enter, t_exit), computed in global
+// coordinates so that neighbours agree to the bit.
+struct VolumeBlock {
+  glm::ivec3 global_dims{0};
+  glm::ivec3 offset{0};
+  glm::ivec3 region_lo{0}, region_hi{0};
+
+  static VolumeBlock whole(glm::ivec3 dims) { return {dims, glm::ivec3(0), glm::ivec3(0), dims - 1}; }
+  // The block of voxels a region needs: the region plus one ghost voxel on
+  // each side (trilinear reads +1, gradients -1 and +2), clipped to the volume.
+  static VolumeBlock for_region(glm::ivec3 global_dims, glm::ivec3 region_lo, glm::ivec3 region_hi);
+  glm::ivec3 block_dims() const;  // for_region's block size
+};
+
+// Copies a block's voxels out of the whole volume.
+Volume extract_block(const Volume& whole, const VolumeBlock& block);
+
 class RayCaster {
  public:
   // Keeps references to volume and transfer function: they must outlive the caster.
-  RayCaster(const Volume& volume, const TransferFunction& tf, const RenderSettings& settings);
+  // `volume` is the whole volume, or the block's voxels when `block` is given.
+  RayCaster(const Volume& volume, const TransferFunction& tf, const RenderSettings& settings,
+            std::optional<VolumeBlock> block = std::nullopt);
 
-  // A camera framing this volume.
+  // A camera framing the whole volume.
   Camera camera(const CameraSpec& spec, int width, int height) const;
+  // The whole image.
   Image render(const Camera& camera, FrameStats* stats = nullptr, const ProgressCallback& progress = {}) const;
+  // Only the pixels of `rect`: an image of rect's size.
+  Image render_rect(const Camera& camera, PixelRect rect, FrameStats* stats = nullptr,
+                    const ProgressCallback& progress = {}) const;
+  // The pixels the sampled region can cover (its projected box, a pixel of margin).
+  PixelRect footprint(const Camera& camera) const;
 
   const RenderSettings& settings() const { return settings_; }  // effective settings
   const SupervoxelGrid& supervoxels() const { return grid_; }
@@ -37,12 +67,14 @@ class RayCaster {
   std::size_t bytes() const;  // what the caster holds beyond the volume
 
  private:
-  void dispatch_render(const Camera& camera, Image& image, FrameStats& stats, const ProgressCallback& progress) const;
   template <class Real, class Classifier, Shading kShading, bool kPresence>
-  void render_tiles(const Camera& camera, const Classifier& classify, Image& image, FrameStats& stats,
+  void render_tiles(const Camera& camera, PixelRect rect, const Classifier& classify, Image& image, FrameStats& stats,
                     const ProgressCallback& progress) const;
+  void dispatch_render(const Camera& camera, PixelRect rect, Image& image, FrameStats& stats,
+                       const ProgressCallback& progress) const;
 
   const Volume& volume_;
+  VolumeBlock block_;
   const TransferFunction& tf_;
   RenderSettings settings_;
   TransferTable table_;

@@ -19,7 +19,7 @@ struct RenderSettings {
   bool presence = true;      // PARC: sample only inside full supervoxels
   int supervoxel = 4;        // supervoxel edge k in voxel cells
   ExponentialModel exponential = ExponentialModel::Exact;
-  double ert = 0.98;         // early ray termination once opacity reaches this; >= 1 disables
+  double ert = 0.995;        // early ray termination once opacity reaches this; >= 1 disables
   Shading shading = Shading::None;
   bool reference = false;    // see reference(): the yardstick for every fast mode
 

@@ -7,26 +7,36 @@
 
 namespace pvr {
 
+// Samples a block of voxels at *global* voxel-index coordinates: the block's
+// voxel 0 is global voxel `offset`. Subtracting an integer offset from a float
+// coordinate is exact, so a block samples bit-identically to the whole volume.
 template <class Real>
 struct VolumeSampler {
   const float* values;
   int nx, ny, nz;
-  std::size_t sy, sz;  // strides of y and z
-  Real max_x, max_y, max_z;
+  std::size_t sy, sz;         // strides of y and z in the block
+  Real ox, oy, oz;            // block offset
+  Real max_x, max_y, max_z;   // the whole volume's last index (clamping is global)
 
-  explicit VolumeSampler(const Volume& v)
-      : values(v.values.data()), nx(v.dims.x), ny(v.dims.y), nz(v.dims.z),
-        sy(std::size_t(v.dims.x)), sz(std::size_t(v.dims.x) * v.dims.y),
-        max_x(Real(v.dims.x - 1)), max_y(Real(v.dims.y - 1)), max_z(Real(v.dims.z - 1)) {}
+  VolumeSampler(const Volume& block, glm::ivec3 offset, glm::ivec3 global_dims)
+      : values(block.values.data()), nx(block.dims.x), ny(block.dims.y), nz(block.dims.z),
+        sy(std::size_t(block.dims.x)), sz(std::size_t(block.dims.x) * block.dims.y),
+        ox(Real(offset.x)), oy(Real(offset.y)), oz(Real(offset.z)),
+        max_x(Real(global_dims.x - 1)), max_y(Real(global_dims.y - 1)), max_z(Real(global_dims.z - 1)) {}
 
-  // Any point: clamped to the volume first.
+  explicit VolumeSampler(const Volume& v) : VolumeSampler(v, glm::ivec3(0), v.dims) {}
+
+  // Any point: clamped to the whole volume first.
   Real sample(Real x, Real y, Real z) const {
     return sample_inside(std::clamp(x, Real(0), max_x), std::clamp(y, Real(0), max_y), std::clamp(z, Real(0), max_z));
   }
 
-  // A point known to lie in [0, n-1] up to rounding (ray samples inside the
-  // clipped box): a stray -1e-6 truncates to cell 0 and extrapolates negligibly.
+  // A point known to lie in the block up to rounding (ray samples inside the
+  // clipped region): a stray -1e-6 truncates to cell 0 and extrapolates negligibly.
   Real sample_inside(Real x, Real y, Real z) const {
+    x -= ox;
+    y -= oy;
+    z -= oz;
     const int ix = std::min(int(x), nx - 2), iy = std::min(int(y), ny - 2), iz = std::min(int(z), nz - 2);
     const Real fx = x - Real(ix), fy = y - Real(iy), fz = z - Real(iz);
     const float* p = values + std::size_t(iz) * sz + std::size_t(iy) * sy + std::size_t(ix);
