@@ -1,5 +1,5 @@
 # libpvr: every algorithm, in modules that depend downward only
-# (core <- io <- regular); programs in apps/ are thin.
+# (core <- io <- regular <- pipeline); programs in apps/ are thin.
 add_library(pvr
   core/error.cpp
   core/number_parsing.cpp
@@ -8,6 +8,7 @@ add_library(pvr
   core/transfer_table.cpp
   core/camera.cpp
   core/image.cpp
+  core/rle.cpp
   core/sub_image.cpp
   core/progress.cpp
   io/binary_data.cpp
@@ -26,11 +27,22 @@ add_library(pvr
   regular/view_order.cpp
   regular/ray_caster.cpp
   regular/render_job.cpp
+  pipeline/cluster_layout.cpp
+  pipeline/pipeline_context.cpp
+  pipeline/load_and_scatter.cpp
+  pipeline/renderer_role.cpp
+  pipeline/compositor_host.cpp
+  pipeline/collector_role.cpp
+  pipeline/actions.cpp
+  pipeline/serving_rank.cpp
+  pipeline/master.cpp
+  pipeline/performance_model.cpp
+  pipeline/pipeline_job.cpp
 )
 target_include_directories(pvr PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(pvr
-  PUBLIC glm::glm OpenMP::OpenMP_CXX
-  PRIVATE OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json)
+  PUBLIC glm::glm OpenMP::OpenMP_CXX MPI::MPI_CXX nlohmann_json::nlohmann_json
+  PRIVATE OpenImageIO::OpenImageIO)
 target_compile_options(pvr PRIVATE -O3)
 
 add_executable(pvr_cli apps/pvr.cpp)

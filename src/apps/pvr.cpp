@@ -2,13 +2,49 @@
 #include <cstdio>
 #include <iostream>
 
+#include <mpi.h>
+#include <omp.h>
+
 #include <CLI/CLI.hpp>
 
 #include "pvr/core/error.hpp"
 #include "pvr/io/image_io.hpp"
+#include "pvr/pipeline/pipeline_job.hpp"
 #include "pvr/regular/render_job.hpp"
 
 namespace {
+
+// Launched by mpirun (or srun)? Then MPI is initialised and the pipeline runs.
+bool launched_by_mpi() {
+  for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMIX_RANK", "PMI_SIZE", "SLURM_STEP_ID"}) {
+    if (std::getenv(v)) return true;
+  }
+  return false;
+}
+
+// "--cluster X [--group G]" pairs keep their order (a group list belongs to the
+// cluster before it), so they are taken out of argv before CLI11 sees the rest.
+std::vector<pvr::ClusterSpec> take_cluster_options(std::vector<std::string>& args) {
+  std::vector<pvr::ClusterSpec> specs;
+  std::vector<std::string> rest;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    if (args[i] == "--group") throw pvr::InputError("--group must follow a --cluster option");
+    if (args[i] != "--cluster") {
+      rest.push_back(args[i]);
+      continue;
+    }
+    if (i + 1 >= args.size()) throw pvr::InputError("--cluster needs a value such as r,4 or c,3");
+    std::optional<std::string> group;
+    if (i + 2 < args.size() && args[i + 2] == "--group") {
+      if (i + 3 >= args.size()) throw pvr::InputError("--group needs a list such as 0,0,1,1");
+      group = args[i + 3];
+    }
+    for (const auto& s : pvr::parse_cluster_option(args[i + 1], group)) specs.push_back(s);
+    i += group ? 3 : 1;
+  }
+  args = rest;
+  return specs;
+}
 
 std::pair<int, int> parse_size(const std::string& text) {
   int w = 0, h = 0;
@@ -31,6 +67,30 @@ glm::dvec3 parse_vector(const std::string& text, const std::string& option) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  const bool mpi = launched_by_mpi();
+  int world = 1, rank = 0;
+  if (mpi) {
+    MPI_Init(&argc, &argv);
+    MPI_Comm_size(MPI_COMM_WORLD, &world);
+    MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+    // Ranks sharing a node share its cores, unless OMP_NUM_THREADS says otherwise.
+    const char* local = std::getenv("OMPI_COMM_WORLD_LOCAL_SIZE");
+    if (!std::getenv("OMP_NUM_THREADS") && local) omp_set_num_threads(std::max(1, omp_get_num_procs() / std::max(1, std::atoi(local))));
+  }
+  const auto finish = [&](int code) {
+    if (mpi) MPI_Finalize();
+    return code;
+  };
+  std::vector<std::string> args(argv + 1, argv + argc);
+  pvr::PipelineOptions pipeline;
+  try {
+    pipeline.clusters = take_cluster_options(args);
+  } catch (const pvr::InputError& e) {
+    if (rank == 0) std::fprintf(stderr, "pvr: %s\n", e.what());
+    return finish(2);
+  }
+  std::reverse(args.begin(), args.end());  // CLI11 takes a reversed vector
+
   CLI::App app{"PVR: parallel volume renderer"};
   app.require_subcommand(1);
 
@@ -59,6 +119,23 @@ int main(int argc, char** argv) {
   render->add_flag("--reference", job.settings.reference, "High-accuracy reference mode");
   render->add_option("--stats", job.stats_path, "Write per-frame statistics as JSON");
   render->add_flag("--quiet", job.quiet, "No progress line or summary");
+  std::string balance = "content";
+  double memory_cap_mib = 0;
+  auto* mpi_options = "MPI pipeline (under mpirun)";
+  render->add_option("--balance", balance, "Partition: content (full supervoxels) or naive (equal volume)")
+      ->check(CLI::IsMember({"content", "naive"}))->capture_default_str()->group(mpi_options);
+  render->add_option("--balance-supervoxel", pipeline.balance_supervoxel, "Supervoxel edge the partition balances")
+      ->capture_default_str()->group(mpi_options);
+  render->add_option("--tokens", pipeline.tokens, "Sub-images a child may send ahead of its parent")
+      ->capture_default_str()->group(mpi_options);
+  render->add_option("--frames-in-flight", pipeline.frames_in_flight, "Most frames requested and not yet done")
+      ->capture_default_str()->group(mpi_options);
+  render->add_option("--memory-cap", memory_cap_mib, "Voxel memory per rendering rank, MiB (0: no cap)")->group(mpi_options);
+  render->add_flag("--discard", pipeline.discard, "The collector drops frames (performance runs)")->group(mpi_options);
+  // --cluster and --group are read before CLI11 (see take_cluster_options); listed here for --help.
+  std::string cluster_help, group_help;
+  render->add_option("--cluster", cluster_help, "r,N | c[,N] | cache,1: a rendering, compositing or caching cluster")->group(mpi_options);
+  render->add_option("--group", group_help, "After --cluster: its clusters' group numbers, e.g. 0,0,1,1")->group(mpi_options);
 
   std::string image_a, image_b;
   double max_abs = -1;
@@ -68,11 +145,11 @@ int main(int argc, char** argv) {
   compare->add_option("--max-abs", max_abs, "Fail (exit 1) if any channel differs by more than this (0..1)");
 
   try {
-    app.parse(argc, argv);
+    app.parse(args);
   } catch (const CLI::ParseError& e) {
-    if (e.get_exit_code() == 0) return app.exit(e);
-    std::fprintf(stderr, "pvr: %s\n", e.what());
-    return 2;
+    if (e.get_exit_code() == 0) return finish(rank == 0 ? app.exit(e) : 0);
+    if (rank == 0) std::fprintf(stderr, "pvr: %s\n", e.what());
+    return finish(2);
   }
 
   try {
@@ -94,17 +171,23 @@ int main(int argc, char** argv) {
         job.camera.look_at = pvr::LookAt{parse_vector(eye, "--eye"), parse_vector(center, "--center"),
                                          parse_vector(up, "--up")};
       }
-      pvr::run_render_job(job);
-      return 0;
+      pipeline.balance = balance == "naive" ? pvr::Balance::Naive : pvr::Balance::Content;
+      if (!(memory_cap_mib >= 0)) throw pvr::InputError("--memory-cap must be a non-negative number of MiB");
+      pipeline.memory_cap_bytes = std::uint64_t(memory_cap_mib * 1024 * 1024);
+      pipeline.validate();
+      if (world > 1) return finish(pvr::run_pipeline_job(job, pipeline));
+      pvr::run_render_job(job);  // one process: every role in one
+      return finish(0);
     }
     const pvr::ImageDifference d = pvr::compare_rgb8(pvr::read_image(image_a), pvr::read_image(image_b));
     std::printf("max_abs %.6f (%.2f/255) rms %.6f psnr %.2f dB\n", d.max_abs, d.max_abs * 255, d.rms, d.psnr);
-    return (max_abs >= 0 && d.max_abs > max_abs) ? 1 : 0;
+    return finish((max_abs >= 0 && d.max_abs > max_abs) ? 1 : 0);
   } catch (const pvr::InputError& e) {
-    std::fprintf(stderr, "pvr: %s\n", e.what());
-    return 2;
+    // Argument errors are found by every rank alike; rank 0 speaks for all.
+    if (rank == 0) std::fprintf(stderr, "pvr: %s\n", e.what());
+    return finish(2);
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "pvr: error: %s\n", e.what());
-    return 1;
+    if (rank == 0) std::fprintf(stderr, "pvr: error: %s\n", e.what());
+    return finish(1);
   }
 }

@@ -72,6 +72,14 @@ void write_image(const std::string& path, const Image& image) {
   if (!out->close()) throw Error(path + ": cannot write image: " + out->geterror());
 }
 
+void write_rgb8_image(const std::string& path, int width, int height, const std::vector<std::uint8_t>& rgb) {
+  Image image(width, height);
+  for (std::size_t i = 0; i < image.pixels().size(); ++i) {
+    image.pixels()[i] = {rgb[3 * i] / 255.0f, rgb[3 * i + 1] / 255.0f, rgb[3 * i + 2] / 255.0f, 1.0f};
+  }
+  write_image(path, image);  // to_rgb8 of k/255 gives k back exactly
+}
+
 Image read_image(const std::string& path) {
   auto in = OIIO::ImageInput::open(path);
   if (!in) throw input_error(path, "cannot read image: " + OIIO::geterror());

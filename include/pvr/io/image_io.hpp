@@ -11,6 +11,9 @@ namespace pvr {
 // Creates missing parent directories. Throws Error on failure.
 void write_image(const std::string& path, const Image& image);
 
+// Writes RGB8 pixels (row-major, 3 bytes a pixel) by extension.
+void write_rgb8_image(const std::string& path, int width, int height, const std::vector<std::uint8_t>& rgb);
+
 // Reads any OIIO-readable file into premultiplied RGBA (RGB files get alpha 1).
 Image read_image(const std::string& path);
 

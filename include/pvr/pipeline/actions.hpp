@@ -1,0 +1,30 @@
+#pragma once
+// The action table (Figure 41's "virtual microcode"): the master sends an
+// action id and its arguments to every rank, and each rank dispatches it
+// through the one table in actions.cpp. Adding an action touches that file.
+#include <cstdint>
+#include <vector>
+
+#include "pvr/pipeline/message.hpp"
+#include "pvr/pipeline/pipeline_job.hpp"
+
+namespace pvr {
+
+enum class ActionId : std::uint32_t {
+  Configure = 1,  // job and cluster options: every rank (re)builds its role
+  Load = 2,       // the caching rank reads and scatters the data
+  Render = 3,     // frame number and angle
+  Finish = 4,     // every rank sends its performance record to the master
+  Quit = 5,
+};
+
+class ServingRank;
+
+// Runs the action in `bytes` (id, then arguments) on a serving rank.
+void dispatch_action(ServingRank& rank, const std::vector<std::uint8_t>& bytes);
+
+std::vector<std::uint8_t> encode_action(ActionId id, const std::vector<std::uint8_t>& args = {});
+std::vector<std::uint8_t> encode_configure(const RenderJob& job, const std::string& tf_text, const PipelineOptions& options);
+void decode_configure(ByteReader& r, RenderJob& job, std::string& tf_text, PipelineOptions& options);
+
+}  // namespace pvr

@@ -1,0 +1,68 @@
+#pragma once
+// Which MPI rank plays which role (section 3.3, Figure 42's option semantics).
+//
+//   --cluster r,N [--group g1,...,gm]   m rendering clusters of N ranks (m = 1 without --group)
+//   --cluster c[,N] [--group g1,...]    compositing clusters (N defaults to the internal node
+//                                       count of the tree each one serves)
+//   --cluster cache,1                   a caching rank that reads and scatters the data
+//
+// Rank 0 is the master, then the caching rank, the rendering clusters, the
+// compositing clusters in the order given, and the last rank is the collector.
+// Rendering clusters of one group split the image by scanlines (each renders a
+// band); groups take frames in turn. A rendering cluster's compositing tree has
+// the shape of its BSP tree; its internal nodes are dealt breadth-first onto the
+// ranks of the compositing cluster serving it (virtualisation when there are
+// fewer ranks than nodes). A group without compositing clusters is composited
+// on the collector.
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace pvr {
+
+enum class ClusterKind { Render, Composite, Cache };
+
+struct ClusterSpec {
+  ClusterKind kind = ClusterKind::Render;
+  int size = 0;   // 0: default (compositing clusters only)
+  int group = 0;
+};
+
+// One "--cluster X" with its optional following "--group G".
+std::vector<ClusterSpec> parse_cluster_option(const std::string& cluster, const std::optional<std::string>& group);
+
+struct RenderCluster {
+  int group = 0;
+  std::vector<int> ranks;   // one per BSP leaf
+  int compositing = -1;     // index into RankLayout::composite, or -1: the collector composites
+  int band = 0, bands = 1;  // this cluster's share of the image's scanlines
+};
+
+struct CompositeCluster {
+  int group = 0;
+  std::vector<int> ranks;
+};
+
+struct RankLayout {
+  int world = 0;
+  int master = 0;
+  int collector = 0;
+  int cache = -1;  // -1: the master reads and scatters the data
+  std::vector<RenderCluster> render;
+  std::vector<CompositeCluster> composite;
+  int groups = 1;
+
+  // The rank hosting internal node number `bfs_index` (breadth-first) of render cluster c's tree.
+  int compositor_for(int cluster, int bfs_index) const;
+  std::string describe() const;
+};
+
+// Builds the layout for `world` ranks; with no specs, a default that uses every
+// rank (about a third compositing). Throws InputError when the configuration
+// needs a different number of ranks than mpirun gave.
+RankLayout make_layout(const std::vector<ClusterSpec>& specs, int world);
+
+// Bands of the image's rows: band b of n covers rows [b h / n, (b + 1) h / n).
+int band_row_begin(int band, int bands, int height);
+
+}  // namespace pvr

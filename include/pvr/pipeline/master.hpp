@@ -1,0 +1,29 @@
+#pragma once
+// Rank 0: configures the other ranks, has the data loaded, requests frames
+// under flow control, and gathers the performance records.
+#include <nlohmann/json.hpp>
+
+#include "pvr/pipeline/actions.hpp"
+#include "pvr/pipeline/pipeline_context.hpp"
+
+namespace pvr {
+
+class Master {
+ public:
+  Master();
+  void configure(const RenderJob& job, const PipelineOptions& options);
+  void load();
+  nlohmann::json render();  // every frame of the job's rotation; per-frame timings
+  nlohmann::json finish();  // every rank's performance record
+  void quit();
+
+  const PipelineContext& context() const { return ctx_; }
+
+ private:
+  void send_action(ActionId id, const std::vector<std::uint8_t>& args = {});
+  PipelineContext ctx_;
+  int world_ = 0;
+  double load_seconds_ = 0;
+};
+
+}  // namespace pvr

@@ -1,0 +1,70 @@
+#pragma once
+// What every rank knows about the current configuration, and how it sends.
+#include <mpi.h>
+
+#include <deque>
+#include <list>
+#include <map>
+#include <memory>
+#include <string>
+
+#include "pvr/core/camera.hpp"
+#include "pvr/core/image.hpp"
+#include "pvr/core/transfer_function.hpp"
+#include "pvr/pipeline/cluster_layout.hpp"
+#include "pvr/pipeline/message.hpp"
+#include "pvr/pipeline/pipeline_job.hpp"
+#include "pvr/regular/partition.hpp"
+
+namespace pvr {
+
+// Non-blocking sends whose buffers live until MPI is done with them.
+class Outbox {
+ public:
+  void send(int dest, int tag, std::vector<std::uint8_t> bytes);
+  void poll();      // frees completed sends
+  void drain();     // waits for every send
+  std::uint64_t bytes_sent() const { return bytes_sent_; }
+  ~Outbox() { drain(); }
+
+ private:
+  struct Pending {
+    std::vector<std::uint8_t> bytes;
+    MPI_Request request;
+  };
+  std::list<Pending> pending_;
+  std::uint64_t bytes_sent_ = 0;
+};
+
+// Receives the message MPI_Probe found.
+std::vector<std::uint8_t> receive(const MPI_Status& status);
+
+struct PipelineContext {
+  int rank = 0;
+  RenderJob job;
+  PipelineOptions options;
+  RankLayout layout;
+  std::unique_ptr<TransferFunction> tf;
+  // Set once the data is loaded: the whole volume's shape and each render cluster's tree.
+  glm::ivec3 dims{0};
+  glm::dvec3 spacing{1.0};
+  std::vector<BspTree> trees;  // per render cluster
+  std::vector<std::vector<int>> bfs_index;  // per cluster: node -> breadth-first index among internal nodes
+  std::map<std::uint32_t, Camera> cameras;  // frames announced and not yet finished
+  Outbox outbox;
+
+  bool loaded() const { return !trees.empty(); }
+  // Frame f belongs to group f mod G.
+  int group_of(std::uint32_t frame) const { return int(frame % std::uint32_t(layout.groups)); }
+  Camera make_camera(double angle_degrees) const;
+  // Rank hosting a tree node: a leaf's renderer, or an internal node's compositor.
+  int host_of(int cluster, int node) const;
+  // Rows of the image a cluster renders.
+  PixelRect band_rect(int cluster) const;
+};
+
+// Serialised trees and volume shape (sent by the data-reading rank to all).
+std::vector<std::uint8_t> encode_trees(glm::ivec3 dims, glm::dvec3 spacing, const std::vector<BspTree>& trees);
+void decode_trees(const std::vector<std::uint8_t>& bytes, PipelineContext& ctx);
+
+}  // namespace pvr

@@ -1,0 +1,35 @@
+#pragma once
+// Every rank but the master: an event loop that dispatches actions and the
+// pipeline's messages to whichever roles the current configuration gives it.
+#include "pvr/pipeline/roles.hpp"
+
+namespace pvr {
+
+class ServingRank {
+ public:
+  explicit ServingRank(int rank);
+  void run();  // until the master's Quit
+
+  // Action handlers (see actions.cpp).
+  void configure(ByteReader& args);
+  void load(ByteReader& args);
+  void render(ByteReader& args);
+  void finish(ByteReader& args);
+  void quit(ByteReader& args);
+
+ private:
+  void handle(const MPI_Status& status);
+  bool step();
+  void on_trees(const std::vector<std::uint8_t>& bytes);
+  void start_frame(std::uint32_t frame, double angle);
+
+  PipelineContext ctx_;
+  std::unique_ptr<RendererRole> renderer_;
+  std::unique_ptr<CompositorHost> host_;
+  std::unique_ptr<CollectorRole> collector_;
+  bool running_ = true;
+  // Render actions that overtook the data (the caching rank's trees come from another sender).
+  std::vector<std::pair<std::uint32_t, double>> early_frames_;
+};
+
+}  // namespace pvr

@@ -1,0 +1,103 @@
+#include "pvr/pipeline/actions.hpp"
+
+#include <functional>
+#include <map>
+
+#include "pvr/pipeline/serving_rank.hpp"
+
+namespace pvr {
+namespace {
+
+using Handler = void (ServingRank::*)(ByteReader&);
+
+// The one table: action id -> handler.
+const std::map<ActionId, Handler>& action_table() {
+  static const std::map<ActionId, Handler> table = {
+      {ActionId::Configure, &ServingRank::configure}, {ActionId::Load, &ServingRank::load},
+      {ActionId::Render, &ServingRank::render},       {ActionId::Finish, &ServingRank::finish},
+      {ActionId::Quit, &ServingRank::quit},
+  };
+  return table;
+}
+
+}  // namespace
+
+void dispatch_action(ServingRank& rank, const std::vector<std::uint8_t>& bytes) {
+  ByteReader r(bytes);
+  const auto id = ActionId(r.get<std::uint32_t>());
+  auto it = action_table().find(id);
+  if (it == action_table().end()) throw Error("unknown action " + std::to_string(std::uint32_t(id)));
+  (rank.*(it->second))(r);
+}
+
+std::vector<std::uint8_t> encode_action(ActionId id, const std::vector<std::uint8_t>& args) {
+  ByteWriter w;
+  w.put<std::uint32_t>(std::uint32_t(id));
+  w.put_bytes(args.data(), args.size());
+  return std::move(w.bytes());
+}
+
+std::vector<std::uint8_t> encode_configure(const RenderJob& job, const std::string& tf_text, const PipelineOptions& o) {
+  ByteWriter w;
+  w.put_string(job.dataset).put_string(tf_text).put_string(job.out_pattern);
+  w.put<std::int32_t>(job.width).put<std::int32_t>(job.height);
+  w.put(job.rotation.axis).put(job.rotation.start_degrees).put(job.rotation.end_degrees).put<std::int32_t>(job.rotation.frames);
+  const CameraSpec& c = job.camera;
+  w.put<std::int32_t>(int(c.projection)).put(c.fov_degrees).put(c.zoom).put<std::uint8_t>(c.look_at ? 1 : 0);
+  if (c.look_at) w.put(c.look_at->eye).put(c.look_at->center).put(c.look_at->up);
+  const RenderSettings& s = job.settings;
+  w.put(s.step).put<std::uint8_t>(s.presence).put<std::int32_t>(s.supervoxel).put<std::int32_t>(int(s.exponential));
+  w.put(s.ert).put<std::int32_t>(int(s.shading)).put<std::uint8_t>(s.reference);
+  w.put<std::uint32_t>(std::uint32_t(o.clusters.size()));
+  for (const ClusterSpec& cs : o.clusters) w.put<std::int32_t>(int(cs.kind)).put<std::int32_t>(cs.size).put<std::int32_t>(cs.group);
+  w.put<std::int32_t>(int(o.balance)).put<std::int32_t>(o.balance_supervoxel).put<std::int32_t>(o.tokens);
+  w.put<std::int32_t>(o.frames_in_flight).put(o.memory_cap_bytes).put<std::uint8_t>(o.discard);
+  return std::move(w.bytes());
+}
+
+void decode_configure(ByteReader& r, RenderJob& job, std::string& tf_text, PipelineOptions& o) {
+  job.dataset = r.get_string();
+  tf_text = r.get_string();
+  job.out_pattern = r.get_string();
+  job.width = r.get<std::int32_t>();
+  job.height = r.get<std::int32_t>();
+  job.rotation.axis = r.get<glm::dvec3>();
+  job.rotation.start_degrees = r.get<double>();
+  job.rotation.end_degrees = r.get<double>();
+  job.rotation.frames = r.get<std::int32_t>();
+  CameraSpec& c = job.camera;
+  c.projection = Projection(r.get<std::int32_t>());
+  c.fov_degrees = r.get<double>();
+  c.zoom = r.get<double>();
+  if (r.get<std::uint8_t>()) {
+    LookAt l;
+    l.eye = r.get<glm::dvec3>();
+    l.center = r.get<glm::dvec3>();
+    l.up = r.get<glm::dvec3>();
+    c.look_at = l;
+  } else {
+    c.look_at.reset();
+  }
+  RenderSettings& s = job.settings;
+  s.step = r.get<double>();
+  s.presence = r.get<std::uint8_t>();
+  s.supervoxel = r.get<std::int32_t>();
+  s.exponential = ExponentialModel(r.get<std::int32_t>());
+  s.ert = r.get<double>();
+  s.shading = Shading(r.get<std::int32_t>());
+  s.reference = r.get<std::uint8_t>();
+  o.clusters.resize(r.get<std::uint32_t>());
+  for (ClusterSpec& cs : o.clusters) {
+    cs.kind = ClusterKind(r.get<std::int32_t>());
+    cs.size = r.get<std::int32_t>();
+    cs.group = r.get<std::int32_t>();
+  }
+  o.balance = Balance(r.get<std::int32_t>());
+  o.balance_supervoxel = r.get<std::int32_t>();
+  o.tokens = r.get<std::int32_t>();
+  o.frames_in_flight = r.get<std::int32_t>();
+  o.memory_cap_bytes = r.get<std::uint64_t>();
+  o.discard = r.get<std::uint8_t>();
+}
+
+}  // namespace pvr

@@ -1,0 +1,64 @@
+#include <cstdio>
+
+#include "pvr/core/rle.hpp"
+#include "pvr/io/image_io.hpp"
+#include "pvr/pipeline/roles.hpp"
+
+namespace pvr {
+
+void CollectorRole::on_band(const std::vector<std::uint8_t>& bytes) {
+  ByteReader r(bytes);
+  const auto frame = r.get<std::uint32_t>();
+  const int cluster = r.get<std::int32_t>();
+  const PixelRect rect = r.get<PixelRect>();
+  const int w = ctx_.job.width, h = ctx_.job.height;
+  if (cluster < 0 || std::size_t(cluster) >= ctx_.layout.render.size()) throw Error("band from an unknown cluster");
+  if (rect.x0 < 0 || rect.y0 < 0 || rect.x1 > w || rect.y1 > h) throw Error("band outside the image");
+  if (r.remaining() != std::size_t(rect.width()) * rect.height() * 3) throw Error("band message has the wrong size");
+  Frame& f = frames_[frame];
+  if (f.rgb.empty()) f.rgb.assign(std::size_t(w) * h * 3, 0);
+  for (int y = rect.y0; y < rect.y1; ++y) r.get_bytes(&f.rgb[(std::size_t(y) * w + rect.x0) * 3], std::size_t(rect.width()) * 3);
+  ++f.bands;
+  // Tokens back to the cluster's root, lazily.
+  if (++owed_[cluster] >= lazy_token_batch(ctx_.options.tokens)) {
+    ByteWriter t;
+    t.put<std::int32_t>(cluster).put<std::int32_t>(0).put<std::int32_t>(owed_[cluster]);
+    ctx_.outbox.send(ctx_.host_of(cluster, 0), kTagToken, std::move(t.bytes()));
+    owed_[cluster] = 0;
+  }
+}
+
+bool CollectorRole::step() {
+  bool did = false;
+  while (true) {
+    auto it = frames_.find(next_);
+    if (it == frames_.end()) break;
+    int expected = 0;  // one band from each rendering cluster of the frame's group
+    for (const RenderCluster& rc : ctx_.layout.render) expected += rc.group == ctx_.group_of(next_) ? 1 : 0;
+    if (it->second.bands < expected) break;
+    const std::vector<std::uint8_t> rle = rle_encode_rgb8(it->second.rgb);
+    raw_bytes_ += it->second.rgb.size();
+    rle_bytes_ += rle.size();
+    if (!ctx_.options.discard) {
+      const std::string path = format_frame_path(ctx_.job.out_pattern, int(next_));
+      write_rgb8_image(path, ctx_.job.width, ctx_.job.height, it->second.rgb);
+      written_.push_back(path);
+    }
+    ByteWriter w;
+    w.put(next_).put<std::uint64_t>(it->second.rgb.size()).put<std::uint64_t>(rle.size());
+    ctx_.outbox.send(0, kTagFrameDone, std::move(w.bytes()));
+    frames_.erase(it);
+    ++next_;
+    did = true;
+  }
+  return did;
+}
+
+nlohmann::json CollectorRole::report() const {
+  return {{"frames_written", written_.size()},
+          {"raw_bytes", raw_bytes_},
+          {"rle_bytes", rle_bytes_},
+          {"rle_ratio", rle_bytes_ ? double(raw_bytes_) / double(rle_bytes_) : 0.0}};
+}
+
+}  // namespace pvr

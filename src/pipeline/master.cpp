@@ -1,0 +1,149 @@
+#include "pvr/pipeline/master.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <thread>
+
+#include "pvr/core/progress.hpp"
+#include "pvr/pipeline/actions.hpp"
+#include "pvr/pipeline/roles.hpp"
+
+namespace pvr {
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
+
+}  // namespace
+
+Master::Master() { MPI_Comm_size(MPI_COMM_WORLD, &world_); }
+
+void Master::send_action(ActionId id, const std::vector<std::uint8_t>& args) {
+  const std::vector<std::uint8_t> bytes = encode_action(id, args);
+  for (int r = 1; r < world_; ++r) ctx_.outbox.send(r, kTagAction, bytes);
+}
+
+void Master::configure(const RenderJob& job, const PipelineOptions& options) {
+  options.validate();
+  job.settings.validate();
+  validate_frame_pattern(job.out_pattern, job.rotation.frames);
+  ctx_.job = job;
+  ctx_.options = options;
+  ctx_.layout = make_layout(options.clusters, world_);
+  const TransferFunction tf = job.tf.find('{') != std::string::npos ? TransferFunction::parse_list(job.tf, "--tf list")
+                                                                     : TransferFunction::read_file(job.tf);
+  ctx_.tf = std::make_unique<TransferFunction>(tf);
+  ctx_.trees.clear();
+  send_action(ActionId::Configure, encode_configure(job, tf.to_text(), options));
+  if (!job.quiet) std::fprintf(stderr, "pvr: %d ranks: %s\n", world_, ctx_.layout.describe().c_str());
+}
+
+void Master::load() {
+  const auto start = std::chrono::steady_clock::now();
+  if (ctx_.layout.cache < 0) {
+    load_and_scatter(ctx_);
+  } else {
+    send_action(ActionId::Load);
+    MPI_Status status;
+    MPI_Probe(ctx_.layout.cache, kTagBlock, MPI_COMM_WORLD, &status);
+    decode_trees(receive(status), ctx_);
+  }
+  load_seconds_ = seconds_since(start);
+}
+
+nlohmann::json Master::render() {
+  const std::vector<double> angles = ctx_.job.rotation.angles();
+  const std::size_t total = angles.size();
+  // Flow control (section 3.6): at most `window` frames outstanding; the window
+  // starts at 1 and grows by one per frame received (slow start) up to the limit,
+  // and requests are spaced by the frame-time estimate T_f over the window.
+  int window = 1;
+  const int limit = ctx_.options.frames_in_flight;
+  constexpr double kAlpha = 0.5;  // T_f = alpha T_f + (1 - alpha) M
+  double estimate = 0.0;
+  std::size_t next = 0, done = 0, outstanding = 0;
+  std::vector<double> requested(total, 0.0), finished(total, 0.0);
+  std::uint64_t raw = 0, rle = 0;
+  const auto start = std::chrono::steady_clock::now();
+  double last_request = -1e30, last_done = 0.0;
+  ProgressLine progress("pvr render", !ctx_.job.quiet && ProgressLine::stderr_is_terminal());
+  while (done < total) {
+    const double now = seconds_since(start);
+    const double spacing = estimate / window;
+    if (next < total && outstanding < std::size_t(window) && now - last_request >= spacing) {
+      ByteWriter w;
+      w.put<std::uint32_t>(std::uint32_t(next)).put(angles[next]);
+      send_action(ActionId::Render, w.bytes());
+      requested[next] = now;
+      last_request = now;
+      ++next;
+      ++outstanding;
+      continue;
+    }
+    int flag = 0;
+    MPI_Status status;
+    MPI_Iprobe(ctx_.layout.collector, kTagFrameDone, MPI_COMM_WORLD, &flag, &status);
+    if (!flag && (outstanding >= std::size_t(window) || next >= total)) {
+      MPI_Probe(ctx_.layout.collector, kTagFrameDone, MPI_COMM_WORLD, &status);  // nothing to send: wait
+      flag = 1;
+    }
+    if (!flag) {
+      std::this_thread::sleep_for(std::chrono::microseconds(200));
+      ctx_.outbox.poll();
+      continue;
+    }
+    const std::vector<std::uint8_t> bytes = receive(status);
+    ByteReader r(bytes);
+    const auto frame = r.get<std::uint32_t>();
+    raw += r.get<std::uint64_t>();
+    rle += r.get<std::uint64_t>();
+    const double t = seconds_since(start);
+    finished[frame] = t;
+    const double measured = done == 0 ? t : t - last_done;
+    estimate = done == 0 ? measured : kAlpha * estimate + (1 - kAlpha) * measured;
+    last_done = t;
+    ++done;
+    --outstanding;
+    window = std::min(limit, window + 1);
+    progress.update(done, total, "frame " + std::to_string(done) + "/" + std::to_string(total));
+  }
+  progress.finish();
+  nlohmann::json frames = nlohmann::json::array();
+  std::vector<double> intervals;
+  for (std::size_t f = 0; f < total; ++f) {
+    frames.push_back({{"frame", f}, {"angle_degrees", angles[f]}, {"requested_seconds", requested[f]},
+                      {"done_seconds", finished[f]}, {"latency_seconds", finished[f] - requested[f]}});
+    if (f > 0) intervals.push_back(finished[f] - finished[f - 1]);
+  }
+  std::sort(intervals.begin(), intervals.end());
+  const double total_s = seconds_since(start);
+  return {{"frames", frames},
+          {"load_seconds", load_seconds_},
+          {"total_seconds", total_s},
+          {"first_frame_latency_seconds", total ? finished[0] : 0.0},
+          {"steady_frame_seconds", intervals.empty() ? 0.0 : intervals[intervals.size() / 2]},
+          {"frame_time_estimate_seconds", estimate},
+          {"rle_ratio", rle ? double(raw) / double(rle) : 0.0}};
+}
+
+nlohmann::json Master::finish() {
+  send_action(ActionId::Finish);
+  nlohmann::json ranks = nlohmann::json::array();
+  for (int i = 1; i < world_; ++i) {
+    MPI_Status status;
+    MPI_Probe(MPI_ANY_SOURCE, kTagReport, MPI_COMM_WORLD, &status);
+    const std::vector<std::uint8_t> bytes = receive(status);
+    ranks.push_back(nlohmann::json::parse(std::string(bytes.begin(), bytes.end())));
+  }
+  std::sort(ranks.begin(), ranks.end(), [](const auto& a, const auto& b) { return a["rank"] < b["rank"]; });
+  return ranks;
+}
+
+void Master::quit() {
+  send_action(ActionId::Quit);
+  ctx_.outbox.drain();
+}
+
+}  // namespace pvr

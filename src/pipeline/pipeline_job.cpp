@@ -1,0 +1,88 @@
+#include "pvr/pipeline/pipeline_job.hpp"
+
+#include <mpi.h>
+
+#include <cstdio>
+#include <fstream>
+
+#include "pvr/core/error.hpp"
+#include "pvr/pipeline/master.hpp"
+#include "pvr/pipeline/performance_model.hpp"
+#include "pvr/pipeline/serving_rank.hpp"
+
+namespace pvr {
+
+void PipelineOptions::validate() const {
+  if (tokens < 1 || tokens > 1024) throw InputError("--tokens must be in 1..1024, found " + std::to_string(tokens));
+  if (frames_in_flight < 1 || frames_in_flight > 1024) {
+    throw InputError("--frames-in-flight must be in 1..1024, found " + std::to_string(frames_in_flight));
+  }
+  if (balance_supervoxel < 1 || balance_supervoxel > 1024) {
+    throw InputError("--balance-supervoxel must be in 1..1024, found " + std::to_string(balance_supervoxel));
+  }
+}
+
+namespace {
+
+void write_stats(const RenderJob& job, const Master& master, const nlohmann::json& timing, const nlohmann::json& ranks) {
+  const PipelineContext& ctx = master.context();
+  nlohmann::json doc = {{"dataset", job.dataset},
+                        {"image", {job.width, job.height}},
+                        {"layout", ctx.layout.describe()},
+                        {"balance", to_string(ctx.options.balance)},
+                        {"tokens", ctx.options.tokens},
+                        {"frames_in_flight", ctx.options.frames_in_flight},
+                        {"timing", timing},
+                        {"model", performance_model(ctx, ranks, timing)},
+                        {"ranks", ranks}};
+  std::ofstream out(job.stats_path);
+  if (!out) throw Error(job.stats_path + ": cannot write stats file");
+  out << doc.dump(2) << '\n';
+}
+
+// Ends the whole job from any rank: no other rank can be left waiting.
+[[noreturn]] void abort_job(int rank, const char* what, int code) {
+  if (rank == 0) std::fprintf(stderr, "pvr: %s\n", what);
+  else std::fprintf(stderr, "pvr: rank %d: %s\n", rank, what);
+  std::fflush(stderr);
+  MPI_Abort(MPI_COMM_WORLD, code);
+  std::exit(code);
+}
+
+}  // namespace
+
+int run_pipeline_session(const std::vector<RenderJob>& jobs, const std::vector<PipelineOptions>& options) {
+  int rank = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  try {
+    if (rank != 0) {
+      ServingRank(rank).run();
+      return 0;
+    }
+    Master master;
+    for (std::size_t i = 0; i < jobs.size(); ++i) {
+      master.configure(jobs[i], options[i]);
+      master.load();
+      const nlohmann::json timing = master.render();
+      const nlohmann::json ranks = master.finish();
+      if (!jobs[i].stats_path.empty()) write_stats(jobs[i], master, timing, ranks);
+      if (!jobs[i].quiet) {
+        std::fprintf(stderr, "pvr: %d frames; first after %.3f s, then every %.3f s (median)\n",
+                     jobs[i].rotation.frames, timing["first_frame_latency_seconds"].get<double>(),
+                     timing["steady_frame_seconds"].get<double>());
+      }
+    }
+    master.quit();
+    return 0;
+  } catch (const InputError& e) {
+    abort_job(rank, e.what(), 2);
+  } catch (const std::exception& e) {
+    abort_job(rank, e.what(), 1);
+  }
+}
+
+int run_pipeline_job(const RenderJob& job, const PipelineOptions& options) {
+  return run_pipeline_session({job}, {options});
+}
+
+}  // namespace pvr

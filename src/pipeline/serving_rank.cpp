@@ -1,0 +1,146 @@
+#include "pvr/pipeline/serving_rank.hpp"
+
+#include "pvr/pipeline/actions.hpp"
+
+namespace pvr {
+
+ServingRank::ServingRank(int rank) { ctx_.rank = rank; }
+
+void ServingRank::run() {
+  while (running_) {
+    // Handle everything that has arrived and do all work it allows; then block.
+    bool progressed = true;
+    while (progressed && running_) {
+      progressed = false;
+      int flag = 0;
+      MPI_Status status;
+      while (running_ && (MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &status), flag)) {
+        handle(status);
+        progressed = true;
+      }
+      if (running_ && step()) progressed = true;
+      ctx_.outbox.poll();
+    }
+    if (!running_) break;
+    MPI_Status status;
+    MPI_Probe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &status);
+    handle(status);
+  }
+  ctx_.outbox.drain();
+}
+
+bool ServingRank::step() {
+  bool did = false;
+  if (renderer_ && renderer_->step()) did = true;
+  if (host_ && host_->step()) did = true;
+  if (collector_ && collector_->step()) did = true;
+  return did;
+}
+
+void ServingRank::handle(const MPI_Status& status) {
+  const std::vector<std::uint8_t> bytes = receive(status);
+  switch (status.MPI_TAG) {
+    case kTagAction: dispatch_action(*this, bytes); break;
+    case kTagBlock:
+      if (!ctx_.loaded()) on_trees(bytes);
+      else if (renderer_) renderer_->on_block(bytes);
+      else throw Error("a data block for a rank that does not render");
+      break;
+    case kTagSubImage:
+      if (!host_) throw Error("a sub-image for a rank that does not composite");
+      host_->on_subimage(bytes);
+      break;
+    case kTagToken: {
+      ByteReader r(bytes);
+      const int cluster = r.get<std::int32_t>(), node = r.get<std::int32_t>(), count = r.get<std::int32_t>();
+      if (renderer_) renderer_->on_token(count);
+      else if (host_) host_->on_token(cluster, node, count);
+      else throw Error("a token for a rank with no children");
+      break;
+    }
+    case kTagBand:
+      if (!collector_) throw Error("a band for a rank that is not the collector");
+      collector_->on_band(bytes);
+      break;
+    default: throw Error("unexpected message tag " + std::to_string(status.MPI_TAG));
+  }
+}
+
+void ServingRank::on_trees(const std::vector<std::uint8_t>& bytes) {
+  decode_trees(bytes, ctx_);
+  // Host the compositing nodes this rank serves.
+  for (std::size_t c = 0; c < ctx_.trees.size(); ++c) {
+    for (int node : ctx_.trees[c].internal_breadth_first()) {
+      if (ctx_.host_of(int(c), node) != ctx_.rank) continue;
+      if (!host_) host_ = std::make_unique<CompositorHost>(ctx_);
+      host_->host(int(c), node);
+    }
+  }
+  for (auto [frame, angle] : early_frames_) start_frame(frame, angle);
+  early_frames_.clear();
+}
+
+void ServingRank::start_frame(std::uint32_t frame, double angle) {
+  ctx_.cameras.emplace(frame, ctx_.make_camera(angle));
+  if (renderer_) renderer_->on_render(frame);
+}
+
+void ServingRank::configure(ByteReader& args) {
+  ctx_.outbox.drain();
+  std::string tf_text;
+  decode_configure(args, ctx_.job, tf_text, ctx_.options);
+  ctx_.tf = std::make_unique<TransferFunction>(TransferFunction::parse_text(tf_text, "transfer function"));
+  int world = 0;
+  MPI_Comm_size(MPI_COMM_WORLD, &world);
+  ctx_.layout = make_layout(ctx_.options.clusters, world);
+  ctx_.trees.clear();
+  ctx_.cameras.clear();
+  early_frames_.clear();
+  renderer_.reset();
+  host_.reset();
+  collector_.reset();
+  for (std::size_t c = 0; c < ctx_.layout.render.size(); ++c) {
+    const auto& ranks = ctx_.layout.render[c].ranks;
+    for (std::size_t l = 0; l < ranks.size(); ++l) {
+      if (ranks[l] == ctx_.rank) renderer_ = std::make_unique<RendererRole>(ctx_, int(c), int(l));
+    }
+  }
+  if (ctx_.rank == ctx_.layout.collector) collector_ = std::make_unique<CollectorRole>(ctx_);
+}
+
+void ServingRank::load(ByteReader&) {
+  if (ctx_.rank == ctx_.layout.cache) load_and_scatter(ctx_);
+}
+
+void ServingRank::render(ByteReader& args) {
+  const auto frame = args.get<std::uint32_t>();
+  const double angle = args.get<double>();
+  if (ctx_.loaded()) start_frame(frame, angle);
+  else early_frames_.emplace_back(frame, angle);
+}
+
+void ServingRank::finish(ByteReader&) {
+  nlohmann::json report = {{"rank", ctx_.rank}, {"bytes_sent", ctx_.outbox.bytes_sent()}};
+  std::string role = "idle";
+  if (renderer_) {
+    report.update(renderer_->report());
+    role = "render";
+  }
+  if (host_) {
+    report["compositing"] = host_->report();
+    role = collector_ ? "collector+composite" : "composite";
+  } else if (collector_) {
+    role = "collector";
+  }
+  if (collector_) report["collector"] = collector_->report();
+  if (ctx_.rank == ctx_.layout.cache) role = "cache";
+  report["role"] = role;
+  ctx_.outbox.send(0, kTagReport, [&] {
+    const std::string text = report.dump();
+    return std::vector<std::uint8_t>(text.begin(), text.end());
+  }());
+}
+
+void ServingRank::quit(ByteReader&) { running_ = false; }
+
+}  // namespace pvr
