@@ -26,3 +26,12 @@ pvr_test(test_partition unit/test_partition.cpp)
 pvr_test(test_leaf_rendering unit/test_leaf_rendering.cpp)
 pvr_test(test_cli cli/test_cli.cpp)
 add_dependencies(test_cli pvr_cli)
+
+# The MPI pipeline, run through mpirun with oversubscribed ranks.
+pvr_test(test_pipeline pipeline/test_pipeline.cpp)
+add_dependencies(test_pipeline pvr_cli)
+target_include_directories(test_pipeline PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/pipeline)
+add_executable(reconfigure_session pipeline/reconfigure_session.cpp)
+target_link_libraries(reconfigure_session PRIVATE pvr)
+add_dependencies(test_pipeline reconfigure_session)
+target_compile_definitions(test_pipeline PRIVATE RECONFIGURE_SESSION="$<TARGET_FILE:reconfigure_session>")

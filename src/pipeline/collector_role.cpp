@@ -23,7 +23,7 @@ void CollectorRole::on_band(const std::vector<std::uint8_t>& bytes) {
   if (++owed_[cluster] >= lazy_token_batch(ctx_.options.tokens)) {
     ByteWriter t;
     t.put<std::int32_t>(cluster).put<std::int32_t>(0).put<std::int32_t>(owed_[cluster]);
-    ctx_.outbox.send(ctx_.host_of(cluster, 0), kTagToken, std::move(t.bytes()));
+    ctx_.outbox.send(ctx_.host_of(cluster, 0), ctx_.tag(kTagToken), std::move(t.bytes()));
     owed_[cluster] = 0;
   }
 }
@@ -46,7 +46,7 @@ bool CollectorRole::step() {
     }
     ByteWriter w;
     w.put(next_).put<std::uint64_t>(it->second.rgb.size()).put<std::uint64_t>(rle.size());
-    ctx_.outbox.send(0, kTagFrameDone, std::move(w.bytes()));
+    ctx_.outbox.send(0, ctx_.tag(kTagFrameDone), std::move(w.bytes()));
     frames_.erase(it);
     ++next_;
     did = true;

@@ -56,6 +56,8 @@ bool CompositorHost::try_composite(Node& n) {
   if (n.tokens_up <= 0 || n.frames.empty()) return false;
   auto it = n.frames.begin();
   if (!it->second[0] || !it->second[1]) return false;
+  // The master's render action for the frame may still be on its way.
+  if (!ctx_.cameras.count(it->first)) return false;
   const auto start = std::chrono::steady_clock::now();
   const std::uint32_t frame = it->first;
   const BspTree& tree = ctx_.trees[std::size_t(n.cluster)];
@@ -70,7 +72,7 @@ bool CompositorHost::try_composite(Node& n) {
   std::vector<std::uint8_t> message =
       parent < 0 ? encode_band(frame, n.cluster, result) : encode_subimage(frame, n.cluster, n.node, result);
   const std::size_t sent = message.size();
-  ctx_.outbox.send(parent < 0 ? ctx_.layout.collector : ctx_.host_of(n.cluster, parent), parent < 0 ? kTagBand : kTagSubImage,
+  ctx_.outbox.send(parent < 0 ? ctx_.layout.collector : ctx_.host_of(n.cluster, parent), ctx_.tag(parent < 0 ? kTagBand : kTagSubImage),
                    std::move(message));
   --n.tokens_up;
   // Tokens go back to the children lazily, in batches.
@@ -80,7 +82,7 @@ bool CompositorHost::try_composite(Node& n) {
     const int child = tree.nodes[std::size_t(n.node)].children[side];
     ByteWriter w;
     w.put<std::int32_t>(n.cluster).put<std::int32_t>(child).put<std::int32_t>(n.owed[side]);
-    ctx_.outbox.send(ctx_.host_of(n.cluster, child), kTagToken, std::move(w.bytes()));
+    ctx_.outbox.send(ctx_.host_of(n.cluster, child), ctx_.tag(kTagToken), std::move(w.bytes()));
     n.owed[side] = 0;
   }
   frames_.push_back({{"frame", frame},

@@ -51,7 +51,7 @@ void load_and_scatter(PipelineContext& ctx) {
   decode_trees(encoded, ctx);
   // Trees first: a renderer gets them before its block (MPI keeps one sender's order).
   for (int r = 1; r < ctx.layout.world; ++r) {
-    if (r != ctx.rank) ctx.outbox.send(r, kTagBlock, encoded);
+    if (r != ctx.rank) ctx.outbox.send(r, ctx.tag(kTagBlock), encoded);
   }
   for (std::size_t c = 0; c < trees.size(); ++c) {
     for (int l = 0; l < int(trees[c].leaves.size()); ++l) {
@@ -60,12 +60,12 @@ void load_and_scatter(PipelineContext& ctx) {
       ByteWriter w;
       w.put(block);
       w.put_bytes(data.values.data(), data.values.size() * sizeof(float));
-      ctx.outbox.send(ctx.layout.render[c].ranks[std::size_t(l)], kTagBlock, std::move(w.bytes()));
+      ctx.outbox.send(ctx.layout.render[c].ranks[std::size_t(l)], ctx.tag(kTagBlock), std::move(w.bytes()));
       ctx.outbox.poll();
     }
   }
   // The master learns the data is out once it has the trees.
-  if (ctx.rank != 0) ctx.outbox.send(0, kTagBlock, encoded);
+  if (ctx.rank != 0) ctx.outbox.send(0, ctx.tag(kTagBlock), encoded);
 }
 
 }  // namespace pvr

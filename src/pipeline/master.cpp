@@ -31,12 +31,17 @@ void Master::configure(const RenderJob& job, const PipelineOptions& options) {
   validate_frame_pattern(job.out_pattern, job.rotation.frames);
   ctx_.job = job;
   ctx_.options = options;
+  ctx_.generation = ctx_.generation % (kGenerations - 1) + 1;
   ctx_.layout = make_layout(options.clusters, world_);
   const TransferFunction tf = job.tf.find('{') != std::string::npos ? TransferFunction::parse_list(job.tf, "--tf list")
                                                                      : TransferFunction::read_file(job.tf);
   ctx_.tf = std::make_unique<TransferFunction>(tf);
   ctx_.trees.clear();
-  send_action(ActionId::Configure, encode_configure(job, tf.to_text(), options));
+  ByteWriter args;
+  args.put(ctx_.generation);
+  const std::vector<std::uint8_t> rest = encode_configure(job, tf.to_text(), options);
+  args.put_bytes(rest.data(), rest.size());
+  send_action(ActionId::Configure, args.bytes());
   if (!job.quiet) std::fprintf(stderr, "pvr: %d ranks: %s\n", world_, ctx_.layout.describe().c_str());
 }
 
@@ -47,7 +52,7 @@ void Master::load() {
   } else {
     send_action(ActionId::Load);
     MPI_Status status;
-    MPI_Probe(ctx_.layout.cache, kTagBlock, MPI_COMM_WORLD, &status);
+    MPI_Probe(ctx_.layout.cache, ctx_.tag(kTagBlock), MPI_COMM_WORLD, &status);
     decode_trees(receive(status), ctx_);
   }
   load_seconds_ = seconds_since(start);
@@ -84,9 +89,9 @@ nlohmann::json Master::render() {
     }
     int flag = 0;
     MPI_Status status;
-    MPI_Iprobe(ctx_.layout.collector, kTagFrameDone, MPI_COMM_WORLD, &flag, &status);
+    MPI_Iprobe(ctx_.layout.collector, ctx_.tag(kTagFrameDone), MPI_COMM_WORLD, &flag, &status);
     if (!flag && (outstanding >= std::size_t(window) || next >= total)) {
-      MPI_Probe(ctx_.layout.collector, kTagFrameDone, MPI_COMM_WORLD, &status);  // nothing to send: wait
+      MPI_Probe(ctx_.layout.collector, ctx_.tag(kTagFrameDone), MPI_COMM_WORLD, &status);  // nothing to send: wait
       flag = 1;
     }
     if (!flag) {
@@ -133,7 +138,7 @@ nlohmann::json Master::finish() {
   nlohmann::json ranks = nlohmann::json::array();
   for (int i = 1; i < world_; ++i) {
     MPI_Status status;
-    MPI_Probe(MPI_ANY_SOURCE, kTagReport, MPI_COMM_WORLD, &status);
+    MPI_Probe(MPI_ANY_SOURCE, ctx_.tag(kTagReport), MPI_COMM_WORLD, &status);
     const std::vector<std::uint8_t> bytes = receive(status);
     ranks.push_back(nlohmann::json::parse(std::string(bytes.begin(), bytes.end())));
   }

@@ -45,7 +45,7 @@ bool RendererRole::step() {
     const BspTree& tree = ctx_.trees[std::size_t(cluster_)];
     const int node = tree.leaves[std::size_t(leaf_)];
     const int parent = tree.nodes[std::size_t(node)].parent;
-    ctx_.outbox.send(parent < 0 ? ctx_.layout.collector : ctx_.host_of(cluster_, parent), tag, std::move(bytes));
+    ctx_.outbox.send(parent < 0 ? ctx_.layout.collector : ctx_.host_of(cluster_, parent), ctx_.tag(tag), std::move(bytes));
     --tokens_;
     return true;
   }

@@ -39,8 +39,43 @@ bool ServingRank::step() {
 
 void ServingRank::handle(const MPI_Status& status) {
   const std::vector<std::uint8_t> bytes = receive(status);
-  switch (status.MPI_TAG) {
-    case kTagAction: dispatch_action(*this, bytes); break;
+  if (status.MPI_TAG == kTagAction) {
+    dispatch_action(*this, bytes);
+    return;
+  }
+  const int kind = tag_kind(status.MPI_TAG);
+  const std::uint32_t generation = tag_generation(status.MPI_TAG);
+  const std::uint32_t current = ctx_.generation % kGenerations;
+  if (generation != current) {
+    // Newer: it overtook its Configure; older: a finished configuration's leftovers.
+    const bool newer = ctx_.generation == 0 || (generation + kGenerations - current) % kGenerations < kGenerations / 2;
+    if (newer) early_messages_.emplace_back(status.MPI_TAG, bytes);
+    return;
+  }
+  if (!ctx_.loaded() && kind != kTagBlock) {
+    early_messages_.emplace_back(status.MPI_TAG, bytes);
+    return;
+  }
+  deliver(kind, bytes);
+}
+
+void ServingRank::replay_early_messages() {
+  // Deliver, in arrival order, what now belongs; keep what still waits.
+  std::vector<std::pair<int, std::vector<std::uint8_t>>> waiting;
+  waiting.swap(early_messages_);
+  for (auto& [tag, bytes] : waiting) {
+    if (tag_generation(tag) != ctx_.generation % kGenerations) {
+      early_messages_.emplace_back(tag, std::move(bytes));
+    } else if (!ctx_.loaded() && tag_kind(tag) != kTagBlock) {
+      early_messages_.emplace_back(tag, std::move(bytes));
+    } else {
+      deliver(tag_kind(tag), bytes);
+    }
+  }
+}
+
+void ServingRank::deliver(int tag, const std::vector<std::uint8_t>& bytes) {
+  switch (tag) {
     case kTagBlock:
       if (!ctx_.loaded()) on_trees(bytes);
       else if (renderer_) renderer_->on_block(bytes);
@@ -62,7 +97,7 @@ void ServingRank::handle(const MPI_Status& status) {
       if (!collector_) throw Error("a band for a rank that is not the collector");
       collector_->on_band(bytes);
       break;
-    default: throw Error("unexpected message tag " + std::to_string(status.MPI_TAG));
+    default: throw Error("unexpected message tag " + std::to_string(tag));
   }
 }
 
@@ -78,6 +113,7 @@ void ServingRank::on_trees(const std::vector<std::uint8_t>& bytes) {
   }
   for (auto [frame, angle] : early_frames_) start_frame(frame, angle);
   early_frames_.clear();
+  replay_early_messages();
 }
 
 void ServingRank::start_frame(std::uint32_t frame, double angle) {
@@ -87,6 +123,7 @@ void ServingRank::start_frame(std::uint32_t frame, double angle) {
 
 void ServingRank::configure(ByteReader& args) {
   ctx_.outbox.drain();
+  ctx_.generation = args.get<std::uint32_t>();
   std::string tf_text;
   decode_configure(args, ctx_.job, tf_text, ctx_.options);
   ctx_.tf = std::make_unique<TransferFunction>(TransferFunction::parse_text(tf_text, "transfer function"));
@@ -106,6 +143,10 @@ void ServingRank::configure(ByteReader& args) {
     }
   }
   if (ctx_.rank == ctx_.layout.collector) collector_ = std::make_unique<CollectorRole>(ctx_);
+  // Drop what earlier configurations left; the trees (or more) may already be here.
+  std::erase_if(early_messages_, [&](const auto& m) { return tag_generation(m.first) != ctx_.generation % kGenerations &&
+                                                              (tag_generation(m.first) + kGenerations - ctx_.generation % kGenerations) % kGenerations >= kGenerations / 2; });
+  replay_early_messages();
 }
 
 void ServingRank::load(ByteReader&) {
@@ -135,7 +176,7 @@ void ServingRank::finish(ByteReader&) {
   if (collector_) report["collector"] = collector_->report();
   if (ctx_.rank == ctx_.layout.cache) role = "cache";
   report["role"] = role;
-  ctx_.outbox.send(0, kTagReport, [&] {
+  ctx_.outbox.send(0, ctx_.tag(kTagReport), [&] {
     const std::string text = report.dump();
     return std::vector<std::uint8_t>(text.begin(), text.end());
   }());

@@ -39,6 +39,7 @@ class TempDir {
   }
   ~TempDir() { std::filesystem::remove_all(path_); }
   std::string file(const std::string& name) const { return (path_ / name).string(); }
+  std::string path() const { return path_.string(); }
   std::string write(const std::string& name, const std::string& bytes) const {
     const std::string p = file(name);
     std::ofstream(p, std::ios::binary) << bytes;

@@ -21,6 +21,15 @@ enum MessageTag : int {
   kTagReport = 7,     // every rank -> master at the end: its performance record (JSON)
 };
 
+// Every message but actions also carries the configuration generation it
+// belongs to, in its MPI tag: a rank can then drop what a previous
+// configuration left in flight and hold back what overtook a new Configure.
+inline constexpr int kTagKinds = 16;
+inline constexpr std::uint32_t kGenerations = 1024;  // tags stay below MPI's guaranteed 32767
+inline int make_tag(int kind, std::uint32_t generation) { return kind + kTagKinds * int(generation % kGenerations); }
+inline int tag_kind(int tag) { return tag % kTagKinds; }
+inline std::uint32_t tag_generation(int tag) { return std::uint32_t(tag / kTagKinds); }
+
 class ByteWriter {
  public:
   template <class T>

@@ -41,6 +41,7 @@ std::vector<std::uint8_t> receive(const MPI_Status& status);
 
 struct PipelineContext {
   int rank = 0;
+  std::uint32_t generation = 0;  // of the current configuration, 1 and up (see make_tag)
   RenderJob job;
   PipelineOptions options;
   RankLayout layout;
@@ -54,6 +55,7 @@ struct PipelineContext {
   Outbox outbox;
 
   bool loaded() const { return !trees.empty(); }
+  int tag(int kind) const { return make_tag(kind, generation); }
   // Frame f belongs to group f mod G.
   int group_of(std::uint32_t frame) const { return int(frame % std::uint32_t(layout.groups)); }
   Camera make_camera(double angle_degrees) const;

@@ -19,6 +19,8 @@ class ServingRank {
 
  private:
   void handle(const MPI_Status& status);
+  void deliver(int kind, const std::vector<std::uint8_t>& bytes);
+  void replay_early_messages();
   bool step();
   void on_trees(const std::vector<std::uint8_t>& bytes);
   void start_frame(std::uint32_t frame, double angle);
@@ -30,6 +32,8 @@ class ServingRank {
   bool running_ = true;
   // Render actions that overtook the data (the caching rank's trees come from another sender).
   std::vector<std::pair<std::uint32_t, double>> early_frames_;
+  // Pipeline messages that overtook the trees (they come from other senders).
+  std::vector<std::pair<int, std::vector<std::uint8_t>>> early_messages_;
 };
 
 }  // namespace pvr

@@ -1,0 +1,187 @@
+// `mpirun -np P pvr render` gives the single-process image, for many rank
+// counts and configurations; frames arrive in order with any token count;
+// failures end the job with a message, never a hang.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+#include "mpi_test_support.hpp"
+#include "pvr/io/image_io.hpp"
+#include "test_support.hpp"
+
+namespace pvr {
+namespace {
+
+using test::run_mpi_pvr;
+
+// Three rotations give the 6 axis views (+-Z, +-X about Y; +-Y about X) and 4 oblique ones.
+const char* kRotations[] = {"--rotate 0,1,0 0,360:4", "--rotate 1,0,0 90,450:2", "--rotate 1,2,3 30,390:4"};
+
+std::string common_args() {
+  return "render " + test::shared_data("volumes/neghip.slc") + " --tf " + std::string(PVR_SOURCE_DIR) +
+         "/data/tf/neghip.tf --size 96x80 --shading phong --quiet ";
+}
+
+int frames_of(const std::string& rotation) { return rotation.back() - '0'; }
+
+void render_single(const std::string& args, const std::string& out) {
+  const test::CommandResult r = test::run_command(std::string(PVR_EXECUTABLE) + " " + args + " --out " + out);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+}
+
+void expect_same_frames(const std::string& a, const std::string& b, int frames, const std::string& what) {
+  for (int f = 0; f < frames; ++f) {
+    char name[32];
+    std::snprintf(name, sizeof name, "/f%03d.png", f);
+    const ImageDifference d = compare_rgb8(read_image(a + name), read_image(b + name));
+    EXPECT_LE(d.max_abs, 2.0 / 255 + 1e-9) << what << ", frame " << f;
+  }
+}
+
+struct Config {
+  int ranks;
+  const char* clusters;
+};
+
+// Rank counts 3..12 with defaults, groups (temporal and image-space), virtualised
+// compositing, the collector compositing, a caching rank, and token limits.
+const Config kConfigs[] = {
+    {3, ""},
+    {4, ""},
+    {5, "--cluster r,3 --tokens 1"},
+    {6, "--cluster r,2 --group 0,1"},
+    {7, "--cluster cache,1 --cluster r,3 --cluster c,1"},
+    {8, "--cluster r,5 --cluster c,1 --frames-in-flight 1"},
+    {9, "--cluster r,3 --group 0,0 --cluster c,1 --group 0"},
+    {10, "--cluster r,2 --group 0,0,1 --cluster c,1 --group 0,1 --balance naive"},
+    {11, "--cluster r,6 --cluster c,3 --tokens 3"},
+    {12, "--cluster r,2 --group 0,0,1,1 --cluster c --group 0,0"},
+};
+
+TEST(Pipeline, EqualsTheSingleProcessImageForEveryConfiguration) {
+  test::TempDir dir;
+  for (const char* projection : {"", "--perspective 40"}) {
+    for (const char* rotation : kRotations) {
+      const std::string args = common_args() + projection + " " + rotation;
+      const std::string single = dir.file("single");
+      std::filesystem::remove_all(single);
+      render_single(args, single + "/f%03d.png");
+      for (const Config& c : kConfigs) {
+        const std::string out = dir.file("mpi");
+        std::filesystem::remove_all(out);
+        const test::CommandResult r = run_mpi_pvr(c.ranks, args + " " + c.clusters + " --out " + out + "/f%03d.png");
+        const std::string what = "np " + std::to_string(c.ranks) + " " + c.clusters + " " + projection + " " + rotation;
+        ASSERT_EQ(r.exit_code, 0) << what << "\n" << r.output;
+        expect_same_frames(out, single, frames_of(rotation), what);
+      }
+    }
+  }
+}
+
+void seventy_two_frames(int tokens) {
+  test::TempDir dir;
+  const std::string args = common_args() + "--rotate 0,1,0 0,360:72";
+  render_single(args, dir.file("single/f%03d.png"));
+  const test::CommandResult r =
+      run_mpi_pvr(6, args + " --cluster r,3 --cluster c,1 --tokens " + std::to_string(tokens) +
+                         " --frames-in-flight 8 --out " + dir.file("mpi/f%03d.png") + " --stats " + dir.file("s.json"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  expect_same_frames(dir.file("mpi"), dir.file("single"), 72, "tokens " + std::to_string(tokens));
+  nlohmann::json stats;
+  std::ifstream(dir.file("s.json")) >> stats;
+  const auto& frames = stats["timing"]["frames"];
+  ASSERT_EQ(frames.size(), 72u);
+  for (std::size_t f = 1; f < frames.size(); ++f) {
+    EXPECT_GE(frames[f]["done_seconds"].get<double>(), frames[f - 1]["done_seconds"].get<double>()) << "frame " << f;
+  }
+  EXPECT_EQ(stats["ranks"].size(), 5u);
+}
+
+TEST(Pipeline, SeventyTwoFramesWithOneToken) { seventy_two_frames(1); }
+TEST(Pipeline, SeventyTwoFramesWithManyTokens) { seventy_two_frames(16); }
+
+TEST(Pipeline, StatsReportRanksAndTheModel) {
+  test::TempDir dir;
+  const test::CommandResult r = run_mpi_pvr(
+      7, common_args() + "--rotate 0,1,0 0,360:6 --cluster r,4 --cluster c,1 --discard --out " + dir.file("f%03d.png") +
+             " --stats " + dir.file("s.json"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(dir.file("f000.png")));  // discarded
+  nlohmann::json stats;
+  std::ifstream(dir.file("s.json")) >> stats;
+  const auto& model = stats["model"];
+  EXPECT_EQ(model["m_levels"], 2);
+  EXPECT_GT(model["t_r_seconds"].get<double>(), 0.0);
+  EXPECT_GT(model["predicted_first_frame_seconds"].get<double>(), 0.0);
+  EXPECT_EQ(model["memory_per_cluster"][0]["predicted_bytes"], model["memory_per_cluster"][0]["measured_bytes"]);
+  int renderers = 0;
+  for (const auto& rank : stats["ranks"]) {
+    if (rank["role"] == "render") {
+      ++renderers;
+      EXPECT_EQ(rank["frames"].size(), 6u);
+      EXPECT_GT(rank["full_supervoxels"].get<int>(), 0);
+    }
+  }
+  EXPECT_EQ(renderers, 4);
+  EXPECT_GT(stats["timing"]["rle_ratio"].get<double>(), 1.5);
+}
+
+TEST(Pipeline, ReconfiguresBetweenRendersWithoutRestarting) {
+  test::TempDir dir;
+  const std::string tf = std::string(PVR_SOURCE_DIR) + "/data/tf/neghip.tf";
+  ::setenv("OMPI_ALLOW_RUN_AS_ROOT", "1", 1);
+  ::setenv("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1", 1);
+  const test::CommandResult r = test::run_command("timeout -k 5 120 mpirun --oversubscribe -np 7 " +
+                                                  std::string(RECONFIGURE_SESSION) + " " +
+                                                  test::shared_data("volumes/neghip.slc") + " " + tf + " " + dir.path());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string base = "render " + test::shared_data("volumes/neghip.slc") + " --tf " + tf + " --size 96x80 --quiet ";
+  render_single(base + "--rotate 0,1,0 0,360:4", dir.file("ref1/f%03d.png"));
+  render_single(base + "--rotate 1,2,3 30,390:4 --perspective 30", dir.file("ref2/f%03d.png"));
+  expect_same_frames(dir.file("first"), dir.file("ref1"), 4, "first configuration");
+  expect_same_frames(dir.file("second"), dir.file("ref2"), 4, "second configuration");
+}
+
+TEST(Pipeline, FailuresEndTheJobWithAMessage) {
+  // The master cannot read the data.
+  const std::string tf = " --tf " + std::string(PVR_SOURCE_DIR) + "/data/tf/neghip.tf --out /tmp/pvr-fail/f%03d.png";
+  test::CommandResult r = run_mpi_pvr(5, "render /nonexistent/volume.slc" + tf, 60);
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("pvr: /nonexistent/volume.slc: cannot open file"), std::string::npos) << r.output;
+  // The caching rank (rank 1) cannot.
+  r = run_mpi_pvr(5, "render /nonexistent/volume.slc --cluster cache,1 --cluster r,2" + tf, 60);
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("pvr: rank 1: /nonexistent/volume.slc: cannot open file"), std::string::npos) << r.output;
+  // Wrong rank count for the configuration.
+  r = run_mpi_pvr(5, "render gen:blobs:16 --cluster r,4 --cluster c,2" + tf, 60);
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("needs 8 ranks"), std::string::npos) << r.output;
+  // A memory cap no partition meets.
+  r = run_mpi_pvr(4, "render gen:blobs:64 --memory-cap 0.01" + tf, 60);
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("fits the memory cap"), std::string::npos) << r.output;
+  // Bad options: every rank says so once, through rank 0.
+  r = run_mpi_pvr(4, "render gen:blobs:16 --cluster x,3" + tf, 60);
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("expected r,N"), std::string::npos) << r.output;
+  r = run_mpi_pvr(4, "render gen:blobs:16 --tokens 0" + tf, 60);
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("--tokens"), std::string::npos) << r.output;
+}
+
+TEST(Pipeline, MemoryCapFallsBackToAFeasiblePartition) {
+  test::TempDir dir;
+  // neghip in 3 leaves: the content cuts make the largest leaf 0.432 MiB, the
+  // equal-volume cuts 0.408 MiB; a cap between the two forces the fallback.
+  const test::CommandResult r = run_mpi_pvr(
+      6, common_args() + "--rotate 0,1,0 0,360:2 --cluster r,3 --cluster c,1 --memory-cap 0.42 --out " +
+             dir.file("f%03d.png"), 60);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("using the equal-volume partition instead"), std::string::npos) << r.output;
+}
+
+}  // namespace
+}  // namespace pvr
