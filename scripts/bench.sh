@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Benchmarks: scripts/bench.sh SUITE [--quick]
 #   regular   PARC vs naive (Figure 12), the speed/accuracy table, memory
+#   pipeline  per-rank balance (Figures 5/6), rotations through the MPI pipeline (13/14)
 # CSV files and PNG plots go to docs/bench/; docs/performance.md discusses them.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -15,9 +16,13 @@ case "$suite" in
     "$build/bin/pvr-bench" --out-dir "$out" --data "$root/../shared/data" --source "$root" "$@"
     /usr/bin/python3 "$root/scripts/plot_bench.py" regular "$out"
     ;;
+  pipeline)
+    "$root/scripts/build.sh"
+    PVR="$build/bin/pvr" /usr/bin/python3 "$root/scripts/bench_pipeline.py" "$root/docs/bench" "$@"
+    ;;
   *)
-    echo "usage: scripts/bench.sh regular [--quick]" >&2
-    echo "(the pipeline and session suites arrive with the MPI and pvrsh work)" >&2
+    echo "usage: scripts/bench.sh regular|pipeline [--quick]" >&2
+    echo "(the session suite arrives with the pvrsh work)" >&2
     exit 2
     ;;
 esac
