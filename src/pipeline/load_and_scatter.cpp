@@ -64,6 +64,8 @@ void load_and_scatter(PipelineContext& ctx) {
       ctx.outbox.poll();
     }
   }
+  // Timing of frames starts with the data delivered.
+  ctx.outbox.drain();
   // The master learns the data is out once it has the trees.
   if (ctx.rank != 0) ctx.outbox.send(0, ctx.tag(kTagBlock), encoded);
 }

@@ -62,8 +62,11 @@ nlohmann::json Master::render() {
   const std::vector<double> angles = ctx_.job.rotation.angles();
   const std::size_t total = angles.size();
   // Flow control (section 3.6): at most `window` frames outstanding; the window
-  // starts at 1 and grows by one per frame received (slow start) up to the limit,
-  // and requests are spaced by the frame-time estimate T_f over the window.
+  // starts at 1 and grows by one per frame received (slow start) up to the limit.
+  // T_f estimates a frame's computation time (request to arrival); requests are
+  // spaced by T_f / window, the rate at which a full window drains (Little's law).
+  // Measuring request-to-arrival, not arrival intervals, keeps the pacing itself
+  // out of the estimate.
   int window = 1;
   const int limit = ctx_.options.frames_in_flight;
   constexpr double kAlpha = 0.5;  // T_f = alpha T_f + (1 - alpha) M
@@ -72,7 +75,7 @@ nlohmann::json Master::render() {
   std::vector<double> requested(total, 0.0), finished(total, 0.0);
   std::uint64_t raw = 0, rle = 0;
   const auto start = std::chrono::steady_clock::now();
-  double last_request = -1e30, last_done = 0.0;
+  double last_request = -1e30;
   ProgressLine progress("pvr render", !ctx_.job.quiet && ProgressLine::stderr_is_terminal());
   while (done < total) {
     const double now = seconds_since(start);
@@ -106,9 +109,8 @@ nlohmann::json Master::render() {
     rle += r.get<std::uint64_t>();
     const double t = seconds_since(start);
     finished[frame] = t;
-    const double measured = done == 0 ? t : t - last_done;
+    const double measured = t - requested[frame];
     estimate = done == 0 ? measured : kAlpha * estimate + (1 - kAlpha) * measured;
-    last_done = t;
     ++done;
     --outstanding;
     window = std::min(limit, window + 1);
