@@ -24,6 +24,8 @@ pvr_test(test_ray_caster unit/test_ray_caster.cpp)
 pvr_test(test_accuracy unit/test_accuracy.cpp)
 pvr_test(test_partition unit/test_partition.cpp)
 pvr_test(test_leaf_rendering unit/test_leaf_rendering.cpp)
+pvr_test(test_cluster_layout unit/test_cluster_layout.cpp)
+pvr_test(test_rle unit/test_rle.cpp)
 pvr_test(test_cli cli/test_cli.cpp)
 add_dependencies(test_cli pvr_cli)
 

@@ -14,38 +14,6 @@
 
 namespace {
 
-// Launched by mpirun (or srun)? Then MPI is initialised and the pipeline runs.
-bool launched_by_mpi() {
-  for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMIX_RANK", "PMI_SIZE", "SLURM_STEP_ID"}) {
-    if (std::getenv(v)) return true;
-  }
-  return false;
-}
-
-// "--cluster X [--group G]" pairs keep their order (a group list belongs to the
-// cluster before it), so they are taken out of argv before CLI11 sees the rest.
-std::vector<pvr::ClusterSpec> take_cluster_options(std::vector<std::string>& args) {
-  std::vector<pvr::ClusterSpec> specs;
-  std::vector<std::string> rest;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    if (args[i] == "--group") throw pvr::InputError("--group must follow a --cluster option");
-    if (args[i] != "--cluster") {
-      rest.push_back(args[i]);
-      continue;
-    }
-    if (i + 1 >= args.size()) throw pvr::InputError("--cluster needs a value such as r,4 or c,3");
-    std::optional<std::string> group;
-    if (i + 2 < args.size() && args[i + 2] == "--group") {
-      if (i + 3 >= args.size()) throw pvr::InputError("--group needs a list such as 0,0,1,1");
-      group = args[i + 3];
-    }
-    for (const auto& s : pvr::parse_cluster_option(args[i + 1], group)) specs.push_back(s);
-    i += group ? 3 : 1;
-  }
-  args = rest;
-  return specs;
-}
-
 std::pair<int, int> parse_size(const std::string& text) {
   int w = 0, h = 0;
   char x = 0, extra = 0;
@@ -67,7 +35,7 @@ glm::dvec3 parse_vector(const std::string& text, const std::string& option) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const bool mpi = launched_by_mpi();
+  const bool mpi = pvr::launched_by_mpi();
   int world = 1, rank = 0;
   if (mpi) {
     MPI_Init(&argc, &argv);
@@ -84,7 +52,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> args(argv + 1, argv + argc);
   pvr::PipelineOptions pipeline;
   try {
-    pipeline.clusters = take_cluster_options(args);
+    pipeline.clusters = pvr::take_cluster_arguments(args);
   } catch (const pvr::InputError& e) {
     if (rank == 0) std::fprintf(stderr, "pvr: %s\n", e.what());
     return finish(2);
@@ -132,7 +100,7 @@ int main(int argc, char** argv) {
       ->capture_default_str()->group(mpi_options);
   render->add_option("--memory-cap", memory_cap_mib, "Voxel memory per rendering rank, MiB (0: no cap)")->group(mpi_options);
   render->add_flag("--discard", pipeline.discard, "The collector drops frames (performance runs)")->group(mpi_options);
-  // --cluster and --group are read before CLI11 (see take_cluster_options); listed here for --help.
+  // --cluster and --group are read before CLI11 (take_cluster_arguments); listed here for --help.
   std::string cluster_help, group_help;
   render->add_option("--cluster", cluster_help, "r,N | c[,N] | cache,1: a rendering, compositing or caching cluster")->group(mpi_options);
   render->add_option("--group", group_help, "After --cluster: its clusters' group numbers, e.g. 0,0,1,1")->group(mpi_options);

@@ -1,6 +1,7 @@
 #include "pvr/pipeline/cluster_layout.hpp"
 
 #include <algorithm>
+#include <cstdlib>
 #include <map>
 #include <sstream>
 
@@ -56,6 +57,35 @@ std::vector<ClusterSpec> parse_cluster_option(const std::string& cluster, const 
     out.push_back(spec);
   }
   return out;
+}
+
+std::vector<ClusterSpec> take_cluster_arguments(std::vector<std::string>& args) {
+  std::vector<ClusterSpec> specs;
+  std::vector<std::string> rest;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    if (args[i] == "--group") throw InputError("--group must follow a --cluster option");
+    if (args[i] != "--cluster") {
+      rest.push_back(args[i]);
+      continue;
+    }
+    if (i + 1 >= args.size()) throw InputError("--cluster needs a value such as r,4 or c,3");
+    std::optional<std::string> group;
+    if (i + 2 < args.size() && args[i + 2] == "--group") {
+      if (i + 3 >= args.size()) throw InputError("--group needs a list such as 0,0,1,1");
+      group = args[i + 3];
+    }
+    for (const auto& s : parse_cluster_option(args[i + 1], group)) specs.push_back(s);
+    i += group ? 3 : 1;
+  }
+  args = rest;
+  return specs;
+}
+
+bool launched_by_mpi() {
+  for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMIX_RANK", "PMI_SIZE", "SLURM_STEP_ID"}) {
+    if (std::getenv(v)) return true;
+  }
+  return false;
 }
 
 int RankLayout::compositor_for(int cluster, int bfs_index) const {

@@ -57,6 +57,14 @@ struct RankLayout {
   std::string describe() const;
 };
 
+// "--cluster X [--group G]" pairs keep their order (a group list belongs to
+// the cluster before it), so they are taken out of the arguments before the
+// rest is parsed. Throws InputError for a malformed pair.
+std::vector<ClusterSpec> take_cluster_arguments(std::vector<std::string>& args);
+
+// Started by mpirun or srun (so MPI must be initialised)?
+bool launched_by_mpi();
+
 // Builds the layout for `world` ranks; with no specs, a default that uses every
 // rank (about a third compositing). Throws InputError when the configuration
 // needs a different number of ranks than mpirun gave.
