@@ -12,44 +12,34 @@
 namespace pvr {
 namespace {
 
-struct Result {
-  int exit_code;
-  std::string err;
-};
+using Result = test::CommandResult;
 
-// Runs pvr with the arguments (a shell fragment), capturing stderr.
+// Runs pvr with the arguments (a shell fragment), capturing stderr only.
 Result run_pvr(const std::string& args) {
-  const std::string cmd = std::string(PVR_EXECUTABLE) + " " + args + " 2>&1 >/dev/null";
-  FILE* pipe = ::popen(cmd.c_str(), "r");
-  if (!pipe) return {-1, "popen failed"};
-  std::string out;
-  std::array<char, 4096> buf{};
-  while (std::size_t n = std::fread(buf.data(), 1, buf.size(), pipe)) out.append(buf.data(), n);
-  const int status = ::pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+  return test::run_command("{ " + std::string(PVR_EXECUTABLE) + " " + args + " 2>&1 >/dev/null; }");
 }
 
 std::string tf_path() { return std::string(PVR_SOURCE_DIR) + "/data/tf/neghip.tf"; }
 
 void expect_one_line_error(const std::string& args, const std::vector<std::string>& fragments) {
   const Result r = run_pvr(args);
-  EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.err;
-  ASSERT_FALSE(r.err.empty()) << args;
-  EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << "not a single line: " << r.err;
-  EXPECT_EQ(r.err.rfind("pvr: ", 0), 0u) << r.err;
-  for (const auto& f : fragments) EXPECT_NE(r.err.find(f), std::string::npos) << "missing '" << f << "' in: " << r.err;
+  EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.output;
+  ASSERT_FALSE(r.output.empty()) << args;
+  EXPECT_EQ(r.output.find('\n'), r.output.size() - 1) << "not a single line: " << r.output;
+  EXPECT_EQ(r.output.rfind("pvr: ", 0), 0u) << r.output;
+  for (const auto& f : fragments) EXPECT_NE(r.output.find(f), std::string::npos) << "missing '" << f << "' in: " << r.output;
 }
 
 TEST(PvrCli, RendersAnAnimationAndWritesStats) {
   test::TempDir dir;
   const Result r = run_pvr("render gen:blobs:24 --tf " + std::string(PVR_SOURCE_DIR) + "/data/tf/blobs.tf --size 40x30 --out " +
                            dir.file("f%03d.png") + " --rotate 0,1,0 0,360:3 --stats " + dir.file("s.json") + " --quiet");
-  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.exit_code, 0) << r.output;
   for (const char* f : {"f000.png", "f001.png", "f002.png", "s.json"}) EXPECT_TRUE(std::filesystem::exists(dir.file(f))) << f;
   const Result exr = run_pvr("render gen:blobs:16 --tf " + tf_path() + " --size 8x8 --out " + dir.file("a.exr") + " --quiet --reference");
-  EXPECT_EQ(exr.exit_code, 0) << exr.err;
+  EXPECT_EQ(exr.exit_code, 0) << exr.output;
   const Result cmp = run_pvr("compare " + dir.file("f000.png") + " " + dir.file("f000.png") + " --max-abs 0");
-  EXPECT_EQ(cmp.exit_code, 0) << cmp.err;
+  EXPECT_EQ(cmp.exit_code, 0) << cmp.output;
 }
 
 TEST(PvrCli, BadArgumentsGiveExitTwoAndOneLine) {

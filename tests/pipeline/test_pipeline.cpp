@@ -146,30 +146,27 @@ TEST(Pipeline, ReconfiguresBetweenRendersWithoutRestarting) {
 }
 
 TEST(Pipeline, FailuresEndTheJobWithAMessage) {
-  // The master cannot read the data.
-  const std::string tf = " --tf " + std::string(PVR_SOURCE_DIR) + "/data/tf/neghip.tf --out /tmp/pvr-fail/f%03d.png";
-  test::CommandResult r = run_mpi_pvr(5, "render /nonexistent/volume.slc" + tf, 60);
-  EXPECT_EQ(r.exit_code, 2) << r.output;
-  EXPECT_NE(r.output.find("pvr: /nonexistent/volume.slc: cannot open file"), std::string::npos) << r.output;
-  // The caching rank (rank 1) cannot.
-  r = run_mpi_pvr(5, "render /nonexistent/volume.slc --cluster cache,1 --cluster r,2" + tf, 60);
-  EXPECT_EQ(r.exit_code, 2) << r.output;
-  EXPECT_NE(r.output.find("pvr: rank 1: /nonexistent/volume.slc: cannot open file"), std::string::npos) << r.output;
-  // Wrong rank count for the configuration.
-  r = run_mpi_pvr(5, "render gen:blobs:16 --cluster r,4 --cluster c,2" + tf, 60);
-  EXPECT_EQ(r.exit_code, 2) << r.output;
-  EXPECT_NE(r.output.find("needs 8 ranks"), std::string::npos) << r.output;
-  // A memory cap no partition meets.
-  r = run_mpi_pvr(4, "render gen:blobs:64 --memory-cap 0.01" + tf, 60);
-  EXPECT_EQ(r.exit_code, 2) << r.output;
-  EXPECT_NE(r.output.find("fits the memory cap"), std::string::npos) << r.output;
-  // Bad options: every rank says so once, through rank 0.
-  r = run_mpi_pvr(4, "render gen:blobs:16 --cluster x,3" + tf, 60);
-  EXPECT_EQ(r.exit_code, 2) << r.output;
-  EXPECT_NE(r.output.find("expected r,N"), std::string::npos) << r.output;
-  r = run_mpi_pvr(4, "render gen:blobs:16 --tokens 0" + tf, 60);
-  EXPECT_EQ(r.exit_code, 2) << r.output;
-  EXPECT_NE(r.output.find("--tokens"), std::string::npos) << r.output;
+  struct Failure {
+    const char* what;
+    int ranks;
+    std::string args;
+    const char* message;
+  };
+  const Failure failures[] = {
+      {"the master cannot read the data", 5, "/nonexistent/volume.slc", "pvr: /nonexistent/volume.slc: cannot open file"},
+      {"the caching rank cannot", 5, "/nonexistent/volume.slc --cluster cache,1 --cluster r,2",
+       "pvr: rank 1: /nonexistent/volume.slc: cannot open file"},
+      {"wrong rank count", 5, "gen:blobs:16 --cluster r,4 --cluster c,2", "needs 8 ranks"},
+      {"a memory cap no partition meets", 4, "gen:blobs:64 --memory-cap 0.01", "fits the memory cap"},
+      {"a bad cluster (every rank sees it; rank 0 says it)", 4, "gen:blobs:16 --cluster x,3", "expected r,N"},
+      {"a bad token count", 4, "gen:blobs:16 --tokens 0", "--tokens"},
+  };
+  const std::string rest = " --tf " + std::string(PVR_SOURCE_DIR) + "/data/tf/neghip.tf --out /tmp/pvr-fail/f%03d.png";
+  for (const Failure& f : failures) {
+    const test::CommandResult r = run_mpi_pvr(f.ranks, "render " + f.args + rest, 60);
+    EXPECT_EQ(r.exit_code, 2) << f.what << "\n" << r.output;
+    EXPECT_NE(r.output.find(f.message), std::string::npos) << f.what << "\n" << r.output;
+  }
 }
 
 TEST(Pipeline, MemoryCapFallsBackToAFeasiblePartition) {

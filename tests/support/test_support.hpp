@@ -2,6 +2,7 @@
 // Helpers shared by the test suites: temporary files, the shared datasets.
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cstdint>
@@ -24,6 +25,22 @@ inline std::string shared_data(const std::string& relative) {
   const std::string p = data_dir() + "/" + relative;
   if (!std::filesystem::exists(p)) ADD_FAILURE() << "shared dataset missing: " << p << " (set PVR_DATA_DIR)";
   return p;
+}
+
+struct CommandResult {
+  int exit_code;
+  std::string output;  // stdout and stderr
+};
+
+// Runs a shell command, capturing stdout and stderr together.
+inline CommandResult run_command(const std::string& command) {
+  FILE* pipe = ::popen((command + " 2>&1").c_str(), "r");
+  if (!pipe) return {-1, "popen failed"};
+  std::string out;
+  char buf[4096];
+  while (std::size_t n = std::fread(buf, 1, sizeof buf, pipe)) out.append(buf, n);
+  const int status = ::pclose(pipe);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
 }
 
 // A fresh directory per test, removed afterwards.
