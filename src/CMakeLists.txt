@@ -21,6 +21,7 @@ add_library(pvr
   io/procedural_volume.cpp
   io/read_volume.cpp
   io/image_io.cpp
+  io/height_field.cpp
   regular/supervoxel_grid.cpp
   regular/render_settings.cpp
   regular/partition.cpp
