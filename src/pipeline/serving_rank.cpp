@@ -123,6 +123,10 @@ void ServingRank::start_frame(std::uint32_t frame, double angle) {
 
 void ServingRank::configure(ByteReader& args) {
   ctx_.outbox.drain();
+  // The roles hold references into the context: end them before it changes.
+  renderer_.reset();
+  host_.reset();
+  collector_.reset();
   ctx_.generation = args.get<std::uint32_t>();
   std::string tf_text;
   decode_configure(args, ctx_.job, tf_text, ctx_.options);
@@ -133,9 +137,6 @@ void ServingRank::configure(ByteReader& args) {
   ctx_.trees.clear();
   ctx_.cameras.clear();
   early_frames_.clear();
-  renderer_.reset();
-  host_.reset();
-  collector_.reset();
   for (std::size_t c = 0; c < ctx_.layout.render.size(); ++c) {
     const auto& ranks = ctx_.layout.render[c].ranks;
     for (std::size_t l = 0; l < ranks.size(); ++l) {
