@@ -1,5 +1,5 @@
 # libpvr: every algorithm, in modules that depend downward only
-# (core <- io <- regular <- pipeline); programs in apps/ are thin.
+# (core <- io <- regular <- pipeline; io <- tin); programs in apps/ are thin.
 add_library(pvr
   core/error.cpp
   core/number_parsing.cpp
@@ -22,6 +22,7 @@ add_library(pvr
   io/read_volume.cpp
   io/image_io.cpp
   io/height_field.cpp
+  tin/tin_checker.cpp
   regular/supervoxel_grid.cpp
   regular/render_settings.cpp
   regular/partition.cpp
