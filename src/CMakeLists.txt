@@ -1,5 +1,5 @@
 # libpvr: every algorithm, in modules that depend downward only
-# (core <- io <- regular <- pipeline; io <- tin); programs in apps/ are thin.
+# (core <- io <- regular <- pipeline; io <- tin; core <- net); programs in apps/ are thin.
 add_library(pvr
   core/error.cpp
   core/number_parsing.cpp
@@ -23,6 +23,7 @@ add_library(pvr
   io/image_io.cpp
   io/height_field.cpp
   tin/tin_checker.cpp
+  net/frame.cpp
   regular/supervoxel_grid.cpp
   regular/render_settings.cpp
   regular/partition.cpp
