@@ -22,6 +22,7 @@ add_library(pvr
   io/read_volume.cpp
   io/image_io.cpp
   io/height_field.cpp
+  io/tin_writer.cpp
   tin/tin_checker.cpp
   net/frame.cpp
   regular/supervoxel_grid.cpp
