@@ -40,6 +40,16 @@ if(NOT CGAL_FOUND)
   pvr_missing("CGAL" "libcgal-dev")
 endif()
 
+# CGAL is header-only; its exact predicates need GMP and MPFR at link time. Code
+# that includes CGAL compiles in its own object library with CGAL's flags.
+find_library(PVR_GMPXX gmpxx)
+find_library(PVR_GMP gmp)
+find_library(PVR_MPFR mpfr)
+if(NOT PVR_GMP OR NOT PVR_MPFR OR NOT PVR_GMPXX)
+  pvr_missing("GMP and MPFR (for CGAL)" "libgmp-dev and libmpfr-dev")
+endif()
+set(PVR_CGAL_LINK_LIBRARIES ${PVR_GMPXX} ${PVR_MPFR} ${PVR_GMP})
+
 find_package(CLI11 CONFIG QUIET)
 if(NOT CLI11_FOUND)
   pvr_missing("CLI11" "libcli11-dev")

@@ -46,7 +46,15 @@ add_library(pvr
 target_include_directories(pvr PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(pvr
   PUBLIC glm::glm OpenMP::OpenMP_CXX MPI::MPI_CXX nlohmann_json::nlohmann_json
-  PRIVATE OpenImageIO::OpenImageIO)
+  PRIVATE OpenImageIO::OpenImageIO ${PVR_CGAL_LINK_LIBRARIES})
+
+# The code that uses CGAL's predicates compiles with CGAL's flags (-frounding-math
+# among them) on its own, so they do not slow the ray caster.
+add_library(pvr_cgal OBJECT tin/greedy_cuts.cpp)
+target_include_directories(pvr_cgal PRIVATE ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(pvr_cgal PRIVATE CGAL::CGAL glm::glm)
+target_compile_options(pvr_cgal PRIVATE -O3)
+target_sources(pvr PRIVATE $<TARGET_OBJECTS:pvr_cgal>)
 target_compile_options(pvr PRIVATE -O3)
 
 add_executable(pvr_cli apps/pvr.cpp)
