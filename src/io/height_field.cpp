@@ -287,13 +287,7 @@ HeightField read_raw_dem(const std::string& path, const RawDemLayout& layout) {
 
 RawDemLayout parse_raw_dem_layout(const std::string& spec) {
   RawDemLayout l;
-  std::vector<std::string> parts;
-  for (std::size_t start = 0;;) {
-    const auto colon = spec.find(':', start);
-    parts.push_back(spec.substr(start, colon == std::string::npos ? std::string::npos : colon - start));
-    if (colon == std::string::npos) break;
-    start = colon + 1;
-  }
+  const std::vector<std::string> parts = split(spec, ':');
   const auto bad = [&] {
     return InputError("raw DEM layout '" + spec + "': expected WxH:TYPE[:little|big][:nodata=V]");
   };

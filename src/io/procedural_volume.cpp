@@ -86,13 +86,7 @@ Volume make_procedural_volume(const std::string& spec) {
     throw input_error(spec, "unknown generated dataset '" + name + "', expected gen:blobs:SIZE (or gen:default:SIZE)");
   }
   glm::ivec3 dims;
-  std::vector<std::string> parts;
-  for (std::size_t start = 0;;) {
-    const auto x = size.find('x', start);
-    parts.push_back(size.substr(start, x == std::string::npos ? std::string::npos : x - start));
-    if (x == std::string::npos) break;
-    start = x + 1;
-  }
+  const std::vector<std::string> parts = split(size, 'x');
   if (parts.size() != 1 && parts.size() != 3) throw input_error(spec, "size '" + size + "', expected N or NXxNYxNZ");
   for (int a = 0; a < 3; ++a) {
     const std::string& t = parts[parts.size() == 1 ? 0 : a];

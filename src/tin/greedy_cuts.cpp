@@ -342,9 +342,11 @@ class Simplifier {
     return false;
   }
 
-  // Every grid point inside against every edge: the exhaustive search that
-  // guarantees termination for weak feasibility (section 6.3.3).
-  bool full_search(Polygon& poly, std::vector<Polygon>& todo, int& result) {
+  // Calls visit(edge, p, vertex index of p or -1) for every valid bite of the
+  // polygon: every grid point of its bounding box against every edge, until
+  // visit returns true.
+  template <class Visit>
+  void for_each_valid_bite(const Polygon& poly, Visit&& visit) const {
     int x0 = h_.width, x1 = 0, y0 = h_.height, y1 = 0;
     for (const P& v : poly) {
       x0 = std::min(x0, v.x), x1 = std::max(x1, v.x), y0 = std::min(y0, v.y), y1 = std::max(y1, v.y);
@@ -356,13 +358,27 @@ class Simplifier {
           const P p(x, y);
           if (cross(a, b, p) <= 0) continue;
           const long ip = vertex_index(poly, p);
-          if (!valid_bite(poly, i, p, ip) || !feasible(a, b, p)) continue;
-          ++stats_.full_searches;
-          result = bite(poly, i, p, ip, todo) ? 2 : 1;
-          return true;
+          if (valid_bite(poly, i, p, ip) && visit(i, p, ip)) return;
         }
     }
-    return false;
+  }
+
+  // The exhaustive search that guarantees termination for weak feasibility
+  // (section 6.3.3): the first feasible bite anywhere.
+  bool full_search(Polygon& poly, std::vector<Polygon>& todo, int& result) {
+    bool found = false;
+    std::size_t edge = 0;
+    P apex{};
+    long apex_index = -1;
+    for_each_valid_bite(poly, [&](std::size_t i, P p, long ip) {
+      if (!feasible(poly[i], poly[(i + 1) % poly.size()], p)) return false;
+      found = true, edge = i, apex = p, apex_index = ip;
+      return true;
+    });
+    if (!found) return false;
+    ++stats_.full_searches;
+    result = bite(poly, edge, apex, apex_index, todo) ? 2 : 1;
+    return true;
   }
 
   // Nothing feasible at all (possible with strong feasibility): the ear that
@@ -398,30 +414,18 @@ class Simplifier {
   }
 
   void least_deviation_bite(Polygon& poly, std::vector<Polygon>& todo) {
-    int x0 = h_.width, x1 = 0, y0 = h_.height, y1 = 0;
-    for (const P& v : poly) {
-      x0 = std::min(x0, v.x), x1 = std::max(x1, v.x), y0 = std::min(y0, v.y), y1 = std::max(y1, v.y);
-    }
     double best = 1e300;
     std::size_t best_i = 0;
     P best_p{};
     long best_ip = -1;
-    for (std::size_t i = 0; i < poly.size(); ++i) {
-      const P a = poly[i], b = poly[(i + 1) % poly.size()];
-      for (int y = y0; y <= y1; ++y)
-        for (int x = x0; x <= x1; ++x) {
-          const P p(x, y);
-          if (cross(a, b, p) <= 0) continue;
-          const long ip = vertex_index(poly, p);
-          if (!valid_bite(poly, i, p, ip)) continue;
-          const double d = deviation(a, b, p, true);
-          if (d < best) best = d, best_i = i, best_p = p, best_ip = ip;
-        }
-    }
+    for_each_valid_bite(poly, [&](std::size_t i, P p, long ip) {
+      const double d = deviation(poly[i], poly[(i + 1) % poly.size()], p, true);
+      if (d < best) best = d, best_i = i, best_p = p, best_ip = ip;
+      return false;
+    });
     if (best == 1e300) throw Error("greedy-cuts: no triangle fits inside a polygon (it is not simple)");
     ++stats_.fallbacks;
-    if (!bite(poly, best_i, best_p, best_ip, todo)) triangulate(std::move(poly), todo);
-    else poly.clear();
+    if (bite(poly, best_i, best_p, best_ip, todo)) poly.clear();  // split: the pieces are queued
   }
 
   void triangulate(Polygon poly, std::vector<Polygon>& todo) {
