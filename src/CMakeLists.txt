@@ -25,6 +25,7 @@ add_library(pvr
   io/tin_writer.cpp
   tin/tin_checker.cpp
   net/frame.cpp
+  tin/tin_job.cpp
   regular/supervoxel_grid.cpp
   regular/render_settings.cpp
   regular/partition.cpp

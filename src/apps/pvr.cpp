@@ -11,6 +11,7 @@
 #include "pvr/io/image_io.hpp"
 #include "pvr/pipeline/pipeline_job.hpp"
 #include "pvr/regular/render_job.hpp"
+#include "pvr/tin/tin_job.hpp"
 
 namespace {
 
@@ -105,6 +106,19 @@ int main(int argc, char** argv) {
   render->add_option("--cluster", cluster_help, "r,N | c[,N] | cache,1: a rendering, compositing or caching cluster")->group(mpi_options);
   render->add_option("--group", group_help, "After --cluster: its clusters' group numbers, e.g. 0,0,1,1")->group(mpi_options);
 
+  pvr::TinJob tin;
+  std::string feasibility = "weak";
+  CLI::App* tin_cmd = app.add_subcommand("tin", "Simplify a DEM into a TIN within a vertical error (Greedy-Cuts)");
+  tin_cmd->add_option("dem", tin.dem, "DEM file: .asc (ESRI), .dem (USGS), .hgt (SRTM), .tif, or raw with --raw")->required();
+  tin_cmd->add_option("--epsilon", tin.options.epsilon, "Largest vertical error")->required();
+  tin_cmd->add_option("--feasibility", feasibility, "weak: at grid points; strong: on the whole surface")
+      ->check(CLI::IsMember({"weak", "strong"}))->capture_default_str();
+  tin_cmd->add_option("--raw", tin.raw_layout, "Layout of a raw DEM: WxH:TYPE[:little|big][:nodata=V]");
+  tin_cmd->add_option("--out", tin.out, "TIN file: .obj, .ply or .off");
+  tin_cmd->add_flag("--georef", tin.georef, "Write map coordinates instead of column/row");
+  tin_cmd->add_option("--stats", tin.stats_path, "Counts, time, memory and the checker's errors as JSON");
+  tin_cmd->add_flag("--quiet", tin.quiet, "No summary line");
+
   std::string image_a, image_b;
   double max_abs = -1;
   CLI::App* compare = app.add_subcommand("compare", "Compare two images as 8-bit RGB (OpenImageIO)");
@@ -145,6 +159,11 @@ int main(int argc, char** argv) {
       pipeline.validate();
       if (world > 1) return finish(pvr::run_pipeline_job(job, pipeline));
       pvr::run_render_job(job);  // one process: every role in one
+      return finish(0);
+    }
+    if (*tin_cmd) {
+      tin.options.feasibility = feasibility == "strong" ? pvr::Feasibility::Strong : pvr::Feasibility::Weak;
+      pvr::run_tin_job(tin);
       return finish(0);
     }
     const pvr::ImageDifference d = pvr::compare_rgb8(pvr::read_image(image_a), pvr::read_image(image_b));

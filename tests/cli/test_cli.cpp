@@ -6,6 +6,8 @@
 #include <array>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 
 #include "test_support.hpp"
 
@@ -93,6 +95,28 @@ TEST(PvrCli, BadInputFilesGiveExitTwoAndWhere) {
   expect_one_line_error("render " + dims + " --tf " + tf_path() + out, {"dims.vtk", "line 5", "DIMENSIONS nx ny nz"});
   const std::string slc = dir.write("cut.slc", "11111\n4 4 4 8\n1 1 1\n1 6 0 1\n0 0 X3 X\x03");
   expect_one_line_error("render " + slc + " --tf " + tf_path() + out, {"cut.slc", "offset", "slice 0"});
+}
+
+TEST(PvrCli, TinFromAnEsriGrid) {
+  test::TempDir dir;
+  const std::string dem = test::shared_data("terrain/landlab_west_bijou_escarpment_129x67.asc");
+  const Result r = run_pvr("tin " + dem + " --epsilon 2 --out " + dir.file("t.off") + " --stats " + dir.file("s.json"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::ifstream stats(dir.file("s.json"));
+  std::stringstream text;
+  text << stats.rdbuf();
+  EXPECT_NE(text.str().find("\"covers_exactly_once\": true"), std::string::npos) << text.str();
+  std::ifstream off(dir.file("t.off"));
+  std::string magic;
+  off >> magic;
+  EXPECT_EQ(magic, "OFF");
+  expect_one_line_error("tin " + dem + " --epsilon -1", {"epsilon"});
+  expect_one_line_error("tin " + dem, {"--epsilon"});
+  expect_one_line_error("tin " + test::shared_data("terrain/landlab_pre_runout_DEM_80x122.asc") + " --epsilon 1",
+                        {"NODATA", "not supported yet"});
+  expect_one_line_error("tin /nonexistent.asc --epsilon 1", {"/nonexistent.asc", "cannot open"});
+  expect_one_line_error("tin " + dem + " --epsilon 1 --out " + dir.file("t.stl"), {"unknown TIN format"});
+  expect_one_line_error("tin x.raw --raw 3x --epsilon 1", {"WxH:TYPE"});
 }
 
 TEST(PvrCli, HelpExitsZero) {
