@@ -246,10 +246,7 @@ HeightField read_usgs_dem(const std::string& path) {
 
 HeightField read_raw_dem(const std::string& path, const RawDemLayout& layout) {
   const std::vector<std::uint8_t> bytes = read_file_bytes(path);
-  Volume as_volume;  // decode_voxels does the checks: size, NaN/Inf
-  as_volume.dims = {layout.width, layout.height, 1};
   if (layout.width < 1 || layout.height < 1) throw input_error(path, "raw DEM size must be at least 1x1");
-  as_volume.values.assign(std::size_t(layout.width) * layout.height, 0.0f);
   // NaN in a float DEM is a void, not an error: decode integers strictly, floats by hand.
   HeightField hf;
   hf.allocate(layout.width, layout.height, path);
@@ -278,6 +275,9 @@ HeightField read_raw_dem(const std::string& path, const RawDemLayout& layout) {
       set_height(hf, i, v, layout.nodata);
     }
   } else {
+    Volume as_volume;  // decode_voxels converts integers of any width and byte order
+    as_volume.dims = {layout.width, layout.height, 1};
+    as_volume.values.assign(hf.heights.size(), 0.0f);
     decode_voxels(bytes, 0, layout.type, layout.order, as_volume, path, true);
     for (std::size_t i = 0; i < hf.heights.size(); ++i) set_height(hf, i, as_volume.values[i], layout.nodata);
   }

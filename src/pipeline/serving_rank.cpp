@@ -37,26 +37,28 @@ bool ServingRank::step() {
   return did;
 }
 
+ServingRank::Fate ServingRank::fate_of(int tag) const {
+  const std::uint32_t generation = tag_generation(tag), current = ctx_.generation % kGenerations;
+  if (generation != current) {
+    // Newer: it overtook its Configure; older: a finished configuration's leftovers.
+    const bool newer = ctx_.generation == 0 || (generation + kGenerations - current) % kGenerations < kGenerations / 2;
+    return newer ? Fate::Wait : Fate::Drop;
+  }
+  // Of this configuration, but only the trees can be used before the trees.
+  return ctx_.loaded() || tag_kind(tag) == kTagBlock ? Fate::Deliver : Fate::Wait;
+}
+
 void ServingRank::handle(const MPI_Status& status) {
-  const std::vector<std::uint8_t> bytes = receive(status);
+  std::vector<std::uint8_t> bytes = receive(status);
   if (status.MPI_TAG == kTagAction) {
     dispatch_action(*this, bytes);
     return;
   }
-  const int kind = tag_kind(status.MPI_TAG);
-  const std::uint32_t generation = tag_generation(status.MPI_TAG);
-  const std::uint32_t current = ctx_.generation % kGenerations;
-  if (generation != current) {
-    // Newer: it overtook its Configure; older: a finished configuration's leftovers.
-    const bool newer = ctx_.generation == 0 || (generation + kGenerations - current) % kGenerations < kGenerations / 2;
-    if (newer) early_messages_.emplace_back(status.MPI_TAG, bytes);
-    return;
+  switch (fate_of(status.MPI_TAG)) {
+    case Fate::Deliver: deliver(tag_kind(status.MPI_TAG), bytes); break;
+    case Fate::Wait: early_messages_.emplace_back(status.MPI_TAG, std::move(bytes)); break;
+    case Fate::Drop: break;
   }
-  if (!ctx_.loaded() && kind != kTagBlock) {
-    early_messages_.emplace_back(status.MPI_TAG, bytes);
-    return;
-  }
-  deliver(kind, bytes);
 }
 
 void ServingRank::replay_early_messages() {
@@ -64,12 +66,10 @@ void ServingRank::replay_early_messages() {
   std::vector<std::pair<int, std::vector<std::uint8_t>>> waiting;
   waiting.swap(early_messages_);
   for (auto& [tag, bytes] : waiting) {
-    if (tag_generation(tag) != ctx_.generation % kGenerations) {
-      early_messages_.emplace_back(tag, std::move(bytes));
-    } else if (!ctx_.loaded() && tag_kind(tag) != kTagBlock) {
-      early_messages_.emplace_back(tag, std::move(bytes));
-    } else {
-      deliver(tag_kind(tag), bytes);
+    switch (fate_of(tag)) {
+      case Fate::Deliver: deliver(tag_kind(tag), bytes); break;
+      case Fate::Wait: early_messages_.emplace_back(tag, std::move(bytes)); break;
+      case Fate::Drop: break;
     }
   }
 }
@@ -144,9 +144,7 @@ void ServingRank::configure(ByteReader& args) {
     }
   }
   if (ctx_.rank == ctx_.layout.collector) collector_ = std::make_unique<CollectorRole>(ctx_);
-  // Drop what earlier configurations left; the trees (or more) may already be here.
-  std::erase_if(early_messages_, [&](const auto& m) { return tag_generation(m.first) != ctx_.generation % kGenerations &&
-                                                              (tag_generation(m.first) + kGenerations - ctx_.generation % kGenerations) % kGenerations >= kGenerations / 2; });
+  // What earlier configurations left is dropped; the trees (or more) may already be here.
   replay_early_messages();
 }
 

@@ -21,6 +21,8 @@ class ServingRank {
   void handle(const MPI_Status& status);
   void deliver(int kind, const std::vector<std::uint8_t>& bytes);
   void replay_early_messages();
+  enum class Fate { Deliver, Wait, Drop };
+  Fate fate_of(int tag) const;  // what to do with a pipeline message now
   bool step();
   void on_trees(const std::vector<std::uint8_t>& bytes);
   void start_frame(std::uint32_t frame, double angle);
