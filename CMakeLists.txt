@@ -29,6 +29,7 @@ if(PVR_NATIVE_ARCH)
 endif()
 
 add_subdirectory(src)
+add_subdirectory(pvrsh)
 
 if(BUILD_TESTING)
   add_subdirectory(tests)

@@ -13,7 +13,8 @@ packages=(
   libtet1.5-dev                                  # TetGen (tetrahedral meshes)
   libgtest-dev                                   # tests
   libcli11-dev nlohmann-json3-dev                # command lines, JSON
-  xvfb                                           # headless Tk tests
+  xvfb imagemagick                               # headless Tk tests, GUI screenshots
+  clang libclang-rt-14-dev                       # the libFuzzer target of the frame parser
   python3-matplotlib                             # benchmark plots
 )
 

@@ -1,5 +1,5 @@
 # libpvr: every algorithm, in modules that depend downward only
-# (core <- io <- regular <- pipeline; io <- tin; core <- net); programs in apps/ are thin.
+# (core <- io <- regular <- pipeline <- session; io <- tin; core <- net <- pipeline); programs in apps/ are thin.
 add_library(pvr
   core/error.cpp
   core/number_parsing.cpp
@@ -25,6 +25,10 @@ add_library(pvr
   io/tin_writer.cpp
   tin/tin_checker.cpp
   net/frame.cpp
+  net/payload.cpp
+  net/messages.cpp
+  net/socket.cpp
+  net/token.cpp
   tin/tin_job.cpp
   regular/supervoxel_grid.cpp
   regular/render_settings.cpp
@@ -43,6 +47,12 @@ add_library(pvr
   pipeline/master.cpp
   pipeline/performance_model.cpp
   pipeline/pipeline_job.cpp
+  pipeline/image_uplink.cpp
+  session/session_settings.cpp
+  session/renderer_service.cpp
+  session/renderer_process.cpp
+  session/client_session.cpp
+  session/daemon.cpp
 )
 target_include_directories(pvr PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(pvr
@@ -61,6 +71,11 @@ target_compile_options(pvr PRIVATE -O3)
 add_executable(pvr_cli apps/pvr.cpp)
 set_target_properties(pvr_cli PROPERTIES OUTPUT_NAME pvr RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 target_link_libraries(pvr_cli PRIVATE pvr CLI11::CLI11)
+
+add_executable(pvrd apps/pvrd.cpp)
+set_target_properties(pvrd PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+target_link_libraries(pvrd PRIVATE pvr CLI11::CLI11)
+add_dependencies(pvrd pvr_cli)  # pvrd starts pvr serve from beside itself
 
 add_executable(pvr_bench bench/regular_bench.cpp)
 set_target_properties(pvr_bench PROPERTIES OUTPUT_NAME pvr-bench RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

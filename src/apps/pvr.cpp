@@ -11,6 +11,7 @@
 #include "pvr/io/image_io.hpp"
 #include "pvr/pipeline/pipeline_job.hpp"
 #include "pvr/regular/render_job.hpp"
+#include "pvr/session/renderer_service.hpp"
 #include "pvr/tin/tin_job.hpp"
 
 namespace {
@@ -119,6 +120,10 @@ int main(int argc, char** argv) {
   tin_cmd->add_option("--stats", tin.stats_path, "Counts, time, memory and the checker's errors as JSON");
   tin_cmd->add_flag("--quiet", tin.quiet, "No summary line");
 
+  std::string connect;
+  CLI::App* serve = app.add_subcommand("serve", "Serve a pvrd session (pvrd starts this under mpirun)");
+  serve->add_option("--connect", connect, "HOST:PORT of the pvrd session to connect back to")->required();
+
   std::string image_a, image_b;
   double max_abs = -1;
   CLI::App* compare = app.add_subcommand("compare", "Compare two images as 8-bit RGB (OpenImageIO)");
@@ -161,6 +166,7 @@ int main(int argc, char** argv) {
       pvr::run_render_job(job);  // one process: every role in one
       return finish(0);
     }
+    if (*serve) return finish(pvr::run_renderer_service(pvr::parse_endpoint(connect)));
     if (*tin_cmd) {
       tin.options.feasibility = feasibility == "strong" ? pvr::Feasibility::Strong : pvr::Feasibility::Weak;
       pvr::run_tin_job(tin);

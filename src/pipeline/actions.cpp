@@ -52,6 +52,7 @@ std::vector<std::uint8_t> encode_configure(const RenderJob& job, const std::stri
   for (const ClusterSpec& cs : o.clusters) w.put<std::int32_t>(int(cs.kind)).put<std::int32_t>(cs.size).put<std::int32_t>(cs.group);
   w.put<std::int32_t>(int(o.balance)).put<std::int32_t>(o.balance_supervoxel).put<std::int32_t>(o.tokens);
   w.put<std::int32_t>(o.frames_in_flight).put(o.memory_cap_bytes).put<std::uint8_t>(o.discard);
+  w.put_string(o.image_uplink).put(o.image_request_id).put<std::uint8_t>(o.image_rle);
   return std::move(w.bytes());
 }
 
@@ -98,6 +99,9 @@ void decode_configure(ByteReader& r, RenderJob& job, std::string& tf_text, Pipel
   o.frames_in_flight = r.get<std::int32_t>();
   o.memory_cap_bytes = r.get<std::uint64_t>();
   o.discard = r.get<std::uint8_t>();
+  o.image_uplink = r.get_string();
+  o.image_request_id = r.get<std::uint32_t>();
+  o.image_rle = r.get<std::uint8_t>();
 }
 
 }  // namespace pvr

@@ -168,7 +168,7 @@ RankLayout make_layout(const std::vector<ClusterSpec>& given, int world) {
     layout.composite.push_back(cc);
   }
   layout.collector = next++;
-  if (next != world) {
+  if (world > 0 && next != world) {
     throw InputError("the cluster configuration needs " + std::to_string(next) + " ranks (master, " +
                      (layout.cache >= 0 ? "cache, " : "") + "rendering and compositing clusters, collector) but mpirun gave " +
                      std::to_string(world));
@@ -186,7 +186,10 @@ RankLayout make_layout(const std::vector<ClusterSpec>& given, int world) {
   for (auto& rc : layout.render) rc.group = group_index[rc.group];
   for (auto& cc : layout.composite) cc.group = group_index[cc.group];
   layout.groups = int(group_index.size());
+  layout.world = next;
   return layout;
 }
+
+int ranks_needed(const std::vector<ClusterSpec>& specs) { return specs.empty() ? 0 : make_layout(specs, 0).world; }
 
 }  // namespace pvr

@@ -2,6 +2,7 @@
 
 #include "pvr/core/rle.hpp"
 #include "pvr/io/image_io.hpp"
+#include "pvr/pipeline/image_uplink.hpp"
 #include "pvr/pipeline/roles.hpp"
 
 namespace pvr {
@@ -39,7 +40,11 @@ bool CollectorRole::step() {
     const std::vector<std::uint8_t> rle = rle_encode_rgb8(it->second.rgb);
     raw_bytes_ += it->second.rgb.size();
     rle_bytes_ += rle.size();
-    if (!ctx_.options.discard) {
+    if (!ctx_.options.image_uplink.empty()) {
+      ImageUplink::to(ctx_.options.image_uplink, ctx_.rank)
+          .send(ctx_.options.image_request_id, next_, ctx_.job.width, ctx_.job.height, it->second.rgb,
+                ctx_.options.image_rle ? &rle : nullptr);
+    } else if (!ctx_.options.discard) {
       const std::string path = format_frame_path(ctx_.job.out_pattern, int(next_));
       write_rgb8_image(path, ctx_.job.width, ctx_.job.height, it->second.rgb);
       written_.push_back(path);

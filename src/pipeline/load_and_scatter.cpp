@@ -40,7 +40,9 @@ BspTree feasible_partition(const SupervoxelGrid& grid, int leaves, const Pipelin
 }  // namespace
 
 void load_and_scatter(PipelineContext& ctx) {
-  const Volume volume = read_volume(ctx.job.dataset);
+  std::shared_ptr<const Volume> owned = ctx.preloaded_name == ctx.job.dataset ? ctx.preloaded : nullptr;
+  if (!owned) owned = std::make_shared<const Volume>(read_volume(ctx.job.dataset));
+  const Volume& volume = *owned;
   const RenderSettings& s = ctx.job.settings;
   const TransferTable table(*ctx.tf, s.reference ? std::min(s.step, 1.0 / 16) : s.step, s.exponential);
   SupervoxelGrid grid(volume, ctx.options.balance_supervoxel);

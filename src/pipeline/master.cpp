@@ -6,6 +6,7 @@
 #include <thread>
 
 #include "pvr/core/progress.hpp"
+#include "pvr/io/volume_readers.hpp"
 #include "pvr/pipeline/actions.hpp"
 #include "pvr/pipeline/roles.hpp"
 
@@ -28,7 +29,7 @@ void Master::send_action(ActionId id, const std::vector<std::uint8_t>& args) {
 void Master::configure(const RenderJob& job, const PipelineOptions& options) {
   options.validate();
   job.settings.validate();
-  validate_frame_pattern(job.out_pattern, job.rotation.frames);
+  if (options.image_uplink.empty()) validate_frame_pattern(job.out_pattern, job.rotation.frames);
   ctx_.job = job;
   ctx_.options = options;
   ctx_.generation = ctx_.generation % (kGenerations - 1) + 1;
@@ -43,6 +44,14 @@ void Master::configure(const RenderJob& job, const PipelineOptions& options) {
   args.put_bytes(rest.data(), rest.size());
   send_action(ActionId::Configure, args.bytes());
   if (!job.quiet) std::fprintf(stderr, "pvr: %d ranks: %s\n", world_, ctx_.layout.describe().c_str());
+}
+
+void Master::preload(const std::string& dataset) {
+  if (ctx_.preloaded_name == dataset && ctx_.preloaded) return;
+  ctx_.preloaded.reset();
+  ctx_.preloaded_name.clear();
+  ctx_.preloaded = std::make_shared<const Volume>(read_volume(dataset));
+  ctx_.preloaded_name = dataset;
 }
 
 void Master::load() {

@@ -105,13 +105,13 @@ std::string format_frame_path(const std::string& pattern, int frame) {
 
 int run_render_job(const RenderJob& job) {
   job.settings.validate();
-  validate_frame_pattern(job.out_pattern, job.rotation.frames);
+  if (!job.on_frame) validate_frame_pattern(job.out_pattern, job.rotation.frames);
   if (job.width < 1 || job.height < 1 || job.width > 16384 || job.height > 16384) {
     throw InputError("--size: width and height must be in 1..16384");
   }
   const TransferFunction tf = load_transfer_function(job.tf);
-  const Volume volume = read_volume(job.dataset);
-  const RayCaster caster(volume, tf, job.settings);
+  const std::shared_ptr<const Volume> volume = job.volume ? job.volume : std::make_shared<const Volume>(read_volume(job.dataset));
+  const RayCaster caster(*volume, tf, job.settings);
 
   nlohmann::json frames = nlohmann::json::array();
   const std::vector<double> angles = job.rotation.angles();
@@ -126,8 +126,13 @@ int run_render_job(const RenderJob& job) {
     const Image image = caster.render(camera, &stats, [&](std::size_t done, std::size_t total) {
       progress.update(f * total + done, angles.size() * total, detail);
     });
-    const std::string path = format_frame_path(job.out_pattern, int(f));
-    write_image(path, image);
+    std::string path;
+    if (job.on_frame) {
+      job.on_frame(int(f), image);
+    } else {
+      path = format_frame_path(job.out_pattern, int(f));
+      write_image(path, image);
+    }
     frames.push_back({{"frame", f},
                       {"angle_degrees", angles[f]},
                       {"file", path},
@@ -144,8 +149,8 @@ int run_render_job(const RenderJob& job) {
   if (!job.stats_path.empty()) {
     const RenderSettings& s = caster.settings();
     nlohmann::json doc = {
-        {"dataset", volume.description},
-        {"dims", {volume.dims.x, volume.dims.y, volume.dims.z}},
+        {"dataset", volume->description},
+        {"dims", {volume->dims.x, volume->dims.y, volume->dims.z}},
         {"image", {job.width, job.height}},
         {"settings",
          {{"step", s.step},
@@ -156,7 +161,7 @@ int run_render_job(const RenderJob& job) {
           {"shading", to_string(s.shading)},
           {"reference", s.reference},
           {"projection", job.camera.projection == Projection::Perspective ? "perspective" : "orthographic"}}},
-        {"memory_bytes", {{"volume", volume.bytes()}, {"acceleration", caster.bytes()}}},
+        {"memory_bytes", {{"volume", volume->bytes()}, {"acceleration", caster.bytes()}}},
         {"frames", frames}};
     std::ofstream out(job.stats_path);
     if (!out) throw Error(job.stats_path + ": cannot write stats file");

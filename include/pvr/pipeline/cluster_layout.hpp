@@ -70,6 +70,9 @@ bool launched_by_mpi();
 // needs a different number of ranks than mpirun gave.
 RankLayout make_layout(const std::vector<ClusterSpec>& specs, int world);
 
+// The ranks a cluster configuration needs; 0 for the default layout (any count >= 3).
+int ranks_needed(const std::vector<ClusterSpec>& specs);
+
 // Bands of the image's rows: band b of n covers rows [b h / n, (b + 1) h / n).
 int band_row_begin(int band, int bands, int height);
 

@@ -12,6 +12,9 @@ class Master {
  public:
   Master();
   void configure(const RenderJob& job, const PipelineOptions& options);
+  // Reads the dataset on this rank now and keeps it for load(); throws
+  // InputError before anything is sent to the other ranks.
+  void preload(const std::string& dataset);
   void load();
   nlohmann::json render();  // every frame of the job's rotation; per-frame timings
   nlohmann::json finish();  // every rank's performance record

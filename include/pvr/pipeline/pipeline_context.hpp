@@ -11,6 +11,7 @@
 #include "pvr/core/camera.hpp"
 #include "pvr/core/image.hpp"
 #include "pvr/core/transfer_function.hpp"
+#include "pvr/core/volume.hpp"
 #include "pvr/pipeline/cluster_layout.hpp"
 #include "pvr/pipeline/message.hpp"
 #include "pvr/pipeline/pipeline_job.hpp"
@@ -53,6 +54,10 @@ struct PipelineContext {
   std::vector<std::vector<int>> bfs_index;  // per cluster: node -> breadth-first index among internal nodes
   std::map<std::uint32_t, Camera> cameras;  // frames announced and not yet finished
   Outbox outbox;
+  // A volume the master already read (pvr serve keeps it between renders, and
+  // reads it before configuring so a bad dataset is a reply, not a dead job).
+  std::shared_ptr<const Volume> preloaded;
+  std::string preloaded_name;
 
   bool loaded() const { return !trees.empty(); }
   int tag(int kind) const { return make_tag(kind, generation); }

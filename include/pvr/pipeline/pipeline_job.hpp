@@ -2,6 +2,7 @@
 // `mpirun -np P pvr render ...`: the MPI pipeline of section 3.3. Rank 0 (the
 // master) drives every other rank through actions; see docs/cluster.md.
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "pvr/pipeline/cluster_layout.hpp"
@@ -18,6 +19,11 @@ struct PipelineOptions {
   int frames_in_flight = 4;           // the master's window limit (slow start from 1)
   std::uint64_t memory_cap_bytes = 0; // per rendering rank; 0: no cap
   bool discard = false;               // collector drops frames (performance runs)
+  // pvr serve: the collector sends each frame as an IMAGE message to this
+  // HOST:PORT (the pvrd session) instead of writing files; empty: files.
+  std::string image_uplink;
+  std::uint32_t image_request_id = 0; // the RENDER request the images answer
+  bool image_rle = true;              // RLE-coded IMAGE payloads, or raw RGB8
   void validate() const;
 };
 

@@ -2,11 +2,15 @@
 // `pvr render`: a dataset, a transfer function, a view or rotation
 // animation, and where the frames go. The program's main only parses
 // arguments into a RenderJob and calls run_render_job().
+#include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "pvr/core/camera.hpp"
+#include "pvr/core/image.hpp"
+#include "pvr/core/volume.hpp"
 #include "pvr/regular/render_settings.hpp"
 
 namespace pvr {
@@ -36,6 +40,11 @@ struct RenderJob {
   CameraSpec camera;       // projection, fov and look-at; the rotation fills axis/angle per frame
   RenderSettings settings;
   bool quiet = false;      // no progress line, no summary
+  // When set, each finished frame goes here instead of to a file (pvr serve),
+  // and out_pattern is not used.
+  std::function<void(int frame, const Image& image)> on_frame;
+  // The dataset already read (pvr serve keeps it between renders); null: read it.
+  std::shared_ptr<const Volume> volume;
 };
 
 // Renders every frame and writes images (and stats). Returns the number of frames.

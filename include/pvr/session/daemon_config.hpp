@@ -1,0 +1,23 @@
+#pragma once
+// pvrd's settings (its command line), shared by the daemon and its sessions.
+#include <string>
+#include <vector>
+
+#include "pvr/net/frame.hpp"
+#include "pvr/net/socket.hpp"
+
+namespace pvr {
+
+struct DaemonConfig {
+  Endpoint listen{"127.0.0.1", 7470};     // loopback unless told otherwise
+  std::string token_path;                 // empty: ~/.pvr/token
+  int max_sessions = 16;
+  std::vector<std::string> mpirun{"mpirun"};  // the launcher and its own options
+  int np = 4;                             // ranks when the session does not say
+  std::string pvr;                        // the renderer binary (default: pvr beside pvrd)
+  std::uint64_t payload_limit = kDefaultPayloadLimit;
+  int handshake_timeout_ms = 10000;       // HELLO and AUTH must arrive within this
+  int renderer_start_timeout_ms = 120000; // mpirun must connect back within this
+};
+
+}  // namespace pvr

@@ -1,0 +1,46 @@
+#pragma once
+// What a pvrsh session's `set` options mean (Figure 42, Table 2): each option
+// updates the RenderJob and PipelineOptions a RENDER will use. pvrd checks
+// them as they arrive (so `set` fails at once with a clear message) and the
+// renderer applies the same options again.
+#include <string>
+#include <vector>
+
+#include "pvr/net/messages.hpp"
+#include "pvr/pipeline/pipeline_job.hpp"
+#include "pvr/regular/render_job.hpp"
+
+namespace pvr {
+
+struct SessionOption {
+  const char* name;  // "-dataset"
+  const char* help;
+};
+// Every option `set` takes, sorted by name.
+const std::vector<SessionOption>& session_options();
+
+struct SessionSettings {
+  RenderJob job;
+  PipelineOptions pipeline;
+  int nodes = 0;  // ranks for the renderer; 0: what the clusters need, or pvrd's default
+  bool rle = true;
+  // `-cluster X` adds clusters (Figure 42 sets rendering then compositing
+  // clusters on two lines); a `-group` right after it groups those clusters.
+  std::string last_cluster;
+  std::size_t last_cluster_begin = 0;
+  bool group_allowed = false;
+};
+
+// Applies one option; throws InputError (the settings unchanged) with a
+// message in Tcl's style: bad option "-foo": must be -a, -b, or -c.
+void apply_session_option(SessionSettings& s, const std::string& name, const std::string& value);
+// All or nothing: on an error nothing of `options` is applied.
+void apply_session_options(SessionSettings& s, const OptionList& options);
+
+// The ranks the renderer needs for these settings, given pvrd's default.
+int renderer_ranks(const SessionSettings& s, int default_ranks);
+
+// Throws InputError when a RENDER cannot start: no dataset, no transfer function.
+void check_ready_to_render(const SessionSettings& s);
+
+}  // namespace pvr

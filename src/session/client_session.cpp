@@ -1,0 +1,307 @@
+#include "pvr/session/client_session.hpp"
+
+#include <poll.h>
+
+#include <cstdio>
+#include <map>
+#include <memory>
+
+#include <nlohmann/json.hpp>
+
+#include "pvr/net/messages.hpp"
+#include "pvr/net/token.hpp"
+#include "pvr/pipeline/cluster_layout.hpp"
+#include "pvr/session/renderer_process.hpp"
+#include "pvr/session/session_settings.hpp"
+
+namespace pvr {
+namespace {
+
+class ClientSession {
+ public:
+  ClientSession(Socket client, const DaemonConfig& config, const std::string& token, int number)
+      : client_(std::move(client), config.payload_limit), config_(config), token_(token),
+        log_("pvrd: session " + std::to_string(number)), number_(number) {}
+
+  void run() {
+    if (!handshake()) return;
+    std::fprintf(stderr, "%s: authenticated\n", log_.c_str());
+    while (client_.open()) {
+      poll_once();
+      if (renderer_ && renderer_->exited()) renderer_died();
+    }
+    renderer_.reset();
+  }
+
+ private:
+  struct PendingRender {
+    std::uint32_t frames = 0, relayed = 0;
+    std::optional<Frame> reply;  // held until every image is relayed
+  };
+
+  bool handshake() {
+    try {
+      const auto hello = client_.receive(config_.handshake_timeout_ms);
+      if (!hello) return refuse(ProtocolError::AuthenticationFailed, "no HELLO within the handshake timeout");
+      if (hello->type != MessageType::Hello) return refuse(ProtocolError::MalformedPayload, "expected HELLO, found " + to_string(hello->type));
+      const HelloMessage h = decode_hello(*hello);
+      if (h.lowest > kProtocolVersion || h.highest < kProtocolVersion) {
+        return refuse(ProtocolError::VersionMismatch, "pvrd speaks protocol version 1; the client offers " +
+                                                          std::to_string(h.lowest) + ".." + std::to_string(h.highest));
+      }
+      client_.send(make_frame(MessageType::Hello, hello->request_id, encode_hello({1, 1, "pvrd"}), true));
+      const auto auth = client_.receive(config_.handshake_timeout_ms);
+      if (!auth) return refuse(ProtocolError::AuthenticationFailed, "no AUTH within the handshake timeout");
+      if (auth->type != MessageType::Auth) return refuse(ProtocolError::AuthenticationFailed, "expected AUTH, found " + to_string(auth->type));
+      if (!same_secret(decode_text(*auth), token_)) {
+        return refuse(ProtocolError::AuthenticationFailed, "authentication failed: wrong token", auth->request_id);
+      }
+      reply_text(MessageType::Status, auth->request_id, nlohmann::json{{"authenticated", true}, {"session", number_}}.dump());
+      return true;
+    } catch (const ProtocolFailure& e) {
+      return refuse(e.code(), e.what());
+    } catch (const Error& e) {
+      std::fprintf(stderr, "%s: handshake ended: %s\n", log_.c_str(), e.what());
+      return false;
+    }
+  }
+
+  bool refuse(ProtocolError code, const std::string& why, std::uint32_t id = 0) {
+    std::fprintf(stderr, "%s: refused: %s\n", log_.c_str(), why.c_str());
+    client_.fail(code, why, id);
+    return false;
+  }
+
+  void reply_text(MessageType type, std::uint32_t id, const std::string& text) {
+    client_.send(make_frame(type, id, encode_text(text), true));
+  }
+  void reply_error(std::uint32_t id, const std::string& text, ProtocolError code = ProtocolError::RequestFailed) {
+    client_.send(make_frame(MessageType::Error, id, encode_error({code, text}), true));
+  }
+
+  void poll_once() {
+    std::vector<pollfd> fds{{client_.fd(), POLLIN, 0}};
+    if (renderer_) {
+      fds.push_back({renderer_->control().fd(), POLLIN, 0});
+      fds.push_back({renderer_->listener_fd(), POLLIN, 0});
+      fds.push_back({renderer_->output_fd(), POLLIN, 0});
+      for (auto& c : images_) fds.push_back({c->fd(), POLLIN, 0});
+    }
+    if (::poll(fds.data(), fds.size(), 200) <= 0) return;
+    try {
+      if (fds[0].revents) from_client();
+      if (!renderer_ || !client_.open()) return;
+      if (fds[1].revents) from_renderer(renderer_->control());
+      if (fds[2].revents & POLLIN) {
+        if (auto c = renderer_->accept_images()) images_.push_back(std::move(c));
+      }
+      if (fds[3].revents) renderer_->read_output();
+      for (std::size_t i = 0; i < images_.size() && renderer_; ++i) {
+        if (fds.size() > 4 + i && fds[4 + i].revents) from_renderer(*images_[i]);
+      }
+    } catch (const ConnectionClosed&) {
+      // The client went away (a write failed): end the session.
+      std::fprintf(stderr, "%s: the client went away\n", log_.c_str());
+      client_.close();
+    }
+  }
+
+  void from_client() {
+    try {
+      if (!client_.read_available()) {
+        std::fprintf(stderr, "%s: the client closed the connection\n", log_.c_str());
+        client_.close();
+        return;
+      }
+      while (client_.open()) {
+        const auto f = client_.buffered();
+        if (!f) break;
+        handle_client(*f);
+      }
+    } catch (const ProtocolFailure& e) {
+      std::fprintf(stderr, "%s: protocol error from the client: %s\n", log_.c_str(), e.what());
+      client_.fail(e.code(), e.what());
+    }
+  }
+
+  void handle_client(const Frame& f) {
+    try {
+      switch (f.type) {
+        case MessageType::Open: {
+          const OpenMessage m = decode_open(f);
+          if (!m.dataset.empty()) apply_and_log({{"-dataset", m.dataset}});
+          open_ranks_ = int(m.ranks);
+          opened_ = true;
+          reply_text(MessageType::Status, f.request_id, status().dump());
+          return;
+        }
+        case MessageType::Set: {
+          const OptionList options = decode_set(f);
+          apply_and_log(options);
+          if (renderer_) renderer_->control().send(f);
+          reply_text(MessageType::Status, f.request_id, "ok");
+          return;
+        }
+        case MessageType::Render:
+          render(f);
+          return;
+        case MessageType::Status:
+          reply_text(MessageType::Status, f.request_id, status().dump());
+          return;
+        case MessageType::Perf:
+          if (!renderer_) throw InputError("no renderer is running: render first");
+          renderer_->control().send(f);
+          return;
+        case MessageType::Close:
+          stop_renderer();
+          opened_ = false;
+          reply_text(MessageType::Status, f.request_id, status().dump());
+          return;
+        case MessageType::Bye:
+          client_.send(make_frame(MessageType::Bye, f.request_id, {}, true));
+          client_.close();
+          return;
+        default:
+          throw InputError("pvrd does not take " + to_string(f.type) + " messages from a client now");
+      }
+    } catch (const InputError& e) {
+      reply_error(f.request_id, e.what());
+    } catch (const ProtocolFailure& e) {
+      // A malformed payload: say so and end the connection, as for a bad frame.
+      std::fprintf(stderr, "%s: protocol error from the client: %s\n", log_.c_str(), e.what());
+      client_.fail(e.code(), e.what(), f.request_id);
+    } catch (const ConnectionClosed&) {
+      throw;
+    } catch (const Error& e) {
+      reply_error(f.request_id, e.what());
+    }
+  }
+
+  void apply_and_log(const OptionList& options) {
+    apply_session_options(settings_, options);  // all or nothing; throws InputError
+    log_options_.insert(log_options_.end(), options.begin(), options.end());
+  }
+
+  void render(const Frame& f) {
+    const RenderMessage m = decode_render(f);
+    if (!opened_) throw InputError("no renderer session: OPEN first");
+    check_ready_to_render(settings_);
+    const int ranks = renderer_ranks(settings_, open_ranks_ > 0 ? open_ranks_ : config_.np);
+    if (ranks > 1) (void)make_layout(settings_.pipeline.clusters, ranks);  // a clear error now, not a dead job later
+    if (renderer_ && renderer_->ranks() != ranks) stop_renderer();
+    if (!renderer_) start_renderer(ranks);
+    renderer_->control().send(f);
+    pending_[f.request_id].frames = m.frames;
+  }
+
+  void start_renderer(int ranks) {
+    renderer_ = std::make_unique<RendererProcess>(config_, ranks, log_);
+    if (!log_options_.empty()) renderer_->control().send(make_frame(MessageType::Set, 0, encode_set(log_options_)));
+  }
+
+  void stop_renderer() {
+    if (!renderer_) return;
+    renderer_.reset();  // CLOSE, grace, then the process group
+    images_.clear();
+    fail_pending("the renderer was stopped");
+  }
+
+  void fail_pending(const std::string& why) {
+    for (auto& [id, p] : pending_) reply_error(id, why);
+    pending_.clear();
+  }
+
+  void renderer_died() {
+    const std::string why = "the renderer exited (" + renderer_->exit_description() + ")";
+    std::fprintf(stderr, "%s: %s\n", log_.c_str(), why.c_str());
+    renderer_.reset();
+    images_.clear();
+    fail_pending(why);
+  }
+
+  void from_renderer(Connection& c) {
+    bool open = true;
+    try {
+      open = c.read_available();
+      while (auto f = c.buffered()) relay(*f);
+    } catch (const ProtocolFailure& e) {
+      std::fprintf(stderr, "%s: protocol error from the renderer: %s\n", log_.c_str(), e.what());
+      open = false;
+    }
+    if (!open && renderer_ && &c == &renderer_->control()) {
+      // The master's connection ended: the job is over or dying; let waitpid tell.
+      for (int i = 0; i < 50 && !renderer_->exited(); ++i) ::poll(nullptr, 0, 100);
+      if (renderer_->exited()) renderer_died();
+      else stop_renderer();
+    } else if (!open) {
+      std::erase_if(images_, [&](const auto& p) { return p.get() == &c; });
+    }
+  }
+
+  void relay(const Frame& f) {
+    auto it = pending_.find(f.request_id);
+    if (f.type == MessageType::Image) {
+      client_.send(f);
+      ++frames_relayed_;
+      if (it != pending_.end()) {
+        ++it->second.relayed;
+        flush_if_complete(it);
+      }
+      return;
+    }
+    if (it != pending_.end() && f.type == MessageType::Status) {
+      it->second.reply = f;
+      flush_if_complete(it);
+      return;
+    }
+    if (it != pending_.end()) pending_.erase(it);  // an ERROR ends the render
+    client_.send(f);
+  }
+
+  void flush_if_complete(std::map<std::uint32_t, PendingRender>::iterator it) {
+    if (!it->second.reply || it->second.relayed < it->second.frames) return;
+    client_.send(*it->second.reply);
+    pending_.erase(it);
+  }
+
+  nlohmann::json status() const {
+    nlohmann::json options = nlohmann::json::array();
+    for (const auto& [k, v] : log_options_) options.push_back({k, v});
+    return {{"session", number_},
+            {"open", opened_},
+            {"renderer", renderer_ ? "running" : "stopped"},
+            {"renderer_ranks", renderer_ ? renderer_->ranks() : 0},
+            {"ranks", renderer_ranks(settings_, open_ranks_ > 0 ? open_ranks_ : config_.np)},
+            {"dataset", settings_.job.dataset},
+            {"image", {settings_.job.width, settings_.job.height}},
+            {"renders_pending", pending_.size()},
+            {"frames_relayed", frames_relayed_},
+            {"options", options}};
+  }
+
+  Connection client_;
+  DaemonConfig config_;
+  std::string token_;
+  std::string log_;
+  int number_;
+  SessionSettings settings_;
+  OptionList log_options_;  // every accepted SET pair, replayed to a new renderer
+  bool opened_ = false;
+  int open_ranks_ = 0;
+  std::unique_ptr<RendererProcess> renderer_;
+  std::vector<std::unique_ptr<Connection>> images_;
+  std::map<std::uint32_t, PendingRender> pending_;
+  std::uint64_t frames_relayed_ = 0;
+};
+
+}  // namespace
+
+void serve_client(Socket client, const DaemonConfig& config, const std::string& token, int session_number) {
+  try {
+    ClientSession(std::move(client), config, token, session_number).run();
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "pvrd: session %d: ended: %s\n", session_number, e.what());
+  }
+}
+
+}  // namespace pvr

@@ -1,0 +1,206 @@
+#include "pvr/session/renderer_service.hpp"
+
+#include <mpi.h>
+
+#include <cstdio>
+#include <filesystem>
+
+#include "pvr/core/error.hpp"
+#include "pvr/io/volume_readers.hpp"
+#include "pvr/net/messages.hpp"
+#include "pvr/pipeline/cluster_layout.hpp"
+#include "pvr/pipeline/image_uplink.hpp"
+#include "pvr/pipeline/master.hpp"
+#include "pvr/pipeline/performance_model.hpp"
+#include "pvr/pipeline/serving_rank.hpp"
+#include "pvr/session/session_settings.hpp"
+
+namespace pvr {
+namespace {
+
+// Rank 0's side of the session.
+class RendererService {
+ public:
+  RendererService(const Endpoint& session, int world) : control_(connect_tcp(session)), session_(session), world_(world) {
+    greet_session(control_, "pvr serve control, " + std::to_string(world) + " ranks");
+    if (world_ > 1) master_ = std::make_unique<Master>();
+  }
+
+  void run() {
+    while (true) {
+      std::optional<Frame> f;
+      try {
+        f = control_.receive(-1);
+      } catch (const ConnectionClosed&) {
+        break;  // the session is gone: nothing left to serve
+      }
+      if (f->type == MessageType::Close || f->type == MessageType::Bye) break;
+      try {
+        handle(*f);
+      } catch (const InputError& e) {
+        reply_error(f->request_id, e.what());
+      } catch (const ProtocolFailure& e) {
+        reply_error(f->request_id, e.what(), e.code());
+      }
+    }
+    if (master_) master_->quit();
+  }
+
+ private:
+  void handle(const Frame& f) {
+    switch (f.type) {
+      case MessageType::Set:
+        apply_session_options(settings_, decode_set(f));
+        return;
+      case MessageType::Render:
+        render(f.request_id, decode_render(f));
+        return;
+      case MessageType::Status:
+        reply(MessageType::Status, f.request_id, status().dump());
+        return;
+      case MessageType::Perf:
+        reply(MessageType::Perf, f.request_id, performance(decode_text(f)).dump());
+        return;
+      default:
+        throw ProtocolFailure(ProtocolError::UnknownType, "pvr serve does not take " + to_string(f.type) + " messages");
+    }
+  }
+
+  void reply(MessageType type, std::uint32_t id, const std::string& text) {
+    control_.send(make_frame(type, id, encode_text(text), true));
+  }
+  void reply_error(std::uint32_t id, const std::string& text, ProtocolError code = ProtocolError::RequestFailed) {
+    control_.send(make_frame(MessageType::Error, id, encode_error({code, text}), true));
+  }
+
+  std::shared_ptr<const Volume> volume_for(const std::string& dataset) {
+    if (volume_name_ != dataset || !volume_) {
+      volume_.reset();
+      volume_ = std::make_shared<const Volume>(read_volume(dataset));
+      volume_name_ = dataset;
+    }
+    return volume_;
+  }
+
+  void render(std::uint32_t id, const RenderMessage& m) {
+    check_ready_to_render(settings_);
+    RenderJob job = settings_.job;
+    job.quiet = true;
+    job.rotation.axis = {m.axis[0], m.axis[1], m.axis[2]};
+    job.rotation.start_degrees = m.start_degrees;
+    job.rotation.end_degrees = m.end_degrees;
+    job.rotation.frames = int(m.frames);
+    nlohmann::json result = {{"frames", m.frames}, {"ranks", world_}};
+    if (!master_) {
+      // One rank: render here and send each frame on the control connection.
+      job.volume = volume_for(job.dataset);
+      job.on_frame = [&](int frame, const Image& image) {
+        control_.send(make_frame(MessageType::Image, id,
+                                 encode_image(std::uint32_t(frame), std::uint32_t(image.width()), std::uint32_t(image.height()),
+                                              image.to_rgb8(), settings_.rle ? ImageEncoding::RleRgb8 : ImageEncoding::Rgb8),
+                                 true));
+      };
+      const auto start = std::chrono::steady_clock::now();
+      run_render_job(job);
+      result["timing"] = {{"total_seconds", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()}};
+      last_model_ = nullptr;
+    } else {
+      PipelineOptions options = settings_.pipeline;
+      options.image_uplink = session_.text();
+      options.image_request_id = id;
+      options.image_rle = settings_.rle;
+      // Everything that can fail on bad input fails here, before any rank is told to work.
+      job.settings.validate();
+      (void)make_layout(options.clusters, world_);
+      const bool master_reads = std::none_of(options.clusters.begin(), options.clusters.end(),
+                                             [](const ClusterSpec& c) { return c.kind == ClusterKind::Cache; });
+      if (master_reads) master_->preload(job.dataset);
+      else if (!job.dataset.starts_with("gen:") && !std::filesystem::is_regular_file(job.dataset)) {
+        throw InputError(job.dataset + ": no such file on the renderer's machine");
+      }
+      master_->configure(job, options);
+      try {
+        master_->load();
+        result["timing"] = master_->render();
+        const nlohmann::json ranks = master_->finish();
+        last_model_ = performance_model(master_->context(), ranks, result["timing"]);
+        result["model"] = last_model_;
+        result["layout"] = master_->context().layout.describe();
+      } catch (const std::exception& e) {
+        // The other ranks are mid-action: the job cannot go on. pvrd reports it.
+        std::fprintf(stderr, "pvr serve: %s\n", e.what());
+        std::fflush(stderr);
+        MPI_Abort(MPI_COMM_WORLD, 1);
+      }
+    }
+    ++renders_;
+    reply(MessageType::Status, id, result.dump());
+  }
+
+  nlohmann::json status() const {
+    nlohmann::json s = {{"ranks", world_},
+                        {"renders", renders_},
+                        {"dataset", settings_.job.dataset},
+                        {"image", {settings_.job.width, settings_.job.height}},
+                        {"encoding", settings_.rle ? "rle" : "raw"}};
+    if (world_ > 1) {
+      try {
+        s["layout"] = make_layout(settings_.pipeline.clusters, world_).describe();
+      } catch (const InputError& e) {
+        s["layout"] = std::string("invalid: ") + e.what();
+      }
+    }
+    return s;
+  }
+
+  nlohmann::json performance(const std::string& request) const {
+    if (request != "memory cluster" && request != "comp cluster latency") {
+      throw InputError("bad performance request \"" + request + "\": must be \"memory cluster\" or \"comp cluster latency\"");
+    }
+    if (last_model_.is_null()) {
+      throw InputError(world_ > 1 ? "no frames rendered in this configuration yet: render first"
+                                  : "one rank renders alone: there are no clusters to report on");
+    }
+    if (request == "memory cluster") return last_model_["memory_per_cluster"];
+    const double t_c = last_model_["t_c_seconds"].get<double>();
+    const int m = last_model_["m_levels"].get<int>();
+    return {{"t_c_seconds", t_c}, {"m_levels", m}, {"latency_seconds", m * t_c}};
+  }
+
+  Connection control_;
+  Endpoint session_;
+  int world_;
+  std::unique_ptr<Master> master_;
+  SessionSettings settings_;
+  std::shared_ptr<const Volume> volume_;
+  std::string volume_name_;
+  nlohmann::json last_model_;
+  int renders_ = 0;
+};
+
+}  // namespace
+
+int run_renderer_service(const Endpoint& session) {
+  int world = 1, rank = 0;
+  int initialised = 0;
+  MPI_Initialized(&initialised);
+  if (initialised) {
+    MPI_Comm_size(MPI_COMM_WORLD, &world);
+    MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  }
+  try {
+    if (rank != 0) {
+      ServingRank(rank).run();
+      return 0;
+    }
+    RendererService(session, world).run();
+    return 0;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "pvr serve: rank %d: %s\n", rank, e.what());
+    std::fflush(stderr);
+    if (world > 1) MPI_Abort(MPI_COMM_WORLD, 1);
+    return 1;
+  }
+}
+
+}  // namespace pvr

@@ -1,0 +1,228 @@
+#include "pvr/session/session_settings.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <functional>
+#include <map>
+
+#include "pvr/core/error.hpp"
+#include "pvr/core/number_parsing.hpp"
+#include "pvr/core/transfer_function.hpp"
+#include "pvr/io/header_lines.hpp"
+#include "pvr/pipeline/cluster_layout.hpp"
+
+namespace pvr {
+namespace {
+
+// Tcl's phrasing: "a", "a or b", "a, b, or c".
+std::string tcl_choice_list(const std::vector<std::string>& items) {
+  if (items.size() == 2) return items[0] + " or " + items[1];
+  std::string list;
+  for (std::size_t i = 0; i < items.size(); ++i) list += (i ? (i + 1 == items.size() ? ", or " : ", ") : "") + items[i];
+  return list;
+}
+
+double positive_real(const std::string& name, const std::string& v, bool allow_zero = false) {
+  const auto x = parse_finite_real(v);
+  if (!x || *x < 0 || (!allow_zero && *x == 0)) {
+    throw InputError(name + ": expected a " + (allow_zero ? "non-negative" : "positive") + " number but got \"" + v + "\"");
+  }
+  return *x;
+}
+
+int integer_in(const std::string& name, const std::string& v, long long lo, long long hi) {
+  const auto x = parse_integer(v);
+  if (!x || *x < lo || *x > hi) {
+    throw InputError(name + ": expected an integer in " + std::to_string(lo) + ".." + std::to_string(hi) + " but got \"" + v + "\"");
+  }
+  return int(*x);
+}
+
+std::string one_of(const std::string& name, const std::string& v, const std::vector<std::string>& allowed) {
+  if (std::find(allowed.begin(), allowed.end(), v) != allowed.end()) return v;
+  throw InputError(name + ": bad value \"" + v + "\": must be " + tcl_choice_list(allowed));
+}
+
+glm::dvec3 vector3(const std::string& name, const std::string& v) {
+  const std::vector<std::string> parts = split(v, ',');
+  glm::dvec3 out;
+  for (int i = 0; i < 3; ++i) {
+    const auto x = parts.size() == 3 ? parse_finite_real(trim(parts[std::size_t(i)])) : std::nullopt;
+    if (!x) throw InputError(name + ": expected X,Y,Z but got \"" + v + "\"");
+    out[i] = *x;
+  }
+  return out;
+}
+
+using Setter = std::function<void(SessionSettings&, const std::string& name, const std::string& value)>;
+
+struct Entry {
+  SessionOption option;
+  Setter set;
+};
+
+const std::vector<Entry>& entries() {
+  static const std::vector<Entry> table = [] {
+    std::vector<Entry> t = {
+        {{"-balance", "content (full supervoxels) or naive (equal volume) partition"},
+         [](SessionSettings& s, auto& n, auto& v) {
+           s.pipeline.balance = one_of(n, v, {"content", "naive"}) == "naive" ? Balance::Naive : Balance::Content;
+         }},
+        {{"-balance-supervoxel", "supervoxel edge the partition balances"},
+         [](SessionSettings& s, auto& n, auto& v) { s.pipeline.balance_supervoxel = integer_in(n, v, 1, 1024); }},
+        {{"-center", "look-at view: the point looked at, X,Y,Z"},
+         [](SessionSettings& s, auto& n, auto& v) {
+           LookAt l = s.job.camera.look_at.value_or(LookAt{});
+           l.center = vector3(n, v);
+           if (s.job.camera.look_at) s.job.camera.look_at = l;
+         }},
+        {{"-cluster", "r,N | c[,N] | cache,1 adds a cluster; clear removes them all"},
+         [](SessionSettings& s, auto&, auto& v) {
+           if (v == "clear" || v.empty()) {
+             s.pipeline.clusters.clear();
+             s.group_allowed = false;
+             return;
+           }
+           const std::vector<ClusterSpec> added = parse_cluster_option(v, std::nullopt);
+           s.last_cluster = v;
+           s.last_cluster_begin = s.pipeline.clusters.size();
+           s.pipeline.clusters.insert(s.pipeline.clusters.end(), added.begin(), added.end());
+           s.group_allowed = true;
+         }},
+        {{"-encoding", "rle or raw: how images travel to pvrsh"},
+         [](SessionSettings& s, auto& n, auto& v) { s.rle = one_of(n, v, {"rle", "raw"}) == "rle"; }},
+        {{"-ert", "early ray termination opacity (1 disables)"},
+         [](SessionSettings& s, auto& n, auto& v) { s.job.settings.ert = positive_real(n, v); }},
+        {{"-exp", "exponential model: exact or taylor"},
+         [](SessionSettings& s, auto& n, auto& v) {
+           s.job.settings.exponential = one_of(n, v, {"exact", "taylor"}) == "taylor" ? ExponentialModel::Taylor : ExponentialModel::Exact;
+         }},
+        {{"-eye", "look-at view: the eye X,Y,Z (empty: the rotation's view)"},
+         [](SessionSettings& s, auto& n, auto& v) {
+           if (v.empty()) {
+             s.job.camera.look_at.reset();
+             return;
+           }
+           LookAt l = s.job.camera.look_at.value_or(LookAt{});
+           l.eye = vector3(n, v);
+           s.job.camera.look_at = l;
+         }},
+        {{"-frames-in-flight", "most frames requested and not yet done"},
+         [](SessionSettings& s, auto& n, auto& v) { s.pipeline.frames_in_flight = integer_in(n, v, 1, 1024); }},
+        {{"-group", "after -cluster: its clusters' group numbers, e.g. 0,0,1,1"},
+         [](SessionSettings& s, auto& n, auto& v) {
+           if (!s.group_allowed) throw InputError(n + ": must follow a -cluster option in the same set command");
+           const std::vector<ClusterSpec> grouped = parse_cluster_option(s.last_cluster, v);
+           s.pipeline.clusters.resize(s.last_cluster_begin);
+           s.pipeline.clusters.insert(s.pipeline.clusters.end(), grouped.begin(), grouped.end());
+           s.group_allowed = false;
+         }},
+        {{"-imagesz", "image size X,Y in pixels"},
+         [](SessionSettings& s, auto& n, auto& v) {
+           int w = 0, h = 0;
+           char sep = 0, extra = 0;
+           if (std::sscanf(v.c_str(), "%d%c%d%c", &w, &sep, &h, &extra) != 3 || (sep != ',' && sep != 'x') || w < 1 ||
+               h < 1 || w > 16384 || h > 16384) {
+             throw InputError(n + ": expected X,Y with integers in 1..16384 but got \"" + v + "\"");
+           }
+           s.job.width = w;
+           s.job.height = h;
+         }},
+        {{"-memory-cap", "voxel memory per rendering rank, MiB (0: no cap)"},
+         [](SessionSettings& s, auto& n, auto& v) {
+           s.pipeline.memory_cap_bytes = std::uint64_t(positive_real(n, v, true) * 1024 * 1024);
+         }},
+        {{"-nodes", "ranks of the renderer (0: what the clusters need, or pvrd's --np)"},
+         [](SessionSettings& s, auto& n, auto& v) { s.nodes = integer_in(n, v, 0, 100000); }},
+        {{"-perspective", "vertical field of view in degrees; 0 is orthographic"},
+         [](SessionSettings& s, auto& n, auto& v) {
+           const double fov = positive_real(n, v, true);
+           if (fov >= 180) throw InputError(n + ": the field of view must be below 180 degrees, got \"" + v + "\"");
+           s.job.camera.projection = fov > 0 ? Projection::Perspective : Projection::Orthographic;
+           if (fov > 0) s.job.camera.fov_degrees = fov;
+         }},
+        {{"-presence", "PARC presence acceleration: on or off"},
+         [](SessionSettings& s, auto& n, auto& v) { s.job.settings.presence = one_of(n, v, {"on", "off"}) == "on"; }},
+        {{"-reference", "high-accuracy reference mode: on or off"},
+         [](SessionSettings& s, auto& n, auto& v) { s.job.settings.reference = one_of(n, v, {"on", "off"}) == "on"; }},
+        {{"-shading", "none, phong or phong-sobel"},
+         [](SessionSettings& s, auto& n, auto& v) {
+           const std::string m = one_of(n, v, {"none", "phong", "phong-sobel"});
+           s.job.settings.shading = m == "phong" ? Shading::Phong : m == "phong-sobel" ? Shading::PhongSobel : Shading::None;
+         }},
+        {{"-step", "sample step in voxels"},
+         [](SessionSettings& s, auto& n, auto& v) { s.job.settings.step = positive_real(n, v); }},
+        {{"-supervoxel", "supervoxel edge in voxels"},
+         [](SessionSettings& s, auto& n, auto& v) { s.job.settings.supervoxel = integer_in(n, v, 1, 1024); }},
+        {{"-tf", "transfer function: a file on the renderer's machine, or a list {s r g b o} ..."},
+         [](SessionSettings& s, auto& n, auto& v) {
+           if (v.find('{') != std::string::npos) (void)TransferFunction::parse_list(v, n + " list");
+           else (void)TransferFunction::read_file(v);
+           s.job.tf = v;
+         }},
+        {{"-tokens", "sub-images a child may send ahead of its parent"},
+         [](SessionSettings& s, auto& n, auto& v) { s.pipeline.tokens = integer_in(n, v, 1, 1024); }},
+        {{"-up", "look-at view: the up direction X,Y,Z"},
+         [](SessionSettings& s, auto& n, auto& v) {
+           LookAt l = s.job.camera.look_at.value_or(LookAt{});
+           l.up = vector3(n, v);
+           if (s.job.camera.look_at) s.job.camera.look_at = l;
+         }},
+        {{"-zoom", "magnification (1 frames the volume's bounding sphere)"},
+         [](SessionSettings& s, auto& n, auto& v) { s.job.camera.zoom = positive_real(n, v); }},
+        {{"-dataset", "volume file on the renderer's machine, or gen:blobs:SIZE"},
+         [](SessionSettings& s, auto& n, auto& v) {
+           if (trim(v).empty()) throw InputError(n + ": expected a file name or gen:blobs:SIZE but got \"\"");
+           s.job.dataset = v;
+         }},
+    };
+    std::sort(t.begin(), t.end(), [](const Entry& a, const Entry& b) { return std::string(a.option.name) < b.option.name; });
+    return t;
+  }();
+  return table;
+}
+
+}  // namespace
+
+const std::vector<SessionOption>& session_options() {
+  static const std::vector<SessionOption> names = [] {
+    std::vector<SessionOption> out;
+    for (const Entry& e : entries()) out.push_back(e.option);
+    return out;
+  }();
+  return names;
+}
+
+void apply_session_option(SessionSettings& s, const std::string& name, const std::string& value) {
+  for (const Entry& e : entries()) {
+    if (name != e.option.name) continue;
+    SessionSettings changed = s;
+    if (name != "-group") changed.group_allowed = name == "-cluster" ? changed.group_allowed : false;
+    e.set(changed, name, value);
+    s = std::move(changed);
+    return;
+  }
+  std::vector<std::string> names;
+  for (const Entry& e : entries()) names.push_back(e.option.name);
+  throw InputError("bad option \"" + name + "\": must be " + tcl_choice_list(names));
+}
+
+void apply_session_options(SessionSettings& s, const OptionList& options) {
+  SessionSettings changed = s;
+  for (const auto& [name, value] : options) apply_session_option(changed, name, value);
+  changed.group_allowed = false;  // -group belongs to a -cluster of the same set command
+  s = std::move(changed);
+}
+
+int renderer_ranks(const SessionSettings& s, int default_ranks) {
+  if (s.nodes > 0) return s.nodes;
+  const int needed = ranks_needed(s.pipeline.clusters);
+  return needed > 0 ? needed : std::max(1, default_ranks);
+}
+
+void check_ready_to_render(const SessionSettings& s) {
+  if (s.job.dataset.empty()) throw InputError("no dataset: set -dataset first");
+  if (s.job.tf.empty()) throw InputError("no transfer function: set -tf first");
+}
+
+}  // namespace pvr
