@@ -14,13 +14,18 @@ target_link_libraries(pvrtcl PRIVATE pvr OpenImageIO::OpenImageIO ${TCL_STUB_LIB
 target_link_options(pvrtcl PRIVATE -Wl,--as-needed)
 set_target_properties(pvrtcl PROPERTIES PREFIX "lib" LIBRARY_OUTPUT_DIRECTORY ${PVRSH_LIBDIR}/pvr)
 
-set(pvrsh_files lib/pvr/pkgIndex.tcl lib/pvr/session.tcl lib/pvrsh/main.tcl lib/pvrsh/gui.tcl)
+# source file -> where it goes under the build tree
+set(pvrsh_files lib/pvr/pkgIndex.tcl=lib/pvr/pkgIndex.tcl lib/pvr/session.tcl=lib/pvr/session.tcl
+  lib/pvrsh/main.tcl=lib/pvrsh/main.tcl gui.tcl=lib/pvrsh/gui.tcl)
 set(pvrsh_outputs)
-foreach(f ${pvrsh_files})
-  add_custom_command(OUTPUT ${PROJECT_BINARY_DIR}/${f}
-    COMMAND ${CMAKE_COMMAND} -E copy ${CMAKE_CURRENT_SOURCE_DIR}/${f} ${PROJECT_BINARY_DIR}/${f}
-    DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${f})
-  list(APPEND pvrsh_outputs ${PROJECT_BINARY_DIR}/${f})
+foreach(pair ${pvrsh_files})
+  string(REPLACE "=" ";" pair ${pair})
+  list(GET pair 0 from)
+  list(GET pair 1 to)
+  add_custom_command(OUTPUT ${PROJECT_BINARY_DIR}/${to}
+    COMMAND ${CMAKE_COMMAND} -E copy ${CMAKE_CURRENT_SOURCE_DIR}/${from} ${PROJECT_BINARY_DIR}/${to}
+    DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${from})
+  list(APPEND pvrsh_outputs ${PROJECT_BINARY_DIR}/${to})
 endforeach()
 add_custom_target(pvrsh_package ALL DEPENDS ${pvrsh_outputs} pvrtcl)
 

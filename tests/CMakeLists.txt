@@ -42,3 +42,43 @@ add_executable(reconfigure_session pipeline/reconfigure_session.cpp)
 target_link_libraries(reconfigure_session PRIVATE pvr)
 add_dependencies(test_pipeline reconfigure_session)
 target_compile_definitions(test_pipeline PRIVATE RECONFIGURE_SESSION="$<TARGET_FILE:reconfigure_session>")
+
+# pvrd against broken and hostile clients.
+pvr_test(test_pvrd net/test_pvrd.cpp)
+add_dependencies(test_pvrd pvrd)
+target_compile_definitions(test_pvrd PRIVATE PVRD_EXECUTABLE="$<TARGET_FILE:pvrd>")
+
+# The frame parser under libFuzzer (clang), for a bounded time from a seed corpus.
+find_program(PVR_CLANGXX NAMES clang++ clang++-14)
+if(NOT PVR_CLANGXX)
+  pvr_missing("clang++ (for the libFuzzer target)" "clang and libclang-rt-14-dev")
+endif()
+set(fuzz_sources ${PROJECT_SOURCE_DIR}/tests/fuzz/frame_fuzzer.cpp ${PROJECT_SOURCE_DIR}/src/net/frame.cpp
+  ${PROJECT_SOURCE_DIR}/src/net/payload.cpp ${PROJECT_SOURCE_DIR}/src/net/messages.cpp
+  ${PROJECT_SOURCE_DIR}/src/core/rle.cpp ${PROJECT_SOURCE_DIR}/src/core/error.cpp)
+set(fuzzer ${PROJECT_BINARY_DIR}/bin/pvr-frame-fuzzer)
+add_custom_command(OUTPUT ${fuzzer}
+  COMMAND ${PVR_CLANGXX} -std=c++20 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
+          -I${PROJECT_SOURCE_DIR}/include ${fuzz_sources} -o ${fuzzer}
+  DEPENDS ${fuzz_sources}
+  COMMENT "Building the libFuzzer target with clang")
+add_custom_target(pvr_frame_fuzzer ALL DEPENDS ${fuzzer})
+add_executable(make_fuzz_seeds fuzz/make_seeds.cpp)
+target_link_libraries(make_fuzz_seeds PRIVATE pvr)
+set(fuzz_dir ${PROJECT_BINARY_DIR}/fuzz)
+add_test(NAME fuzz_seeds COMMAND ${CMAKE_COMMAND} -E env sh -c
+  "rm -rf ${fuzz_dir} && $<TARGET_FILE:make_fuzz_seeds> ${fuzz_dir}/seeds && mkdir -p ${fuzz_dir}/found")
+set_tests_properties(fuzz_seeds PROPERTIES FIXTURES_SETUP fuzz_corpus)
+add_test(NAME fuzz_frame_parser COMMAND ${fuzzer} -max_total_time=30 -timeout=10 -rss_limit_mb=2048
+  -print_final_stats=1 ${fuzz_dir}/found ${fuzz_dir}/seeds)
+set_tests_properties(fuzz_frame_parser PROPERTIES FIXTURES_REQUIRED fuzz_corpus TIMEOUT 120)
+
+# pvrsh: tcltest files, each its own ctest; a private pvrd per file.
+set(pvrsh_test_env PVRSH_LIBDIR=${PROJECT_BINARY_DIR}/lib PVR_BIN_DIR=${PROJECT_BINARY_DIR}/bin
+  PVR_TEST_DATA_DIR=${PVR_TEST_DATA_DIR} PVR_SOURCE_DIR=${PROJECT_SOURCE_DIR})
+foreach(t arguments session)
+  add_test(NAME pvrsh.${t} COMMAND tclsh8.6 ${PROJECT_SOURCE_DIR}/pvrsh/tests/${t}.test)
+  set_tests_properties(pvrsh.${t} PROPERTIES ENVIRONMENT "${pvrsh_test_env}" TIMEOUT 600)
+endforeach()
+add_test(NAME pvrsh.gui COMMAND xvfb-run -a -s "-screen 0 1280x1024x24" wish8.6 ${PROJECT_SOURCE_DIR}/pvrsh/tests/gui.test)
+set_tests_properties(pvrsh.gui PROPERTIES ENVIRONMENT "${pvrsh_test_env}" TIMEOUT 600)

@@ -84,6 +84,12 @@ proc open_session {name daemon args} {
 # Exit non-zero when a test failed, so ctest sees it.
 proc finish_tests {} {
     set failed $::tcltest::numTests(Failed)
+    if {[info exists ::tk_version]} {
+        # Under wish, cleanupTests exits with 0 itself: report and exit here.
+        puts "[file tail $::argv0]: Total $::tcltest::numTests(Total) Passed $::tcltest::numTests(Passed)\
+              Skipped $::tcltest::numTests(Skipped) Failed $failed"
+        exit [expr {$failed > 0}]
+    }
     cleanupTests
     exit [expr {$failed > 0}]
 }

@@ -18,6 +18,23 @@
 namespace pvr {
 namespace {
 
+// Per rank: its role and the seconds it spent rendering or compositing (the
+// GUI's per-rank plot); the full records stay in pvr render --stats.
+nlohmann::json busy_time_per_rank(const nlohmann::json& ranks) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const auto& r : ranks) {
+    double busy = 0;
+    if (r.contains("frames") && r.value("role", "") == "render") {
+      for (const auto& f : r["frames"]) busy += f.value("render_wall_seconds", 0.0);
+    }
+    if (r.contains("compositing")) {
+      for (const auto& f : r["compositing"]["frames"]) busy += f.value("composite_seconds", 0.0);
+    }
+    out.push_back({{"rank", r.value("rank", 0)}, {"role", r.value("role", "")}, {"busy_seconds", busy}});
+  }
+  return out;
+}
+
 // Rank 0's side of the session.
 class RendererService {
  public:
@@ -124,6 +141,7 @@ class RendererService {
         result["timing"] = master_->render();
         const nlohmann::json ranks = master_->finish();
         last_model_ = performance_model(master_->context(), ranks, result["timing"]);
+        result["ranks"] = busy_time_per_rank(ranks);
         result["model"] = last_model_;
         result["layout"] = master_->context().layout.describe();
       } catch (const std::exception& e) {

@@ -1,0 +1,316 @@
+# The PVR GUI (the dissertation's Figure 47), in Tk on one pvr_session:
+#   the main window   - connection, dataset, view/rotation, image size, a
+#                       transfer-function editor, Render, a progress bar and a
+#                       performance plot (per-frame latency, per-rank busy time);
+#   .cluster          - the cluster configuration (rendering/compositing
+#                       clusters and groups, nodes, balance);
+#   .image            - the image window, filled as frames arrive.
+# Run it with `pvrsh gui.tcl ?-host H? ?-port P? ?-tokenfile F? ?-dataset D?`.
+package require Tk
+package require pvr
+
+namespace eval ::pvrgui {
+    variable v
+    array set v {
+        host 127.0.0.1 port 7470 tokenfile {} dataset {} axis 0,1,0 start 0 end 360 frames 36
+        width 256 height 256 shading none step 0.5 nodes 0 balance content clusters {}
+        status "Not connected" progress 0 connected 0 busy 0
+    }
+    # Transfer-function control points: {scalar r g b opacity}, scalar 0..255.
+    variable points {{0 0 0 0 0} {40 0.2 0.3 1 0} {90 1 0.8 0.3 0.15} {180 1 1 1 0.6} {255 1 1 1 0.9}}
+    variable drag -1
+    variable session :pvrgui
+    variable tfWidth 300 tfHeight 110
+}
+
+proc ::pvrgui::build {args} {
+    variable v
+    foreach {o value} $args {
+        set key [string range $o 1 end]
+        if {![info exists v($key)]} {
+            return -code error "bad option \"$o\": must be -dataset, -host, -port, or -tokenfile"
+        }
+        set v($key) $value
+    }
+    wm title . "PVR"
+    wm geometry . +0+0
+    ttk::frame .m -padding 6
+    pack .m -fill both -expand 1
+
+    ttk::labelframe .m.conn -text "Renderer" -padding 4
+    ttk::label .m.conn.hl -text "Host"
+    ttk::entry .m.conn.h -textvariable ::pvrgui::v(host) -width 14
+    ttk::entry .m.conn.p -textvariable ::pvrgui::v(port) -width 6
+    ttk::button .m.conn.go -text "Connect" -command ::pvrgui::connect
+    grid .m.conn.hl .m.conn.h .m.conn.p .m.conn.go -padx 2
+    ttk::label .m.conn.dl -text "Dataset"
+    ttk::entry .m.conn.d -textvariable ::pvrgui::v(dataset) -width 34
+    grid .m.conn.dl .m.conn.d - - -sticky we -padx 2
+
+    ttk::labelframe .m.view -text "View" -padding 4
+    foreach {key label} {axis "Axis X,Y,Z" start "Start" end "End" frames "Frames" width "Width" height "Height" step "Step"} {
+        ttk::label .m.view.l$key -text $label
+        ttk::entry .m.view.e$key -textvariable ::pvrgui::v($key) -width 8
+    }
+    grid .m.view.laxis .m.view.eaxis .m.view.lstart .m.view.estart .m.view.lend .m.view.eend -padx 2
+    grid .m.view.lframes .m.view.eframes .m.view.lwidth .m.view.ewidth .m.view.lheight .m.view.eheight -padx 2
+    ttk::label .m.view.lshading -text "Shading"
+    ttk::combobox .m.view.shading -textvariable ::pvrgui::v(shading) -values {none phong phong-sobel} -width 10 -state readonly
+    grid .m.view.lstep .m.view.estep .m.view.lshading .m.view.shading -padx 2
+
+    ttk::labelframe .m.tf -text "Transfer function (drag points; double-click: colour)" -padding 4
+    variable tfWidth
+    variable tfHeight
+    canvas .m.tf.c -width $tfWidth -height $tfHeight -background white -highlightthickness 0
+    pack .m.tf.c
+    bind .m.tf.c <ButtonPress-1> {::pvrgui::tf_press %x %y}
+    bind .m.tf.c <B1-Motion> {::pvrgui::tf_drag %x %y}
+    bind .m.tf.c <ButtonRelease-1> {set ::pvrgui::drag -1}
+    bind .m.tf.c <Double-Button-1> {::pvrgui::tf_colour %x %y}
+
+    ttk::frame .m.run
+    ttk::button .m.run.render -text "Render" -command ::pvrgui::render
+    ttk::button .m.run.clusters -text "Clusters..." -command {wm deiconify .cluster; raise .cluster}
+    ttk::progressbar .m.run.bar -mode determinate -length 200 -variable ::pvrgui::v(progress)
+    pack .m.run.render .m.run.clusters -side left -padx 2
+    pack .m.run.bar -side left -fill x -expand 1 -padx 4
+    ttk::label .m.status -textvariable ::pvrgui::v(status) -anchor w
+
+    ttk::labelframe .m.perf -text "Performance: frame latency (blue), busy time per rank (orange)" -padding 4
+    canvas .m.perf.c -width 300 -height 90 -background white -highlightthickness 0
+    pack .m.perf.c
+
+    pack .m.conn .m.view .m.tf .m.run .m.status .m.perf -fill x -pady 3
+
+    build_cluster_window
+    toplevel .image
+    wm title .image "PVR image"
+    wm geometry .image +420+0
+    image create photo pvrgui_image -width $v(width) -height $v(height)
+    label .image.l -image pvrgui_image -background black
+    pack .image.l
+    draw_tf
+}
+
+proc ::pvrgui::build_cluster_window {} {
+    toplevel .cluster
+    wm title .cluster "PVR clusters"
+    wm geometry .cluster +420+560
+    ttk::frame .cluster.f -padding 6
+    pack .cluster.f -fill both -expand 1
+    ttk::label .cluster.f.help -text {One line per cluster: r,N or c[,N] or cache,1, then its groups (e.g. r,2 0,1)} -wraplength 280
+    text .cluster.f.lines -width 30 -height 5
+    ttk::label .cluster.f.nl -text "Nodes (0: what the clusters need)"
+    ttk::spinbox .cluster.f.nodes -from 0 -to 4096 -textvariable ::pvrgui::v(nodes) -width 6
+    ttk::radiobutton .cluster.f.content -text "Content balance" -variable ::pvrgui::v(balance) -value content
+    ttk::radiobutton .cluster.f.naive -text "Naive balance" -variable ::pvrgui::v(balance) -value naive
+    grid .cluster.f.help - -sticky w
+    grid .cluster.f.lines - -sticky we
+    grid .cluster.f.nl .cluster.f.nodes -sticky w
+    grid .cluster.f.content .cluster.f.naive -sticky w
+}
+
+# ---- transfer-function editor -------------------------------------------------
+
+proc ::pvrgui::to_canvas {scalar opacity} {
+    variable tfWidth
+    variable tfHeight
+    return [list [expr {$scalar / 255.0 * ($tfWidth - 10) + 5}] [expr {$tfHeight - 5 - $opacity * ($tfHeight - 10)}]]
+}
+
+proc ::pvrgui::from_canvas {x y} {
+    variable tfWidth
+    variable tfHeight
+    set s [expr {min(255.0, max(0.0, ($x - 5) * 255.0 / ($tfWidth - 10)))}]
+    set o [expr {min(1.0, max(0.0, ($tfHeight - 5 - $y) / double($tfHeight - 10)))}]
+    return [list $s $o]
+}
+
+proc ::pvrgui::colour {r g b} {
+    return [format #%02x%02x%02x [expr {int($r * 255)}] [expr {int($g * 255)}] [expr {int($b * 255)}]]
+}
+
+proc ::pvrgui::draw_tf {} {
+    variable points
+    .m.tf.c delete all
+    set line {}
+    foreach p $points {
+        lassign $p s r g b o
+        lassign [to_canvas $s $o] x y
+        lappend line $x $y
+    }
+    .m.tf.c create line {*}$line -width 2 -fill grey40
+    foreach p $points {
+        lassign $p s r g b o
+        lassign [to_canvas $s $o] x y
+        .m.tf.c create oval [expr {$x - 5}] [expr {$y - 5}] [expr {$x + 5}] [expr {$y + 5}] -fill [colour $r $g $b] -outline black
+    }
+}
+
+proc ::pvrgui::nearest {x y} {
+    variable points
+    set best -1
+    set bestd 100.0
+    set i 0
+    foreach p $points {
+        lassign [to_canvas [lindex $p 0] [lindex $p 4]] px py
+        set d [expr {hypot($px - $x, $py - $y)}]
+        if {$d < $bestd} { set best $i; set bestd $d }
+        incr i
+    }
+    return [expr {$bestd <= 8 ? $best : -1}]
+}
+
+proc ::pvrgui::tf_press {x y} {
+    variable drag
+    set drag [nearest $x $y]
+}
+
+proc ::pvrgui::tf_drag {x y} {
+    variable drag
+    variable points
+    if {$drag < 0} return
+    lassign [from_canvas $x $y] s o
+    set p [lindex $points $drag]
+    # The ends stay at 0 and 255; inner points stay between their neighbours.
+    if {$drag == 0} { set s 0 } elseif {$drag == [llength $points] - 1} { set s 255 } else {
+        set s [expr {min(max($s, [lindex $points $drag-1 0] + 1), [lindex $points $drag+1 0] - 1)}]
+    }
+    lset points $drag [list [format %.1f $s] {*}[lrange $p 1 3] [format %.3f $o]]
+    draw_tf
+}
+
+proc ::pvrgui::tf_colour {x y} {
+    variable points
+    set i [nearest $x $y]
+    if {$i < 0} return
+    lassign [lindex $points $i] s r g b o
+    set c [tk_chooseColor -initialcolor [colour $r $g $b] -title "Colour at $s"]
+    if {$c eq ""} return
+    scan $c #%2x%2x%2x R G B
+    lset points $i [list $s [expr {$R / 255.0}] [expr {$G / 255.0}] [expr {$B / 255.0}] $o]
+    draw_tf
+}
+
+# The editor's points as pvr's inline transfer-function list.
+proc ::pvrgui::tf_list {} {
+    variable points
+    set out {}
+    foreach p $points { lappend out "{[join $p { }]}" }
+    return [join $out " "]
+}
+
+# ---- session ----------------------------------------------------------------
+
+proc ::pvrgui::connect {} {
+    variable v
+    variable session
+    if {$v(connected)} { catch {$session destroy}; set v(connected) 0 }
+    if {[llength [info commands $session]] == 0} {
+        pvr_session $session
+        if {$v(tokenfile) ne ""} { $session configure -tokenfile $v(tokenfile) }
+        $session image window pvrgui_image
+        $session image callback ::pvrgui::on_image
+    }
+    if {[catch {$session open $v(host):$v(port)} message]} {
+        set v(status) "Connection failed: $message"
+        return -code error $message
+    }
+    set v(connected) 1
+    set v(status) "Connected to $v(host):$v(port)"
+}
+
+# The cluster window's lines as -cluster/-group options.
+proc ::pvrgui::cluster_options {} {
+    set opts [list -cluster clear]
+    foreach line [split [.cluster.f.lines get 1.0 end] \n] {
+        set words [string trim $line]
+        if {$words eq ""} continue
+        lappend opts -cluster [lindex $words 0]
+        if {[llength $words] > 1} { lappend opts -group [lindex $words 1] }
+    }
+    return $opts
+}
+
+proc ::pvrgui::render {} {
+    variable v
+    variable session
+    if {!$v(connected)} connect
+    if {$v(busy)} { set v(status) "A render is running"; return }
+    pvrgui_image configure -width $v(width) -height $v(height)
+    if {[catch {
+        $session set -dataset $v(dataset) -tf [tf_list] -imagesz $v(width),$v(height) -shading $v(shading) \
+            -step $v(step) -nodes $v(nodes) -balance $v(balance) {*}[cluster_options]
+        $session render rotate $v(axis) $v(start),$v(end):$v(frames)
+    } message]} {
+        set v(status) "Error: $message"
+        return -code error $message
+    }
+    set v(busy) 1
+    set v(progress) 0
+    .m.run.bar configure -maximum $v(frames)
+    set v(status) "Rendering $v(frames) frames..."
+    after 100 ::pvrgui::watch
+}
+
+proc ::pvrgui::on_image {session frame width height} {
+    variable v
+    set v(progress) [expr {$frame + 1}]
+    set v(status) "Frame [expr {$frame + 1}] of $v(frames) ($width x $height)"
+}
+
+# Polls the session (without blocking the GUI) until the render is done.
+proc ::pvrgui::watch {} {
+    variable v
+    variable session
+    set status [$session list status]
+    if {[dict get $status renders_pending] > 0} {
+        after 100 ::pvrgui::watch
+        return
+    }
+    set v(busy) 0
+    if {[catch {$session wait -timeout 0} message]} {
+        set v(status) "Error: $message"
+        return
+    }
+    set v(status) "Done: $v(frames) frames"
+    plot_performance [::pvr::result $session]
+}
+
+proc ::pvrgui::plot_performance {result} {
+    set c .m.perf.c
+    $c delete all
+    set w [winfo reqwidth $c]
+    set h [winfo reqheight $c]
+    set latencies {}
+    if {[dict exists $result timing frames]} {
+        foreach f [dict get $result timing frames] { lappend latencies [dict get $f latency_seconds] }
+    }
+    set busy {}
+    if {[dict exists $result ranks]} {
+        foreach r [dict get $result ranks] { lappend busy [dict get $r busy_seconds] }
+    }
+    set top [expr {max(1e-9, [tcl::mathfunc::max 0 {*}$latencies {*}$busy])}]
+    set n [llength $latencies]
+    set bw [expr {$n ? ($w * 0.6) / $n : 0}]
+    set i 0
+    foreach t $latencies {
+        set x [expr {$i * $bw}]
+        $c create rectangle $x $h [expr {$x + max(1, $bw - 1)}] [expr {$h - $t / $top * ($h - 12)}] -fill steelblue -outline {}
+        incr i
+    }
+    set m [llength $busy]
+    set rw [expr {$m ? ($w * 0.38) / $m : 0}]
+    set i 0
+    foreach t $busy {
+        set x [expr {$w * 0.62 + $i * $rw}]
+        $c create rectangle $x $h [expr {$x + max(1, $rw - 1)}] [expr {$h - $t / $top * ($h - 12)}] -fill orange -outline {}
+        incr i
+    }
+    $c create text 2 2 -anchor nw -text [format "max %.3f s" $top] -font {Helvetica 8}
+}
+
+# Started directly (pvrsh gui.tcl ...): build with the command line's options.
+if {[info exists argv0] && [file tail $argv0] eq "gui.tcl"} {
+    ::pvrgui::build {*}$argv
+}
