@@ -2,6 +2,7 @@
 # Benchmarks: scripts/bench.sh SUITE [--quick]
 #   regular   PARC vs naive (Figure 12), the speed/accuracy table, memory
 #   pipeline  per-rank balance (Figures 5/6), rotations through the MPI pipeline (13/14)
+#   session   pvrd/pvrsh: round-trip latency, image throughput with and without RLE
 # CSV files and PNG plots go to docs/bench/; docs/performance.md discusses them.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -20,9 +21,25 @@ case "$suite" in
     "$root/scripts/build.sh"
     PVR="$build/bin/pvr" /usr/bin/python3 "$root/scripts/bench_pipeline.py" "$root/docs/bench" "$@"
     ;;
+  session)
+    "$root/scripts/build.sh"
+    out=$root/docs/bench
+    work=$(mktemp -d)
+    trap 'kill "$pvrd" 2>/dev/null || true; rm -rf "$work"' EXIT
+    (umask 077 && head -c 16 /dev/urandom | od -An -tx1 | tr -d ' \n' > "$work/token")
+    launcher=(mpirun --oversubscribe)
+    [ "$(id -u)" -eq 0 ] && launcher+=(--allow-run-as-root)
+    OMP_NUM_THREADS=1 "$build/bin/pvrd" --listen 127.0.0.1:0 --token-file "$work/token" \
+      --mpirun "${launcher[*]}" > "$work/pvrd.out" 2> "$work/pvrd.log" &
+    pvrd=$!
+    for _ in $(seq 100); do grep -q listening "$work/pvrd.out" 2>/dev/null && break; sleep 0.1; done
+    port=$(sed -n 's/.*listening on .*:\([0-9]*\)$/\1/p' "$work/pvrd.out")
+    PVR_TOKEN_FILE="$work/token" "$build/bin/pvrsh" -nogui "$root/scripts/bench_session.tcl" "127.0.0.1:$port" \
+      "$root/../shared/data" "$root" "$out/session.csv" "$@"
+    /usr/bin/python3 "$root/scripts/plot_bench.py" session "$out"
+    ;;
   *)
-    echo "usage: scripts/bench.sh regular|pipeline [--quick]" >&2
-    echo "(the session suite arrives with the pvrsh work)" >&2
+    echo "usage: scripts/bench.sh regular|pipeline|session [--quick]" >&2
     exit 2
     ;;
 esac

@@ -1,6 +1,7 @@
 #!/usr/bin/python3
 """Plots for the benchmark CSV files: plot_bench.py regular DIR."""
 import csv
+import os
 import sys
 
 import matplotlib
@@ -61,7 +62,30 @@ def pareto(directory):
     fig.savefig(f"{directory}/regular_pareto.png", dpi=100)
 
 
+def session(directory):
+    data = [r for r in rows(os.path.join(directory, "session.csv")) if r["measure"] == "throughput"]
+    labels = sorted({(r["dataset"].split("/")[-1], r["nodes"]) for r in data})
+    fig, ax = plt.subplots(figsize=(6, 3.5))
+    width = 0.38
+    for k, encoding in enumerate(["rle", "raw"]):
+        values = []
+        for dataset, nodes in labels:
+            match = [r for r in data if r["dataset"].split("/")[-1] == dataset and r["nodes"] == nodes and r["encoding"] == encoding]
+            values.append(float(match[0]["megabytes_per_second"]) if match else 0)
+        ax.bar([i + k * width for i in range(len(labels))], values, width, label=encoding)
+    ax.set_xticks([i + width / 2 for i in range(len(labels))])
+    ax.set_xticklabels([f"{d}\n{n} ranks" for d, n in labels])
+    ax.set_ylabel("MB/s on the wire to pvrsh (512x512)")
+    ax.legend()
+    fig.tight_layout()
+    fig.savefig(os.path.join(directory, "session_throughput.png"), dpi=120)
+
+
 def main():
+    if len(sys.argv) == 3 and sys.argv[1] == "session":
+        session(sys.argv[2])
+        print(f"plots in {sys.argv[2]}")
+        return
     if len(sys.argv) != 3 or sys.argv[1] != "regular":
         sys.exit("usage: plot_bench.py regular DIR")
     parc_vs_naive(sys.argv[2])

@@ -79,7 +79,42 @@ class ClientSession {
     client_.send(make_frame(MessageType::Error, id, encode_error({code, text}), true));
   }
 
+  // Frames already read into a decoder (a peer that sent several at once, say
+  // AUTH then IMAGE) would never make their socket readable again: handle them first.
+  void handle_buffered() {
+    while (client_.open()) {
+      const auto f = client_.buffered();
+      if (!f) break;
+      handle_client(*f);
+    }
+    if (renderer_) {
+      while (renderer_ && client_.open()) {
+        const auto f = renderer_->control().buffered();
+        if (!f) break;
+        relay(*f);
+      }
+      for (std::size_t i = 0; i < images_.size(); ++i) {
+        while (client_.open()) {
+          const auto f = images_[i]->buffered();
+          if (!f) break;
+          relay(*f);
+        }
+      }
+    }
+  }
+
   void poll_once() {
+    try {
+      handle_buffered();
+    } catch (const ProtocolFailure& e) {
+      std::fprintf(stderr, "%s: protocol error: %s\n", log_.c_str(), e.what());
+      client_.fail(e.code(), e.what());
+      return;
+    } catch (const ConnectionClosed&) {
+      client_.close();
+      return;
+    }
+    if (!client_.open()) return;
     std::vector<pollfd> fds{{client_.fd(), POLLIN, 0}};
     if (renderer_) {
       fds.push_back({renderer_->control().fd(), POLLIN, 0});

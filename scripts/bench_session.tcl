@@ -1,0 +1,84 @@
+# The session benchmark (scripts/bench.sh session): round-trip latency of a
+# STATUS request and of a 1-frame render, image throughput from the collector
+# to pvrsh for 512x512 frames with and without RLE, and the RLE ratio on real
+# frames. Writes CSV to OUT_CSV; every figure is a median of repeats.
+#   pvrsh -nogui bench_session.tcl HOST:PORT DATA_DIR SOURCE_DIR OUT_CSV ?REPEATS?
+lassign $argv where data source csv repeats
+if {$repeats eq ""} { set repeats 5 }
+set neghip [file join $data volumes neghip.slc]
+set neghip_tf [file join $source data tf neghip.tf]
+set blobs_tf [file join $source data tf blobs.tf]
+
+proc median {values} {
+    set s [lsort -real $values]
+    return [lindex $s [expr {[llength $s] / 2}]]
+}
+
+pvr_session :b
+if {[info exists env(PVR_TOKEN_FILE)]} { :b configure -tokenfile $env(PVR_TOKEN_FILE) }
+:b open $where
+
+set rows {}
+proc row {args} { lappend ::rows [join $args ,]; puts stderr "bench: [join $args ,]" }
+
+# 1. A STATUS request: the protocol's own round trip through pvrd.
+set t {}
+for {set i 0} {$i < 50} {incr i} {
+    set t0 [clock microseconds]
+    :b list status
+    lappend t [expr {([clock microseconds] - $t0) / 1e6}]
+}
+row status_round_trip - - - - 1 [format %.6f [median $t]] - - -
+
+# 2. A 1-frame render request, from `render` to the last byte (the renderer is warm).
+foreach {nodes label} {1 "1 rank" 3 "3-rank pipeline"} {
+    :b set -dataset gen:blobs:32 -tf $blobs_tf -imagesz 64,64 -nodes $nodes -encoding rle
+    :b render rotate 0,1,0 0,10:1
+    :b wait
+    set t {}
+    for {set i 0} {$i < [expr {$repeats * 4}]} {incr i} {
+        set t0 [clock microseconds]
+        :b render rotate 0,1,0 0,10:1
+        :b wait
+        lappend t [expr {([clock microseconds] - $t0) / 1e6}]
+    }
+    row render_round_trip gen:blobs:32 64x64 rle $nodes 1 [format %.6f [median $t]] - - -
+}
+
+# 3. Throughput of 512x512 frames, RLE vs raw, on a cheap dataset (so transport
+# shows) and on neghip (real frames); RLE ratio = raw bytes / bytes on the wire.
+proc throughput {dataset tf nodes encoding frames} {
+    global repeats
+    :b set -dataset $dataset -tf $tf -imagesz 512,512 -nodes $nodes -encoding $encoding -step 1
+    :b render rotate 0,1,0 0,360:2
+    :b wait
+    set times {}
+    set bytes {}
+    set render {}
+    for {set r 0} {$r < $repeats} {incr r} {
+        set before [dict get [:b list status] bytes_received]
+        set t0 [clock microseconds]
+        :b render rotate 0,1,0 0,360:$frames
+        :b wait
+        lappend times [expr {([clock microseconds] - $t0) / 1e6}]
+        lappend bytes [expr {[dict get [:b list status] bytes_received] - $before}]
+        lappend render [dict get [::pvr::result :b] timing total_seconds]
+    }
+    set t [median $times]
+    set b [median $bytes]
+    set raw [expr {512 * 512 * 3 * $frames}]
+    row throughput $dataset 512x512 $encoding $nodes $frames [format %.4f $t] [format %.2f [expr {$frames / $t}]] \
+        [format %.2f [expr {$b / $t / 1e6}]] [format %.2f [expr {double($raw) / $b}]]
+}
+foreach encoding {rle raw} {
+    throughput gen:blobs:32 $blobs_tf 1 $encoding 24
+    throughput gen:blobs:32 $blobs_tf 4 $encoding 24
+    throughput $neghip $neghip_tf 4 $encoding 16
+}
+:b close
+
+set f [open $csv w]
+puts $f "measure,dataset,image,encoding,nodes,frames,median_seconds,frames_per_second,megabytes_per_second,rle_ratio"
+foreach r $rows { puts $f $r }
+close $f
+foreach r $rows { puts $r }
