@@ -13,8 +13,11 @@ lassign $argv where dataset tf outdir nodes frames
 if {$nodes eq ""} { set nodes 6 }
 if {$frames eq ""} { set frames 36 }
 
+# A progress line on a terminal only.
+set tty [expr {![catch {exec test -t 2 2>@stderr}]}]
 proc progress {session frame width height} {
-    global frames
+    global frames tty
+    if {!$tty} return
     puts -nonewline stderr [format "\rpvrsh: frame %d of %d (%dx%d)" [expr {$frame + 1}] $frames $width $height]
     flush stderr
 }
@@ -28,7 +31,7 @@ if {[info exists env(PVR_TOKEN_FILE)]} { :anim configure -tokenfile $env(PVR_TOK
 :anim set -shading phong -zoom 1.4
 :anim render rotate 0.3,1,0.1 0,360:$frames
 :anim wait
-puts stderr ""
+if {$tty} { puts stderr "" }
 set result [::pvr::result :anim]
 puts [format "pvrsh: %d frames in %s; first after %.3f s, then every %.3f s (median); RLE ratio %.1f" \
     $frames $outdir [dict get $result timing first_frame_latency_seconds] \
