@@ -34,8 +34,7 @@ void Master::configure(const RenderJob& job, const PipelineOptions& options) {
   ctx_.options = options;
   ctx_.generation = ctx_.generation % (kGenerations - 1) + 1;
   ctx_.layout = make_layout(options.clusters, world_);
-  const TransferFunction tf = job.tf.find('{') != std::string::npos ? TransferFunction::parse_list(job.tf, "--tf list")
-                                                                     : TransferFunction::read_file(job.tf);
+  const TransferFunction tf = load_transfer_function(job.tf);
   ctx_.tf = std::make_unique<TransferFunction>(tf);
   ctx_.trees.clear();
   ByteWriter args;

@@ -32,12 +32,12 @@ std::vector<double> parse_numbers(const std::string& text, char separator, const
   return out;
 }
 
+}  // namespace
+
 TransferFunction load_transfer_function(const std::string& spec) {
   if (spec.find('{') != std::string::npos) return TransferFunction::parse_list(spec, "--tf list");
   return TransferFunction::read_file(spec);
 }
-
-}  // namespace
 
 std::vector<double> Rotation::angles() const {
   std::vector<double> out;

@@ -56,6 +56,15 @@ glm::dvec3 vector3(const std::string& name, const std::string& v) {
 
 using Setter = std::function<void(SessionSettings&, const std::string& name, const std::string& value)>;
 
+// -center and -up: a look-at field, kept until -eye turns the look-at view on.
+Setter look_at_field(glm::dvec3 LookAt::*field) {
+  return [field](SessionSettings& s, const std::string& n, const std::string& v) {
+    LookAt l = s.job.camera.look_at.value_or(LookAt{});
+    l.*field = vector3(n, v);
+    if (s.job.camera.look_at) s.job.camera.look_at = l;
+  };
+}
+
 struct Entry {
   SessionOption option;
   Setter set;
@@ -71,11 +80,7 @@ const std::vector<Entry>& entries() {
         {{"-balance-supervoxel", "supervoxel edge the partition balances"},
          [](SessionSettings& s, auto& n, auto& v) { s.pipeline.balance_supervoxel = integer_in(n, v, 1, 1024); }},
         {{"-center", "look-at view: the point looked at, X,Y,Z"},
-         [](SessionSettings& s, auto& n, auto& v) {
-           LookAt l = s.job.camera.look_at.value_or(LookAt{});
-           l.center = vector3(n, v);
-           if (s.job.camera.look_at) s.job.camera.look_at = l;
-         }},
+         look_at_field(&LookAt::center)},
         {{"-cluster", "r,N | c[,N] | cache,1 adds a cluster; clear removes them all"},
          [](SessionSettings& s, auto&, auto& v) {
            if (v == "clear" || v.empty()) {
@@ -156,18 +161,13 @@ const std::vector<Entry>& entries() {
          [](SessionSettings& s, auto& n, auto& v) { s.job.settings.supervoxel = integer_in(n, v, 1, 1024); }},
         {{"-tf", "transfer function: a file on the renderer's machine, or a list {s r g b o} ..."},
          [](SessionSettings& s, auto& n, auto& v) {
-           if (v.find('{') != std::string::npos) (void)TransferFunction::parse_list(v, n + " list");
-           else (void)TransferFunction::read_file(v);
+           (void)load_transfer_function(v);
            s.job.tf = v;
          }},
         {{"-tokens", "sub-images a child may send ahead of its parent"},
          [](SessionSettings& s, auto& n, auto& v) { s.pipeline.tokens = integer_in(n, v, 1, 1024); }},
         {{"-up", "look-at view: the up direction X,Y,Z"},
-         [](SessionSettings& s, auto& n, auto& v) {
-           LookAt l = s.job.camera.look_at.value_or(LookAt{});
-           l.up = vector3(n, v);
-           if (s.job.camera.look_at) s.job.camera.look_at = l;
-         }},
+         look_at_field(&LookAt::up)},
         {{"-zoom", "magnification (1 frames the volume's bounding sphere)"},
          [](SessionSettings& s, auto& n, auto& v) { s.job.camera.zoom = positive_real(n, v); }},
         {{"-dataset", "volume file on the renderer's machine, or gen:blobs:SIZE"},

@@ -10,6 +10,7 @@
 
 #include "pvr/core/camera.hpp"
 #include "pvr/core/image.hpp"
+#include "pvr/core/transfer_function.hpp"
 #include "pvr/core/volume.hpp"
 #include "pvr/regular/render_settings.hpp"
 
@@ -29,6 +30,9 @@ Rotation parse_rotation(const std::string& axis, const std::string& range);
 // "%%" is a literal percent. Throws InputError for anything else.
 std::string format_frame_path(const std::string& pattern, int frame);
 void validate_frame_pattern(const std::string& pattern, int frames);
+
+// A transfer-function file, or an inline list "{s r g b o} ..." (any '{' makes it a list).
+TransferFunction load_transfer_function(const std::string& spec);
 
 struct RenderJob {
   std::string dataset;     // file or gen:blobs:SIZE
