@@ -22,8 +22,12 @@ add_library(pvr
   io/read_volume.cpp
   io/image_io.cpp
   io/height_field.cpp
+  io/procedural_height_field.cpp
   io/tin_writer.cpp
   tin/tin_checker.cpp
+  tin/tin_features.cpp
+  tin/polygon_set.cpp
+  tin/domain_polygons.cpp
   net/frame.cpp
   net/payload.cpp
   net/messages.cpp

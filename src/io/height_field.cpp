@@ -10,6 +10,7 @@
 #include "pvr/core/number_parsing.hpp"
 #include "pvr/io/header_lines.hpp"
 #include "pvr/io/height_field.hpp"
+#include "pvr/io/procedural_height_field.hpp"
 #include "pvr/io/scalar_type_names.hpp"
 
 namespace pvr {
@@ -362,6 +363,7 @@ HeightField read_geotiff(const std::string& path) {
 }
 
 HeightField read_height_field(const std::string& path) {
+  if (is_procedural_height_field(path)) return make_procedural_height_field(path);
   const std::string ext = extension_of(path);
   if (ext == ".asc") return read_esri_ascii(path);
   if (ext == ".dem") return read_usgs_dem(path);

@@ -2,18 +2,27 @@
 
 #include <algorithm>
 #include <cmath>
+#include <deque>
+#include <limits>
+#include <numeric>
 #include <unordered_map>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
+#include "domain_polygons.hpp"
+#include "polygon_set.hpp"
 #include "pvr/core/error.hpp"
 
 namespace pvr {
 namespace {
 
-using P = glm::ivec2;
-using Polygon = std::vector<P>;
+using tin_detail::Box;
+using tin_detail::P;
+using tin_detail::PolygonSet;
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+constexpr int kBiteRetries = 2;
 
 // Orientation by CGAL's exact predicate: +1 counter-clockwise (left turn), 0, -1.
 int orientation(P a, P b, P c) {
@@ -37,81 +46,140 @@ bool on_segment(P a, P b, P q) {
 // Closed segments share any point.
 bool segments_touch(P a, P b, P c, P d) {
   const int o1 = orientation(a, b, c), o2 = orientation(a, b, d), o3 = orientation(c, d, a), o4 = orientation(c, d, b);
-  if (o1 != o2 && o3 != o4 && o1 * o2 <= 0 && o3 * o4 <= 0) return true;
+  if (o1 * o2 < 0 && o3 * o4 < 0) return true;
   return on_segment(a, b, c) || on_segment(a, b, d) || on_segment(c, d, a) || on_segment(c, d, b);
 }
 
-// Strictly inside a simple polygon (winding number, exact); on the boundary is outside.
-bool strictly_inside(const Polygon& poly, P q) {
-  int winding = 0;
-  for (std::size_t i = 0; i < poly.size(); ++i) {
-    const P a = poly[i], b = poly[(i + 1) % poly.size()];
-    if (on_segment(a, b, q)) return false;
-    if (a.y <= q.y) {
-      if (b.y > q.y && orientation(a, b, q) > 0) ++winding;
-    } else if (b.y <= q.y && orientation(a, b, q) < 0) {
-      --winding;
-    }
-  }
-  return winding != 0;
+bool segments_cross_properly(P a, P b, P c, P d) {
+  return orientation(a, b, c) * orientation(a, b, d) < 0 && orientation(c, d, a) * orientation(c, d, b) < 0;
 }
 
-std::int64_t twice_area(const Polygon& poly) {
-  std::int64_t s = 0;
-  for (std::size_t i = 0; i < poly.size(); ++i) {
-    const P a = poly[i], b = poly[(i + 1) % poly.size()];
-    s += std::int64_t(a.x) * b.y - std::int64_t(b.x) * a.y;
+std::int64_t floor_div(std::int64_t a, std::int64_t b) {
+  const std::int64_t q = a / b;
+  return (a % b != 0 && ((a < 0) != (b < 0))) ? q - 1 : q;
+}
+
+std::int64_t ceil_div(std::int64_t a, std::int64_t b) { return -floor_div(-a, b); }
+
+Box box_of(P a, P b, P c) {
+  return {{std::min({a.x, b.x, c.x}), std::min({a.y, b.y, c.y})}, {std::max({a.x, b.x, c.x}), std::max({a.y, b.y, c.y})}};
+}
+
+// s, t with s*x + t*y = gcd(x, y) (> 0).
+void extended_gcd(std::int64_t x, std::int64_t y, std::int64_t& s, std::int64_t& t) {
+  std::int64_t r0 = std::abs(x), r1 = std::abs(y), s0 = 1, s1 = 0, t0 = 0, t1 = 1;
+  while (r1 != 0) {
+    const std::int64_t q = r0 / r1;
+    std::tie(r0, r1) = std::make_pair(r1, r0 - q * r1);
+    std::tie(s0, s1) = std::make_pair(s1, s0 - q * s1);
+    std::tie(t0, t1) = std::make_pair(t1, t0 - q * t1);
   }
-  return s;
+  s = x < 0 ? -s0 : s0;
+  t = y < 0 ? -t0 : t0;
 }
 
 class Simplifier {
  public:
   Simplifier(const HeightField& dem, const GreedyCutsOptions& o, const TriangleSink& emit)
-      : h_(dem), eps_(o.epsilon), strong_(o.feasibility == Feasibility::Strong), emit_(emit) {
+      : h_(dem), eps_(o.epsilon), strong_(o.feasibility == Feasibility::Strong), emit_(emit),
+        polys_(dem.width, dem.height), has_nodata_(dem.valid_count() != dem.heights.size()) {
     double scale = 1;
-    for (double v : dem.heights) scale = std::max(scale, std::abs(v));
+    for (std::size_t i = 0; i < dem.heights.size(); ++i)
+      if (dem.valid[i]) scale = std::max(scale, std::abs(dem.heights[i]));
     tolerance_ = 1e-9 * scale;  // rounding of the plane evaluation, not a relaxation of epsilon
+    const tin_detail::DomainPlan plan =
+        tin_detail::plan_domain(dem, o.features, [this](P a, P b) { return segment_deviation(a, b) <= eps_ + tolerance_; });
+    constraint_edges_ = plan.constraint_edges;
+    constraint_points_ = plan.constraint_points;
+    stats_.cut_columns = plan.cut_columns.size();
+    for (const auto& loop : plan.loops) {
+      const int id = polys_.add_polygon(loop);
+      order_.push_back(id);
+      int v = polys_.head(id);
+      do {
+        queue_ear(v), queue_bite(v);
+        v = polys_.next(v);
+      } while (v != polys_.head(id));
+    }
   }
 
+  // One polygon at a time, the smaller piece of a split first (like quicksort's
+  // recursion on the smaller half): the pending boundary stays near the
+  // domain's own, instead of a ragged front over the whole terrain.
   GreedyCutsStats run() {
-    std::vector<Polygon> todo{initial_polygon()};
-    while (!todo.empty()) {
-      Polygon poly = std::move(todo.back());
-      todo.pop_back();
-      triangulate(poly, todo);
+    while (!order_.empty()) {
+      const int id = order_.back();
+      if (!polys_.is_live_polygon(id)) {
+        order_.pop_back();
+        continue;
+      }
+      Queues& q = queues(id);
+      if (!q.ears.empty()) {
+        const int v = q.ears.back();
+        q.ears.pop_back();
+        if (routed(v, id, true)) q.progress |= try_ear(v);
+      } else if (!q.bites.empty()) {
+        const int v = q.bites.front();
+        q.bites.pop_front();
+        if (routed(v, id, false)) q.progress |= try_bite(v);
+      } else if (!q.retry.empty() && q.progress) {
+        q.bites.assign(q.retry.begin(), q.retry.end());  // their apexes were blocked; the polygon has changed since
+        q.retry.clear();
+        q.progress = false;
+      } else {
+        q.retry.clear();
+        q.progress = true;
+        unstick(polys_.head(id));
+      }
     }
+    stats_.peak_polygon_vertices = polys_.peak_nodes();
+    stats_.peak_polygon_bytes = polys_.peak_bytes() + peak_queue_entries_ * sizeof(int);
     return stats_;
   }
 
  private:
   double z(P p) const { return h_.at(p.x, p.y); }
+  bool alive(int v) const { return v >= 0 && polys_[v].alive; }
 
-  // Worst vertical deviation of triangle (a, b, c) from the DEM, stopping early once over epsilon
-  // unless `full` is asked for (the fallback wants the true worst).
+  // Worst vertical deviation of triangle (a, b, c) (counter-clockwise) from the
+  // DEM, stopping early once over epsilon unless `full` is asked for. Rows are
+  // scanned as exact integer spans; a sparse pass first rejects most misfits cheaply.
   double deviation(P a, P b, P c, bool full = false) const {
+    const double limit = full ? kInfinity : eps_ + tolerance_;
     const double det = double(cross(a, b, c));
-    const double za = z(a), zb = z(b), zc = z(c);
-    const double limit = full ? 1e300 : eps_ + tolerance_;
+    const double za = z(a), dzb = z(b) - za, dzc = z(c) - za;
+    const double gx = (dzb * (c.y - a.y) - dzc * (b.y - a.y)) / det;
+    const double gy = (dzc * (b.x - a.x) - dzb * (c.x - a.x)) / det;
+    const Box box = box_of(a, b, c);
+    const P v[3] = {a, b, c};
     double worst = 0;
-    const int x0 = std::min({a.x, b.x, c.x}), x1 = std::max({a.x, b.x, c.x});
-    const int y0 = std::min({a.y, b.y, c.y}), y1 = std::max({a.y, b.y, c.y});
-    for (int y = y0; y <= y1; ++y) {
-      for (int x = x0; x <= x1; ++x) {
-        const P q(x, y);
-        const std::int64_t wa = cross(b, c, q), wb = cross(c, a, q), wc = cross(a, b, q);
-        if (wa < 0 || wb < 0 || wc < 0) continue;
-        const double plane = (double(wa) * za + double(wb) * zb + double(wc) * zc) / det;
-        worst = std::max(worst, std::abs(plane - h_.at(x, y)));
-        if (worst > limit) return worst;
+    const auto scan = [&](int stride) {
+      for (int y = box.lo.y; y <= box.hi.y; y += stride) {
+        std::int64_t lo = box.lo.x, hi = box.hi.x;
+        for (int k = 0; k < 3 && lo <= hi; ++k) {
+          const P p = v[k], q = v[(k + 1) % 3];
+          const std::int64_t dy = q.y - p.y, k_ = std::int64_t(q.x - p.x) * (y - p.y) + dy * p.x;
+          if (dy > 0) hi = std::min(hi, floor_div(k_, dy));
+          else if (dy < 0) lo = std::max(lo, ceil_div(k_, dy));
+          else if (std::int64_t(q.x - p.x) * (y - p.y) < 0) hi = lo - 1;
+        }
+        if (stride > 1) lo += (stride - (lo - box.lo.x) % stride) % stride;
+        const double row = za + gy * (y - a.y) - gx * a.x;
+        const double* heights = &h_.heights[h_.index(0, y)];
+        const std::uint8_t* valid = &h_.valid[h_.index(0, y)];
+        for (std::int64_t x = lo; x <= hi; x += stride) {
+          if (has_nodata_ && !valid[x]) return kInfinity;
+          worst = std::max(worst, std::abs(row + gx * double(x) - heights[x]));
+          if (worst > limit) return worst;
+        }
       }
-    }
+      return worst;
+    };
+    const bool big = std::int64_t(box.hi.x - box.lo.x) * (box.hi.y - box.lo.y) > 256;
+    if (!full && big && scan(4) > limit) return worst;
+    if (scan(1) > limit) return worst;
     if (strong_) {
-      const P v[3] = {a, b, c};
-      for (int k = 0; k < 3; ++k) {
-        worst = std::max(worst, edge_deviation(v[k], v[(k + 1) % 3]));
-        if (worst > limit) return worst;
-      }
+      for (int k = 0; k < 3 && worst <= limit; ++k) worst = std::max(worst, edge_deviation(v[k], v[(k + 1) % 3]));
     }
     return worst;
   }
@@ -124,9 +192,8 @@ class Simplifier {
     const double za = z(a), zb = z(b);
     const auto at = [&](double u) {  // u in (0, 1) along a -> b
       const double x = da.x + u * (db.x - da.x), y = da.y + u * (db.y - da.y);
-      const int ix = std::min(int(std::floor(x)), h_.width - 2), iy = std::min(int(std::floor(y)), h_.height - 2);
+      const int ix = std::clamp(int(std::floor(x)), 0, h_.width - 2), iy = std::clamp(int(std::floor(y)), 0, h_.height - 2);
       const double fx = x - ix, fy = y - iy;
-      // Linear on the square's triangle holding (fx, fy).
       const double h00 = h_.at(ix, iy), h11 = h_.at(ix + 1, iy + 1);
       const double surface = fx >= fy ? h00 + fx * (h_.at(ix + 1, iy) - h00) + fy * (h11 - h_.at(ix + 1, iy))
                                       : h00 + fy * (h_.at(ix, iy + 1) - h00) + fx * (h11 - h_.at(ix, iy + 1));
@@ -139,320 +206,417 @@ class Simplifier {
     return worst;
   }
 
-  bool feasible(P a, P b, P c) const { return deviation(a, b, c) <= eps_ + tolerance_; }
+  // Along a segment of the output by itself (the boundary and the edge features'
+  // 1-D pass): its grid points (weak), every grid-edge crossing (strong).
+  double segment_deviation(P a, P b) const {
+    if (strong_) return edge_deviation(a, b);
+    const int g = std::gcd(std::abs(b.x - a.x), std::abs(b.y - a.y));
+    const P step = (b - a) / std::max(g, 1);
+    double worst = 0;
+    for (int s = 1; s < g; ++s) {
+      const P q = a + step * s;
+      worst = std::max(worst, std::abs(z(a) + (z(b) - z(a)) * double(s) / g - z(q)));
+    }
+    return worst;
+  }
+
+  // Section 6.3.2: a triangle may not hold a point feature except as a vertex,
+  // nor cross an edge feature.
+  bool respects_features(P a, P b, P c) const {
+    if (constraint_points_.empty()) return true;
+    const Box box = box_of(a, b, c);
+    for (P q : constraint_points_) {
+      if (q.x < box.lo.x || q.x > box.hi.x || q.y < box.lo.y || q.y > box.hi.y || q == a || q == b || q == c) continue;
+      if (in_closed_triangle(a, b, c, q)) return false;
+    }
+    for (const auto& [u, w] : constraint_edges_) {
+      if (std::max(u.x, w.x) < box.lo.x || std::min(u.x, w.x) > box.hi.x || std::max(u.y, w.y) < box.lo.y ||
+          std::min(u.y, w.y) > box.hi.y) {
+        continue;
+      }
+      if (segments_cross_properly(a, b, u, w) || segments_cross_properly(b, c, u, w) || segments_cross_properly(c, a, u, w)) {
+        return false;
+      }
+    }
+    return true;
+  }
+
+  bool feasible(P a, P b, P c) const { return respects_features(a, b, c) && deviation(a, b, c) <= eps_ + tolerance_; }
+
+  // Strong feasibility can paint itself into a corner (section 6.3.3): a new
+  // polygon edge u -> w that no triangle on its inner side fits. A cheap look
+  // ahead refuses such edges: some thin or greedy-bite apex must fit.
+  bool closable(P u, P w) const {
+    const int g = std::gcd(std::abs(w.x - u.x), std::abs(w.y - u.y));
+    const P step = (w - u) / g;
+    std::int64_t s, t;
+    extended_gcd(step.x, step.y, s, t);
+    const glm::dvec2 off(double(-t), double(s)), dir(step);
+    const double along = glm::dot(off, dir) / glm::dot(dir, dir);
+    const auto fits = [&](P q) {
+      return q.x >= 0 && q.y >= 0 && q.x < h_.width && q.y < h_.height && cross(u, w, q) > 0 &&
+             (!has_nodata_ || h_.is_valid(q.x, q.y)) && deviation(u, w, q) <= eps_ + tolerance_;
+    };
+    for (int i = 0; i < std::min(g, 8); ++i) {
+      const int k = (g / 2) + ((i % 2) ? -(i + 1) / 2 : i / 2);
+      const std::int64_t shift = std::int64_t(std::llround(k + 0.5 - along));
+      if (fits(u + P(int(-t + shift * step.x), int(s + shift * step.y)))) return true;
+    }
+    const glm::dvec2 e(w - u), mid = (glm::dvec2(u) + glm::dvec2(w)) * 0.5;
+    const double len = glm::length(e);
+    const glm::dvec2 normal(-e.y / len, e.x / len);
+    for (double d = len; d >= 0.5; d *= 0.5) {
+      const glm::dvec2 c = mid + normal * d;
+      if (fits(P(int(std::lround(c.x)), int(std::lround(c.y))))) return true;
+    }
+    return false;
+  }
+
+  // feasible(), and under strong feasibility each new polygon edge closable:
+  // `open_bc`/`open_ca` say that edge b-c / c-a of the triangle stays on a polygon.
+  bool fits(P a, P b, P c, bool open_bc, bool open_ca) const {
+    if (!feasible(a, b, c)) return false;
+    if (!strong_) return true;
+    return (!open_bc || closable(c, b)) && (!open_ca || closable(a, c));
+  }
 
   void output(P a, P b, P c) {
     emit_(a, b, c);
     ++stats_.triangles;
   }
 
-  // 1-D greedy min-link along one side: from each kept point, go as far as the
-  // segment stays within epsilon of every sample it passes.
-  void simplify_side(P from, P to, Polygon& out) const {
-    const P step = glm::sign(to - from);
-    const int n = std::max(std::abs(to.x - from.x), std::abs(to.y - from.y));
-    int i = 0;
-    out.push_back(from);
-    while (i < n) {
-      int j = i + 1;
-      while (j + 1 <= n) {
-        const int k = j + 1;
-        bool ok = true;
-        const double zi = z(from + step * i), zk = z(from + step * k);
-        for (int m = i + 1; m < k && ok; ++m) {
-          const double line = zi + (zk - zi) * double(m - i) / double(k - i);
-          ok = std::abs(line - z(from + step * m)) <= eps_ + tolerance_;
-        }
-        if (!ok) break;
-        j = k;
-      }
-      if (j < n) out.push_back(from + step * j);
-      i = j;
-    }
-  }
-
-  Polygon initial_polygon() const {
-    const int w = h_.width - 1, hh = h_.height - 1;
-    Polygon poly;
-    simplify_side({0, 0}, {w, 0}, poly);
-    simplify_side({w, 0}, {w, hh}, poly);
-    simplify_side({w, hh}, {0, hh}, poly);
-    simplify_side({0, hh}, {0, 0}, poly);
-    return poly;
-  }
-
-  // Triangle (a = poly[ia], b = poly[ia+1], p) lies inside the polygon: p inside
-  // (or the vertex poly[ip]), no other vertex in the closed triangle, and no
-  // edge touching a new edge (b-p, p-a) away from their shared corners. An edge
-  // at a can still leave a through the triangle and cross b-p; one at b, p-a.
-  // (One at p would have to cross the polygon edge a-b.)
-  bool valid_bite(const Polygon& poly, std::size_t ia, P p, long ip) const {
-    const std::size_t n = poly.size(), ib = (ia + 1) % n;
-    const P a = poly[ia], b = poly[ib];
+  // Triangle (a, b = next(a), p) lies inside a's polygon: no other vertex in the
+  // closed triangle and no edge touching the new edges b-p, p-a away from their
+  // shared corners. Then nothing of the boundary enters the triangle, whose side
+  // along a-b is inside, so all of it is (p included).
+  bool valid_bite(int a_node, P p, int p_node) {
+    const int b_node = polys_.next(a_node);
+    const P a = polys_.at(a_node), b = polys_.at(b_node);
     if (orientation(a, b, p) <= 0) return false;
-    if (ip < 0 && !strictly_inside(poly, p)) return false;
-    for (std::size_t k = 0; k < n; ++k) {
-      if (k == ia || k == ib || long(k) == ip) continue;
-      if (in_closed_triangle(a, b, p, poly[k])) return false;
+    bool ok = true;
+    polys_.for_each_edge_near(box_of(a, b, p), polys_[a_node].polygon, [&](int k) {
+      if (!ok) return;
+      const int l = polys_.next(k);
+      const P pk = polys_.at(k), pl = polys_.at(l);
+      if (k != a_node && k != b_node && k != p_node && in_closed_triangle(a, b, p, pk)) ok = false;
+      if (!ok || k == a_node) return;  // the edge a-b itself
+      const bool at_a = k == a_node || l == a_node, at_b = k == b_node || l == b_node;
+      if ((p_node >= 0 && (k == p_node || l == p_node))) return;
+      if (!at_b && segments_touch(b, p, pk, pl)) ok = false;
+      if (!at_a && segments_touch(p, a, pk, pl)) ok = false;
+    });
+    return ok;
+  }
+
+  struct Queues {
+    std::vector<int> ears;
+    std::deque<int> bites;
+    std::vector<int> retry;
+    bool progress = true;
+  };
+
+  Queues& queues(int polygon) {
+    if (std::size_t(polygon) >= queues_.size()) queues_.resize(std::size_t(polygon) + 1);
+    return queues_[std::size_t(polygon)];
+  }
+
+  void count_queued() {
+    ++queued_entries_;
+    peak_queue_entries_ = std::max(peak_queue_entries_, queued_entries_);
+  }
+
+  void queue_ear(int v) {
+    if (!alive(v)) return;
+    queues(polys_[v].polygon).ears.push_back(v);
+    count_queued();
+  }
+  void queue_bite(int v) {
+    if (!alive(v)) return;
+    queues(polys_[v].polygon).bites.push_back(v);
+    count_queued();
+  }
+
+  // A queued node may have moved to another piece since (splits relabel): it is
+  // handed on there. True when it is for `polygon`.
+  bool routed(int v, int polygon, bool ear) {
+    --queued_entries_;
+    if (!alive(v)) return false;
+    if (polys_[v].polygon == polygon) return true;
+    if (ear) queue_ear(v);
+    else queue_bite(v);
+    return false;
+  }
+
+  // After a split of `old_id`: the piece with the new id is the smaller; it goes first.
+  void schedule_pieces(int old_id, std::initializer_list<int> nodes) {
+    for (int v : nodes)
+      if (alive(v) && polys_[v].polygon != old_id) order_.push_back(polys_[v].polygon);
+  }
+
+  bool try_ear(int v) {
+    if (!alive(v)) return false;
+    PolygonSet::Node& n = polys_[v];
+    const int x = n.prev, y = n.next;
+    const P a = polys_.at(x), tip = n.p, b = polys_.at(y);
+    if (n.ear_tested_prev == a && n.ear_tested_next == b) return false;
+    n.ear_tested_prev = a, n.ear_tested_next = b;
+    if (orientation(a, tip, b) <= 0) return false;
+    const bool last = polys_.next(y) == x;
+    if (!last) {
+      bool empty = true;
+      polys_.for_each_edge_near(box_of(a, tip, b), n.polygon, [&](int k) {
+        if (empty && k != x && k != v && k != y && in_closed_triangle(a, tip, b, polys_.at(k))) empty = false;
+      });
+      if (!empty) return false;
     }
-    for (std::size_t k = 0; k < n; ++k) {
-      const std::size_t l = (k + 1) % n;
-      if (k == ia && l == ib) continue;  // the edge a-b itself
-      const bool at_a = k == ia || l == ia, at_b = k == ib || l == ib, at_p = long(k) == ip || long(l) == ip;
-      if (at_p) continue;
-      if (!at_b && segments_touch(b, p, poly[k], poly[l])) return false;
-      if (!at_a && segments_touch(p, a, poly[k], poly[l])) return false;
+    if (!fits(tip, b, a, !last, false)) return false;  // the edge b-a stays
+    output(a, tip, b);
+    ++stats_.ears;
+    polys_.remove(v);
+    if (!last) {
+      queue_ear(x), queue_ear(y), queue_bite(x);
     }
     return true;
   }
 
-  long vertex_index(const Polygon& poly, P p) const {
-    for (std::size_t k = 0; k < poly.size(); ++k)
-      if (poly[k] == p) return long(k);
-    return -1;
-  }
-
-  // Removes triangle (poly[j], poly[j+1], poly[k]) from poly, leaving the two
-  // polygons on either side of the apex k (either may be empty).
-  static void split_at(const Polygon& poly, std::size_t j, std::size_t k, std::vector<Polygon>& todo) {
-    const std::size_t n = poly.size();
-    Polygon first, second;
-    for (std::size_t i = (j + 1) % n;; i = (i + 1) % n) {  // j+1 .. k
-      first.push_back(poly[i]);
-      if (i == k) break;
+  // Greedy biting on edge (v, next(v)): along its inward perpendicular through
+  // the midpoint, from distance |e|, halving.
+  bool try_bite(int v) {
+    if (!alive(v)) return false;
+    PolygonSet::Node& n = polys_[v];
+    const int b_node = n.next;
+    const P a = n.p, b = polys_.at(b_node);
+    if (n.bite_tested_next != b) {
+      n.bite_tested_next = b, n.bite_infeasible = 0, n.bite_exhausted = false, n.bite_retries = 0;
+    } else if (n.bite_exhausted) {
+      return false;
     }
-    for (std::size_t i = k;; i = (i + 1) % n) {  // k .. j
-      second.push_back(poly[i]);
-      if (i == j) break;
-    }
-    if (first.size() >= 3) todo.push_back(std::move(first));
-    if (second.size() >= 3) todo.push_back(std::move(second));
-  }
-
-  bool cut_ears(Polygon& poly) {
-    bool any = false;
-    for (std::size_t i = 0; poly.size() > 3 && i < poly.size();) {
-      const std::size_t n = poly.size();
-      const P a = poly[(i + n - 1) % n], tip = poly[i], b = poly[(i + 1) % n];
-      bool ear = orientation(a, tip, b) > 0;
-      for (std::size_t k = 0; ear && k < n; ++k) {
-        if (k == i || k == (i + n - 1) % n || k == (i + 1) % n) continue;
-        if (in_closed_triangle(a, tip, b, poly[k])) ear = false;
-      }
-      if (ear && feasible(a, tip, b)) {
-        output(a, tip, b);
-        ++stats_.ears;
-        poly.erase(poly.begin() + std::ptrdiff_t(i));
-        any = true;
-        if (i > 0) --i;  // the neighbours may have become ears
+    const glm::dvec2 e(b - a), mid = (glm::dvec2(a) + glm::dvec2(b)) * 0.5;
+    const double len = glm::length(e);
+    const glm::dvec2 normal(-e.y / len, e.x / len);  // towards the interior (left of a -> b)
+    bool blocked = false;
+    P previous(-1, -1);
+    int k = 0;
+    for (double d = len; d >= 0.5 && k < 32; d *= 0.5, ++k) {
+      if (polys_[v].bite_infeasible & (1u << k)) continue;
+      const glm::dvec2 c = mid + normal * d;
+      const P p(int(std::lround(c.x)), int(std::lround(c.y)));
+      if (p == previous || p.x < 0 || p.y < 0 || p.x >= h_.width || p.y >= h_.height) {
+        polys_[v].bite_infeasible |= 1u << k;
         continue;
       }
-      ++i;
-    }
-    return any;
-  }
-
-  // Takes triangle (poly[i], poly[i+1], p); returns true when poly was split
-  // (its pieces are on `todo`), false when p was inserted into poly.
-  bool bite(Polygon& poly, std::size_t i, P p, long ip, std::vector<Polygon>& todo) {
-    const std::size_t n = poly.size();
-    output(poly[i], poly[(i + 1) % n], p);
-    if (ip >= 0) {  // the apex is a vertex: the polygon falls in two
-      split_at(poly, i, std::size_t(ip), todo);
-      ++stats_.splits;
+      previous = p;
+      const int ip = polys_.node_at(polys_[v].polygon, p);
+      if (ip == v || ip == b_node || !valid_bite(v, p, ip)) {
+        blocked = true;
+        continue;
+      }
+      if (!feasible(a, b, p)) {
+        polys_[v].bite_infeasible |= 1u << k;
+        continue;
+      }
+      if (!fits(a, b, p, ip < 0 || ip != polys_.next(b_node), ip < 0 || ip != polys_.prev(v))) {
+        polys_[v].bite_infeasible |= 1u << k;
+        continue;
+      }
+      ++stats_.bites;
+      bite(v, p, ip);
       return true;
     }
-    poly.insert(poly.begin() + std::ptrdiff_t(i + 1), p);
-    // Split: the edge nearest the new vertex may close a second triangle on it.
-    const std::size_t k = i + 1, m = poly.size();
-    double best = 1e300;
-    long best_edge = -1;
-    for (std::size_t j = 0; j < m; ++j) {
-      const std::size_t l = (j + 1) % m;
-      if (j == k || l == k || j == (k + m - 1) % m || l == (k + 1) % m) continue;  // edges at p or its neighbours
-      const glm::dvec2 u(poly[j]), v(poly[l]), q(p);
-      const double t = std::clamp(glm::dot(q - u, v - u) / glm::dot(v - u, v - u), 0.0, 1.0);
-      const double d = glm::length(u + (v - u) * t - q);
-      if (d < best) {
-        best = d;
-        best_edge = long(j);
-      }
-    }
-    if (best_edge >= 0) {
-      const std::size_t j = std::size_t(best_edge);
-      if (valid_bite(poly, j, p, long(k)) && feasible(poly[j], poly[(j + 1) % m], p)) {
-        output(poly[j], poly[(j + 1) % m], p);
-        split_at(poly, j, k, todo);
-        ++stats_.splits;
-        return true;
-      }
+    // A blocked apex may clear as the polygon shrinks: retried a few times, when
+    // nothing else is left (more costs time quadratic in the boundary for little gain).
+    if (blocked && polys_[v].bite_retries < kBiteRetries) {
+      ++polys_[v].bite_retries;
+      queues(polys_[v].polygon).retry.push_back(v);
+    } else if (!blocked) {
+      polys_[v].bite_exhausted = true;
     }
     return false;
   }
 
-  // Greedy biting: along each edge's inward perpendicular through its midpoint,
-  // from distance |e| halving. 0: nothing, 1: bitten, 2: split.
-  int greedy_bite(Polygon& poly, std::vector<Polygon>& todo) {
-    for (std::size_t i = 0; i < poly.size(); ++i) {
-      const P a = poly[i], b = poly[(i + 1) % poly.size()];
-      const glm::dvec2 e(b - a), mid = (glm::dvec2(a) + glm::dvec2(b)) * 0.5;
-      const double len = glm::length(e);
-      const glm::dvec2 normal(-e.y / len, e.x / len);  // towards the interior (left of a -> b)
-      for (double d = len; d >= 0.5; d *= 0.5) {
-        const glm::dvec2 c = mid + normal * d;
-        const P p(int(std::lround(c.x)), int(std::lround(c.y)));
-        if (p.x < 0 || p.y < 0 || p.x >= h_.width || p.y >= h_.height) continue;
-        const long ip = vertex_index(poly, p);
-        if (!valid_bite(poly, i, p, ip) || !feasible(a, b, p)) continue;
-        ++stats_.bites;
-        return bite(poly, i, p, ip, todo) ? 2 : 1;
-      }
+  // Takes triangle (a, next(a), p): p a vertex splits the polygon; otherwise p
+  // joins it, and the edge nearest p may close a second triangle on it (split).
+  void bite(int a, P p, int ip) {
+    const int b = polys_.next(a);
+    output(polys_.at(a), polys_.at(b), p);
+    if (ip >= 0) {
+      const int old_id = polys_[a].polygon;
+      const int q = polys_.split(a, ip);
+      ++stats_.splits;
+      queue_ear(a), queue_ear(b), queue_ear(ip), queue_ear(q), queue_bite(a), queue_bite(ip);
+      schedule_pieces(old_id, {a, b, ip, q});
+      return;
     }
-    return 0;
+    const int u = polys_.insert_after(a, p);
+    queue_ear(a), queue_ear(u), queue_ear(b), queue_bite(a), queue_bite(u);
+    split_at_nearest_edge(u);
+  }
+
+  void split_at_nearest_edge(int u) {
+    const P p = polys_.at(u);
+    const int polygon = polys_[u].polygon;
+    int best = -1;
+    double best_distance = kInfinity;
+    for (int r = 8; r <= 8 * 16 && best < 0; r *= 2) {
+      polys_.for_each_edge_near({p - P(r), p + P(r)}, polygon, [&](int j) {
+        const int l = polys_.next(j);
+        if (j == u || l == u) return;
+        const glm::dvec2 s(polys_.at(j)), t(polys_.at(l)), q(p);
+        const double f = std::clamp(glm::dot(q - s, t - s) / glm::dot(t - s, t - s), 0.0, 1.0);
+        const double d = glm::length(s + (t - s) * f - q);
+        if (d < best_distance) best_distance = d, best = j;
+      });
+      if (best_distance > r) best = -1;  // a nearer edge may lie outside the box
+    }
+    if (best < 0) return;
+    const int l = polys_.next(best);
+    if (!valid_bite(best, p, u) || !fits(polys_.at(best), polys_.at(l), p, u != polys_.next(l), u != polys_.prev(best))) return;
+    output(polys_.at(best), polys_.at(l), p);
+    const int old_id = polys_[best].polygon;
+    const int q = polys_.split(best, u);
+    ++stats_.splits;
+    queue_ear(best), queue_ear(l), queue_ear(u), queue_ear(q), queue_bite(best), queue_bite(u);
+    schedule_pieces(old_id, {best, l, u, q});
+  }
+
+  std::vector<int> nodes_of(int head) const {
+    std::vector<int> nodes;
+    int v = head;
+    do {
+      nodes.push_back(v);
+      v = polys_.next(v);
+    } while (v != head);
+    return nodes;
+  }
+
+  // Nothing is queued: the polygon of `head` has no feasible ear and no greedy
+  // bite. Edge splitting, then the thinnest bites, then the exhaustive search,
+  // then (strong only) the least-deviation ear.
+  void unstick(int head) {
+    const std::vector<int> nodes = nodes_of(head);
+    std::int64_t area = 0;
+    for (int v : nodes) {
+      const P a = polys_.at(v), b = polys_.at(polys_.next(v));
+      area += std::int64_t(a.x) * b.y - std::int64_t(b.x) * a.y;
+    }
+    if (area == 0) {
+      polys_.discard(head);
+      return;
+    }
+    // Each of these queues the neighbours of what it took.
+    if (split_edge(nodes) || thin_bite(nodes) || full_search(nodes)) return;
+    least_deviation_ear(nodes);
+  }
+
+  // Bites (v, next(v), p) if it fits and is valid; `blocked` is set when it fits
+  // but the polygon is in the way. Fit first: these triangles are thin and cheap to scan.
+  bool try_apex(int v, P p, std::size_t& counter, bool& blocked) {
+    if (p.x < 0 || p.y < 0 || p.x >= h_.width || p.y >= h_.height) return false;
+    const int b = polys_.next(v);
+    const P a = polys_.at(v), pb = polys_.at(b);
+    if (p == a || p == pb || cross(a, pb, p) <= 0 || !feasible(a, pb, p)) return false;
+    const int ip = polys_.node_at(polys_[v].polygon, p);
+    if (!fits(a, pb, p, ip < 0 || ip != polys_.next(b), ip < 0 || ip != polys_.prev(v))) return false;
+    if (!valid_bite(v, p, ip)) {
+      blocked = true;
+      return false;
+    }
+    ++counter;
+    bite(v, p, ip);
+    return true;
   }
 
   // Edge splitting: the longest edges first, a grid point just inside near their
   // middle (or a third, a quarter of the way), making a thin feasible triangle.
-  bool split_edge(Polygon& poly, std::vector<Polygon>& todo, int& result) {
-    std::vector<std::size_t> order(poly.size());
-    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-    const auto length2 = [&](std::size_t i) {
-      const P e = poly[(i + 1) % poly.size()] - poly[i];
+  bool split_edge(std::vector<int> nodes) {
+    const auto length2 = [&](int v) {
+      const P e = polys_.at(polys_.next(v)) - polys_.at(v);
       return std::int64_t(e.x) * e.x + std::int64_t(e.y) * e.y;
     };
-    std::stable_sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) { return length2(x) > length2(y); });
-    for (std::size_t i : order) {
-      const P a = poly[i], b = poly[(i + 1) % poly.size()];
+    std::stable_sort(nodes.begin(), nodes.end(), [&](int x, int y) { return length2(x) > length2(y); });
+    for (int v : nodes) {
+      const P a = polys_.at(v), b = polys_.at(polys_.next(v));
+      if (polys_[v].split_failed_next == b) continue;
       const glm::dvec2 e(b - a);
       const double len = glm::length(e);
       const glm::dvec2 normal(-e.y / len, e.x / len);
-      for (double f : {0.5, 1.0 / 3, 2.0 / 3, 0.25, 0.75}) {
+      bool blocked = false;
+      for (double f : {0.5, 1.0 / 3, 2.0 / 3, 0.25, 0.75})
         for (double t : {0.5, 1.0, 1.5, 2.0, 3.0}) {
           const glm::dvec2 c = glm::dvec2(a) + e * f + normal * t;
-          const P p(int(std::lround(c.x)), int(std::lround(c.y)));
-          if (p.x < 0 || p.y < 0 || p.x >= h_.width || p.y >= h_.height) continue;
-          const long ip = vertex_index(poly, p);
-          if (!valid_bite(poly, i, p, ip) || !feasible(a, b, p)) continue;
-          ++stats_.edge_splits;
-          result = bite(poly, i, p, ip, todo) ? 2 : 1;
-          return true;
+          if (try_apex(v, P(int(std::lround(c.x)), int(std::lround(c.y))), stats_.edge_splits, blocked)) return true;
         }
-      }
+      if (!blocked) polys_[v].split_failed_next = b;  // nothing fits there, whatever the polygon does
     }
     return false;
   }
 
-  // Calls visit(edge, p, vertex index of p or -1) for every valid bite of the
-  // polygon: every grid point of its bounding box against every edge, until
-  // visit returns true.
-  template <class Visit>
-  void for_each_valid_bite(const Polygon& poly, Visit&& visit) const {
-    int x0 = h_.width, x1 = 0, y0 = h_.height, y1 = 0;
-    for (const P& v : poly) {
-      x0 = std::min(x0, v.x), x1 = std::max(x1, v.x), y0 = std::min(y0, v.y), y1 = std::max(y1, v.y);
+  // The grid points on the first lattice line parallel to an edge, over the
+  // edge's span: triangles with no grid point but the edge's own, so always
+  // weakly feasible where nothing blocks them.
+  bool thin_bite(const std::vector<int>& nodes) {
+    for (int v : nodes) {
+      const P a = polys_.at(v), b = polys_.at(polys_.next(v));
+      if (polys_[v].thin_failed_next == b) continue;
+      bool blocked = false;
+      const int g = std::gcd(std::abs(b.x - a.x), std::abs(b.y - a.y));
+      const P step = (b - a) / g;
+      std::int64_t s, t;
+      extended_gcd(step.x, step.y, s, t);  // s*step.x + t*step.y = 1: (X, Y) = (-t, s) has cross(step, (X, Y)) = 1
+      const glm::dvec2 off(double(-t), double(s)), dir(step);
+      const double along = glm::dot(off, dir) / glm::dot(dir, dir);
+      for (int i = 0; i < g; ++i) {  // from the middle outwards
+        const int k = (g / 2) + ((i % 2) ? -(i + 1) / 2 : i / 2);
+        const std::int64_t shift = std::int64_t(std::llround(k + 0.5 - along));
+        const P p = a + P(int(-t + shift * step.x), int(s + shift * step.y));
+        if (try_apex(v, p, stats_.thin_bites, blocked)) return true;
+      }
+      if (!blocked) polys_[v].thin_failed_next = b;
     }
-    for (std::size_t i = 0; i < poly.size(); ++i) {
-      const P a = poly[i], b = poly[(i + 1) % poly.size()];
-      for (int y = y0; y <= y1; ++y)
-        for (int x = x0; x <= x1; ++x) {
-          const P p(x, y);
-          if (cross(a, b, p) <= 0) continue;
-          const long ip = vertex_index(poly, p);
-          if (valid_bite(poly, i, p, ip) && visit(i, p, ip)) return;
-        }
-    }
+    return false;
   }
 
   // The exhaustive search that guarantees termination for weak feasibility
-  // (section 6.3.3): the first feasible bite anywhere.
-  bool full_search(Polygon& poly, std::vector<Polygon>& todo, int& result) {
-    bool found = false;
-    std::size_t edge = 0;
-    P apex{};
-    long apex_index = -1;
-    for_each_valid_bite(poly, [&](std::size_t i, P p, long ip) {
-      if (!feasible(poly[i], poly[(i + 1) % poly.size()], p)) return false;
-      found = true, edge = i, apex = p, apex_index = ip;
-      return true;
-    });
-    if (!found) return false;
-    ++stats_.full_searches;
-    result = bite(poly, edge, apex, apex_index, todo) ? 2 : 1;
-    return true;
+  // (section 6.3.3): the first feasible bite anywhere in the polygon's box.
+  bool full_search(const std::vector<int>& nodes) {
+    Box box{{h_.width, h_.height}, {0, 0}};
+    for (int v : nodes) box.lo = glm::min(box.lo, polys_.at(v)), box.hi = glm::max(box.hi, polys_.at(v));
+    bool blocked = false;
+    for (int v : nodes) {
+      const P a = polys_.at(v), b = polys_.at(polys_.next(v));
+      for (int y = box.lo.y; y <= box.hi.y; ++y)
+        for (int x = box.lo.x; x <= box.hi.x; ++x)
+          if (cross(a, b, P(x, y)) > 0 && try_apex(v, P(x, y), stats_.full_searches, blocked)) return true;
+    }
+    return false;
   }
 
   // Nothing feasible at all (possible with strong feasibility): the ear that
-  // deviates least, so the algorithm always ends; where collinear vertices
-  // leave no clean ear, the least-deviating bite.
-  void least_deviation_ear(Polygon& poly, std::vector<Polygon>& todo) {
-    const std::size_t n = poly.size();
-    double best = 1e300;
-    long best_i = -1;
-    for (std::size_t i = 0; i < n; ++i) {
-      const P a = poly[(i + n - 1) % n], tip = poly[i], b = poly[(i + 1) % n];
-      if (orientation(a, tip, b) <= 0) continue;
-      bool ear = true;
-      for (std::size_t k = 0; ear && k < n; ++k) {
-        if (k == i || k == (i + n - 1) % n || k == (i + 1) % n) continue;
-        if (in_closed_triangle(a, tip, b, poly[k])) ear = false;
-      }
-      if (!ear) continue;
+  // deviates least, so the algorithm always ends; where no clean ear exists,
+  // the least-deviating thin bite.
+  void least_deviation_ear(const std::vector<int>& nodes) {
+    double best = kInfinity;
+    int best_v = -1;
+    for (int v : nodes) {
+      const int x = polys_.prev(v), y = polys_.next(v);
+      const P a = polys_.at(x), tip = polys_.at(v), b = polys_.at(y);
+      if (orientation(a, tip, b) <= 0 || !respects_features(a, tip, b)) continue;
+      bool empty = true;
+      polys_.for_each_edge_near(box_of(a, tip, b), polys_[v].polygon, [&](int k) {
+        if (empty && k != x && k != v && k != y && in_closed_triangle(a, tip, b, polys_.at(k))) empty = false;
+      });
+      if (!empty) continue;
       const double d = deviation(a, tip, b, true);
-      if (d < best) {
-        best = d;
-        best_i = long(i);
-      }
+      if (d < best) best = d, best_v = v;
     }
-    if (best_i < 0) {
-      least_deviation_bite(poly, todo);
-      return;
-    }
-    const std::size_t i = std::size_t(best_i);
-    output(poly[(i + n - 1) % n], poly[i], poly[(i + 1) % n]);
+    if (best_v < 0) throw Error("greedy-cuts: no triangle fits inside a polygon (internal error)");
     ++stats_.fallbacks;
-    poly.erase(poly.begin() + std::ptrdiff_t(i));
-  }
-
-  void least_deviation_bite(Polygon& poly, std::vector<Polygon>& todo) {
-    double best = 1e300;
-    std::size_t best_i = 0;
-    P best_p{};
-    long best_ip = -1;
-    for_each_valid_bite(poly, [&](std::size_t i, P p, long ip) {
-      const double d = deviation(poly[i], poly[(i + 1) % poly.size()], p, true);
-      if (d < best) best = d, best_i = i, best_p = p, best_ip = ip;
-      return false;
-    });
-    if (best == 1e300) throw Error("greedy-cuts: no triangle fits inside a polygon (it is not simple)");
-    ++stats_.fallbacks;
-    if (bite(poly, best_i, best_p, best_ip, todo)) poly.clear();  // split: the pieces are queued
-  }
-
-  void triangulate(Polygon poly, std::vector<Polygon>& todo) {
-    while (poly.size() >= 3) {
-      stats_.peak_polygon_vertices = std::max(stats_.peak_polygon_vertices, poly.size() + pending_vertices(todo));
-      if (twice_area(poly) == 0) return;  // collinear remains: no area left
-      if (poly.size() == 3 && feasible(poly[0], poly[1], poly[2])) {
-        output(poly[0], poly[1], poly[2]);
-        return;
-      }
-      if (cut_ears(poly)) continue;
-      const int b = greedy_bite(poly, todo);
-      if (b == 2) return;
-      if (b == 1) continue;
-      int result = 0;
-      if (split_edge(poly, todo, result) || full_search(poly, todo, result)) {
-        if (result == 2) return;
-        continue;
-      }
-      least_deviation_ear(poly, todo);
-    }
-  }
-
-  static std::size_t pending_vertices(const std::vector<Polygon>& todo) {
-    std::size_t n = 0;
-    for (const auto& p : todo) n += p.size();
-    return n;
+    stats_.worst_fallback_deviation = std::max(stats_.worst_fallback_deviation, best);
+    const int x = polys_.prev(best_v), y = polys_.next(best_v);
+    output(polys_.at(x), polys_.at(best_v), polys_.at(y));
+    const bool last = polys_.next(y) == x;
+    polys_.remove(best_v);
+    if (!last) queue_ear(x), queue_ear(y), queue_bite(x);
   }
 
   const HeightField& h_;
@@ -460,6 +624,13 @@ class Simplifier {
   bool strong_;
   double tolerance_ = 0;
   const TriangleSink& emit_;
+  PolygonSet polys_;
+  bool has_nodata_;
+  std::vector<std::pair<P, P>> constraint_edges_;
+  std::vector<P> constraint_points_;
+  std::vector<Queues> queues_;  // by polygon id
+  std::vector<int> order_;      // polygons to work on, the top first
+  std::size_t queued_entries_ = 0, peak_queue_entries_ = 0;
   GreedyCutsStats stats_;
 };
 
@@ -469,14 +640,8 @@ GreedyCutsStats greedy_cuts(const HeightField& dem, const GreedyCutsOptions& opt
   if (!(options.epsilon >= 0) || !std::isfinite(options.epsilon)) {
     throw InputError("epsilon must be a non-negative number, found " + std::to_string(options.epsilon));
   }
-  if (dem.width < 2 || dem.height < 2) {
-    throw InputError(dem.description + ": Greedy-Cuts needs at least 2x2 samples, found " + std::to_string(dem.width) +
-                     "x" + std::to_string(dem.height));
-  }
-  if (dem.valid_count() != dem.heights.size()) {
-    throw InputError(dem.description + ": " + std::to_string(dem.heights.size() - dem.valid_count()) +
-                     " NODATA samples; holes in the TIN are not supported yet");
-  }
+  if (!options.features.empty()) validate_tin_features(options.features, dem);
+  if (dem.width < 2 || dem.height < 2) return {};  // no grid triangle: nothing to cover
   return Simplifier(dem, options, emit).run();
 }
 

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numeric>
 #include <numbers>
+#include <unordered_map>
 #include <unordered_set>
 
 namespace pvr {
@@ -24,6 +25,21 @@ bool owns_edge_point(glm::ivec2 a, glm::ivec2 b) {
   const glm::ivec2 e = b - a;
   return (e.y == 0 && e.x < 0) || e.y > 0;
 }
+
+bool valid_grid_triangle(const HeightField& h, int x, int y, bool upper) {
+  if (x < 0 || y < 0 || x >= h.width - 1 || y >= h.height - 1) return false;
+  if (!h.is_valid(x, y) || !h.is_valid(x + 1, y + 1)) return false;
+  return upper ? h.is_valid(x + 1, y) : h.is_valid(x, y + 1);
+}
+
+// A valid sample is in the domain when one of the six grid triangles around it is valid.
+bool in_domain(const HeightField& h, int x, int y) {
+  return valid_grid_triangle(h, x, y, true) || valid_grid_triangle(h, x, y, false) ||
+         valid_grid_triangle(h, x - 1, y, true) || valid_grid_triangle(h, x, y - 1, false) ||
+         valid_grid_triangle(h, x - 1, y - 1, true) || valid_grid_triangle(h, x - 1, y - 1, false);
+}
+
+std::uint64_t point_key(glm::ivec2 p) { return (std::uint64_t(std::uint32_t(p.x)) << 32) | std::uint32_t(p.y); }
 
 struct Triangle {
   glm::ivec2 p[3];
@@ -62,6 +78,64 @@ std::optional<double> dem_on_grid_edge(const HeightField& dem, double x, double 
   }
   if (!a || !b) return std::nullopt;
   return *a + (*b - *a) * w;
+}
+
+// Net directed edge counts (key: ordered pair of points, value: +1 per edge
+// from the smaller point, -1 per edge towards it).
+using EdgeBalance = std::unordered_map<std::uint64_t, std::unordered_map<std::uint64_t, int>>;
+
+void add_edge(EdgeBalance& balance, glm::ivec2 a, glm::ivec2 b, int count) {
+  const std::uint64_t ka = point_key(a), kb = point_key(b);
+  if (ka < kb) balance[ka][kb] += count;
+  else balance[kb][ka] -= count;
+}
+
+template <class Problem>
+void check_edge_balance(const HeightField& dem, const std::vector<Triangle>& triangles, TinCheck& check, Problem& problem) {
+  // The TIN's unmatched edges, cut into unit steps of the grid.
+  EdgeBalance tin_edges;
+  for (const Triangle& t : triangles)
+    for (int k = 0; k < 3; ++k) add_edge(tin_edges, t.p[k], t.p[(k + 1) % 3], 1);
+  EdgeBalance open;
+  for (const auto& [ka, row] : tin_edges)
+    for (const auto& [kb, net] : row) {
+      if (net == 0) continue;
+      const glm::ivec2 a(int(std::uint32_t(ka >> 32)), int(std::uint32_t(ka))),
+          b(int(std::uint32_t(kb >> 32)), int(std::uint32_t(kb)));
+      const int g = std::gcd(std::abs(b.x - a.x), std::abs(b.y - a.y));
+      const glm::ivec2 step = (b - a) / g;
+      const bool grid_step = (step == glm::ivec2(1, 0) || step == glm::ivec2(-1, 0) || step == glm::ivec2(0, 1) ||
+                              step == glm::ivec2(0, -1) || step == glm::ivec2(1, 1) || step == glm::ivec2(-1, -1));
+      if (!grid_step) {
+        check.unmatched_edges += std::size_t(std::abs(net));
+        problem("edge (" + std::to_string(a.x) + ", " + std::to_string(a.y) + ")-(" + std::to_string(b.x) + ", " +
+                std::to_string(b.y) + ") has no neighbour and is not on the domain's boundary");
+        continue;
+      }
+      for (int s = 0; s < g; ++s) add_edge(open, a + step * s, a + step * (s + 1), net);
+    }
+  // Minus the domain's boundary, from the valid grid triangles' edges.
+  const auto boundary = [&](bool first, bool second, glm::ivec2 from, glm::ivec2 to) {
+    if (first && !second) add_edge(open, from, to, -1);
+    if (second && !first) add_edge(open, to, from, -1);
+  };
+  for (int y = 0; y < dem.height; ++y)
+    for (int x = 0; x + 1 < dem.width; ++x)
+      boundary(valid_grid_triangle(dem, x, y, true), valid_grid_triangle(dem, x, y - 1, false), {x, y}, {x + 1, y});
+  for (int y = 0; y + 1 < dem.height; ++y)
+    for (int x = 0; x < dem.width; ++x)
+      boundary(valid_grid_triangle(dem, x - 1, y, true), valid_grid_triangle(dem, x, y, false), {x, y}, {x, y + 1});
+  for (int y = 0; y + 1 < dem.height; ++y)
+    for (int x = 0; x + 1 < dem.width; ++x)
+      boundary(valid_grid_triangle(dem, x, y, false), valid_grid_triangle(dem, x, y, true), {x, y}, {x + 1, y + 1});
+  for (const auto& [ka, row] : open)
+    for (const auto& [kb, net] : row) {
+      if (net == 0) continue;
+      check.unmatched_edges += std::size_t(std::abs(net));
+      problem("the TIN's edges and the domain's boundary disagree at (" + std::to_string(std::uint32_t(ka >> 32)) + ", " +
+              std::to_string(std::uint32_t(ka)) + ")-(" + std::to_string(std::uint32_t(kb >> 32)) + ", " +
+              std::to_string(std::uint32_t(kb)) + ")");
+    }
 }
 
 }  // namespace
@@ -147,6 +221,14 @@ TinCheck check_tin(const HeightField& dem, const Tin& tin, double sliver_degrees
         }
         continue;
       }
+      if (!in_domain(dem, x, y)) {
+        ++check.isolated;
+        if (touched[i] > 0) {
+          ++check.degenerate;
+          problem("isolated sample (" + std::to_string(x) + ", " + std::to_string(y) + ") is in a triangle");
+        }
+        continue;
+      }
       ++check.points;
       if (touched[i] == 0) {
         ++check.uncovered;
@@ -211,6 +293,7 @@ TinCheck check_tin(const HeightField& dem, const Tin& tin, double sliver_degrees
       }
     }
   }
+  check_edge_balance(dem, triangles, check, problem);
   return check;
 }
 

@@ -1,16 +1,17 @@
 #pragma once
-// Greedy-Cuts (section 6.2): bottom-up DEM -> TIN simplification. The domain's
-// boundary is first simplified by a 1-D greedy min-link pass along each side;
-// then each untriangulated simple polygon loses triangles ("bites") by ear
-// cutting, greedy biting (with a split when the bite's apex also closes a
-// triangle on the nearest edge) and edge splitting, until none is left.
-// Triangles are handed to `emit` as they are made; only the polygons' vertex
-// lists are held.
+// Greedy-Cuts (section 6.2): bottom-up DEM -> TIN simplification. The valid
+// domain's boundary is simplified by a 1-D greedy min-link pass along each
+// straight run (NODATA holes are opened by cuts along grid columns); then each
+// untriangulated simple polygon loses triangles by ear cutting, greedy biting
+// (with a split when the bite's apex also closes a triangle on the nearest
+// edge) and edge splitting, until none is left. Triangles are handed to `emit`
+// as they are made; only the polygons' boundaries are held.
 #include <functional>
 #include <string>
 
 #include "pvr/io/height_field.hpp"
 #include "pvr/tin/tin.hpp"
+#include "pvr/tin/tin_features.hpp"
 
 namespace pvr {
 
@@ -19,17 +20,24 @@ enum class Feasibility { Weak, Strong };
 struct GreedyCutsOptions {
   double epsilon = 1.0;
   Feasibility feasibility = Feasibility::Weak;
+  TinFeatures features;  // kept as TIN vertices and edges (section 6.3.2)
 };
 
 struct GreedyCutsStats {
-  std::size_t triangles = 0, ears = 0, bites = 0, splits = 0, edge_splits = 0, full_searches = 0;
-  std::size_t fallbacks = 0;  // least-deviation ears taken when nothing feasible was found (strong only)
+  std::size_t triangles = 0, ears = 0, bites = 0, splits = 0, edge_splits = 0, thin_bites = 0, full_searches = 0;
+  // Least-deviation ears taken when nothing feasible was found (section 6.3.3;
+  // strong feasibility only): each may exceed epsilon, and the worst is reported.
+  std::size_t fallbacks = 0;
+  double worst_fallback_deviation = 0;
+  std::size_t cut_columns = 0;            // columns cut to open NODATA holes
   std::size_t peak_polygon_vertices = 0;  // the working memory, beyond the height array
+  std::size_t peak_polygon_bytes = 0;
 };
 
 using TriangleSink = std::function<void(glm::ivec2, glm::ivec2, glm::ivec2)>;
 
-// Throws InputError for what it does not handle: NODATA, grids under 2x2, negative epsilon.
+// Throws InputError for a negative epsilon or bad features. A DEM whose valid
+// samples span no area (1xN, Nx1, scattered points) gives no triangle.
 GreedyCutsStats greedy_cuts(const HeightField& dem, const GreedyCutsOptions& options, const TriangleSink& emit);
 
 // Convenience: the whole TIN in memory (tests, small DEMs).

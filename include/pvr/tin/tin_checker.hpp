@@ -9,6 +9,14 @@
 // split by its (x, y)-(x+1, y+1) diagonal) at every crossing of a triangle
 // edge with a grid edge, where the difference of the two piecewise-linear
 // surfaces takes its extremes besides the grid points (Figure 25).
+//
+// The valid domain is the union of the grid triangles whose three samples are
+// valid. Exact coverage is also proved, not sampled: with no T-junction, every
+// TIN edge must be matched by the reverse edge of a neighbour except along the
+// domain's boundary, where the unmatched edges must trace the boundary exactly
+// once (domain on their left). Then the number of triangles over any point is
+// 1 inside the domain and 0 outside. Valid samples in no valid grid triangle
+// (a 1xN grid, a lone sample amid NODATA) cannot be covered and are counted apart.
 #include <string>
 #include <vector>
 
@@ -18,7 +26,9 @@
 namespace pvr {
 
 struct TinCheck {
-  std::size_t points = 0;             // valid grid points
+  std::size_t points = 0;             // valid grid points in the domain
+  std::size_t isolated = 0;           // valid points in no valid grid triangle (not coverable)
+  std::size_t unmatched_edges = 0;    // edge-balance defects: gaps, overlaps or spill over the domain's boundary
   std::size_t uncovered = 0;          // valid points in no triangle (gaps)
   std::size_t overlapped = 0;         // points owned by more than one triangle (overlaps)
   std::size_t covered_nodata = 0;     // NODATA points inside a triangle (the TIN must leave holes)
@@ -33,7 +43,8 @@ struct TinCheck {
   std::string first_problem;          // a readable description of the first defect found
 
   bool covers_exactly_once() const {
-    return uncovered == 0 && overlapped == 0 && covered_nodata == 0 && t_junctions == 0 && degenerate == 0;
+    return uncovered == 0 && overlapped == 0 && covered_nodata == 0 && t_junctions == 0 && degenerate == 0 &&
+           unmatched_edges == 0;
   }
 };
 
