@@ -3,6 +3,7 @@
 #   regular   PARC vs naive (Figure 12), the speed/accuracy table, memory
 #   pipeline  per-rank balance (Figures 5/6), rotations through the MPI pipeline (13/14)
 #   session   pvrd/pvrsh: round-trip latency, image throughput with and without RLE
+#   tin       Greedy-Cuts weak/strong vs the greedy-insertion baseline and pydelatin (Table 1)
 # CSV files and PNG plots go to docs/bench/; docs/performance.md discusses them.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -38,8 +39,20 @@ case "$suite" in
       "$root/../shared/data" "$root" "$out/session.csv" "$@"
     /usr/bin/python3 "$root/scripts/plot_bench.py" session "$out"
     ;;
+  tin)
+    "$root/scripts/build.sh"
+    out=$root/docs/bench
+    # pydelatin (PyPI) side by side when it installs into a virtual environment.
+    venv="$build/bench-venv"
+    if [ ! -x "$venv/bin/python" ] || ! "$venv/bin/python" -c "import pydelatin" 2>/dev/null; then
+      (python3 -m venv "$venv" && "$venv/bin/pip" install -q pydelatin) >/dev/null 2>&1 ||
+        echo "bench: pydelatin could not be installed; its rows are left out" >&2
+    fi
+    /usr/bin/python3 "$root/scripts/bench_tin.py" "$build/bin/pvr" "$root/../shared/data/terrain" "$out" \
+      "$venv/bin/python" "$@"
+    ;;
   *)
-    echo "usage: scripts/bench.sh regular|pipeline|session [--quick]" >&2
+    echo "usage: scripts/bench.sh regular|pipeline|session|tin [--quick]" >&2
     exit 2
     ;;
 esac

@@ -26,6 +26,7 @@ add_library(pvr
   io/tin_writer.cpp
   tin/tin_checker.cpp
   tin/tin_features.cpp
+  tin/tin_preview.cpp
   tin/polygon_set.cpp
   tin/domain_polygons.cpp
   net/frame.cpp
@@ -65,7 +66,7 @@ target_link_libraries(pvr
 
 # The code that uses CGAL's predicates compiles with CGAL's flags (-frounding-math
 # among them) on its own, so they do not slow the ray caster.
-add_library(pvr_cgal OBJECT tin/greedy_cuts.cpp)
+add_library(pvr_cgal OBJECT tin/greedy_cuts.cpp tin/greedy_insertion.cpp)
 target_include_directories(pvr_cgal PRIVATE ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(pvr_cgal PRIVATE CGAL::CGAL glm::glm)
 target_compile_options(pvr_cgal PRIVATE -O3)

@@ -111,13 +111,21 @@ int main(int argc, char** argv) {
   std::string feasibility = "weak";
   CLI::App* tin_cmd = app.add_subcommand("tin", "Simplify a DEM into a TIN within a vertical error (Greedy-Cuts)");
   tin_cmd->add_option("dem", tin.dem, "DEM file: .asc (ESRI), .dem (USGS), .hgt (SRTM), .tif, or raw with --raw")->required();
-  tin_cmd->add_option("--epsilon", tin.options.epsilon, "Largest vertical error")->required();
+  CLI::Option* epsilon_option = tin_cmd->add_option("--epsilon", tin.options.epsilon, "Largest vertical error (or --hierarchy)");
   tin_cmd->add_option("--feasibility", feasibility, "weak: at grid points; strong: on the whole surface")
       ->check(CLI::IsMember({"weak", "strong"}))->capture_default_str();
   tin_cmd->add_option("--raw", tin.raw_layout, "Layout of a raw DEM: WxH:TYPE[:little|big][:nodata=V]");
   tin_cmd->add_option("--out", tin.out, "TIN file: .obj, .ply or .off");
   tin_cmd->add_flag("--georef", tin.georef, "Write map coordinates instead of column/row");
   tin_cmd->add_option("--stats", tin.stats_path, "Counts, time, memory and the checker's errors as JSON");
+  std::string method = "greedy-cuts", hierarchy;
+  tin_cmd->add_option("--method", method, "greedy-cuts, or insertion (the top-down baseline)")
+      ->check(CLI::IsMember({"greedy-cuts", "insertion"}))->capture_default_str();
+  tin_cmd->add_option("--features", tin.features_path, "Point and edge features to keep (docs/formats.md)");
+  tin_cmd->add_option("--hierarchy", hierarchy, "Decreasing epsilons E1,E2,...: one TIN each, OUT_e<E>.ext");
+  tin_cmd->add_option("--png", tin.png_path, "Preview: the shaded DEM with the TIN's edges");
+  bool no_check = false;
+  tin_cmd->add_flag("--no-check", no_check, "With --stats: skip the checker (and keeping the triangles), for memory runs");
   tin_cmd->add_flag("--quiet", tin.quiet, "No summary line");
 
   std::string connect;
@@ -169,6 +177,12 @@ int main(int argc, char** argv) {
     if (*serve) return finish(pvr::run_renderer_service(pvr::parse_endpoint(connect)));
     if (*tin_cmd) {
       tin.options.feasibility = feasibility == "strong" ? pvr::Feasibility::Strong : pvr::Feasibility::Weak;
+      tin.method = method == "insertion" ? pvr::TinMethod::Insertion : pvr::TinMethod::GreedyCuts;
+      tin.check = !no_check;
+      if (hierarchy.empty() == (epsilon_option->count() == 0)) {
+        throw pvr::InputError("pvr tin needs one of --epsilon E or --hierarchy E1,E2,...");
+      }
+      if (!hierarchy.empty()) tin.hierarchy = pvr::parse_hierarchy(hierarchy);
       pvr::run_tin_job(tin);
       return finish(0);
     }

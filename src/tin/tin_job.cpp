@@ -4,63 +4,167 @@
 #include <cstdio>
 #include <fstream>
 #include <memory>
+#include <sstream>
+
+#include <sys/resource.h>
+#include <unistd.h>
 
 #include <nlohmann/json.hpp>
 
 #include "pvr/core/error.hpp"
+#include "pvr/core/number_parsing.hpp"
+#include "pvr/io/image_io.hpp"
 #include "pvr/io/tin_writer.hpp"
+#include "pvr/tin/greedy_insertion.hpp"
 #include "pvr/tin/tin_checker.hpp"
+#include "pvr/tin/tin_preview.hpp"
 
 namespace pvr {
+namespace {
+
+std::size_t resident_bytes() {
+  std::ifstream statm("/proc/self/statm");
+  std::size_t size = 0, resident = 0;
+  statm >> size >> resident;
+  return resident * std::size_t(sysconf(_SC_PAGESIZE));
+}
+
+std::size_t peak_resident_bytes() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return std::size_t(usage.ru_maxrss) * 1024;
+}
+
+std::string epsilon_text(double eps) {
+  std::ostringstream s;
+  s << eps;
+  return s.str();
+}
+
+}  // namespace
+
+std::vector<double> parse_hierarchy(const std::string& list) {
+  std::vector<double> eps;
+  std::stringstream s(list);
+  std::string token;
+  while (std::getline(s, token, ',')) {
+    const auto v = parse_finite_real(token);
+    if (!v || *v < 0) throw InputError("--hierarchy: '" + token + "' is not a non-negative number");
+    if (!eps.empty() && *v >= eps.back()) throw InputError("--hierarchy: epsilons must decrease, found " + token + " after " + epsilon_text(eps.back()));
+    eps.push_back(*v);
+  }
+  if (eps.empty()) throw InputError("--hierarchy: expected E1,E2,... (decreasing)");
+  return eps;
+}
+
+std::string hierarchy_path(const std::string& path, double eps) {
+  if (path.empty()) return path;
+  const auto dot = path.find_last_of('.');
+  const auto slash = path.find_last_of('/');
+  const bool has_ext = dot != std::string::npos && (slash == std::string::npos || dot > slash);
+  const std::string stem = has_ext ? path.substr(0, dot) : path, ext = has_ext ? path.substr(dot) : "";
+  return stem + "_e" + epsilon_text(eps) + ext;
+}
 
 std::size_t run_tin_job(const TinJob& job) {
   const HeightField dem = job.raw_layout.empty() ? read_height_field(job.dem)
                                                  : read_raw_dem(job.dem, parse_raw_dem_layout(job.raw_layout));
-  std::unique_ptr<TinWriter> writer;
-  if (!job.out.empty()) writer = std::make_unique<TinWriter>(job.out, dem, job.georef);
-  // The checker needs the triangles; they are kept only when statistics are asked for.
-  const bool check = !job.stats_path.empty();
-  Tin kept;
-  const auto start = std::chrono::steady_clock::now();
-  const GreedyCutsStats stats = greedy_cuts(dem, job.options, [&](glm::ivec2 a, glm::ivec2 b, glm::ivec2 c) {
-    if (writer) writer->add_triangle(a, b, c);
-    if (check) {
-      const auto n = std::uint32_t(kept.vertices.size());
-      kept.vertices.insert(kept.vertices.end(), {a, b, c});
-      kept.triangles.push_back({n, n + 1, n + 2});
+  GreedyCutsOptions options = job.options;
+  if (!job.features_path.empty()) {
+    if (job.method == TinMethod::Insertion) throw InputError("--features needs --method greedy-cuts");
+    options.features = read_tin_features(job.features_path);
+    validate_tin_features(options.features, dem);
+  }
+  const std::size_t rss_input = resident_bytes();
+  const std::vector<double> levels = job.hierarchy.empty() ? std::vector<double>{options.epsilon} : job.hierarchy;
+  const bool multi = levels.size() > 1;
+  nlohmann::json documents = nlohmann::json::array();
+  std::size_t triangles = 0;
+  for (double eps : levels) {
+    options.epsilon = eps;
+    const std::string out = multi ? hierarchy_path(job.out, eps) : job.out;
+    const std::string png = multi ? hierarchy_path(job.png_path, eps) : job.png_path;
+    std::unique_ptr<TinWriter> writer;
+    if (!out.empty()) writer = std::make_unique<TinWriter>(out, dem, job.georef);
+    // The checker and the preview need the triangles; they are kept only then.
+    const bool check = !job.stats_path.empty() && job.check;
+    const bool keep = check || !png.empty();
+    Tin kept;
+    const auto sink = [&](glm::ivec2 a, glm::ivec2 b, glm::ivec2 c) {
+      if (writer) writer->add_triangle(a, b, c);
+      if (keep) {
+        const auto n = std::uint32_t(kept.vertices.size());
+        kept.vertices.insert(kept.vertices.end(), {a, b, c});
+        kept.triangles.push_back({n, n + 1, n + 2});
+      }
+    };
+    const auto start = std::chrono::steady_clock::now();
+    GreedyCutsStats gc;
+    GreedyInsertionStats gi;
+    if (job.method == TinMethod::GreedyCuts) gc = greedy_cuts(dem, options, sink);
+    else gi = greedy_insertion(dem, eps, sink);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    triangles = job.method == TinMethod::GreedyCuts ? gc.triangles : gi.triangles;
+    if (writer) writer->close();
+    if (!png.empty()) write_image(png, tin_preview(dem, kept));
+    const bool strong = options.feasibility == Feasibility::Strong;
+    if (!job.stats_path.empty()) {
+      nlohmann::json doc = {
+          {"dem", dem.description},
+          {"grid", {dem.width, dem.height}},
+          {"valid_samples", dem.valid_count()},
+          {"epsilon", eps},
+          {"method", job.method == TinMethod::GreedyCuts ? "greedy-cuts" : "insertion"},
+          {"feasibility", job.method == TinMethod::Insertion ? "weak" : (strong ? "strong" : "weak")},
+          {"triangles", triangles},
+          {"vertices", writer ? writer->vertex_count() : 0},
+          {"seconds", seconds},
+          {"input_bytes", dem.heights.size() * (sizeof(double) + sizeof(std::uint8_t))},
+          {"peak_rss_beyond_input_bytes", peak_resident_bytes() > rss_input ? peak_resident_bytes() - rss_input : 0},
+          {"triangles_kept_for_checking", keep}};
+      if (job.method == TinMethod::GreedyCuts) {
+        doc["working_bytes"] = gc.peak_polygon_bytes;
+        doc["peak_polygon_vertices"] = gc.peak_polygon_vertices;
+        doc["operations"] = {{"ears", gc.ears}, {"bites", gc.bites}, {"splits", gc.splits},
+                             {"edge_splits", gc.edge_splits}, {"thin_bites", gc.thin_bites},
+                             {"full_searches", gc.full_searches}, {"fallbacks", gc.fallbacks},
+                             {"worst_fallback_deviation", gc.worst_fallback_deviation}, {"cut_columns", gc.cut_columns}};
+      } else {
+        doc["working_bytes"] = gi.peak_bytes;
+        doc["operations"] = {{"insertions", gi.insertions}};
+      }
+      if (check) {
+        const TinCheck c = check_tin(dem, kept);
+        doc["check"] = {{"max_error", c.max_error}, {"rms_error", c.rms_error},
+                        {"max_error_continuous", c.max_error_continuous},
+                        {"covers_exactly_once", c.covers_exactly_once()}, {"points", c.points},
+                        {"isolated", c.isolated}, {"uncovered", c.uncovered}, {"overlapped", c.overlapped},
+                        {"t_junctions", c.t_junctions}, {"unmatched_edges", c.unmatched_edges},
+                        {"min_angle_degrees", c.min_angle_degrees}, {"slivers_under_5deg", c.slivers},
+                        {"min_angle_histogram_5deg", c.min_angle_histogram}, {"first_problem", c.first_problem}};
+        if (!options.features.empty()) {
+          const FeatureCheck f = check_tin_features(kept, options.features);
+          doc["check"]["features_kept"] = f.ok();
+        }
+      }
+      documents.push_back(doc);
     }
-  });
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  if (writer) writer->close();
-  if (check) {
-    const TinCheck c = check_tin(dem, kept);
-    nlohmann::json doc = {
-        {"dem", dem.description},
-        {"grid", {dem.width, dem.height}},
-        {"epsilon", job.options.epsilon},
-        {"feasibility", job.options.feasibility == Feasibility::Strong ? "strong" : "weak"},
-        {"triangles", stats.triangles},
-        {"vertices", writer ? writer->vertex_count() : 0},
-        {"seconds", seconds},
-        {"peak_polygon_vertices", stats.peak_polygon_vertices},
-        {"peak_polygon_bytes", stats.peak_polygon_vertices * sizeof(glm::ivec2)},
-        {"operations", {{"ears", stats.ears}, {"bites", stats.bites}, {"splits", stats.splits},
-                        {"edge_splits", stats.edge_splits}, {"full_searches", stats.full_searches},
-                        {"fallbacks", stats.fallbacks}}},
-        {"check", {{"max_error", c.max_error}, {"rms_error", c.rms_error},
-                   {"max_error_continuous", c.max_error_continuous}, {"covers_exactly_once", c.covers_exactly_once()},
-                   {"uncovered", c.uncovered}, {"overlapped", c.overlapped}, {"t_junctions", c.t_junctions},
-                   {"min_angle_degrees", c.min_angle_degrees}, {"slivers", c.slivers},
-                   {"min_angle_histogram_5deg", c.min_angle_histogram}}}};
+    if (!job.quiet) {
+      std::fprintf(stderr, "pvr: eps %s: %zu triangles from %dx%d samples in %.3f s%s%s\n", epsilon_text(eps).c_str(),
+                   triangles, dem.width, dem.height, seconds, out.empty() ? "" : ", written to ", out.c_str());
+      if (gc.fallbacks > 0) {
+        std::fprintf(stderr, "pvr: warning: strong feasibility took %zu least-deviation ears (worst %g over the surface)\n",
+                     gc.fallbacks, gc.worst_fallback_deviation);
+      }
+      if (triangles == 0) std::fprintf(stderr, "pvr: warning: the valid samples span no area: no triangle\n");
+    }
+  }
+  if (!job.stats_path.empty()) {
     std::ofstream out(job.stats_path);
     if (!out) throw Error(job.stats_path + ": cannot write stats file");
-    out << doc.dump(2) << '\n';
+    out << (multi ? documents : documents.front()).dump(2) << '\n';
   }
-  if (!job.quiet) {
-    std::fprintf(stderr, "pvr: %zu triangles from %dx%d samples in %.3f s%s%s\n", stats.triangles, dem.width,
-                 dem.height, seconds, job.out.empty() ? "" : ", written to ", job.out.c_str());
-  }
-  return stats.triangles;
+  return triangles;
 }
 
 }  // namespace pvr

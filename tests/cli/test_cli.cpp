@@ -32,6 +32,12 @@ void expect_one_line_error(const std::string& args, const std::vector<std::strin
   for (const auto& f : fragments) EXPECT_NE(r.output.find(f), std::string::npos) << "missing '" << f << "' in: " << r.output;
 }
 
+std::size_t count_of(const std::string& text, const std::string& what) {
+  std::size_t n = 0;
+  for (auto at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+  return n;
+}
+
 TEST(PvrCli, RendersAnAnimationAndWritesStats) {
   test::TempDir dir;
   const Result r = run_pvr("render gen:blobs:24 --tf " + std::string(PVR_SOURCE_DIR) + "/data/tf/blobs.tf --size 40x30 --out " +
@@ -112,11 +118,38 @@ TEST(PvrCli, TinFromAnEsriGrid) {
   EXPECT_EQ(magic, "OFF");
   expect_one_line_error("tin " + dem + " --epsilon -1", {"epsilon"});
   expect_one_line_error("tin " + dem, {"--epsilon"});
-  expect_one_line_error("tin " + test::shared_data("terrain/landlab_pre_runout_DEM_80x122.asc") + " --epsilon 1",
-                        {"NODATA", "not supported yet"});
+  expect_one_line_error("tin " + dem + " --epsilon 1 --hierarchy 3,2", {"one of --epsilon"});
+  expect_one_line_error("tin " + dem + " --hierarchy 3,4", {"must decrease"});
+  expect_one_line_error("tin " + dem + " --epsilon 1 --method fastest", {"--method"});
+  expect_one_line_error("tin " + dem + " --epsilon 1 --features " + dir.write("bad.txt", "point 1 2\nedge 1 2 3 4\n"),
+                        {"bad.txt:2", "unknown feature"});
+  expect_one_line_error("tin " + dem + " --epsilon 1 --features " + dir.write("out.txt", "point 500 2\n"),
+                        {"outside", "(500, 2)"});
   expect_one_line_error("tin /nonexistent.asc --epsilon 1", {"/nonexistent.asc", "cannot open"});
   expect_one_line_error("tin " + dem + " --epsilon 1 --out " + dir.file("t.stl"), {"unknown TIN format"});
   expect_one_line_error("tin x.raw --raw 3x --epsilon 1", {"WxH:TYPE"});
+}
+
+TEST(PvrCli, TinWithHolesFeaturesHierarchyPreviewAndBaseline) {
+  test::TempDir dir;
+  const std::string dem = test::shared_data("terrain/SainteHelens.dem");  // a NODATA mask around the coverage
+  const std::string features = dir.write("f.txt", "# a vent and a ridge\npoint 200 230\nline 150 200 250 260\n");
+  const Result r = run_pvr("tin " + dem + " --hierarchy 40,10 --features " + features + " --out " + dir.file("h.obj") +
+                           " --png " + dir.file("p.png") + " --stats " + dir.file("s.json"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  for (const char* f : {"h_e40.obj", "h_e10.obj", "p_e40.png", "p_e10.png"}) {
+    EXPECT_TRUE(std::ifstream(dir.file(f)).good()) << f;
+  }
+  std::stringstream text;
+  text << std::ifstream(dir.file("s.json")).rdbuf();
+  EXPECT_EQ(count_of(text.str(), "\"covers_exactly_once\": true"), 2u) << text.str();
+  EXPECT_EQ(count_of(text.str(), "\"features_kept\": true"), 2u) << text.str();
+  const Result b = run_pvr("tin " + dem + " --epsilon 10 --method insertion --stats " + dir.file("b.json"));
+  ASSERT_EQ(b.exit_code, 0) << b.output;
+  std::stringstream baseline;
+  baseline << std::ifstream(dir.file("b.json")).rdbuf();
+  EXPECT_NE(baseline.str().find("\"covers_exactly_once\": true"), std::string::npos) << baseline.str();
+  EXPECT_NE(baseline.str().find("\"method\": \"insertion\""), std::string::npos);
 }
 
 TEST(PvrCli, HelpExitsZero) {

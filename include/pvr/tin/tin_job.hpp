@@ -1,23 +1,38 @@
 #pragma once
-// `pvr tin`: DEM in, TIN out (Greedy-Cuts), checked by the brute-force checker
-// when statistics are asked for.
+// `pvr tin`: DEM in, TIN out (Greedy-Cuts or the greedy-insertion baseline),
+// checked by the brute-force checker when statistics are asked for; one TIN
+// per epsilon of a hierarchy, each written as it is made.
 #include <string>
+#include <vector>
 
 #include "pvr/tin/greedy_cuts.hpp"
 
 namespace pvr {
 
+enum class TinMethod { GreedyCuts, Insertion };
+
 struct TinJob {
-  std::string dem;         // .asc, .dem, .hgt, .tif, or raw with raw_layout
-  std::string raw_layout;  // "WxH:TYPE[:little|big][:nodata=V]" for raw files
-  std::string out;         // .obj, .ply or .off (empty: no file)
-  std::string stats_path;  // JSON
+  std::string dem;            // .asc, .dem, .hgt, .tif, gen:..., or raw with raw_layout
+  std::string raw_layout;     // "WxH:TYPE[:little|big][:nodata=V]" for raw files
+  std::string out;            // .obj, .ply or .off (empty: no file)
+  std::string stats_path;     // JSON
+  std::string png_path;       // preview: the shaded DEM with the TIN's edges
+  std::string features_path;  // point and edge features (docs/formats.md)
+  std::vector<double> hierarchy;  // decreasing epsilons; empty: options.epsilon alone
+  TinMethod method = TinMethod::GreedyCuts;
   GreedyCutsOptions options;
+  bool check = true;          // with --stats: run the checker (keeps the triangles)
   bool georef = false;
   bool quiet = false;
 };
 
-// Returns the number of triangles. Throws InputError for bad input.
+// "E1,E2,..." strictly decreasing, each >= 0; throws InputError.
+std::vector<double> parse_hierarchy(const std::string& list);
+
+// For level `eps` of a hierarchy: "out.obj" -> "out_e<eps>.obj".
+std::string hierarchy_path(const std::string& path, double eps);
+
+// Returns the number of triangles (of the last level). Throws InputError for bad input.
 std::size_t run_tin_job(const TinJob& job);
 
 }  // namespace pvr
