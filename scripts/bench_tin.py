@@ -16,7 +16,7 @@ dems = [
     ("bijou 129x67", os.path.join(terrain, "landlab_west_bijou_escarpment_129x67.asc"), [1, 5]),
     ("pre-runout 80x122", os.path.join(terrain, "landlab_pre_runout_DEM_80x122.asc"), [0.5, 2]),
     ("boulder 240x144", os.path.join(terrain, "landlab_SRTMGL3_boulder_240x144.asc"), [5, 20]),
-    ("st-helens (USGS, NODATA mask)", os.path.join(terrain, "SainteHelens.dem"), [5, 20]),
+    ("st-helens USGS DEM with NODATA mask", os.path.join(terrain, "SainteHelens.dem"), [5, 20]),
     ("fractal 1000x1000", "gen:fractal:1000x1000:1", [5, 20]),
     ("islands 1000x1000 (NODATA)", "gen:islands:1000x1000:1", [5]),
 ]
