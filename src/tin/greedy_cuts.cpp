@@ -407,7 +407,11 @@ class Simplifier {
       }
       previous = p;
       const int ip = polys_.node_at(polys_[v].polygon, p);
-      if (ip == v || ip == b_node || !valid_bite(v, p, ip)) {
+      if (ip == v || ip == b_node) {  // an end of the edge itself: no triangle, ever
+        polys_[v].bite_infeasible |= 1u << k;
+        continue;
+      }
+      if (!valid_bite(v, p, ip)) {
         blocked = true;
         continue;
       }
