@@ -12,7 +12,11 @@ pvr, terrain, out, venv_python = sys.argv[1:5]
 quick = "--quick" in sys.argv[5:]
 repeats = 1 if quick else 3
 
+# Each entry: name, DEM, epsilons, and optionally a --window (Table 1 used 120x120 pieces).
 dems = [
+    ("bijou 120x67 window", os.path.join(terrain, "landlab_west_bijou_escarpment_129x67.asc"), [1], "0,0,120,67"),
+    ("boulder 120x120 window", os.path.join(terrain, "landlab_SRTMGL3_boulder_240x144.asc"), [5], "60,12,120,120"),
+    ("st-helens 120x120 window", os.path.join(terrain, "SainteHelens.dem"), [5], "100,170,120,120"),
     ("bijou 129x67", os.path.join(terrain, "landlab_west_bijou_escarpment_129x67.asc"), [1, 5]),
     ("pre-runout 80x122", os.path.join(terrain, "landlab_pre_runout_DEM_80x122.asc"), [0.5, 2]),
     ("boulder 240x144", os.path.join(terrain, "landlab_SRTMGL3_boulder_240x144.asc"), [5, 20]),
@@ -21,9 +25,10 @@ dems = [
     ("islands 1000x1000 (NODATA)", "gen:islands:1000x1000:1", [5]),
 ]
 if quick:
-    dems = dems[:3]
+    dems = dems[3:6]
 
 methods = [("greedy-cuts weak", ["--method", "greedy-cuts", "--feasibility", "weak"]),
+           ("greedy-cuts weak, reach 1 (dissertation)", ["--method", "greedy-cuts", "--feasibility", "weak", "--bite-reach", "1"]),
            ("greedy-cuts strong", ["--method", "greedy-cuts", "--feasibility", "strong"]),
            ("insertion (CGAL Delaunay)", ["--method", "insertion"])]
 
@@ -54,9 +59,10 @@ print(json.dumps({"triangles": int(len(tin.triangles)), "seconds": sorted(times)
 
 rows = []
 with tempfile.TemporaryDirectory() as work:
-    for name, dem, epsilons in dems:
+    for name, dem, epsilons, *window in dems:
         for eps in epsilons:
-            for method, args in methods:
+            for method, base_args in methods:
+                args = base_args + (["--window", window[0]] if window else [])
                 times = []
                 for r in range(repeats):  # memory and time without the checker's copy of the triangles
                     subprocess.run([pvr, "tin", dem, "--epsilon", str(eps), *args, "--stats", f"{work}/m.json",
@@ -82,7 +88,7 @@ with tempfile.TemporaryDirectory() as work:
                     "under_15deg_pct": round(100 * sum(hist[:3]) / total, 1),
                 })
                 print(rows[-1], flush=True)
-            if have_delatin and dem.endswith(".asc"):
+            if have_delatin and dem.endswith(".asc") and not window:
                 p = subprocess.run([venv_python, "-c", DELATIN, dem, str(eps), str(repeats)], capture_output=True, text=True,
                                    check=True)
                 d = json.loads(p.stdout)
@@ -105,7 +111,7 @@ with open(os.path.join(out, "tin.csv"), "w", newline="") as f:
 import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
-cases = sorted({(r["dem"], r["epsilon"]) for r in rows}, key=lambda c: [x[0] for x in dems].index(c[0]))
+cases = sorted({(r["dem"], r["epsilon"]) for r in rows}, key=lambda c: ([x[0] for x in dems].index(c[0]), float(c[1])))
 names = [m for m, _ in methods] + (["pydelatin (hmm)"] if have_delatin else [])
 for metric, fname, label in [("triangles", "tin_triangles.png", "triangles"), ("seconds", "tin_time.png", "seconds")]:
     fig, ax = plt.subplots(figsize=(11, 4.5))

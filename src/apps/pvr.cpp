@@ -124,6 +124,9 @@ int main(int argc, char** argv) {
   tin_cmd->add_option("--features", tin.features_path, "Point and edge features to keep (docs/formats.md)");
   tin_cmd->add_option("--hierarchy", hierarchy, "Decreasing epsilons E1,E2,...: one TIN each, OUT_e<E>.ext");
   tin_cmd->add_option("--png", tin.png_path, "Preview: the shaded DEM with the TIN's edges");
+  tin_cmd->add_option("--bite-reach", tin.options.bite_reach,
+                      "Greedy biting starts this many edge lengths inwards (the dissertation: 1)")->capture_default_str();
+  tin_cmd->add_option("--window", tin.window, "C0,R0,W,H: only this window of the DEM (e.g. Table 1's 120x120)");
   bool no_check = false;
   tin_cmd->add_flag("--no-check", no_check, "With --stats: skip the checker (and keeping the triangles), for memory runs");
   tin_cmd->add_flag("--quiet", tin.quiet, "No summary line");

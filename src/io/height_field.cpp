@@ -362,6 +362,39 @@ HeightField read_geotiff(const std::string& path) {
   return hf;
 }
 
+HeightField crop_height_field(const HeightField& dem, int c0, int r0, int w, int h) {
+  if (c0 < 0 || r0 < 0 || w < 1 || h < 1 || c0 + w > dem.width || r0 + h > dem.height) {
+    throw InputError(dem.description + ": the window " + std::to_string(w) + "x" + std::to_string(h) + " at (" +
+                     std::to_string(c0) + ", " + std::to_string(r0) + ") leaves the " + std::to_string(dem.width) + "x" +
+                     std::to_string(dem.height) + " grid");
+  }
+  HeightField out;
+  out.allocate(w, h, dem.description + " [" + std::to_string(w) + "x" + std::to_string(h) + " at " + std::to_string(c0) +
+                         "," + std::to_string(r0) + "]");
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      out.heights[out.index(x, y)] = dem.at(c0 + x, r0 + y);
+      out.valid[out.index(x, y)] = dem.valid[dem.index(c0 + x, r0 + y)];
+    }
+  out.dx = dem.dx, out.dy = dem.dy;
+  out.x0 = dem.x0 + c0 * dem.dx, out.y0 = dem.y0 - r0 * dem.dy;
+  return out;
+}
+
+HeightField crop_height_field(const HeightField& dem, const std::string& window) {
+  std::vector<int> v;
+  std::size_t start = 0;
+  for (std::size_t i = 0; i <= window.size(); ++i)
+    if (i == window.size() || window[i] == ',') {
+      const auto n = parse_integer(window.substr(start, i - start));
+      if (!n || *n < -1 || *n > (1ll << 30)) break;
+      v.push_back(int(*n));
+      start = i + 1;
+    }
+  if (v.size() != 4) throw InputError("--window: expected C0,R0,W,H (integers), found '" + window + "'");
+  return crop_height_field(dem, v[0], v[1], v[2], v[3]);
+}
+
 HeightField read_height_field(const std::string& path) {
   if (is_procedural_height_field(path)) return make_procedural_height_field(path);
   const std::string ext = extension_of(path);

@@ -84,7 +84,7 @@ void extended_gcd(std::int64_t x, std::int64_t y, std::int64_t& s, std::int64_t&
 class Simplifier {
  public:
   Simplifier(const HeightField& dem, const GreedyCutsOptions& o, const TriangleSink& emit)
-      : h_(dem), eps_(o.epsilon), strong_(o.feasibility == Feasibility::Strong), emit_(emit),
+      : h_(dem), eps_(o.epsilon), bite_reach_(o.bite_reach), strong_(o.feasibility == Feasibility::Strong), emit_(emit),
         polys_(dem.width, dem.height), has_nodata_(dem.valid_count() != dem.heights.size()) {
     double scale = 1;
     for (std::size_t i = 0; i < dem.heights.size(); ++i)
@@ -414,7 +414,7 @@ class Simplifier {
   }
 
   // Greedy biting on edge (v, next(v)): along its inward perpendicular through
-  // the midpoint, from distance |e|, halving.
+  // the midpoint, from distance reach * |e|, halving (the dissertation starts at |e|).
   bool try_bite(int v) {
     if (!alive(v)) return false;
     PolygonSet::Node& n = polys_[v];
@@ -431,7 +431,7 @@ class Simplifier {
     bool blocked = false;
     P previous(-1, -1);
     int k = 0;
-    for (double d = len; d >= 0.5 && k < 32; d *= 0.5, ++k) {
+    for (double d = len * bite_reach_; d >= 0.5 && k < 32; d *= 0.5, ++k) {
       if (polys_[v].bite_infeasible & (1u << k)) continue;
       const glm::dvec2 c = mid + normal * d;
       const P p(int(std::lround(c.x)), int(std::lround(c.y)));
@@ -648,7 +648,7 @@ class Simplifier {
   }
 
   const HeightField& h_;
-  double eps_;
+  double eps_, bite_reach_;
   bool strong_;
   double tolerance_ = 0;
   const TriangleSink& emit_;
@@ -667,6 +667,9 @@ class Simplifier {
 GreedyCutsStats greedy_cuts(const HeightField& dem, const GreedyCutsOptions& options, const TriangleSink& emit) {
   if (!(options.epsilon >= 0) || !std::isfinite(options.epsilon)) {
     throw InputError("epsilon must be a non-negative number, found " + std::to_string(options.epsilon));
+  }
+  if (!(options.bite_reach >= 0.5) || !(options.bite_reach <= 64)) {
+    throw InputError("the bite reach must be between 0.5 and 64 edge lengths, found " + std::to_string(options.bite_reach));
   }
   if (!options.features.empty()) validate_tin_features(options.features, dem);
   if (dem.width < 2 || dem.height < 2) return {};  // no grid triangle: nothing to cover

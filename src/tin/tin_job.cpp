@@ -67,8 +67,9 @@ std::string hierarchy_path(const std::string& path, double eps) {
 }
 
 std::size_t run_tin_job(const TinJob& job) {
-  const HeightField dem = job.raw_layout.empty() ? read_height_field(job.dem)
-                                                 : read_raw_dem(job.dem, parse_raw_dem_layout(job.raw_layout));
+  HeightField dem = job.raw_layout.empty() ? read_height_field(job.dem)
+                                           : read_raw_dem(job.dem, parse_raw_dem_layout(job.raw_layout));
+  if (!job.window.empty()) dem = crop_height_field(dem, job.window);
   GreedyCutsOptions options = job.options;
   if (!job.features_path.empty()) {
     if (job.method == TinMethod::Insertion) throw InputError("--features needs --method greedy-cuts");

@@ -120,6 +120,8 @@ TEST(PvrCli, TinFromAnEsriGrid) {
   expect_one_line_error("tin " + dem, {"--epsilon"});
   expect_one_line_error("tin " + dem + " --epsilon 1 --hierarchy 3,2", {"one of --epsilon"});
   expect_one_line_error("tin " + dem + " --hierarchy 3,4", {"must decrease"});
+  expect_one_line_error("tin " + dem + " --epsilon 1 --window 100,0,120,67", {"window 120x67 at (100, 0) leaves"});
+  expect_one_line_error("tin " + dem + " --epsilon 1 --window 1,2,3", {"C0,R0,W,H"});
   expect_one_line_error("tin " + dem + " --epsilon 1 --method fastest", {"--method"});
   expect_one_line_error("tin " + dem + " --epsilon 1 --features " + dir.write("bad.txt", "point 1 2\nedge 1 2 3 4\n"),
                         {"bad.txt:2", "unknown feature"});

@@ -42,6 +42,12 @@ RawDemLayout parse_raw_dem_layout(const std::string& spec);
 
 HeightField read_geotiff(const std::string& path);     // .tif/.tiff through OpenImageIO, first channel
 
+// The window of `columns` x `rows` samples from (column0, row0), map coordinates
+// kept; throws InputError when it leaves the grid.
+HeightField crop_height_field(const HeightField& dem, int column0, int row0, int columns, int rows);
+// "C0,R0,W,H" (the --window option).
+HeightField crop_height_field(const HeightField& dem, const std::string& window);
+
 // By extension.
 HeightField read_height_field(const std::string& path);
 

@@ -21,6 +21,9 @@ struct GreedyCutsOptions {
   double epsilon = 1.0;
   Feasibility feasibility = Feasibility::Weak;
   TinFeatures features;  // kept as TIN vertices and edges (section 6.3.2)
+  // Greedy biting looks for an apex from bite_reach * |e| inwards, halving. The
+  // dissertation starts at 1; 4 gives 10-15% fewer triangles on our DEMs (docs/performance.md).
+  double bite_reach = 4.0;
 };
 
 struct GreedyCutsStats {

@@ -14,6 +14,7 @@ enum class TinMethod { GreedyCuts, Insertion };
 struct TinJob {
   std::string dem;            // .asc, .dem, .hgt, .tif, gen:..., or raw with raw_layout
   std::string raw_layout;     // "WxH:TYPE[:little|big][:nodata=V]" for raw files
+  std::string window;         // "C0,R0,W,H": simplify only this part of the DEM
   std::string out;            // .obj, .ply or .off (empty: no file)
   std::string stats_path;     // JSON
   std::string png_path;       // preview: the shaded DEM with the TIN's edges
