@@ -114,13 +114,13 @@ bool crosses_column_between_grid_points(P a, P b, int c) {
 
 // The 1-D greedy min-link pass over the grid points pts[0..n]: from each kept
 // point as far as the segment fits. Keeps both ends.
-std::vector<P> simplify_run(const std::vector<P>& pts, const SegmentFits& fits) {
+std::vector<P> simplify_run(const std::vector<P>& pts, const SegmentFits& fits, int sides) {
   std::vector<P> kept{pts.front()};
   std::size_t i = 0;
   const std::size_t n = pts.size() - 1;
   while (i < n) {
     std::size_t j = i + 1;
-    while (j + 1 <= n && fits(pts[i], pts[j + 1])) ++j;
+    while (j + 1 <= n && fits(pts[i], pts[j + 1], sides)) ++j;
     kept.push_back(pts[j]);
     i = j;
   }
@@ -128,10 +128,13 @@ std::vector<P> simplify_run(const std::vector<P>& pts, const SegmentFits& fits) 
 }
 
 // The same run gives the same vertices from either side: simplify from the smaller end.
-std::vector<P> simplify_canonically(std::vector<P> pts, const SegmentFits& fits) {
+std::vector<P> simplify_canonically(std::vector<P> pts, const SegmentFits& fits, int sides) {
   const bool reversed = key(pts.back()) < key(pts.front());
-  if (reversed) std::reverse(pts.begin(), pts.end());
-  std::vector<P> kept = simplify_run(pts, fits);
+  if (reversed) {
+    std::reverse(pts.begin(), pts.end());
+    sides = ((sides & 1) << 1) | ((sides & 2) >> 1);
+  }
+  std::vector<P> kept = simplify_run(pts, fits, sides);
   if (reversed) std::reverse(kept.begin(), kept.end());
   return kept;
 }
@@ -208,7 +211,7 @@ DomainPlan plan_domain(const HeightField& dem, const TinFeatures& features, cons
     breaks.push_back(pts.size() - 1);
     for (std::size_t k = 0; k + 1 < breaks.size(); ++k) {
       const std::vector<P> part(pts.begin() + std::ptrdiff_t(breaks[k]), pts.begin() + std::ptrdiff_t(breaks[k + 1]) + 1);
-      const std::vector<P> kept = simplify_canonically(part, fits);
+      const std::vector<P> kept = simplify_canonically(part, fits, 3);
       for (std::size_t i = 0; i + 1 < kept.size(); ++i) plan.constraint_edges.emplace_back(kept[i], kept[i + 1]);
       for (P p : kept) keep_point(p);
     }
@@ -238,7 +241,9 @@ DomainPlan plan_domain(const HeightField& dem, const TinFeatures& features, cons
       const P p = l.points[(start + s) % n];
       run.push_back(p);
       if (fixed.count(key(p))) {
-        const std::vector<P> kept = simplify_canonically(run, fits);
+        // A run is all cut or all boundary (a change of kind is a fixed vertex); a cut has pieces on both sides.
+        const int sides = l.shared[(start + s + n - 1) % n] ? 3 : 1;
+        const std::vector<P> kept = simplify_canonically(run, fits, sides);
         polygon.insert(polygon.end(), kept.begin(), kept.end() - 1);
         run.assign(1, p);
       }

@@ -17,8 +17,9 @@
 
 namespace pvr::tin_detail {
 
-// Whether the straight segment a-b of the output stays within epsilon of the DEM along itself.
-using SegmentFits = std::function<bool(P, P)>;
+// Whether the straight segment a-b of the output stays within epsilon of the DEM
+// along itself; `sides` says where the domain lies: 1 left of a -> b, 2 right, 3 both.
+using SegmentFits = std::function<bool(P, P, int)>;
 
 struct DomainPlan {
   std::vector<std::vector<P>> loops;            // counter-clockwise simple polygons

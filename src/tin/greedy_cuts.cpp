@@ -23,6 +23,7 @@ using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 constexpr int kBiteRetries = 2;
+constexpr int kSafeDepth = 4096;  // safe(): long primitive edges shrink one step a level
 // Ears and greedy bites keep their smallest angle above ~5.7 degrees (sin 0.1):
 // measured on the shared DEMs, 5-15% fewer triangles than with none.
 constexpr double kMinSine = 0.1;
@@ -91,7 +92,11 @@ class Simplifier {
       if (dem.valid[i]) scale = std::max(scale, std::abs(dem.heights[i]));
     tolerance_ = 1e-9 * scale;  // rounding of the plane evaluation, not a relaxation of epsilon
     const tin_detail::DomainPlan plan =
-        tin_detail::plan_domain(dem, o.features, [this](P a, P b) { return segment_deviation(a, b) <= eps_ + tolerance_; });
+        tin_detail::plan_domain(dem, o.features, [this](P a, P b, int sides) {
+          // Under strong feasibility a kept edge must also be closable from the domain's side(s).
+          return segment_deviation(a, b) <= eps_ + tolerance_ &&
+                 (!strong_ || ((!(sides & 1) || safe(a, b)) && (!(sides & 2) || safe(b, a))));
+        });
     constraint_edges_ = plan.constraint_edges;
     constraint_points_ = plan.constraint_points;
     stats_.cut_columns = plan.cut_columns.size();
@@ -281,37 +286,40 @@ class Simplifier {
   }
 
   // Strong feasibility can paint itself into a corner (section 6.3.3): a new
-  // polygon edge u -> w that no triangle on its inner side fits. A look ahead
-  // refuses such edges: some thin apex must fit (for those triangles, with no
-  // grid point inside, strong feasibility is exactly that their other two edges
-  // fit along themselves), or a greedy-bite apex.
-  bool closable(P u, P w) const {
-    const auto valid = [&](P q) { return !has_nodata_ || h_.is_valid(q.x, q.y); };
-    const auto fits_along = [&](P a, P b) { return edge_deviation(a, b) <= eps_ + tolerance_; };
-    const int g = std::gcd(std::abs(w.x - u.x), std::abs(w.y - u.y));
-    if (for_each_thin_apex(u, w, std::min(g, 8), [&](P q) { return valid(q) && fits_along(u, q) && fits_along(q, w); })) {
-      return true;
+  // polygon edge that no strongly feasible triangle on its inner side fits. So
+  // under strong feasibility every new edge must be safe: closable by thin
+  // triangles down to the grid. The middle thin apex q must give edges that fit
+  // along themselves (for a triangle with no grid point inside, that is strong
+  // feasibility) and are safe in turn; a unit edge of the grid is safe (the grid
+  // triangle beside it has no error). Memoised; an edge found too deep is unsafe.
+  // Measured: 20-50x fewer least-deviation ears than a one-step look-ahead.
+  bool safe(P u, P w, int depth = 0) const {
+    const P d = w - u;
+    if (std::max(std::abs(d.x), std::abs(d.y)) <= 1 && d != P(1, -1) && d != P(-1, 1)) return true;
+    const std::uint64_t key = (std::uint64_t(std::uint32_t(u.x)) * 73856093u) ^ (std::uint64_t(std::uint32_t(u.y)) << 20) ^
+                              (std::uint64_t(std::uint32_t(w.x)) << 40) ^ (std::uint64_t(std::uint32_t(w.y)) * 19349663u);
+    if (const auto it = safe_memo_.find(key); it != safe_memo_.end() && it->second.first == u && it->second.second.first == w) {
+      return it->second.second.second;
     }
-    const glm::dvec2 e(w - u), mid = (glm::dvec2(u) + glm::dvec2(w)) * 0.5;
-    const double len = glm::length(e);
-    const glm::dvec2 normal(-e.y / len, e.x / len);
-    for (double d = len; d >= 0.5; d *= 0.5) {
-      const glm::dvec2 c = mid + normal * d;
-      const P q(int(std::lround(c.x)), int(std::lround(c.y)));
-      if (q.x >= 0 && q.y >= 0 && q.x < h_.width && q.y < h_.height && cross(u, w, q) > 0 && valid(q) &&
-          deviation(u, w, q) <= eps_ + tolerance_) {
-        return true;
-      }
+    bool result = false;
+    if (depth < kSafeDepth) {
+      const auto valid = [&](P q) { return !has_nodata_ || h_.is_valid(q.x, q.y); };
+      const auto fits_along = [&](P a, P b) { return edge_deviation(a, b) <= eps_ + tolerance_; };
+      result = for_each_thin_apex(u, w, 1, [&](P q) {
+        return valid(q) && fits_along(u, q) && fits_along(q, w) && safe(u, q, depth + 1) && safe(q, w, depth + 1);
+      });
     }
-    return false;
+    if (safe_memo_.size() > 1u << 20) safe_memo_.clear();
+    safe_memo_[key] = {u, {w, result}};
+    return result;
   }
 
-  // feasible(), and under strong feasibility each new polygon edge closable:
+  // feasible(), and under strong feasibility each new polygon edge safe:
   // `open_bc`/`open_ca` say that edge b-c / c-a of the triangle stays on a polygon.
   bool fits(P a, P b, P c, bool open_bc, bool open_ca) const {
     if (!feasible(a, b, c)) return false;
     if (!strong_) return true;
-    return (!open_bc || closable(c, b)) && (!open_ca || closable(a, c));
+    return (!open_bc || safe(c, b)) && (!open_ca || safe(a, c));
   }
 
   void output(P a, P b, P c) {
@@ -546,6 +554,7 @@ class Simplifier {
     least_deviation_ear(nodes);
   }
 
+
   // Bites (v, next(v), p) if it fits and is valid; `blocked` is set when it fits
   // but the polygon is in the way. Fit first: these triangles are thin and cheap to scan.
   bool try_apex(int v, P p, std::size_t& counter, bool& blocked) {
@@ -656,6 +665,7 @@ class Simplifier {
   bool has_nodata_;
   std::vector<std::pair<P, P>> constraint_edges_;
   std::vector<P> constraint_points_;
+  mutable std::unordered_map<std::uint64_t, std::pair<P, std::pair<P, bool>>> safe_memo_;
   std::vector<Queues> queues_;  // by polygon id
   std::vector<int> order_;      // polygons to work on, the top first
   std::size_t queued_entries_ = 0, peak_queue_entries_ = 0;

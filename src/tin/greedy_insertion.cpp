@@ -44,7 +44,7 @@ class Inserter {
   }
 
   GreedyInsertionStats run(const TriangleSink& emit) {
-    const auto plan = tin_detail::plan_domain(h_, {}, [this](P a, P b) { return run_fits(a, b); });
+    const auto plan = tin_detail::plan_domain(h_, {}, [this](P a, P b, int) { return run_fits(a, b); });
     for (const auto& loop : plan.loops)
       for (std::size_t i = 0; i < loop.size(); ++i) cdt_.insert_constraint(point(loop[i]), point(loop[(i + 1) % loop.size()]));
     for (auto f = cdt_.finite_faces_begin(); f != cdt_.finite_faces_end(); ++f) rescan(f);

@@ -130,7 +130,15 @@ TEST(GreedyCuts, OnSharedDems) {
                         "terrain/landlab_pre_runout_DEM_80x122.asc", "terrain/SainteHelens.dem"}) {
     const HeightField d = read_height_field(test::shared_data(f));
     for (Feasibility feasibility : {Feasibility::Weak, Feasibility::Strong})
-      for (double eps : {0.0, 1.0, 10.0, 100.0}) expect_valid_tin(d, options(eps, feasibility));
+      for (double eps : {0.0, 1.0, 10.0, 100.0}) {
+        GreedyCutsStats stats;
+        const TinCheck c = expect_valid_tin(d, options(eps, feasibility), &stats);
+        if (feasibility == Feasibility::Strong && eps == 0.0) {
+          // Exactly the DEM's surface: the safe-edge look-ahead leaves no dead end.
+          EXPECT_EQ(stats.fallbacks, 0u) << f;
+          EXPECT_LE(c.max_error_continuous, 1e-9) << f;
+        }
+      }
   }
 }
 
