@@ -28,7 +28,9 @@ if quick:
     dems = dems[3:6]
 
 methods = [("greedy-cuts weak", ["--method", "greedy-cuts", "--feasibility", "weak"]),
-           ("greedy-cuts weak, reach 1 (dissertation)", ["--method", "greedy-cuts", "--feasibility", "weak", "--bite-reach", "1"]),
+           ("greedy-cuts weak, one pass", ["--method", "greedy-cuts", "--feasibility", "weak", "--one-pass"]),
+           ("greedy-cuts weak, one pass, reach 1 (dissertation)",
+            ["--method", "greedy-cuts", "--feasibility", "weak", "--one-pass", "--bite-reach", "1"]),
            ("greedy-cuts strong", ["--method", "greedy-cuts", "--feasibility", "strong"]),
            ("insertion (CGAL Delaunay)", ["--method", "insertion"])]
 

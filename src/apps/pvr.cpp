@@ -126,6 +126,8 @@ int main(int argc, char** argv) {
   tin_cmd->add_option("--png", tin.png_path, "Preview: the shaded DEM with the TIN's edges");
   tin_cmd->add_option("--bite-reach", tin.options.bite_reach,
                       "Greedy biting starts this many edge lengths inwards (the dissertation: 1)")->capture_default_str();
+  bool one_pass = false;
+  tin_cmd->add_flag("--one-pass", one_pass, "Weak: only the weak pass (faster; by default the strong pass runs too and the smaller TIN is kept)");
   tin_cmd->add_option("--window", tin.window, "C0,R0,W,H: only this window of the DEM (e.g. Table 1's 120x120)");
   bool no_check = false;
   tin_cmd->add_flag("--no-check", no_check, "With --stats: skip the checker (and keeping the triangles), for memory runs");
@@ -182,6 +184,7 @@ int main(int argc, char** argv) {
       tin.options.feasibility = feasibility == "strong" ? pvr::Feasibility::Strong : pvr::Feasibility::Weak;
       tin.method = method == "insertion" ? pvr::TinMethod::Insertion : pvr::TinMethod::GreedyCuts;
       tin.check = !no_check;
+      tin.options.keep_smaller_strong = !one_pass;
       if (hierarchy.empty() == (epsilon_option->count() == 0)) {
         throw pvr::InputError("pvr tin needs one of --epsilon E or --hierarchy E1,E2,...");
       }

@@ -152,7 +152,7 @@ class Simplifier {
   // Worst vertical deviation of triangle (a, b, c) (counter-clockwise) from the
   // DEM, stopping early once over epsilon unless `full` is asked for. Rows are
   // scanned as exact integer spans; a sparse pass first rejects most misfits cheaply.
-  double deviation(P a, P b, P c, bool full = false) const {
+  double deviation(P a, P b, P c, bool full = false, bool at_grid_points_only = false) const {
     const double limit = full ? kInfinity : eps_ + tolerance_;
     const double det = double(cross(a, b, c));
     const double za = z(a), dzb = z(b) - za, dzc = z(c) - za;
@@ -186,7 +186,7 @@ class Simplifier {
     const bool big = std::int64_t(box.hi.x - box.lo.x) * (box.hi.y - box.lo.y) > 256;
     if (!full && big && scan(4) > limit) return worst;
     if (scan(1) > limit) return worst;
-    if (strong_) {
+    if (strong_ && !at_grid_points_only) {
       for (int k = 0; k < 3 && worst <= limit; ++k) worst = std::max(worst, edge_deviation(v[k], v[(k + 1) % 3]));
     }
     return worst;
@@ -649,6 +649,12 @@ class Simplifier {
     if (best_v < 0) throw Error("greedy-cuts: no triangle fits inside a polygon (internal error)");
     ++stats_.fallbacks;
     stats_.worst_fallback_deviation = std::max(stats_.worst_fallback_deviation, best);
+    {
+      const int x = polys_.prev(best_v), y = polys_.next(best_v);
+      if (deviation(polys_.at(x), polys_.at(best_v), polys_.at(y), true, true) > eps_ + tolerance_) {
+        ++stats_.fallbacks_over_epsilon_at_grid_points;
+      }
+    }
     const int x = polys_.prev(best_v), y = polys_.next(best_v);
     output(polys_.at(x), polys_.at(best_v), polys_.at(y));
     const bool last = polys_.next(y) == x;
@@ -683,7 +689,21 @@ GreedyCutsStats greedy_cuts(const HeightField& dem, const GreedyCutsOptions& opt
   }
   if (!options.features.empty()) validate_tin_features(options.features, dem);
   if (dem.width < 2 || dem.height < 2) return {};  // no grid triangle: nothing to cover
-  return Simplifier(dem, options, emit).run();
+  if (options.feasibility == Feasibility::Strong || !options.keep_smaller_strong) {
+    return Simplifier(dem, options, emit).run();
+  }
+  // Weak: a strongly feasible TIN is weakly feasible too, and the strong pass's
+  // look-ahead often finds fewer triangles. Count both, then make the smaller.
+  const TriangleSink count = [](glm::ivec2, glm::ivec2, glm::ivec2) {};
+  const GreedyCutsStats weak = Simplifier(dem, options, count).run();
+  GreedyCutsOptions strong_options = options;
+  strong_options.feasibility = Feasibility::Strong;
+  const GreedyCutsStats strong = Simplifier(dem, strong_options, count).run();
+  const bool take_strong = strong.fallbacks_over_epsilon_at_grid_points == 0 && strong.triangles < weak.triangles;
+  GreedyCutsStats chosen = Simplifier(dem, take_strong ? strong_options : options, emit).run();
+  chosen.made_by_strong_pass = take_strong;
+  chosen.other_pass_triangles = take_strong ? weak.triangles : strong.triangles;
+  return chosen;
 }
 
 Tin greedy_cuts_tin(const HeightField& dem, const GreedyCutsOptions& options, GreedyCutsStats* stats) {

@@ -129,6 +129,8 @@ std::size_t run_tin_job(const TinJob& job) {
         doc["operations"] = {{"ears", gc.ears}, {"bites", gc.bites}, {"splits", gc.splits},
                              {"edge_splits", gc.edge_splits}, {"thin_bites", gc.thin_bites},
                              {"full_searches", gc.full_searches}, {"fallbacks", gc.fallbacks},
+                             {"fallbacks_over_epsilon_at_grid_points", gc.fallbacks_over_epsilon_at_grid_points},
+                             {"made_by_strong_pass", gc.made_by_strong_pass}, {"other_pass_triangles", gc.other_pass_triangles},
                              {"worst_fallback_deviation", gc.worst_fallback_deviation}, {"cut_columns", gc.cut_columns}};
       } else {
         doc["working_bytes"] = gi.peak_bytes;
@@ -153,7 +155,7 @@ std::size_t run_tin_job(const TinJob& job) {
     if (!job.quiet) {
       std::fprintf(stderr, "pvr: eps %s: %zu triangles from %dx%d samples in %.3f s%s%s\n", epsilon_text(eps).c_str(),
                    triangles, dem.width, dem.height, seconds, out.empty() ? "" : ", written to ", out.c_str());
-      if (gc.fallbacks > 0) {
+      if (gc.fallbacks > 0 && options.feasibility == Feasibility::Strong) {
         std::fprintf(stderr, "pvr: warning: strong feasibility took %zu least-deviation ears (worst %g over the surface)\n",
                      gc.fallbacks, gc.worst_fallback_deviation);
       }

@@ -59,7 +59,9 @@ TinCheck expect_valid_tin(const HeightField& dem, const GreedyCutsOptions& o, Gr
   EXPECT_EQ(stats.triangles, tin.triangles.size()) << what;
   if (o.feasibility == Feasibility::Weak) {
     EXPECT_LE(c.max_error, o.epsilon + 1e-9) << what;
-    EXPECT_EQ(stats.fallbacks, 0u) << what;
+    // Least-deviation ears can only come from the strong pass, and only weakly feasible ones are kept.
+    EXPECT_EQ(stats.fallbacks_over_epsilon_at_grid_points, 0u) << what;
+    if (!stats.made_by_strong_pass) EXPECT_EQ(stats.fallbacks, 0u) << what;
   } else if (stats.fallbacks == 0) {
     EXPECT_LE(c.max_error_continuous, o.epsilon + 1e-9) << what;
   } else {
@@ -86,9 +88,22 @@ std::vector<HeightField> generated_terrains() {
   };
 }
 
-TEST(GreedyCuts, WeakOnGeneratedTerrains) {
+TEST(GreedyCuts, OnGeneratedTerrains) {
   for (const HeightField& d : generated_terrains())
-    for (double eps : {0.0, 0.5, 3.0, 1000.0}) expect_valid_tin(d, options(eps, Feasibility::Weak));
+    for (double eps : {0.0, 0.5, 3.0, 1000.0}) {
+      GreedyCutsStats weak, strong;
+      expect_valid_tin(d, options(eps, Feasibility::Weak), &weak);
+      expect_valid_tin(d, options(eps, Feasibility::Strong), &strong);
+      EXPECT_GE(strong.triangles, weak.triangles) << d.description << " eps " << eps;
+    }
+  // One pass only: the weak greedy pass by itself is valid too.
+  for (const HeightField& d : generated_terrains()) {
+    GreedyCutsOptions o = options(0.5, Feasibility::Weak);
+    o.keep_smaller_strong = false;
+    GreedyCutsStats s;
+    expect_valid_tin(d, o, &s);
+    EXPECT_FALSE(s.made_by_strong_pass);
+  }
 }
 
 TEST(GreedyCuts, NodataIslandsAreHoles) {
@@ -129,16 +144,17 @@ TEST(GreedyCuts, OnSharedDems) {
   for (const char* f : {"terrain/landlab_west_bijou_escarpment_129x67.asc", "terrain/landlab_SRTMGL3_boulder_240x144.asc",
                         "terrain/landlab_pre_runout_DEM_80x122.asc", "terrain/SainteHelens.dem"}) {
     const HeightField d = read_height_field(test::shared_data(f));
-    for (Feasibility feasibility : {Feasibility::Weak, Feasibility::Strong})
-      for (double eps : {0.0, 1.0, 10.0, 100.0}) {
-        GreedyCutsStats stats;
-        const TinCheck c = expect_valid_tin(d, options(eps, feasibility), &stats);
-        if (feasibility == Feasibility::Strong && eps == 0.0) {
-          // Exactly the DEM's surface: the safe-edge look-ahead leaves no dead end.
-          EXPECT_EQ(stats.fallbacks, 0u) << f;
-          EXPECT_LE(c.max_error_continuous, 1e-9) << f;
-        }
+    for (double eps : {0.0, 1.0, 10.0, 100.0}) {
+      GreedyCutsStats weak, strong;
+      expect_valid_tin(d, options(eps, Feasibility::Weak), &weak);
+      const TinCheck c = expect_valid_tin(d, options(eps, Feasibility::Strong), &strong);
+      EXPECT_GE(strong.triangles, weak.triangles) << f << " eps " << eps;  // strong is the stricter bound
+      if (eps == 0.0) {
+        // Exactly the DEM's surface: the safe-edge look-ahead leaves no dead end.
+        EXPECT_EQ(strong.fallbacks, 0u) << f;
+        EXPECT_LE(c.max_error_continuous, 1e-9) << f;
       }
+    }
   }
 }
 

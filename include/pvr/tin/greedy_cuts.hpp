@@ -24,6 +24,9 @@ struct GreedyCutsOptions {
   // Greedy biting looks for an apex from bite_reach * |e| inwards, halving. The
   // dissertation starts at 1; 4 gives 10-15% fewer triangles on our DEMs (docs/performance.md).
   double bite_reach = 4.0;
+  // Weak only: also run the strong pass (its TIN is weakly feasible as well)
+  // and make whichever has fewer triangles; three passes instead of one.
+  bool keep_smaller_strong = true;
 };
 
 struct GreedyCutsStats {
@@ -32,6 +35,9 @@ struct GreedyCutsStats {
   // strong feasibility only): each may exceed epsilon, and the worst is reported.
   std::size_t fallbacks = 0;
   double worst_fallback_deviation = 0;
+  std::size_t fallbacks_over_epsilon_at_grid_points = 0;  // of those, ears not even weakly feasible
+  bool made_by_strong_pass = false;   // weak with keep_smaller_strong: the strong pass won
+  std::size_t other_pass_triangles = 0;
   std::size_t cut_columns = 0;            // columns cut to open NODATA holes
   std::size_t peak_polygon_vertices = 0;  // the working memory, beyond the height array
   std::size_t peak_polygon_bytes = 0;
