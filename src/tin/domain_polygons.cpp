@@ -14,18 +14,6 @@ namespace {
 
 std::uint64_t key(P p) { return (std::uint64_t(std::uint32_t(p.x)) << 32) | std::uint32_t(p.y); }
 
-std::int64_t cross(P a, P b, P c) {
-  return std::int64_t(b.x - a.x) * (c.y - a.y) - std::int64_t(b.y - a.y) * (c.x - a.x);
-}
-
-// Square (x, y) is split by its (x, y)-(x+1, y+1) diagonal into
-// upper = (x,y),(x+1,y),(x+1,y+1) and lower = (x,y),(x+1,y+1),(x,y+1).
-bool valid_triangle(const HeightField& h, int x, int y, bool upper) {
-  if (x < 0 || y < 0 || x >= h.width - 1 || y >= h.height - 1) return false;
-  if (!h.is_valid(x, y) || !h.is_valid(x + 1, y + 1)) return false;
-  return upper ? h.is_valid(x + 1, y) : h.is_valid(x, y + 1);
-}
-
 struct DirectedEdge {
   P from, to;
   bool shared;  // on a cut: the piece on the other side has it reversed
@@ -49,13 +37,13 @@ std::vector<DirectedEdge> boundary_edges(const HeightField& h, const std::vector
   };
   for (int y = 0; y < h.height; ++y)
     for (int x = 0; x + 1 < h.width; ++x)  // horizontal: upper(x, y) has (x,y)->(x+1,y)
-      add(valid_triangle(h, x, y, true), valid_triangle(h, x, y - 1, false), {x, y}, {x + 1, y}, false);
+      add(h.grid_triangle_valid(x, y, true), h.grid_triangle_valid(x, y - 1, false), {x, y}, {x + 1, y}, false);
   for (int y = 0; y + 1 < h.height; ++y)
     for (int x = 0; x < h.width; ++x)  // vertical: upper(x-1, y) has (x,y)->(x,y+1)
-      add(valid_triangle(h, x - 1, y, true), valid_triangle(h, x, y, false), {x, y}, {x, y + 1}, cut[std::size_t(x)] != 0);
+      add(h.grid_triangle_valid(x - 1, y, true), h.grid_triangle_valid(x, y, false), {x, y}, {x, y + 1}, cut[std::size_t(x)] != 0);
   for (int y = 0; y + 1 < h.height; ++y)
     for (int x = 0; x + 1 < h.width; ++x)  // diagonal: lower(x, y) has (x,y)->(x+1,y+1)
-      add(valid_triangle(h, x, y, false), valid_triangle(h, x, y, true), {x, y}, {x + 1, y + 1}, false);
+      add(h.grid_triangle_valid(x, y, false), h.grid_triangle_valid(x, y, true), {x, y}, {x + 1, y + 1}, false);
   return edges;
 }
 

@@ -88,8 +88,7 @@ class Inserter {
   bool in_domain(P a, P b, P c) const {
     const double x = (a.x + b.x + c.x) / 3.0, y = (a.y + b.y + c.y) / 3.0;
     const int sx = std::clamp(int(std::floor(x)), 0, h_.width - 2), sy = std::clamp(int(std::floor(y)), 0, h_.height - 2);
-    if (!h_.is_valid(sx, sy) || !h_.is_valid(sx + 1, sy + 1)) return false;
-    return (x - sx >= y - sy) ? h_.is_valid(sx + 1, sy) : h_.is_valid(sx, sy + 1);
+    return h_.grid_triangle_valid(sx, sy, x - sx >= y - sy);
   }
 
   void rescan(Face f) {

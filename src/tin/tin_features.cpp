@@ -32,13 +32,11 @@ bool in_valid_domain(const HeightField& dem, double x, double y) {
   const int cx = int(std::floor(x)), cy = int(std::floor(y));
   for (int sy = cy - 1; sy <= cy; ++sy)
     for (int sx = cx - 1; sx <= cx; ++sx) {
-      if (sx < 0 || sy < 0 || sx >= dem.width - 1 || sy >= dem.height - 1) continue;
       const double u = x - sx, v = y - sy;
       constexpr double e = 1e-9;
       if (u < -e || v < -e || u > 1 + e || v > 1 + e) continue;
-      if (!dem.is_valid(sx, sy) || !dem.is_valid(sx + 1, sy + 1)) continue;
-      if (u >= v - e && dem.is_valid(sx + 1, sy)) return true;
-      if (v >= u - e && dem.is_valid(sx, sy + 1)) return true;
+      if (u >= v - e && dem.grid_triangle_valid(sx, sy, true)) return true;
+      if (v >= u - e && dem.grid_triangle_valid(sx, sy, false)) return true;
     }
   return false;
 }

@@ -65,6 +65,8 @@ TinCheck expect_valid_tin(const HeightField& dem, const GreedyCutsOptions& o, Gr
   } else if (stats.fallbacks == 0) {
     EXPECT_LE(c.max_error_continuous, o.epsilon + 1e-9) << what;
   } else {
+    // At the grid points a strong TIN holds epsilon even with fallbacks, when those ears do.
+    if (stats.fallbacks_over_epsilon_at_grid_points == 0) EXPECT_LE(c.max_error, o.epsilon + 1e-9) << what;
     // The least-deviation fallback (section 6.3.3) is the only way past epsilon, and says by how much.
     EXPECT_LE(c.max_error_continuous, std::max(o.epsilon, stats.worst_fallback_deviation) + 1e-9) << what;
   }

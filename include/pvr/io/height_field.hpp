@@ -22,6 +22,14 @@ struct HeightField {
   std::size_t index(int column, int row) const { return std::size_t(row) * width + column; }
   double at(int column, int row) const { return heights[index(column, row)]; }
   bool is_valid(int column, int row) const { return valid[index(column, row)] != 0; }
+  // The DEM as a surface: square (x, y) is split by its (x, y)-(x+1, y+1) diagonal
+  // into the upper triangle (x,y),(x+1,y),(x+1,y+1) and the lower one
+  // (x,y),(x+1,y+1),(x,y+1); a triangle is valid when its three samples are.
+  bool grid_triangle_valid(int x, int y, bool upper) const {
+    if (x < 0 || y < 0 || x >= width - 1 || y >= height - 1) return false;
+    if (!is_valid(x, y) || !is_valid(x + 1, y + 1)) return false;
+    return upper ? is_valid(x + 1, y) : is_valid(x, y + 1);
+  }
   std::size_t valid_count() const;
   void allocate(int columns, int rows, const std::string& source);  // all invalid
 };
