@@ -10,7 +10,7 @@ import csv, json, os, statistics, subprocess, sys, tempfile
 
 pvr, terrain, out, venv_python = sys.argv[1:5]
 quick = "--quick" in sys.argv[5:]
-repeats = 1 if quick else 3
+repeats = 1 if quick else 2
 
 # Each entry: name, DEM, epsilons, and optionally a --window (Table 1 used 120x120 pieces).
 dems = [
@@ -32,6 +32,7 @@ methods = [("greedy-cuts weak", ["--method", "greedy-cuts", "--feasibility", "we
            ("greedy-cuts weak, one pass, reach 1 (dissertation)",
             ["--method", "greedy-cuts", "--feasibility", "weak", "--one-pass", "--bite-reach", "1"]),
            ("greedy-cuts strong", ["--method", "greedy-cuts", "--feasibility", "strong"]),
+           ("greedy-cuts strong, one pass", ["--method", "greedy-cuts", "--feasibility", "strong", "--allow-fallbacks"]),
            ("insertion (CGAL Delaunay)", ["--method", "insertion"])]
 
 have_delatin = os.path.exists(venv_python) and subprocess.run(

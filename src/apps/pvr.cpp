@@ -126,7 +126,9 @@ int main(int argc, char** argv) {
   tin_cmd->add_option("--png", tin.png_path, "Preview: the shaded DEM with the TIN's edges");
   tin_cmd->add_option("--bite-reach", tin.options.bite_reach,
                       "Greedy biting starts this many edge lengths inwards (the dissertation: 1)")->capture_default_str();
-  bool one_pass = false;
+  bool one_pass = false, allow_fallbacks = false;
+  tin_cmd->add_flag("--allow-fallbacks", allow_fallbacks,
+                    "Strong: one pass, taking least-deviation ears at dead ends (the dissertation's relaxation)");
   tin_cmd->add_flag("--one-pass", one_pass, "Weak: only the weak pass (faster; by default the strong pass runs too and the smaller TIN is kept)");
   tin_cmd->add_option("--window", tin.window, "C0,R0,W,H: only this window of the DEM (e.g. Table 1's 120x120)");
   bool no_check = false;
@@ -185,6 +187,7 @@ int main(int argc, char** argv) {
       tin.method = method == "insertion" ? pvr::TinMethod::Insertion : pvr::TinMethod::GreedyCuts;
       tin.check = !no_check;
       tin.options.keep_smaller_strong = !one_pass;
+      tin.options.strict_strong = !allow_fallbacks;
       if (hierarchy.empty() == (epsilon_option->count() == 0)) {
         throw pvr::InputError("pvr tin needs one of --epsilon E or --hierarchy E1,E2,...");
       }

@@ -23,6 +23,8 @@ using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 constexpr int kBiteRetries = 2;
+constexpr std::size_t kStrongPasses = 8;  // counting passes at most under strong feasibility
+constexpr int kPrimitiveCell = 8;
 constexpr int kSafeDepth = 4096;  // safe(): long primitive edges shrink one step a level
 // Ears and greedy bites keep their smallest angle above ~5.7 degrees (sin 0.1):
 // measured on the shared DEMs, 5-15% fewer triangles than with none.
@@ -85,12 +87,14 @@ void extended_gcd(std::int64_t x, std::int64_t y, std::int64_t& s, std::int64_t&
 class Simplifier {
  public:
   Simplifier(const HeightField& dem, const GreedyCutsOptions& o, const TriangleSink& emit)
-      : h_(dem), eps_(o.epsilon), bite_reach_(o.bite_reach), strong_(o.feasibility == Feasibility::Strong), emit_(emit),
+      : h_(dem), eps_(o.epsilon), bite_reach_(o.bite_reach), strong_(o.feasibility == Feasibility::Strong),
+        primitive_boxes_(o.primitive_edge_boxes), emit_(emit),
         polys_(dem.width, dem.height), has_nodata_(dem.valid_count() != dem.heights.size()) {
     double scale = 1;
     for (std::size_t i = 0; i < dem.heights.size(); ++i)
       if (dem.valid[i]) scale = std::max(scale, std::abs(dem.heights[i]));
     tolerance_ = 1e-9 * scale;  // rounding of the plane evaluation, not a relaxation of epsilon
+    mark_primitive_cells();
     const tin_detail::DomainPlan plan =
         tin_detail::plan_domain(dem, o.features, [this](P a, P b, int sides) {
           // Under strong feasibility a kept edge must also be closable from the domain's side(s).
@@ -319,7 +323,32 @@ class Simplifier {
   bool fits(P a, P b, P c, bool open_bc, bool open_ca) const {
     if (!feasible(a, b, c)) return false;
     if (!strong_) return true;
+    if (!primitive_boxes_.empty() && ((open_bc && must_be_primitive(b, c)) || (open_ca && must_be_primitive(c, a)))) {
+      return false;
+    }
     return (!open_bc || safe(c, b)) && (!open_ca || safe(a, c));
+  }
+
+  // Near an earlier pass's dead ends a new edge may hold no grid point inside:
+  // such points can never become vertices, and that is how the dead ends arise.
+  bool must_be_primitive(P u, P w) const {
+    if (std::gcd(std::abs(w.x - u.x), std::abs(w.y - u.y)) <= 1) return false;
+    const P lo = glm::min(u, w) / kPrimitiveCell, hi = glm::max(u, w) / kPrimitiveCell;
+    for (int y = lo.y; y <= hi.y; ++y)
+      for (int x = lo.x; x <= hi.x; ++x)
+        if (primitive_cells_[std::size_t(y) * std::size_t(primitive_cells_x_) + std::size_t(x)]) return true;
+    return false;
+  }
+
+  void mark_primitive_cells() {
+    if (primitive_boxes_.empty()) return;
+    primitive_cells_x_ = h_.width / kPrimitiveCell + 1;
+    const int cells_y = h_.height / kPrimitiveCell + 1;
+    primitive_cells_.assign(std::size_t(primitive_cells_x_) * std::size_t(cells_y), 0);
+    for (const auto& b : primitive_boxes_)
+      for (int y = std::max(0, b[1] / kPrimitiveCell); y <= std::min(cells_y - 1, b[3] / kPrimitiveCell); ++y)
+        for (int x = std::max(0, b[0] / kPrimitiveCell); x <= std::min(primitive_cells_x_ - 1, b[2] / kPrimitiveCell); ++x)
+          primitive_cells_[std::size_t(y) * std::size_t(primitive_cells_x_) + std::size_t(x)] = 1;
   }
 
   void output(P a, P b, P c) {
@@ -648,6 +677,12 @@ class Simplifier {
     }
     if (best_v < 0) throw Error("greedy-cuts: no triangle fits inside a polygon (internal error)");
     ++stats_.fallbacks;
+    {
+      Box box{polys_.at(nodes[0]), polys_.at(nodes[0])};
+      for (int v : nodes) box.lo = glm::min(box.lo, polys_.at(v)), box.hi = glm::max(box.hi, polys_.at(v));
+      constexpr int kMargin = 8;
+      stats_.dead_ends.push_back({box.lo.x - kMargin, box.lo.y - kMargin, box.hi.x + kMargin, box.hi.y + kMargin});
+    }
     stats_.worst_fallback_deviation = std::max(stats_.worst_fallback_deviation, best);
     {
       const int x = polys_.prev(best_v), y = polys_.next(best_v);
@@ -665,6 +700,9 @@ class Simplifier {
   const HeightField& h_;
   double eps_, bite_reach_;
   bool strong_;
+  std::vector<std::array<int, 4>> primitive_boxes_;
+  std::vector<std::uint8_t> primitive_cells_;
+  int primitive_cells_x_ = 0;
   double tolerance_ = 0;
   const TriangleSink& emit_;
   PolygonSet polys_;
@@ -689,12 +727,31 @@ GreedyCutsStats greedy_cuts(const HeightField& dem, const GreedyCutsOptions& opt
   }
   if (!options.features.empty()) validate_tin_features(options.features, dem);
   if (dem.width < 2 || dem.height < 2) return {};  // no grid triangle: nothing to cover
-  if (options.feasibility == Feasibility::Strong || !options.keep_smaller_strong) {
-    return Simplifier(dem, options, emit).run();
+  const TriangleSink count = [](glm::ivec2, glm::ivec2, glm::ivec2) {};
+  if (options.feasibility == Feasibility::Strong && !options.strict_strong) return Simplifier(dem, options, emit).run();
+  if (options.feasibility == Feasibility::Strong) {
+    // A pass that ran into dead ends is made again with edges free of inner grid
+    // points around them, until none is left (or the passes run out: then the
+    // pass with the fewest least-deviation ears is made).
+    GreedyCutsOptions pass = options;
+    GreedyCutsOptions best = options;
+    std::size_t best_fallbacks = std::size_t(-1), passes = 0;
+    for (; passes < kStrongPasses; ++passes) {
+      const GreedyCutsStats s = Simplifier(dem, pass, count).run();
+      if (s.fallbacks < best_fallbacks) best_fallbacks = s.fallbacks, best = pass;
+      if (s.fallbacks == 0) break;
+      // Around the dead ends for a few passes, then over the whole grid.
+      const int margin = passes + 2 < kStrongPasses ? 8 : 1 << 30;
+      for (auto b : s.dead_ends)
+        pass.primitive_edge_boxes.push_back({b[0] - margin, b[1] - margin, b[2] + margin, b[3] + margin});
+    }
+    GreedyCutsStats made = Simplifier(dem, best, emit).run();
+    made.strong_passes = std::min(passes + 1, kStrongPasses) + 1;
+    return made;
   }
+  if (!options.keep_smaller_strong) return Simplifier(dem, options, emit).run();
   // Weak: a strongly feasible TIN is weakly feasible too, and the strong pass's
   // look-ahead often finds fewer triangles. Count both, then make the smaller.
-  const TriangleSink count = [](glm::ivec2, glm::ivec2, glm::ivec2) {};
   const GreedyCutsStats weak = Simplifier(dem, options, count).run();
   GreedyCutsOptions strong_options = options;
   strong_options.feasibility = Feasibility::Strong;

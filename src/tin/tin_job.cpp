@@ -130,7 +130,7 @@ std::size_t run_tin_job(const TinJob& job) {
                              {"edge_splits", gc.edge_splits}, {"thin_bites", gc.thin_bites},
                              {"full_searches", gc.full_searches}, {"fallbacks", gc.fallbacks},
                              {"fallbacks_over_epsilon_at_grid_points", gc.fallbacks_over_epsilon_at_grid_points},
-                             {"made_by_strong_pass", gc.made_by_strong_pass}, {"other_pass_triangles", gc.other_pass_triangles},
+                             {"made_by_strong_pass", gc.made_by_strong_pass}, {"strong_passes", gc.strong_passes}, {"other_pass_triangles", gc.other_pass_triangles},
                              {"worst_fallback_deviation", gc.worst_fallback_deviation}, {"cut_columns", gc.cut_columns}};
       } else {
         doc["working_bytes"] = gi.peak_bytes;

@@ -62,12 +62,14 @@ TinCheck expect_valid_tin(const HeightField& dem, const GreedyCutsOptions& o, Gr
     // Least-deviation ears can only come from the strong pass, and only weakly feasible ones are kept.
     EXPECT_EQ(stats.fallbacks_over_epsilon_at_grid_points, 0u) << what;
     if (!stats.made_by_strong_pass) EXPECT_EQ(stats.fallbacks, 0u) << what;
-  } else if (stats.fallbacks == 0) {
+  } else if (o.strict_strong) {
+    // Strong holds on the whole surface: no least-deviation ear was kept.
+    EXPECT_EQ(stats.fallbacks, 0u) << what;
+    EXPECT_LE(c.max_error, o.epsilon + 1e-9) << what;
     EXPECT_LE(c.max_error_continuous, o.epsilon + 1e-9) << what;
   } else {
-    // At the grid points a strong TIN holds epsilon even with fallbacks, when those ears do.
+    // One pass: the least-deviation fallback (section 6.3.3) is the only way past epsilon, and says by how much.
     if (stats.fallbacks_over_epsilon_at_grid_points == 0) EXPECT_LE(c.max_error, o.epsilon + 1e-9) << what;
-    // The least-deviation fallback (section 6.3.3) is the only way past epsilon, and says by how much.
     EXPECT_LE(c.max_error_continuous, std::max(o.epsilon, stats.worst_fallback_deviation) + 1e-9) << what;
   }
   if (out) *out = stats;
@@ -158,6 +160,19 @@ TEST(GreedyCuts, OnSharedDems) {
       }
     }
   }
+}
+
+TEST(GreedyCuts, OnePassStrongReportsItsFallbacks) {
+  const HeightField d = read_height_field(test::shared_data("terrain/SainteHelens.dem"));
+  GreedyCutsOptions o = options(5.0, Feasibility::Strong);
+  o.strict_strong = false;
+  GreedyCutsStats one;
+  expect_valid_tin(d, o, &one);
+  GreedyCutsStats strict;
+  expect_valid_tin(d, options(5.0, Feasibility::Strong), &strict);
+  EXPECT_EQ(strict.fallbacks, 0u);
+  EXPECT_GE(strict.strong_passes, 2u);
+  if (one.fallbacks > 0) EXPECT_GT(one.worst_fallback_deviation, 5.0);
 }
 
 TEST(GreedyCuts, FlatTerrainNeedsTwoTriangles) {

@@ -6,7 +6,9 @@
 // (with a split when the bite's apex also closes a triangle on the nearest
 // edge) and edge splitting, until none is left. Triangles are handed to `emit`
 // as they are made; only the polygons' boundaries are held.
+#include <array>
 #include <functional>
+#include <vector>
 #include <string>
 
 #include "pvr/io/height_field.hpp"
@@ -27,6 +29,14 @@ struct GreedyCutsOptions {
   // Weak only: also run the strong pass (its TIN is weakly feasible as well)
   // and make whichever has fewer triangles; three passes instead of one.
   bool keep_smaller_strong = true;
+  // Strong: make passes until no least-deviation ear is needed (epsilon holds on
+  // the whole surface), at the price of more triangles where dead ends were;
+  // false: one pass, the dissertation's relaxation (ears counted and reported).
+  bool strict_strong = true;
+  // Strong: boxes (x0, y0, x1, y1) where new edges must hold no grid point
+  // inside them. Filled by greedy_cuts() itself around the dead ends of an
+  // earlier pass (see there); empty for a first pass.
+  std::vector<std::array<int, 4>> primitive_edge_boxes;
 };
 
 struct GreedyCutsStats {
@@ -38,6 +48,8 @@ struct GreedyCutsStats {
   std::size_t fallbacks_over_epsilon_at_grid_points = 0;  // of those, ears not even weakly feasible
   bool made_by_strong_pass = false;   // weak with keep_smaller_strong: the strong pass won
   std::size_t other_pass_triangles = 0;
+  std::size_t strong_passes = 0;      // strong: passes made to get rid of the dead ends
+  std::vector<std::array<int, 4>> dead_ends;  // boxes of the polygons a fallback ear was taken in
   std::size_t cut_columns = 0;            // columns cut to open NODATA holes
   std::size_t peak_polygon_vertices = 0;  // the working memory, beyond the height array
   std::size_t peak_polygon_bytes = 0;
