@@ -10,7 +10,7 @@ import csv, json, os, statistics, subprocess, sys, tempfile
 
 pvr, terrain, out, venv_python = sys.argv[1:5]
 quick = "--quick" in sys.argv[5:]
-repeats = 1 if quick else 2
+repeats = 1 if quick else 3
 
 # Each entry: name, DEM, epsilons, and optionally a --window (Table 1 used 120x120 pieces).
 dems = [
