@@ -25,6 +25,8 @@ add_library(pvr
   io/procedural_height_field.cpp
   io/tin_writer.cpp
   tin/tin_checker.cpp
+  irregular/tet_mesh.cpp
+  irregular/mesh_readers.cpp
   tin/tin_features.cpp
   tin/tin_preview.cpp
   tin/polygon_set.cpp

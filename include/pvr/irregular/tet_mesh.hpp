@@ -1,0 +1,43 @@
+#pragma once
+// An unstructured tetrahedral mesh (issue 5): vertex positions and scalars,
+// tetrahedra as four vertex indices, and the topology recovered on load — the
+// neighbour across each face (found by hashing faces), external faces and
+// vertices, connected components. Tetrahedra are stored positively oriented
+// (det[b-a, c-a, d-a] > 0); face k of a tetrahedron is the one opposite its
+// vertex k.
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+namespace pvr {
+
+struct TetMesh {
+  std::vector<glm::dvec3> positions;
+  std::vector<double> scalars;
+  std::vector<std::array<std::uint32_t, 4>> tets;
+  std::string description;
+
+  // Filled by finish_tet_mesh():
+  std::vector<std::array<std::int32_t, 4>> neighbours;  // across face k, -1 on the boundary
+  std::vector<std::uint8_t> vertex_external;            // on an external face
+  std::vector<std::uint32_t> component;                 // per tetrahedron
+  std::size_t external_faces = 0, components = 0, repaired_orientations = 0;
+  glm::dvec3 lo{0}, hi{0};  // bounding box
+  double scalar_min = 0, scalar_max = 0;
+
+  std::size_t bytes() const;  // what the mesh holds, all arrays together
+  double bytes_per_tet() const { return tets.empty() ? 0.0 : double(bytes()) / double(tets.size()); }
+};
+
+// Checks and completes a mesh read from `file`: every index in range, every
+// position and scalar finite, no tetrahedron of zero volume (|6V| <= 1e-14 L^3,
+// L its longest edge) — each an InputError naming the tetrahedron; inverted
+// tetrahedra are repaired by swapping two vertices (counted in
+// repaired_orientations, for a warning); then the topology. A face shared by
+// more than two tetrahedra, or by two on the same side of it, is an InputError.
+void finish_tet_mesh(TetMesh& mesh, const std::string& file);
+
+}  // namespace pvr

@@ -1,0 +1,143 @@
+#include "pvr/irregular/tet_mesh.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <unordered_map>
+
+#include "pvr/core/error.hpp"
+
+namespace pvr {
+namespace {
+
+double six_volume(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, const glm::dvec3& d) {
+  return glm::dot(b - a, glm::cross(c - a, d - a));
+}
+
+// The three vertices of face k (opposite vertex k), ordered so that they turn
+// counter-clockwise seen from outside a positively oriented tetrahedron.
+std::array<std::uint32_t, 3> face(const std::array<std::uint32_t, 4>& t, int k) {
+  static constexpr int kFaces[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};
+  return {t[std::size_t(kFaces[k][0])], t[std::size_t(kFaces[k][1])], t[std::size_t(kFaces[k][2])]};
+}
+
+std::uint32_t find_root(std::vector<std::uint32_t>& parent, std::uint32_t i) {
+  while (parent[i] != i) i = parent[i] = parent[parent[i]];
+  return i;
+}
+
+}  // namespace
+
+std::size_t TetMesh::bytes() const {
+  return positions.size() * sizeof(glm::dvec3) + scalars.size() * sizeof(double) +
+         tets.size() * sizeof(std::array<std::uint32_t, 4>) + neighbours.size() * sizeof(std::array<std::int32_t, 4>) +
+         vertex_external.size() + component.size() * sizeof(std::uint32_t);
+}
+
+void finish_tet_mesh(TetMesh& m, const std::string& file) {
+  if (m.scalars.size() != m.positions.size()) {
+    throw input_error(file, std::to_string(m.positions.size()) + " vertices but " + std::to_string(m.scalars.size()) +
+                                " scalars");
+  }
+  for (std::size_t i = 0; i < m.positions.size(); ++i) {
+    const glm::dvec3 p = m.positions[i];
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z) || !std::isfinite(m.scalars[i])) {
+      throw input_error(file, "vertex " + std::to_string(i) + " has a non-finite coordinate or scalar");
+    }
+  }
+  m.repaired_orientations = 0;
+  for (std::size_t t = 0; t < m.tets.size(); ++t) {
+    auto& tet = m.tets[t];
+    for (std::uint32_t v : tet) {
+      if (v >= m.positions.size()) {
+        throw input_error(file, "tetrahedron " + std::to_string(t) + " uses vertex " + std::to_string(v) + " of " +
+                                    std::to_string(m.positions.size()));
+      }
+    }
+    const glm::dvec3 a = m.positions[tet[0]], b = m.positions[tet[1]], c = m.positions[tet[2]], d = m.positions[tet[3]];
+    double longest = 0;
+    for (const auto& [p, q] : {std::pair{a, b}, {a, c}, {a, d}, {b, c}, {b, d}, {c, d}}) longest = std::max(longest, glm::length(q - p));
+    const double v6 = six_volume(a, b, c, d);
+    if (!(std::abs(v6) > 1e-14 * longest * longest * longest)) {
+      throw input_error(file, "tetrahedron " + std::to_string(t) + " (" + std::to_string(tet[0]) + " " +
+                                  std::to_string(tet[1]) + " " + std::to_string(tet[2]) + " " + std::to_string(tet[3]) +
+                                  ") has zero volume");
+    }
+    if (v6 < 0) {
+      std::swap(tet[2], tet[3]);
+      ++m.repaired_orientations;
+    }
+  }
+  // Faces by their sorted vertex triple; a face seen twice joins two tetrahedra.
+  m.neighbours.assign(m.tets.size(), {-1, -1, -1, -1});
+  struct Seen {
+    std::uint32_t tet;
+    std::uint8_t face;
+    bool matched;
+  };
+  std::unordered_map<std::uint64_t, std::vector<std::pair<std::array<std::uint32_t, 3>, Seen>>> faces;
+  faces.reserve(m.tets.size() * 2);
+  for (std::uint32_t t = 0; t < m.tets.size(); ++t) {
+    for (int k = 0; k < 4; ++k) {
+      std::array<std::uint32_t, 3> f = face(m.tets[t], k), sorted = f;
+      std::sort(sorted.begin(), sorted.end());
+      const std::uint64_t key = (std::uint64_t(sorted[0]) * 0x9E3779B97F4A7C15ull) ^ (std::uint64_t(sorted[1]) << 21) ^
+                                (std::uint64_t(sorted[2]) * 0xC2B2AE3D27D4EB4Full);
+      auto& bucket = faces[key];
+      bool placed = false;
+      for (auto& [other, seen] : bucket) {
+        std::array<std::uint32_t, 3> o = other;
+        std::sort(o.begin(), o.end());
+        if (o != sorted) continue;
+        if (seen.matched) {
+          throw input_error(file, "face (" + std::to_string(f[0]) + " " + std::to_string(f[1]) + " " + std::to_string(f[2]) +
+                                      ") is shared by more than two tetrahedra (" + std::to_string(seen.tet) + ", " +
+                                      std::to_string(t) + ", ...): the mesh is not manifold");
+        }
+        // Seen from outside each tetrahedron, a shared face turns opposite ways.
+        const bool opposite = (other[0] == f[0] && other[1] == f[2] && other[2] == f[1]) ||
+                              (other[0] == f[1] && other[1] == f[0] && other[2] == f[2]) ||
+                              (other[0] == f[2] && other[1] == f[1] && other[2] == f[0]);
+        if (!opposite) {
+          throw input_error(file, "tetrahedra " + std::to_string(seen.tet) + " and " + std::to_string(t) +
+                                      " overlap: they lie on the same side of their shared face");
+        }
+        m.neighbours[seen.tet][seen.face] = std::int32_t(t);
+        m.neighbours[t][std::size_t(k)] = std::int32_t(seen.tet);
+        seen.matched = true;
+        placed = true;
+        break;
+      }
+      if (!placed) bucket.push_back({f, Seen{t, std::uint8_t(k), false}});
+    }
+  }
+  m.vertex_external.assign(m.positions.size(), 0);
+  m.external_faces = 0;
+  for (std::uint32_t t = 0; t < m.tets.size(); ++t)
+    for (int k = 0; k < 4; ++k)
+      if (m.neighbours[t][std::size_t(k)] < 0) {
+        ++m.external_faces;
+        for (std::uint32_t v : face(m.tets[t], k)) m.vertex_external[v] = 1;
+      }
+  // Connected components through shared faces.
+  std::vector<std::uint32_t> parent(m.tets.size());
+  std::iota(parent.begin(), parent.end(), 0u);
+  for (std::uint32_t t = 0; t < m.tets.size(); ++t)
+    for (std::int32_t n : m.neighbours[t])
+      if (n >= 0) parent[find_root(parent, t)] = find_root(parent, std::uint32_t(n));
+  m.component.assign(m.tets.size(), 0);
+  std::unordered_map<std::uint32_t, std::uint32_t> ids;
+  for (std::uint32_t t = 0; t < m.tets.size(); ++t) {
+    const auto [it, inserted] = ids.emplace(find_root(parent, t), std::uint32_t(ids.size()));
+    m.component[t] = it->second;
+  }
+  m.components = ids.size();
+  if (!m.positions.empty()) {
+    m.lo = m.hi = m.positions[0];
+    for (const auto& p : m.positions) m.lo = glm::min(m.lo, p), m.hi = glm::max(m.hi, p);
+    const auto [smin, smax] = std::minmax_element(m.scalars.begin(), m.scalars.end());
+    m.scalar_min = *smin, m.scalar_max = *smax;
+  }
+}
+
+}  // namespace pvr
