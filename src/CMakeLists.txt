@@ -27,6 +27,7 @@ add_library(pvr
   tin/tin_checker.cpp
   irregular/tet_mesh.cpp
   irregular/mesh_readers.cpp
+  irregular/plot3d_reader.cpp
   tin/tin_features.cpp
   tin/tin_preview.cpp
   tin/polygon_set.cpp

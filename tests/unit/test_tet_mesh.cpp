@@ -151,3 +151,62 @@ TEST(TetMesh, BadInputGetsClearErrors) {
 
 }  // namespace
 }  // namespace pvr
+
+namespace pvr {
+namespace {
+
+TEST(Plot3d, BluntFinAndCombustor) {
+  std::size_t dropped = 0;
+  const TetMesh fin = read_plot3d(test::shared_data("plot3d/bluntfinxyz.bin"), test::shared_data("plot3d/bluntfinq.bin"),
+                                  "density", &dropped);
+  EXPECT_EQ(fin.positions.size(), 40960u);
+  EXPECT_EQ(fin.tets.size() + dropped, 187395u);  // 39 x 31 x 31 cells, five each
+  EXPECT_LT(dropped, 200u);                        // collapsed cells along the fin's singular line
+  EXPECT_EQ(fin.components, 1u);
+  EXPECT_GT(fin.scalar_min, 0.0);
+  for (const char* field : {"pressure", "velocity", "x-momentum", "energy"}) {
+    const TetMesh m = read_plot3d(test::shared_data("plot3d/bluntfinxyz.bin"), test::shared_data("plot3d/bluntfinq.bin"), field);
+    EXPECT_EQ(m.tets.size(), fin.tets.size()) << field;
+    EXPECT_LT(m.scalar_min, m.scalar_max) << field;
+  }
+  const TetMesh comb = read_plot3d(test::shared_data("plot3d/combxyz.bin"), test::shared_data("plot3d/combq.bin"), "density", &dropped);
+  EXPECT_EQ(comb.tets.size() + dropped, 56u * 32u * 24u * 5u);
+  EXPECT_EQ(comb.components, 1u);
+}
+
+std::string be32(std::uint32_t u) {
+  if constexpr (std::endian::native == std::endian::little) u = __builtin_bswap32(u);
+  return std::string(reinterpret_cast<const char*>(&u), 4);
+}
+std::string be_float(float f) {
+  std::uint32_t u;
+  std::memcpy(&u, &f, 4);
+  return be32(u);
+}
+
+TEST(Plot3d, IblankAndBadInput) {
+  test::TempDir dir;
+  // A 3x2x2 grid: two cells; point (2,0,0) blanked leaves one.
+  std::string xyz = be32(3) + be32(2) + be32(2), q = be32(3) + be32(2) + be32(2);
+  for (int a = 0; a < 3; ++a)
+    for (int k = 0; k < 2; ++k)
+      for (int j = 0; j < 2; ++j)
+        for (int i = 0; i < 3; ++i) xyz += be_float(float(a == 0 ? i : a == 1 ? j : k));
+  std::string iblank;
+  for (int p = 0; p < 12; ++p) iblank += be32(p == 2 ? 0 : 1);
+  q += be_float(0.5f) + be_float(0) + be_float(1e6f) + be_float(0);
+  for (int a = 0; a < 5; ++a)
+    for (int p = 0; p < 12; ++p) q += be_float(a == 0 ? 1.0f : a == 4 ? 3.0f : 0.1f);
+  const std::string q_path = dir.write("g.q", q + std::string(16, '\0'));  // trailing bytes are fine
+  EXPECT_EQ(read_plot3d(dir.write("g.xyz", xyz), q_path, "density").tets.size(), 10u);
+  EXPECT_EQ(read_plot3d(dir.write("b.xyz", xyz + iblank), q_path, "pressure").tets.size(), 5u);
+  test::expect_input_error([&] { read_plot3d(dir.file("g.xyz"), q_path, "vorticity"); }, {"vorticity", "density"});
+  test::expect_input_error([&] { read_plot3d(dir.write("t.xyz", xyz.substr(0, 60)), q_path, "density"); }, {"t.xyz", "truncated"});
+  test::expect_input_error([&] { read_plot3d(dir.write("l.xyz", be32(3) + be32(2) + be32(1 << 30)), q_path, "density"); },
+                           {"l.xyz", "out of range"});
+  test::expect_input_error(
+      [&] { read_plot3d(dir.file("g.xyz"), test::shared_data("plot3d/combq.bin"), "density"); }, {"combq.bin", "the Q grid is 57x33x25"});
+}
+
+}  // namespace
+}  // namespace pvr

@@ -20,3 +20,20 @@ TetMesh read_vtk_unstructured(const std::string& path);
 TetMesh read_tet_mesh(const std::string& path);
 
 }  // namespace pvr
+
+namespace pvr {
+
+// NASA PLOT3D, one 3-D grid, whole layout, big-endian, no record markers
+// (../shared/data/README.md): the XYZ file (int32 ni nj nk, then X, Y, Z as
+// float32, optionally an int32 IBLANK array: 0 blanks a point) and the Q file
+// (int32 ni nj nk, float32 fsmach alpha re time, then density, x/y/z momentum,
+// stagnation energy). Trailing bytes are allowed. Each hexahedron becomes five
+// tetrahedra, the two ways alternating like a checkerboard so that shared faces
+// get the same diagonal (Figure 21); hexahedra touching a blanked point are left
+// out, and degenerate (zero-volume) tetrahedra of collapsed cells are dropped
+// and counted in `dropped_tets`. `field`: density, pressure (gamma 1.4),
+// velocity (magnitude), x-momentum, y-momentum, z-momentum or energy.
+TetMesh read_plot3d(const std::string& xyz_path, const std::string& q_path, const std::string& field,
+                    std::size_t* dropped_tets = nullptr);
+
+}  // namespace pvr
