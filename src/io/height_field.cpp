@@ -7,6 +7,7 @@
 #include <OpenImageIO/imageio.h>
 
 #include "pvr/core/error.hpp"
+#include "pvr/core/file_names.hpp"
 #include "pvr/core/number_parsing.hpp"
 #include "pvr/io/header_lines.hpp"
 #include "pvr/io/height_field.hpp"
@@ -37,12 +38,6 @@ void set_height(HeightField& hf, std::size_t i, double v, const std::optional<do
   hf.valid[i] = 1;
 }
 
-std::string extension_of(const std::string& path) {
-  const auto dot = path.find_last_of('.');
-  const auto slash = path.find_last_of('/');
-  if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return "";
-  return to_lower(path.substr(dot));
-}
 
 }  // namespace
 
@@ -397,7 +392,7 @@ HeightField crop_height_field(const HeightField& dem, const std::string& window)
 
 HeightField read_height_field(const std::string& path) {
   if (is_procedural_height_field(path)) return make_procedural_height_field(path);
-  const std::string ext = extension_of(path);
+  const std::string ext = file_extension(path);
   if (ext == ".asc") return read_esri_ascii(path);
   if (ext == ".dem") return read_usgs_dem(path);
   if (ext == ".hgt") return read_srtm_hgt(path);

@@ -1,14 +1,13 @@
 #include "pvr/io/tin_writer.hpp"
 
 #include "pvr/core/error.hpp"
-#include "pvr/io/header_lines.hpp"
+#include "pvr/core/file_names.hpp"
 
 namespace pvr {
 
 TinWriter::TinWriter(const std::string& path, const HeightField& dem, bool georef)
     : dem_(dem), path_(path), georef_(georef) {
-  const auto dot = path.find_last_of('.');
-  const std::string ext = dot == std::string::npos ? "" : to_lower(path.substr(dot));
+  const std::string ext = file_extension(path);
   if (ext == ".obj") format_ = Format::Obj;
   else if (ext == ".ply") format_ = Format::Ply;
   else if (ext == ".off") format_ = Format::Off;
@@ -67,7 +66,7 @@ void TinWriter::close() {
   } else {
     std::fprintf(out, "OFF\n%zu %zu 0\n", ids_.size(), triangles_);
   }
-  for (const std::string part : {path_ + ".vertices.tmp", path_ + ".faces.tmp"}) {
+  for (const std::string& part : {path_ + ".vertices.tmp", path_ + ".faces.tmp"}) {
     std::FILE* in = std::fopen(part.c_str(), "r");
     if (!in) throw Error(path_ + ": writing the TIN failed");
     char buf[1 << 16];

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "pvr/core/error.hpp"
+#include "pvr/core/file_names.hpp"
 #include "pvr/core/number_parsing.hpp"
 #include "pvr/io/binary_data.hpp"
 
@@ -71,18 +72,6 @@ class Tokens {
 
 constexpr long long kMaxCount = 1ll << 31;
 
-std::string stem_of(const std::string& path) {
-  const auto dot = path.find_last_of('.'), slash = path.find_last_of('/');
-  return (dot != std::string::npos && (slash == std::string::npos || dot > slash)) ? path.substr(0, dot) : path;
-}
-
-std::string extension_of(const std::string& path) {
-  const std::string stem = stem_of(path);
-  std::string ext = path.substr(stem.size());
-  for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
-  return ext;
-}
-
 }  // namespace
 
 TetMesh read_tet_file(const std::string& path) {
@@ -112,7 +101,7 @@ TetMesh read_tet_file(const std::string& path) {
 }
 
 TetMesh read_tetgen(const std::string& path) {
-  const std::string stem = stem_of(path), node_path = stem + ".node", ele_path = stem + ".ele";
+  const std::string stem = file_stem(path), node_path = stem + ".node", ele_path = stem + ".ele";
   TetMesh m;
   m.description = stem + ".{node,ele}";
   long long first_index = 0;
@@ -327,7 +316,7 @@ TetMesh read_vtk_unstructured(const std::string& path) {
 }
 
 TetMesh read_tet_mesh(const std::string& path) {
-  const std::string ext = extension_of(path);
+  const std::string ext = file_extension(path);
   if (ext == ".tet") return read_tet_file(path);
   if (ext == ".node" || ext == ".ele") return read_tetgen(path);
   if (ext == ".vtk") return read_vtk_unstructured(path);

@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "pvr/core/error.hpp"
+#include "pvr/core/file_names.hpp"
 #include "pvr/core/number_parsing.hpp"
 #include "pvr/io/image_io.hpp"
 #include "pvr/io/tin_writer.hpp"
@@ -59,11 +60,8 @@ std::vector<double> parse_hierarchy(const std::string& list) {
 
 std::string hierarchy_path(const std::string& path, double eps) {
   if (path.empty()) return path;
-  const auto dot = path.find_last_of('.');
-  const auto slash = path.find_last_of('/');
-  const bool has_ext = dot != std::string::npos && (slash == std::string::npos || dot > slash);
-  const std::string stem = has_ext ? path.substr(0, dot) : path, ext = has_ext ? path.substr(dot) : "";
-  return stem + "_e" + epsilon_text(eps) + ext;
+  const std::string stem = file_stem(path);
+  return stem + "_e" + epsilon_text(eps) + path.substr(stem.size());
 }
 
 std::size_t run_tin_job(const TinJob& job) {
@@ -110,6 +108,7 @@ std::size_t run_tin_job(const TinJob& job) {
     if (!png.empty()) write_image(png, tin_preview(dem, kept));
     const bool strong = options.feasibility == Feasibility::Strong;
     if (!job.stats_path.empty()) {
+      const std::size_t peak_rss = peak_resident_bytes();
       nlohmann::json doc = {
           {"dem", dem.description},
           {"grid", {dem.width, dem.height}},
@@ -121,7 +120,7 @@ std::size_t run_tin_job(const TinJob& job) {
           {"vertices", writer ? writer->vertex_count() : 0},
           {"seconds", seconds},
           {"input_bytes", dem.heights.size() * (sizeof(double) + sizeof(std::uint8_t))},
-          {"peak_rss_beyond_input_bytes", peak_resident_bytes() > rss_input ? peak_resident_bytes() - rss_input : 0},
+          {"peak_rss_beyond_input_bytes", peak_rss > rss_input ? peak_rss - rss_input : 0},
           {"triangles_kept_for_checking", keep}};
       if (job.method == TinMethod::GreedyCuts) {
         doc["working_bytes"] = gc.peak_polygon_bytes;
