@@ -11,6 +11,7 @@ add_library(pvr
   core/rle.cpp
   core/sub_image.cpp
   core/progress.cpp
+  core/gaussian_integrals.cpp
   io/binary_data.cpp
   io/header_lines.cpp
   io/scalar_type_names.cpp
@@ -28,6 +29,11 @@ add_library(pvr
   irregular/tet_mesh.cpp
   irregular/mesh_readers.cpp
   irregular/plot3d_reader.cpp
+  irregular/mesh_camera.cpp
+  irregular/segment_integration.cpp
+  irregular/mesh_render_settings.cpp
+  irregular/sweep_caster.cpp
+  irregular/naive_caster.cpp
   tin/tin_features.cpp
   tin/tin_preview.cpp
   tin/polygon_set.cpp

@@ -82,4 +82,15 @@ std::optional<glm::dvec2> Camera::project(glm::dvec3 point) const {
   return glm::dvec2((u / half_width_ + 1.0) * 0.5 * width_, (1.0 - v / half_height_) * 0.5 * height_);
 }
 
+glm::dvec3 Camera::screen_point(glm::dvec3 point) const {
+  const glm::dvec3 q = point - eye_;
+  double u = glm::dot(q, right_), v = glm::dot(q, up_);
+  const double z = glm::dot(q, forward_);
+  if (projection_ == Projection::Perspective) {
+    u /= z;
+    v /= z;
+  }
+  return {(u / half_width_ + 1.0) * 0.5 * width_, (1.0 - v / half_height_) * 0.5 * height_, z};
+}
+
 }  // namespace pvr

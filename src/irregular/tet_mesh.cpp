@@ -31,7 +31,9 @@ std::uint32_t find_root(std::vector<std::uint32_t>& parent, std::uint32_t i) {
 std::size_t TetMesh::bytes() const {
   return positions.size() * sizeof(glm::dvec3) + scalars.size() * sizeof(double) +
          tets.size() * sizeof(std::array<std::uint32_t, 4>) + neighbours.size() * sizeof(std::array<std::int32_t, 4>) +
-         vertex_external.size() + component.size() * sizeof(std::uint32_t);
+         vertex_external.size() +
+         (component.size() + external_vertices.size() + vertex_tet_offsets.size() + vertex_tets.size()) *
+             sizeof(std::uint32_t);
 }
 
 void finish_tet_mesh(TetMesh& m, const std::string& file) {
@@ -119,6 +121,20 @@ void finish_tet_mesh(TetMesh& m, const std::string& file) {
         ++m.external_faces;
         for (std::uint32_t v : face(m.tets[t], k)) m.vertex_external[v] = 1;
       }
+  m.external_vertices.clear();
+  for (std::uint32_t v = 0; v < m.positions.size(); ++v)
+    if (m.vertex_external[v]) m.external_vertices.push_back(v);
+  // Incident tetrahedra, counted then filled (compressed rows).
+  m.vertex_tet_offsets.assign(m.positions.size() + 1, 0);
+  for (const auto& tet : m.tets)
+    for (std::uint32_t v : tet) ++m.vertex_tet_offsets[v + 1];
+  for (std::size_t v = 0; v < m.positions.size(); ++v) m.vertex_tet_offsets[v + 1] += m.vertex_tet_offsets[v];
+  m.vertex_tets.assign(m.tets.size() * 4, 0);
+  {
+    std::vector<std::uint32_t> fill(m.vertex_tet_offsets.begin(), m.vertex_tet_offsets.end() - 1);
+    for (std::uint32_t t = 0; t < m.tets.size(); ++t)
+      for (std::uint32_t v : m.tets[t]) m.vertex_tets[fill[v]++] = t;
+  }
   // Connected components through shared faces.
   std::vector<std::uint32_t> parent(m.tets.size());
   std::iota(parent.begin(), parent.end(), 0u);

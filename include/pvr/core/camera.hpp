@@ -45,6 +45,10 @@ class Camera {
   // Pixel coordinates of a world point (the inverse of ray()); nullopt for a
   // point at or behind a perspective camera's eye plane.
   std::optional<glm::dvec2> project(glm::dvec3 point) const;
+  // Pixel coordinates and camera depth Z (distance along forward() from the
+  // eye plane) of a world point. Perspective: pixel coordinates are only
+  // meaningful for Z > 0; the caller checks.
+  glm::dvec3 screen_point(glm::dvec3 point) const;
   glm::dvec3 right() const { return right_; }
   glm::dvec3 up() const { return up_; }
 

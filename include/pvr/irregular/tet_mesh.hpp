@@ -23,6 +23,9 @@ struct TetMesh {
   // Filled by finish_tet_mesh():
   std::vector<std::array<std::int32_t, 4>> neighbours;  // across face k, -1 on the boundary
   std::vector<std::uint8_t> vertex_external;            // on an external face
+  std::vector<std::uint32_t> external_vertices;         // their indices: the sweep's seeds
+  // Incident tetrahedra of vertex v: vertex_tets[vertex_tet_offsets[v] .. vertex_tet_offsets[v+1]).
+  std::vector<std::uint32_t> vertex_tet_offsets, vertex_tets;
   std::vector<std::uint32_t> component;                 // per tetrahedron
   std::size_t external_faces = 0, components = 0, repaired_orientations = 0;
   glm::dvec3 lo{0}, hi{0};  // bounding box

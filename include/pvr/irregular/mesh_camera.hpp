@@ -1,0 +1,54 @@
+#pragma once
+// A camera framing a tetrahedral mesh: world points are taken relative to the
+// mesh's bounding-box centre (so coordinates offset by 1e6 lose nothing) and
+// the view fits the box's bounding sphere, as for regular volumes. A look-at
+// view is given in the mesh's own (world) coordinates.
+//
+// Screen space is (x, y) in pixels, row 0 at the top, and a depth w that is
+// affine along every line and plane of the mesh: the camera depth Z for an
+// orthographic view, -1/Z for a perspective one (the projective map that turns
+// the eye's rays into parallel lines). A quantity linear in world space is
+// interpolated in screen space as q = s (orthographic) or q = s w (perspective,
+// perspective-correct), and recovered as s = q or q / w.
+#include <glm/glm.hpp>
+
+#include "pvr/core/camera.hpp"
+#include "pvr/irregular/tet_mesh.hpp"
+
+namespace pvr {
+
+struct ScreenVertex {
+  double x, y, w;
+};
+
+class MeshCamera {
+ public:
+  MeshCamera(const TetMesh& mesh, const CameraSpec& spec, int width, int height);
+
+  const Camera& camera() const { return camera_; }
+  bool perspective() const { return camera_.projection() == Projection::Perspective; }
+  glm::dvec3 centre() const { return centre_; }
+
+  ScreenVertex screen(const glm::dvec3& world) const {
+    const glm::dvec3 s = camera_.screen_point(world - centre_);
+    return {s.x, s.y, perspective() ? -1.0 / s.z : s.z};
+  }
+  double camera_depth(const glm::dvec3& world) const { return glm::dot(world - centre_ - camera_.eye(), camera_.forward()); }
+  // Screen attribute q of scalar s at depth w, and back.
+  double attribute(double s, double w) const { return perspective() ? s * w : s; }
+  double scalar(double q, double w) const { return perspective() ? q / w : q; }
+  // World length along the ray through pixel (px, py) between depths w0 < w1;
+  // `secant` is 1 / cos(angle between that ray and the view axis).
+  double length(double w0, double w1, double secant) const {
+    return perspective() ? (1.0 / w0 - 1.0 / w1) * secant : w1 - w0;
+  }
+  double secant(double px, double py) const {
+    return perspective() ? 1.0 / glm::dot(camera_.ray(px, py).direction, camera_.forward()) : 1.0;
+  }
+
+ private:
+  glm::dvec3 centre_;  // before camera_: the look-at is made relative to it
+  Camera camera_;
+};
+
+}  // namespace pvr

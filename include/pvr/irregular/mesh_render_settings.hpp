@@ -1,0 +1,56 @@
+#pragma once
+// The knobs of the tetrahedral-mesh casters (issue 5), and what a frame reports.
+// Each knob trades speed for accuracy and is measured against the naive
+// reference caster in docs/performance.md.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "pvr/irregular/segment_integration.hpp"
+
+namespace pvr {
+
+// How the 2-D sweep keeps the segments crossing the current ray in depth order.
+// Tree: a balanced tree (the dissertation's sweep status), insertions compared
+// at the current pixel. Incremental: the previous pixel's order is kept in an
+// array and only the segments starting at this pixel are merged in (the
+// incremental 1-D sort of section 4.6) — no tree nodes, contiguous walks.
+enum class DepthOrder { Tree, Incremental };
+
+struct MeshRenderSettings {
+  SegmentIntegration integration = SegmentIntegration::Exact;
+  DepthOrder order = DepthOrder::Incremental;
+  int threads = 0;           // 0: all the cores OpenMP sees; bands of scanlines, each with its own sweep
+  double unit_length = 0;    // world length of one opacity unit; 0: the bounding-box diagonal / 100
+  double ert = 1.0;          // stop a ray once its opacity reaches this; >= 1 never
+  bool reference = false;    // the naive caster (every ray against every tetrahedron, sorted)
+  bool scanline_stats = false;  // per-scanline counts and times (and exact active-edge counts)
+
+  void validate() const;
+};
+
+struct ScanlineStats {
+  int row = 0;
+  std::uint64_t active_tets = 0, active_edges = 0, segments = 0, events = 0;
+  double seconds = 0;
+};
+
+struct MeshFrameStats {
+  std::uint64_t events = 0;           // vertices taken from the event queue
+  std::uint64_t activations = 0;      // tetrahedra entering the active set
+  std::uint64_t segments = 0;         // face slices, summed over scanlines
+  std::uint64_t intervals = 0;        // ray segments inside a tetrahedron integrated
+  std::uint64_t pixels_covered = 0;   // pixels whose ray met the mesh
+  std::uint64_t peak_active_tets = 0;
+  std::uint64_t peak_queue = 0;
+  std::uint64_t working_bytes = 0;    // the sweeps' own memory (all bands together), beyond the mesh
+  double wall_seconds = 0;
+  double cpu_seconds = 0;
+  double unit_length = 0;
+  std::vector<ScanlineStats> scanlines;  // filled with settings.scanline_stats
+};
+
+std::string to_string(SegmentIntegration m);
+std::string to_string(DepthOrder o);
+
+}  // namespace pvr

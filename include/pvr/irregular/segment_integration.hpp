@@ -1,0 +1,105 @@
+#pragma once
+// Light along one ray segment inside a tetrahedron, where the scalar varies
+// linearly from s_front to s_back over `length` world units (section 2.3's
+// emission-absorption model).
+//
+// The continuous model: between transfer-function control points the colour
+// c(s) and the extinction tau(s) vary linearly in s, tau at each control point
+// being Omega(O) = ln(1/(1-O)) per unit length (equation 4; the unit length is
+// a world distance, --unit-length). Within each piece cut at the control
+// points both vary linearly along the ray, and the segment's opacity and
+// premultiplied colour have closed forms (erfcx / Dawson, see
+// gaussian_integrals.hpp): that is the Exact mode. Midpoint evaluates the
+// transfer function once, at the middle scalar; Preintegrated looks the pair
+// (s_front, s_back) up in a table integrated exactly for one length and scales
+// it to the segment's length. The naive reference caster integrates the same
+// model numerically (reference_integral) so the closed forms are checked
+// against something independent of them.
+#include <algorithm>
+#include <memory>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "pvr/core/optical_model.hpp"
+#include "pvr/core/transfer_function.hpp"
+
+namespace pvr {
+
+enum class SegmentIntegration { Exact, Midpoint, Preintegrated };
+
+using Rgba = PremultipliedRgba<double>;
+
+// The transfer function as colour and extinction (per world unit) at its control points.
+class ExtinctionModel {
+ public:
+  ExtinctionModel(const TransferFunction& tf, double unit_length);
+
+  struct Point {
+    double scalar;
+    glm::dvec3 colour;
+    double extinction;
+  };
+  const std::vector<Point>& points() const { return points_; }
+  Point at(double scalar) const;  // linear between control points, ends held
+  double unit_length() const { return unit_length_; }
+
+ private:
+  std::vector<Point> points_;
+  double unit_length_;
+};
+
+// Exact closed form, split at the control points between s_front and s_back.
+Rgba integrate_exact(const ExtinctionModel& model, double s_front, double s_back, double length);
+// One evaluation at (s_front + s_back) / 2, the segment taken as homogeneous.
+Rgba integrate_midpoint(const ExtinctionModel& model, double s_front, double s_back, double length);
+// High-accuracy numerical quadrature of the same model (sub-segments of optical
+// depth <= 1/64, 4-point Gauss-Legendre each, composited): the reference.
+Rgba reference_integral(const ExtinctionModel& model, double s_front, double s_back, double length);
+
+// Pre-integration (Roettger, Kraus and Ertl 2000): a size x size table over
+// (s_front, s_back) in the transfer function's scalar range, integrated exactly
+// for `table_length` and stored as colour per unit opacity and optical depth; a
+// segment of another length keeps the colour ratio and scales the depth.
+class PreintegrationTable {
+ public:
+  PreintegrationTable(const ExtinctionModel& model, double table_length, int size = 256);
+  Rgba lookup(double s_front, double s_back, double length) const;
+  std::size_t bytes() const { return table_.size() * sizeof(glm::vec4); }
+
+ private:
+  std::vector<glm::vec4> table_;  // rgb / alpha, optical depth
+  int size_;
+  double lo_, scale_, table_length_;
+};
+
+// The integration a caster uses, chosen once: skips stretches whose scalar
+// range the transfer function leaves fully transparent (no work for empty space).
+class SegmentIntegrator {
+ public:
+  // table_length: the pre-integration table's length (a typical stretch).
+  SegmentIntegrator(const TransferFunction& tf, double unit_length, SegmentIntegration mode, double table_length);
+  Rgba operator()(double s_front, double s_back, double length) const {
+    if (!clear_.empty() && is_clear(std::min(s_front, s_back), std::max(s_front, s_back))) return {};
+    switch (mode_) {
+      case SegmentIntegration::Midpoint: return integrate_midpoint(model_, s_front, s_back, length);
+      case SegmentIntegration::Preintegrated: return table_->lookup(s_front, s_back, length);
+      default: return integrate_exact(model_, s_front, s_back, length);
+    }
+  }
+  const ExtinctionModel& model() const { return model_; }
+  std::size_t bytes() const { return table_ ? table_->bytes() : 0; }
+
+ private:
+  bool is_clear(double lo, double hi) const {
+    for (const auto& [a, b] : clear_)
+      if (a <= lo && hi <= b) return true;
+    return false;
+  }
+  std::vector<std::pair<double, double>> clear_;  // scalar ranges of zero opacity (closed)
+  ExtinctionModel model_;
+  SegmentIntegration mode_;
+  std::shared_ptr<const PreintegrationTable> table_;
+};
+
+}  // namespace pvr

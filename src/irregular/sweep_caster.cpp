@@ -1,0 +1,536 @@
+#include "pvr/irregular/sweep_caster.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <ctime>
+#include <memory_resource>
+#include <mutex>
+#include <set>
+
+#include <omp.h>
+
+#include "pvr/core/error.hpp"
+
+namespace pvr {
+
+double default_unit_length(const TetMesh& mesh) {
+  const double diagonal = glm::length(mesh.hi - mesh.lo);
+  return diagonal > 0.0 ? diagonal / 100.0 : 1.0;
+}
+
+namespace {
+
+// Sweep order: screen y, then vertex index (the computational tie-break).
+struct Event {
+  double y;
+  std::uint32_t vertex;
+};
+bool before(double ya, std::uint32_t va, double yb, std::uint32_t vb) { return ya < yb || (ya == yb && va < vb); }
+struct LaterEvent {  // makes std::push_heap a min-heap
+  bool operator()(const Event& a, const Event& b) const { return before(b.y, b.vertex, a.y, a.vertex); }
+};
+
+struct ActiveTet {
+  std::uint32_t tet;
+  std::uint8_t bottom;  // local index of its last vertex in sweep order
+  ScreenVertex s[4];
+};
+
+// A face's slice on the current scanline: (x, w, q) at both ends, x0 < x1.
+struct Segment {
+  double x0, w0, q0, x1, w1, q1, slope_w, slope_q;
+  std::int32_t tet_a, tet_b;  // the face's tetrahedra (tet_b -1 on the boundary)
+  std::uint32_t face;         // 4 tet + k: the last tie-break
+  int first, last;            // pixels covered, first..last
+  double w(double px) const { return px == x0 ? w0 : w0 + (px - x0) * slope_w; }
+  double q(double px) const { return px == x0 ? q0 : q0 + (px - x0) * slope_q; }
+};
+
+bool share_tet(const Segment& a, const Segment& b) {
+  return a.tet_a == b.tet_a || a.tet_a == b.tet_b || (a.tet_b >= 0 && (a.tet_b == b.tet_a || a.tet_b == b.tet_b));
+}
+
+// Depth order at a pixel: depth, then slope (the order just right of a shared
+// start point), then face number.
+bool in_front(const Segment& a, double wa, const Segment& b, double wb) {
+  if (wa != wb) return wa < wb;
+  if (a.slope_w != b.slope_w) return a.slope_w < b.slope_w;
+  return a.face < b.face;
+}
+
+struct Crossing {
+  double x, w, q;
+};
+
+struct Context {
+  const TetMesh& mesh;
+  const MeshCamera& camera;
+  const MeshRenderSettings& settings;
+  const SegmentIntegrator& integrate;
+  int width, height;
+};
+
+constexpr std::uint8_t kIdle = 0, kActive = 1, kDone = 2;
+constexpr int kFaceVertices[4][3] = {{1, 2, 3}, {0, 2, 3}, {0, 1, 3}, {0, 1, 2}};
+
+class BandSweep {
+ public:
+  BandSweep(const Context& c, int row_begin, int row_end, bool first_band)
+      : c_(c), row_begin_(row_begin), row_end_(row_end), state_(c.mesh.tets.size(), kIdle),
+        slot_(c.mesh.tets.size(), 0), queued_(c.mesh.positions.size(), 0), tree_(TreeLess{this}, &pool_) {
+    if (first_band) {
+      seed_external_vertices();
+    } else {
+      start_at(row_begin + 0.5);
+    }
+  }
+
+  void run(Image& image, MeshFrameStats& stats, std::vector<ScanlineStats>* lines) {
+    image_ = &image;
+    stats_ = &stats;
+    lines_ = lines;
+    for (int row = row_begin_; row < row_end_; ++row) {
+      const auto t0 = std::chrono::steady_clock::now();
+      const std::uint64_t events_before = stats.events;
+      const double y = row + 0.5;
+      while (!heap_.empty() && heap_.front().y <= y) {
+        const std::uint32_t v = heap_.front().vertex;
+        std::pop_heap(heap_.begin(), heap_.end(), LaterEvent{});
+        heap_.pop_back();
+        process(v);
+      }
+      build_segments(y);
+      if (c_.settings.order == DepthOrder::Tree) {
+        sweep_row_tree(row, y);
+      } else {
+        sweep_row_incremental(row, y);
+      }
+      stats.segments += segments_.size();
+      stats.peak_active_tets = std::max<std::uint64_t>(stats.peak_active_tets, active_.size());
+      stats.peak_queue = std::max<std::uint64_t>(stats.peak_queue, heap_.size());
+      if (lines) {
+        lines->push_back({row, active_.size(), std::uint64_t(std::max<std::int64_t>(0, active_edges_)), segments_.size(),
+                          stats.events - events_before,
+                          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()});
+      }
+    }
+  }
+
+  std::size_t bytes() const {
+    return state_.capacity() + slot_.capacity() * sizeof(std::uint32_t) + queued_.capacity() +
+           heap_.capacity() * sizeof(Event) + active_.capacity() * sizeof(ActiveTet) +
+           segments_.capacity() * sizeof(Segment) + (live_.capacity() + merged_.capacity() + fresh_.capacity()) * sizeof(Entry) +
+           order_.capacity() * sizeof(std::uint32_t) + where_.capacity() * sizeof(Tree::iterator) +
+           tree_.size() * 48;  // red-black nodes
+  }
+
+ private:
+  struct TreeLess {
+    const BandSweep* sweep;
+    bool operator()(std::uint32_t a, std::uint32_t b) const {
+      const Segment& sa = sweep->segments_[a];
+      const Segment& sb = sweep->segments_[b];
+      return in_front(sa, sa.w(sweep->px_), sb, sb.w(sweep->px_));
+    }
+  };
+  using Tree = std::pmr::set<std::uint32_t, TreeLess>;
+  struct Entry {
+    std::uint32_t segment;
+    double w, q;
+  };
+
+  ScreenVertex screen(std::uint32_t v) const { return c_.camera.screen(c_.mesh.positions[v]); }
+
+  void push(std::uint32_t v, double y) {
+    queued_[v] = 1;
+    heap_.push_back({y, v});
+    std::push_heap(heap_.begin(), heap_.end(), LaterEvent{});
+  }
+
+  // The dissertation's seeding: a vertex none of whose neighbours precedes it
+  // in sweep order lies on the boundary (an interior vertex's star surrounds
+  // it), so the external vertices are enough; the rest are fed lazily.
+  void seed_external_vertices() {
+    for (std::uint32_t v : c_.mesh.external_vertices) push(v, screen(v).y);
+  }
+
+  // A band starting below the top: the state after every event at or above y,
+  // from one pass over the tetrahedra (those crossing y are active and queue
+  // their vertices below it), plus the external vertices below y.
+  void start_at(double y) {
+    const auto& tets = c_.mesh.tets;
+    for (std::uint32_t t = 0; t < tets.size(); ++t) {
+      ActiveTet a{t, 0, {}};
+      int top = 0;
+      for (int i = 0; i < 4; ++i) {
+        a.s[i] = screen(tets[t][std::size_t(i)]);
+        if (before(a.s[i].y, tets[t][std::size_t(i)], a.s[top].y, tets[t][std::size_t(top)])) top = i;
+        if (before(a.s[a.bottom].y, tets[t][a.bottom], a.s[i].y, tets[t][std::size_t(i)])) a.bottom = std::uint8_t(i);
+      }
+      if (a.s[a.bottom].y <= y) {
+        state_[t] = kDone;
+      } else if (a.s[top].y <= y) {
+        insert_active(a);
+        for (int i = 0; i < 4; ++i) {
+          const std::uint32_t v = tets[t][std::size_t(i)];
+          if (!queued_[v] && a.s[i].y > y) push(v, a.s[i].y);
+        }
+      }
+    }
+    for (std::uint32_t v : c_.mesh.external_vertices)
+      if (!queued_[v]) {
+        const double vy = screen(v).y;
+        if (vy > y) push(v, vy);
+      }
+    if (c_.settings.scanline_stats) active_edges_ = count_edges_crossing(y);
+  }
+
+  std::int64_t count_edges_crossing(double y) const {
+    std::vector<std::uint64_t> edges;
+    for (const ActiveTet& a : active_) {
+      const auto& t = c_.mesh.tets[a.tet];
+      for (int i = 0; i < 4; ++i)
+        for (int j = i + 1; j < 4; ++j) {
+          const double lo = std::min(a.s[i].y, a.s[j].y), hi = std::max(a.s[i].y, a.s[j].y);
+          if (lo <= y && y < hi) {
+            const std::uint32_t u = std::min(t[std::size_t(i)], t[std::size_t(j)]), v = std::max(t[std::size_t(i)], t[std::size_t(j)]);
+            edges.push_back(std::uint64_t(u) << 32 | v);
+          }
+        }
+    }
+    std::sort(edges.begin(), edges.end());
+    return std::int64_t(std::unique(edges.begin(), edges.end()) - edges.begin());
+  }
+
+  void insert_active(const ActiveTet& a) {
+    slot_[a.tet] = std::uint32_t(active_.size());
+    state_[a.tet] = kActive;
+    active_.push_back(a);
+  }
+
+  void process(std::uint32_t v) {
+    ++stats_->events;
+    const auto& m = c_.mesh;
+    if (lines_) count_edge_events(v);
+    for (std::uint32_t o = m.vertex_tet_offsets[v]; o < m.vertex_tet_offsets[v + 1]; ++o) {
+      const std::uint32_t t = m.vertex_tets[o];
+      const std::uint8_t st = state_[t];
+      if (st == kDone) continue;
+      if (st == kIdle) {  // v is its topmost vertex: every other one comes later
+        activate(t);
+        continue;
+      }
+      const std::uint32_t s = slot_[t];
+      if (m.tets[t][active_[s].bottom] == v) {  // its last vertex: done
+        state_[t] = kDone;
+        active_[s] = active_.back();
+        slot_[active_[s].tet] = s;
+        active_.pop_back();
+      }
+    }
+  }
+
+  void activate(std::uint32_t t) {
+    ++stats_->activations;
+    const auto& tet = c_.mesh.tets[t];
+    ActiveTet a{t, 0, {}};
+    for (int i = 0; i < 4; ++i) {
+      a.s[i] = screen(tet[std::size_t(i)]);
+      if (before(a.s[a.bottom].y, tet[a.bottom], a.s[i].y, tet[std::size_t(i)])) a.bottom = std::uint8_t(i);
+    }
+    insert_active(a);
+    for (int i = 0; i < 4; ++i)
+      if (!queued_[tet[std::size_t(i)]]) push(tet[std::size_t(i)], a.s[i].y);
+  }
+
+  // Exact active-edge counts for --scanline-stats: v's edges to later
+  // vertices start here, those to earlier ones end.
+  void count_edge_events(std::uint32_t v) {
+    const auto& m = c_.mesh;
+    neighbours_.clear();
+    for (std::uint32_t o = m.vertex_tet_offsets[v]; o < m.vertex_tet_offsets[v + 1]; ++o)
+      for (std::uint32_t u : m.tets[m.vertex_tets[o]])
+        if (u != v) neighbours_.push_back(u);
+    std::sort(neighbours_.begin(), neighbours_.end());
+    neighbours_.erase(std::unique(neighbours_.begin(), neighbours_.end()), neighbours_.end());
+    const double vy = screen(v).y;
+    for (std::uint32_t u : neighbours_) active_edges_ += before(screen(u).y, u, vy, v) ? -1 : 1;
+  }
+
+  // Where edge (i, j) of an active tetrahedron crosses the scanline, computed
+  // from its earlier end so that every face sharing the edge gets the same bits.
+  bool cross(const ActiveTet& a, int i, int j, double y, Crossing& out) const {
+    const auto& tet = c_.mesh.tets[a.tet];
+    if (before(a.s[j].y, tet[std::size_t(j)], a.s[i].y, tet[std::size_t(i)])) std::swap(i, j);
+    const ScreenVertex& p = a.s[i];
+    const ScreenVertex& r = a.s[j];
+    if (!(p.y <= y && y < r.y)) return false;
+    const double f = (y - p.y) / (r.y - p.y);
+    const double qp = c_.camera.attribute(c_.mesh.scalars[tet[std::size_t(i)]], p.w);
+    const double qr = c_.camera.attribute(c_.mesh.scalars[tet[std::size_t(j)]], r.w);
+    out = {p.x + f * (r.x - p.x), p.w + f * (r.w - p.w), qp + f * (qr - qp)};
+    return true;
+  }
+
+  void build_segments(double y) {
+    segments_.clear();
+    const auto& m = c_.mesh;
+    const double right = double(c_.width) - 0.5;
+    for (const ActiveTet& a : active_) {
+      for (int k = 0; k < 4; ++k) {
+        const std::int32_t n = m.neighbours[a.tet][std::size_t(k)];
+        if (n >= 0 && std::uint32_t(n) < a.tet) continue;  // the face is the smaller tetrahedron's
+        const int* f = kFaceVertices[k];
+        Crossing ends[2];
+        int found = 0;
+        for (const auto& [i, j] : {std::pair{f[0], f[1]}, {f[0], f[2]}, {f[1], f[2]}})
+          if (found < 2 && cross(a, i, j, y, ends[found])) ++found;
+        if (found < 2) continue;
+        if (ends[1].x < ends[0].x) std::swap(ends[0], ends[1]);
+        const Crossing& p = ends[0];
+        const Crossing& r = ends[1];
+        if (!(p.x < r.x)) continue;  // parallel to the rays: covers no pixel centre
+        // Pixels i with p.x <= i + 0.5 < r.x, clipped to the image.
+        const double first = std::ceil(std::clamp(p.x - 0.5, -1.0, right + 1.0));
+        const double last = std::ceil(std::clamp(r.x - 0.5, -1.0, right + 1.0)) - 1.0;
+        const int i0 = std::max(0, int(first)), i1 = std::min(c_.width - 1, int(last));
+        if (i0 > i1) continue;
+        const double dx = r.x - p.x;
+        segments_.push_back({p.x, p.w, p.q, r.x, r.w, r.q, (r.w - p.w) / dx, (r.q - p.q) / dx, std::int32_t(a.tet), n,
+                             a.tet * 4 + std::uint32_t(k), i0, i1});
+      }
+    }
+  }
+
+  // Segments by first pixel (counting sort): order_[bucket_[i] .. bucket_[i+1]).
+  void bucket_by_first(int lo, int hi) {
+    bucket_.assign(std::size_t(hi - lo + 2), 0);
+    for (const Segment& s : segments_) ++bucket_[std::size_t(s.first - lo + 1)];
+    for (std::size_t i = 1; i < bucket_.size(); ++i) bucket_[i] += bucket_[i - 1];
+    order_.resize(segments_.size());
+    fill_ = bucket_;
+    for (std::uint32_t s = 0; s < segments_.size(); ++s) order_[fill_[std::size_t(segments_[s].first - lo)]++] = s;
+  }
+
+  // Integrates one pixel's depth-ordered segments, front to back.
+  template <class Next>
+  void shade(int px_index, int row, Next&& next) {
+    const double px = px_index + 0.5;
+    const double secant = c_.camera.secant(px, row + 0.5);
+    Rgba acc;
+    const Segment* previous = nullptr;
+    double pw = 0, pq = 0;
+    std::uint64_t intervals = 0;
+    const Segment* s;
+    double w, q;
+    while (next(s, w, q)) {
+      if (previous && share_tet(*previous, *s)) {
+        const double length = c_.camera.length(pw, w, secant);
+        if (length > 0.0) {
+          ++intervals;
+          composite_over(acc, c_.integrate(c_.camera.scalar(pq, pw), c_.camera.scalar(q, w), length));
+          if (acc.a >= c_.settings.ert) break;
+        }
+      }
+      previous = s;
+      pw = w;
+      pq = q;
+    }
+    stats_->intervals += intervals;
+    if (previous) ++stats_->pixels_covered;
+    if (acc.a > 0.0) image_->at(px_index, row) = Pixel{float(acc.r), float(acc.g), float(acc.b), float(acc.a)};
+  }
+
+  void sweep_row_incremental(int row, double /*y*/) {
+    live_.clear();
+    if (segments_.empty()) return;
+    int lo = c_.width, hi = -1;
+    for (const Segment& s : segments_) lo = std::min(lo, s.first), hi = std::max(hi, s.last);
+    bucket_by_first(lo, hi);
+    const auto less = [&](const Entry& a, const Entry& b) {
+      return in_front(segments_[a.segment], a.w, segments_[b.segment], b.w);
+    };
+    for (int i = lo; i <= hi; ++i) {
+      const double px = i + 0.5;
+      // Survivors keep their order (segments do not cross); refresh their depths.
+      std::size_t kept = 0;
+      for (const Entry& e : live_) {
+        const Segment& s = segments_[e.segment];
+        if (s.last >= i) live_[kept++] = {e.segment, s.w(px), s.q(px)};
+      }
+      live_.resize(kept);
+      const std::uint32_t b0 = bucket_[std::size_t(i - lo)], b1 = bucket_[std::size_t(i - lo + 1)];
+      if (b1 > b0) {
+        fresh_.clear();
+        for (std::uint32_t k = b0; k < b1; ++k) {
+          const Segment& s = segments_[order_[k]];
+          fresh_.push_back({order_[k], s.w(px), s.q(px)});
+        }
+        std::sort(fresh_.begin(), fresh_.end(), less);
+        merged_.resize(live_.size() + fresh_.size());
+        std::merge(live_.begin(), live_.end(), fresh_.begin(), fresh_.end(), merged_.begin(), less);
+        live_.swap(merged_);
+      }
+      if (live_.empty()) continue;
+      std::size_t k = 0;
+      shade(i, row, [&](const Segment*& s, double& w, double& q) {
+        if (k == live_.size()) return false;
+        s = &segments_[live_[k].segment];
+        w = live_[k].w;
+        q = live_[k].q;
+        ++k;
+        return true;
+      });
+    }
+  }
+
+  void sweep_row_tree(int row, double /*y*/) {
+    tree_.clear();
+    if (segments_.empty()) return;
+    int lo = c_.width, hi = -1;
+    for (const Segment& s : segments_) lo = std::min(lo, s.first), hi = std::max(hi, s.last);
+    bucket_by_first(lo, hi);
+    // Removals by last pixel, reusing the counting sort on `last`.
+    std::vector<std::uint32_t>& ends = ends_;
+    ends_bucket_.assign(std::size_t(hi - lo + 2), 0);
+    for (const Segment& s : segments_) ++ends_bucket_[std::size_t(s.last - lo + 1)];
+    for (std::size_t i = 1; i < ends_bucket_.size(); ++i) ends_bucket_[i] += ends_bucket_[i - 1];
+    ends.resize(segments_.size());
+    fill_ = ends_bucket_;
+    for (std::uint32_t s = 0; s < segments_.size(); ++s) ends[fill_[std::size_t(segments_[s].last - lo)]++] = s;
+    where_.resize(segments_.size());
+    for (int i = lo; i <= hi; ++i) {
+      px_ = i + 0.5;
+      for (std::uint32_t k = bucket_[std::size_t(i - lo)]; k < bucket_[std::size_t(i - lo + 1)]; ++k)
+        where_[order_[k]] = tree_.insert(order_[k]).first;
+      if (!tree_.empty()) {
+        auto it = tree_.begin();
+        shade(i, row, [&](const Segment*& s, double& w, double& q) {
+          if (it == tree_.end()) return false;
+          s = &segments_[*it];
+          w = s->w(px_);
+          q = s->q(px_);
+          ++it;
+          return true;
+        });
+      }
+      for (std::uint32_t k = ends_bucket_[std::size_t(i - lo)]; k < ends_bucket_[std::size_t(i - lo + 1)]; ++k)
+        tree_.erase(where_[ends[k]]);
+    }
+  }
+
+  const Context& c_;
+  int row_begin_, row_end_;
+  std::vector<std::uint8_t> state_;
+  std::vector<std::uint32_t> slot_;
+  std::vector<std::uint8_t> queued_;  // the vertex flag: in the queue or passed
+  std::vector<Event> heap_;
+  std::vector<ActiveTet> active_;
+  std::vector<Segment> segments_;
+  std::vector<std::uint32_t> order_, bucket_, fill_, ends_, ends_bucket_, neighbours_;
+  std::vector<Entry> live_, fresh_, merged_;
+  std::pmr::unsynchronized_pool_resource pool_;
+  Tree tree_;
+  std::vector<Tree::iterator> where_;
+  double px_ = 0;
+  std::int64_t active_edges_ = 0;
+  Image* image_ = nullptr;
+  MeshFrameStats* stats_ = nullptr;
+  std::vector<ScanlineStats>* lines_ = nullptr;
+};
+
+// Rows [lo, hi) that the mesh's screen box can reach.
+std::pair<int, int> covered_rows(const TetMesh& mesh, const MeshCamera& camera, int height) {
+  double ymin = INFINITY, ymax = -INFINITY;
+  for (int c = 0; c < 8; ++c) {
+    const glm::dvec3 p{(c & 1) ? mesh.hi.x : mesh.lo.x, (c & 2) ? mesh.hi.y : mesh.lo.y, (c & 4) ? mesh.hi.z : mesh.lo.z};
+    if (camera.perspective() && !(camera.camera_depth(p) > 0.0)) return {0, height};
+    const double y = camera.screen(p).y;
+    ymin = std::min(ymin, y), ymax = std::max(ymax, y);
+  }
+  const int lo = int(std::clamp(std::floor(ymin - 0.5), 0.0, double(height)));
+  const int hi = int(std::clamp(std::ceil(ymax + 0.5), 0.0, double(height)));
+  return {lo, hi};
+}
+
+// Perspective: true when the mesh is drawable (all in front of the eye), false
+// when nothing is in front; an InputError when it reaches the eye plane.
+bool in_front_of_eye(const TetMesh& mesh, const MeshCamera& camera) {
+  const double near = 1e-9 * glm::length(mesh.hi - mesh.lo);
+  std::size_t behind = 0;
+  for (const glm::dvec3& p : mesh.positions) behind += camera.camera_depth(p) <= near;
+  if (behind == 0) return true;
+  if (behind == mesh.positions.size()) return false;
+  throw InputError("perspective view: " + std::to_string(behind) + " of " + std::to_string(mesh.positions.size()) +
+                   " vertices are at or behind the eye plane; move the eye out of the mesh (--eye, --zoom) or render "
+                   "orthographically");
+}
+
+}  // namespace
+
+Image render_mesh_sweep(const TetMesh& mesh, const TransferFunction& tf, const MeshCamera& camera,
+                        const MeshRenderSettings& settings, MeshFrameStats* stats_out) {
+  settings.validate();
+  const auto wall0 = std::chrono::steady_clock::now();
+  const std::clock_t cpu0 = std::clock();
+  const Camera& cam = camera.camera();
+  Image image(cam.width(), cam.height());
+  MeshFrameStats stats;
+  stats.unit_length = settings.unit_length > 0 ? settings.unit_length : default_unit_length(mesh);
+  const auto finish = [&] {
+    stats.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+    stats.cpu_seconds = double(std::clock() - cpu0) / CLOCKS_PER_SEC;
+    if (stats_out) *stats_out = std::move(stats);
+    return image;
+  };
+  if (mesh.tets.empty() || (camera.perspective() && !in_front_of_eye(mesh, camera))) return finish();
+  const auto [row_lo, row_hi] = covered_rows(mesh, camera, cam.height());
+  if (row_lo >= row_hi) return finish();
+
+  // A typical stretch for the pre-integration table: the mean edge of a sample of tetrahedra.
+  double edge_sum = 0;
+  std::size_t edge_count = 0;
+  for (std::size_t t = 0; t < mesh.tets.size(); t += std::max<std::size_t>(1, mesh.tets.size() / 1000)) {
+    const auto& tet = mesh.tets[t];
+    edge_sum += glm::length(mesh.positions[tet[1]] - mesh.positions[tet[0]]);
+    ++edge_count;
+  }
+  const SegmentIntegrator integrate(tf, stats.unit_length, settings.integration, edge_sum / double(edge_count));
+  const Context context{mesh, camera, settings, integrate, cam.width(), cam.height()};
+
+  const int threads = settings.threads > 0 ? settings.threads : omp_get_max_threads();
+  const int rows = row_hi - row_lo;
+  const int bands = std::min(rows, threads == 1 ? 1 : 2 * threads);
+  std::vector<std::vector<ScanlineStats>> lines(std::size_t(bands), std::vector<ScanlineStats>{});
+  std::mutex merge;
+  std::size_t band_bytes = 0;
+  std::exception_ptr failure;
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
+  for (int b = 0; b < bands; ++b) {
+    try {
+      const int r0 = row_lo + int(std::int64_t(rows) * b / bands), r1 = row_lo + int(std::int64_t(rows) * (b + 1) / bands);
+      MeshFrameStats local;
+      BandSweep sweep(context, r0, r1, b == 0);
+      sweep.run(image, local, settings.scanline_stats ? &lines[std::size_t(b)] : nullptr);
+      const std::lock_guard lock(merge);
+      stats.events += local.events;
+      stats.activations += local.activations;
+      stats.segments += local.segments;
+      stats.intervals += local.intervals;
+      stats.pixels_covered += local.pixels_covered;
+      stats.peak_active_tets = std::max(stats.peak_active_tets, local.peak_active_tets);
+      stats.peak_queue = std::max(stats.peak_queue, local.peak_queue);
+      band_bytes = std::max(band_bytes, sweep.bytes());
+    } catch (...) {
+      const std::lock_guard lock(merge);
+      failure = std::current_exception();
+    }
+  }
+  if (failure) std::rethrow_exception(failure);
+  stats.working_bytes = band_bytes * std::size_t(std::min(threads, bands)) + integrate.bytes();
+  for (auto& band : lines) stats.scanlines.insert(stats.scanlines.end(), band.begin(), band.end());
+  return finish();
+}
+
+}  // namespace pvr
