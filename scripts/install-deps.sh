@@ -10,7 +10,7 @@ packages=(
   libopenimageio-dev openimageio-tools           # PNG/EXR images, image comparison
   libglm-dev                                     # vector math
   libcgal-dev                                    # exact geometric predicates
-  libtet1.5-dev                                  # TetGen (tetrahedral meshes)
+  libtet1.5-dev tetgen                           # TetGen (library; the program builds test meshes)
   libgtest-dev                                   # tests
   libcli11-dev nlohmann-json3-dev                # command lines, JSON
   xvfb imagemagick                               # headless Tk tests, GUI screenshots

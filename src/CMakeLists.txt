@@ -28,6 +28,7 @@ add_library(pvr
   tin/tin_checker.cpp
   irregular/tet_mesh.cpp
   irregular/mesh_readers.cpp
+  irregular/cell_splitting.cpp
   irregular/plot3d_reader.cpp
   irregular/mesh_camera.cpp
   irregular/segment_integration.cpp

@@ -8,6 +8,7 @@
 #include "pvr/core/error.hpp"
 #include "pvr/core/file_names.hpp"
 #include "pvr/core/number_parsing.hpp"
+#include "pvr/irregular/cell_splitting.hpp"
 #include "pvr/io/binary_data.hpp"
 
 namespace pvr {
@@ -208,22 +209,38 @@ TetMesh read_vtk_unstructured(const std::string& path) {
     }
     tokens.seek(start);
   };
-  const auto read_ints = [&](std::size_t n, const std::string& what, auto store) {
+  // Binary integers are big-endian int32, or int64 for VTK 5.1's vtktypeint64 arrays.
+  const auto read_ints = [&](std::size_t n, const std::string& what, auto store, std::size_t width = 4) {
     if (!binary) {
       for (std::size_t i = 0; i < n; ++i) store(i, tokens.integer(what, -kMaxCount, kMaxCount));
       return;
     }
     std::size_t start = binary_start();
-    if (start + n * 4 > bytes.size()) {
-      throw input_error_at_offset(path, start, what + ": truncated, expected " + std::to_string(n * 4) + " bytes");
+    if (start + n * width > bytes.size()) {
+      throw input_error_at_offset(path, start, what + ": truncated, expected " + std::to_string(n * width) + " bytes");
     }
-    for (std::size_t i = 0; i < n; ++i, start += 4) {
-      std::uint32_t u;
-      std::memcpy(&u, &bytes[start], 4);
-      if constexpr (std::endian::native == std::endian::little) u = __builtin_bswap32(u);
-      store(i, (long long)std::int32_t(u));
+    for (std::size_t i = 0; i < n; ++i, start += width) {
+      long long v;
+      if (width == 8) {
+        std::uint64_t u;
+        std::memcpy(&u, &bytes[start], 8);
+        if constexpr (std::endian::native == std::endian::little) u = __builtin_bswap64(u);
+        v = (long long)u;
+        if (v < -kMaxCount || v > kMaxCount) throw input_error_at_offset(path, start, what + ": value out of range");
+      } else {
+        std::uint32_t u;
+        std::memcpy(&u, &bytes[start], 4);
+        if constexpr (std::endian::native == std::endian::little) u = __builtin_bswap32(u);
+        v = std::int32_t(u);
+      }
+      store(i, v);
     }
     tokens.seek(start);
+  };
+  const auto int_width = [&](const std::string& type) -> std::size_t {
+    if (type == "vtktypeint64") return 8;
+    if (type == "vtktypeint32") return 4;
+    throw tokens.error("expected vtktypeint64 or vtktypeint32, found '" + type + "'");
   };
   std::vector<long long> cells;
   std::vector<long long> types;
@@ -238,14 +255,31 @@ TetMesh read_vtk_unstructured(const std::string& path) {
     } else if (word == "CELLS") {
       cell_count = std::size_t(tokens.integer("the cell count", 0, kMaxCount));
       const auto size = std::size_t(tokens.integer("the CELLS list size", 0, kMaxCount));
-      cells.resize(size);
-      read_ints(size, "CELLS", [&](std::size_t i, long long v) { cells[i] = v; });
       std::string peek;
       const std::size_t here = tokens.offset();
-      if (tokens.next(peek) && (peek == "OFFSETS" || peek == "CONNECTIVITY")) {
-        throw tokens.error("VTK 5.1 cell arrays (OFFSETS/CONNECTIVITY) are not read yet; write the legacy 4.2 layout");
+      if (tokens.next(peek) && peek == "OFFSETS") {
+        // VTK 5.1: CELLS <offsets> <connectivity size>, then the two arrays; as the legacy list.
+        if (cell_count < 1) throw tokens.error("CELLS: a 5.1 offsets array has at least one entry");
+        std::vector<long long> offsets(cell_count), connectivity(size);
+        read_ints(cell_count, "OFFSETS", [&](std::size_t i, long long v) { offsets[i] = v; }, int_width(tokens.expect("the offsets type")));
+        if (tokens.expect("CONNECTIVITY") != "CONNECTIVITY") throw tokens.error("expected CONNECTIVITY after OFFSETS");
+        read_ints(size, "CONNECTIVITY", [&](std::size_t i, long long v) { connectivity[i] = v; },
+                  int_width(tokens.expect("the connectivity type")));
+        cell_count -= 1;
+        for (std::size_t c = 0; c < cell_count; ++c) {
+          const long long a = offsets[c], b = offsets[c + 1];
+          if (a < 0 || b < a || std::size_t(b) > size) {
+            throw tokens.error("OFFSETS: cell " + std::to_string(c) + " spans " + std::to_string(a) + ".." + std::to_string(b) +
+                               " of a connectivity array of " + std::to_string(size));
+          }
+          cells.push_back(b - a);
+          cells.insert(cells.end(), connectivity.begin() + a, connectivity.begin() + b);
+        }
+      } else {
+        tokens.seek(here);
+        cells.resize(size);
+        read_ints(size, "CELLS", [&](std::size_t i, long long v) { cells[i] = v; });
       }
-      tokens.seek(here);
     } else if (word == "CELL_TYPES") {
       const auto n = std::size_t(tokens.integer("the cell-type count", 0, kMaxCount));
       if (n != cell_count) throw tokens.error("CELL_TYPES " + std::to_string(n) + " but CELLS " + std::to_string(cell_count));
@@ -296,20 +330,23 @@ TetMesh read_vtk_unstructured(const std::string& path) {
     if (k >= cells.size()) throw input_error(path, "the CELLS list ends inside cell " + std::to_string(c));
     const long long n = cells[k++];
     if (n < 1 || k + std::size_t(n) > cells.size()) throw input_error(path, "cell " + std::to_string(c) + " has a bad point count");
-    if (types[c] != 10) {
+    if (!is_splittable_vtk_cell(int(types[c]))) {
       throw input_error(path, "cell " + std::to_string(c) + " is of VTK type " + std::to_string(types[c]) +
-                                  "; only tetrahedra (10) are read yet");
+                                  "; read are tetrahedra (10), voxels (11), hexahedra (12), wedges (13) and pyramids (14)");
     }
-    if (n != 4) throw input_error(path, "tetrahedron " + std::to_string(c) + " lists " + std::to_string(n) + " points");
-    std::array<std::uint32_t, 4> t{};
-    for (int j = 0; j < 4; ++j) {
+    if (n != vtk_cell_points(int(types[c]))) {
+      throw input_error(path, "cell " + std::to_string(c) + " of VTK type " + std::to_string(types[c]) + " lists " + std::to_string(n) +
+                                  " points, expected " + std::to_string(vtk_cell_points(int(types[c]))));
+    }
+    std::uint32_t ids[8];
+    for (long long j = 0; j < n; ++j) {
       const long long v = cells[k++];
       if (v < 0 || v >= (long long)m.positions.size()) {
         throw input_error(path, "cell " + std::to_string(c) + " uses point " + std::to_string(v) + " of " + std::to_string(m.positions.size()));
       }
-      t[std::size_t(j)] = std::uint32_t(v);
+      ids[j] = std::uint32_t(v);
     }
-    m.tets.push_back(t);
+    m.dropped_tets += split_vtk_cell(int(types[c]), std::span<const std::uint32_t>(ids, std::size_t(n)), m.positions, m.tets);
   }
   finish_tet_mesh(m, path);
   return m;

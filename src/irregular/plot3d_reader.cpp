@@ -49,9 +49,40 @@ void need(const std::vector<std::uint8_t>& b, std::size_t bytes, const std::stri
   }
 }
 
+// Grid lines 0, s, 2s, ... and the last one along an axis of n points.
+std::vector<std::size_t> kept_lines(std::size_t n, std::size_t s) {
+  std::vector<std::size_t> lines;
+  for (std::size_t i = 0; i < n; i += s) lines.push_back(i);
+  if (lines.back() != n - 1) lines.push_back(n - 1);
+  return lines;
+}
+
+// Keeps the points on the kept grid lines, in the same i-fastest order.
+Dims coarsen(TetMesh& m, std::vector<std::uint8_t>& blanked, const Dims& d, std::size_t s) {
+  if (s == 1) return d;
+  const auto li = kept_lines(d.ni, s), lj = kept_lines(d.nj, s), lk = kept_lines(d.nk, s);
+  std::vector<glm::dvec3> positions;
+  std::vector<double> scalars;
+  std::vector<std::uint8_t> blank;
+  for (std::size_t k : lk)
+    for (std::size_t j : lj)
+      for (std::size_t i : li) {
+        const std::size_t at = i + d.ni * (j + d.nj * k);
+        positions.push_back(m.positions[at]);
+        scalars.push_back(m.scalars[at]);
+        blank.push_back(blanked[at]);
+      }
+  m.positions.swap(positions);
+  m.scalars.swap(scalars);
+  blanked.swap(blank);
+  return {li.size(), lj.size(), lk.size()};
+}
+
 }  // namespace
 
-TetMesh read_plot3d(const std::string& xyz_path, const std::string& q_path, const std::string& field, std::size_t* dropped) {
+TetMesh read_plot3d(const std::string& xyz_path, const std::string& q_path, const std::string& field, std::size_t* dropped,
+                    int stride) {
+  if (stride < 1 || stride > 1 << 20) throw InputError("--stride: expected a positive integer, found " + std::to_string(stride));
   static const char* kFields[] = {"density", "pressure", "velocity", "x-momentum", "y-momentum", "z-momentum", "energy"};
   int field_index = -1;
   for (int i = 0; i < 7; ++i)
@@ -60,8 +91,8 @@ TetMesh read_plot3d(const std::string& xyz_path, const std::string& q_path, cons
     throw InputError("--field '" + field + "': expected density, pressure, velocity, x-momentum, y-momentum, z-momentum or energy");
   }
   const auto xyz = read_file_bytes(xyz_path);
-  const Dims d = read_dims(xyz, xyz_path);
-  const std::size_t n = d.count();
+  const Dims full = read_dims(xyz, xyz_path);
+  const std::size_t n = full.count();
   need(xyz, 12 + 12 * n, xyz_path, "X, Y and Z");
   // IBLANK when a whole int32 array follows and it is not all zero (zeros are padding).
   std::vector<std::uint8_t> blanked(n, 0);
@@ -73,10 +104,10 @@ TetMesh read_plot3d(const std::string& xyz_path, const std::string& q_path, cons
   }
   const auto q = read_file_bytes(q_path);
   const Dims dq = read_dims(q, q_path);
-  if (dq.ni != d.ni || dq.nj != d.nj || dq.nk != d.nk) {
+  if (dq.ni != full.ni || dq.nj != full.nj || dq.nk != full.nk) {
     throw input_error_at_offset(q_path, 0, "the Q grid is " + std::to_string(dq.ni) + "x" + std::to_string(dq.nj) + "x" +
-                                               std::to_string(dq.nk) + ", the XYZ grid " + std::to_string(d.ni) + "x" +
-                                               std::to_string(d.nj) + "x" + std::to_string(d.nk));
+                                               std::to_string(dq.nk) + ", the XYZ grid " + std::to_string(full.ni) + "x" +
+                                               std::to_string(full.nj) + "x" + std::to_string(full.nk));
   }
   need(q, 28 + 20 * n, q_path, "the five Q arrays");
   TetMesh m;
@@ -103,6 +134,8 @@ TetMesh read_plot3d(const std::string& xyz_path, const std::string& q_path, cons
     }
     m.scalars[i] = std::isfinite(s) ? s : 0.0;
   }
+  const Dims d = coarsen(m, blanked, full, std::size_t(stride));
+  if (stride > 1) m.description += ", every " + std::to_string(stride) + "th grid line";
   // Five tetrahedra per hexahedron; corner c = di + 2 dj + 4 dk. Even cells have
   // the central tetrahedron {0,3,5,6}, odd ones {1,2,4,7}: neighbours differ in
   // parity, so their shared faces are cut along the same diagonal.
@@ -153,6 +186,7 @@ TetMesh read_plot3d(const std::string& xyz_path, const std::string& q_path, cons
     if (left_handed) std::swap(tet[2], tet[3]);
     m.tets.push_back(tet);
   }
+  m.dropped_tets = skipped;
   if (dropped) *dropped = skipped;
   finish_tet_mesh(m, m.description);
   return m;

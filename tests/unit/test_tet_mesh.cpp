@@ -145,8 +145,124 @@ TEST(TetMesh, BadInputGetsClearErrors) {
   std::string hex = "# vtk DataFile Version 2.0\nh\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS 8 float\n";
   for (int i = 0; i < 8; ++i) hex += std::to_string(i & 1) + " " + std::to_string((i >> 1) & 1) + " " + std::to_string(i >> 2) + "\n";
   hex += "CELLS 1 9\n8 0 1 3 2 4 5 7 6\nCELL_TYPES 1\n12\nPOINT_DATA 8\nSCALARS s float\nLOOKUP_TABLE default\n0 0 0 0 0 0 0 0\n";
-  test::expect_input_error([&] { read_tet_mesh(dir.write("h.vtk", hex)); }, {"h.vtk", "type 12", "only tetrahedra"});
+  std::string poly = hex;
+  poly.replace(poly.find("CELL_TYPES 1\n12"), 15, "CELL_TYPES 1\n42");
+  test::expect_input_error([&] { read_tet_mesh(dir.write("p.vtk", poly)); }, {"p.vtk", "type 42", "hexahedra (12)"});
+  std::string short_hex = hex;
+  short_hex.replace(short_hex.find("CELLS 1 9\n8 0 1 3 2 4 5 7 6"), 26, "CELLS 1 8\n7 0 1 3 2 4 5 7");
+  test::expect_input_error([&] { read_tet_mesh(dir.write("s.vtk", short_hex)); }, {"s.vtk", "lists 7 points, expected 8"});
   test::expect_input_error([&] { read_tet_mesh(dir.write("x.msh", "")); }, {"x.msh", "unknown mesh format"});
+}
+
+double mesh_volume(const TetMesh& m) {
+  double v = 0;
+  for (const auto& t : m.tets) {
+    const glm::dvec3 a = m.positions[t[0]];
+    v += glm::dot(m.positions[t[1]] - a, glm::cross(m.positions[t[2]] - a, m.positions[t[3]] - a)) / 6.0;
+  }
+  return v;
+}
+
+// A 2x2x2 block of unit cells whose point numbers are shuffled (so the
+// smallest-index diagonals point every way), as hexahedra, voxels and pairs of
+// wedges. Shared faces must match: only the block's 6 x 4 boundary squares (48
+// triangles) are external, and the volume is 8.
+TEST(TetMesh, VtkHexahedraWedgesAndVoxelsSplitConsistently) {
+  int number[27];
+  for (int i = 0; i < 27; ++i) number[i] = (i * 11 + 5) % 27;  // a permutation: gcd(11, 27) = 1
+  std::string points, cells, types, scalars;
+  std::vector<glm::dvec3> where(27);
+  for (int i = 0; i < 27; ++i) where[std::size_t(number[i])] = {i % 3, (i / 3) % 3, i / 9};
+  for (const auto& p : where) {
+    points += std::to_string(p.x) + " " + std::to_string(p.y) + " " + std::to_string(p.z) + "\n";
+    scalars += std::to_string(p.x + p.y * p.z) + "\n";
+  }
+  const auto id = [&](int x, int y, int z) { return std::to_string(number[x + 3 * y + 9 * z]); };
+  int cell_count = 0, list_size = 0;
+  for (int z = 0; z < 2; ++z)
+    for (int y = 0; y < 2; ++y)
+      for (int x = 0; x < 2; ++x) {
+        const int kind = (x + 2 * y + 4 * z) % 3;
+        const std::string c000 = id(x, y, z), c100 = id(x + 1, y, z), c010 = id(x, y + 1, z), c110 = id(x + 1, y + 1, z),
+                          c001 = id(x, y, z + 1), c101 = id(x + 1, y, z + 1), c011 = id(x, y + 1, z + 1), c111 = id(x + 1, y + 1, z + 1);
+        if (kind == 0) {  // hexahedron
+          cells += "8 " + c000 + " " + c100 + " " + c110 + " " + c010 + " " + c001 + " " + c101 + " " + c111 + " " + c011 + "\n";
+          types += "12\n";
+          cell_count += 1, list_size += 9;
+        } else if (kind == 1) {  // voxel
+          cells += "8 " + c000 + " " + c100 + " " + c010 + " " + c110 + " " + c001 + " " + c101 + " " + c011 + " " + c111 + "\n";
+          types += "11\n";
+          cell_count += 1, list_size += 9;
+        } else {  // two wedges, cut along the vertical plane through 000-110
+          cells += "6 " + c000 + " " + c100 + " " + c110 + " " + c001 + " " + c101 + " " + c111 + "\n";
+          cells += "6 " + c000 + " " + c110 + " " + c010 + " " + c001 + " " + c111 + " " + c011 + "\n";
+          types += "13\n13\n";
+          cell_count += 2, list_size += 14;
+        }
+      }
+  const std::string legacy = "# vtk DataFile Version 4.2\nblock\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS 27 double\n" + points +
+                             "CELLS " + std::to_string(cell_count) + " " + std::to_string(list_size) + "\n" + cells +
+                             "CELL_TYPES " + std::to_string(cell_count) + "\n" + types + "POINT_DATA 27\nSCALARS s double 1\nLOOKUP_TABLE default\n" + scalars;
+  test::TempDir dir;
+  const TetMesh m = read_tet_mesh(dir.write("block.vtk", legacy));
+  EXPECT_NEAR(mesh_volume(m), 8.0, 1e-12);
+  EXPECT_EQ(m.external_faces, 48u);
+  EXPECT_EQ(m.components, 1u);
+  EXPECT_EQ(m.repaired_orientations, 0u);
+  expect_consistent_topology(m);
+
+  // The same cells in VTK 5.1's OFFSETS/CONNECTIVITY arrays.
+  std::string offsets = "0", connectivity;
+  {
+    std::istringstream in(cells);
+    int n, at = 0;
+    while (in >> n) {
+      for (int i = 0; i < n; ++i) {
+        std::string v;
+        in >> v;
+        connectivity += v + " ";
+      }
+      at += n;
+      offsets.append(" ").append(std::to_string(at));
+    }
+  }
+  const std::string v51 = "# vtk DataFile Version 5.1\nblock\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS 27 double\n" + points +
+                          "CELLS " + std::to_string(cell_count + 1) + " " + std::to_string(list_size - cell_count) +
+                          "\nOFFSETS vtktypeint64\n" + offsets + "\nCONNECTIVITY vtktypeint64\n" + connectivity + "\nCELL_TYPES " +
+                          std::to_string(cell_count) + "\n" + types + "POINT_DATA 27\nSCALARS s double 1\nLOOKUP_TABLE default\n" + scalars;
+  const TetMesh m51 = read_tet_mesh(dir.write("block51.vtk", v51));
+  EXPECT_EQ(m51.tets, m.tets);
+  std::string bad = v51;
+  bad.replace(bad.find("OFFSETS vtktypeint64\n0"), 22, "OFFSETS vtktypeint64\n9");
+  test::expect_input_error([&] { read_tet_mesh(dir.write("bad51.vtk", bad)); }, {"bad51.vtk", "OFFSETS: cell 0"});
+}
+
+// A unit cube as six pyramids on its faces, apex at the centre; a hexahedron
+// collapsed into a wedge by repeated points drops its empty pieces.
+TEST(TetMesh, VtkPyramidsAndCollapsedCells) {
+  std::string points;
+  for (int i = 0; i < 8; ++i) points += std::to_string(i & 1) + " " + std::to_string((i >> 1) & 1) + " " + std::to_string(i >> 2) + "\n";
+  points += "0.5 0.5 0.5\n";
+  const char* faces[6] = {"0 1 3 2", "4 5 7 6", "0 1 5 4", "2 3 7 6", "0 2 6 4", "1 3 7 5"};
+  std::string cells, types;
+  for (const char* f : faces) {
+    cells.append("5 ").append(f).append(" 8\n");
+    types.append("14\n");
+  }
+  const std::string scalars = "0 1 2 3 4 5 6 7 8\n";
+  const std::string text = "# vtk DataFile Version 3.0\np\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS 9 float\n" + points +
+                           "CELLS 6 36\n" + cells + "CELL_TYPES 6\n" + types + "POINT_DATA 9\nSCALARS s float\nLOOKUP_TABLE default\n" + scalars;
+  test::TempDir dir;
+  const TetMesh m = read_tet_mesh(dir.write("pyr.vtk", text));
+  EXPECT_EQ(m.tets.size(), 12u);
+  EXPECT_NEAR(mesh_volume(m), 1.0, 1e-12);
+  EXPECT_EQ(m.external_faces, 12u);
+  // Hexahedron 0 1 3 2 | 4 5 5 4: the top face collapsed to an edge, a wedge.
+  const std::string wedge = "# vtk DataFile Version 3.0\nw\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS 9 float\n" + points +
+                            "CELLS 1 9\n8 0 1 3 2 4 5 5 4\nCELL_TYPES 1\n12\nPOINT_DATA 9\nSCALARS s float\nLOOKUP_TABLE default\n" + scalars;
+  const TetMesh w = read_tet_mesh(dir.write("w.vtk", wedge));
+  EXPECT_NEAR(mesh_volume(w), 0.5, 1e-12);
+  EXPECT_GT(w.dropped_tets, 0u);
 }
 
 }  // namespace

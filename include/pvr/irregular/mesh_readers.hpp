@@ -33,7 +33,9 @@ namespace pvr {
 // out, and degenerate (zero-volume) tetrahedra of collapsed cells are dropped
 // and counted in `dropped_tets`. `field`: density, pressure (gamma 1.4),
 // velocity (magnitude), x-momentum, y-momentum, z-momentum or energy.
+// `stride` > 1 keeps every stride-th grid line along each axis (and the last),
+// a coarser mesh of the same domain.
 TetMesh read_plot3d(const std::string& xyz_path, const std::string& q_path, const std::string& field,
-                    std::size_t* dropped_tets = nullptr);
+                    std::size_t* dropped_tets = nullptr, int stride = 1);
 
 }  // namespace pvr

@@ -28,6 +28,7 @@ struct TetMesh {
   std::vector<std::uint32_t> vertex_tet_offsets, vertex_tets;
   std::vector<std::uint32_t> component;                 // per tetrahedron
   std::size_t external_faces = 0, components = 0, repaired_orientations = 0;
+  std::size_t dropped_tets = 0;  // set by readers: zero-volume pieces of collapsed cells left out
   glm::dvec3 lo{0}, hi{0};  // bounding box
   double scalar_min = 0, scalar_max = 0;
 
