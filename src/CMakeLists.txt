@@ -35,6 +35,7 @@ add_library(pvr
   irregular/mesh_render_settings.cpp
   irregular/sweep_caster.cpp
   irregular/naive_caster.cpp
+  irregular/mesh_render_job.cpp
   tin/tin_features.cpp
   tin/tin_preview.cpp
   tin/polygon_set.cpp

@@ -9,6 +9,7 @@
 
 #include "pvr/core/error.hpp"
 #include "pvr/io/image_io.hpp"
+#include "pvr/irregular/mesh_render_job.hpp"
 #include "pvr/pipeline/pipeline_job.hpp"
 #include "pvr/regular/render_job.hpp"
 #include "pvr/session/renderer_service.hpp"
@@ -69,18 +70,21 @@ int main(int argc, char** argv) {
   std::vector<std::string> rotate;
   std::string eye, center = "0,0,0", up = "0,1,0";
   double fov = 0;
-  CLI::App* render = app.add_subcommand("render", "Render a regular volume to image files");
-  render->add_option("dataset", job.dataset, "Volume file (.slc .nrrd .nhdr .mhd .mha .vtk) or gen:blobs:SIZE")->required();
+  CLI::App* render = app.add_subcommand("render", "Render a regular volume or a tetrahedral mesh to image files");
+  render->add_option("dataset", job.dataset,
+                     "Volume file (.slc .nrrd .nhdr .mhd .mha .vtk) or gen:blobs:SIZE; or a tetrahedral mesh "
+                     "(.tet .node/.ele, .vtk UNSTRUCTURED_GRID) or a PLOT3D XYZ file with --q")->required();
   render->add_option("--tf", job.tf, "Transfer function file, or an inline list \"{s r g b o} ...\"")->required();
   render->add_option("--size", size, "Image size WxH")->capture_default_str();
   render->add_option("--out", job.out_pattern, "Output path, printf-style frame number (out/f%03d.png); .png or .exr")->required();
   render->add_option("--rotate", rotate, "Rotation axis and frames: X,Y,Z S,E:N")->expected(2);
-  render->add_option("--step", job.settings.step, "Sample step in voxels")->capture_default_str();
-  render->add_option("--presence", presence, "PARC presence acceleration")->check(CLI::IsMember({"on", "off"}))->capture_default_str();
-  render->add_option("--supervoxel", job.settings.supervoxel, "Supervoxel edge in voxels")->capture_default_str();
-  render->add_option("--exp", exp, "Exponential model")->check(CLI::IsMember({"exact", "taylor"}))->capture_default_str();
+  std::vector<CLI::Option*> regular_only, mesh_only;
+  regular_only.push_back(render->add_option("--step", job.settings.step, "Sample step in voxels")->capture_default_str());
+  regular_only.push_back(render->add_option("--presence", presence, "PARC presence acceleration")->check(CLI::IsMember({"on", "off"}))->capture_default_str());
+  regular_only.push_back(render->add_option("--supervoxel", job.settings.supervoxel, "Supervoxel edge in voxels")->capture_default_str());
+  regular_only.push_back(render->add_option("--exp", exp, "Exponential model")->check(CLI::IsMember({"exact", "taylor"}))->capture_default_str());
   render->add_option("--ert", job.settings.ert, "Early ray termination opacity (1 disables)")->capture_default_str();
-  render->add_option("--shading", shading, "Shading model")->check(CLI::IsMember({"none", "phong", "phong-sobel"}))->capture_default_str();
+  regular_only.push_back(render->add_option("--shading", shading, "Shading model")->check(CLI::IsMember({"none", "phong", "phong-sobel"}))->capture_default_str());
   render->add_option("--perspective", fov, "Perspective projection with this vertical field of view (degrees)");
   render->add_option("--zoom", job.camera.zoom, "Magnification (1 frames the volume's bounding sphere)")->capture_default_str();
   render->add_option("--eye", eye, "Look-at view: eye position X,Y,Z (replaces the rotation's view)");
@@ -89,19 +93,39 @@ int main(int argc, char** argv) {
   render->add_flag("--reference", job.settings.reference, "High-accuracy reference mode");
   render->add_option("--stats", job.stats_path, "Write per-frame statistics as JSON");
   render->add_flag("--quiet", job.quiet, "No progress line or summary");
+  pvr::MeshRenderJob mesh_job;
+  std::string integration = "exact", order = "incremental";
+  auto* mesh_options = "Tetrahedral meshes (sweep-plane ray caster)";
+  mesh_only.push_back(render->add_option("--q", mesh_job.q_file, "PLOT3D Q file: the dataset is a PLOT3D XYZ grid")->group(mesh_options));
+  mesh_only.push_back(render->add_option("--field", mesh_job.field, "PLOT3D quantity")
+      ->check(CLI::IsMember({"density", "pressure", "velocity", "x-momentum", "y-momentum", "z-momentum", "energy"}))
+      ->capture_default_str()->group(mesh_options));
+  mesh_only.push_back(render->add_option("--stride", mesh_job.stride, "PLOT3D: keep every Nth grid line (a coarser mesh)")
+      ->capture_default_str()->group(mesh_options));
+  mesh_only.push_back(render->add_option("--integration", integration, "Per-segment integration: exact, midpoint or preintegrated")
+      ->check(CLI::IsMember({"exact", "midpoint", "preintegrated"}))->capture_default_str()->group(mesh_options));
+  mesh_only.push_back(render->add_option("--order", order, "Depth order along a scanline: incremental (merge) or tree (balanced tree)")
+      ->check(CLI::IsMember({"incremental", "tree"}))->capture_default_str()->group(mesh_options));
+  mesh_only.push_back(render->add_option("--threads", mesh_job.settings.threads, "Threads (bands of scanlines); 0: all cores")
+      ->capture_default_str()->group(mesh_options));
+  mesh_only.push_back(render->add_option("--unit-length", mesh_job.settings.unit_length,
+                                         "World length of one opacity unit (0: bounding-box diagonal / 100)")
+      ->capture_default_str()->group(mesh_options));
+  mesh_only.push_back(render->add_option("--scanline-stats", mesh_job.scanline_path,
+                                         "CSV per scanline: active tetrahedra and edges, segments, events, seconds")->group(mesh_options));
   std::string balance = "content";
   double memory_cap_mib = 0;
   auto* mpi_options = "MPI pipeline (under mpirun)";
-  render->add_option("--balance", balance, "Partition: content (full supervoxels) or naive (equal volume)")
-      ->check(CLI::IsMember({"content", "naive"}))->capture_default_str()->group(mpi_options);
-  render->add_option("--balance-supervoxel", pipeline.balance_supervoxel, "Supervoxel edge the partition balances")
-      ->capture_default_str()->group(mpi_options);
-  render->add_option("--tokens", pipeline.tokens, "Sub-images a child may send ahead of its parent")
-      ->capture_default_str()->group(mpi_options);
-  render->add_option("--frames-in-flight", pipeline.frames_in_flight, "Most frames requested and not yet done")
-      ->capture_default_str()->group(mpi_options);
-  render->add_option("--memory-cap", memory_cap_mib, "Voxel memory per rendering rank, MiB (0: no cap)")->group(mpi_options);
-  render->add_flag("--discard", pipeline.discard, "The collector drops frames (performance runs)")->group(mpi_options);
+  regular_only.push_back(render->add_option("--balance", balance, "Partition: content (full supervoxels) or naive (equal volume)")
+      ->check(CLI::IsMember({"content", "naive"}))->capture_default_str()->group(mpi_options));
+  regular_only.push_back(render->add_option("--balance-supervoxel", pipeline.balance_supervoxel, "Supervoxel edge the partition balances")
+      ->capture_default_str()->group(mpi_options));
+  regular_only.push_back(render->add_option("--tokens", pipeline.tokens, "Sub-images a child may send ahead of its parent")
+      ->capture_default_str()->group(mpi_options));
+  regular_only.push_back(render->add_option("--frames-in-flight", pipeline.frames_in_flight, "Most frames requested and not yet done")
+      ->capture_default_str()->group(mpi_options));
+  regular_only.push_back(render->add_option("--memory-cap", memory_cap_mib, "Voxel memory per rendering rank, MiB (0: no cap)")->group(mpi_options));
+  regular_only.push_back(render->add_flag("--discard", pipeline.discard, "The collector drops frames (performance runs)")->group(mpi_options));
   // --cluster and --group are read before CLI11 (take_cluster_arguments); listed here for --help.
   std::string cluster_help, group_help;
   render->add_option("--cluster", cluster_help, "r,N | c[,N] | cache,1: a rendering, compositing or caching cluster")->group(mpi_options);
@@ -155,7 +179,43 @@ int main(int argc, char** argv) {
   }
 
   try {
+    if (*render && (!mesh_job.q_file.empty() || pvr::is_mesh_dataset(job.dataset))) {
+      for (CLI::Option* o : regular_only)
+        if (o->count()) throw pvr::InputError(o->get_name() + " applies to regular volumes only, not to the mesh " + job.dataset);
+      if (!pipeline.clusters.empty()) throw pvr::InputError("--cluster applies to regular volumes only, not to the mesh " + job.dataset);
+      if (world > 1) {
+        throw pvr::InputError("meshes are rendered by one process (its threads, --threads) for now; run pvr render " + job.dataset +
+                              " without mpirun");
+      }
+      const auto [w, h] = parse_size(size);
+      mesh_job.mesh = job.dataset;
+      mesh_job.tf = job.tf;
+      mesh_job.out_pattern = job.out_pattern;
+      mesh_job.stats_path = job.stats_path;
+      mesh_job.width = w;
+      mesh_job.height = h;
+      mesh_job.quiet = job.quiet;
+      if (!rotate.empty()) mesh_job.rotation = pvr::parse_rotation(rotate[0], rotate[1]);
+      mesh_job.camera.zoom = job.camera.zoom;
+      if (render->count("--perspective")) {
+        mesh_job.camera.projection = pvr::Projection::Perspective;
+        mesh_job.camera.fov_degrees = fov;
+      }
+      if (!eye.empty()) {
+        mesh_job.camera.look_at = pvr::LookAt{parse_vector(eye, "--eye"), parse_vector(center, "--center"), parse_vector(up, "--up")};
+      }
+      mesh_job.settings.integration = integration == "midpoint"        ? pvr::SegmentIntegration::Midpoint
+                                      : integration == "preintegrated" ? pvr::SegmentIntegration::Preintegrated
+                                                                       : pvr::SegmentIntegration::Exact;
+      mesh_job.settings.order = order == "tree" ? pvr::DepthOrder::Tree : pvr::DepthOrder::Incremental;
+      mesh_job.settings.ert = job.settings.ert;
+      mesh_job.settings.reference = job.settings.reference;
+      pvr::run_mesh_render_job(mesh_job);
+      return finish(0);
+    }
     if (*render) {
+      for (CLI::Option* o : mesh_only)
+        if (o->count()) throw pvr::InputError(o->get_name() + " applies to tetrahedral meshes only, not to the volume " + job.dataset);
       const auto [w, h] = parse_size(size);
       job.width = w;
       job.height = h;

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <ctime>
+#include <mutex>
 
 #include <omp.h>
 
@@ -60,7 +61,8 @@ WorldTet make_world_tet(const TetMesh& mesh, const MeshCamera& camera, std::uint
 }  // namespace
 
 Image render_mesh_reference(const TetMesh& mesh, const TransferFunction& tf, const MeshCamera& camera,
-                            const MeshRenderSettings& settings, MeshFrameStats* stats_out) {
+                            const MeshRenderSettings& settings, MeshFrameStats* stats_out,
+                            const MeshProgress& progress) {
   settings.validate();
   const auto wall0 = std::chrono::steady_clock::now();
   const std::clock_t cpu0 = std::clock();
@@ -95,6 +97,8 @@ Image render_mesh_reference(const TetMesh& mesh, const TransferFunction& tf, con
     }
   }
   std::uint64_t intervals = 0, covered = 0;
+  std::size_t rows_done = 0;
+  std::mutex progress_mutex;
 #pragma omp parallel for schedule(dynamic, 1) reduction(+ : intervals, covered) \
     num_threads(settings.threads > 0 ? settings.threads : omp_get_max_threads())
   for (int row = 0; row < height; ++row) {
@@ -135,6 +139,10 @@ Image render_mesh_reference(const TetMesh& mesh, const TransferFunction& tf, con
         composite_over(acc, reference_integral(model, s.s0, s.s1, s.t1 - s.t0));
       }
       image.at(col, row) = Pixel{float(acc.r), float(acc.g), float(acc.b), float(acc.a)};
+    }
+    if (progress) {
+      const std::lock_guard lock(progress_mutex);
+      progress(++rows_done, std::size_t(height));
     }
   }
   stats.intervals = intervals;

@@ -65,6 +65,10 @@ struct Crossing {
 
 struct Context {
   const TetMesh& mesh;
+  const MeshProgress& progress;
+  std::mutex& progress_mutex;
+  std::size_t& rows_done;
+  std::size_t rows_total;
   const MeshCamera& camera;
   const MeshRenderSettings& settings;
   const SegmentIntegrator& integrate;
@@ -113,6 +117,10 @@ class BandSweep {
         lines->push_back({row, active_.size(), std::uint64_t(std::max<std::int64_t>(0, active_edges_)), segments_.size(),
                           stats.events - events_before,
                           std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()});
+      }
+      if (c_.progress) {
+        const std::lock_guard lock(c_.progress_mutex);
+        c_.progress(++c_.rows_done, c_.rows_total);
       }
     }
   }
@@ -470,7 +478,8 @@ bool in_front_of_eye(const TetMesh& mesh, const MeshCamera& camera) {
 }  // namespace
 
 Image render_mesh_sweep(const TetMesh& mesh, const TransferFunction& tf, const MeshCamera& camera,
-                        const MeshRenderSettings& settings, MeshFrameStats* stats_out) {
+                        const MeshRenderSettings& settings, MeshFrameStats* stats_out,
+                        const MeshProgress& progress) {
   settings.validate();
   const auto wall0 = std::chrono::steady_clock::now();
   const std::clock_t cpu0 = std::clock();
@@ -497,7 +506,9 @@ Image render_mesh_sweep(const TetMesh& mesh, const TransferFunction& tf, const M
     ++edge_count;
   }
   const SegmentIntegrator integrate(tf, stats.unit_length, settings.integration, edge_sum / double(edge_count));
-  const Context context{mesh, camera, settings, integrate, cam.width(), cam.height()};
+  std::mutex progress_mutex;
+  std::size_t rows_done = 0;
+  const Context context{mesh, progress, progress_mutex, rows_done, std::size_t(row_hi - row_lo), camera, settings, integrate, cam.width(), cam.height()};
 
   const int threads = settings.threads > 0 ? settings.threads : omp_get_max_threads();
   const int rows = row_hi - row_lo;

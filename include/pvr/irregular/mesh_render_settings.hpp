@@ -3,6 +3,7 @@
 // Each knob trades speed for accuracy and is measured against the naive
 // reference caster in docs/performance.md.
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -22,7 +23,7 @@ struct MeshRenderSettings {
   DepthOrder order = DepthOrder::Incremental;
   int threads = 0;           // 0: all the cores OpenMP sees; bands of scanlines, each with its own sweep
   double unit_length = 0;    // world length of one opacity unit; 0: the bounding-box diagonal / 100
-  double ert = 1.0;          // stop a ray once its opacity reaches this; >= 1 never
+  double ert = 0.995;        // stop a ray once its opacity reaches this (as for regular grids); >= 1 never
   bool reference = false;    // the naive caster (every ray against every tetrahedron, sorted)
   bool scanline_stats = false;  // per-scanline counts and times (and exact active-edge counts)
 
@@ -49,6 +50,9 @@ struct MeshFrameStats {
   double unit_length = 0;
   std::vector<ScanlineStats> scanlines;  // filled with settings.scanline_stats
 };
+
+// Rows finished of the rows to do; called from the rendering threads, serialised.
+using MeshProgress = std::function<void(std::size_t done, std::size_t total)>;
 
 std::string to_string(SegmentIntegration m);
 std::string to_string(DepthOrder o);

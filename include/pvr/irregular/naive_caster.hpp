@@ -13,6 +13,7 @@
 namespace pvr {
 
 Image render_mesh_reference(const TetMesh& mesh, const TransferFunction& tf, const MeshCamera& camera,
-                            const MeshRenderSettings& settings, MeshFrameStats* stats = nullptr);
+                            const MeshRenderSettings& settings, MeshFrameStats* stats = nullptr,
+                            const MeshProgress& progress = {});
 
 }  // namespace pvr

@@ -41,6 +41,7 @@ namespace pvr {
 double default_unit_length(const TetMesh& mesh);
 
 Image render_mesh_sweep(const TetMesh& mesh, const TransferFunction& tf, const MeshCamera& camera,
-                        const MeshRenderSettings& settings, MeshFrameStats* stats = nullptr);
+                        const MeshRenderSettings& settings, MeshFrameStats* stats = nullptr,
+                        const MeshProgress& progress = {});
 
 }  // namespace pvr

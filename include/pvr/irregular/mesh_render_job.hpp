@@ -1,0 +1,40 @@
+#pragma once
+// `pvr render MESH`: a tetrahedral mesh (or a PLOT3D grid made into one), a
+// transfer function, a view or rotation, and where the frames go — the
+// regular-grid job's flags plus the mesh casters' knobs.
+#include <string>
+
+#include "pvr/core/camera.hpp"
+#include "pvr/irregular/mesh_render_settings.hpp"
+#include "pvr/irregular/tet_mesh.hpp"
+#include "pvr/regular/render_job.hpp"
+
+namespace pvr {
+
+struct MeshRenderJob {
+  std::string mesh;            // .tet, .node/.ele, .vtk (unstructured), or a PLOT3D XYZ file with q_file
+  std::string q_file;          // PLOT3D Q file
+  std::string field = "density";
+  int stride = 1;              // PLOT3D: every stride-th grid line
+  std::string tf;
+  std::string out_pattern;
+  std::string stats_path;      // JSON
+  std::string scanline_path;   // CSV: frame,row,active_tets,active_edges,segments,events,seconds
+  int width = 512, height = 512;
+  Rotation rotation;
+  CameraSpec camera;
+  MeshRenderSettings settings;
+  bool quiet = false;
+};
+
+// True for files the mesh job reads: .tet, .node, .ele, and .vtk files whose
+// header says DATASET UNSTRUCTURED_GRID (other .vtk files are volumes).
+bool is_mesh_dataset(const std::string& path);
+
+TetMesh load_mesh(const MeshRenderJob& job);
+
+// Renders every frame, writes the images, the stats and the scanline CSV.
+// Returns the number of frames. Throws InputError for bad input.
+int run_mesh_render_job(const MeshRenderJob& job);
+
+}  // namespace pvr

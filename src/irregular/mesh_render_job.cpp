@@ -1,0 +1,150 @@
+#include "pvr/irregular/mesh_render_job.hpp"
+
+#include <cstdio>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+#include "pvr/core/error.hpp"
+#include "pvr/core/file_names.hpp"
+#include "pvr/core/progress.hpp"
+#include "pvr/io/image_io.hpp"
+#include "pvr/irregular/mesh_camera.hpp"
+#include "pvr/irregular/mesh_readers.hpp"
+#include "pvr/irregular/naive_caster.hpp"
+#include "pvr/irregular/sweep_caster.hpp"
+
+namespace pvr {
+
+bool is_mesh_dataset(const std::string& path) {
+  const std::string ext = file_extension(path);
+  if (ext == ".tet" || ext == ".node" || ext == ".ele") return true;
+  if (ext != ".vtk") return false;
+  // The DATASET line follows the three header lines (and perhaps blank ones).
+  std::ifstream in(path, std::ios::binary);
+  std::string line;
+  for (int i = 0; i < 16 && std::getline(in, line); ++i)
+    if (line.rfind("DATASET", 0) == 0) return line.find("UNSTRUCTURED_GRID") != std::string::npos;
+  return false;
+}
+
+TetMesh load_mesh(const MeshRenderJob& job) {
+  if (!job.q_file.empty()) return read_plot3d(job.mesh, job.q_file, job.field, nullptr, job.stride);
+  if (job.stride != 1) throw InputError("--stride applies to PLOT3D grids (with --q) only");
+  return read_tet_mesh(job.mesh);
+}
+
+namespace {
+
+nlohmann::json frame_json(std::size_t f, double angle, const std::string& path, const MeshFrameStats& s) {
+  return {{"frame", f},
+          {"angle_degrees", angle},
+          {"file", path},
+          {"wall_seconds", s.wall_seconds},
+          {"cpu_seconds", s.cpu_seconds},
+          {"events", s.events},
+          {"activations", s.activations},
+          {"segments", s.segments},
+          {"intervals", s.intervals},
+          {"pixels_covered", s.pixels_covered},
+          {"peak_active_tets", s.peak_active_tets},
+          {"peak_queue", s.peak_queue},
+          {"working_bytes", s.working_bytes}};
+}
+
+}  // namespace
+
+int run_mesh_render_job(const MeshRenderJob& job) {
+  job.settings.validate();
+  validate_frame_pattern(job.out_pattern, job.rotation.frames);
+  if (job.width < 1 || job.height < 1 || job.width > 16384 || job.height > 16384) {
+    throw InputError("--size: width and height must be in 1..16384");
+  }
+  const TransferFunction tf = load_transfer_function(job.tf);
+  const TetMesh mesh = load_mesh(job);
+  if (!job.quiet) {
+    if (mesh.repaired_orientations) {
+      std::fprintf(stderr, "pvr: warning: %s: %zu inverted tetrahedra were reoriented\n", job.mesh.c_str(), mesh.repaired_orientations);
+    }
+    if (mesh.dropped_tets) {
+      std::fprintf(stderr, "pvr: warning: %s: %zu zero-volume tetrahedra of collapsed cells were left out\n", job.mesh.c_str(),
+                   mesh.dropped_tets);
+    }
+    if (mesh.tets.empty()) std::fprintf(stderr, "pvr: warning: %s: the mesh has no tetrahedra; the images are empty\n", job.mesh.c_str());
+  }
+
+  std::ofstream scanlines;
+  if (!job.scanline_path.empty()) {
+    scanlines.open(job.scanline_path);
+    if (!scanlines) throw Error(job.scanline_path + ": cannot write the scanline statistics");
+    scanlines << "frame,row,active_tets,active_edges,segments,events,seconds\n";
+  }
+  MeshRenderSettings settings = job.settings;
+  settings.scanline_stats = settings.scanline_stats || !job.scanline_path.empty();
+
+  nlohmann::json frames = nlohmann::json::array();
+  const std::vector<double> angles = job.rotation.angles();
+  ProgressLine progress("pvr render", !job.quiet && ProgressLine::stderr_is_terminal());
+  double seconds = 0;
+  for (std::size_t f = 0; f < angles.size(); ++f) {
+    CameraSpec spec = job.camera;
+    spec.rotation_axis = job.rotation.axis;
+    spec.rotation_degrees = angles[f];
+    const MeshCamera camera(mesh, spec, job.width, job.height);
+    const std::string detail = "frame " + std::to_string(f + 1) + "/" + std::to_string(angles.size());
+    const MeshProgress on_rows = [&](std::size_t done, std::size_t total) {
+      progress.update(f * total + done, angles.size() * total, detail);
+    };
+    MeshFrameStats stats;
+    const Image image = settings.reference ? render_mesh_reference(mesh, tf, camera, settings, &stats, on_rows)
+                                           : render_mesh_sweep(mesh, tf, camera, settings, &stats, on_rows);
+    seconds += stats.wall_seconds;
+    const std::string path = format_frame_path(job.out_pattern, int(f));
+    write_image(path, image);
+    frames.push_back(frame_json(f, angles[f], path, stats));
+    for (const ScanlineStats& l : stats.scanlines) {
+      scanlines << f << ',' << l.row << ',' << l.active_tets << ',' << l.active_edges << ',' << l.segments << ',' << l.events << ','
+                << l.seconds << '\n';
+    }
+  }
+  progress.finish();
+  if (scanlines.is_open() && !scanlines.flush()) throw Error(job.scanline_path + ": write failed");
+
+  if (!job.stats_path.empty()) {
+    nlohmann::json doc = {
+        {"dataset", mesh.description},
+        {"mesh",
+         {{"vertices", mesh.positions.size()},
+          {"tetrahedra", mesh.tets.size()},
+          {"external_faces", mesh.external_faces},
+          {"external_vertices", mesh.external_vertices.size()},
+          {"components", mesh.components},
+          {"repaired_orientations", mesh.repaired_orientations},
+          {"dropped_tets", mesh.dropped_tets},
+          {"scalar_range", {mesh.scalar_min, mesh.scalar_max}}}},
+        {"image", {job.width, job.height}},
+        {"settings",
+         {{"integration", to_string(settings.integration)},
+          {"order", to_string(settings.order)},
+          {"threads", settings.threads},
+          {"unit_length", settings.unit_length > 0 ? settings.unit_length : default_unit_length(mesh)},
+          {"ert", settings.ert},
+          {"reference", settings.reference},
+          {"projection", job.camera.projection == Projection::Perspective ? "perspective" : "orthographic"}}},
+        {"memory_bytes", {{"mesh", mesh.bytes()}, {"bytes_per_tet", mesh.bytes_per_tet()}}},
+        {"frames", frames}};
+    std::ofstream out(job.stats_path);
+    if (!out) throw Error(job.stats_path + ": cannot write stats file");
+    out << doc.dump(2) << '\n';
+  }
+  if (!job.quiet) {
+    const std::string first = format_frame_path(job.out_pattern, 0);
+    std::fprintf(stderr, "pvr: %zu tetrahedra (%.0f bytes each), %zu frame%s in %.0f ms, %s%s%s\n", mesh.tets.size(),
+                 mesh.bytes_per_tet(), angles.size(), angles.size() == 1 ? "" : "s", seconds * 1e3, first.c_str(),
+                 angles.size() > 1 ? " .. " : "",
+                 angles.size() > 1 ? format_frame_path(job.out_pattern, int(angles.size()) - 1).c_str() : "");
+  }
+  return int(angles.size());
+}
+
+}  // namespace pvr
