@@ -104,7 +104,7 @@ Image render_mesh_reference(const TetMesh& mesh, const TransferFunction& tf, con
   for (int row = 0; row < height; ++row) {
     std::vector<Stretch> stretches;
     for (int col = 0; col < width; ++col) {
-      const double px = col + 0.5, py = row + 0.5;
+      const double px = MeshCamera::sample_x(col), py = MeshCamera::sample_y(row);
       const Ray ray = cam.ray(px, py);
       stretches.clear();
       for (std::uint32_t t : rows[std::size_t(row)]) {

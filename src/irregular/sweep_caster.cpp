@@ -7,6 +7,8 @@
 #include <memory_resource>
 #include <mutex>
 #include <set>
+#include <cstdio>
+#include <cstdlib>
 
 #include <omp.h>
 
@@ -51,11 +53,16 @@ bool share_tet(const Segment& a, const Segment& b) {
   return a.tet_a == b.tet_a || a.tet_a == b.tet_b || (a.tet_b >= 0 && (a.tet_b == b.tet_a || a.tet_b == b.tet_b));
 }
 
-// Depth order at a pixel: depth, then slope (the order just right of a shared
-// start point), then face number.
-bool in_front(const Segment& a, double wa, const Segment& b, double wb) {
+// Depth order of two segments covering the same pixel. Faces of a valid mesh
+// do not cross, so the order is the same all along the x-range both cover;
+// it is decided in the middle of that range, away from the end points they
+// may share (where their depths tie or round either way: comparing there by
+// slope would need to know whether the point starts or ends them). Faces in
+// one plane fall back to the face number, a consistent computational order.
+bool in_front(const Segment& a, const Segment& b) {
+  const double middle = 0.5 * (std::max(a.x0, b.x0) + std::min(a.x1, b.x1));
+  const double wa = a.w0 + (middle - a.x0) * a.slope_w, wb = b.w0 + (middle - b.x0) * b.slope_w;
   if (wa != wb) return wa < wb;
-  if (a.slope_w != b.slope_w) return a.slope_w < b.slope_w;
   return a.face < b.face;
 }
 
@@ -86,7 +93,7 @@ class BandSweep {
     if (first_band) {
       seed_external_vertices();
     } else {
-      start_at(row_begin + 0.5);
+      start_at(MeshCamera::sample_y(row_begin));
     }
   }
 
@@ -97,7 +104,7 @@ class BandSweep {
     for (int row = row_begin_; row < row_end_; ++row) {
       const auto t0 = std::chrono::steady_clock::now();
       const std::uint64_t events_before = stats.events;
-      const double y = row + 0.5;
+      const double y = MeshCamera::sample_y(row);
       while (!heap_.empty() && heap_.front().y <= y) {
         const std::uint32_t v = heap_.front().vertex;
         std::pop_heap(heap_.begin(), heap_.end(), LaterEvent{});
@@ -139,7 +146,7 @@ class BandSweep {
     bool operator()(std::uint32_t a, std::uint32_t b) const {
       const Segment& sa = sweep->segments_[a];
       const Segment& sb = sweep->segments_[b];
-      return in_front(sa, sa.w(sweep->px_), sb, sb.w(sweep->px_));
+      return in_front(sa, sb);
     }
   };
   using Tree = std::pmr::set<std::uint32_t, TreeLess>;
@@ -284,7 +291,6 @@ class BandSweep {
   void build_segments(double y) {
     segments_.clear();
     const auto& m = c_.mesh;
-    const double right = double(c_.width) - 0.5;
     for (const ActiveTet& a : active_) {
       for (int k = 0; k < 4; ++k) {
         const std::int32_t n = m.neighbours[a.tet][std::size_t(k)];
@@ -299,16 +305,23 @@ class BandSweep {
         const Crossing& p = ends[0];
         const Crossing& r = ends[1];
         if (!(p.x < r.x)) continue;  // parallel to the rays: covers no pixel centre
-        // Pixels i with p.x <= i + 0.5 < r.x, clipped to the image.
-        const double first = std::ceil(std::clamp(p.x - 0.5, -1.0, right + 1.0));
-        const double last = std::ceil(std::clamp(r.x - 0.5, -1.0, right + 1.0)) - 1.0;
-        const int i0 = std::max(0, int(first)), i1 = std::min(c_.width - 1, int(last));
+        // Pixels i with p.x <= sample_x(i) < r.x, clipped to the image.
+        const int i0 = first_sample_at_or_after(p.x), i1 = first_sample_at_or_after(r.x) - 1;
         if (i0 > i1) continue;
         const double dx = r.x - p.x;
         segments_.push_back({p.x, p.w, p.q, r.x, r.w, r.q, (r.w - p.w) / dx, (r.q - p.q) / dx, std::int32_t(a.tet), n,
                              a.tet * 4 + std::uint32_t(k), i0, i1});
       }
     }
+  }
+
+  // The first pixel i in 0..width whose sample_x(i) >= x (width: none).
+  int first_sample_at_or_after(double x) const {
+    const double guess = std::ceil(std::clamp(x - MeshCamera::sample_x(0), -1.0, double(c_.width)));
+    int i = std::max(0, int(guess));
+    while (i > 0 && MeshCamera::sample_x(i - 1) >= x) --i;  // the same expression as the pixels use
+    while (i < c_.width && MeshCamera::sample_x(i) < x) ++i;
+    return i;
   }
 
   // Segments by first pixel (counting sort): order_[bucket_[i] .. bucket_[i+1]).
@@ -324,15 +337,20 @@ class BandSweep {
   // Integrates one pixel's depth-ordered segments, front to back.
   template <class Next>
   void shade(int px_index, int row, Next&& next) {
-    const double px = px_index + 0.5;
-    const double secant = c_.camera.secant(px, row + 0.5);
+    const double px = MeshCamera::sample_x(px_index);
+    const double secant = c_.camera.secant(px, MeshCamera::sample_y(row));
     Rgba acc;
     const Segment* previous = nullptr;
     double pw = 0, pq = 0;
     std::uint64_t intervals = 0;
     const Segment* s;
     double w, q;
+    static const char* dbg = std::getenv("PVR_DEBUG_PIXEL");
+    int dx = -1, dy = -1;
+    if (dbg) std::sscanf(dbg, "%d,%d", &dx, &dy);
+    const bool debug = dx == px_index && dy == row;
     while (next(s, w, q)) {
+      if (debug) std::fprintf(stderr, "seg face %u tets %d %d w %.17g q %.17g x0 %.17g x1 %.17g slope %.17g\n", s->face, s->tet_a, s->tet_b, w, q, s->x0, s->x1, s->slope_w);
       if (previous && share_tet(*previous, *s)) {
         const double length = c_.camera.length(pw, w, secant);
         if (length > 0.0) {
@@ -357,10 +375,10 @@ class BandSweep {
     for (const Segment& s : segments_) lo = std::min(lo, s.first), hi = std::max(hi, s.last);
     bucket_by_first(lo, hi);
     const auto less = [&](const Entry& a, const Entry& b) {
-      return in_front(segments_[a.segment], a.w, segments_[b.segment], b.w);
+      return in_front(segments_[a.segment], segments_[b.segment]);
     };
     for (int i = lo; i <= hi; ++i) {
-      const double px = i + 0.5;
+      const double px = MeshCamera::sample_x(i);
       // Survivors keep their order (segments do not cross); refresh their depths.
       std::size_t kept = 0;
       for (const Entry& e : live_) {
@@ -409,7 +427,7 @@ class BandSweep {
     for (std::uint32_t s = 0; s < segments_.size(); ++s) ends[fill_[std::size_t(segments_[s].last - lo)]++] = s;
     where_.resize(segments_.size());
     for (int i = lo; i <= hi; ++i) {
-      px_ = i + 0.5;
+      px_ = MeshCamera::sample_x(i);
       for (std::uint32_t k = bucket_[std::size_t(i - lo)]; k < bucket_[std::size_t(i - lo + 1)]; ++k)
         where_[order_[k]] = tree_.insert(order_[k]).first;
       if (!tree_.empty()) {

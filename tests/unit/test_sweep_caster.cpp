@@ -10,6 +10,7 @@
 #include "pvr/irregular/naive_caster.hpp"
 #include "pvr/irregular/sweep_caster.hpp"
 #include "test_support.hpp"
+#include "tetgen_meshes.hpp"
 
 namespace pvr {
 namespace {
@@ -49,6 +50,14 @@ void expect_matches_reference(const TetMesh& mesh, const TransferFunction& tf, i
     mean /= double(reference.pixels().size());
     EXPECT_LE(d.rms, 1.0 / 255) << v.name;
     EXPECT_LE(d.max_abs, 4.0 / 255 + 1e-9) << v.name;
+    if (d.max_abs > 4.0 / 255) {
+      for (int y = 0; y < height; ++y)
+        for (int x = 0; x < width; ++x) {
+          const Pixel a = sweep.at(x, y), b = reference.at(x, y);
+          if (std::abs(a.a - b.a) > 4.0 / 255 || std::abs(a.r - b.r) > 4.0 / 255)
+            ADD_FAILURE() << v.name << " pixel " << x << "," << y << " sweep a " << a.a << " r " << a.r << " reference a " << b.a << " r " << b.r;
+        }
+    }
     EXPECT_GT(ref_stats.pixels_covered, 0u) << v.name;
     EXPECT_EQ(sweep_stats.pixels_covered, ref_stats.pixels_covered) << v.name;
     std::printf("%-14s rms %.4f/255 max %.1f/255 covered %llu/%llu sweep %.1f ms float max %.2e mean alpha %.3f\n", v.name, d.rms * 255,
@@ -60,6 +69,60 @@ void expect_matches_reference(const TetMesh& mesh, const TransferFunction& tf, i
 TEST(SweepCaster, SharedVtkMeshMatchesTheReference) {
   const TetMesh mesh = read_tet_mesh(test::shared_data("tets/tetraMesh.vtk"));
   expect_matches_reference(mesh, ramp_tf(mesh.scalar_min, mesh.scalar_max), 96, 80);
+}
+
+double edge_ratio(const TetMesh& m) {
+  double lo = INFINITY, hi = 0;
+  for (const auto& t : m.tets)
+    for (int i = 0; i < 4; ++i)
+      for (int j = i + 1; j < 4; ++j) {
+        const double e = glm::length(m.positions[t[std::size_t(i)]] - m.positions[t[std::size_t(j)]]);
+        lo = std::min(lo, e), hi = std::max(hi, e);
+      }
+  return hi / lo;
+}
+
+void expect_tetgen_mesh_matches(const TetMesh& mesh, std::size_t components) {
+  std::printf("%s: %zu tetrahedra, %zu components, %zu external faces\n", mesh.description.c_str(), mesh.tets.size(), mesh.components,
+              mesh.external_faces);
+  EXPECT_EQ(mesh.components, components);
+  expect_matches_reference(mesh, ramp_tf(mesh.scalar_min, mesh.scalar_max), 96, 80);
+}
+
+TEST(SweepCaster, CubeWithCavityMatchesTheReference) {
+  test::TempDir dir;
+  expect_tetgen_mesh_matches(test::cube_with_cavity(dir), 1);
+}
+
+TEST(SweepCaster, TorusMatchesTheReference) {
+  test::TempDir dir;
+  expect_tetgen_mesh_matches(test::torus(dir), 1);
+}
+
+TEST(SweepCaster, TwoDisjointSpheresMatchTheReference) {
+  test::TempDir dir;
+  expect_tetgen_mesh_matches(test::two_spheres(dir), 2);
+}
+
+TEST(SweepCaster, NonconvexLShapeMatchesTheReference) {
+  test::TempDir dir;
+  expect_tetgen_mesh_matches(test::l_shape(dir), 1);
+}
+
+TEST(SweepCaster, CellsSpanningOneToHundredThousandMatchTheReference) {
+  test::TempDir dir;
+  const TetMesh mesh = test::graded_cube(dir);
+  const double ratio = edge_ratio(mesh);
+  std::printf("longest / shortest edge %.3g\n", ratio);
+  EXPECT_GE(ratio, 1e5);
+  expect_tetgen_mesh_matches(mesh, 1);
+}
+
+TEST(SweepCaster, CoarseBluntFinMatchesTheReference) {
+  const TetMesh fin = read_plot3d(test::shared_data("plot3d/bluntfinxyz.bin"), test::shared_data("plot3d/bluntfinq.bin"), "density",
+                                  nullptr, 3);
+  EXPECT_LT(fin.tets.size(), 10000u);
+  expect_matches_reference(fin, ramp_tf(fin.scalar_min, fin.scalar_max), 120, 64);
 }
 
 }  // namespace

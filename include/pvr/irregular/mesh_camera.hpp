@@ -23,6 +23,18 @@ struct ScreenVertex {
 
 class MeshCamera {
  public:
+  // Where pixel (i, row)'s ray passes: its centre displaced by a fixed offset
+  // of about 1e-6 pixel (a simulation of simplicity). Meshes often hold faces
+  // in planes through pixel centres (axis-aligned views of grids, symmetric
+  // meshes); several edges in such a plane cross a scanline at screen x that
+  // agree only to rounding (1e-14 pixel), so a ray exactly in the plane could
+  // be inside the tetrahedra on both sides of it. Displaced, it is robustly on
+  // one side. Vertices may still lie exactly on a ray or scanline: the sweep's
+  // tie rules handle that.
+  static constexpr double kSampleDx = 0.7548776662466927 / 1048576.0, kSampleDy = 0.5698402909980532 / 1048576.0;
+  static double sample_x(int i) { return i + 0.5 + kSampleDx; }
+  static double sample_y(int row) { return row + 0.5 + kSampleDy; }
+
   MeshCamera(const TetMesh& mesh, const CameraSpec& spec, int width, int height);
 
   const Camera& camera() const { return camera_; }
