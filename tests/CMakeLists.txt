@@ -32,6 +32,7 @@ pvr_test(test_frame unit/test_frame.cpp)
 pvr_test(test_tin_writer unit/test_tin_writer.cpp)
 pvr_test(test_greedy_cuts unit/test_greedy_cuts.cpp)
 pvr_test(test_tet_mesh unit/test_tet_mesh.cpp)
+pvr_test(test_sweep_degenerate unit/test_sweep_degenerate.cpp)
 pvr_test(test_cli cli/test_cli.cpp)
 add_dependencies(test_cli pvr_cli)
 

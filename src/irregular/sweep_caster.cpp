@@ -7,8 +7,6 @@
 #include <memory_resource>
 #include <mutex>
 #include <set>
-#include <cstdio>
-#include <cstdlib>
 
 #include <omp.h>
 
@@ -49,9 +47,6 @@ struct Segment {
   double q(double px) const { return px == x0 ? q0 : q0 + (px - x0) * slope_q; }
 };
 
-bool share_tet(const Segment& a, const Segment& b) {
-  return a.tet_a == b.tet_a || a.tet_a == b.tet_b || (a.tet_b >= 0 && (a.tet_b == b.tet_a || a.tet_b == b.tet_b));
-}
 
 // Depth order of two segments covering the same pixel. Faces of a valid mesh
 // do not cross, so the order is the same all along the x-range both cover;
@@ -334,37 +329,47 @@ class BandSweep {
     for (std::uint32_t s = 0; s < segments_.size(); ++s) order_[fill_[std::size_t(segments_[s].first - lo)]++] = s;
   }
 
-  // Integrates one pixel's depth-ordered segments, front to back.
+  // Integrates one pixel's depth-ordered segments, front to back. A ray
+  // crosses a (convex) tetrahedron's faces twice, entering and leaving: its
+  // first segment opens the tetrahedron and its second closes it, and the
+  // stretch between them is integrated. Pairing each tetrahedron's own two
+  // segments (rather than neighbours in the list) keeps the stretches right
+  // where faces tie in depth: coincident boundary faces of touching pieces,
+  // duplicate vertices, rays along faces. Outside any tetrahedron (holes,
+  // cavities, between components) nothing is open and nothing is integrated.
   template <class Next>
   void shade(int px_index, int row, Next&& next) {
     const double px = MeshCamera::sample_x(px_index);
     const double secant = c_.camera.secant(px, MeshCamera::sample_y(row));
     Rgba acc;
-    const Segment* previous = nullptr;
-    double pw = 0, pq = 0;
+    bool any = false;
     std::uint64_t intervals = 0;
+    open_.clear();
     const Segment* s;
     double w, q;
-    static const char* dbg = std::getenv("PVR_DEBUG_PIXEL");
-    int dx = -1, dy = -1;
-    if (dbg) std::sscanf(dbg, "%d,%d", &dx, &dy);
-    const bool debug = dx == px_index && dy == row;
-    while (next(s, w, q)) {
-      if (debug) std::fprintf(stderr, "seg face %u tets %d %d w %.17g q %.17g x0 %.17g x1 %.17g slope %.17g\n", s->face, s->tet_a, s->tet_b, w, q, s->x0, s->x1, s->slope_w);
-      if (previous && share_tet(*previous, *s)) {
-        const double length = c_.camera.length(pw, w, secant);
+    const auto cross_into = [&](std::int32_t tet) {
+      for (std::size_t k = 0; k < open_.size(); ++k) {
+        if (open_[k].tet != tet) continue;
+        const OpenTet entry = open_[k];
+        open_[k] = open_.back();
+        open_.pop_back();
+        const double length = c_.camera.length(entry.w, w, secant);
         if (length > 0.0) {
           ++intervals;
-          composite_over(acc, c_.integrate(c_.camera.scalar(pq, pw), c_.camera.scalar(q, w), length));
-          if (acc.a >= c_.settings.ert) break;
+          composite_over(acc, c_.integrate(c_.camera.scalar(entry.q, entry.w), c_.camera.scalar(q, w), length));
         }
+        return;
       }
-      previous = s;
-      pw = w;
-      pq = q;
+      open_.push_back({tet, w, q});
+    };
+    while (next(s, w, q)) {
+      any = true;
+      cross_into(s->tet_a);
+      if (s->tet_b >= 0) cross_into(s->tet_b);
+      if (acc.a >= c_.settings.ert) break;
     }
     stats_->intervals += intervals;
-    if (previous) ++stats_->pixels_covered;
+    if (any) ++stats_->pixels_covered;
     if (acc.a > 0.0) image_->at(px_index, row) = Pixel{float(acc.r), float(acc.g), float(acc.b), float(acc.a)};
   }
 
@@ -456,6 +461,11 @@ class BandSweep {
   std::vector<Segment> segments_;
   std::vector<std::uint32_t> order_, bucket_, fill_, ends_, ends_bucket_, neighbours_;
   std::vector<Entry> live_, fresh_, merged_;
+  struct OpenTet {
+    std::int32_t tet;
+    double w, q;
+  };
+  std::vector<OpenTet> open_;  // tetrahedra the current ray is inside (one, more at ties)
   std::pmr::unsynchronized_pool_resource pool_;
   Tree tree_;
   std::vector<Tree::iterator> where_;
