@@ -7,24 +7,34 @@
 namespace pvr {
 
 double erfcx(double y) {
-  if (y < 25.0) return std::exp(y * y) * std::erfc(y);
-  // Asymptotic series; the first omitted term is below 1e-13 of the sum at y = 25.
+  if (y < 25.0) {
+    // exp(y^2) with y^2 split exactly (fma): rounding y^2 first would cost
+    // y^2 * 1e-16 of relative accuracy (6e-14 near 25).
+    const double y2 = y * y, low = std::fma(y, y, -y2);
+    return std::exp(y2) * std::erfc(y) * (1.0 + low);
+  }
+  // Asymptotic series sum (-1)^n (2n-1)!! / (2y^2)^n; the first omitted term is
+  // below 1e-16 of the sum at y = 25.
   const double r = 1.0 / (y * y);
-  return (1.0 - r * (0.5 - r * (0.75 - r * (1.875 - r * 6.5625)))) / (y * std::sqrt(std::numbers::pi));
+  return (1.0 - r * (0.5 - r * (0.75 - r * (1.875 - r * (6.5625 - r * (29.53125 - r * 162.421875)))))) / (y * std::sqrt(std::numbers::pi));
 }
 
 double dawson(double x) {
   const double ax = std::abs(x);
   double value;
-  if (ax < 0.02) {
+  if (ax < 0.2) {
+    // D(x) = sum (-1)^n 2^n x^(2n+1) / (2n+1)!!, to n = 8 (the next term is
+    // below 1e-19 of the sum at 0.2); Rybicki's sum below would cancel.
     const double x2 = x * x;
-    // D(x) = x - 2x^3/3 + 4x^5/15 - 8x^7/105 + 16x^9/945 - ...
-    return x * (1.0 - x2 * (2.0 / 3.0 - x2 * (4.0 / 15.0 - x2 * (8.0 / 105.0 - x2 * (16.0 / 945.0)))));
+    double sum = 256.0 / 34459425.0;
+    for (const double c : {128.0 / 2027025.0, 64.0 / 135135.0, 32.0 / 10395.0, 16.0 / 945.0, 8.0 / 105.0, 4.0 / 15.0, 2.0 / 3.0, 1.0})
+      sum = c - x2 * sum;
+    return x * sum;
   }
   if (ax > 50.0) {
-    // D(x) ~ 1/(2x) (1 + 1/(2x^2) + 3/(4x^4) + 15/(8x^6)).
+    // D(x) ~ 1/(2x) sum (2n-1)!! / (2x^2)^n; the first omitted term is below 1e-18 at 50.
     const double r = 1.0 / (x * x);
-    return (1.0 + r * (0.5 + r * (0.75 + r * 1.875))) / (2.0 * x);
+    return (1.0 + r * (0.5 + r * (0.75 + r * (1.875 + r * (6.5625 + r * 29.53125))))) / (2.0 * x);
   }
   // Rybicki: D(x) = lim 1/sqrt(pi) sum over odd n of exp(-(x'-nh)^2)/n, with the
   // grid centred on the nearest even multiple of h; h = 0.2 makes the error ~e^-61.

@@ -125,5 +125,74 @@ TEST(SweepCaster, CoarseBluntFinMatchesTheReference) {
   expect_matches_reference(fin, ramp_tf(fin.scalar_min, fin.scalar_max), 120, 64);
 }
 
+// The knobs against each other on the coarse Blunt Fin: the two depth orders
+// and any thread count give the same image (up to rounding: bands differ);
+// midpoint and pre-integrated integration stay within 1/255 RMS of the
+// reference (midpoint's worst pixel further); early termination changes pixels by at most 1 - threshold.
+TEST(SweepCaster, KnobsAgree) {
+  const TetMesh fin = read_plot3d(test::shared_data("plot3d/bluntfinxyz.bin"), test::shared_data("plot3d/bluntfinq.bin"), "density",
+                                  nullptr, 2);
+  const TransferFunction tf = ramp_tf(fin.scalar_min, fin.scalar_max);
+  CameraSpec spec;
+  spec.rotation_axis = {1, 0.5, 0};
+  spec.rotation_degrees = 25;
+  spec.zoom = 2.5;
+  const MeshCamera camera(fin, spec, 160, 64);
+  MeshRenderSettings base;
+  base.ert = 1.0;
+  base.threads = 1;
+  MeshFrameStats base_stats;
+  const Image incremental = render_mesh_sweep(fin, tf, camera, base, &base_stats);
+  const Image reference = render_mesh_reference(fin, tf, camera, base);
+  double mean_alpha = 0;
+  for (const Pixel& p : incremental.pixels()) mean_alpha += p.a / double(incremental.pixels().size());
+  std::printf("%zu tetrahedra, %llu of %d pixels covered, mean alpha %.3f\n", fin.tets.size(),
+              (unsigned long long)base_stats.pixels_covered, 160 * 64, mean_alpha);
+  EXPECT_GT(base_stats.pixels_covered, 160u * 64u / 2);
+  EXPECT_GT(mean_alpha, 0.1);
+  const auto differ = [&](const Image& a, const Image& b, double rms, double max_abs, const char* what) {
+    const ImageDifference d = compare_rgb8(a, b);
+    const ImageDifference f = compare_float(a, b);
+    std::printf("%-28s rms %.4f/255 max %.1f/255 (float max %.2e)\n", what, d.rms * 255, d.max_abs * 255, f.max_abs);
+    EXPECT_LE(d.rms, rms) << what;
+    EXPECT_LE(f.max_abs, max_abs) << what;
+  };
+  differ(incremental, reference, 1.0 / 255, 4.0 / 255, "exact vs reference");
+  MeshRenderSettings s = base;
+  s.order = DepthOrder::Tree;
+  differ(render_mesh_sweep(fin, tf, camera, s), incremental, 1e-6, 1e-6, "tree vs incremental");
+  for (int threads : {2, 3, 5}) {
+    s = base;
+    s.threads = threads;
+    MeshFrameStats stats;
+    differ(render_mesh_sweep(fin, tf, camera, s, &stats), incremental, 1e-6, 1e-6, "threads vs one thread");
+    EXPECT_EQ(stats.intervals, base_stats.intervals);
+    EXPECT_EQ(stats.pixels_covered, base_stats.pixels_covered);
+  }
+  s = base;
+  s.integration = SegmentIntegration::Midpoint;
+  // One sample per stretch: off by a few 1/255 where the transfer function bends inside a cell.
+  differ(render_mesh_sweep(fin, tf, camera, s), reference, 1.0 / 255, 16.0 / 255, "midpoint vs reference");
+  s.integration = SegmentIntegration::Preintegrated;
+  differ(render_mesh_sweep(fin, tf, camera, s), reference, 1.0 / 255, 4.0 / 255, "preintegrated vs reference");
+  s = base;
+  s.ert = 0.9;
+  MeshFrameStats ert_stats;
+  const Image early = render_mesh_sweep(fin, tf, camera, s, &ert_stats);
+  differ(early, incremental, 1.0, 0.1 + 1e-6, "ert 0.9 vs none");
+  EXPECT_LE(ert_stats.intervals, base_stats.intervals);
+
+  // Scanline statistics add up to the frame's.
+  s = base;
+  s.scanline_stats = true;
+  MeshFrameStats lines;
+  render_mesh_sweep(fin, tf, camera, s, &lines);
+  std::uint64_t events = 0, segments = 0, edges = 0;
+  for (const ScanlineStats& l : lines.scanlines) events += l.events, segments += l.segments, edges += l.active_edges;
+  EXPECT_EQ(events, lines.events);
+  EXPECT_EQ(segments, lines.segments);
+  EXPECT_GT(edges, 0u);
+}
+
 }  // namespace
 }  // namespace pvr
