@@ -154,6 +154,57 @@ TEST(PvrCli, TinWithHolesFeaturesHierarchyPreviewAndBaseline) {
   EXPECT_NE(baseline.str().find("\"method\": \"insertion\""), std::string::npos);
 }
 
+// `pvr render MESH`: the shared VTK mesh and the Blunt Fin (PLOT3D), stats,
+// the per-scanline CSV, the reference, and the flags of the other renderer refused.
+TEST(PvrCli, RendersTetrahedralMeshes) {
+  test::TempDir dir;
+  const std::string mesh = test::shared_data("tets/tetraMesh.vtk");
+  const std::string tf = "--tf '{0 0.1 0.2 0.9 0.02} {0.5 0.9 0.8 0.1 0.3} {1 1 0.1 0.1 0.05}'";
+  Result r = run_pvr("render " + mesh + " " + tf + " --size 64x48 --out " + dir.file("m.png") + " --stats " + dir.file("m.json") +
+                     " --scanline-stats " + dir.file("m.csv"));
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("160 tetrahedra"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("reoriented"), std::string::npos) << r.output;  // the file lists 80 of them inverted
+  std::ifstream json(dir.file("m.json"));
+  const std::string stats((std::istreambuf_iterator<char>(json)), std::istreambuf_iterator<char>());
+  for (const char* key : {"\"tetrahedra\": 160", "\"bytes_per_tet\"", "\"intervals\"", "\"integration\": \"exact\""})
+    EXPECT_NE(stats.find(key), std::string::npos) << key << " in " << stats;
+  std::ifstream csv(dir.file("m.csv"));
+  std::string header, line;
+  std::getline(csv, header);
+  EXPECT_EQ(header, "frame,row,active_tets,active_edges,segments,events,seconds");
+  std::size_t rows = 0;
+  while (std::getline(csv, line)) ++rows;
+  EXPECT_GT(rows, 10u);
+  r = run_pvr("render " + mesh + " " + tf + " --size 64x48 --reference --quiet --out " + dir.file("r.png"));
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  r = run_pvr("compare " + dir.file("m.png") + " " + dir.file("r.png") + " --max-abs 0.0157");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+
+  const std::string fin = test::shared_data("plot3d/bluntfinxyz.bin") + " --q " + test::shared_data("plot3d/bluntfinq.bin");
+  r = run_pvr("render " + fin + " --field pressure --stride 4 --tf '{0.6 0 0 1 0} {0.8 1 1 0 0.3}' --size 40x20 --integration "
+              "preintegrated --order tree --threads 2 --rotate 0,1,0 0,90:2 --perspective 30 --out " + dir.file("fin%d.png"));
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(std::filesystem::exists(dir.file("fin1.png")));
+
+  const std::string out = " --out " + dir.file("x.png");
+  expect_one_line_error("render " + mesh + " " + tf + out + " --step 0.2", {"--step", "regular volumes only"});
+  expect_one_line_error("render " + mesh + " " + tf + out + " --shading phong", {"--shading", "regular volumes only"});
+  expect_one_line_error("render gen:blobs:8 --tf " + tf_path() + out + " --integration midpoint", {"--integration", "meshes only"});
+  expect_one_line_error("render " + mesh + " " + tf + out + " --stride 2", {"--stride", "PLOT3D"});
+  expect_one_line_error("render " + fin + " " + tf + out + " --field vorticity", {"--field", "vorticity"});
+  expect_one_line_error("render " + mesh + " " + tf + out + " --unit-length -1", {"--unit-length"});
+  expect_one_line_error("render " + mesh + " " + tf + out + " --quiet --perspective 40 --eye 0,0,0 --center 0,0,-1", {"eye plane"});
+  const std::string cut = dir.write("cut.tet", "TET\n4 1\n0 0 0 0\n1 0 0 0\n");
+  expect_one_line_error("render " + cut + " " + tf + out, {"cut.tet", "ends"});
+  const std::string bad = dir.write("bad.tet", "TET\n4 1\n0 0 0 0\n1 0 0 0\n0 1 0 0\n0 0 1 0\n0 1 2 4\n");
+  expect_one_line_error("render " + bad + " " + tf + out, {"bad.tet", "line 7", "index 3 of tetrahedron 0"});
+  r = test::run_command("timeout -k 5 60 mpirun --allow-run-as-root --oversubscribe -np 2 " + std::string(PVR_EXECUTABLE) + " render " +
+                        mesh + " " + tf + out + " 2>&1");
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.output.find("without mpirun"), std::string::npos) << r.output;
+}
+
 TEST(PvrCli, HelpExitsZero) {
   const std::string cmd = std::string(PVR_EXECUTABLE) + " render --help >/dev/null 2>&1";
   EXPECT_EQ(WEXITSTATUS(std::system(cmd.c_str())), 0);
