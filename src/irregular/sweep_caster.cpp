@@ -31,11 +31,18 @@ struct LaterEvent {  // makes std::push_heap a min-heap
   bool operator()(const Event& a, const Event& b) const { return before(b.y, b.vertex, a.y, a.vertex); }
 };
 
+// An active tetrahedron keeps its vertices' screen coordinates and scalar
+// attributes (only the active ones have a transformed copy), and their sweep order.
 struct ActiveTet {
   std::uint32_t tet;
-  std::uint8_t bottom;  // local index of its last vertex in sweep order
+  std::uint8_t order[4];  // local vertex indices in sweep order; order[3] is the last
   ScreenVertex s[4];
+  double q[4];            // the scalar's screen attribute (MeshCamera::attribute)
 };
+
+// Local edges (i, j), i < j, numbered 0..5; and a face's edges (faces as kFaceVertices).
+constexpr int kEdgeIndex[4][4] = {{-1, 0, 1, 2}, {0, -1, 3, 4}, {1, 3, -1, 5}, {2, 4, 5, -1}};
+constexpr int kEdgeEnds[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
 
 // A face's slice on the current scanline: (x, w, q) at both ends, x0 < x1.
 struct Segment {
@@ -75,6 +82,7 @@ struct Context {
   const MeshRenderSettings& settings;
   const SegmentIntegrator& integrate;
   int width, height;
+  const std::vector<double>* vertex_y;  // with several bands: every vertex's screen y (their starts read it)
 };
 
 constexpr std::uint8_t kIdle = 0, kActive = 1, kDone = 2;
@@ -90,6 +98,23 @@ class BandSweep {
     } else {
       start_at(MeshCamera::sample_y(row_begin));
     }
+  }
+
+  ActiveTet make_active(std::uint32_t t) const {
+    const auto& tet = c_.mesh.tets[t];
+    ActiveTet a{t, {0, 1, 2, 3}, {}, {}};
+    for (int i = 0; i < 4; ++i) {
+      a.s[i] = screen(tet[std::size_t(i)]);
+      a.q[i] = c_.camera.attribute(c_.mesh.scalars[tet[std::size_t(i)]], a.s[i].w);
+    }
+    // Insertion sort of four by (y, vertex index).
+    for (int i = 1; i < 4; ++i)
+      for (int j = i; j > 0; --j) {
+        const int u = a.order[j - 1], v = a.order[j];
+        if (!before(a.s[v].y, tet[std::size_t(v)], a.s[u].y, tet[std::size_t(u)])) break;
+        std::swap(a.order[j - 1], a.order[j]);
+      }
+    return a;
   }
 
   void run(Image& image, MeshFrameStats& stats, std::vector<ScanlineStats>* lines) {
@@ -130,7 +155,7 @@ class BandSweep {
   std::size_t bytes() const {
     return state_.capacity() + slot_.capacity() * sizeof(std::uint32_t) + queued_.capacity() +
            heap_.capacity() * sizeof(Event) + active_.capacity() * sizeof(ActiveTet) +
-           segments_.capacity() * sizeof(Segment) + (live_.capacity() + merged_.capacity() + fresh_.capacity()) * sizeof(Entry) +
+           segments_.capacity() * sizeof(Segment) + (live_.capacity() + merged_.capacity() + fresh_.capacity()) * sizeof(Live) +
            order_.capacity() * sizeof(std::uint32_t) + where_.capacity() * sizeof(Tree::iterator) +
            tree_.size() * 48;  // red-black nodes
   }
@@ -145,12 +170,13 @@ class BandSweep {
     }
   };
   using Tree = std::pmr::set<std::uint32_t, TreeLess>;
-  struct Entry {
+  struct Live {
     std::uint32_t segment;
-    double w, q;
+    int last;  // its last pixel, kept here so dropping ended segments reads no Segment
   };
 
   ScreenVertex screen(std::uint32_t v) const { return c_.camera.screen(c_.mesh.positions[v]); }
+  double vertex_y(std::uint32_t v) const { return c_.vertex_y ? (*c_.vertex_y)[v] : screen(v).y; }
 
   void push(std::uint32_t v, double y) {
     queued_[v] = 1;
@@ -171,16 +197,21 @@ class BandSweep {
   void start_at(double y) {
     const auto& tets = c_.mesh.tets;
     for (std::uint32_t t = 0; t < tets.size(); ++t) {
-      ActiveTet a{t, 0, {}};
-      int top = 0;
-      for (int i = 0; i < 4; ++i) {
-        a.s[i] = screen(tets[t][std::size_t(i)]);
-        if (before(a.s[i].y, tets[t][std::size_t(i)], a.s[top].y, tets[t][std::size_t(top)])) top = i;
-        if (before(a.s[a.bottom].y, tets[t][a.bottom], a.s[i].y, tets[t][std::size_t(i)])) a.bottom = std::uint8_t(i);
+      // Its y range first (cheap), the whole active record only when it crosses y.
+      double lo = INFINITY, hi = -INFINITY;
+      for (std::uint32_t v : tets[t]) {
+        const double vy = vertex_y(v);
+        lo = std::min(lo, vy), hi = std::max(hi, vy);
       }
-      if (a.s[a.bottom].y <= y) {
+      if (hi < y) {
         state_[t] = kDone;
-      } else if (a.s[top].y <= y) {
+        continue;
+      }
+      if (lo > y) continue;
+      const ActiveTet a = make_active(t);
+      if (a.s[a.order[3]].y <= y) {
+        state_[t] = kDone;
+      } else if (a.s[a.order[0]].y <= y) {
         insert_active(a);
         for (int i = 0; i < 4; ++i) {
           const std::uint32_t v = tets[t][std::size_t(i)];
@@ -190,7 +221,7 @@ class BandSweep {
     }
     for (std::uint32_t v : c_.mesh.external_vertices)
       if (!queued_[v]) {
-        const double vy = screen(v).y;
+        const double vy = vertex_y(v);
         if (vy > y) push(v, vy);
       }
     if (c_.settings.scanline_stats) active_edges_ = count_edges_crossing(y);
@@ -232,7 +263,7 @@ class BandSweep {
         continue;
       }
       const std::uint32_t s = slot_[t];
-      if (m.tets[t][active_[s].bottom] == v) {  // its last vertex: done
+      if (m.tets[t][active_[s].order[3]] == v) {  // its last vertex: done
         state_[t] = kDone;
         active_[s] = active_.back();
         slot_[active_[s].tet] = s;
@@ -244,11 +275,7 @@ class BandSweep {
   void activate(std::uint32_t t) {
     ++stats_->activations;
     const auto& tet = c_.mesh.tets[t];
-    ActiveTet a{t, 0, {}};
-    for (int i = 0; i < 4; ++i) {
-      a.s[i] = screen(tet[std::size_t(i)]);
-      if (before(a.s[a.bottom].y, tet[a.bottom], a.s[i].y, tet[std::size_t(i)])) a.bottom = std::uint8_t(i);
-    }
+    const ActiveTet a = make_active(t);
     insert_active(a);
     for (int i = 0; i < 4; ++i)
       if (!queued_[tet[std::size_t(i)]]) push(tet[std::size_t(i)], a.s[i].y);
@@ -268,34 +295,36 @@ class BandSweep {
     for (std::uint32_t u : neighbours_) active_edges_ += before(screen(u).y, u, vy, v) ? -1 : 1;
   }
 
-  // Where edge (i, j) of an active tetrahedron crosses the scanline, computed
-  // from its earlier end so that every face sharing the edge gets the same bits.
-  bool cross(const ActiveTet& a, int i, int j, double y, Crossing& out) const {
-    const auto& tet = c_.mesh.tets[a.tet];
-    if (before(a.s[j].y, tet[std::size_t(j)], a.s[i].y, tet[std::size_t(i)])) std::swap(i, j);
-    const ScreenVertex& p = a.s[i];
-    const ScreenVertex& r = a.s[j];
-    if (!(p.y <= y && y < r.y)) return false;
-    const double f = (y - p.y) / (r.y - p.y);
-    const double qp = c_.camera.attribute(c_.mesh.scalars[tet[std::size_t(i)]], p.w);
-    const double qr = c_.camera.attribute(c_.mesh.scalars[tet[std::size_t(j)]], r.w);
-    out = {p.x + f * (r.x - p.x), p.w + f * (r.w - p.w), qp + f * (qr - qp)};
-    return true;
-  }
-
+  // The scanline cuts a tetrahedron's edges from its vertices at or above y
+  // to those below (3 or 4 of them). Each crossing is computed from the
+  // edge's upper end, so every face and tetrahedron sharing the edge gets the
+  // same bits, and neighbouring segments meet exactly.
   void build_segments(double y) {
     segments_.clear();
     const auto& m = c_.mesh;
     for (const ActiveTet& a : active_) {
+      int above = 0;
+      for (int i = 0; i < 4; ++i) above |= (a.s[i].y <= y) << i;
+      Crossing edge[6];
+      for (int e = 0; e < 6; ++e) {
+        int i = kEdgeEnds[e][0], j = kEdgeEnds[e][1];
+        if (((above >> i) & 1) == ((above >> j) & 1)) continue;
+        if (!((above >> i) & 1)) std::swap(i, j);
+        const ScreenVertex& p = a.s[i];
+        const ScreenVertex& r = a.s[j];
+        const double f = (y - p.y) / (r.y - p.y);
+        edge[e] = {p.x + f * (r.x - p.x), p.w + f * (r.w - p.w), a.q[i] + f * (a.q[j] - a.q[i])};
+      }
       for (int k = 0; k < 4; ++k) {
         const std::int32_t n = m.neighbours[a.tet][std::size_t(k)];
         if (n >= 0 && std::uint32_t(n) < a.tet) continue;  // the face is the smaller tetrahedron's
         const int* f = kFaceVertices[k];
+        const int face_above = ((above >> f[0]) & 1) + ((above >> f[1]) & 1) + ((above >> f[2]) & 1);
+        if (face_above == 0 || face_above == 3) continue;
         Crossing ends[2];
         int found = 0;
         for (const auto& [i, j] : {std::pair{f[0], f[1]}, {f[0], f[2]}, {f[1], f[2]}})
-          if (found < 2 && cross(a, i, j, y, ends[found])) ++found;
-        if (found < 2) continue;
+          if (((above >> i) & 1) != ((above >> j) & 1)) ends[found++] = edge[kEdgeIndex[i][j]];
         if (ends[1].x < ends[0].x) std::swap(ends[0], ends[1]);
         const Crossing& p = ends[0];
         const Crossing& r = ends[1];
@@ -373,44 +402,47 @@ class BandSweep {
     if (acc.a > 0.0) image_->at(px_index, row) = Pixel{float(acc.r), float(acc.g), float(acc.b), float(acc.a)};
   }
 
+  // The 2-D sweep with the previous pixel's depth order kept: segments that
+  // end are dropped, those that start are sorted and placed by binary search
+  // (segments do not cross, so the survivors keep their order). Depths and
+  // attributes are evaluated only for the segments a ray reaches before it
+  // is terminated.
   void sweep_row_incremental(int row, double /*y*/) {
     live_.clear();
     if (segments_.empty()) return;
     int lo = c_.width, hi = -1;
     for (const Segment& s : segments_) lo = std::min(lo, s.first), hi = std::max(hi, s.last);
     bucket_by_first(lo, hi);
-    const auto less = [&](const Entry& a, const Entry& b) {
-      return in_front(segments_[a.segment], segments_[b.segment]);
-    };
+    const auto less = [&](const Live& a, const Live& b) { return in_front(segments_[a.segment], segments_[b.segment]); };
     for (int i = lo; i <= hi; ++i) {
       const double px = MeshCamera::sample_x(i);
-      // Survivors keep their order (segments do not cross); refresh their depths.
       std::size_t kept = 0;
-      for (const Entry& e : live_) {
-        const Segment& s = segments_[e.segment];
-        if (s.last >= i) live_[kept++] = {e.segment, s.w(px), s.q(px)};
-      }
+      for (const Live& e : live_)
+        if (e.last >= i) live_[kept++] = e;
       live_.resize(kept);
       const std::uint32_t b0 = bucket_[std::size_t(i - lo)], b1 = bucket_[std::size_t(i - lo + 1)];
       if (b1 > b0) {
         fresh_.clear();
-        for (std::uint32_t k = b0; k < b1; ++k) {
-          const Segment& s = segments_[order_[k]];
-          fresh_.push_back({order_[k], s.w(px), s.q(px)});
-        }
+        for (std::uint32_t k = b0; k < b1; ++k) fresh_.push_back({order_[k], segments_[order_[k]].last});
         std::sort(fresh_.begin(), fresh_.end(), less);
-        merged_.resize(live_.size() + fresh_.size());
-        std::merge(live_.begin(), live_.end(), fresh_.begin(), fresh_.end(), merged_.begin(), less);
+        merged_.clear();
+        auto from = live_.begin();
+        for (const Live& f : fresh_) {
+          const auto at = std::lower_bound(from, live_.end(), f, less);
+          merged_.insert(merged_.end(), from, at);
+          merged_.push_back(f);
+          from = at;
+        }
+        merged_.insert(merged_.end(), from, live_.end());
         live_.swap(merged_);
       }
       if (live_.empty()) continue;
       std::size_t k = 0;
       shade(i, row, [&](const Segment*& s, double& w, double& q) {
         if (k == live_.size()) return false;
-        s = &segments_[live_[k].segment];
-        w = live_[k].w;
-        q = live_[k].q;
-        ++k;
+        s = &segments_[live_[k++].segment];
+        w = s->w(px);
+        q = s->q(px);
         return true;
       });
     }
@@ -460,7 +492,7 @@ class BandSweep {
   std::vector<ActiveTet> active_;
   std::vector<Segment> segments_;
   std::vector<std::uint32_t> order_, bucket_, fill_, ends_, ends_bucket_, neighbours_;
-  std::vector<Entry> live_, fresh_, merged_;
+  std::vector<Live> live_, fresh_, merged_;
   struct OpenTet {
     std::int32_t tet;
     double w, q;
@@ -488,6 +520,56 @@ std::pair<int, int> covered_rows(const TetMesh& mesh, const MeshCamera& camera, 
   const int lo = int(std::clamp(std::floor(ymin - 0.5), 0.0, double(height)));
   const int hi = int(std::clamp(std::ceil(ymax + 0.5), 0.0, double(height)));
   return {lo, hi};
+}
+
+// Bands of rows of about equal work for the threads. The work of a row is
+// estimated from the vertices whose events fall in it and the tetrahedra
+// crossing it (calibrated on the Blunt Fin: about 0.6 us per event and 0.26 us
+// per tetrahedron and row); one parallel pass over the vertices' screen y,
+// which the bands' starts then read instead of projecting again.
+std::vector<int> balanced_bands(const TetMesh& mesh, const MeshCamera& camera, int row_lo, int row_hi, int bands, int threads,
+                                std::vector<double>& vertex_y) {
+  const std::size_t nv = mesh.positions.size();
+  vertex_y.resize(nv);
+#pragma omp parallel for schedule(static) num_threads(threads)
+  for (std::size_t v = 0; v < nv; ++v) vertex_y[v] = camera.screen(mesh.positions[v]).y;
+  const int rows = row_hi - row_lo;
+  // Row r's scanline is sample_y(r); a y range [lo, hi) holds rows ceil(lo - sample_y(0)) .. ceil(hi - sample_y(0)) - 1.
+  const auto row_at = [&](double y) {
+    return int(std::clamp(std::ceil(y - MeshCamera::sample_y(0)), double(row_lo), double(row_hi))) - row_lo;
+  };
+  std::vector<double> cost(std::size_t(rows) + 1, 0.0);
+  std::vector<std::vector<double>> partial(std::size_t(threads), std::vector<double>(std::size_t(rows) + 1, 0.0));
+#pragma omp parallel num_threads(threads)
+  {
+    std::vector<double>& d = partial[std::size_t(omp_get_thread_num())];
+#pragma omp for schedule(static)
+    for (std::size_t t = 0; t < mesh.tets.size(); ++t) {
+      double lo = INFINITY, hi = -INFINITY;
+      for (std::uint32_t v : mesh.tets[t]) lo = std::min(lo, vertex_y[v]), hi = std::max(hi, vertex_y[v]);
+      d[std::size_t(row_at(lo))] += 0.26;  // a difference array: + where it starts, - where it ends
+      d[std::size_t(row_at(hi))] -= 0.26;
+    }
+#pragma omp for schedule(static)
+    for (std::size_t v = 0; v < nv; ++v) {
+      const std::size_t r = std::size_t(row_at(vertex_y[v]));
+      d[r] += 0.6;  // an event: counted in its row, undone in the next
+      d[std::min(r + 1, std::size_t(rows))] -= 0.6;
+    }
+  }
+  for (const auto& d : partial)
+    for (std::size_t r = 0; r <= std::size_t(rows); ++r) cost[r] += d[r];
+  for (std::size_t r = 1; r <= std::size_t(rows); ++r) cost[r] += cost[r - 1];  // per-row cost
+  double total = 0;
+  for (int r = 0; r < rows; ++r) total += std::max(0.0, cost[std::size_t(r)]) + 1e-3;  // + a little per row (pixels)
+  std::vector<int> bounds{row_lo};
+  double sum = 0;
+  for (int r = 0; r < rows && int(bounds.size()) < bands; ++r) {
+    sum += std::max(0.0, cost[std::size_t(r)]) + 1e-3;
+    if (sum >= total * double(bounds.size()) / bands && row_lo + r + 1 > bounds.back()) bounds.push_back(row_lo + r + 1);
+  }
+  if (bounds.back() != row_hi) bounds.push_back(row_hi);
+  return bounds;
 }
 
 // Perspective: true when the mesh is drawable (all in front of the eye), false
@@ -536,11 +618,14 @@ Image render_mesh_sweep(const TetMesh& mesh, const TransferFunction& tf, const M
   const SegmentIntegrator integrate(tf, stats.unit_length, settings.integration, edge_sum / double(edge_count));
   std::mutex progress_mutex;
   std::size_t rows_done = 0;
-  const Context context{mesh, progress, progress_mutex, rows_done, std::size_t(row_hi - row_lo), camera, settings, integrate, cam.width(), cam.height()};
-
   const int threads = settings.threads > 0 ? settings.threads : omp_get_max_threads();
   const int rows = row_hi - row_lo;
-  const int bands = std::min(rows, threads == 1 ? 1 : 2 * threads);
+  std::vector<double> vertex_y;
+  const std::vector<int> bounds = threads == 1 ? std::vector<int>{row_lo, row_hi}
+                                               : balanced_bands(mesh, camera, row_lo, row_hi, std::min(rows, 2 * threads), threads, vertex_y);
+  const int bands = int(bounds.size()) - 1;
+  const Context context{mesh, progress, progress_mutex, rows_done, std::size_t(rows), camera, settings, integrate, cam.width(), cam.height(),
+                        vertex_y.empty() ? nullptr : &vertex_y};
   std::vector<std::vector<ScanlineStats>> lines(std::size_t(bands), std::vector<ScanlineStats>{});
   std::mutex merge;
   std::size_t band_bytes = 0;
@@ -548,7 +633,7 @@ Image render_mesh_sweep(const TetMesh& mesh, const TransferFunction& tf, const M
 #pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
   for (int b = 0; b < bands; ++b) {
     try {
-      const int r0 = row_lo + int(std::int64_t(rows) * b / bands), r1 = row_lo + int(std::int64_t(rows) * (b + 1) / bands);
+      const int r0 = bounds[std::size_t(b)], r1 = bounds[std::size_t(b) + 1];
       MeshFrameStats local;
       BandSweep sweep(context, r0, r1, b == 0);
       sweep.run(image, local, settings.scanline_stats ? &lines[std::size_t(b)] : nullptr);
@@ -567,7 +652,7 @@ Image render_mesh_sweep(const TetMesh& mesh, const TransferFunction& tf, const M
     }
   }
   if (failure) std::rethrow_exception(failure);
-  stats.working_bytes = band_bytes * std::size_t(std::min(threads, bands)) + integrate.bytes();
+  stats.working_bytes = band_bytes * std::size_t(std::min(threads, bands)) + integrate.bytes() + vertex_y.capacity() * sizeof(double);
   for (auto& band : lines) stats.scanlines.insert(stats.scanlines.end(), band.begin(), band.end());
   return finish();
 }
