@@ -33,6 +33,7 @@ add_library(pvr
   irregular/mesh_camera.cpp
   irregular/segment_integration.cpp
   irregular/mesh_render_settings.cpp
+  irregular/tet_box_tree.cpp
   irregular/sweep_caster.cpp
   irregular/naive_caster.cpp
   irregular/mesh_render_job.cpp

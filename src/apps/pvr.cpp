@@ -94,7 +94,7 @@ int main(int argc, char** argv) {
   render->add_option("--stats", job.stats_path, "Write per-frame statistics as JSON");
   render->add_flag("--quiet", job.quiet, "No progress line or summary");
   pvr::MeshRenderJob mesh_job;
-  std::string integration = "exact", order = "incremental";
+  std::string integration = "exact", order = "incremental", slices = "sweep";
   auto* mesh_options = "Tetrahedral meshes (sweep-plane ray caster)";
   mesh_only.push_back(render->add_option("--q", mesh_job.q_file, "PLOT3D Q file: the dataset is a PLOT3D XYZ grid")->group(mesh_options));
   mesh_only.push_back(render->add_option("--field", mesh_job.field, "PLOT3D quantity")
@@ -106,6 +106,9 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"exact", "midpoint", "preintegrated"}))->capture_default_str()->group(mesh_options));
   mesh_only.push_back(render->add_option("--order", order, "Depth order along a scanline: incremental (merge) or tree (balanced tree)")
       ->check(CLI::IsMember({"incremental", "tree"}))->capture_default_str()->group(mesh_options));
+  mesh_only.push_back(render->add_option("--slices", slices,
+                                         "Scanline to scanline: sweep (events), or lockstep (events vs. rebuilding the slice, whichever is first)")
+      ->check(CLI::IsMember({"sweep", "lockstep"}))->capture_default_str()->group(mesh_options));
   mesh_only.push_back(render->add_option("--threads", mesh_job.settings.threads, "Threads (bands of scanlines); 0: all cores")
       ->capture_default_str()->group(mesh_options));
   mesh_only.push_back(render->add_option("--unit-length", mesh_job.settings.unit_length,
@@ -208,6 +211,7 @@ int main(int argc, char** argv) {
                                       : integration == "preintegrated" ? pvr::SegmentIntegration::Preintegrated
                                                                        : pvr::SegmentIntegration::Exact;
       mesh_job.settings.order = order == "tree" ? pvr::DepthOrder::Tree : pvr::DepthOrder::Incremental;
+      mesh_job.settings.slices = slices == "lockstep" ? pvr::SliceUpdate::LockStep : pvr::SliceUpdate::Sweep;
       mesh_job.settings.ert = job.settings.ert;
       mesh_job.settings.reference = job.settings.reference;
       pvr::run_mesh_render_job(mesh_job);

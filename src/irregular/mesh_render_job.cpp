@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <fstream>
+#include <memory>
 
 #include <nlohmann/json.hpp>
 
@@ -49,6 +50,7 @@ nlohmann::json frame_json(std::size_t f, double angle, const std::string& path, 
           {"pixels_covered", s.pixels_covered},
           {"peak_active_tets", s.peak_active_tets},
           {"peak_queue", s.peak_queue},
+          {"slices_rebuilt", s.slices_rebuilt},
           {"working_bytes", s.working_bytes}};
 }
 
@@ -82,6 +84,9 @@ int run_mesh_render_job(const MeshRenderJob& job) {
   MeshRenderSettings settings = job.settings;
   settings.scanline_stats = settings.scanline_stats || !job.scanline_path.empty();
 
+  // Lock-step: the box tree is built once for all frames.
+  const std::unique_ptr<const TetBoxTree> tree =
+      settings.slices == SliceUpdate::LockStep && !settings.reference ? std::make_unique<const TetBoxTree>(mesh) : nullptr;
   nlohmann::json frames = nlohmann::json::array();
   const std::vector<double> angles = job.rotation.angles();
   ProgressLine progress("pvr render", !job.quiet && ProgressLine::stderr_is_terminal());
@@ -97,7 +102,7 @@ int run_mesh_render_job(const MeshRenderJob& job) {
     };
     MeshFrameStats stats;
     const Image image = settings.reference ? render_mesh_reference(mesh, tf, camera, settings, &stats, on_rows)
-                                           : render_mesh_sweep(mesh, tf, camera, settings, &stats, on_rows);
+                                           : render_mesh_sweep(mesh, tf, camera, settings, &stats, on_rows, tree.get());
     seconds += stats.wall_seconds;
     const std::string path = format_frame_path(job.out_pattern, int(f));
     write_image(path, image);
@@ -126,12 +131,14 @@ int run_mesh_render_job(const MeshRenderJob& job) {
         {"settings",
          {{"integration", to_string(settings.integration)},
           {"order", to_string(settings.order)},
+          {"slices", to_string(settings.slices)},
           {"threads", settings.threads},
           {"unit_length", settings.unit_length > 0 ? settings.unit_length : default_unit_length(mesh)},
           {"ert", settings.ert},
           {"reference", settings.reference},
           {"projection", job.camera.projection == Projection::Perspective ? "perspective" : "orthographic"}}},
-        {"memory_bytes", {{"mesh", mesh.bytes()}, {"bytes_per_tet", mesh.bytes_per_tet()}}},
+        {"memory_bytes",
+         {{"mesh", mesh.bytes()}, {"bytes_per_tet", mesh.bytes_per_tet()}, {"box_tree", tree ? tree->bytes() : 0}}},
         {"frames", frames}};
     std::ofstream out(job.stats_path);
     if (!out) throw Error(job.stats_path + ": cannot write stats file");

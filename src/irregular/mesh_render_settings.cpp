@@ -23,4 +23,6 @@ std::string to_string(SegmentIntegration m) {
 
 std::string to_string(DepthOrder o) { return o == DepthOrder::Tree ? "tree" : "incremental"; }
 
+std::string to_string(SliceUpdate u) { return u == SliceUpdate::LockStep ? "lockstep" : "sweep"; }
+
 }  // namespace pvr

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <ctime>
+#include <memory>
 #include <memory_resource>
 #include <mutex>
 #include <set>
@@ -83,6 +84,7 @@ struct Context {
   const SegmentIntegrator& integrate;
   int width, height;
   const std::vector<double>* vertex_y;  // with several bands: every vertex's screen y (their starts read it)
+  const TetBoxTree* tree;               // lock-step only
 };
 
 constexpr std::uint8_t kIdle = 0, kActive = 1, kDone = 2;
@@ -92,7 +94,9 @@ class BandSweep {
  public:
   BandSweep(const Context& c, int row_begin, int row_end, bool first_band)
       : c_(c), row_begin_(row_begin), row_end_(row_end), state_(c.mesh.tets.size(), kIdle),
-        slot_(c.mesh.tets.size(), 0), queued_(c.mesh.positions.size(), 0), tree_(TreeLess{this}, &pool_) {
+        slot_(c.mesh.tets.size(), 0), queued_(c.mesh.positions.size(), 0), tree_(TreeLess{this}, &pool_),
+        search_(c.tree ? *c.tree : empty_tree()) {
+    if (c.tree) found_stamp_.assign(c.mesh.tets.size(), 0);
     if (first_band) {
       seed_external_vertices();
     } else {
@@ -125,11 +129,10 @@ class BandSweep {
       const auto t0 = std::chrono::steady_clock::now();
       const std::uint64_t events_before = stats.events;
       const double y = MeshCamera::sample_y(row);
-      while (!heap_.empty() && heap_.front().y <= y) {
-        const std::uint32_t v = heap_.front().vertex;
-        std::pop_heap(heap_.begin(), heap_.end(), LaterEvent{});
-        heap_.pop_back();
-        process(v);
+      if (c_.tree && row > row_begin_) {
+        advance_in_lock_step(y);
+      } else {
+        while (!heap_.empty() && heap_.front().y <= y) process(pop());
       }
       build_segments(y);
       if (c_.settings.order == DepthOrder::Tree) {
@@ -152,8 +155,13 @@ class BandSweep {
     }
   }
 
+  static const TetBoxTree& empty_tree() {
+    static const TetBoxTree empty{TetMesh{}};
+    return empty;
+  }
+
   std::size_t bytes() const {
-    return state_.capacity() + slot_.capacity() * sizeof(std::uint32_t) + queued_.capacity() +
+    return found_stamp_.capacity() * sizeof(std::uint32_t) + found_.capacity() * sizeof(std::uint32_t) + state_.capacity() + slot_.capacity() * sizeof(std::uint32_t) + queued_.capacity() +
            heap_.capacity() * sizeof(Event) + active_.capacity() * sizeof(ActiveTet) +
            segments_.capacity() * sizeof(Segment) + (live_.capacity() + merged_.capacity() + fresh_.capacity()) * sizeof(Live) +
            order_.capacity() * sizeof(std::uint32_t) + where_.capacity() * sizeof(Tree::iterator) +
@@ -250,7 +258,76 @@ class BandSweep {
     active_.push_back(a);
   }
 
-  void process(std::uint32_t v) {
+  std::uint32_t pop() {
+    const std::uint32_t v = heap_.front().vertex;
+    std::pop_heap(heap_.begin(), heap_.end(), LaterEvent{});
+    heap_.pop_back();
+    return v;
+  }
+
+  // Lock-step (SliceUpdate::LockStep): one event of the sweep, then as many
+  // steps of the slice's rebuild as that event touched tetrahedra, until one
+  // of the two reaches the scanline.
+  void advance_in_lock_step(double y) {
+    const Camera& cam = c_.camera.camera();
+    glm::dvec3 normal;
+    double offset;
+    if (c_.camera.perspective()) {
+      normal = glm::normalize(glm::cross(cam.ray(0, y).direction, cam.ray(c_.width, y).direction));
+      offset = glm::dot(cam.eye(), normal);
+    } else {
+      normal = cam.up();
+      offset = glm::dot(cam.ray(0, y).origin, normal);
+    }
+    search_.start(normal, offset, 1e-9 * glm::length(c_.mesh.hi - c_.mesh.lo));
+    found_.clear();
+    ++stamp_;
+    std::int64_t budget = 0;
+    while (!heap_.empty() && heap_.front().y <= y) {
+      budget += process(pop());
+      for (; budget > 0 && !search_.finished(); --budget) consider(search_.step(), y);
+      if (search_.finished()) return adopt_rebuilt_slice(y);
+    }
+  }
+
+  // A candidate of the rebuild: kept if the scanline cuts it (by the sweep's own rule).
+  void consider(std::int64_t t, double y) {
+    if (t < 0) return;
+    bool above = false, below = false;
+    for (std::uint32_t v : c_.mesh.tets[std::size_t(t)]) (vertex_y(v) <= y ? above : below) = true;
+    if (above && below) {
+      found_stamp_[std::size_t(t)] = stamp_;
+      found_.push_back(std::uint32_t(t));
+    }
+  }
+
+  // The rebuilt slice replaces the active set; the events left at or above y
+  // are dropped (they are the lower vertices of the previous slice's
+  // tetrahedra and external vertices, not the mesh between the scanlines),
+  // and the new tetrahedra's lower vertices are queued as an activation would.
+  void adopt_rebuilt_slice(double y) {
+    ++stats_->slices_rebuilt;
+    for (const ActiveTet& a : active_)
+      if (found_stamp_[a.tet] != stamp_) state_[a.tet] = kDone;
+    std::size_t kept = 0;
+    for (const ActiveTet& a : active_)
+      if (found_stamp_[a.tet] == stamp_) slot_[a.tet] = std::uint32_t(kept), active_[kept++] = a;
+    active_.resize(kept);
+    for (std::uint32_t t : found_) {
+      if (state_[t] == kActive) continue;
+      ++stats_->activations;
+      const ActiveTet a = make_active(t);
+      insert_active(a);
+      for (int i = 0; i < 4; ++i) {
+        const std::uint32_t v = c_.mesh.tets[t][std::size_t(i)];
+        if (!queued_[v] && a.s[i].y > y) push(v, a.s[i].y);
+      }
+    }
+    while (!heap_.empty() && heap_.front().y <= y) pop();
+  }
+
+  // Returns the tetrahedra it looked at (the lock-step's unit of work).
+  std::int64_t process(std::uint32_t v) {
     ++stats_->events;
     const auto& m = c_.mesh;
     if (lines_) count_edge_events(v);
@@ -270,6 +347,7 @@ class BandSweep {
         active_.pop_back();
       }
     }
+    return std::int64_t(m.vertex_tet_offsets[v + 1] - m.vertex_tet_offsets[v]) + 1;
   }
 
   void activate(std::uint32_t t) {
@@ -503,6 +581,9 @@ class BandSweep {
   std::vector<Tree::iterator> where_;
   double px_ = 0;
   std::int64_t active_edges_ = 0;
+  PlaneSearch search_;
+  std::vector<std::uint32_t> found_stamp_, found_;  // lock-step: the rebuild's tetrahedra
+  std::uint32_t stamp_ = 0;
   Image* image_ = nullptr;
   MeshFrameStats* stats_ = nullptr;
   std::vector<ScanlineStats>* lines_ = nullptr;
@@ -589,7 +670,7 @@ bool in_front_of_eye(const TetMesh& mesh, const MeshCamera& camera) {
 
 Image render_mesh_sweep(const TetMesh& mesh, const TransferFunction& tf, const MeshCamera& camera,
                         const MeshRenderSettings& settings, MeshFrameStats* stats_out,
-                        const MeshProgress& progress) {
+                        const MeshProgress& progress, const TetBoxTree* given_tree) {
   settings.validate();
   const auto wall0 = std::chrono::steady_clock::now();
   const std::clock_t cpu0 = std::clock();
@@ -624,8 +705,20 @@ Image render_mesh_sweep(const TetMesh& mesh, const TransferFunction& tf, const M
   const std::vector<int> bounds = threads == 1 ? std::vector<int>{row_lo, row_hi}
                                                : balanced_bands(mesh, camera, row_lo, row_hi, std::min(rows, 2 * threads), threads, vertex_y);
   const int bands = int(bounds.size()) - 1;
+  std::unique_ptr<TetBoxTree> own_tree;
+  const TetBoxTree* tree = nullptr;
+  if (settings.slices == SliceUpdate::LockStep) {
+    if (!given_tree) own_tree = std::make_unique<TetBoxTree>(mesh);
+    tree = given_tree ? given_tree : own_tree.get();
+    stats.box_tree_bytes = tree->bytes();
+    // The rebuild classifies tetrahedra by their vertices' screen y: one array for all bands.
+    if (vertex_y.empty()) {
+      vertex_y.resize(mesh.positions.size());
+      for (std::size_t v = 0; v < vertex_y.size(); ++v) vertex_y[v] = camera.screen(mesh.positions[v]).y;
+    }
+  }
   const Context context{mesh, progress, progress_mutex, rows_done, std::size_t(rows), camera, settings, integrate, cam.width(), cam.height(),
-                        vertex_y.empty() ? nullptr : &vertex_y};
+                        vertex_y.empty() ? nullptr : &vertex_y, tree};
   std::vector<std::vector<ScanlineStats>> lines(std::size_t(bands), std::vector<ScanlineStats>{});
   std::mutex merge;
   std::size_t band_bytes = 0;
@@ -645,6 +738,7 @@ Image render_mesh_sweep(const TetMesh& mesh, const TransferFunction& tf, const M
       stats.pixels_covered += local.pixels_covered;
       stats.peak_active_tets = std::max(stats.peak_active_tets, local.peak_active_tets);
       stats.peak_queue = std::max(stats.peak_queue, local.peak_queue);
+      stats.slices_rebuilt += local.slices_rebuilt;
       band_bytes = std::max(band_bytes, sweep.bytes());
     } catch (...) {
       const std::lock_guard lock(merge);

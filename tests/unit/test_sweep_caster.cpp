@@ -116,6 +116,10 @@ TEST(SweepCaster, CellsSpanningOneToHundredThousandMatchTheReference) {
   std::printf("longest / shortest edge %.3g\n", ratio);
   EXPECT_GE(ratio, 1e5);
   expect_tetgen_mesh_matches(mesh, 1);
+  // The lock-step slice update, where most of the mesh lies between two scanlines.
+  MeshRenderSettings lock_step;
+  lock_step.slices = SliceUpdate::LockStep;
+  expect_matches_reference(mesh, ramp_tf(mesh.scalar_min, mesh.scalar_max), 96, 80, lock_step);
 }
 
 TEST(SweepCaster, CoarseBluntFinMatchesTheReference) {
@@ -161,6 +165,15 @@ TEST(SweepCaster, KnobsAgree) {
   MeshRenderSettings s = base;
   s.order = DepthOrder::Tree;
   differ(render_mesh_sweep(fin, tf, camera, s), incremental, 1e-6, 1e-6, "tree vs incremental");
+  s = base;
+  s.slices = SliceUpdate::LockStep;
+  for (int threads : {1, 2}) {
+    s.threads = threads;
+    MeshFrameStats stats;
+    differ(render_mesh_sweep(fin, tf, camera, s, &stats), incremental, 1e-6, 1e-6, "lock-step vs sweep");
+    EXPECT_EQ(stats.intervals, base_stats.intervals);
+    EXPECT_GT(stats.box_tree_bytes, 0u);
+  }
   for (int threads : {2, 3, 5}) {
     s = base;
     s.threads = threads;

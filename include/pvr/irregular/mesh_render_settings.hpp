@@ -18,9 +18,19 @@ namespace pvr {
 // incremental 1-D sort of section 4.6) — no tree nodes, contiguous walks.
 enum class DepthOrder { Tree, Incremental };
 
+// How the 3-D sweep gets from one scanline's slice to the next. Sweep: process
+// the events between them. LockStep (section 4.4): alternate, step for step,
+// between processing those events and building the next slice from scratch
+// (the tetrahedra its plane cuts, found in a TetBoxTree), and take whichever
+// finishes first — the cost of a slice is then the smaller of the two, which
+// pays when much of the mesh lies between scanlines (meshes of disparate cell
+// sizes, small images of large meshes).
+enum class SliceUpdate { Sweep, LockStep };
+
 struct MeshRenderSettings {
   SegmentIntegration integration = SegmentIntegration::Exact;
   DepthOrder order = DepthOrder::Incremental;
+  SliceUpdate slices = SliceUpdate::Sweep;
   int threads = 0;           // 0: all the cores OpenMP sees; bands of scanlines, each with its own sweep
   double unit_length = 0;    // world length of one opacity unit; 0: the bounding-box diagonal / 100
   double ert = 0.995;        // stop a ray once its opacity reaches this (as for regular grids); >= 1 never
@@ -44,6 +54,8 @@ struct MeshFrameStats {
   std::uint64_t pixels_covered = 0;   // pixels whose ray met the mesh
   std::uint64_t peak_active_tets = 0;
   std::uint64_t peak_queue = 0;
+  std::uint64_t slices_rebuilt = 0;   // lock-step: transitions the rebuild won
+  std::uint64_t box_tree_bytes = 0;   // lock-step: the tree's memory (built once per mesh)
   std::uint64_t working_bytes = 0;    // the sweeps' own memory (all bands together), beyond the mesh
   double wall_seconds = 0;
   double cpu_seconds = 0;
@@ -56,5 +68,6 @@ using MeshProgress = std::function<void(std::size_t done, std::size_t total)>;
 
 std::string to_string(SegmentIntegration m);
 std::string to_string(DepthOrder o);
+std::string to_string(SliceUpdate u);
 
 }  // namespace pvr

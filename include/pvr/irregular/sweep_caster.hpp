@@ -33,6 +33,7 @@
 #include "pvr/core/transfer_function.hpp"
 #include "pvr/irregular/mesh_camera.hpp"
 #include "pvr/irregular/mesh_render_settings.hpp"
+#include "pvr/irregular/tet_box_tree.hpp"
 #include "pvr/irregular/tet_mesh.hpp"
 
 namespace pvr {
@@ -42,6 +43,7 @@ double default_unit_length(const TetMesh& mesh);
 
 Image render_mesh_sweep(const TetMesh& mesh, const TransferFunction& tf, const MeshCamera& camera,
                         const MeshRenderSettings& settings, MeshFrameStats* stats = nullptr,
-                        const MeshProgress& progress = {});
+                        const MeshProgress& progress = {}, const TetBoxTree* tree = nullptr);
+// settings.slices == LockStep uses `tree` (built from the same mesh), or builds one for the frame.
 
 }  // namespace pvr
