@@ -104,8 +104,8 @@ int main(int argc, char** argv) {
       ->capture_default_str()->group(mesh_options));
   mesh_only.push_back(render->add_option("--integration", integration, "Per-segment integration: exact, midpoint or preintegrated")
       ->check(CLI::IsMember({"exact", "midpoint", "preintegrated"}))->capture_default_str()->group(mesh_options));
-  mesh_only.push_back(render->add_option("--order", order, "Depth order along a scanline: incremental (merge) or tree (balanced tree)")
-      ->check(CLI::IsMember({"incremental", "tree"}))->capture_default_str()->group(mesh_options));
+  mesh_only.push_back(render->add_option("--order", order, "Depth order along a scanline: incremental (reused pixel to pixel), coherent (and scanline to scanline) or tree (balanced tree)")
+      ->check(CLI::IsMember({"incremental", "coherent", "tree"}))->capture_default_str()->group(mesh_options));
   mesh_only.push_back(render->add_option("--slices", slices,
                                          "Scanline to scanline: sweep (events), or lockstep (events vs. rebuilding the slice, whichever is first)")
       ->check(CLI::IsMember({"sweep", "lockstep"}))->capture_default_str()->group(mesh_options));
@@ -210,7 +210,7 @@ int main(int argc, char** argv) {
       mesh_job.settings.integration = integration == "midpoint"        ? pvr::SegmentIntegration::Midpoint
                                       : integration == "preintegrated" ? pvr::SegmentIntegration::Preintegrated
                                                                        : pvr::SegmentIntegration::Exact;
-      mesh_job.settings.order = order == "tree" ? pvr::DepthOrder::Tree : pvr::DepthOrder::Incremental;
+      mesh_job.settings.order = order == "tree" ? pvr::DepthOrder::Tree : order == "coherent" ? pvr::DepthOrder::Coherent : pvr::DepthOrder::Incremental;
       mesh_job.settings.slices = slices == "lockstep" ? pvr::SliceUpdate::LockStep : pvr::SliceUpdate::Sweep;
       mesh_job.settings.ert = job.settings.ert;
       mesh_job.settings.reference = job.settings.reference;

@@ -51,6 +51,7 @@ nlohmann::json frame_json(std::size_t f, double angle, const std::string& path, 
           {"peak_active_tets", s.peak_active_tets},
           {"peak_queue", s.peak_queue},
           {"slices_rebuilt", s.slices_rebuilt},
+          {"depth_comparisons", s.depth_comparisons},
           {"working_bytes", s.working_bytes}};
 }
 

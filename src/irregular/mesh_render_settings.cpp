@@ -21,7 +21,9 @@ std::string to_string(SegmentIntegration m) {
   return "?";
 }
 
-std::string to_string(DepthOrder o) { return o == DepthOrder::Tree ? "tree" : "incremental"; }
+std::string to_string(DepthOrder o) {
+  return o == DepthOrder::Tree ? "tree" : o == DepthOrder::Coherent ? "coherent" : "incremental";
+}
 
 std::string to_string(SliceUpdate u) { return u == SliceUpdate::LockStep ? "lockstep" : "sweep"; }
 

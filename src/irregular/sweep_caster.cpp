@@ -32,6 +32,8 @@ struct LaterEvent {  // makes std::push_heap a min-heap
   bool operator()(const Event& a, const Event& b) const { return before(b.y, b.vertex, a.y, a.vertex); }
 };
 
+constexpr std::uint32_t kNoPlace = 0xffffffffu;
+
 // An active tetrahedron keeps its vertices' screen coordinates and scalar
 // attributes (only the active ones have a transformed copy), and their sweep order.
 struct ActiveTet {
@@ -39,6 +41,7 @@ struct ActiveTet {
   std::uint8_t order[4];  // local vertex indices in sweep order; order[3] is the last
   ScreenVertex s[4];
   double q[4];            // the scalar's screen attribute (MeshCamera::attribute)
+  std::uint32_t place[4] = {kNoPlace, kNoPlace, kNoPlace, kNoPlace};  // DepthOrder::Coherent: face k's place on the last scanline
 };
 
 // Local edges (i, j), i < j, numbered 0..5; and a face's edges (faces as kFaceVertices).
@@ -51,6 +54,8 @@ struct Segment {
   std::int32_t tet_a, tet_b;  // the face's tetrahedra (tet_b -1 on the boundary)
   std::uint32_t face;         // 4 tet + k: the last tie-break
   int first, last;            // pixels covered, first..last
+  std::uint32_t slot;         // its tetrahedron's place in the active list (fixed during a scanline), and face
+  std::uint8_t k;
   double w(double px) const { return px == x0 ? w0 : w0 + (px - x0) * slope_w; }
   double q(double px) const { return px == x0 ? q0 : q0 + (px - x0) * slope_q; }
 };
@@ -155,6 +160,8 @@ class BandSweep {
     }
   }
 
+  std::uint64_t comparisons() const { return comparisons_; }
+
   static const TetBoxTree& empty_tree() {
     static const TetBoxTree empty{TetMesh{}};
     return empty;
@@ -174,6 +181,7 @@ class BandSweep {
     bool operator()(std::uint32_t a, std::uint32_t b) const {
       const Segment& sa = sweep->segments_[a];
       const Segment& sb = sweep->segments_[b];
+      ++sweep->comparisons_;
       return in_front(sa, sb);
     }
   };
@@ -380,7 +388,8 @@ class BandSweep {
   void build_segments(double y) {
     segments_.clear();
     const auto& m = c_.mesh;
-    for (const ActiveTet& a : active_) {
+    for (std::uint32_t slot = 0; slot < active_.size(); ++slot) {
+      const ActiveTet& a = active_[slot];
       int above = 0;
       for (int i = 0; i < 4; ++i) above |= (a.s[i].y <= y) << i;
       Crossing edge[6];
@@ -412,7 +421,7 @@ class BandSweep {
         if (i0 > i1) continue;
         const double dx = r.x - p.x;
         segments_.push_back({p.x, p.w, p.q, r.x, r.w, r.q, (r.w - p.w) / dx, (r.q - p.q) / dx, std::int32_t(a.tet), n,
-                             a.tet * 4 + std::uint32_t(k), i0, i1});
+                             a.tet * 4 + std::uint32_t(k), i0, i1, slot, std::uint8_t(k)});
       }
     }
   }
@@ -424,6 +433,27 @@ class BandSweep {
     while (i > 0 && MeshCamera::sample_x(i - 1) >= x) --i;  // the same expression as the pixels use
     while (i < c_.width && MeshCamera::sample_x(i) < x) ++i;
     return i;
+  }
+
+  // lower_bound in [from, end) searched outwards from a guess (an offset from
+  // `from`; negative: none), in O(log distance) comparisons.
+  template <class Less>
+  static std::vector<Live>::iterator gallop(std::vector<Live>::iterator from, std::vector<Live>::iterator end, const Live& f,
+                                            std::ptrdiff_t guess, Less&& less) {
+    if (guess < 0) return std::lower_bound(from, end, f, less);
+    const std::ptrdiff_t size = end - from;
+    const std::ptrdiff_t at = std::min(guess, size);
+    std::ptrdiff_t lo, hi, step = 1;
+    if (at < size && less(from[at], f)) {  // the place is right of `at`
+      lo = at + 1;
+      while (lo + step - 1 < size && less(from[lo + step - 1], f)) lo += step, step *= 2;
+      hi = std::min(size, lo + step - 1);
+    } else {  // at `at` or left of it
+      hi = at;
+      while (hi - step >= 0 && !less(from[hi - step], f)) hi -= step, step *= 2;
+      lo = std::max<std::ptrdiff_t>(0, hi - step + 1);
+    }
+    return std::lower_bound(from + lo, from + hi, f, less);
   }
 
   // Segments by first pixel (counting sort): order_[bucket_[i] .. bucket_[i+1]).
@@ -491,7 +521,11 @@ class BandSweep {
     int lo = c_.width, hi = -1;
     for (const Segment& s : segments_) lo = std::min(lo, s.first), hi = std::max(hi, s.last);
     bucket_by_first(lo, hi);
-    const auto less = [&](const Live& a, const Live& b) { return in_front(segments_[a.segment], segments_[b.segment]); };
+    const auto less = [&](const Live& a, const Live& b) {
+      ++comparisons_;
+      return in_front(segments_[a.segment], segments_[b.segment]);
+    };
+    const bool coherent = c_.settings.order == DepthOrder::Coherent;
     for (int i = lo; i <= hi; ++i) {
       const double px = MeshCamera::sample_x(i);
       std::size_t kept = 0;
@@ -506,8 +540,14 @@ class BandSweep {
         merged_.clear();
         auto from = live_.begin();
         for (const Live& f : fresh_) {
-          const auto at = std::lower_bound(from, live_.end(), f, less);
+          const Segment& fs = segments_[f.segment];
+          std::uint32_t& place = active_[fs.slot].place[fs.k];
+          // The place last scanline, in this scanline's list: merged_ holds what precedes `from`.
+          const std::ptrdiff_t guess =
+              place == kNoPlace ? -1 : std::max<std::ptrdiff_t>(0, std::ptrdiff_t(place) - std::ptrdiff_t(merged_.size()));
+          const auto at = coherent ? gallop(from, live_.end(), f, guess, less) : std::lower_bound(from, live_.end(), f, less);
           merged_.insert(merged_.end(), from, at);
+          if (coherent) place = std::uint32_t(merged_.size());
           merged_.push_back(f);
           from = at;
         }
@@ -581,6 +621,7 @@ class BandSweep {
   std::vector<Tree::iterator> where_;
   double px_ = 0;
   std::int64_t active_edges_ = 0;
+  mutable std::uint64_t comparisons_ = 0;
   PlaneSearch search_;
   std::vector<std::uint32_t> found_stamp_, found_;  // lock-step: the rebuild's tetrahedra
   std::uint32_t stamp_ = 0;
@@ -739,6 +780,7 @@ Image render_mesh_sweep(const TetMesh& mesh, const TransferFunction& tf, const M
       stats.peak_active_tets = std::max(stats.peak_active_tets, local.peak_active_tets);
       stats.peak_queue = std::max(stats.peak_queue, local.peak_queue);
       stats.slices_rebuilt += local.slices_rebuilt;
+      stats.depth_comparisons += sweep.comparisons();
       band_bytes = std::max(band_bytes, sweep.bytes());
     } catch (...) {
       const std::lock_guard lock(merge);

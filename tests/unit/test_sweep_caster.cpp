@@ -165,6 +165,10 @@ TEST(SweepCaster, KnobsAgree) {
   MeshRenderSettings s = base;
   s.order = DepthOrder::Tree;
   differ(render_mesh_sweep(fin, tf, camera, s), incremental, 1e-6, 1e-6, "tree vs incremental");
+  s.order = DepthOrder::Coherent;
+  MeshFrameStats coherent_stats;
+  differ(render_mesh_sweep(fin, tf, camera, s, &coherent_stats), incremental, 1e-6, 1e-6, "coherent vs incremental");
+  EXPECT_LT(coherent_stats.depth_comparisons, base_stats.depth_comparisons);
   s = base;
   s.slices = SliceUpdate::LockStep;
   for (int threads : {1, 2}) {

@@ -12,11 +12,14 @@
 namespace pvr {
 
 // How the 2-D sweep keeps the segments crossing the current ray in depth order.
-// Tree: a balanced tree (the dissertation's sweep status), insertions compared
-// at the current pixel. Incremental: the previous pixel's order is kept in an
-// array and only the segments starting at this pixel are merged in (the
-// incremental 1-D sort of section 4.6) — no tree nodes, contiguous walks.
-enum class DepthOrder { Tree, Incremental };
+// Tree: a balanced tree (the dissertation's sweep status). Incremental: the
+// previous pixel's order is kept in an array and only the segments starting
+// at this pixel are placed into it by binary search (the incremental 1-D sort
+// of section 4.6) — no tree nodes, contiguous walks. Coherent: as
+// Incremental, and each face's place is searched for starting from where it
+// was placed on the previous scanline (a galloping search), reusing the order
+// between scanlines too.
+enum class DepthOrder { Tree, Incremental, Coherent };
 
 // How the 3-D sweep gets from one scanline's slice to the next. Sweep: process
 // the events between them. LockStep (section 4.4): alternate, step for step,
@@ -54,6 +57,7 @@ struct MeshFrameStats {
   std::uint64_t pixels_covered = 0;   // pixels whose ray met the mesh
   std::uint64_t peak_active_tets = 0;
   std::uint64_t peak_queue = 0;
+  std::uint64_t depth_comparisons = 0;  // segment depth comparisons of the 2-D sweeps (DepthOrder's cost)
   std::uint64_t slices_rebuilt = 0;   // lock-step: transitions the rebuild won
   std::uint64_t box_tree_bytes = 0;   // lock-step: the tree's memory (built once per mesh)
   std::uint64_t working_bytes = 0;    // the sweeps' own memory (all bands together), beyond the mesh
