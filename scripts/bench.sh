@@ -4,6 +4,8 @@
 #   pipeline  per-rank balance (Figures 5/6), rotations through the MPI pipeline (13/14)
 #   session   pvrd/pvrsh: round-trip latency, image throughput with and without RLE
 #   tin       Greedy-Cuts weak/strong vs the greedy-insertion baseline and pydelatin (Table 1)
+#   irregular the sweep-plane caster: Blunt Fin and combustor knobs vs the reference, Figures 19/20,
+#             time against image and mesh size, lock-step on a disparate mesh
 # CSV files and PNG plots go to docs/bench/; docs/performance.md discusses them.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -51,8 +53,12 @@ case "$suite" in
     /usr/bin/python3 "$root/scripts/bench_tin.py" "$build/bin/pvr" "$root/../shared/data/terrain" "$out" \
       "$venv/bin/python" "$@"
     ;;
+  irregular)
+    "$root/scripts/build.sh"
+    /usr/bin/python3 "$root/scripts/bench_irregular.py" "$build/bin/pvr" "$root/../shared/data" "$root/docs/bench" "$@"
+    ;;
   *)
-    echo "usage: scripts/bench.sh regular|pipeline|session|tin [--quick]" >&2
+    echo "usage: scripts/bench.sh regular|pipeline|session|tin|irregular [--quick]" >&2
     exit 2
     ;;
 esac

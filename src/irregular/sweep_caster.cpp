@@ -646,15 +646,21 @@ std::pair<int, int> covered_rows(const TetMesh& mesh, const MeshCamera& camera, 
 
 // Bands of rows of about equal work for the threads. The work of a row is
 // estimated from the vertices whose events fall in it and the tetrahedra
-// crossing it (calibrated on the Blunt Fin: about 0.6 us per event and 0.26 us
-// per tetrahedron and row); one parallel pass over the vertices' screen y,
-// which the bands' starts then read instead of projecting again.
+// crossing it, each by its width in pixels (calibrated on the Blunt Fin: about
+// 0.6 us per event, 0.06 us per tetrahedron and row for its segments and 0.01
+// us per pixel it covers); one parallel pass over the vertices' screen
+// positions, whose y the bands' starts then read instead of projecting again.
 std::vector<int> balanced_bands(const TetMesh& mesh, const MeshCamera& camera, int row_lo, int row_hi, int bands, int threads,
                                 std::vector<double>& vertex_y) {
   const std::size_t nv = mesh.positions.size();
   vertex_y.resize(nv);
+  std::vector<double> vertex_x(nv);
 #pragma omp parallel for schedule(static) num_threads(threads)
-  for (std::size_t v = 0; v < nv; ++v) vertex_y[v] = camera.screen(mesh.positions[v]).y;
+  for (std::size_t v = 0; v < nv; ++v) {
+    const ScreenVertex s = camera.screen(mesh.positions[v]);
+    vertex_x[v] = s.x, vertex_y[v] = s.y;
+  }
+  const double width = camera.camera().width();
   const int rows = row_hi - row_lo;
   // Row r's scanline is sample_y(r); a y range [lo, hi) holds rows ceil(lo - sample_y(0)) .. ceil(hi - sample_y(0)) - 1.
   const auto row_at = [&](double y) {
@@ -667,10 +673,15 @@ std::vector<int> balanced_bands(const TetMesh& mesh, const MeshCamera& camera, i
     std::vector<double>& d = partial[std::size_t(omp_get_thread_num())];
 #pragma omp for schedule(static)
     for (std::size_t t = 0; t < mesh.tets.size(); ++t) {
-      double lo = INFINITY, hi = -INFINITY;
-      for (std::uint32_t v : mesh.tets[t]) lo = std::min(lo, vertex_y[v]), hi = std::max(hi, vertex_y[v]);
-      d[std::size_t(row_at(lo))] += 0.26;  // a difference array: + where it starts, - where it ends
-      d[std::size_t(row_at(hi))] -= 0.26;
+      double lo = INFINITY, hi = -INFINITY, left = INFINITY, right = -INFINITY;
+      for (std::uint32_t v : mesh.tets[t]) {
+        lo = std::min(lo, vertex_y[v]), hi = std::max(hi, vertex_y[v]);
+        left = std::min(left, vertex_x[v]), right = std::max(right, vertex_x[v]);
+      }
+      const double pixels = std::clamp(std::min(right, width) - std::max(left, 0.0), 0.0, width);
+      const double work = 0.06 + 0.01 * pixels;
+      d[std::size_t(row_at(lo))] += work;  // a difference array: + where it starts, - where it ends
+      d[std::size_t(row_at(hi))] -= work;
     }
 #pragma omp for schedule(static)
     for (std::size_t v = 0; v < nv; ++v) {
@@ -744,7 +755,7 @@ Image render_mesh_sweep(const TetMesh& mesh, const TransferFunction& tf, const M
   const int rows = row_hi - row_lo;
   std::vector<double> vertex_y;
   const std::vector<int> bounds = threads == 1 ? std::vector<int>{row_lo, row_hi}
-                                               : balanced_bands(mesh, camera, row_lo, row_hi, std::min(rows, 2 * threads), threads, vertex_y);
+                                               : balanced_bands(mesh, camera, row_lo, row_hi, std::min(rows, 3 * threads), threads, vertex_y);
   const int bands = int(bounds.size()) - 1;
   std::unique_ptr<TetBoxTree> own_tree;
   const TetBoxTree* tree = nullptr;
