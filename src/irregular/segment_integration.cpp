@@ -64,7 +64,9 @@ Rgba integrate_exact(const ExtinctionModel& model, double s0, double s1, double 
     if (!(depth > 0.0)) return;
     double one_minus = 0;
     transmittance_integral(a.extinction, (b.extinction - a.extinction) / (2.0 * l), l, &one_minus);
-    const double alpha = -std::expm1(-depth);
+    // 1 - e^-d; below 0.02 its series to d^6 (error below d^7/5040 < 3e-16) saves the exponential.
+    const double alpha = depth <= 0.02 ? depth * (1 - depth / 2 * (1 - depth / 3 * (1 - depth / 4 * (1 - depth / 5 * (1 - depth / 6)))))
+                                       : -std::expm1(-depth);
     const double wa = std::clamp(one_minus / l, 0.0, alpha), wb = alpha - wa;
     composite_over(out, rgba(a.colour * wa + b.colour * wb, alpha));
   });
