@@ -35,6 +35,7 @@ pvr_test(test_tet_mesh unit/test_tet_mesh.cpp)
 pvr_test(test_sweep_degenerate unit/test_sweep_degenerate.cpp)
 pvr_test(test_gaussian_integrals unit/test_gaussian_integrals.cpp)
 pvr_test(test_mesh_analytic unit/test_mesh_analytic.cpp)
+pvr_test(test_tet_slot_map unit/test_tet_slot_map.cpp)
 pvr_test(test_cli cli/test_cli.cpp)
 add_dependencies(test_cli pvr_cli)
 

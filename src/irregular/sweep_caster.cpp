@@ -12,6 +12,7 @@
 #include <omp.h>
 
 #include "pvr/core/error.hpp"
+#include "pvr/irregular/tet_slot_map.hpp"
 
 namespace pvr {
 
@@ -92,16 +93,13 @@ struct Context {
   const TetBoxTree* tree;               // lock-step only
 };
 
-constexpr std::uint8_t kIdle = 0, kActive = 1, kDone = 2;
 constexpr int kFaceVertices[4][3] = {{1, 2, 3}, {0, 2, 3}, {0, 1, 3}, {0, 1, 2}};
 
 class BandSweep {
  public:
   BandSweep(const Context& c, int row_begin, int row_end, bool first_band)
-      : c_(c), row_begin_(row_begin), row_end_(row_end), state_(c.mesh.tets.size(), kIdle),
-        slot_(c.mesh.tets.size(), 0), queued_(c.mesh.positions.size(), 0), tree_(TreeLess{this}, &pool_),
+      : c_(c), row_begin_(row_begin), row_end_(row_end), queued_(c.mesh.positions.size(), 0), tree_(TreeLess{this}, &pool_),
         search_(c.tree ? *c.tree : empty_tree()) {
-    if (c.tree) found_stamp_.assign(c.mesh.tets.size(), 0);
     if (first_band) {
       seed_external_vertices();
     } else {
@@ -168,7 +166,7 @@ class BandSweep {
   }
 
   std::size_t bytes() const {
-    return found_stamp_.capacity() * sizeof(std::uint32_t) + found_.capacity() * sizeof(std::uint32_t) + state_.capacity() + slot_.capacity() * sizeof(std::uint32_t) + queued_.capacity() +
+    return found_set_.bytes() + found_.capacity() * sizeof(std::uint32_t) + slots_.bytes() + queued_.capacity() +
            heap_.capacity() * sizeof(Event) + active_.capacity() * sizeof(ActiveTet) +
            segments_.capacity() * sizeof(Segment) + (live_.capacity() + merged_.capacity() + fresh_.capacity()) * sizeof(Live) +
            order_.capacity() * sizeof(std::uint32_t) + where_.capacity() * sizeof(Tree::iterator) +
@@ -219,15 +217,9 @@ class BandSweep {
         const double vy = vertex_y(v);
         lo = std::min(lo, vy), hi = std::max(hi, vy);
       }
-      if (hi < y) {
-        state_[t] = kDone;
-        continue;
-      }
-      if (lo > y) continue;
+      if (hi < y || lo > y) continue;  // above the band (no event of it comes) or below (activated later)
       const ActiveTet a = make_active(t);
-      if (a.s[a.order[3]].y <= y) {
-        state_[t] = kDone;
-      } else if (a.s[a.order[0]].y <= y) {
+      if (a.s[a.order[3]].y > y && a.s[a.order[0]].y <= y) {
         insert_active(a);
         for (int i = 0; i < 4; ++i) {
           const std::uint32_t v = tets[t][std::size_t(i)];
@@ -261,8 +253,7 @@ class BandSweep {
   }
 
   void insert_active(const ActiveTet& a) {
-    slot_[a.tet] = std::uint32_t(active_.size());
-    state_[a.tet] = kActive;
+    slots_.set(a.tet, std::uint32_t(active_.size()));
     active_.push_back(a);
   }
 
@@ -289,7 +280,7 @@ class BandSweep {
     }
     search_.start(normal, offset, 1e-9 * glm::length(c_.mesh.hi - c_.mesh.lo));
     found_.clear();
-    ++stamp_;
+    found_set_.clear();
     std::int64_t budget = 0;
     while (!heap_.empty() && heap_.front().y <= y) {
       budget += process(pop());
@@ -304,7 +295,7 @@ class BandSweep {
     bool above = false, below = false;
     for (std::uint32_t v : c_.mesh.tets[std::size_t(t)]) (vertex_y(v) <= y ? above : below) = true;
     if (above && below) {
-      found_stamp_[std::size_t(t)] = stamp_;
+      found_set_.set(std::uint32_t(t), 0);
       found_.push_back(std::uint32_t(t));
     }
   }
@@ -315,14 +306,18 @@ class BandSweep {
   // and the new tetrahedra's lower vertices are queued as an activation would.
   void adopt_rebuilt_slice(double y) {
     ++stats_->slices_rebuilt;
-    for (const ActiveTet& a : active_)
-      if (found_stamp_[a.tet] != stamp_) state_[a.tet] = kDone;
     std::size_t kept = 0;
-    for (const ActiveTet& a : active_)
-      if (found_stamp_[a.tet] == stamp_) slot_[a.tet] = std::uint32_t(kept), active_[kept++] = a;
+    for (const ActiveTet& a : active_) {
+      if (found_set_.find(a.tet) == TetSlotMap::kNone) {
+        slots_.erase(a.tet);  // it ended between the scanlines
+      } else {
+        slots_.set(a.tet, std::uint32_t(kept));
+        active_[kept++] = a;
+      }
+    }
     active_.resize(kept);
     for (std::uint32_t t : found_) {
-      if (state_[t] == kActive) continue;
+      if (slots_.find(t) != TetSlotMap::kNone) continue;
       ++stats_->activations;
       const ActiveTet a = make_active(t);
       insert_active(a);
@@ -341,17 +336,19 @@ class BandSweep {
     if (lines_) count_edge_events(v);
     for (std::uint32_t o = m.vertex_tet_offsets[v]; o < m.vertex_tet_offsets[v + 1]; ++o) {
       const std::uint32_t t = m.vertex_tets[o];
-      const std::uint8_t st = state_[t];
-      if (st == kDone) continue;
-      if (st == kIdle) {  // v is its topmost vertex: every other one comes later
+      // Not active: v is its topmost vertex (every vertex is an event once, in
+      // sweep order, so a tetrahedron that has ended is never met again).
+      const std::uint32_t s = slots_.find(t);
+      if (s == TetSlotMap::kNone) {
         activate(t);
         continue;
       }
-      const std::uint32_t s = slot_[t];
-      if (m.tets[t][active_[s].order[3]] == v) {  // its last vertex: done
-        state_[t] = kDone;
-        active_[s] = active_.back();
-        slot_[active_[s].tet] = s;
+      if (m.tets[t][active_[s].order[3]] == v) {  // its last vertex: it ends
+        slots_.erase(t);
+        if (s + 1 != active_.size()) {
+          active_[s] = active_.back();
+          slots_.set(active_[s].tet, s);
+        }
         active_.pop_back();
       }
     }
@@ -603,8 +600,7 @@ class BandSweep {
 
   const Context& c_;
   int row_begin_, row_end_;
-  std::vector<std::uint8_t> state_;
-  std::vector<std::uint32_t> slot_;
+  TetSlotMap slots_;  // the active tetrahedra: their places in active_
   std::vector<std::uint8_t> queued_;  // the vertex flag: in the queue or passed
   std::vector<Event> heap_;
   std::vector<ActiveTet> active_;
@@ -623,8 +619,8 @@ class BandSweep {
   std::int64_t active_edges_ = 0;
   mutable std::uint64_t comparisons_ = 0;
   PlaneSearch search_;
-  std::vector<std::uint32_t> found_stamp_, found_;  // lock-step: the rebuild's tetrahedra
-  std::uint32_t stamp_ = 0;
+  std::vector<std::uint32_t> found_;  // lock-step: the rebuild's tetrahedra, and as a set
+  TetSlotMap found_set_;
   Image* image_ = nullptr;
   MeshFrameStats* stats_ = nullptr;
   std::vector<ScanlineStats>* lines_ = nullptr;
