@@ -2,8 +2,9 @@
 """The sweep-plane caster's benchmarks (issue 5), all through `pvr render`:
 
   irregular.csv            Blunt Fin (527x200, as the dissertation) and the combustor:
-                           each knob's time per frame (median of the frames of a short
-                           rotation), us per tetrahedron and per pixel, RMS/max error
+                           each knob's time per frame (median of 3 rounds, in which every
+                           configuration renders 3 frames in turn), us per tetrahedron and
+                           per pixel, RMS/max error
                            against the naive reference, bytes per tetrahedron
   irregular_scanlines.csv  active tetrahedra and edges, events and time per scanline
                            (the dissertation's Figures 19 and 20)
@@ -17,7 +18,8 @@ import csv, json, math, os, statistics, subprocess, sys, tempfile
 
 pvr, data, out = sys.argv[1:4]
 quick = "--quick" in sys.argv[4:]
-frames = 3 if quick else 7
+frames = 3 if quick else 7          # frames of the scaling runs
+rounds, frames_per_round = (1, 3) if quick else (3, 3)  # the knob table: rounds x frames per configuration
 work = tempfile.mkdtemp(prefix="pvr-bench-irregular-")
 os.makedirs(out, exist_ok=True)
 
@@ -93,14 +95,22 @@ for scene, dataset, size, view, dense, scene_configs in scenes:
     lo, hi = probe["mesh"]["scalar_range"]
     tf = tf_for(lo, hi, dense)
     ref, ref_png = render(dataset, tf, size, view + ["--reference"], "reference", 1)
-    for name, extra in scene_configs:
-        doc, png = render(dataset, tf, size, view + extra, "run")
-        rms, mx = compare(png, ref_png)
+    # Rounds: every configuration renders in turn, so that the machine's drift hits all alike.
+    times, docs, errors = {}, {}, {}
+    for round_ in range(rounds):
+        for name, extra in scene_configs:
+            doc, png = render(dataset, tf, size, view + extra, "run", frames_per_round)
+            times.setdefault(name, []).extend(f["wall_seconds"] * 1e3 for f in doc["frames"])
+            docs[name] = doc
+            if round_ == 0:
+                errors[name] = compare(png, ref_png)
+    for name, _ in scene_configs:
+        doc, (rms, mx) = docs[name], errors[name]
         f0 = doc["frames"][0]
         w, h = map(int, size.split("x"))
-        ms = median_ms(doc)
+        ms = statistics.median(times[name])
         rows.append({"scene": scene, "image": size, "tf": tf, "config": name, "ms_median": round(ms, 2),
-                     "ms_frames": " ".join("%.1f" % (f["wall_seconds"] * 1e3) for f in doc["frames"]),
+                     "ms_frames": " ".join("%.1f" % t for t in times[name]),
                      "us_per_tet": round(ms * 1e3 / doc["mesh"]["tetrahedra"], 3), "us_per_pixel": round(ms * 1e3 / (w * h), 3),
                      "rms_255": round(rms, 3), "max_255": round(mx, 2), "tetrahedra": doc["mesh"]["tetrahedra"],
                      "pixels_covered": f0["pixels_covered"], "intervals": f0["intervals"],
