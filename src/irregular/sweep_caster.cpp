@@ -61,7 +61,6 @@ struct Segment {
   double q(double px) const { return px == x0 ? q0 : q0 + (px - x0) * slope_q; }
 };
 
-
 // Depth order of two segments covering the same pixel. Faces of a valid mesh
 // do not cross, so the order is the same all along the x-range both cover;
 // it is decided in the middle of that range, away from the end points they
@@ -327,6 +326,7 @@ class BandSweep {
       }
     }
     while (!heap_.empty() && heap_.front().y <= y) pop();
+    if (lines_) active_edges_ = count_edges_crossing(y);  // the dropped events were not counted
   }
 
   // Returns the tetrahedra it looked at (the lock-step's unit of work).

@@ -120,6 +120,24 @@ TEST(SweepCaster, CellsSpanningOneToHundredThousandMatchTheReference) {
   MeshRenderSettings lock_step;
   lock_step.slices = SliceUpdate::LockStep;
   expect_matches_reference(mesh, ramp_tf(mesh.scalar_min, mesh.scalar_max), 96, 80, lock_step);
+  // Scanline by scanline it holds the sweep's active set (and edges), also after rebuilds.
+  MeshRenderSettings sweep;
+  sweep.scanline_stats = lock_step.scanline_stats = true;
+  sweep.threads = lock_step.threads = 1;
+  const MeshCamera camera(mesh, CameraSpec{}, 24, 20);  // few scanlines: the rebuild wins some
+  MeshFrameStats a, b;
+  render_mesh_sweep(mesh, ramp_tf(mesh.scalar_min, mesh.scalar_max), camera, sweep, &a);
+  render_mesh_sweep(mesh, ramp_tf(mesh.scalar_min, mesh.scalar_max), camera, lock_step, &b);
+  std::printf("lock-step: %llu of %zu slices rebuilt, %llu events against %llu\n", (unsigned long long)b.slices_rebuilt,
+              b.scanlines.size(), (unsigned long long)b.events, (unsigned long long)a.events);
+  EXPECT_GT(b.slices_rebuilt, 0u);
+  EXPECT_LT(b.events, a.events);
+  ASSERT_EQ(a.scanlines.size(), b.scanlines.size());
+  for (std::size_t i = 0; i < a.scanlines.size(); ++i) {
+    EXPECT_EQ(a.scanlines[i].active_tets, b.scanlines[i].active_tets) << "row " << a.scanlines[i].row;
+    EXPECT_EQ(a.scanlines[i].active_edges, b.scanlines[i].active_edges) << "row " << a.scanlines[i].row;
+    EXPECT_EQ(a.scanlines[i].segments, b.scanlines[i].segments) << "row " << a.scanlines[i].row;
+  }
 }
 
 TEST(SweepCaster, CoarseBluntFinMatchesTheReference) {

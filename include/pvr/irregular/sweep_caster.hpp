@@ -13,22 +13,26 @@
 // vertices lying exactly on scanlines.
 //
 // On each scanline the active faces cut the plane in segments (x, depth),
-// their end points computed from the shared edge's vertices in one canonical
-// order so that neighbouring faces meet at bit-identical points. A 2-D sweep
-// along x visits pixel centres; a segment covers the pixels with
-// x0 <= x < x1 (vertical segments none). The segments covering a pixel are kept
-// in depth order (DepthOrder), ties at a shared end point broken by slope and
-// then by face number — a consistent computational order. Two consecutive
-// segments whose faces belong to one tetrahedron bound a stretch of the ray
-// inside it (tetrahedra are convex); other stretches are empty space, which is
-// how holes, cavities, nonconvex boundaries and disconnected pieces are handled.
-// The scalar at each end is interpolated perspective-correctly along edges and
-// segments, and the stretch is integrated (SegmentIntegration).
+// their end points computed from the shared edge's upper vertex so that
+// neighbouring faces meet at bit-identical points. A 2-D sweep along x visits
+// the pixels' sample points (MeshCamera::sample_x: centres displaced by 1e-6
+// pixel); a segment covers those with x0 <= x < x1. The segments covering a
+// pixel are kept in depth order (DepthOrder), two segments compared in the
+// middle of the x-range both cover and, at equal depth, by face number — a
+// consistent computational order. Each tetrahedron's two segments along a ray
+// bound its stretch of the ray (tetrahedra are convex); outside every
+// tetrahedron is empty space, which is how holes, cavities, nonconvex
+// boundaries and disconnected pieces are handled. The scalar at each end is
+// interpolated perspective-correctly along edges and segments, and the
+// stretch is integrated (SegmentIntegration).
 //
 // Perspective views need the whole mesh in front of the eye: a vertex at or
 // behind the eye plane is an InputError, unless every vertex is (nothing is
 // drawn). Threads take bands of scanlines, each band with its own sweep started
-// by one pass over the tetrahedra crossing its first scanline.
+// by one pass over the tetrahedra crossing its first scanline (reading one
+// array of the vertices' screen y, 8 bytes a vertex, made once per frame). With
+// SliceUpdate::LockStep each step to the next scanline races the events
+// against rebuilding the slice from a TetBoxTree (architecture.md).
 #include "pvr/core/image.hpp"
 #include "pvr/core/transfer_function.hpp"
 #include "pvr/irregular/mesh_camera.hpp"
