@@ -51,7 +51,7 @@ constexpr int kEdgeEnds[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}}
 
 // A face's slice on the current scanline: (x, w, q) at both ends, x0 < x1.
 struct Segment {
-  double x0, w0, q0, x1, w1, q1, slope_w, slope_q;
+  double x0, w0, q0, x1, slope_w, slope_q;  // the far end is x1 along the slopes
   std::int32_t tet_a, tet_b;  // the face's tetrahedra (tet_b -1 on the boundary)
   std::uint32_t face;         // 4 tet + k: the last tie-break
   int first, last;            // pixels covered, first..last
@@ -417,7 +417,7 @@ class BandSweep {
         const int i0 = first_sample_at_or_after(p.x), i1 = first_sample_at_or_after(r.x) - 1;
         if (i0 > i1) continue;
         const double dx = r.x - p.x;
-        segments_.push_back({p.x, p.w, p.q, r.x, r.w, r.q, (r.w - p.w) / dx, (r.q - p.q) / dx, std::int32_t(a.tet), n,
+        segments_.push_back({p.x, p.w, p.q, r.x, (r.w - p.w) / dx, (r.q - p.q) / dx, std::int32_t(a.tet), n,
                              a.tet * 4 + std::uint32_t(k), i0, i1, slot, std::uint8_t(k)});
       }
     }
