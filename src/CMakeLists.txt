@@ -25,6 +25,7 @@ add_library(pvr
   io/height_field.cpp
   io/procedural_height_field.cpp
   io/tin_writer.cpp
+  io/json_file.cpp
   tin/tin_checker.cpp
   irregular/tet_mesh.cpp
   irregular/mesh_readers.cpp

@@ -182,6 +182,21 @@ int main(int argc, char** argv) {
   }
 
   try {
+    if (*render) {
+      // The image and the view, alike for volumes and meshes.
+      const auto [w, h] = parse_size(size);
+      job.width = w;
+      job.height = h;
+      if (!rotate.empty()) job.rotation = pvr::parse_rotation(rotate[0], rotate[1]);
+      if (render->count("--perspective")) {
+        job.camera.projection = pvr::Projection::Perspective;
+        job.camera.fov_degrees = fov;
+      }
+      if (!eye.empty()) {
+        job.camera.look_at = pvr::LookAt{parse_vector(eye, "--eye"), parse_vector(center, "--center"),
+                                         parse_vector(up, "--up")};
+      }
+    }
     if (*render && (!mesh_job.q_file.empty() || pvr::is_mesh_dataset(job.dataset))) {
       for (CLI::Option* o : regular_only)
         if (o->count()) throw pvr::InputError(o->get_name() + " applies to regular volumes only, not to the mesh " + job.dataset);
@@ -190,23 +205,15 @@ int main(int argc, char** argv) {
         throw pvr::InputError("meshes are rendered by one process (its threads, --threads) for now; run pvr render " + job.dataset +
                               " without mpirun");
       }
-      const auto [w, h] = parse_size(size);
       mesh_job.mesh = job.dataset;
       mesh_job.tf = job.tf;
       mesh_job.out_pattern = job.out_pattern;
       mesh_job.stats_path = job.stats_path;
-      mesh_job.width = w;
-      mesh_job.height = h;
+      mesh_job.width = job.width;
+      mesh_job.height = job.height;
       mesh_job.quiet = job.quiet;
-      if (!rotate.empty()) mesh_job.rotation = pvr::parse_rotation(rotate[0], rotate[1]);
-      mesh_job.camera.zoom = job.camera.zoom;
-      if (render->count("--perspective")) {
-        mesh_job.camera.projection = pvr::Projection::Perspective;
-        mesh_job.camera.fov_degrees = fov;
-      }
-      if (!eye.empty()) {
-        mesh_job.camera.look_at = pvr::LookAt{parse_vector(eye, "--eye"), parse_vector(center, "--center"), parse_vector(up, "--up")};
-      }
+      mesh_job.rotation = job.rotation;
+      mesh_job.camera = job.camera;
       mesh_job.settings.integration = integration == "midpoint"        ? pvr::SegmentIntegration::Midpoint
                                       : integration == "preintegrated" ? pvr::SegmentIntegration::Preintegrated
                                                                        : pvr::SegmentIntegration::Exact;
@@ -220,23 +227,11 @@ int main(int argc, char** argv) {
     if (*render) {
       for (CLI::Option* o : mesh_only)
         if (o->count()) throw pvr::InputError(o->get_name() + " applies to tetrahedral meshes only, not to the volume " + job.dataset);
-      const auto [w, h] = parse_size(size);
-      job.width = w;
-      job.height = h;
-      if (!rotate.empty()) job.rotation = pvr::parse_rotation(rotate[0], rotate[1]);
       job.settings.presence = presence == "on";
       job.settings.exponential = exp == "taylor" ? pvr::ExponentialModel::Taylor : pvr::ExponentialModel::Exact;
       job.settings.shading = shading == "phong"         ? pvr::Shading::Phong
                              : shading == "phong-sobel" ? pvr::Shading::PhongSobel
                                                         : pvr::Shading::None;
-      if (render->count("--perspective")) {
-        job.camera.projection = pvr::Projection::Perspective;
-        job.camera.fov_degrees = fov;
-      }
-      if (!eye.empty()) {
-        job.camera.look_at = pvr::LookAt{parse_vector(eye, "--eye"), parse_vector(center, "--center"),
-                                         parse_vector(up, "--up")};
-      }
       pipeline.balance = balance == "naive" ? pvr::Balance::Naive : pvr::Balance::Content;
       if (!(memory_cap_mib >= 0)) throw pvr::InputError("--memory-cap must be a non-negative number of MiB");
       pipeline.memory_cap_bytes = std::uint64_t(memory_cap_mib * 1024 * 1024);

@@ -10,6 +10,7 @@
 #include "pvr/core/file_names.hpp"
 #include "pvr/core/progress.hpp"
 #include "pvr/io/image_io.hpp"
+#include "pvr/io/json_file.hpp"
 #include "pvr/irregular/mesh_camera.hpp"
 #include "pvr/irregular/mesh_readers.hpp"
 #include "pvr/irregular/naive_caster.hpp"
@@ -141,9 +142,7 @@ int run_mesh_render_job(const MeshRenderJob& job) {
         {"memory_bytes",
          {{"mesh", mesh.bytes()}, {"bytes_per_tet", mesh.bytes_per_tet()}, {"box_tree", tree ? tree->bytes() : 0}}},
         {"frames", frames}};
-    std::ofstream out(job.stats_path);
-    if (!out) throw Error(job.stats_path + ": cannot write stats file");
-    out << doc.dump(2) << '\n';
+    write_json_file(job.stats_path, doc);
   }
   if (!job.quiet) {
     const std::string first = format_frame_path(job.out_pattern, 0);

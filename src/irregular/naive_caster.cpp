@@ -73,12 +73,7 @@ Image render_mesh_reference(const TetMesh& mesh, const TransferFunction& tf, con
   stats.unit_length = settings.unit_length > 0 ? settings.unit_length : default_unit_length(mesh);
   const ExtinctionModel model(tf, stats.unit_length);
 
-  // Perspective: only what is in front of the eye (the sweep refuses meshes reaching the eye plane).
-  bool drawable = !mesh.tets.empty();
-  if (drawable && camera.perspective()) {
-    const double near = 1e-9 * glm::length(mesh.hi - mesh.lo);
-    drawable = std::all_of(mesh.positions.begin(), mesh.positions.end(), [&](const glm::dvec3& p) { return camera.camera_depth(p) > near; });
-  }
+  const bool drawable = !mesh.tets.empty() && camera.mesh_in_front(mesh);
   // Tetrahedra binned by the rows their screen box reaches (a margin of one pixel).
   std::vector<WorldTet> tets;
   std::vector<std::vector<std::uint32_t>> rows(std::size_t(height), std::vector<std::uint32_t>{});

@@ -453,14 +453,23 @@ class BandSweep {
     return std::lower_bound(from + lo, from + hi, f, less);
   }
 
-  // Segments by first pixel (counting sort): order_[bucket_[i] .. bucket_[i+1]).
-  void bucket_by_first(int lo, int hi) {
-    bucket_.assign(std::size_t(hi - lo + 2), 0);
-    for (const Segment& s : segments_) ++bucket_[std::size_t(s.first - lo + 1)];
-    for (std::size_t i = 1; i < bucket_.size(); ++i) bucket_[i] += bucket_[i - 1];
-    order_.resize(segments_.size());
-    fill_ = bucket_;
-    for (std::uint32_t s = 0; s < segments_.size(); ++s) order_[fill_[std::size_t(segments_[s].first - lo)]++] = s;
+  // Segments by a pixel of theirs (Segment::first or ::last), a counting sort:
+  // pixel i's are order[bucket[i - lo] .. bucket[i - lo + 1]).
+  void bucket_by(int Segment::*pixel, int lo, int hi, std::vector<std::uint32_t>& bucket, std::vector<std::uint32_t>& order) {
+    bucket.assign(std::size_t(hi - lo + 2), 0);
+    for (const Segment& s : segments_) ++bucket[std::size_t(s.*pixel - lo + 1)];
+    for (std::size_t i = 1; i < bucket.size(); ++i) bucket[i] += bucket[i - 1];
+    order.resize(segments_.size());
+    fill_ = bucket;
+    for (std::uint32_t s = 0; s < segments_.size(); ++s) order[fill_[std::size_t(segments_[s].*pixel - lo)]++] = s;
+  }
+
+  // The pixels the scanline's segments cover, lo..hi, with the segments bucketed by their first.
+  std::pair<int, int> bucket_by_first_pixel() {
+    int lo = c_.width, hi = -1;
+    for (const Segment& s : segments_) lo = std::min(lo, s.first), hi = std::max(hi, s.last);
+    bucket_by(&Segment::first, lo, hi, bucket_, order_);
+    return {lo, hi};
   }
 
   // Integrates one pixel's depth-ordered segments, front to back. A ray
@@ -515,9 +524,7 @@ class BandSweep {
   void sweep_row_incremental(int row, double /*y*/) {
     live_.clear();
     if (segments_.empty()) return;
-    int lo = c_.width, hi = -1;
-    for (const Segment& s : segments_) lo = std::min(lo, s.first), hi = std::max(hi, s.last);
-    bucket_by_first(lo, hi);
+    const auto [lo, hi] = bucket_by_first_pixel();
     const auto less = [&](const Live& a, const Live& b) {
       ++comparisons_;
       return in_front(segments_[a.segment], segments_[b.segment]);
@@ -566,17 +573,8 @@ class BandSweep {
   void sweep_row_tree(int row, double /*y*/) {
     tree_.clear();
     if (segments_.empty()) return;
-    int lo = c_.width, hi = -1;
-    for (const Segment& s : segments_) lo = std::min(lo, s.first), hi = std::max(hi, s.last);
-    bucket_by_first(lo, hi);
-    // Removals by last pixel, reusing the counting sort on `last`.
-    std::vector<std::uint32_t>& ends = ends_;
-    ends_bucket_.assign(std::size_t(hi - lo + 2), 0);
-    for (const Segment& s : segments_) ++ends_bucket_[std::size_t(s.last - lo + 1)];
-    for (std::size_t i = 1; i < ends_bucket_.size(); ++i) ends_bucket_[i] += ends_bucket_[i - 1];
-    ends.resize(segments_.size());
-    fill_ = ends_bucket_;
-    for (std::uint32_t s = 0; s < segments_.size(); ++s) ends[fill_[std::size_t(segments_[s].last - lo)]++] = s;
+    const auto [lo, hi] = bucket_by_first_pixel();
+    bucket_by(&Segment::last, lo, hi, ends_bucket_, ends_);  // removals after their last pixel
     where_.resize(segments_.size());
     for (int i = lo; i <= hi; ++i) {
       px_ = MeshCamera::sample_x(i);
@@ -594,7 +592,7 @@ class BandSweep {
         });
       }
       for (std::uint32_t k = ends_bucket_[std::size_t(i - lo)]; k < ends_bucket_[std::size_t(i - lo + 1)]; ++k)
-        tree_.erase(where_[ends[k]]);
+        tree_.erase(where_[ends_[k]]);
     }
   }
 
@@ -701,18 +699,6 @@ std::vector<int> balanced_bands(const TetMesh& mesh, const MeshCamera& camera, i
   return bounds;
 }
 
-// Perspective: true when the mesh is drawable (all in front of the eye), false
-// when nothing is in front; an InputError when it reaches the eye plane.
-bool in_front_of_eye(const TetMesh& mesh, const MeshCamera& camera) {
-  const double near = 1e-9 * glm::length(mesh.hi - mesh.lo);
-  std::size_t behind = 0;
-  for (const glm::dvec3& p : mesh.positions) behind += camera.camera_depth(p) <= near;
-  if (behind == 0) return true;
-  if (behind == mesh.positions.size()) return false;
-  throw InputError("perspective view: " + std::to_string(behind) + " of " + std::to_string(mesh.positions.size()) +
-                   " vertices are at or behind the eye plane; move the eye out of the mesh (--eye, --zoom) or render "
-                   "orthographically");
-}
 
 }  // namespace
 
@@ -732,7 +718,7 @@ Image render_mesh_sweep(const TetMesh& mesh, const TransferFunction& tf, const M
     if (stats_out) *stats_out = std::move(stats);
     return image;
   };
-  if (mesh.tets.empty() || (camera.perspective() && !in_front_of_eye(mesh, camera))) return finish();
+  if (mesh.tets.empty() || !camera.mesh_in_front(mesh)) return finish();
   const auto [row_lo, row_hi] = covered_rows(mesh, camera, cam.height());
   if (row_lo >= row_hi) return finish();
 

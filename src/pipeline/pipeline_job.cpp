@@ -3,9 +3,9 @@
 #include <mpi.h>
 
 #include <cstdio>
-#include <fstream>
 
 #include "pvr/core/error.hpp"
+#include "pvr/io/json_file.hpp"
 #include "pvr/pipeline/master.hpp"
 #include "pvr/pipeline/performance_model.hpp"
 #include "pvr/pipeline/serving_rank.hpp"
@@ -35,9 +35,7 @@ void write_stats(const RenderJob& job, const Master& master, const nlohmann::jso
                         {"timing", timing},
                         {"model", performance_model(ctx, ranks, timing)},
                         {"ranks", ranks}};
-  std::ofstream out(job.stats_path);
-  if (!out) throw Error(job.stats_path + ": cannot write stats file");
-  out << doc.dump(2) << '\n';
+  write_json_file(job.stats_path, doc);
 }
 
 // Ends the whole job from any rank: no other rank can be left waiting.

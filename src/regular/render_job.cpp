@@ -1,7 +1,6 @@
 #include "pvr/regular/render_job.hpp"
 
 #include <cstdio>
-#include <fstream>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -11,6 +10,7 @@
 #include "pvr/core/progress.hpp"
 #include "pvr/core/transfer_function.hpp"
 #include "pvr/io/image_io.hpp"
+#include "pvr/io/json_file.hpp"
 #include "pvr/io/volume_readers.hpp"
 #include "pvr/regular/ray_caster.hpp"
 
@@ -163,9 +163,7 @@ int run_render_job(const RenderJob& job) {
           {"projection", job.camera.projection == Projection::Perspective ? "perspective" : "orthographic"}}},
         {"memory_bytes", {{"volume", volume->bytes()}, {"acceleration", caster.bytes()}}},
         {"frames", frames}};
-    std::ofstream out(job.stats_path);
-    if (!out) throw Error(job.stats_path + ": cannot write stats file");
-    out << doc.dump(2) << '\n';
+    write_json_file(job.stats_path, doc);
   }
   if (!job.quiet) {
     const std::string first = format_frame_path(job.out_pattern, 0);

@@ -15,6 +15,7 @@
 #include "pvr/core/file_names.hpp"
 #include "pvr/core/number_parsing.hpp"
 #include "pvr/io/image_io.hpp"
+#include "pvr/io/json_file.hpp"
 #include "pvr/io/tin_writer.hpp"
 #include "pvr/tin/greedy_insertion.hpp"
 #include "pvr/tin/tin_checker.hpp"
@@ -162,9 +163,7 @@ std::size_t run_tin_job(const TinJob& job) {
     }
   }
   if (!job.stats_path.empty()) {
-    std::ofstream out(job.stats_path);
-    if (!out) throw Error(job.stats_path + ": cannot write stats file");
-    out << (multi ? documents : documents.front()).dump(2) << '\n';
+    write_json_file(job.stats_path, (multi ? documents : documents.front()));
   }
   return triangles;
 }

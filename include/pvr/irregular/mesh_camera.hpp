@@ -46,6 +46,11 @@ class MeshCamera {
     return {s.x, s.y, perspective() ? -1.0 / s.z : s.z};
   }
   double camera_depth(const glm::dvec3& world) const { return glm::dot(world - centre_ - camera_.eye(), camera_.forward()); }
+  // Whether the mesh can be drawn: always for orthographic views; for
+  // perspective ones when every vertex is in front of the eye plane (false
+  // when none is). A mesh reaching the eye plane is an InputError, for the
+  // sweep and the reference alike.
+  bool mesh_in_front(const TetMesh& mesh) const;
   // Screen attribute q of scalar s at depth w, and back.
   double attribute(double s, double w) const { return perspective() ? s * w : s; }
   double scalar(double q, double w) const { return perspective() ? q / w : q; }
