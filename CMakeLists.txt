@@ -28,6 +28,14 @@ if(PVR_NATIVE_ARCH)
   add_compile_options(-march=native)
 endif()
 
+# ASan + UBSan, halting at the first report: the build the crash regressions and
+# the fuzzers' findings are checked in (scripts/sanitize.sh).
+option(PVR_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(PVR_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 add_subdirectory(src)
 add_subdirectory(pvrsh)
 

@@ -1,9 +1,11 @@
 #include "pvr/core/camera.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
 #include "pvr/core/error.hpp"
+#include "pvr/core/number_parsing.hpp"
 
 namespace pvr {
 
@@ -25,7 +27,10 @@ Camera::Camera(const CameraSpec& spec, double radius, int width, int height)
     : projection_(spec.projection), width_(width), height_(height) {
   if (width < 1 || height < 1) throw InputError("image size must be at least 1x1");
   if (!(radius > 0.0)) throw InputError("camera: volume has no extent");
-  if (!(spec.zoom > 0.0) || !std::isfinite(spec.zoom)) throw InputError("zoom must be a positive number");
+  if (!(spec.zoom >= kMinZoom && spec.zoom <= kMaxZoom)) {
+    throw InputError("zoom must be a positive number from " + format_real(kMinZoom) + " to " + format_real(kMaxZoom) +
+                     ", found " + format_real(spec.zoom));
+  }
   if (spec.projection == Projection::Perspective && !(spec.fov_degrees > 0.0 && spec.fov_degrees < 180.0)) {
     throw InputError("perspective field of view must be in (0, 180) degrees");
   }
@@ -45,7 +50,8 @@ Camera::Camera(const CameraSpec& spec, double radius, int width, int height)
   }
   const glm::dvec3 view = center - eye_;
   if (!(glm::length(view) > 0.0)) throw InputError("look-at: eye and center coincide");
-  forward_ = glm::normalize(view);
+  // Scaled first: the squared length of a far eye's view vector (1e300) overflows.
+  forward_ = glm::normalize(view / std::max({std::abs(view.x), std::abs(view.y), std::abs(view.z)}));
   right_ = glm::cross(forward_, up_hint);
   if (!(glm::length(right_) > 1e-12)) throw InputError("look-at: up vector is parallel to the view direction");
   right_ = glm::normalize(right_);
@@ -54,6 +60,11 @@ Camera::Camera(const CameraSpec& spec, double radius, int width, int height)
   const double aspect = double(width) / double(height);
   // Fit the sphere into the shorter image side.
   const double half_short = (spec.projection == Projection::Perspective ? std::tan(half_fov) : radius) / spec.zoom;
+  // Extremes of zoom (1e-308, 1e308) leave no finite, nonzero image plane to cast through.
+  if (!std::isnormal(half_short) || !std::isnormal(half_short * std::max(aspect, 1.0 / aspect))) {
+    throw InputError("zoom " + format_real(spec.zoom) + " is out of range for this view: the image would span " +
+                     format_real(2.0 * half_short) + (spec.projection == Projection::Perspective ? " (tangent)" : " units"));
+  }
   if (aspect >= 1.0) {
     half_height_ = half_short;
     half_width_ = half_short * aspect;

@@ -24,4 +24,10 @@ std::optional<long long> parse_integer(std::string_view token) {
   return v;
 }
 
+std::string format_real(double v) {
+  char text[32];
+  const auto [end, ec] = std::to_chars(text, text + sizeof text, v);
+  return ec == std::errc() ? std::string(text, end) : std::string("?");
+}
+
 }  // namespace pvr

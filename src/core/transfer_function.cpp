@@ -39,6 +39,11 @@ TransferFunction::TransferFunction(std::vector<ControlPoint> points, const std::
       }
     }
     if (!std::isfinite(p.scalar)) throw input_error(source, describe_point(i) + ": scalar is not finite");
+    if (i > 0 && !std::isfinite(p.scalar - points_.front().scalar)) {
+      // Interpolation and tables divide by the span: it must be a finite number.
+      throw input_error(source, describe_point(i) + ": the scalars from " + format_real(points_.front().scalar) +
+                                    " to " + format_real(p.scalar) + " span more than the largest double");
+    }
     if (i > 0 && p.scalar < points_[i - 1].scalar) {
       throw input_error(source, describe_point(i) + ": scalar " + std::to_string(p.scalar) +
                                     " is smaller than the previous " + std::to_string(points_[i - 1].scalar) +
@@ -115,7 +120,8 @@ TransferFunction TransferFunction::parse_list(std::string_view list, const std::
 
 ColourOpacity TransferFunction::evaluate(double scalar) const {
   const auto& p = points_;
-  if (scalar <= p.front().scalar) return {p.front().colour, p.front().opacity};
+  // Written so that NaN takes the first point: no comparison below may fail for it.
+  if (!(scalar > p.front().scalar)) return {p.front().colour, p.front().opacity};
   if (scalar >= p.back().scalar) return {p.back().colour, p.back().opacity};
   // First point strictly greater than scalar; its predecessor is <= scalar.
   auto hi = std::upper_bound(p.begin(), p.end(), scalar,

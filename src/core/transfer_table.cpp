@@ -2,13 +2,18 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "pvr/core/optical_model.hpp"
 
 namespace pvr {
 
 TransferTable::TransferTable(const TransferFunction& tf, double step, ExponentialModel model) {
-  double lo = tf.min_scalar(), hi = tf.max_scalar();
+  // Samples are floats: a range beyond float's would make the float origin and
+  // scale infinite or zero. Half the float range a side keeps hi - lo finite too.
+  constexpr double kFloatReach = 0.5 * double(std::numeric_limits<float>::max());
+  double lo = std::clamp(tf.min_scalar(), -kFloatReach, kFloatReach);
+  double hi = std::clamp(tf.max_scalar(), -kFloatReach, kFloatReach);
   // A table needs a range of positive width; a single control point (or a step
   // at one scalar) gets a unit-wide range around it.
   if (hi - lo < 1e-9 * std::max(1.0, std::abs(lo))) {

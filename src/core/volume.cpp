@@ -1,9 +1,13 @@
 #include "pvr/core/volume.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
+#include <glm/geometric.hpp>
+
 #include "pvr/core/error.hpp"
+#include "pvr/core/number_parsing.hpp"
 
 namespace pvr {
 
@@ -19,6 +23,21 @@ void Volume::update_range() {
   auto [lo, hi] = std::minmax_element(values.begin(), values.end());
   min_value = *lo;
   max_value = *hi;
+}
+
+void check_volume_geometry(const Volume& volume, const std::string& source) {
+  const glm::dvec3 s = volume.spacing;
+  const std::string spacings = format_real(s.x) + " " + format_real(s.y) + " " + format_real(s.z);
+  for (int axis = 0; axis < 3; ++axis) {
+    if (!std::isnormal(s[axis]) || !(s[axis] > 0.0) || !std::isfinite(1.0 / s[axis])) {
+      throw input_error(source, "spacing " + spacings + ": each must be a positive number from " +
+                                    format_real(std::numeric_limits<double>::min()) + " to " +
+                                    format_real(std::numeric_limits<double>::max()));
+    }
+  }
+  if (!std::isfinite(glm::length(glm::dvec3(volume.dims - 1) * s))) {
+    throw input_error(source, "spacing " + spacings + ": the volume's extent overflows a double");
+  }
 }
 
 void allocate_volume(Volume& volume, glm::ivec3 dims, const std::string& source) {

@@ -1,6 +1,8 @@
 #include "pvr/io/header_lines.hpp"
 
 #include <cctype>
+#include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "pvr/core/number_parsing.hpp"
@@ -51,6 +53,11 @@ glm::dvec3 HeaderLines::to_spacing(const std::vector<std::string>& f, std::size_
   for (int a = 0; a < 3; ++a) {
     s[a] = to_real(f.at(first + a), what);
     if (!(s[a] > 0)) throw error(what + " must be positive, found " + f[first + a]);
+    // Subnormal spacings have no finite reciprocal: the renderer divides by them.
+    if (!std::isnormal(s[a]) || !std::isfinite(1.0 / s[a])) {
+      throw error(what + " " + f[first + a] + " is too small, expected at least " +
+                  format_real(std::numeric_limits<double>::min()));
+    }
   }
   return s;
 }

@@ -29,6 +29,17 @@ void HeightField::allocate(int columns, int rows, const std::string& source) {
   valid.assign(std::size_t(columns) * rows, 0);
 }
 
+void check_height_range(const HeightField& dem, const std::string& source) {
+  for (std::size_t i = 0; i < dem.heights.size(); ++i) {
+    if (dem.valid[i] && !(std::abs(dem.heights[i]) <= kMaxAbsHeight)) {
+      throw input_error(source, "height " + format_real(dem.heights[i]) + " at column " +
+                                    std::to_string(i % std::size_t(dem.width)) + ", row " +
+                                    std::to_string(i / std::size_t(dem.width)) + " is out of range, expected at most " +
+                                    format_real(kMaxAbsHeight) + " in magnitude");
+    }
+  }
+}
+
 namespace {
 
 // Heights from a NODATA-able source: a NaN or infinite value is never a height.
@@ -219,8 +230,15 @@ HeightField read_usgs_dem(const std::string& path) {
     y_max = std::max(y_max, c.y + dy * double(c.z.size() - 1));
   }
   if (y_min > y_max) throw input_error(path, "no elevations in any profile");
+  // Checked in floating point before any integer conversion: profile y's of 1e300
+  // give a span no int (nor the memory) can hold.
+  const double row_span = std::round((y_max - y_min) / dy);
+  if (!std::isfinite(row_span) || row_span + 1 > 2e9 / double(cols.size())) {
+    throw input_error(path, "profiles span y from " + format_real(y_min) + " to " + format_real(y_max) +
+                                " at y resolution " + format_real(dy) + ": too many rows for a grid");
+  }
   HeightField hf;
-  hf.allocate(int(cols.size()), int(std::lround((y_max - y_min) / dy)) + 1, path);
+  hf.allocate(int(cols.size()), int(row_span) + 1, path);
   for (std::size_t c = 0; c < cols.size(); ++c) {
     const double start_row = (y_max - cols[c].y) / dy;  // row of the profile's southern end
     if (std::abs(start_row - std::round(start_row)) > 1e-3) {
@@ -229,6 +247,9 @@ HeightField read_usgs_dem(const std::string& path) {
     const long r0 = std::lround(start_row);
     for (std::size_t i = 0; i < cols[c].z.size(); ++i) {
       const long row = r0 - long(i);
+      if (row < 0 || row >= hf.height) {
+        throw input_error(path, "profile " + std::to_string(c + 1) + " runs off the grid's rows");
+      }
       set_height(hf, hf.index(int(c), int(row)), cols[c].z[i], std::nullopt);
     }
   }
@@ -277,6 +298,7 @@ HeightField read_raw_dem(const std::string& path, const RawDemLayout& layout) {
     decode_voxels(bytes, 0, layout.type, layout.order, as_volume, path, true);
     for (std::size_t i = 0; i < hf.heights.size(); ++i) set_height(hf, i, as_volume.values[i], layout.nodata);
   }
+  check_height_range(hf, path);
   hf.description = path;
   return hf;
 }
@@ -390,7 +412,9 @@ HeightField crop_height_field(const HeightField& dem, const std::string& window)
   return crop_height_field(dem, v[0], v[1], v[2], v[3]);
 }
 
-HeightField read_height_field(const std::string& path) {
+namespace {
+
+HeightField read_by_extension(const std::string& path) {
   if (is_procedural_height_field(path)) return make_procedural_height_field(path);
   const std::string ext = file_extension(path);
   if (ext == ".asc") return read_esri_ascii(path);
@@ -398,6 +422,14 @@ HeightField read_height_field(const std::string& path) {
   if (ext == ".hgt") return read_srtm_hgt(path);
   if (ext == ".tif" || ext == ".tiff") return read_geotiff(path);
   throw input_error(path, "unknown DEM format '" + ext + "', expected .asc, .dem, .hgt, .tif (or a raw file with a layout)");
+}
+
+}  // namespace
+
+HeightField read_height_field(const std::string& path) {
+  HeightField dem = read_by_extension(path);
+  check_height_range(dem, path);
+  return dem;
 }
 
 }  // namespace pvr

@@ -16,7 +16,7 @@ ExtinctionModel::ExtinctionModel(const TransferFunction& tf, double unit_length)
 }
 
 ExtinctionModel::Point ExtinctionModel::at(double s) const {
-  if (s <= points_.front().scalar) return points_.front();
+  if (!(s > points_.front().scalar)) return points_.front();  // NaN included
   if (s >= points_.back().scalar) return points_.back();
   const auto hi = std::upper_bound(points_.begin(), points_.end(), s, [](double v, const Point& p) { return v < p.scalar; });
   const Point& b = *hi;

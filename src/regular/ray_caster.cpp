@@ -8,6 +8,7 @@
 #include <omp.h>
 
 #include "pvr/core/error.hpp"
+#include "pvr/core/number_parsing.hpp"
 #include "pvr/regular/supervoxel_traversal.hpp"
 #include "pvr/regular/trilinear.hpp"
 
@@ -121,6 +122,15 @@ RayCaster::RayCaster(const Volume& volume, const TransferFunction& tf, const Ren
       table_(tf, settings_.step, settings_.exponential),
       grid_(volume, settings.supervoxel) {
   settings_.validate();
+  // Bounded work per ray: a step far below the voxel (or spacings far apart, as the
+  // step is in units of the smallest) would take longer than anyone waits.
+  const double samples_per_ray = 2.0 * bounding_radius() / (settings_.step * volume_.voxel_unit());
+  if (!(samples_per_ray <= double(kMaxSamplesPerRay))) {
+    throw InputError("--step " + format_real(settings_.step) + " with spacings " + format_real(volume_.spacing.x) +
+                     " " + format_real(volume_.spacing.y) + " " + format_real(volume_.spacing.z) + " takes up to " +
+                     format_real(std::round(samples_per_ray)) + " samples per ray, more than the limit of " +
+                     std::to_string(kMaxSamplesPerRay) + ": use a larger --step");
+  }
   grid_.classify([this](float lo, float hi) { return table_.opacity_nonzero_in(lo, hi); });
 }
 
@@ -164,6 +174,7 @@ Image RayCaster::render_rect(const Camera& camera, PixelRect rect, FrameStats* s
   const auto wall_start = std::chrono::steady_clock::now();
   const double cpu_start = process_cpu_seconds();
   rect = rect.intersect(PixelRect{0, 0, camera.width(), camera.height()});
+  check_sample_indices(camera);
   Image image(rect.width(), rect.height());
   FrameStats s;
   if (!rect.empty()) dispatch_render(camera, rect, image, s, progress);
@@ -173,6 +184,22 @@ Image RayCaster::render_rect(const Camera& camera, PixelRect rect, FrameStats* s
   s.cpu_seconds = process_cpu_seconds() - cpu_start;
   if (stats) *stats = s;
   return image;
+}
+
+void RayCaster::check_sample_indices(const Camera& camera) const {
+  // Sample k of a ray lies at (k + 1/2) dt from the ray's origin, and k is a long:
+  // the farthest a ray can reach inside the volume, over dt, must fit with room to spare.
+  // Ray origins are farthest from the volume at the image's corners (or at the eye).
+  double farthest = 0.0;
+  for (const auto& [x, y] : {std::pair{0, 0}, {camera.width(), 0}, {0, camera.height()}, {camera.width(), camera.height()}})
+    farthest = std::max(farthest, glm::length(camera.ray(x, y).origin));
+  const double dt = settings_.step * volume_.voxel_unit();
+  const double last_index = (farthest + bounding_radius()) / dt;
+  if (!(last_index < kMaxSampleIndex)) {
+    throw InputError("the view places the volume " + format_real(farthest) + " units from the rays' origins, " +
+                     format_real(last_index) + " sample steps of " + format_real(dt) +
+                     ": too far to sample (move the eye closer or change --zoom)");
+  }
 }
 
 void RayCaster::dispatch_render(const Camera& camera, PixelRect rect, Image& image, FrameStats& s,

@@ -24,7 +24,7 @@ void RenderSettings::validate() const {
   if (supervoxel < 1 || supervoxel > 1024) {
     throw InputError("supervoxel size must be in 1..1024, found " + std::to_string(supervoxel));
   }
-  if (!(ert > 0.0) || !std::isfinite(ert)) {
+  if (!(ert > 0.0) || !(ert <= 1.0)) {
     throw InputError("early-termination threshold must be in (0, 1] (1 disables it), found " + std::to_string(ert));
   }
 }

@@ -125,15 +125,17 @@ class Simplifier {
         order_.pop_back();
         continue;
       }
+      // No reference into queues_ is held across routed/try_ear/try_bite: they queue
+      // work for other (possibly new) polygons, which grows queues_ and moves it.
       Queues& q = queues(id);
       if (!q.ears.empty()) {
         const int v = q.ears.back();
         q.ears.pop_back();
-        if (routed(v, id, true)) q.progress |= try_ear(v);
+        if (routed(v, id, true) && try_ear(v)) queues(id).progress = true;
       } else if (!q.bites.empty()) {
         const int v = q.bites.front();
         q.bites.pop_front();
-        if (routed(v, id, false)) q.progress |= try_bite(v);
+        if (routed(v, id, false) && try_bite(v)) queues(id).progress = true;
       } else if (!q.retry.empty() && q.progress) {
         q.bites.assign(q.retry.begin(), q.retry.end());  // their apexes were blocked; the polygon has changed since
         q.retry.clear();
@@ -726,6 +728,7 @@ GreedyCutsStats greedy_cuts(const HeightField& dem, const GreedyCutsOptions& opt
     throw InputError("the bite reach must be between 0.5 and 64 edge lengths, found " + std::to_string(options.bite_reach));
   }
   if (!options.features.empty()) validate_tin_features(options.features, dem);
+  check_height_range(dem, dem.description.empty() ? "DEM" : dem.description);
   if (dem.width < 2 || dem.height < 2) return {};  // no grid triangle: nothing to cover
   const TriangleSink count = [](glm::ivec2, glm::ivec2, glm::ivec2) {};
   if (options.feasibility == Feasibility::Strong && !options.strict_strong) return Simplifier(dem, options, emit).run();

@@ -53,7 +53,13 @@ class Inserter {
       heap_.pop();
       if (c.face->info().stamp != c.stamp) continue;  // the face has changed since
       if (c.error <= eps_ + tolerance_) break;
+      const std::size_t vertices_before = cdt_.number_of_vertices();
       const auto v = cdt_.insert(point(c.point), c.face);
+      // The worst point is never a vertex (rescan skips them), so each insertion adds
+      // one: without that guard, a vertex reported as worst would be inserted forever.
+      if (cdt_.number_of_vertices() == vertices_before) {
+        throw Error("greedy insertion: the worst point of a triangle is already a vertex (internal error)");
+      }
       ++stats_.insertions;
       auto f = cdt_.incident_faces(v), done = f;
       do {
@@ -105,9 +111,11 @@ class Inserter {
     for (int y = std::min({a.y, b.y, c.y}); y <= std::max({a.y, b.y, c.y}); ++y)
       for (int x = std::min({a.x, b.x, c.x}); x <= std::max({a.x, b.x, c.x}); ++x) {
         const P q(x, y);
+        if (q == a || q == b || q == c) continue;  // the plane passes through its vertices
         const std::int64_t wa = cross(b, c, q), wb = cross(c, a, q), wc = cross(a, b, q);
         if (wa < 0 || wb < 0 || wc < 0) continue;
-        const double e = std::abs((double(wa) * z(a) + double(wb) * z(b) + double(wc) * z(c)) / det - z(q));
+        // Barycentric fractions (each in [0, 1]) times heights: no product overflows.
+        const double e = std::abs(double(wa) / det * z(a) + double(wb) / det * z(b) + double(wc) / det * z(c) - z(q));
         if (e > worst) worst = e, worst_point = q;
       }
     if (worst > eps_ + tolerance_) heap_.push({worst, worst_point, f, f->info().stamp});
@@ -128,6 +136,7 @@ GreedyInsertionStats greedy_insertion(const HeightField& dem, double epsilon, co
   if (!(epsilon >= 0) || !std::isfinite(epsilon)) {
     throw InputError("epsilon must be a non-negative number, found " + std::to_string(epsilon));
   }
+  check_height_range(dem, dem.description.empty() ? "DEM" : dem.description);
   if (dem.width < 2 || dem.height < 2) return {};
   return Inserter(dem, epsilon).run(emit);
 }

@@ -103,6 +103,30 @@ TEST(PvrCli, BadInputFilesGiveExitTwoAndWhere) {
   expect_one_line_error("render " + slc + " --tf " + tf_path() + out, {"cut.slc", "offset", "slice 0"});
 }
 
+// The reliability issue's five crashes, as its users ran them: one line, exit 2.
+TEST(PvrCli, OnceCrashingInputsGiveOneLine) {
+  test::TempDir dir;
+  const std::string bad = std::string(PVR_SOURCE_DIR) + "/../shared/bad/";
+  const std::string out = " --out " + dir.file("o.png");
+  const Result tin = run_pvr("tin " + test::shared_data("terrain/landlab_west_bijou_escarpment_129x67.asc") +
+                             " --epsilon 1 --out " + dir.file("o.obj"));
+  EXPECT_EQ(tin.exit_code, 0) << tin.output;
+  expect_one_line_error("tin " + bad + "repro_usgs_y1e300.dem --epsilon 1 --out " + dir.file("u.obj"),
+                        {"repro_usgs_y1e300.dem", "too many rows"});
+  expect_one_line_error("render gen:blobs:16 --tf " + bad + "repro_tf_huge.tf --size 16x16" + out,
+                        {"repro_tf_huge.tf", "span more than the largest double"});
+  expect_one_line_error("render gen:blobs:16 --tf " + tf_path() + " --size 16x16 --zoom 1e-308" + out, {"zoom"});
+  expect_one_line_error("render gen:blobs:16 --tf " + tf_path() + " --size 16x16 --step 1e-9" + out, {"samples per ray"});
+  const std::string nrrd = dir.write("thin.nrrd", "NRRD0005\ntype: uchar\ndimension: 3\nsizes: 4 4 4\nspacings: 1 1 1e-308\n"
+                                                  "encoding: raw\n\n" + std::string(64, '\x40'));
+  expect_one_line_error("render " + nrrd + " --tf " + tf_path() + " --size 16x16" + out, {"thin.nrrd", "line 5", "too small"});
+  std::string asc = "ncols 6\nnrows 5\nxllcorner 0\nyllcorner 0\ncellsize 1\n";
+  for (int i = 0; i < 30; ++i) asc += (i == 14 ? "-1e308" : std::to_string(i % 6)) + (i % 6 == 5 ? "\n" : " ");
+  const std::string deep = dir.write("deep.asc", asc);
+  expect_one_line_error("tin " + deep + " --method insertion --epsilon 1 --out " + dir.file("d.obj"),
+                        {"deep.asc", "height -1e+308", "out of range"});
+}
+
 TEST(PvrCli, TinFromAnEsriGrid) {
   test::TempDir dir;
   const std::string dem = test::shared_data("terrain/landlab_west_bijou_escarpment_129x67.asc");

@@ -20,6 +20,9 @@ struct LookAt {
   glm::dvec3 up{0, 1, 0};
 };
 
+// Beyond these a view frames nothing a pixel can resolve (or everything in one pixel).
+constexpr double kMinZoom = 1e-9, kMaxZoom = 1e9;
+
 struct CameraSpec {
   Projection projection = Projection::Orthographic;
   double fov_degrees = 30.0;  // perspective only: vertical field of view

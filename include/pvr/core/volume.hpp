@@ -35,6 +35,11 @@ struct Volume {
   std::size_t bytes() const { return values.size() * sizeof(float); }
 };
 
+// Refuses spacings the renderer cannot do arithmetic with: each must be a normal
+// positive double whose reciprocal is finite, and the extent (dims - 1) * spacing
+// finite. Throws InputError naming `source` and the spacings.
+void check_volume_geometry(const Volume& volume, const std::string& source);
+
 // Checks dims (each >= 2, product fits), allocates values; throws InputError naming `source`.
 void allocate_volume(Volume& volume, glm::ivec3 dims, const std::string& source);
 

@@ -34,6 +34,12 @@ struct HeightField {
   void allocate(int columns, int rows, const std::string& source);  // all invalid
 };
 
+// Heights are multiplied by products of grid coordinates (up to 2^63) in the
+// simplifiers' error arithmetic: beyond this magnitude those products overflow.
+constexpr double kMaxAbsHeight = 1e280;
+// Throws InputError naming `source` when a valid height lies beyond kMaxAbsHeight.
+void check_height_range(const HeightField& dem, const std::string& source);
+
 HeightField read_esri_ascii(const std::string& path);  // .asc: ncols, nrows, ..., NODATA_value
 HeightField read_usgs_dem(const std::string& path);    // .dem: USGS ASCII, A/B(/C) records of 1024 bytes
 HeightField read_srtm_hgt(const std::string& path);    // .hgt: 1201² or 3601² big-endian int16, -32768 void

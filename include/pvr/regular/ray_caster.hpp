@@ -46,6 +46,12 @@ Volume extract_block(const Volume& whole, const VolumeBlock& block);
 
 class RayCaster {
  public:
+  // Work and index limits, refused with a message rather than run: samples one ray
+  // may take (a 4096^3 volume's diagonal at a 1/1000-voxel step), and the largest
+  // sample index along a ray (well inside a long, and exact in a double).
+  static constexpr long kMaxSamplesPerRay = 1L << 23;
+  static constexpr double kMaxSampleIndex = 1e15;
+
   // Keeps references to volume and transfer function: they must outlive the caster.
   // `volume` is the whole volume, or the block's voxels when `block` is given.
   RayCaster(const Volume& volume, const TransferFunction& tf, const RenderSettings& settings,
@@ -67,6 +73,9 @@ class RayCaster {
   std::size_t bytes() const;  // what the caster holds beyond the volume
 
  private:
+  // Throws InputError when the view puts sample indices beyond kMaxSampleIndex.
+  void check_sample_indices(const Camera& camera) const;
+
   template <class Real, class Classifier, Shading kShading, bool kPresence>
   void render_tiles(const Camera& camera, PixelRect rect, const Classifier& classify, Image& image, FrameStats& stats,
                     const ProgressCallback& progress) const;
