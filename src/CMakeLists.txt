@@ -1,8 +1,13 @@
-# libpvr: every algorithm, in modules that depend downward only
-# (core <- io <- regular <- pipeline <- session; io <- tin; core <- net <- pipeline); programs in apps/ are thin.
+# libpvr: every algorithm, in modules that depend downward only, in the order
+# modules.txt draws (held by the ModuleOrder test); programs in apps/ are thin.
 add_library(pvr
   core/error.cpp
   core/number_parsing.cpp
+  core/strings.cpp
+  core/rotation.cpp
+  core/frame_path.cpp
+  core/bsp_tree.cpp
+  core/view_order.cpp
   core/volume.cpp
   core/transfer_function.cpp
   core/transfer_table.cpp
@@ -51,7 +56,6 @@ add_library(pvr
   regular/supervoxel_grid.cpp
   regular/render_settings.cpp
   regular/partition.cpp
-  regular/view_order.cpp
   regular/ray_caster.cpp
   regular/render_job.cpp
   pipeline/cluster_layout.cpp
@@ -66,6 +70,9 @@ add_library(pvr
   pipeline/performance_model.cpp
   pipeline/pipeline_job.cpp
   pipeline/image_uplink.cpp
+  scenes/volume_scene.cpp
+  scenes/scene_decoder.cpp
+  scenes/volume_pipeline_job.cpp
   session/session_settings.cpp
   session/renderer_service.cpp
   session/renderer_process.cpp

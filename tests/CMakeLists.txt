@@ -89,3 +89,4 @@ add_test(NAME pvrsh.gui COMMAND xvfb-run -a -s "-screen 0 1280x1024x24" wish8.6 
 set_tests_properties(pvrsh.gui PROPERTIES ENVIRONMENT "${pvrsh_test_env}" TIMEOUT 600)
 pvr_test(test_sweep_caster unit/test_sweep_caster.cpp)
 pvr_test(test_crash_regressions unit/test_crash_regressions.cpp)
+pvr_test(test_module_order unit/test_module_order.cpp)

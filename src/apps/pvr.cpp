@@ -10,7 +10,7 @@
 #include "pvr/core/error.hpp"
 #include "pvr/io/image_io.hpp"
 #include "pvr/irregular/mesh_render_job.hpp"
-#include "pvr/pipeline/pipeline_job.hpp"
+#include "pvr/scenes/volume_pipeline_job.hpp"
 #include "pvr/regular/render_job.hpp"
 #include "pvr/session/renderer_service.hpp"
 #include "pvr/tin/tin_job.hpp"

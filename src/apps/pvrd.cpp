@@ -7,7 +7,7 @@
 #include <CLI/CLI.hpp>
 
 #include "pvr/core/error.hpp"
-#include "pvr/io/header_lines.hpp"
+#include "pvr/core/strings.hpp"
 #include "pvr/session/daemon.hpp"
 
 int main(int argc, char** argv) {

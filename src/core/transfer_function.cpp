@@ -97,6 +97,11 @@ TransferFunction TransferFunction::read_file(const std::string& path) {
   return parse_text(text.str(), path);
 }
 
+TransferFunction load_transfer_function(const std::string& spec) {
+  if (spec.find('{') != std::string::npos) return TransferFunction::parse_list(spec, "--tf list");
+  return TransferFunction::read_file(spec);
+}
+
 TransferFunction TransferFunction::parse_list(std::string_view list, const std::string& source) {
   // Braces only group; a flat run of numbers, five per point, is what matters.
   std::string flat(list);

@@ -11,7 +11,7 @@
 #include <fstream>
 
 #include "pvr/core/error.hpp"
-#include "pvr/io/header_lines.hpp"
+#include "pvr/core/strings.hpp"
 
 namespace pvr {
 

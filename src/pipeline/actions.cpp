@@ -37,7 +37,8 @@ std::vector<std::uint8_t> encode_action(ActionId id, const std::vector<std::uint
   return std::move(w.bytes());
 }
 
-std::vector<std::uint8_t> encode_configure(const RenderJob& job, const std::string& tf_text, const PipelineOptions& o) {
+std::vector<std::uint8_t> encode_configure(const FrameJob& job, const std::string& tf_text, const Scene& scene,
+                                           const PipelineOptions& o) {
   ByteWriter w;
   w.put_string(job.dataset).put_string(tf_text).put_string(job.out_pattern);
   w.put<std::int32_t>(job.width).put<std::int32_t>(job.height);
@@ -45,18 +46,19 @@ std::vector<std::uint8_t> encode_configure(const RenderJob& job, const std::stri
   const CameraSpec& c = job.camera;
   w.put<std::int32_t>(int(c.projection)).put(c.fov_degrees).put(c.zoom).put<std::uint8_t>(c.look_at ? 1 : 0);
   if (c.look_at) w.put(c.look_at->eye).put(c.look_at->center).put(c.look_at->up);
-  const RenderSettings& s = job.settings;
-  w.put(s.step).put<std::uint8_t>(s.presence).put<std::int32_t>(s.supervoxel).put<std::int32_t>(int(s.exponential));
-  w.put(s.ert).put<std::int32_t>(int(s.shading)).put<std::uint8_t>(s.reference);
   w.put<std::uint32_t>(std::uint32_t(o.clusters.size()));
   for (const ClusterSpec& cs : o.clusters) w.put<std::int32_t>(int(cs.kind)).put<std::int32_t>(cs.size).put<std::int32_t>(cs.group);
   w.put<std::int32_t>(int(o.balance)).put<std::int32_t>(o.balance_supervoxel).put<std::int32_t>(o.tokens);
   w.put<std::int32_t>(o.frames_in_flight).put(o.memory_cap_bytes).put<std::uint8_t>(o.discard);
   w.put_string(o.image_uplink).put(o.image_request_id).put<std::uint8_t>(o.image_rle);
+  // The scene last: its decoder reads the rest.
+  w.put_string(scene.kind());
+  scene.encode(w);
   return std::move(w.bytes());
 }
 
-void decode_configure(ByteReader& r, RenderJob& job, std::string& tf_text, PipelineOptions& o) {
+std::unique_ptr<Scene> decode_configure(ByteReader& r, const SceneDecoder& decode, FrameJob& job, std::string& tf_text,
+                                        PipelineOptions& o) {
   job.dataset = r.get_string();
   tf_text = r.get_string();
   job.out_pattern = r.get_string();
@@ -79,14 +81,6 @@ void decode_configure(ByteReader& r, RenderJob& job, std::string& tf_text, Pipel
   } else {
     c.look_at.reset();
   }
-  RenderSettings& s = job.settings;
-  s.step = r.get<double>();
-  s.presence = r.get<std::uint8_t>();
-  s.supervoxel = r.get<std::int32_t>();
-  s.exponential = ExponentialModel(r.get<std::int32_t>());
-  s.ert = r.get<double>();
-  s.shading = Shading(r.get<std::int32_t>());
-  s.reference = r.get<std::uint8_t>();
   o.clusters.resize(r.get<std::uint32_t>());
   for (ClusterSpec& cs : o.clusters) {
     cs.kind = ClusterKind(r.get<std::int32_t>());
@@ -102,6 +96,10 @@ void decode_configure(ByteReader& r, RenderJob& job, std::string& tf_text, Pipel
   o.image_uplink = r.get_string();
   o.image_request_id = r.get<std::uint32_t>();
   o.image_rle = r.get<std::uint8_t>();
+  const std::string kind = r.get_string();
+  std::unique_ptr<Scene> scene = decode(kind, r);
+  if (!scene) throw Error("configure: unknown scene kind '" + kind + "'");
+  return scene;
 }
 
 }  // namespace pvr

@@ -1,5 +1,6 @@
 #include <cstdio>
 
+#include "pvr/core/frame_path.hpp"
 #include "pvr/core/rle.hpp"
 #include "pvr/io/image_io.hpp"
 #include "pvr/pipeline/image_uplink.hpp"

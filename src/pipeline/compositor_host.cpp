@@ -1,7 +1,7 @@
 #include <chrono>
 
 #include "pvr/pipeline/roles.hpp"
-#include "pvr/regular/view_order.hpp"
+#include "pvr/core/view_order.hpp"
 
 namespace pvr {
 

@@ -5,8 +5,8 @@
 #include <cstdio>
 #include <thread>
 
+#include "pvr/core/frame_path.hpp"
 #include "pvr/core/progress.hpp"
-#include "pvr/io/volume_readers.hpp"
 #include "pvr/pipeline/actions.hpp"
 #include "pvr/pipeline/roles.hpp"
 
@@ -26,11 +26,12 @@ void Master::send_action(ActionId id, const std::vector<std::uint8_t>& args) {
   for (int r = 1; r < world_; ++r) ctx_.outbox.send(r, kTagAction, bytes);
 }
 
-void Master::configure(const RenderJob& job, const PipelineOptions& options) {
+void Master::configure(const FrameJob& job, std::shared_ptr<Scene> scene, const PipelineOptions& options) {
   options.validate();
-  job.settings.validate();
+  scene->validate();
   if (options.image_uplink.empty()) validate_frame_pattern(job.out_pattern, job.rotation.frames);
   ctx_.job = job;
+  ctx_.scene = std::move(scene);
   ctx_.options = options;
   ctx_.generation = ctx_.generation % (kGenerations - 1) + 1;
   ctx_.layout = make_layout(options.clusters, world_);
@@ -39,18 +40,10 @@ void Master::configure(const RenderJob& job, const PipelineOptions& options) {
   ctx_.trees.clear();
   ByteWriter args;
   args.put(ctx_.generation);
-  const std::vector<std::uint8_t> rest = encode_configure(job, tf.to_text(), options);
+  const std::vector<std::uint8_t> rest = encode_configure(job, tf.to_text(), *ctx_.scene, options);
   args.put_bytes(rest.data(), rest.size());
   send_action(ActionId::Configure, args.bytes());
   if (!job.quiet) std::fprintf(stderr, "pvr: %d ranks: %s\n", world_, ctx_.layout.describe().c_str());
-}
-
-void Master::preload(const std::string& dataset) {
-  if (ctx_.preloaded_name == dataset && ctx_.preloaded) return;
-  ctx_.preloaded.reset();
-  ctx_.preloaded_name.clear();
-  ctx_.preloaded = std::make_shared<const Volume>(read_volume(dataset));
-  ctx_.preloaded_name = dataset;
 }
 
 void Master::load() {

@@ -19,7 +19,7 @@ std::vector<std::uint64_t> predicted_cluster_memory(const PipelineContext& ctx) 
   std::vector<std::uint64_t> out;
   for (const BspTree& tree : ctx.trees) {
     std::uint64_t sum = 0;
-    for (int l = 0; l < int(tree.leaves.size()); ++l) sum += leaf_bytes(tree, l);
+    for (int l = 0; l < int(tree.leaves.size()); ++l) sum += ctx.scene->leaf_bytes(tree, l);
     out.push_back(sum);
   }
   return out;

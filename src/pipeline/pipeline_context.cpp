@@ -52,10 +52,10 @@ PixelRect PipelineContext::band_rect(int cluster) const {
   return {0, band_row_begin(rc.band, rc.bands, job.height), job.width, band_row_begin(rc.band + 1, rc.bands, job.height)};
 }
 
-std::vector<std::uint8_t> encode_trees(glm::ivec3 dims, glm::dvec3 spacing, const std::vector<BspTree>& trees) {
+std::vector<std::uint8_t> encode_trees(const ScenePartition& partition) {
   ByteWriter w;
-  w.put(dims).put(spacing).put<std::uint32_t>(std::uint32_t(trees.size()));
-  for (const BspTree& t : trees) {
+  w.put(partition.dims).put(partition.spacing).put<std::uint32_t>(std::uint32_t(partition.trees.size()));
+  for (const BspTree& t : partition.trees) {
     w.put<std::int32_t>(t.supervoxel).put(t.dims).put<std::uint32_t>(std::uint32_t(t.nodes.size()));
     for (const BspNode& n : t.nodes) w.put(n);
     w.put<std::uint32_t>(std::uint32_t(t.leaves.size()));

@@ -24,7 +24,7 @@ void PipelineOptions::validate() const {
 
 namespace {
 
-void write_stats(const RenderJob& job, const Master& master, const nlohmann::json& timing, const nlohmann::json& ranks) {
+void write_stats(const FrameJob& job, const Master& master, const nlohmann::json& timing, const nlohmann::json& ranks) {
   const PipelineContext& ctx = master.context();
   nlohmann::json doc = {{"dataset", job.dataset},
                         {"image", {job.width, job.height}},
@@ -49,24 +49,24 @@ void write_stats(const RenderJob& job, const Master& master, const nlohmann::jso
 
 }  // namespace
 
-int run_pipeline_session(const std::vector<RenderJob>& jobs, const std::vector<PipelineOptions>& options) {
+int run_pipeline(const std::vector<PipelineRun>& runs, const SceneDecoder& decode) {
   int rank = 0;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
   try {
     if (rank != 0) {
-      ServingRank(rank).run();
+      ServingRank(rank, decode).run();
       return 0;
     }
     Master master;
-    for (std::size_t i = 0; i < jobs.size(); ++i) {
-      master.configure(jobs[i], options[i]);
+    for (const PipelineRun& run : runs) {
+      master.configure(run.job, run.scene, run.options);
       master.load();
       const nlohmann::json timing = master.render();
       const nlohmann::json ranks = master.finish();
-      if (!jobs[i].stats_path.empty()) write_stats(jobs[i], master, timing, ranks);
-      if (!jobs[i].quiet) {
+      if (!run.job.stats_path.empty()) write_stats(run.job, master, timing, ranks);
+      if (!run.job.quiet) {
         std::fprintf(stderr, "pvr: %d frames; first after %.3f s, then every %.3f s (median)\n",
-                     jobs[i].rotation.frames, timing["first_frame_latency_seconds"].get<double>(),
+                     run.job.rotation.frames, timing["first_frame_latency_seconds"].get<double>(),
                      timing["steady_frame_seconds"].get<double>());
       }
     }
@@ -77,10 +77,6 @@ int run_pipeline_session(const std::vector<RenderJob>& jobs, const std::vector<P
   } catch (const std::exception& e) {
     abort_job(rank, e.what(), 1);
   }
-}
-
-int run_pipeline_job(const RenderJob& job, const PipelineOptions& options) {
-  return run_pipeline_session({job}, {options});
 }
 
 }  // namespace pvr

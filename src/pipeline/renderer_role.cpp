@@ -23,15 +23,7 @@ RendererRole::RendererRole(PipelineContext& ctx, int cluster, int leaf)
     : ctx_(ctx), cluster_(cluster), leaf_(leaf), tokens_(ctx.options.tokens) {}
 
 void RendererRole::on_block(const std::vector<std::uint8_t>& bytes) {
-  ByteReader r(bytes);
-  block_ = r.get<VolumeBlock>();
-  data_ = std::make_unique<Volume>();
-  allocate_volume(*data_, block_.block_dims(), "block");
-  data_->spacing = ctx_.spacing;
-  if (r.remaining() != data_->values.size() * sizeof(float)) throw Error("block message has the wrong size");
-  r.get_bytes(data_->values.data(), data_->values.size() * sizeof(float));
-  data_->update_range();
-  caster_ = std::make_unique<RayCaster>(*data_, *ctx_.tf, ctx_.job.settings, block_);
+  leaf_renderer_ = ctx_.scene->make_leaf(bytes, *ctx_.tf);
 }
 
 void RendererRole::on_render(std::uint32_t frame) {
@@ -50,7 +42,7 @@ bool RendererRole::step() {
     return true;
   }
   // Render ahead by one frame at most: further frames would only wait for tokens in memory.
-  if (caster_ && !pending_.empty() && outgoing_.empty()) {
+  if (leaf_renderer_ && !pending_.empty() && outgoing_.empty()) {
     const std::uint32_t frame = pending_.front();
     pending_.pop_front();
     render(frame);
@@ -61,9 +53,9 @@ bool RendererRole::step() {
 
 void RendererRole::render(std::uint32_t frame) {
   const Camera& camera = ctx_.cameras.at(frame);
-  const PixelRect rect = caster_->footprint(camera).intersect(ctx_.band_rect(cluster_));
-  FrameStats stats;
-  SubImage part{rect, caster_->render_rect(camera, rect, &stats)};
+  const PixelRect rect = leaf_renderer_->footprint(camera).intersect(ctx_.band_rect(cluster_));
+  LeafFrameStats stats;
+  SubImage part{rect, leaf_renderer_->render(camera, rect, stats)};
   image_bytes_peak_ = std::max<std::uint64_t>(image_bytes_peak_, std::uint64_t(rect.width()) * rect.height() * sizeof(Pixel));
   const BspTree& tree = ctx_.trees[std::size_t(cluster_)];
   const int node = tree.leaves[std::size_t(leaf_)];
@@ -84,7 +76,8 @@ nlohmann::json RendererRole::report() const {
           {"cluster", cluster_},
           {"leaf", leaf_},
           {"full_supervoxels", tree.nodes[std::size_t(tree.leaves[std::size_t(leaf_)])].full},
-          {"memory_bytes", {{"data", data_ ? data_->bytes() : 0}, {"acceleration", caster_ ? caster_->bytes() : 0},
+          {"memory_bytes", {{"data", leaf_renderer_ ? leaf_renderer_->data_bytes() : 0},
+                            {"acceleration", leaf_renderer_ ? leaf_renderer_->acceleration_bytes() : 0},
                             {"images_peak", image_bytes_peak_}}},
           {"frames", frames_}};
 }

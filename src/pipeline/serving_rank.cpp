@@ -4,7 +4,7 @@
 
 namespace pvr {
 
-ServingRank::ServingRank(int rank) { ctx_.rank = rank; }
+ServingRank::ServingRank(int rank, SceneDecoder decode) : decode_scene_(std::move(decode)) { ctx_.rank = rank; }
 
 void ServingRank::run() {
   while (running_) {
@@ -129,7 +129,8 @@ void ServingRank::configure(ByteReader& args) {
   collector_.reset();
   ctx_.generation = args.get<std::uint32_t>();
   std::string tf_text;
-  decode_configure(args, ctx_.job, tf_text, ctx_.options);
+  ctx_.scene.reset();
+  ctx_.scene = decode_configure(args, decode_scene_, ctx_.job, tf_text, ctx_.options);
   ctx_.tf = std::make_unique<TransferFunction>(TransferFunction::parse_text(tf_text, "transfer function"));
   int world = 0;
   MPI_Comm_size(MPI_COMM_WORLD, &world);

@@ -9,8 +9,6 @@
 
 namespace pvr {
 
-std::string to_string(Balance b) { return b == Balance::Content ? "content" : "naive"; }
-
 std::vector<std::uint64_t> slab_counts(const SupervoxelGrid& grid, int axis) {
   const glm::ivec3 n = grid.counts();
   std::vector<std::uint64_t> counts(std::size_t(n[axis]), 0);
@@ -79,36 +77,6 @@ std::vector<std::uint64_t> range_sums(const std::vector<std::uint64_t>& counts, 
     sums.push_back(s);
   }
   return sums;
-}
-
-glm::ivec3 BspTree::voxel_lo(int leaf) const { return nodes[std::size_t(leaves[std::size_t(leaf)])].lo * supervoxel; }
-
-glm::ivec3 BspTree::voxel_hi(int leaf) const {
-  return glm::min(nodes[std::size_t(leaves[std::size_t(leaf)])].hi * supervoxel, dims - 1);
-}
-
-std::vector<int> BspTree::internal_breadth_first() const {
-  std::vector<int> order;
-  std::queue<int> q;
-  q.push(0);
-  while (!q.empty()) {
-    const int n = q.front();
-    q.pop();
-    if (nodes[std::size_t(n)].axis < 0) continue;
-    order.push_back(n);
-    for (int c : nodes[std::size_t(n)].children) q.push(c);
-  }
-  return order;
-}
-
-double BspTree::imbalance() const {
-  std::uint64_t lo = std::numeric_limits<std::uint64_t>::max(), hi = 0;
-  for (int l : leaves) {
-    lo = std::min(lo, nodes[std::size_t(l)].full);
-    hi = std::max(hi, nodes[std::size_t(l)].full);
-  }
-  if (hi == 0) return 1.0;
-  return lo == 0 ? std::numeric_limits<double>::infinity() : double(hi) / double(lo);
 }
 
 namespace {

@@ -1,7 +1,6 @@
 #include "pvr/regular/render_job.hpp"
 
 #include <cstdio>
-#include <sstream>
 
 #include <nlohmann/json.hpp>
 
@@ -15,93 +14,6 @@
 #include "pvr/regular/ray_caster.hpp"
 
 namespace pvr {
-namespace {
-
-std::vector<double> parse_numbers(const std::string& text, char separator, const std::string& what) {
-  std::vector<double> out;
-  std::size_t start = 0;
-  while (true) {
-    const auto sep = text.find(separator, start);
-    const std::string part = text.substr(start, sep == std::string::npos ? std::string::npos : sep - start);
-    const auto v = parse_finite_real(part);
-    if (!v) throw InputError(what + ": expected a number, found '" + part + "' in '" + text + "'");
-    out.push_back(*v);
-    if (sep == std::string::npos) break;
-    start = sep + 1;
-  }
-  return out;
-}
-
-}  // namespace
-
-TransferFunction load_transfer_function(const std::string& spec) {
-  if (spec.find('{') != std::string::npos) return TransferFunction::parse_list(spec, "--tf list");
-  return TransferFunction::read_file(spec);
-}
-
-std::vector<double> Rotation::angles() const {
-  std::vector<double> out;
-  for (int i = 0; i < frames; ++i) out.push_back(start_degrees + (end_degrees - start_degrees) * i / frames);
-  return out;
-}
-
-Rotation parse_rotation(const std::string& axis, const std::string& range) {
-  Rotation r;
-  const auto a = parse_numbers(axis, ',', "rotation axis");
-  if (a.size() != 3) throw InputError("rotation axis: expected X,Y,Z, found '" + axis + "'");
-  r.axis = {a[0], a[1], a[2]};
-  if (glm::length(r.axis) == 0.0) throw InputError("rotation axis: must not be 0,0,0");
-  const auto colon = range.find(':');
-  if (colon == std::string::npos) throw InputError("rotation range: expected S,E:N, found '" + range + "'");
-  const auto se = parse_numbers(range.substr(0, colon), ',', "rotation range");
-  if (se.size() != 2) throw InputError("rotation range: expected S,E:N, found '" + range + "'");
-  const std::string n = range.substr(colon + 1);
-  const long long frames = parse_integer(n).value_or(0);
-  if (frames < 1 || frames > 1000000) {
-    throw InputError("rotation range: frame count N must be an integer in 1..1000000, found '" + n + "'");
-  }
-  r.start_degrees = se[0];
-  r.end_degrees = se[1];
-  r.frames = int(frames);
-  return r;
-}
-
-void validate_frame_pattern(const std::string& pattern, int frames) {
-  if (pattern.empty()) throw InputError("--out: empty output pattern");
-  int conversions = 0;
-  for (std::size_t i = 0; i < pattern.size(); ++i) {
-    if (pattern[i] != '%') continue;
-    if (i + 1 < pattern.size() && pattern[i + 1] == '%') {
-      ++i;
-      continue;
-    }
-    std::size_t j = i + 1;
-    while (j < pattern.size() && (pattern[j] == '0' || pattern[j] == '-' || pattern[j] == '+' || pattern[j] == ' ')) ++j;
-    while (j < pattern.size() && std::isdigit(static_cast<unsigned char>(pattern[j]))) ++j;
-    if (j >= pattern.size() || (pattern[j] != 'd' && pattern[j] != 'i') || j - i > 6) {
-      throw InputError("--out '" + pattern + "': only one integer conversion such as %d or %03d is allowed");
-    }
-    ++conversions;
-    i = j;
-  }
-  if (conversions > 1) throw InputError("--out '" + pattern + "': more than one frame-number conversion");
-  if (conversions == 0 && frames > 1) {
-    throw InputError("--out '" + pattern + "': " + std::to_string(frames) +
-                     " frames need a frame-number conversion such as f%03d.png");
-  }
-}
-
-std::string format_frame_path(const std::string& pattern, int frame) {
-  validate_frame_pattern(pattern, 1);
-  char buffer[4096];
-  // The pattern was checked to hold at most one integer conversion.
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wformat-nonliteral"
-  const int n = std::snprintf(buffer, sizeof buffer, pattern.c_str(), frame);
-#pragma GCC diagnostic pop
-  if (n < 0 || std::size_t(n) >= sizeof buffer) throw InputError("--out: output path too long");
-  return buffer;
-}
 
 int run_render_job(const RenderJob& job) {
   job.settings.validate();

@@ -13,6 +13,8 @@
 #include "pvr/pipeline/master.hpp"
 #include "pvr/pipeline/performance_model.hpp"
 #include "pvr/pipeline/serving_rank.hpp"
+#include "pvr/scenes/scene_decoder.hpp"
+#include "pvr/scenes/volume_scene.hpp"
 #include "pvr/session/session_settings.hpp"
 
 namespace pvr {
@@ -131,11 +133,12 @@ class RendererService {
       (void)make_layout(options.clusters, world_);
       const bool master_reads = std::none_of(options.clusters.begin(), options.clusters.end(),
                                              [](const ClusterSpec& c) { return c.kind == ClusterKind::Cache; });
-      if (master_reads) master_->preload(job.dataset);
+      std::shared_ptr<const Volume> volume;
+      if (master_reads) volume = volume_for(job.dataset);
       else if (!job.dataset.starts_with("gen:") && !std::filesystem::is_regular_file(job.dataset)) {
         throw InputError(job.dataset + ": no such file on the renderer's machine");
       }
-      master_->configure(job, options);
+      master_->configure(job, std::make_shared<VolumeScene>(job.settings, std::move(volume)), options);
       try {
         master_->load();
         result["timing"] = master_->render();
@@ -208,7 +211,7 @@ int run_renderer_service(const Endpoint& session) {
   }
   try {
     if (rank != 0) {
-      ServingRank(rank).run();
+      ServingRank(rank, decode_scene).run();
       return 0;
     }
     RendererService(session, world).run();

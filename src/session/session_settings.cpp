@@ -8,7 +8,7 @@
 #include "pvr/core/error.hpp"
 #include "pvr/core/number_parsing.hpp"
 #include "pvr/core/transfer_function.hpp"
-#include "pvr/io/header_lines.hpp"
+#include "pvr/core/strings.hpp"
 #include "pvr/pipeline/cluster_layout.hpp"
 
 namespace pvr {

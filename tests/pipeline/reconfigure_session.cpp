@@ -5,7 +5,7 @@
 
 #include <string>
 
-#include "pvr/pipeline/pipeline_job.hpp"
+#include "pvr/scenes/volume_pipeline_job.hpp"
 
 int main(int argc, char** argv) {
   MPI_Init(&argc, &argv);

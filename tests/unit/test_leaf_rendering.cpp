@@ -4,10 +4,11 @@
 
 #include "pvr/core/sub_image.hpp"
 #include "pvr/core/transfer_table.hpp"
+#include "pvr/core/view_order.hpp"
 #include "pvr/io/image_io.hpp"
 #include "pvr/io/volume_readers.hpp"
+#include "pvr/regular/partition.hpp"
 #include "pvr/regular/ray_caster.hpp"
-#include "pvr/regular/view_order.hpp"
 #include "test_support.hpp"
 
 namespace pvr {

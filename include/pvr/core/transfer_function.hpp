@@ -51,4 +51,7 @@ class TransferFunction {
   std::vector<ControlPoint> points_;
 };
 
+// A transfer-function file, or an inline list "{s r g b o} ..." (any '{' makes it a list).
+TransferFunction load_transfer_function(const std::string& spec);
+
 }  // namespace pvr

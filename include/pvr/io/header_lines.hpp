@@ -9,6 +9,7 @@
 #include <glm/glm.hpp>
 
 #include "pvr/core/error.hpp"
+#include "pvr/core/strings.hpp"
 
 namespace pvr {
 
@@ -41,12 +42,6 @@ class HeaderLines {
   std::size_t line_ = 0;
 };
 
-// The pieces of `text` between separators ("a:b:" gives "a", "b", "").
-std::vector<std::string> split(const std::string& text, char separator);
-
-// Lower-cased copy, and copy with surrounding whitespace removed.
-std::string to_lower(std::string s);
-std::string trim(const std::string& s);
 // Directory part of a path ("" for none), for resolving detached data files.
 std::string directory_of(const std::string& path);
 std::string join_path(const std::string& dir, const std::string& name);

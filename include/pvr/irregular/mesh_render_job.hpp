@@ -5,9 +5,11 @@
 #include <string>
 
 #include "pvr/core/camera.hpp"
+#include "pvr/core/frame_path.hpp"
+#include "pvr/core/rotation.hpp"
+#include "pvr/core/transfer_function.hpp"
 #include "pvr/irregular/mesh_render_settings.hpp"
 #include "pvr/irregular/tet_mesh.hpp"
-#include "pvr/regular/render_job.hpp"
 
 namespace pvr {
 

@@ -5,8 +5,13 @@
 #include <cstdint>
 #include <vector>
 
+#include <memory>
+#include <string>
+
+#include "pvr/core/frame_job.hpp"
 #include "pvr/pipeline/message.hpp"
-#include "pvr/pipeline/pipeline_job.hpp"
+#include "pvr/pipeline/pipeline_options.hpp"
+#include "pvr/pipeline/scene.hpp"
 
 namespace pvr {
 
@@ -24,7 +29,10 @@ class ServingRank;
 void dispatch_action(ServingRank& rank, const std::vector<std::uint8_t>& bytes);
 
 std::vector<std::uint8_t> encode_action(ActionId id, const std::vector<std::uint8_t>& args = {});
-std::vector<std::uint8_t> encode_configure(const RenderJob& job, const std::string& tf_text, const PipelineOptions& options);
-void decode_configure(ByteReader& r, RenderJob& job, std::string& tf_text, PipelineOptions& options);
+std::vector<std::uint8_t> encode_configure(const FrameJob& job, const std::string& tf_text, const Scene& scene,
+                                           const PipelineOptions& options);
+// Fills job, tf_text and options, and returns the scene `decode` builds.
+std::unique_ptr<Scene> decode_configure(ByteReader& r, const SceneDecoder& decode, FrameJob& job, std::string& tf_text,
+                                        PipelineOptions& options);
 
 }  // namespace pvr

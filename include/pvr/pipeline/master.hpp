@@ -11,10 +11,9 @@ namespace pvr {
 class Master {
  public:
   Master();
-  void configure(const RenderJob& job, const PipelineOptions& options);
-  // Reads the dataset on this rank now and keeps it for load(); throws
-  // InputError before anything is sent to the other ranks.
-  void preload(const std::string& dataset);
+  // A scene that already holds its data (pvr serve reads it before configuring,
+  // so a bad dataset is a reply, not a dead job) is partitioned from it.
+  void configure(const FrameJob& job, std::shared_ptr<Scene> scene, const PipelineOptions& options);
   void load();
   nlohmann::json render();  // every frame of the job's rotation; per-frame timings
   nlohmann::json finish();  // every rank's performance record

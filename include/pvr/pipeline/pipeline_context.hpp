@@ -8,14 +8,15 @@
 #include <memory>
 #include <string>
 
+#include "pvr/core/bsp_tree.hpp"
 #include "pvr/core/camera.hpp"
+#include "pvr/core/frame_job.hpp"
 #include "pvr/core/image.hpp"
 #include "pvr/core/transfer_function.hpp"
-#include "pvr/core/volume.hpp"
 #include "pvr/pipeline/cluster_layout.hpp"
 #include "pvr/pipeline/message.hpp"
-#include "pvr/pipeline/pipeline_job.hpp"
-#include "pvr/regular/partition.hpp"
+#include "pvr/pipeline/pipeline_options.hpp"
+#include "pvr/pipeline/scene.hpp"
 
 namespace pvr {
 
@@ -43,7 +44,8 @@ std::vector<std::uint8_t> receive(const MPI_Status& status);
 struct PipelineContext {
   int rank = 0;
   std::uint32_t generation = 0;  // of the current configuration, 1 and up (see make_tag)
-  RenderJob job;
+  FrameJob job;
+  std::shared_ptr<Scene> scene;  // what the leaves render
   PipelineOptions options;
   RankLayout layout;
   std::unique_ptr<TransferFunction> tf;
@@ -54,10 +56,6 @@ struct PipelineContext {
   std::vector<std::vector<int>> bfs_index;  // per cluster: node -> breadth-first index among internal nodes
   std::map<std::uint32_t, Camera> cameras;  // frames announced and not yet finished
   Outbox outbox;
-  // A volume the master already read (pvr serve keeps it between renders, and
-  // reads it before configuring so a bad dataset is a reply, not a dead job).
-  std::shared_ptr<const Volume> preloaded;
-  std::string preloaded_name;
 
   bool loaded() const { return !trees.empty(); }
   int tag(int kind) const { return make_tag(kind, generation); }
@@ -70,8 +68,8 @@ struct PipelineContext {
   PixelRect band_rect(int cluster) const;
 };
 
-// Serialised trees and volume shape (sent by the data-reading rank to all).
-std::vector<std::uint8_t> encode_trees(glm::ivec3 dims, glm::dvec3 spacing, const std::vector<BspTree>& trees);
+// Serialised partition (sent by the data-reading rank to all).
+std::vector<std::uint8_t> encode_trees(const ScenePartition& partition);
 void decode_trees(const std::vector<std::uint8_t>& bytes, PipelineContext& ctx);
 
 }  // namespace pvr

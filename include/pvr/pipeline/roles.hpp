@@ -9,20 +9,20 @@
 #include <nlohmann/json.hpp>
 
 #include "pvr/core/sub_image.hpp"
+#include "pvr/pipeline/leaf_renderer.hpp"
 #include "pvr/pipeline/pipeline_context.hpp"
-#include "pvr/regular/ray_caster.hpp"
 
 namespace pvr {
 
 // Tokens are returned once this many are owed (lazily), at least one.
 inline int lazy_token_batch(int tokens) { return std::max(1, (tokens + 1) / 2); }
 
-// Reads the dataset, partitions it for every rendering cluster, and sends the
-// trees to every rank and each leaf's voxels to its renderer (the master's or
+// Has the scene read and partitioned for every rendering cluster, and sends the
+// trees to every rank and each leaf's bytes to its renderer (the master's or
 // the caching rank's job).
 void load_and_scatter(PipelineContext& ctx);
 
-// A rendering rank: one BSP leaf of one rendering cluster.
+// A rendering rank: one BSP leaf of one rendering cluster, whatever the scene's leaves are.
 class RendererRole {
  public:
   RendererRole(PipelineContext& ctx, int cluster, int leaf);
@@ -37,9 +37,7 @@ class RendererRole {
   PipelineContext& ctx_;
   int cluster_, leaf_;
   int tokens_;
-  VolumeBlock block_{};
-  std::unique_ptr<Volume> data_;
-  std::unique_ptr<RayCaster> caster_;
+  std::unique_ptr<LeafRenderer> leaf_renderer_;
   std::deque<std::uint32_t> pending_;
   std::deque<std::pair<int, std::vector<std::uint8_t>>> outgoing_;  // (tag, message)
   nlohmann::json frames_ = nlohmann::json::array();
@@ -55,7 +53,6 @@ class CompositorHost {
   void on_subimage(const std::vector<std::uint8_t>& bytes);
   void on_token(int cluster, int node, int count);
   bool step();
-  bool hosts_any() const { return !nodes_.empty(); }
   nlohmann::json report() const;
 
  private:

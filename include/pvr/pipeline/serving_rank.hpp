@@ -7,7 +7,8 @@ namespace pvr {
 
 class ServingRank {
  public:
-  explicit ServingRank(int rank);
+  // `decode` builds each configuration's scene from the Configure action.
+  ServingRank(int rank, SceneDecoder decode);
   void run();  // until the master's Quit
 
   // Action handlers (see actions.cpp).
@@ -28,6 +29,7 @@ class ServingRank {
   void start_frame(std::uint32_t frame, double angle);
 
   PipelineContext ctx_;
+  SceneDecoder decode_scene_;
   std::unique_ptr<RendererRole> renderer_;
   std::unique_ptr<CompositorHost> host_;
   std::unique_ptr<CollectorRole> collector_;

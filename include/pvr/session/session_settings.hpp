@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "pvr/net/messages.hpp"
-#include "pvr/pipeline/pipeline_job.hpp"
+#include "pvr/pipeline/pipeline_options.hpp"
 #include "pvr/regular/render_job.hpp"
 
 namespace pvr {

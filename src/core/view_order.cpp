@@ -1,4 +1,4 @@
-#include "pvr/regular/view_order.hpp"
+#include "pvr/core/view_order.hpp"
 
 namespace pvr {
 

@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "pvr/core/camera.hpp"
-#include "pvr/regular/partition.hpp"
+#include "pvr/core/bsp_tree.hpp"
 
 namespace pvr {
 

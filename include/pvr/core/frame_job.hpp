@@ -1,0 +1,24 @@
+#pragma once
+// What every render job shares, whatever it renders: the data and transfer
+// function to read, the image size, the view and rotation, and where the frames
+// and their statistics go. The volume and mesh jobs add their casters' knobs;
+// the MPI pipeline needs no more than this to drive any of them.
+#include <string>
+
+#include "pvr/core/camera.hpp"
+#include "pvr/core/rotation.hpp"
+
+namespace pvr {
+
+struct FrameJob {
+  std::string dataset;     // file or generator spec (gen:blobs:SIZE)
+  std::string tf;          // transfer-function file, or an inline list "{s r g b o} ..."
+  std::string out_pattern;
+  std::string stats_path;  // optional JSON
+  int width = 512, height = 512;
+  Rotation rotation;
+  CameraSpec camera;       // projection, fov and look-at; the rotation fills axis/angle per frame
+  bool quiet = false;      // no progress line, no summary
+};
+
+}  // namespace pvr

@@ -1,0 +1,54 @@
+#pragma once
+// The regular grid as a pipeline Scene: content-balanced BSP leaves of the
+// volume (section 3.2), each rendered by a PARC ray caster over its block of
+// voxels (section 3.3's rendering clusters).
+#include <memory>
+
+#include "pvr/core/volume.hpp"
+#include "pvr/pipeline/scene.hpp"
+#include "pvr/regular/ray_caster.hpp"
+#include "pvr/regular/render_settings.hpp"
+
+namespace pvr {
+
+class VolumeScene : public Scene {
+ public:
+  static constexpr const char* kKind = "volume";
+
+  // `volume`: the dataset already read, or null to read the job's on partition().
+  explicit VolumeScene(const RenderSettings& settings, std::shared_ptr<const Volume> volume = nullptr);
+  static std::unique_ptr<Scene> decode(ByteReader& r);
+
+  void validate() const override { settings_.validate(); }
+  std::string kind() const override { return kKind; }
+  void encode(ByteWriter& w) const override;
+  ScenePartition partition(const FrameJob& job, const TransferFunction& tf, const std::vector<int>& leaves,
+                           const PipelineOptions& options) override;
+  std::vector<std::uint8_t> leaf_payload(const ScenePartition& p, int cluster, int leaf) const override;
+  void release_data() override { volume_.reset(); }
+  std::unique_ptr<LeafRenderer> make_leaf(const std::vector<std::uint8_t>& payload,
+                                          const TransferFunction& tf) const override;
+  std::uint64_t leaf_bytes(const BspTree& tree, int leaf) const override;
+
+ private:
+  RenderSettings settings_;
+  std::shared_ptr<const Volume> volume_;
+};
+
+// A rendering rank's sub-volume: its block of voxels (the region plus ghost
+// voxels) and the caster over it, sampling in the whole volume's coordinates.
+class VolumeLeaf : public LeafRenderer {
+ public:
+  VolumeLeaf(Volume block_data, const VolumeBlock& block, const TransferFunction& tf, const RenderSettings& settings);
+  PixelRect footprint(const Camera& camera) const override { return caster_->footprint(camera); }
+  Image render(const Camera& camera, PixelRect rect, LeafFrameStats& stats) const override;
+  std::uint64_t data_bytes() const override { return data_.bytes(); }
+  std::uint64_t acceleration_bytes() const override { return caster_->bytes(); }
+
+ private:
+  Volume data_;
+  TransferFunction tf_;  // the caster keeps a reference
+  std::unique_ptr<RayCaster> caster_;
+};
+
+}  // namespace pvr
