@@ -62,7 +62,9 @@ add_library(pvr
   pipeline/pipeline_context.cpp
   pipeline/load_and_scatter.cpp
   pipeline/renderer_role.cpp
-  pipeline/compositor_host.cpp
+  pipeline/compositing_strategy.cpp
+  pipeline/tree_compositing.cpp
+  pipeline/binary_swap.cpp
   pipeline/collector_role.cpp
   pipeline/actions.cpp
   pipeline/serving_rank.cpp

@@ -90,3 +90,4 @@ set_tests_properties(pvrsh.gui PROPERTIES ENVIRONMENT "${pvrsh_test_env}" TIMEOU
 pvr_test(test_sweep_caster unit/test_sweep_caster.cpp)
 pvr_test(test_crash_regressions unit/test_crash_regressions.cpp)
 pvr_test(test_module_order unit/test_module_order.cpp)
+pvr_test(test_binary_swap unit/test_binary_swap.cpp)

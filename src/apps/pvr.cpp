@@ -116,13 +116,16 @@ int main(int argc, char** argv) {
       ->capture_default_str()->group(mesh_options));
   mesh_only.push_back(render->add_option("--scanline-stats", mesh_job.scanline_path,
                                          "CSV per scanline: active tetrahedra and edges, segments, events, seconds")->group(mesh_options));
-  std::string balance = "content";
+  std::string balance = "content", compositing = "tree";
   double memory_cap_mib = 0;
   auto* mpi_options = "MPI pipeline (under mpirun)";
   regular_only.push_back(render->add_option("--balance", balance, "Partition: content (full supervoxels) or naive (equal volume)")
       ->check(CLI::IsMember({"content", "naive"}))->capture_default_str()->group(mpi_options));
   regular_only.push_back(render->add_option("--balance-supervoxel", pipeline.balance_supervoxel, "Supervoxel edge the partition balances")
       ->capture_default_str()->group(mpi_options));
+  regular_only.push_back(render->add_option("--compositing", compositing,
+                                            "tree (compositing ranks, the BSP tree's shape) or binary-swap (the renderers swap halves)")
+      ->check(CLI::IsMember({"tree", "binary-swap"}))->capture_default_str()->group(mpi_options));
   regular_only.push_back(render->add_option("--tokens", pipeline.tokens, "Sub-images a child may send ahead of its parent")
       ->capture_default_str()->group(mpi_options));
   regular_only.push_back(render->add_option("--frames-in-flight", pipeline.frames_in_flight, "Most frames requested and not yet done")
@@ -233,6 +236,7 @@ int main(int argc, char** argv) {
                              : shading == "phong-sobel" ? pvr::Shading::PhongSobel
                                                         : pvr::Shading::None;
       pipeline.balance = balance == "naive" ? pvr::Balance::Naive : pvr::Balance::Content;
+      pipeline.compositing = pvr::parse_compositing(compositing);
       if (!(memory_cap_mib >= 0)) throw pvr::InputError("--memory-cap must be a non-negative number of MiB");
       pipeline.memory_cap_bytes = std::uint64_t(memory_cap_mib * 1024 * 1024);
       pipeline.validate();

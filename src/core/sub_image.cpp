@@ -31,6 +31,19 @@ SubImage composite_over(const SubImage& front, const SubImage& back) {
   return out;
 }
 
+SubImage crop(const SubImage& part, const PixelRect& rect) {
+  SubImage out;
+  const PixelRect r = part.rect.intersect(rect);
+  if (r.empty()) return out;
+  out.rect = r;
+  out.pixels = Image(r.width(), r.height());
+  for (int y = r.y0; y < r.y1; ++y) {
+    const Pixel* row = &part.pixels.at(r.x0 - part.rect.x0, y - part.rect.y0);
+    std::copy(row, row + r.width(), &out.pixels.at(0, y - r.y0));
+  }
+  return out;
+}
+
 void paste(const SubImage& part, Image& full) {
   blend(part, PixelRect{0, 0, full.width(), full.height()}, full, true);
 }

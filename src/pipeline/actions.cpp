@@ -48,7 +48,8 @@ std::vector<std::uint8_t> encode_configure(const FrameJob& job, const std::strin
   if (c.look_at) w.put(c.look_at->eye).put(c.look_at->center).put(c.look_at->up);
   w.put<std::uint32_t>(std::uint32_t(o.clusters.size()));
   for (const ClusterSpec& cs : o.clusters) w.put<std::int32_t>(int(cs.kind)).put<std::int32_t>(cs.size).put<std::int32_t>(cs.group);
-  w.put<std::int32_t>(int(o.balance)).put<std::int32_t>(o.balance_supervoxel).put<std::int32_t>(o.tokens);
+  w.put<std::int32_t>(int(o.balance)).put<std::int32_t>(o.balance_supervoxel).put<std::int32_t>(int(o.compositing));
+  w.put<std::int32_t>(o.tokens);
   w.put<std::int32_t>(o.frames_in_flight).put(o.memory_cap_bytes).put<std::uint8_t>(o.discard);
   w.put_string(o.image_uplink).put(o.image_request_id).put<std::uint8_t>(o.image_rle);
   // The scene last: its decoder reads the rest.
@@ -89,6 +90,7 @@ std::unique_ptr<Scene> decode_configure(ByteReader& r, const SceneDecoder& decod
   }
   o.balance = Balance(r.get<std::int32_t>());
   o.balance_supervoxel = r.get<std::int32_t>();
+  o.compositing = Compositing(r.get<std::int32_t>());
   o.tokens = r.get<std::int32_t>();
   o.frames_in_flight = r.get<std::int32_t>();
   o.memory_cap_bytes = r.get<std::uint64_t>();

@@ -115,8 +115,15 @@ std::string RankLayout::describe() const {
 
 int band_row_begin(int band, int bands, int height) { return int((long long)band * height / bands); }
 
-RankLayout make_layout(const std::vector<ClusterSpec>& given, int world) {
+RankLayout make_layout(const std::vector<ClusterSpec>& given, int world, Compositing compositing) {
   std::vector<ClusterSpec> specs = given;
+  const bool swap = compositing == Compositing::BinarySwap;
+  for (const ClusterSpec& s : specs) {
+    if (swap && s.kind == ClusterKind::Composite) {
+      throw InputError("--compositing binary-swap: the rendering ranks composite themselves; drop the compositing "
+                       "clusters (--cluster c)");
+    }
+  }
   if (specs.empty()) {
     // Default: master and collector, then about a third of the rest compositing.
     const int available = world - 2;
@@ -124,7 +131,7 @@ RankLayout make_layout(const std::vector<ClusterSpec>& given, int world) {
       throw InputError("the MPI pipeline needs at least 3 ranks (master, renderer, collector); mpirun gave " +
                        std::to_string(world) + " (run without mpirun for a single process)");
     }
-    const int compositors = available >= 3 ? std::max(1, available / 3) : 0;
+    const int compositors = !swap && available >= 3 ? std::max(1, available / 3) : 0;
     specs.push_back({ClusterKind::Render, available - compositors, 0});
     if (compositors > 0) specs.push_back({ClusterKind::Composite, compositors, 0});
   }

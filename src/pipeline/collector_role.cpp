@@ -15,14 +15,14 @@ void CollectorRole::on_band(const std::vector<std::uint8_t>& bytes) {
   const PixelRect rect = r.get<PixelRect>();
   const int w = ctx_.job.width, h = ctx_.job.height;
   if (cluster < 0 || std::size_t(cluster) >= ctx_.layout.render.size()) throw Error("band from an unknown cluster");
-  if (rect.x0 < 0 || rect.y0 < 0 || rect.x1 > w || rect.y1 > h) throw Error("band outside the image");
+  if (!rect.empty() && (rect.x0 < 0 || rect.y0 < 0 || rect.x1 > w || rect.y1 > h)) throw Error("band outside the image");
   if (r.remaining() != std::size_t(rect.width()) * rect.height() * 3) throw Error("band message has the wrong size");
   Frame& f = frames_[frame];
   if (f.rgb.empty()) f.rgb.assign(std::size_t(w) * h * 3, 0);
-  for (int y = rect.y0; y < rect.y1; ++y) r.get_bytes(&f.rgb[(std::size_t(y) * w + rect.x0) * 3], std::size_t(rect.width()) * 3);
+  for (int y = rect.y0; !rect.empty() && y < rect.y1; ++y) r.get_bytes(&f.rgb[(std::size_t(y) * w + rect.x0) * 3], std::size_t(rect.width()) * 3);
   ++f.bands;
   // Tokens back to the cluster's root, lazily.
-  if (++owed_[cluster] >= lazy_token_batch(ctx_.options.tokens)) {
+  if (collector_returns_tokens(ctx_) && ++owed_[cluster] >= lazy_token_batch(ctx_.options.tokens)) {
     ByteWriter t;
     t.put<std::int32_t>(cluster).put<std::int32_t>(0).put<std::int32_t>(owed_[cluster]);
     ctx_.outbox.send(ctx_.host_of(cluster, 0), ctx_.tag(kTagToken), std::move(t.bytes()));
@@ -35,8 +35,10 @@ bool CollectorRole::step() {
   while (true) {
     auto it = frames_.find(next_);
     if (it == frames_.end()) break;
-    int expected = 0;  // one band from each rendering cluster of the frame's group
-    for (const RenderCluster& rc : ctx_.layout.render) expected += rc.group == ctx_.group_of(next_) ? 1 : 0;
+    int expected = 0;  // each rendering cluster of the frame's group sends its band in pieces
+    for (std::size_t c = 0; c < ctx_.layout.render.size(); ++c) {
+      if (ctx_.layout.render[c].group == ctx_.group_of(next_)) expected += band_pieces(ctx_, int(c));
+    }
     if (it->second.bands < expected) break;
     const std::vector<std::uint8_t> rle = rle_encode_rgb8(it->second.rgb);
     raw_bytes_ += it->second.rgb.size();

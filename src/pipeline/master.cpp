@@ -34,7 +34,7 @@ void Master::configure(const FrameJob& job, std::shared_ptr<Scene> scene, const 
   ctx_.scene = std::move(scene);
   ctx_.options = options;
   ctx_.generation = ctx_.generation % (kGenerations - 1) + 1;
-  ctx_.layout = make_layout(options.clusters, world_);
+  ctx_.layout = make_layout(options.clusters, world_, options.compositing);
   const TransferFunction tf = load_transfer_function(job.tf);
   ctx_.tf = std::make_unique<TransferFunction>(tf);
   ctx_.trees.clear();

@@ -11,6 +11,29 @@ std::vector<std::uint8_t> encode_subimage(std::uint32_t frame, int cluster, int 
   return std::move(w.bytes());
 }
 
+SubImageMessage decode_subimage(const std::vector<std::uint8_t>& bytes, const PipelineContext& ctx) {
+  ByteReader r(bytes);
+  SubImageMessage m;
+  m.frame = r.get<std::uint32_t>();
+  m.cluster = r.get<std::int32_t>();
+  m.node = r.get<std::int32_t>();
+  const PixelRect rect = r.get<PixelRect>();
+  if (m.cluster < 0 || std::size_t(m.cluster) >= ctx.trees.size()) throw Error("sub-image for an unknown cluster");
+  if (m.node < 0 || std::size_t(m.node) >= ctx.trees[std::size_t(m.cluster)].nodes.size()) {
+    throw Error("sub-image of an unknown tree node");
+  }
+  const bool empty = rect.empty();
+  if (!empty && (rect.x0 < 0 || rect.y0 < 0 || rect.x1 > ctx.job.width || rect.y1 > ctx.job.height)) {
+    throw Error("sub-image outside the image");
+  }
+  m.image.rect = empty ? PixelRect{} : rect;
+  const std::size_t pixels = std::size_t(m.image.rect.width()) * std::size_t(m.image.rect.height());
+  if (r.remaining() != pixels * sizeof(Pixel)) throw Error("sub-image message has the wrong size");
+  m.image.pixels = Image(m.image.rect.width(), m.image.rect.height());
+  r.get_bytes(m.image.pixels.pixels().data(), pixels * sizeof(Pixel));
+  return m;
+}
+
 std::vector<std::uint8_t> encode_band(std::uint32_t frame, int cluster, const SubImage& image) {
   ByteWriter w;
   w.put(frame).put<std::int32_t>(cluster).put(image.rect);
@@ -19,8 +42,7 @@ std::vector<std::uint8_t> encode_band(std::uint32_t frame, int cluster, const Su
   return std::move(w.bytes());
 }
 
-RendererRole::RendererRole(PipelineContext& ctx, int cluster, int leaf)
-    : ctx_(ctx), cluster_(cluster), leaf_(leaf), tokens_(ctx.options.tokens) {}
+RendererRole::RendererRole(PipelineContext& ctx, int cluster, int leaf) : ctx_(ctx), cluster_(cluster), leaf_(leaf) {}
 
 void RendererRole::on_block(const std::vector<std::uint8_t>& bytes) {
   leaf_renderer_ = ctx_.scene->make_leaf(bytes, *ctx_.tf);
@@ -30,44 +52,28 @@ void RendererRole::on_render(std::uint32_t frame) {
   if (ctx_.group_of(frame) == ctx_.layout.render[std::size_t(cluster_)].group) pending_.push_back(frame);
 }
 
-bool RendererRole::step() {
-  if (!outgoing_.empty() && tokens_ > 0) {
-    auto [tag, bytes] = std::move(outgoing_.front());
-    outgoing_.pop_front();
-    const BspTree& tree = ctx_.trees[std::size_t(cluster_)];
-    const int node = tree.leaves[std::size_t(leaf_)];
-    const int parent = tree.nodes[std::size_t(node)].parent;
-    ctx_.outbox.send(parent < 0 ? ctx_.layout.collector : ctx_.host_of(cluster_, parent), ctx_.tag(tag), std::move(bytes));
-    --tokens_;
-    return true;
-  }
-  // Render ahead by one frame at most: further frames would only wait for tokens in memory.
-  if (leaf_renderer_ && !pending_.empty() && outgoing_.empty()) {
-    const std::uint32_t frame = pending_.front();
-    pending_.pop_front();
-    render(frame);
-    return true;
-  }
-  return false;
+bool RendererRole::step(CompositingStrategy& compositing) {
+  // Render ahead only as far as the strategy takes images: further frames would only wait in memory.
+  if (!leaf_renderer_ || pending_.empty() || !compositing.accepts_leaf_image()) return false;
+  const std::uint32_t frame = pending_.front();
+  pending_.pop_front();
+  compositing.on_leaf_image(frame, render(frame));
+  return true;
 }
 
-void RendererRole::render(std::uint32_t frame) {
+SubImage RendererRole::render(std::uint32_t frame) {
   const Camera& camera = ctx_.cameras.at(frame);
   const PixelRect rect = leaf_renderer_->footprint(camera).intersect(ctx_.band_rect(cluster_));
   LeafFrameStats stats;
-  SubImage part{rect, leaf_renderer_->render(camera, rect, stats)};
-  image_bytes_peak_ = std::max<std::uint64_t>(image_bytes_peak_, std::uint64_t(rect.width()) * rect.height() * sizeof(Pixel));
-  const BspTree& tree = ctx_.trees[std::size_t(cluster_)];
-  const int node = tree.leaves[std::size_t(leaf_)];
-  const bool root = tree.nodes[std::size_t(node)].parent < 0;  // a one-leaf tree: this rank is its root
-  std::vector<std::uint8_t> message = root ? encode_band(frame, cluster_, part) : encode_subimage(frame, cluster_, node, part);
+  SubImage part{rect.empty() ? PixelRect{} : rect, {}};
+  part.pixels = leaf_renderer_->render(camera, part.rect, stats);
+  image_bytes_peak_ = std::max<std::uint64_t>(image_bytes_peak_, std::uint64_t(part.rect.width()) * part.rect.height() * sizeof(Pixel));
   frames_.push_back({{"frame", frame},
                      {"render_wall_seconds", stats.wall_seconds},
                      {"render_cpu_seconds", stats.cpu_seconds},
                      {"samples", stats.samples},
-                     {"footprint_pixels", rect.width() * rect.height()},
-                     {"bytes_sent", message.size()}});
-  outgoing_.emplace_back(root ? kTagBand : kTagSubImage, std::move(message));
+                     {"footprint_pixels", part.rect.width() * part.rect.height()}});
+  return part;
 }
 
 nlohmann::json RendererRole::report() const {

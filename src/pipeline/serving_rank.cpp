@@ -31,8 +31,8 @@ void ServingRank::run() {
 
 bool ServingRank::step() {
   bool did = false;
-  if (renderer_ && renderer_->step()) did = true;
-  if (host_ && host_->step()) did = true;
+  if (renderer_ && compositing_ && renderer_->step(*compositing_)) did = true;
+  if (compositing_ && compositing_->step()) did = true;
   if (collector_ && collector_->step()) did = true;
   return did;
 }
@@ -82,15 +82,14 @@ void ServingRank::deliver(int tag, const std::vector<std::uint8_t>& bytes) {
       else throw Error("a data block for a rank that does not render");
       break;
     case kTagSubImage:
-      if (!host_) throw Error("a sub-image for a rank that does not composite");
-      host_->on_subimage(bytes);
+      if (!compositing_) throw Error("a sub-image for a rank that does not composite");
+      compositing_->on_subimage(bytes);
       break;
     case kTagToken: {
       ByteReader r(bytes);
       const int cluster = r.get<std::int32_t>(), node = r.get<std::int32_t>(), count = r.get<std::int32_t>();
-      if (renderer_) renderer_->on_token(count);
-      else if (host_) host_->on_token(cluster, node, count);
-      else throw Error("a token for a rank with no children");
+      if (!compositing_) throw Error("a token for a rank with no part in compositing");
+      compositing_->on_token(cluster, node, count);
       break;
     }
     case kTagBand:
@@ -103,14 +102,7 @@ void ServingRank::deliver(int tag, const std::vector<std::uint8_t>& bytes) {
 
 void ServingRank::on_trees(const std::vector<std::uint8_t>& bytes) {
   decode_trees(bytes, ctx_);
-  // Host the compositing nodes this rank serves.
-  for (std::size_t c = 0; c < ctx_.trees.size(); ++c) {
-    for (int node : ctx_.trees[c].internal_breadth_first()) {
-      if (ctx_.host_of(int(c), node) != ctx_.rank) continue;
-      if (!host_) host_ = std::make_unique<CompositorHost>(ctx_);
-      host_->host(int(c), node);
-    }
-  }
+  compositing_ = make_compositing_strategy(ctx_);
   for (auto [frame, angle] : early_frames_) start_frame(frame, angle);
   early_frames_.clear();
   replay_early_messages();
@@ -125,7 +117,7 @@ void ServingRank::configure(ByteReader& args) {
   ctx_.outbox.drain();
   // The roles hold references into the context: end them before it changes.
   renderer_.reset();
-  host_.reset();
+  compositing_.reset();
   collector_.reset();
   ctx_.generation = args.get<std::uint32_t>();
   std::string tf_text;
@@ -134,7 +126,7 @@ void ServingRank::configure(ByteReader& args) {
   ctx_.tf = std::make_unique<TransferFunction>(TransferFunction::parse_text(tf_text, "transfer function"));
   int world = 0;
   MPI_Comm_size(MPI_COMM_WORLD, &world);
-  ctx_.layout = make_layout(ctx_.options.clusters, world);
+  ctx_.layout = make_layout(ctx_.options.clusters, world, ctx_.options.compositing);
   ctx_.trees.clear();
   ctx_.cameras.clear();
   early_frames_.clear();
@@ -167,9 +159,10 @@ void ServingRank::finish(ByteReader&) {
     report.update(renderer_->report());
     role = "render";
   }
-  if (host_) {
-    report["compositing"] = host_->report();
-    role = collector_ ? "collector+composite" : "composite";
+  const nlohmann::json compositing = compositing_ ? compositing_->report() : nlohmann::json();
+  if (!compositing.is_null()) {
+    report["compositing"] = compositing;
+    if (!renderer_) role = collector_ ? "collector+composite" : "composite";  // binary swap: renderers composite
   } else if (collector_) {
     role = "collector";
   }

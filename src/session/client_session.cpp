@@ -222,7 +222,7 @@ class ClientSession {
     if (!opened_) throw InputError("no renderer session: OPEN first");
     check_ready_to_render(settings_);
     const int ranks = renderer_ranks(settings_, open_ranks_ > 0 ? open_ranks_ : config_.np);
-    if (ranks > 1) (void)make_layout(settings_.pipeline.clusters, ranks);  // a clear error now, not a dead job later
+    if (ranks > 1) (void)make_layout(settings_.pipeline.clusters, ranks, settings_.pipeline.compositing);  // a clear error now, not a dead job later
     if (renderer_ && renderer_->ranks() != ranks) stop_renderer();
     if (!renderer_) start_renderer(ranks);
     renderer_->control().send(f);

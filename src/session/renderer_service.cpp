@@ -130,7 +130,7 @@ class RendererService {
       options.image_rle = settings_.rle;
       // Everything that can fail on bad input fails here, before any rank is told to work.
       job.settings.validate();
-      (void)make_layout(options.clusters, world_);
+      (void)make_layout(options.clusters, world_, options.compositing);
       const bool master_reads = std::none_of(options.clusters.begin(), options.clusters.end(),
                                              [](const ClusterSpec& c) { return c.kind == ClusterKind::Cache; });
       std::shared_ptr<const Volume> volume;
@@ -166,7 +166,7 @@ class RendererService {
                         {"encoding", settings_.rle ? "rle" : "raw"}};
     if (world_ > 1) {
       try {
-        s["layout"] = make_layout(settings_.pipeline.clusters, world_).describe();
+        s["layout"] = make_layout(settings_.pipeline.clusters, world_, settings_.pipeline.compositing).describe();
       } catch (const InputError& e) {
         s["layout"] = std::string("invalid: ") + e.what();
       }

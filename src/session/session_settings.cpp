@@ -94,6 +94,10 @@ const std::vector<Entry>& entries() {
            s.pipeline.clusters.insert(s.pipeline.clusters.end(), added.begin(), added.end());
            s.group_allowed = true;
          }},
+        {{"-compositing", "tree (compositing clusters) or binary-swap (the rendering ranks composite)"},
+         [](SessionSettings& s, auto& n, auto& v) {
+           s.pipeline.compositing = parse_compositing(one_of(n, v, {"tree", "binary-swap"}));
+         }},
         {{"-encoding", "rle or raw: how images travel to pvrsh"},
          [](SessionSettings& s, auto& n, auto& v) { s.rle = one_of(n, v, {"rle", "raw"}) == "rle"; }},
         {{"-ert", "early ray termination opacity (1 disables)"},

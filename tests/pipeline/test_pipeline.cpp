@@ -81,6 +81,59 @@ TEST(Pipeline, EqualsTheSingleProcessImageForEveryConfiguration) {
   }
 }
 
+// The comparison: P = 3..12 renderers, both compositing strategies, both projections.
+TEST(Pipeline, TreeAndBinarySwapEqualTheSingleProcessImageForThreeToTwelveRenderers) {
+  test::TempDir dir;
+  for (const char* projection : {"", "--perspective 40"}) {
+    const std::string args = common_args() + projection + " --rotate 1,2,3 30,390:2";
+    const std::string single = dir.file("single");
+    std::filesystem::remove_all(single);
+    render_single(args, single + "/f%03d.png");
+    for (int p = 3; p <= 12; ++p) {
+      const std::string renderers = " --cluster r," + std::to_string(p);
+      const std::pair<int, std::string> runs[] = {{p + 3, renderers + " --cluster c,1 --compositing tree"},
+                                                  {p + 2, renderers + " --compositing binary-swap"}};
+      for (const auto& [ranks, layout] : runs) {
+        const std::string out = dir.file("mpi");
+        std::filesystem::remove_all(out);
+        const test::CommandResult r = run_mpi_pvr(ranks, args + layout + " --out " + out + "/f%03d.png");
+        const std::string what = "np " + std::to_string(ranks) + layout + " " + projection;
+        ASSERT_EQ(r.exit_code, 0) << what << "\n" << r.output;
+        expect_same_frames(out, single, 2, what);
+      }
+    }
+  }
+}
+
+// Binary swap with what else a layout can hold: bands, groups, a caching rank, the default layout.
+TEST(Pipeline, BinarySwapWithGroupsBandsAndACachingRank) {
+  test::TempDir dir;
+  const std::string args = common_args() + "--rotate 0,1,0 0,360:4 --compositing binary-swap";
+  render_single(common_args() + "--rotate 0,1,0 0,360:4", dir.file("single/f%03d.png"));
+  const Config configs[] = {{5, ""},
+                            {6, "--cluster r,2 --group 0,1"},
+                            {8, "--cluster r,3 --group 0,0"},
+                            {7, "--cluster cache,1 --cluster r,4 --frames-in-flight 1"}};
+  for (const Config& c : configs) {
+    std::filesystem::remove_all(dir.file("mpi"));
+    const test::CommandResult r = run_mpi_pvr(c.ranks, args + " " + c.clusters + " --out " + dir.file("mpi/f%03d.png") +
+                                                           " --stats " + dir.file("s.json"));
+    ASSERT_EQ(r.exit_code, 0) << c.clusters << "\n" << r.output;
+    expect_same_frames(dir.file("mpi"), dir.file("single"), 4, c.clusters);
+    nlohmann::json stats;
+    std::ifstream(dir.file("s.json")) >> stats;
+    int composited = 0;
+    for (const auto& rank : stats["ranks"]) {
+      EXPECT_NE(rank["role"], "composite") << "binary swap needs no compositing rank";
+      if (rank.contains("compositing")) composited += int(rank["compositing"]["frames"].size());
+    }
+    EXPECT_GT(composited, 0) << c.clusters;
+  }
+  const test::CommandResult refused = run_mpi_pvr(6, args + " --cluster r,3 --cluster c,1 --out " + dir.file("x%03d.png"), 60);
+  EXPECT_EQ(refused.exit_code, 2) << refused.output;
+  EXPECT_NE(refused.output.find("drop the compositing clusters"), std::string::npos) << refused.output;
+}
+
 void seventy_two_frames(int tokens) {
   test::TempDir dir;
   const std::string args = common_args() + "--rotate 0,1,0 0,360:72";

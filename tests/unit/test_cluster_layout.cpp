@@ -44,6 +44,19 @@ TEST(ClusterLayout, DefaultsUseEveryRank) {
   }
 }
 
+TEST(ClusterLayout, BinarySwapRendersOnEveryRankAndTakesNoCompositingCluster) {
+  for (int world = 3; world <= 16; ++world) {
+    const RankLayout l = make_layout({}, world, Compositing::BinarySwap);
+    ASSERT_EQ(l.render.size(), 1u);
+    EXPECT_EQ(int(l.render[0].ranks.size()), world - 2);
+    EXPECT_TRUE(l.composite.empty());
+  }
+  test::expect_input_error([] { make_layout(specs({"--cluster", "r,4", "--cluster", "c,1"}), 7, Compositing::BinarySwap); },
+                           {"binary-swap", "drop the compositing clusters"});
+  EXPECT_EQ(parse_compositing("binary-swap"), Compositing::BinarySwap);
+  test::expect_input_error([] { parse_compositing("radix-k"); }, {"--compositing", "tree or binary-swap", "radix-k"});
+}
+
 TEST(ClusterLayout, ClearErrors) {
   test::expect_input_error([] { make_layout({}, 2); }, {"at least 3 ranks"});
   test::expect_input_error([] { make_layout(specs({"--cluster", "r,4"}), 5); }, {"needs 6 ranks", "gave 5"});

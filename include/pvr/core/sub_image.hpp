@@ -13,6 +13,8 @@ struct SubImage {
 
 // front over back; the result covers the smallest rectangle holding both.
 SubImage composite_over(const SubImage& front, const SubImage& back);
+// The part of a sub-image inside `rect` (an empty rectangle when they miss).
+SubImage crop(const SubImage& part, const PixelRect& rect);
 // Writes a sub-image into a full image (over what is there: nothing, normally).
 void paste(const SubImage& part, Image& full);
 

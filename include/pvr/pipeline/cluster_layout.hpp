@@ -18,6 +18,8 @@
 #include <string>
 #include <vector>
 
+#include "pvr/pipeline/compositing_strategy.hpp"
+
 namespace pvr {
 
 enum class ClusterKind { Render, Composite, Cache };
@@ -66,9 +68,10 @@ std::vector<ClusterSpec> take_cluster_arguments(std::vector<std::string>& args);
 bool launched_by_mpi();
 
 // Builds the layout for `world` ranks; with no specs, a default that uses every
-// rank (about a third compositing). Throws InputError when the configuration
-// needs a different number of ranks than mpirun gave.
-RankLayout make_layout(const std::vector<ClusterSpec>& specs, int world);
+// rank (about a third compositing under tree compositing; all rendering under
+// binary swap, which takes no compositing cluster). Throws InputError when the
+// configuration needs a different number of ranks than mpirun gave.
+RankLayout make_layout(const std::vector<ClusterSpec>& specs, int world, Compositing compositing = Compositing::Tree);
 
 // The ranks a cluster configuration needs; 0 for the default layout (any count >= 3).
 int ranks_needed(const std::vector<ClusterSpec>& specs);

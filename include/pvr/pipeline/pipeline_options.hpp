@@ -7,6 +7,7 @@
 
 #include "pvr/core/bsp_tree.hpp"
 #include "pvr/pipeline/cluster_layout.hpp"
+#include "pvr/pipeline/compositing_strategy.hpp"
 
 namespace pvr {
 
@@ -14,7 +15,8 @@ struct PipelineOptions {
   std::vector<ClusterSpec> clusters;  // empty: the default layout for the ranks mpirun gave
   Balance balance = Balance::Content;
   int balance_supervoxel = 2;         // supervoxel edge of the grid the partition balances
-  int tokens = 2;                     // sub-images a child may send ahead of its parent
+  Compositing compositing = Compositing::Tree;
+  int tokens = 2;                     // sub-images a child may send ahead of its parent (tree)
   int frames_in_flight = 4;           // the master's window limit (slow start from 1)
   std::uint64_t memory_cap_bytes = 0; // per rendering rank; 0: no cap
   bool discard = false;               // collector drops frames (performance runs)

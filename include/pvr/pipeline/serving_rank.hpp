@@ -31,7 +31,7 @@ class ServingRank {
   PipelineContext ctx_;
   SceneDecoder decode_scene_;
   std::unique_ptr<RendererRole> renderer_;
-  std::unique_ptr<CompositorHost> host_;
+  std::unique_ptr<CompositingStrategy> compositing_;  // this rank's part, once the trees are known
   std::unique_ptr<CollectorRole> collector_;
   bool running_ = true;
   // Render actions that overtook the data (the caching rank's trees come from another sender).

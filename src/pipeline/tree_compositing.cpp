@@ -1,34 +1,59 @@
+#include "pvr/pipeline/tree_compositing.hpp"
+
 #include <chrono>
 
-#include "pvr/pipeline/roles.hpp"
 #include "pvr/core/view_order.hpp"
+#include "pvr/pipeline/roles.hpp"
 
 namespace pvr {
 
-void CompositorHost::host(int cluster, int node) {
-  Node n;
-  n.cluster = cluster;
-  n.node = node;
-  n.tokens_up = ctx_.options.tokens;
-  nodes_.emplace(std::make_pair(cluster, node), std::move(n));
+TreeCompositing::TreeCompositing(PipelineContext& ctx) : ctx_(ctx) {
+  for (std::size_t c = 0; c < ctx_.trees.size(); ++c) {
+    const BspTree& tree = ctx_.trees[c];
+    const auto& ranks = ctx_.layout.render[c].ranks;
+    for (std::size_t l = 0; l < ranks.size(); ++l) {
+      if (ranks[l] == ctx_.rank) leaf_ = Leaf{int(c), tree.leaves[l], ctx_.options.tokens};
+    }
+    for (int node : tree.internal_breadth_first()) {
+      if (ctx_.host_of(int(c), node) != ctx_.rank) continue;
+      Node n;
+      n.cluster = int(c);
+      n.node = node;
+      n.tokens_up = ctx_.options.tokens;
+      nodes_.emplace(std::make_pair(int(c), node), std::move(n));
+    }
+  }
 }
 
-void CompositorHost::on_subimage(const std::vector<std::uint8_t>& bytes) {
-  ByteReader r(bytes);
-  const auto frame = r.get<std::uint32_t>();
-  const int cluster = r.get<std::int32_t>(), sender = r.get<std::int32_t>();
-  SubImage part;
-  part.rect = r.get<PixelRect>();
-  if (cluster < 0 || std::size_t(cluster) >= ctx_.trees.size()) throw Error("sub-image for an unknown cluster");
+void TreeCompositing::on_leaf_image(std::uint32_t frame, SubImage part) {
+  if (!leaf_) throw Error("a leaf image on a rank that renders no leaf (internal error)");
+  const bool root = ctx_.trees[std::size_t(leaf_->cluster)].nodes[std::size_t(leaf_->node)].parent < 0;  // a one-leaf tree
+  outgoing_.emplace_back(root ? kTagBand : kTagSubImage, root ? encode_band(frame, leaf_->cluster, part)
+                                                              : encode_subimage(frame, leaf_->cluster, leaf_->node, part));
+}
+
+bool TreeCompositing::send_leaf_image() {
+  if (outgoing_.empty() || leaf_->tokens <= 0) return false;
+  auto [tag, bytes] = std::move(outgoing_.front());
+  outgoing_.pop_front();
+  const int parent = ctx_.trees[std::size_t(leaf_->cluster)].nodes[std::size_t(leaf_->node)].parent;
+  ctx_.outbox.send(parent < 0 ? ctx_.layout.collector : ctx_.host_of(leaf_->cluster, parent), ctx_.tag(tag),
+                   std::move(bytes));
+  --leaf_->tokens;
+  return true;
+}
+
+void TreeCompositing::on_subimage(const std::vector<std::uint8_t>& bytes) {
+  SubImageMessage m = decode_subimage(bytes, ctx_);
+  const int cluster = m.cluster, sender = m.node;
+  const std::uint32_t frame = m.frame;
+  SubImage part = std::move(m.image);
   const BspTree& tree = ctx_.trees[std::size_t(cluster)];
-  if (sender <= 0 || std::size_t(sender) >= tree.nodes.size()) throw Error("sub-image from an unknown tree node");
+  if (sender <= 0) throw Error("sub-image from the root node");
   const int parent = tree.nodes[std::size_t(sender)].parent;
   auto it = nodes_.find({cluster, parent});
   if (it == nodes_.end()) throw Error("sub-image for a node this rank does not host");
   const std::size_t pixels = std::size_t(part.rect.width()) * std::size_t(part.rect.height());
-  if (r.remaining() != pixels * sizeof(Pixel)) throw Error("sub-image message has the wrong size");
-  part.pixels = Image(part.rect.width(), part.rect.height());
-  r.get_bytes(part.pixels.pixels().data(), pixels * sizeof(Pixel));
   const int side = tree.nodes[std::size_t(parent)].children[0] == sender ? 0 : 1;
   auto& slot = it->second.frames[frame][std::size_t(side)];
   if (slot) throw Error("two sub-images of one frame from one child");
@@ -37,21 +62,26 @@ void CompositorHost::on_subimage(const std::vector<std::uint8_t>& bytes) {
   slot = std::move(part);
 }
 
-void CompositorHost::on_token(int cluster, int node, int count) {
-  auto it = nodes_.find({cluster, node});
-  if (it == nodes_.end()) throw Error("token for a node this rank does not host");
-  it->second.tokens_up += count;
+void TreeCompositing::on_token(int cluster, int node, int count) {
+  if (auto it = nodes_.find({cluster, node}); it != nodes_.end()) {
+    it->second.tokens_up += count;
+  } else if (leaf_ && leaf_->cluster == cluster && leaf_->node == node) {
+    leaf_->tokens += count;
+  } else {
+    throw Error("token for a node this rank does not host");
+  }
 }
 
-bool CompositorHost::step() {
+bool TreeCompositing::step() {
   bool did = false;
+  while (leaf_ && send_leaf_image()) did = true;
   for (auto& [key, node] : nodes_) {
     while (try_composite(node)) did = true;
   }
   return did;
 }
 
-bool CompositorHost::try_composite(Node& n) {
+bool TreeCompositing::try_composite(Node& n) {
   // Children send frames in order, so only the oldest frame can be complete.
   if (n.tokens_up <= 0 || n.frames.empty()) return false;
   auto it = n.frames.begin();
@@ -93,7 +123,8 @@ bool CompositorHost::try_composite(Node& n) {
   return true;
 }
 
-nlohmann::json CompositorHost::report() const {
+nlohmann::json TreeCompositing::report() const {
+  if (nodes_.empty()) return nullptr;
   nlohmann::json hosted = nlohmann::json::array();
   for (const auto& [key, n] : nodes_) hosted.push_back({{"cluster", n.cluster}, {"node", n.node}});
   return {{"nodes", hosted}, {"memory_bytes", {{"images_peak", buffer_bytes_peak_}}}, {"frames", frames_}};

@@ -1,0 +1,51 @@
+#pragma once
+// How a rendering cluster's leaf sub-images become its band of the frame, after
+// IceT's strategies (src/strategies/*.c behind select.c): each strategy is its
+// own file behind this interface, chosen by --compositing.
+//
+//   tree         the BSP-shaped tree of section 3.3 on compositing ranks (or the
+//                collector), pipelined, virtualised, with token flow control
+//   binary-swap  every rendering rank composites: sibling subtrees swap halves
+//                of their rows at each level of the BSP tree; no compositing cluster
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "pvr/core/sub_image.hpp"
+
+namespace pvr {
+
+enum class Compositing { Tree, BinarySwap };
+std::string to_string(Compositing c);
+// "tree" or "binary-swap"; throws InputError naming --compositing otherwise.
+Compositing parse_compositing(const std::string& text);
+
+struct PipelineContext;
+
+// One rank's part in compositing (a renderer's, a compositing rank's, the collector's).
+class CompositingStrategy {
+ public:
+  virtual ~CompositingStrategy() = default;
+  // A rendering rank's own leaf image of a frame, handed over once accepted.
+  virtual bool accepts_leaf_image() const = 0;
+  virtual void on_leaf_image(std::uint32_t frame, SubImage part) = 0;
+  // Sub-images and tokens from other ranks.
+  virtual void on_subimage(const std::vector<std::uint8_t>& bytes) = 0;
+  virtual void on_token(int cluster, int node, int count) = 0;
+  // Composites and sends what it can; false when it must wait.
+  virtual bool step() = 0;
+  // {"frames": [{"composite_seconds", ...}], "memory_bytes": {...}}, or null when it did none.
+  virtual nlohmann::json report() const = 0;
+};
+
+// This rank's part under ctx.options.compositing, once the trees are known; null for none.
+std::unique_ptr<CompositingStrategy> make_compositing_strategy(PipelineContext& ctx);
+// What the collector gets of cluster c per frame: pieces of its band, and whether it
+// owes the tree's root a token for each.
+int band_pieces(const PipelineContext& ctx, int cluster);
+bool collector_returns_tokens(const PipelineContext& ctx);
+
+}  // namespace pvr
