@@ -28,7 +28,8 @@ proc ::pvrgui::build {args} {
     foreach {o value} $args {
         set key [string range $o 1 end]
         if {![info exists v($key)]} {
-            return -code error "bad option \"$o\": must be -dataset, -host, -port, or -tokenfile"
+            return -code error -errorcode [list TCL LOOKUP INDEX option $o] \
+                "bad option \"$o\": must be -dataset, -host, -port, or -tokenfile"
         }
         set v($key) $value
     }
@@ -212,9 +213,9 @@ proc ::pvrgui::connect {} {
         $session image window pvrgui_image
         $session image callback ::pvrgui::on_image
     }
-    if {[catch {$session open $v(host):$v(port)} message]} {
+    if {[catch {$session open $v(host):$v(port)} message options]} {
         set v(status) "Connection failed: $message"
-        return -code error $message
+        return -options $options $message
     }
     set v(connected) 1
     set v(status) "Connected to $v(host):$v(port)"
@@ -242,9 +243,9 @@ proc ::pvrgui::render {} {
         $session set -dataset $v(dataset) -tf [tf_list] -imagesz $v(width),$v(height) -shading $v(shading) \
             -step $v(step) -nodes $v(nodes) -balance $v(balance) {*}[cluster_options]
         $session render rotate $v(axis) $v(start),$v(end):$v(frames)
-    } message]} {
+    } message options]} {
         set v(status) "Error: $message"
-        return -code error $message
+        return -options $options $message
     }
     set v(busy) 1
     set v(progress) 0

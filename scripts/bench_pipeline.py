@@ -7,6 +7,12 @@
    512x512x1024 volume at 400x400 for several rendering/compositing configurations.
 3. Pipelined (8 frames in flight) vs one frame at a time; first-frame latency;
    the performance model's prediction beside the measurement.
+4. Compositing strategies side by side: the tree (one virtualised compositing
+   rank, and a full compositing cluster) against binary swap, on neghip and the
+   generated 512x512x1024 volume with 4 and 8 renderers; steady frame interval
+   and first-frame latency, medians of interleaved rounds.
+
+usage: bench_pipeline.py OUT_DIR [--quick] [--only balance|rotation|compositing]
 """
 import csv
 import json
@@ -26,6 +32,7 @@ PVR = os.environ.get("PVR", os.path.join(ROOT, "build", "bin", "pvr"))
 NEGHIP = os.path.join(ROOT, "..", "shared", "data", "volumes", "neghip.slc")
 OUT = sys.argv[1] if len(sys.argv) > 1 else os.path.join(ROOT, "docs", "bench")
 QUICK = "--quick" in sys.argv
+ONLY = sys.argv[sys.argv.index("--only") + 1] if "--only" in sys.argv else None
 
 
 def run(ranks, args):
@@ -128,10 +135,65 @@ def rotation_figure():
     fig.savefig(os.path.join(OUT, "pipeline_rotation.png"), dpi=100)
 
 
+def compositing_figure():
+    rounds = 1 if QUICK else 3
+    datasets = [("neghip", [NEGHIP, "--tf", os.path.join(ROOT, "data/tf/neghip.tf"), "--size", "512x512"], 36),
+                ("blobs 512x512x1024", ["gen:blobs:128x128x256" if QUICK else "gen:blobs:512x512x1024", "--tf",
+                                        os.path.join(ROOT, "data/tf/blobs.tf"), "--size", "400x400"], 24)]
+    strategies = [("tree, c,1", lambda p: (p + 3, ["--cluster", f"r,{p}", "--cluster", "c,1"])),
+                  ("tree, c (one rank a node)", lambda p: (2 * p + 1, ["--cluster", f"r,{p}", "--cluster", "c"])),
+                  ("binary-swap", lambda p: (p + 2, ["--cluster", f"r,{p}", "--compositing", "binary-swap"]))]
+    measured = {}
+    for rnd in range(rounds):  # interleaved: every configuration once per round
+        for dname, dargs, frames in datasets:
+            for p in (4, 8):
+                for sname, layout in strategies:
+                    ranks, largs = layout(p)
+                    s = run(ranks, dargs + ["--rotate", "0,1,0", f"0,360:{frames}", "--frames-in-flight", "8"] + largs)
+                    t = s["timing"]
+                    composite = [f["composite_seconds"] for r in s["ranks"] if "compositing" in r
+                                 for f in r["compositing"]["frames"]]
+                    measured.setdefault((dname, p, sname), []).append(
+                        (t["steady_frame_seconds"], t["first_frame_latency_seconds"],
+                         sum(composite) / frames if composite else 0.0, ranks))
+                    print(rnd, dname, p, sname, measured[(dname, p, sname)][-1], flush=True)
+    rows = []
+    for (dname, p, sname), runs in measured.items():
+        rows.append({"dataset": dname, "renderers": p, "strategy": sname, "ranks": runs[0][3], "rounds": len(runs),
+                     "steady_frame_ms": round(statistics.median(r[0] for r in runs) * 1e3, 2),
+                     "first_frame_ms": round(statistics.median(r[1] for r in runs) * 1e3, 2),
+                     "composite_cpu_ms_per_frame": round(statistics.median(r[2] for r in runs) * 1e3, 2)})
+    with open(os.path.join(OUT, "pipeline_compositing.csv"), "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
+        w.writeheader()
+        w.writerows(rows)
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4))
+    for ax, metric, label in zip(axes, ("steady_frame_ms", "first_frame_ms"), ("frame interval, ms", "first-frame latency, ms")):
+        names = [f"{d}\n{p} renderers" for d, _, _ in datasets for p in (4, 8)]
+        width = 0.8 / len(strategies)
+        for k, (sname, _) in enumerate(strategies):
+            values = [next(r[metric] for r in rows if r["dataset"] == d and r["renderers"] == p and r["strategy"] == sname)
+                      for d, _, _ in datasets for p in (4, 8)]
+            ax.bar([i + k * width for i in range(len(names))], values, width, label=sname)
+        ax.set_xticks([i + width for i in range(len(names))])
+        ax.set_xticklabels(names, fontsize=8)
+        ax.set_ylabel(label)
+        ax.legend(fontsize=8)
+    fig.suptitle(f"Compositing strategies on 2 cores (medians of {rounds} interleaved rounds)")
+    fig.tight_layout()
+    fig.savefig(os.path.join(OUT, "pipeline_compositing.png"), dpi=100)
+    return rows
+
+
 def main():
     os.makedirs(OUT, exist_ok=True)
-    print("balance (slowest/fastest render CPU):", balance_figure(), flush=True)
-    rotation_figure()
+    if ONLY in (None, "balance"):
+        print("balance (slowest/fastest render CPU):", balance_figure(), flush=True)
+    if ONLY in (None, "rotation"):
+        rotation_figure()
+    if ONLY in (None, "compositing"):
+        for row in compositing_figure():
+            print(row, flush=True)
     print(f"pipeline benchmarks in {OUT}")
 
 

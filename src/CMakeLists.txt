@@ -4,6 +4,7 @@ add_library(pvr
   core/error.cpp
   core/number_parsing.cpp
   core/strings.cpp
+  core/image_size.cpp
   core/rotation.cpp
   core/frame_path.cpp
   core/bsp_tree.cpp
@@ -75,6 +76,7 @@ add_library(pvr
   scenes/volume_scene.cpp
   scenes/scene_decoder.cpp
   scenes/volume_pipeline_job.cpp
+  session/session_log.cpp
   session/session_settings.cpp
   session/renderer_service.cpp
   session/renderer_process.cpp

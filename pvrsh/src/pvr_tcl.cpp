@@ -321,5 +321,7 @@ extern "C" int Pvrtcl_Init(Tcl_Interp* interp) {
   Tcl_CreateObjCommand(interp, "::pvr::wire::image", image_command, nullptr, nullptr);
   Tcl_CreateObjCommand(interp, "::pvr::wire::json", json_command, nullptr, nullptr);
   Tcl_CreateObjCommand(interp, "::pvr::wire::set_options", set_options_command, nullptr, nullptr);
+  // The protocol version the HELLO offers, from the one constant (net/frame.hpp).
+  Tcl_SetVar2Ex(interp, "::pvr::wire::protocol_version", nullptr, Tcl_NewIntObj(pvr::kProtocolVersion), 0);
   return Tcl_PkgProvide(interp, "pvrwire", "1.0");
 }

@@ -12,19 +12,11 @@
 #include "pvr/irregular/mesh_render_job.hpp"
 #include "pvr/scenes/volume_pipeline_job.hpp"
 #include "pvr/regular/render_job.hpp"
+#include "pvr/core/image_size.hpp"
 #include "pvr/session/renderer_service.hpp"
 #include "pvr/tin/tin_job.hpp"
 
 namespace {
-
-std::pair<int, int> parse_size(const std::string& text) {
-  int w = 0, h = 0;
-  char x = 0, extra = 0;
-  if (std::sscanf(text.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || (x != 'x' && x != 'X') || w < 1 || h < 1) {
-    throw pvr::InputError("--size: expected WxH with positive integers, found '" + text + "'");
-  }
-  return {w, h};
-}
 
 glm::dvec3 parse_vector(const std::string& text, const std::string& option) {
   double v[3];
@@ -62,7 +54,7 @@ int main(int argc, char** argv) {
   }
   std::reverse(args.begin(), args.end());  // CLI11 takes a reversed vector
 
-  CLI::App app{"PVR: parallel volume renderer"};
+  CLI::App app{"PVR: parallel volume renderer", "pvr"};  // named: args come as a vector, not argv
   app.require_subcommand(1);
 
   pvr::RenderJob job;
@@ -82,9 +74,9 @@ int main(int argc, char** argv) {
   regular_only.push_back(render->add_option("--step", job.settings.step, "Sample step in voxels")->capture_default_str());
   regular_only.push_back(render->add_option("--presence", presence, "PARC presence acceleration")->check(CLI::IsMember({"on", "off"}))->capture_default_str());
   regular_only.push_back(render->add_option("--supervoxel", job.settings.supervoxel, "Supervoxel edge in voxels")->capture_default_str());
-  regular_only.push_back(render->add_option("--exp", exp, "Exponential model")->check(CLI::IsMember({"exact", "taylor"}))->capture_default_str());
+  regular_only.push_back(render->add_option("--exp", exp, "Exponential model")->check(CLI::IsMember(pvr::kExponentialModelNames.names()))->capture_default_str());
   render->add_option("--ert", job.settings.ert, "Early ray termination opacity (1 disables)")->capture_default_str();
-  regular_only.push_back(render->add_option("--shading", shading, "Shading model")->check(CLI::IsMember({"none", "phong", "phong-sobel"}))->capture_default_str());
+  regular_only.push_back(render->add_option("--shading", shading, "Shading model")->check(CLI::IsMember(pvr::kShadingNames.names()))->capture_default_str());
   render->add_option("--perspective", fov, "Perspective projection with this vertical field of view (degrees)");
   render->add_option("--zoom", job.camera.zoom, "Magnification (1 frames the volume's bounding sphere)")->capture_default_str();
   render->add_option("--eye", eye, "Look-at view: eye position X,Y,Z (replaces the rotation's view)");
@@ -103,12 +95,12 @@ int main(int argc, char** argv) {
   mesh_only.push_back(render->add_option("--stride", mesh_job.stride, "PLOT3D: keep every Nth grid line (a coarser mesh)")
       ->capture_default_str()->group(mesh_options));
   mesh_only.push_back(render->add_option("--integration", integration, "Per-segment integration: exact, midpoint or preintegrated")
-      ->check(CLI::IsMember({"exact", "midpoint", "preintegrated"}))->capture_default_str()->group(mesh_options));
+      ->check(CLI::IsMember(pvr::kSegmentIntegrationNames.names()))->capture_default_str()->group(mesh_options));
   mesh_only.push_back(render->add_option("--order", order, "Depth order along a scanline: incremental (reused pixel to pixel), coherent (and scanline to scanline) or tree (balanced tree)")
-      ->check(CLI::IsMember({"incremental", "coherent", "tree"}))->capture_default_str()->group(mesh_options));
+      ->check(CLI::IsMember(pvr::kDepthOrderNames.names()))->capture_default_str()->group(mesh_options));
   mesh_only.push_back(render->add_option("--slices", slices,
                                          "Scanline to scanline: sweep (events), or lockstep (events vs. rebuilding the slice, whichever is first)")
-      ->check(CLI::IsMember({"sweep", "lockstep"}))->capture_default_str()->group(mesh_options));
+      ->check(CLI::IsMember(pvr::kSliceUpdateNames.names()))->capture_default_str()->group(mesh_options));
   mesh_only.push_back(render->add_option("--threads", mesh_job.settings.threads, "Threads (bands of scanlines); 0: all cores")
       ->capture_default_str()->group(mesh_options));
   mesh_only.push_back(render->add_option("--unit-length", mesh_job.settings.unit_length,
@@ -120,12 +112,12 @@ int main(int argc, char** argv) {
   double memory_cap_mib = 0;
   auto* mpi_options = "MPI pipeline (under mpirun)";
   regular_only.push_back(render->add_option("--balance", balance, "Partition: content (full supervoxels) or naive (equal volume)")
-      ->check(CLI::IsMember({"content", "naive"}))->capture_default_str()->group(mpi_options));
+      ->check(CLI::IsMember(pvr::kBalanceNames.names()))->capture_default_str()->group(mpi_options));
   regular_only.push_back(render->add_option("--balance-supervoxel", pipeline.balance_supervoxel, "Supervoxel edge the partition balances")
       ->capture_default_str()->group(mpi_options));
   regular_only.push_back(render->add_option("--compositing", compositing,
                                             "tree (compositing ranks, the BSP tree's shape) or binary-swap (the renderers swap halves)")
-      ->check(CLI::IsMember({"tree", "binary-swap"}))->capture_default_str()->group(mpi_options));
+      ->check(CLI::IsMember(pvr::kCompositingNames.names()))->capture_default_str()->group(mpi_options));
   regular_only.push_back(render->add_option("--tokens", pipeline.tokens, "Sub-images a child may send ahead of its parent")
       ->capture_default_str()->group(mpi_options));
   regular_only.push_back(render->add_option("--frames-in-flight", pipeline.frames_in_flight, "Most frames requested and not yet done")
@@ -187,7 +179,7 @@ int main(int argc, char** argv) {
   try {
     if (*render) {
       // The image and the view, alike for volumes and meshes.
-      const auto [w, h] = parse_size(size);
+      const auto [w, h] = pvr::parse_image_size(size, "--size");
       job.width = w;
       job.height = h;
       if (!rotate.empty()) job.rotation = pvr::parse_rotation(rotate[0], rotate[1]);
@@ -217,11 +209,9 @@ int main(int argc, char** argv) {
       mesh_job.quiet = job.quiet;
       mesh_job.rotation = job.rotation;
       mesh_job.camera = job.camera;
-      mesh_job.settings.integration = integration == "midpoint"        ? pvr::SegmentIntegration::Midpoint
-                                      : integration == "preintegrated" ? pvr::SegmentIntegration::Preintegrated
-                                                                       : pvr::SegmentIntegration::Exact;
-      mesh_job.settings.order = order == "tree" ? pvr::DepthOrder::Tree : order == "coherent" ? pvr::DepthOrder::Coherent : pvr::DepthOrder::Incremental;
-      mesh_job.settings.slices = slices == "lockstep" ? pvr::SliceUpdate::LockStep : pvr::SliceUpdate::Sweep;
+      mesh_job.settings.integration = pvr::kSegmentIntegrationNames.parse(integration, "--integration");
+      mesh_job.settings.order = pvr::kDepthOrderNames.parse(order, "--order");
+      mesh_job.settings.slices = pvr::kSliceUpdateNames.parse(slices, "--slices");
       mesh_job.settings.ert = job.settings.ert;
       mesh_job.settings.reference = job.settings.reference;
       pvr::run_mesh_render_job(mesh_job);
@@ -231,11 +221,9 @@ int main(int argc, char** argv) {
       for (CLI::Option* o : mesh_only)
         if (o->count()) throw pvr::InputError(o->get_name() + " applies to tetrahedral meshes only, not to the volume " + job.dataset);
       job.settings.presence = presence == "on";
-      job.settings.exponential = exp == "taylor" ? pvr::ExponentialModel::Taylor : pvr::ExponentialModel::Exact;
-      job.settings.shading = shading == "phong"         ? pvr::Shading::Phong
-                             : shading == "phong-sobel" ? pvr::Shading::PhongSobel
-                                                        : pvr::Shading::None;
-      pipeline.balance = balance == "naive" ? pvr::Balance::Naive : pvr::Balance::Content;
+      job.settings.exponential = pvr::kExponentialModelNames.parse(exp, "--exp");
+      job.settings.shading = pvr::kShadingNames.parse(shading, "--shading");
+      pipeline.balance = pvr::kBalanceNames.parse(balance, "--balance");
       pipeline.compositing = pvr::parse_compositing(compositing);
       if (!(memory_cap_mib >= 0)) throw pvr::InputError("--memory-cap must be a non-negative number of MiB");
       pipeline.memory_cap_bytes = std::uint64_t(memory_cap_mib * 1024 * 1024);

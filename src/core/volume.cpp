@@ -35,7 +35,7 @@ void check_volume_geometry(const Volume& volume, const std::string& source) {
                                     format_real(std::numeric_limits<double>::max()));
     }
   }
-  if (!std::isfinite(glm::length(glm::dvec3(volume.dims - 1) * s))) {
+  if (!std::isfinite(glm::length(volume.physical_extent()))) {
     throw input_error(source, "spacing " + spacings + ": the volume's extent overflows a double");
   }
 }

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "pvr/core/error.hpp"
+#include "pvr/core/image_size.hpp"
 #include "pvr/core/file_names.hpp"
 #include "pvr/core/progress.hpp"
 #include "pvr/io/image_io.hpp"
@@ -61,9 +62,7 @@ nlohmann::json frame_json(std::size_t f, double angle, const std::string& path, 
 int run_mesh_render_job(const MeshRenderJob& job) {
   job.settings.validate();
   validate_frame_pattern(job.out_pattern, job.rotation.frames);
-  if (job.width < 1 || job.height < 1 || job.width > 16384 || job.height > 16384) {
-    throw InputError("--size: width and height must be in 1..16384");
-  }
+  check_image_size(job.width, job.height, "--size");
   const TransferFunction tf = load_transfer_function(job.tf);
   const TetMesh mesh = load_mesh(job);
   if (!job.quiet) {

@@ -12,19 +12,8 @@ void MeshRenderSettings::validate() const {
   if (!(ert > 0.0) || !std::isfinite(ert)) throw InputError("--ert must be a number in (0, 1] (1 or more: never terminate)");
 }
 
-std::string to_string(SegmentIntegration m) {
-  switch (m) {
-    case SegmentIntegration::Exact: return "exact";
-    case SegmentIntegration::Midpoint: return "midpoint";
-    case SegmentIntegration::Preintegrated: return "preintegrated";
-  }
-  return "?";
-}
-
-std::string to_string(DepthOrder o) {
-  return o == DepthOrder::Tree ? "tree" : o == DepthOrder::Coherent ? "coherent" : "incremental";
-}
-
-std::string to_string(SliceUpdate u) { return u == SliceUpdate::LockStep ? "lockstep" : "sweep"; }
+std::string to_string(SegmentIntegration m) { return kSegmentIntegrationNames.name(m); }
+std::string to_string(DepthOrder o) { return kDepthOrderNames.name(o); }
+std::string to_string(SliceUpdate u) { return kSliceUpdateNames.name(u); }
 
 }  // namespace pvr

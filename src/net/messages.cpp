@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "pvr/core/image_size.hpp"
 #include "pvr/core/rle.hpp"
 
 namespace pvr {
@@ -153,8 +154,9 @@ ImageMessage decode_image(const Frame& f) {
   m.width = r.u32();
   m.height = r.u32();
   const std::uint8_t encoding = r.u8();
-  if (m.width < 1 || m.height < 1 || m.width > kMaxImageSide || m.height > kMaxImageSide) {
-    throw malformed(f, "image size " + std::to_string(m.width) + "x" + std::to_string(m.height) + " is not in 1..16384");
+  if (m.width < 1 || m.height < 1 || m.width > std::uint32_t(kMaxImageSide) || m.height > std::uint32_t(kMaxImageSide)) {
+    throw malformed(f, "image size " + std::to_string(m.width) + "x" + std::to_string(m.height) + " is not in 1.." +
+                           std::to_string(kMaxImageSide));
   }
   if (encoding > 1) throw malformed(f, "unknown pixel encoding " + std::to_string(encoding));
   m.encoding = ImageEncoding(encoding);

@@ -8,13 +8,9 @@
 
 namespace pvr {
 
-std::string to_string(Compositing c) { return c == Compositing::BinarySwap ? "binary-swap" : "tree"; }
+std::string to_string(Compositing c) { return kCompositingNames.name(c); }
 
-Compositing parse_compositing(const std::string& text) {
-  if (text == "tree") return Compositing::Tree;
-  if (text == "binary-swap") return Compositing::BinarySwap;
-  throw InputError("--compositing: expected tree or binary-swap, found '" + text + "'");
-}
+Compositing parse_compositing(const std::string& text) { return kCompositingNames.parse(text, "--compositing"); }
 
 std::unique_ptr<CompositingStrategy> make_compositing_strategy(PipelineContext& ctx) {
   if (ctx.options.compositing == Compositing::Tree) return std::make_unique<TreeCompositing>(ctx);

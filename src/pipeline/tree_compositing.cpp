@@ -26,7 +26,7 @@ TreeCompositing::TreeCompositing(PipelineContext& ctx) : ctx_(ctx) {
 }
 
 void TreeCompositing::on_leaf_image(std::uint32_t frame, SubImage part) {
-  if (!leaf_) throw Error("a leaf image on a rank that renders no leaf (internal error)");
+  PVR_CHECK(leaf_, "a leaf image on a rank that renders no leaf");
   const bool root = ctx_.trees[std::size_t(leaf_->cluster)].nodes[std::size_t(leaf_->node)].parent < 0;  // a one-leaf tree
   outgoing_.emplace_back(root ? kTagBand : kTagSubImage, root ? encode_band(frame, leaf_->cluster, part)
                                                               : encode_subimage(frame, leaf_->cluster, leaf_->node, part));

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "pvr/core/error.hpp"
+#include "pvr/core/image_size.hpp"
 #include "pvr/core/number_parsing.hpp"
 #include "pvr/core/progress.hpp"
 #include "pvr/core/transfer_function.hpp"
@@ -18,9 +19,7 @@ namespace pvr {
 int run_render_job(const RenderJob& job) {
   job.settings.validate();
   if (!job.on_frame) validate_frame_pattern(job.out_pattern, job.rotation.frames);
-  if (job.width < 1 || job.height < 1 || job.width > 16384 || job.height > 16384) {
-    throw InputError("--size: width and height must be in 1..16384");
-  }
+  check_image_size(job.width, job.height, "--size");
   const TransferFunction tf = load_transfer_function(job.tf);
   const std::shared_ptr<const Volume> volume = job.volume ? job.volume : std::make_shared<const Volume>(read_volume(job.dataset));
   const RayCaster caster(*volume, tf, job.settings);

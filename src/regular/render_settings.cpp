@@ -29,14 +29,7 @@ void RenderSettings::validate() const {
   }
 }
 
-std::string to_string(Shading s) {
-  switch (s) {
-    case Shading::Phong: return "phong";
-    case Shading::PhongSobel: return "phong-sobel";
-    case Shading::None: break;
-  }
-  return "none";
-}
-std::string to_string(ExponentialModel m) { return m == ExponentialModel::Exact ? "exact" : "taylor"; }
+std::string to_string(Shading s) { return kShadingNames.name(s); }
+std::string to_string(ExponentialModel m) { return kExponentialModelNames.name(m); }
 
 }  // namespace pvr

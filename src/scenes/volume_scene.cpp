@@ -78,7 +78,7 @@ ScenePartition VolumeScene::partition(const FrameJob& job, const TransferFunctio
 }
 
 std::vector<std::uint8_t> VolumeScene::leaf_payload(const ScenePartition& p, int cluster, int leaf) const {
-  if (!volume_) throw Error("volume scene: leaf asked for before the data was read (internal error)");
+  PVR_CHECK(volume_, "volume scene: a leaf asked for before the data was read");
   const BspTree& tree = p.trees[std::size_t(cluster)];
   const VolumeBlock block = VolumeBlock::for_region(volume_->dims, tree.voxel_lo(leaf), tree.voxel_hi(leaf));
   const Volume data = extract_block(*volume_, block);

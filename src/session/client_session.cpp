@@ -12,6 +12,7 @@
 #include "pvr/net/token.hpp"
 #include "pvr/pipeline/cluster_layout.hpp"
 #include "pvr/session/renderer_process.hpp"
+#include "pvr/session/session_log.hpp"
 #include "pvr/session/session_settings.hpp"
 
 namespace pvr {
@@ -25,7 +26,7 @@ class ClientSession {
 
   void run() {
     if (!handshake()) return;
-    std::fprintf(stderr, "%s: authenticated\n", log_.c_str());
+    log_.line("authenticated");
     while (client_.open()) {
       poll_once();
       if (renderer_ && renderer_->exited()) renderer_died();
@@ -46,10 +47,11 @@ class ClientSession {
       if (hello->type != MessageType::Hello) return refuse(ProtocolError::MalformedPayload, "expected HELLO, found " + to_string(hello->type));
       const HelloMessage h = decode_hello(*hello);
       if (h.lowest > kProtocolVersion || h.highest < kProtocolVersion) {
-        return refuse(ProtocolError::VersionMismatch, "pvrd speaks protocol version 1; the client offers " +
+        return refuse(ProtocolError::VersionMismatch, "pvrd speaks protocol version " + std::to_string(kProtocolVersion) +
+                                                          "; the client offers " +
                                                           std::to_string(h.lowest) + ".." + std::to_string(h.highest));
       }
-      client_.send(make_frame(MessageType::Hello, hello->request_id, encode_hello({1, 1, "pvrd"}), true));
+      client_.send(make_frame(MessageType::Hello, hello->request_id, encode_hello({kProtocolVersion, kProtocolVersion, "pvrd"}), true));
       const auto auth = client_.receive(config_.handshake_timeout_ms);
       if (!auth) return refuse(ProtocolError::AuthenticationFailed, "no AUTH within the handshake timeout");
       if (auth->type != MessageType::Auth) return refuse(ProtocolError::AuthenticationFailed, "expected AUTH, found " + to_string(auth->type));
@@ -61,13 +63,13 @@ class ClientSession {
     } catch (const ProtocolFailure& e) {
       return refuse(e.code(), e.what());
     } catch (const Error& e) {
-      std::fprintf(stderr, "%s: handshake ended: %s\n", log_.c_str(), e.what());
+      log_.line(std::string("handshake ended: ") + e.what());
       return false;
     }
   }
 
   bool refuse(ProtocolError code, const std::string& why, std::uint32_t id = 0) {
-    std::fprintf(stderr, "%s: refused: %s\n", log_.c_str(), why.c_str());
+    log_.line("refused: " + why);
     client_.fail(code, why, id);
     return false;
   }
@@ -107,7 +109,7 @@ class ClientSession {
     try {
       handle_buffered();
     } catch (const ProtocolFailure& e) {
-      std::fprintf(stderr, "%s: protocol error: %s\n", log_.c_str(), e.what());
+      log_.line(std::string("protocol error: ") + e.what());
       client_.fail(e.code(), e.what());
       return;
     } catch (const ConnectionClosed&) {
@@ -136,7 +138,7 @@ class ClientSession {
       }
     } catch (const ConnectionClosed&) {
       // The client went away (a write failed): end the session.
-      std::fprintf(stderr, "%s: the client went away\n", log_.c_str());
+      log_.line("the client went away");
       client_.close();
     }
   }
@@ -144,7 +146,7 @@ class ClientSession {
   void from_client() {
     try {
       if (!client_.read_available()) {
-        std::fprintf(stderr, "%s: the client closed the connection\n", log_.c_str());
+        log_.line("the client closed the connection");
         client_.close();
         return;
       }
@@ -154,7 +156,7 @@ class ClientSession {
         handle_client(*f);
       }
     } catch (const ProtocolFailure& e) {
-      std::fprintf(stderr, "%s: protocol error from the client: %s\n", log_.c_str(), e.what());
+      log_.line(std::string("protocol error from the client: ") + e.what());
       client_.fail(e.code(), e.what());
     }
   }
@@ -203,7 +205,7 @@ class ClientSession {
       reply_error(f.request_id, e.what());
     } catch (const ProtocolFailure& e) {
       // A malformed payload: say so and end the connection, as for a bad frame.
-      std::fprintf(stderr, "%s: protocol error from the client: %s\n", log_.c_str(), e.what());
+      log_.line(std::string("protocol error from the client: ") + e.what());
       client_.fail(e.code(), e.what(), f.request_id);
     } catch (const ConnectionClosed&) {
       throw;
@@ -230,7 +232,7 @@ class ClientSession {
   }
 
   void start_renderer(int ranks) {
-    renderer_ = std::make_unique<RendererProcess>(config_, ranks, log_);
+    renderer_ = std::make_unique<RendererProcess>(config_, ranks, log_.who());
     if (!log_options_.empty()) renderer_->control().send(make_frame(MessageType::Set, 0, encode_set(log_options_)));
   }
 
@@ -248,7 +250,7 @@ class ClientSession {
 
   void renderer_died() {
     const std::string why = "the renderer exited (" + renderer_->exit_description() + ")";
-    std::fprintf(stderr, "%s: %s\n", log_.c_str(), why.c_str());
+    log_.line(why);
     renderer_.reset();
     images_.clear();
     fail_pending(why);
@@ -260,7 +262,7 @@ class ClientSession {
       open = c.read_available();
       while (auto f = c.buffered()) relay(*f);
     } catch (const ProtocolFailure& e) {
-      std::fprintf(stderr, "%s: protocol error from the renderer: %s\n", log_.c_str(), e.what());
+      log_.line(std::string("protocol error from the renderer: ") + e.what());
       open = false;
     }
     if (!open && renderer_ && &c == &renderer_->control()) {
@@ -317,7 +319,7 @@ class ClientSession {
   Connection client_;
   DaemonConfig config_;
   std::string token_;
-  std::string log_;
+  SessionLog log_;
   int number_;
   SessionSettings settings_;
   OptionList log_options_;  // every accepted SET pair, replayed to a new renderer
@@ -335,7 +337,7 @@ void serve_client(Socket client, const DaemonConfig& config, const std::string& 
   try {
     ClientSession(std::move(client), config, token, session_number).run();
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "pvrd: session %d: ended: %s\n", session_number, e.what());
+    SessionLog("pvrd: session " + std::to_string(session_number)).line(std::string("ended: ") + e.what());
   }
 }
 

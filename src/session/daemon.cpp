@@ -18,6 +18,7 @@
 #include "pvr/net/token.hpp"
 #include "pvr/session/client_session.hpp"
 #include "pvr/session/renderer_process.hpp"
+#include "pvr/session/session_log.hpp"
 
 namespace pvr {
 namespace {
@@ -66,8 +67,9 @@ int run_daemon(const DaemonConfig& config) {
   install(SIGHUP, on_stop_signal);
   signal(SIGPIPE, SIG_IGN);
 
-  std::fprintf(stderr, "pvrd: token file %s; at most %d sessions; renderer: %s -np N %s serve\n", token_path.c_str(),
-               config.max_sessions, config.mpirun.front().c_str(), config.pvr.c_str());
+  const SessionLog log("pvrd");
+  log.line("token file " + token_path + "; at most " + std::to_string(config.max_sessions) + " sessions; renderer: " +
+           config.mpirun.front() + " -np N " + config.pvr + " serve");
   std::printf("pvrd: listening on %s:%d\n", config.listen.host.c_str(), port);
   std::fflush(stdout);
 
@@ -81,8 +83,8 @@ int run_daemon(const DaemonConfig& config) {
     for (pid_t pid; (pid = waitpid(-1, &status, WNOHANG)) > 0;) {
       auto it = sessions.find(pid);
       if (it == sessions.end()) continue;
-      std::fprintf(stderr, "pvrd: session %d ended (%s %d)\n", it->second, WIFSIGNALED(status) ? "signal" : "status",
-                   WIFSIGNALED(status) ? WTERMSIG(status) : WEXITSTATUS(status));
+      log.line("session " + std::to_string(it->second) + " ended (" + (WIFSIGNALED(status) ? "signal " : "status ") +
+               std::to_string(WIFSIGNALED(status) ? WTERMSIG(status) : WEXITSTATUS(status)) + ")");
       sessions.erase(it);
     }
     if (rc <= 0) continue;
@@ -94,7 +96,7 @@ int run_daemon(const DaemonConfig& config) {
     Socket client(::accept4(listener.fd(), nullptr, nullptr, SOCK_CLOEXEC));
     if (!client.valid()) continue;
     if (int(sessions.size()) >= config.max_sessions) {
-      std::fprintf(stderr, "pvrd: refused a connection: %zu sessions running\n", sessions.size());
+      log.line("refused a connection: " + std::to_string(sessions.size()) + " sessions running");
       refuse_busy(std::move(client), config.max_sessions);
       continue;
     }
@@ -102,7 +104,7 @@ int run_daemon(const DaemonConfig& config) {
     const pid_t parent = getpid();
     const pid_t pid = fork();
     if (pid < 0) {
-      std::fprintf(stderr, "pvrd: fork failed: %s\n", std::strerror(errno));
+      log.line(std::string("fork failed: ") + std::strerror(errno));
       continue;
     }
     if (pid == 0) {
@@ -115,7 +117,7 @@ int run_daemon(const DaemonConfig& config) {
       install(SIGHUP, SIG_IGN);
       prctl(PR_SET_PDEATHSIG, SIGTERM);  // pvrd killed outright: still end
       if (getppid() != parent) _exit(0);
-      std::fprintf(stderr, "pvrd: session %d: connected (process %d)\n", number, int(getpid()));
+      log.line("session " + std::to_string(number) + ": connected (process " + std::to_string(int(getpid())) + ")");
       serve_client(std::move(client), config, token, number);
       std::fflush(stderr);
       _exit(0);
@@ -123,7 +125,7 @@ int run_daemon(const DaemonConfig& config) {
     sessions.emplace(pid, number);
   }
 
-  std::fprintf(stderr, "pvrd: stopping %zu sessions\n", sessions.size());
+  log.line("stopping " + std::to_string(sessions.size()) + " sessions");
   for (const auto& [pid, number] : sessions) kill(pid, SIGTERM);
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(5);
   while (!sessions.empty() && std::chrono::steady_clock::now() < deadline) {
@@ -136,7 +138,7 @@ int run_daemon(const DaemonConfig& config) {
     kill(-pid, SIGKILL);
     waitpid(pid, nullptr, 0);
   }
-  std::fprintf(stderr, "pvrd: stopped\n");
+  log.line("stopped");
   return 0;
 }
 

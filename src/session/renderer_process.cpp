@@ -17,6 +17,7 @@
 #include "pvr/net/messages.hpp"
 #include "pvr/net/token.hpp"
 #include "pvr/pipeline/image_uplink.hpp"
+#include "pvr/session/session_log.hpp"
 
 namespace pvr {
 
@@ -61,7 +62,7 @@ RendererProcess::RendererProcess(const DaemonConfig& config, int ranks, const st
   c_argv.push_back(nullptr);
   std::string command;
   for (const std::string& a : argv) command += (command.empty() ? "" : " ") + a;
-  std::fprintf(stderr, "%s: starting the renderer: %s\n", log_prefix_.c_str(), command.c_str());
+  SessionLog(log_prefix_).line("starting the renderer: " + command);
 
   const pid_t parent = getpid();
   pid_ = fork();
@@ -78,7 +79,7 @@ RendererProcess::RendererProcess(const DaemonConfig& config, int ranks, const st
     dup2(write_end.fd(), 2);
     setenv(kSessionKeyVariable, key_.c_str(), 1);
     execvp(c_argv[0], c_argv.data());
-    std::fprintf(stderr, "cannot run %s: %s\n", c_argv[0], std::strerror(errno));
+    SessionLog(log_prefix_).line(std::string("cannot run ") + c_argv[0] + ": " + std::strerror(errno));
     _exit(127);
   }
   setpgid(pid_, pid_);  // also here: whichever runs first
@@ -134,7 +135,7 @@ void RendererProcess::read_output() {
     while ((nl = partial_line_.find('\n')) != std::string::npos) {
       const std::string line = partial_line_.substr(0, nl);
       partial_line_.erase(0, nl + 1);
-      std::fprintf(stderr, "%s: renderer: %s\n", log_prefix_.c_str(), line.c_str());
+      SessionLog(log_prefix_).line("renderer: " + line);
       tail_.push_back(line);
       if (tail_.size() > kTailLines) tail_.pop_front();
     }

@@ -15,6 +15,7 @@
 #include "pvr/pipeline/serving_rank.hpp"
 #include "pvr/scenes/scene_decoder.hpp"
 #include "pvr/scenes/volume_scene.hpp"
+#include "pvr/session/session_log.hpp"
 #include "pvr/session/session_settings.hpp"
 
 namespace pvr {
@@ -149,8 +150,7 @@ class RendererService {
         result["layout"] = master_->context().layout.describe();
       } catch (const std::exception& e) {
         // The other ranks are mid-action: the job cannot go on. pvrd reports it.
-        std::fprintf(stderr, "pvr serve: %s\n", e.what());
-        std::fflush(stderr);
+        SessionLog("pvr serve").line(e.what());
         MPI_Abort(MPI_COMM_WORLD, 1);
       }
     }
@@ -217,8 +217,7 @@ int run_renderer_service(const Endpoint& session) {
     RendererService(session, world).run();
     return 0;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "pvr serve: rank %d: %s\n", rank, e.what());
-    std::fflush(stderr);
+    SessionLog("pvr serve: rank " + std::to_string(rank)).line(e.what());
     if (world > 1) MPI_Abort(MPI_COMM_WORLD, 1);
     return 1;
   }

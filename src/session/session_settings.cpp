@@ -8,6 +8,7 @@
 #include "pvr/core/error.hpp"
 #include "pvr/core/number_parsing.hpp"
 #include "pvr/core/transfer_function.hpp"
+#include "pvr/core/image_size.hpp"
 #include "pvr/core/strings.hpp"
 #include "pvr/pipeline/cluster_layout.hpp"
 
@@ -43,6 +44,12 @@ std::string one_of(const std::string& name, const std::string& v, const std::vec
   throw InputError(name + ": bad value \"" + v + "\": must be " + tcl_choice_list(allowed));
 }
 
+// One of an enum's spellings, with the Tcl-style message when it is none of them.
+template <class E, std::size_t N>
+E named(const std::string& name, const std::string& v, const EnumNames<E, N>& names) {
+  return names.parse(one_of(name, v, names.names()), name);
+}
+
 glm::dvec3 vector3(const std::string& name, const std::string& v) {
   const std::vector<std::string> parts = split(v, ',');
   glm::dvec3 out;
@@ -75,7 +82,7 @@ const std::vector<Entry>& entries() {
     std::vector<Entry> t = {
         {{"-balance", "content (full supervoxels) or naive (equal volume) partition"},
          [](SessionSettings& s, auto& n, auto& v) {
-           s.pipeline.balance = one_of(n, v, {"content", "naive"}) == "naive" ? Balance::Naive : Balance::Content;
+           s.pipeline.balance = named(n, v, kBalanceNames);
          }},
         {{"-balance-supervoxel", "supervoxel edge the partition balances"},
          [](SessionSettings& s, auto& n, auto& v) { s.pipeline.balance_supervoxel = integer_in(n, v, 1, 1024); }},
@@ -96,7 +103,7 @@ const std::vector<Entry>& entries() {
          }},
         {{"-compositing", "tree (compositing clusters) or binary-swap (the rendering ranks composite)"},
          [](SessionSettings& s, auto& n, auto& v) {
-           s.pipeline.compositing = parse_compositing(one_of(n, v, {"tree", "binary-swap"}));
+           s.pipeline.compositing = named(n, v, kCompositingNames);
          }},
         {{"-encoding", "rle or raw: how images travel to pvrsh"},
          [](SessionSettings& s, auto& n, auto& v) { s.rle = one_of(n, v, {"rle", "raw"}) == "rle"; }},
@@ -104,7 +111,7 @@ const std::vector<Entry>& entries() {
          [](SessionSettings& s, auto& n, auto& v) { s.job.settings.ert = positive_real(n, v); }},
         {{"-exp", "exponential model: exact or taylor"},
          [](SessionSettings& s, auto& n, auto& v) {
-           s.job.settings.exponential = one_of(n, v, {"exact", "taylor"}) == "taylor" ? ExponentialModel::Taylor : ExponentialModel::Exact;
+           s.job.settings.exponential = named(n, v, kExponentialModelNames);
          }},
         {{"-eye", "look-at view: the eye X,Y,Z (empty: the rotation's view)"},
          [](SessionSettings& s, auto& n, auto& v) {
@@ -128,14 +135,9 @@ const std::vector<Entry>& entries() {
          }},
         {{"-imagesz", "image size X,Y in pixels"},
          [](SessionSettings& s, auto& n, auto& v) {
-           int w = 0, h = 0;
-           char sep = 0, extra = 0;
-           if (std::sscanf(v.c_str(), "%d%c%d%c", &w, &sep, &h, &extra) != 3 || (sep != ',' && sep != 'x') || w < 1 ||
-               h < 1 || w > 16384 || h > 16384) {
-             throw InputError(n + ": expected X,Y with integers in 1..16384 but got \"" + v + "\"");
-           }
-           s.job.width = w;
-           s.job.height = h;
+           const ImageSize size = parse_image_size(v, n);
+           s.job.width = size.width;
+           s.job.height = size.height;
          }},
         {{"-memory-cap", "voxel memory per rendering rank, MiB (0: no cap)"},
          [](SessionSettings& s, auto& n, auto& v) {
@@ -156,8 +158,7 @@ const std::vector<Entry>& entries() {
          [](SessionSettings& s, auto& n, auto& v) { s.job.settings.reference = one_of(n, v, {"on", "off"}) == "on"; }},
         {{"-shading", "none, phong or phong-sobel"},
          [](SessionSettings& s, auto& n, auto& v) {
-           const std::string m = one_of(n, v, {"none", "phong", "phong-sobel"});
-           s.job.settings.shading = m == "phong" ? Shading::Phong : m == "phong-sobel" ? Shading::PhongSobel : Shading::None;
+           s.job.settings.shading = named(n, v, kShadingNames);
          }},
         {{"-step", "sample step in voxels"},
          [](SessionSettings& s, auto& n, auto& v) { s.job.settings.step = positive_real(n, v); }},

@@ -81,7 +81,7 @@ std::vector<Loop> trace_loops(const std::vector<DirectedEdge>& edges, std::unord
         if (clockwise <= 1e-12) clockwise += 2 * std::numbers::pi;
         if (clockwise < best_angle) best_angle = clockwise, best = c;
       }
-      if (best < 0) throw Error("greedy-cuts: the domain boundary does not close (internal error)");
+      PVR_CHECK(best >= 0, "greedy-cuts: the domain boundary does not close");
       if (best == start) break;
       e = best;
     }
@@ -155,7 +155,7 @@ DomainPlan plan_domain(const HeightField& dem, const TinFeatures& features, cons
       holes.emplace_back(x0, x1);
     }
     if (holes.empty()) break;
-    if (round > dem.width) throw Error("greedy-cuts: could not open the NODATA holes (internal error)");
+    PVR_CHECK(round <= dem.width, "greedy-cuts: could not open the NODATA holes");
     std::sort(holes.begin(), holes.end(), [](auto l, auto r) { return l.second < r.second; });
     int last = -1;
     for (const auto& [x0, x1] : holes) {
@@ -222,7 +222,7 @@ DomainPlan plan_domain(const HeightField& dem, const TinFeatures& features, cons
     std::size_t start = n;
     for (std::size_t i = 0; i < n && start == n; ++i)
       if (fixed.count(key(l.points[i]))) start = i;
-    if (start == n) throw Error("greedy-cuts: a boundary loop without corners (internal error)");
+    PVR_CHECK(start != n, "greedy-cuts: a boundary loop without corners");
     std::vector<P> polygon;
     std::vector<P> run{l.points[start]};
     for (std::size_t s = 1; s <= n; ++s) {

@@ -677,7 +677,7 @@ class Simplifier {
       const double d = deviation(a, tip, b, true);
       if (d < best) best = d, best_v = v;
     }
-    if (best_v < 0) throw Error("greedy-cuts: no triangle fits inside a polygon (internal error)");
+    PVR_CHECK(best_v >= 0, "greedy-cuts: no triangle fits inside a polygon");
     ++stats_.fallbacks;
     {
       Box box{polys_.at(nodes[0]), polys_.at(nodes[0])};

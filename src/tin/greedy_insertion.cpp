@@ -57,9 +57,7 @@ class Inserter {
       const auto v = cdt_.insert(point(c.point), c.face);
       // The worst point is never a vertex (rescan skips them), so each insertion adds
       // one: without that guard, a vertex reported as worst would be inserted forever.
-      if (cdt_.number_of_vertices() == vertices_before) {
-        throw Error("greedy insertion: the worst point of a triangle is already a vertex (internal error)");
-      }
+      PVR_CHECK(cdt_.number_of_vertices() > vertices_before, "greedy insertion: the worst point of a triangle is already a vertex");
       ++stats_.insertions;
       auto f = cdt_.incident_faces(v), done = f;
       do {

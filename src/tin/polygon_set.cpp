@@ -126,7 +126,6 @@ void PolygonSet::free_loop(int v) {
   if (id >= 0 && heads_[std::size_t(id)] >= 0) {
     heads_[std::size_t(id)] = -1;
     free_ids_.push_back(id);
-    --live_polygons_;
   }
 }
 
@@ -208,7 +207,6 @@ void PolygonSet::relabel_smaller(int a, int b, int old_id) {
 }
 
 int PolygonSet::new_polygon_id(int head) {
-  ++live_polygons_;
   if (!free_ids_.empty()) {
     const int id = free_ids_.back();
     free_ids_.pop_back();
@@ -225,12 +223,6 @@ int PolygonSet::node_at(int polygon, P p) {
     if (nodes_[std::size_t(v)].p == p) found = v;
   });
   return found;
-}
-
-int PolygonSet::any_polygon_head() const {
-  for (int h : heads_)
-    if (h >= 0) return h;
-  return -1;
 }
 
 std::size_t PolygonSet::peak_bytes() const {

@@ -59,11 +59,8 @@ class PolygonSet {
   // Frees the whole polygon of v (one left with no area).
   void discard(int v) { free_loop(v); }
 
-  std::size_t live_polygons() const { return live_polygons_; }
-  std::size_t live_nodes() const { return live_nodes_; }
   std::size_t peak_nodes() const { return peak_nodes_; }
   std::size_t peak_bytes() const;  // nodes and bucket entries at their peak
-  int any_polygon_head() const;    // -1 when none is left
   bool is_live_polygon(int id) const { return id >= 0 && std::size_t(id) < heads_.size() && heads_[std::size_t(id)] >= 0; }
   int head(int polygon) const { return heads_[std::size_t(polygon)]; }
 
@@ -112,7 +109,7 @@ class PolygonSet {
   std::uint32_t stamp_ = 0;
   std::vector<int> heads_;  // polygon id -> a live node, or -1
   std::vector<int> free_ids_;
-  std::size_t live_polygons_ = 0, live_nodes_ = 0, peak_nodes_ = 0;
+  std::size_t live_nodes_ = 0, peak_nodes_ = 0;
   std::size_t filed_entries_ = 0, peak_entries_ = 0;
 };
 

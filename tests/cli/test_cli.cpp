@@ -46,8 +46,11 @@ TEST(PvrCli, RendersAnAnimationAndWritesStats) {
   for (const char* f : {"f000.png", "f001.png", "f002.png", "s.json"}) EXPECT_TRUE(std::filesystem::exists(dir.file(f))) << f;
   const Result exr = run_pvr("render gen:blobs:16 --tf " + tf_path() + " --size 8x8 --out " + dir.file("a.exr") + " --quiet --reference");
   EXPECT_EQ(exr.exit_code, 0) << exr.output;
-  const Result cmp = run_pvr("compare " + dir.file("f000.png") + " " + dir.file("f000.png") + " --max-abs 0");
-  EXPECT_EQ(cmp.exit_code, 0) << cmp.output;
+  // Frames 0 and 1 of a turn differ: compare must fail on them and pass within a tolerance they meet.
+  const Result differ = run_pvr("compare " + dir.file("f000.png") + " " + dir.file("f001.png") + " --max-abs 0");
+  EXPECT_EQ(differ.exit_code, 1) << differ.output;
+  const Result within = run_pvr("compare " + dir.file("f000.png") + " " + dir.file("f001.png") + " --max-abs 1");
+  EXPECT_EQ(within.exit_code, 0) << within.output;
 }
 
 TEST(PvrCli, BadArgumentsGiveExitTwoAndOneLine) {
@@ -229,9 +232,12 @@ TEST(PvrCli, RendersTetrahedralMeshes) {
   EXPECT_NE(r.output.find("without mpirun"), std::string::npos) << r.output;
 }
 
-TEST(PvrCli, HelpExitsZero) {
+TEST(PvrCli, HelpExitsZeroAndNamesTheProgram) {
   const std::string cmd = std::string(PVR_EXECUTABLE) + " render --help >/dev/null 2>&1";
   EXPECT_EQ(WEXITSTATUS(std::system(cmd.c_str())), 0);
+  const test::CommandResult help = test::run_command(std::string(PVR_EXECUTABLE) + " --help");
+  EXPECT_EQ(help.exit_code, 0);
+  EXPECT_NE(help.output.find("Usage: pvr [OPTIONS] SUBCOMMAND"), std::string::npos) << help.output;
 }
 
 }  // namespace

@@ -61,7 +61,7 @@ TinCheck expect_valid_tin(const HeightField& dem, const GreedyCutsOptions& o, Gr
     EXPECT_LE(c.max_error, o.epsilon + 1e-9) << what;
     // Least-deviation ears can only come from the strong pass, and only weakly feasible ones are kept.
     EXPECT_EQ(stats.fallbacks_over_epsilon_at_grid_points, 0u) << what;
-    if (!stats.made_by_strong_pass) EXPECT_EQ(stats.fallbacks, 0u) << what;
+    EXPECT_TRUE(stats.made_by_strong_pass || stats.fallbacks == 0) << what << ": fallbacks in the weak pass";
   } else if (o.strict_strong) {
     // Strong holds on the whole surface: no least-deviation ear was kept.
     EXPECT_EQ(stats.fallbacks, 0u) << what;
@@ -69,7 +69,9 @@ TinCheck expect_valid_tin(const HeightField& dem, const GreedyCutsOptions& o, Gr
     EXPECT_LE(c.max_error_continuous, o.epsilon + 1e-9) << what;
   } else {
     // One pass: the least-deviation fallback (section 6.3.3) is the only way past epsilon, and says by how much.
-    if (stats.fallbacks_over_epsilon_at_grid_points == 0) EXPECT_LE(c.max_error, o.epsilon + 1e-9) << what;
+    const double grid_bound = stats.fallbacks_over_epsilon_at_grid_points == 0
+                                  ? o.epsilon : std::max(o.epsilon, stats.worst_fallback_deviation);
+    EXPECT_LE(c.max_error, grid_bound + 1e-9) << what;
     EXPECT_LE(c.max_error_continuous, std::max(o.epsilon, stats.worst_fallback_deviation) + 1e-9) << what;
   }
   if (out) *out = stats;
@@ -172,7 +174,9 @@ TEST(GreedyCuts, OnePassStrongReportsItsFallbacks) {
   expect_valid_tin(d, options(5.0, Feasibility::Strong), &strict);
   EXPECT_EQ(strict.fallbacks, 0u);
   EXPECT_GE(strict.strong_passes, 2u);
-  if (one.fallbacks > 0) EXPECT_GT(one.worst_fallback_deviation, 5.0);
+  // The dissertation's single pass needs least-deviation ears here, and they go past epsilon.
+  EXPECT_GT(one.fallbacks, 0u);
+  EXPECT_GT(one.worst_fallback_deviation, 5.0);
 }
 
 TEST(GreedyCuts, FlatTerrainNeedsTwoTriangles) {
@@ -209,7 +213,7 @@ TEST(GreedyCuts, PointAndEdgeFeaturesAreKept) {
     const Tin tin = greedy_cuts_tin(d, o, &stats);
     const TinCheck c = check_tin(d, tin);
     EXPECT_TRUE(c.covers_exactly_once()) << c.first_problem;
-    if (f == Feasibility::Weak) EXPECT_LE(c.max_error, 40.0 + 1e-9);
+    EXPECT_LE(c.max_error, 40.0 + 1e-9);  // weak by construction; strong is stricter still
     const FeatureCheck fc = check_tin_features(tin, o.features);
     EXPECT_TRUE(fc.ok()) << fc.first_problem;
     EXPECT_GE(stats.triangles, plain_stats.triangles / 2);  // features cost triangles, not a different algorithm

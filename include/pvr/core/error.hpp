@@ -18,6 +18,20 @@ class InputError : public Error {
   using Error::Error;
 };
 
+// A broken invariant of PVR's own: a bug, never the input's fault. The programs
+// report it as "internal error" with exit code 1, apart from InputError's 2.
+class InternalError : public Error {
+ public:
+  using Error::Error;
+};
+[[noreturn]] void throw_internal_error(const char* file, int line, const std::string& what);
+
+// Checks an invariant: PVR_CHECK(best >= 0, "greedy-cuts: no triangle fits inside a polygon").
+#define PVR_CHECK(condition, what)                                              \
+  do {                                                                          \
+    if (!(condition)) ::pvr::throw_internal_error(__FILE__, __LINE__, (what)); \
+  } while (false)
+
 // "FILE: line N: WHAT"
 InputError input_error_at_line(const std::string& file, std::size_t line, const std::string& what);
 // "FILE: offset N: WHAT"

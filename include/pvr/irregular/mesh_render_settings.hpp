@@ -20,6 +20,8 @@ namespace pvr {
 // was placed on the previous scanline (a galloping search), reusing the order
 // between scanlines too.
 enum class DepthOrder { Tree, Incremental, Coherent };
+inline constexpr EnumNames<DepthOrder, 3> kDepthOrderNames{
+    {{{DepthOrder::Incremental, "incremental"}, {DepthOrder::Coherent, "coherent"}, {DepthOrder::Tree, "tree"}}}};
 
 // How the 3-D sweep gets from one scanline's slice to the next. Sweep: process
 // the events between them. LockStep (section 4.4): alternate, step for step,
@@ -29,6 +31,7 @@ enum class DepthOrder { Tree, Incremental, Coherent };
 // pays when much of the mesh lies between scanlines (meshes of disparate cell
 // sizes, small images of large meshes).
 enum class SliceUpdate { Sweep, LockStep };
+inline constexpr EnumNames<SliceUpdate, 2> kSliceUpdateNames{{{{SliceUpdate::Sweep, "sweep"}, {SliceUpdate::LockStep, "lockstep"}}}};
 
 struct MeshRenderSettings {
   SegmentIntegration integration = SegmentIntegration::Exact;

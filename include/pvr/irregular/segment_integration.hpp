@@ -27,6 +27,9 @@
 namespace pvr {
 
 enum class SegmentIntegration { Exact, Midpoint, Preintegrated };
+inline constexpr EnumNames<SegmentIntegration, 3> kSegmentIntegrationNames{
+    {{{SegmentIntegration::Exact, "exact"}, {SegmentIntegration::Midpoint, "midpoint"},
+      {SegmentIntegration::Preintegrated, "preintegrated"}}}};
 
 using Rgba = PremultipliedRgba<double>;
 

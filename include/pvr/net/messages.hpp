@@ -42,7 +42,6 @@ struct ErrorMessage {
   std::string message;
 };
 
-inline constexpr std::uint32_t kMaxImageSide = 16384;
 
 Frame make_frame(MessageType type, std::uint32_t request_id, std::vector<std::uint8_t> payload, bool reply = false);
 

@@ -14,11 +14,14 @@
 
 #include <nlohmann/json.hpp>
 
+#include "pvr/core/enum_names.hpp"
 #include "pvr/core/sub_image.hpp"
 
 namespace pvr {
 
 enum class Compositing { Tree, BinarySwap };
+inline constexpr EnumNames<Compositing, 2> kCompositingNames{
+    {{{Compositing::Tree, "tree"}, {Compositing::BinarySwap, "binary-swap"}}}};
 std::string to_string(Compositing c);
 // "tree" or "binary-swap"; throws InputError naming --compositing otherwise.
 Compositing parse_compositing(const std::string& text);

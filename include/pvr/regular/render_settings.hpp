@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <string>
 
+#include "pvr/core/enum_names.hpp"
 #include "pvr/core/optical_model.hpp"
 
 namespace pvr {
@@ -13,6 +14,8 @@ namespace pvr {
 // PhongSobel: 3x3x3 Sobel gradient, 26 extra samples ("heavy"): smoother
 // normals on noisy data, and the heavy load of the dissertation's Figure 12.
 enum class Shading { None, Phong, PhongSobel };
+inline constexpr EnumNames<Shading, 3> kShadingNames{
+    {{{Shading::None, "none"}, {Shading::Phong, "phong"}, {Shading::PhongSobel, "phong-sobel"}}}};
 
 struct RenderSettings {
   double step = 0.5;         // sample spacing, voxel units (the smallest voxel spacing)

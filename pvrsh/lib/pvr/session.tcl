@@ -28,6 +28,14 @@ proc ::pvr::WrongArgs {usage} {
     return -code error -errorcode {TCL WRONGARGS} "wrong # args: should be \"$usage\""
 }
 
+# Every error the package raises carries an errorCode: Tcl's own for argument
+# errors (WrongArgs, BadOption), PVR KIND for the rest, KIND one of VALUE (a bad
+# argument value), STATE (not open, nothing received yet), CONNECT, TOKEN,
+# TIMEOUT, RENDER (a render failed) and REMOTE (pvrd refused a request).
+proc ::pvr::Fail {kind message} {
+    return -code error -errorcode [list PVR $kind] $message
+}
+
 proc ::pvr::BadOption {what value choices} {
     return -code error -errorcode [list TCL LOOKUP INDEX $what $value] \
         "bad $what \"$value\": must be [OneOf $choices]"
@@ -40,7 +48,7 @@ proc ::pvr_session {args} {
     }
     set name [lindex $args 0]
     if {[llength [namespace eval :: [list info commands $name]]]} {
-        return -code error "pvr_session: a command named \"$name\" already exists"
+        ::pvr::Fail VALUE "pvr_session: a command named \"$name\" already exists"
     }
     set ns ::pvr::s[incr ::pvr::nextSession]
     namespace eval $ns {}
@@ -66,9 +74,9 @@ proc ::pvr::Dispatch {ns args} {
     variable methods
     upvar #0 ${ns}::name name
     if {[llength $args] < 1} { WrongArgs "$name option ?arg ...?" }
-    set method [lindex $args 0]
     set rest [lrange $args 1 end]
-    if {$method ni $methods} { BadOption option $method $methods }
+    # Unique prefixes as Tcl_GetIndexFromObj takes them (:s ren for :s render).
+    set method [::tcl::prefix match -message option $methods [lindex $args 0]]
     return [uplevel 1 [list ::pvr::M_$method $ns {*}$rest]]
 }
 
@@ -107,12 +115,12 @@ proc ::pvr::Configure {ns args} {
         switch -- $o {
             -port {
                 if {![string is integer -strict $v] || $v < 0 || $v > 65535} {
-                    return -code error "expected a port number in 0..65535 but got \"$v\""
+                    ::pvr::Fail VALUE "expected a port number in 0..65535 but got \"$v\""
                 }
             }
             -nodes - -timeout {
                 if {![string is integer -strict $v] || $v < 0} {
-                    return -code error "expected a non-negative integer for $o but got \"$v\""
+                    ::pvr::Fail VALUE "expected a non-negative integer for $o but got \"$v\""
                 }
             }
             -window { if {$v ne ""} { CheckPhoto $v } }
@@ -120,7 +128,7 @@ proc ::pvr::Configure {ns args} {
             -dir { if {$v ne ""} { file mkdir $v } }
             -pattern {
                 if {[catch {format $v 0}]} {
-                    return -code error "bad -pattern \"$v\": expected one integer conversion such as frame%03d.png"
+                    ::pvr::Fail VALUE "bad -pattern \"$v\": expected one integer conversion such as frame%03d.png"
                 }
             }
         }
@@ -131,7 +139,7 @@ proc ::pvr::Configure {ns args} {
 
 proc ::pvr::CheckPhoto {photo} {
     if {[catch {image type $photo} type] || $type ne "photo"} {
-        return -code error "image window: \"$photo\" is not a Tk photo image (create one with: image create photo $photo)"
+        ::pvr::Fail VALUE "image window: \"$photo\" is not a Tk photo image (create one with: image create photo $photo)"
     }
 }
 
@@ -165,17 +173,17 @@ proc ::pvr::M_open {ns args} {
     } elseif {$where ne ""} {
         Configure $ns -host $where
     }
-    if {$sock ne ""} { return -code error "$name is already open on $opt(-host):$opt(-port): close it first" }
+    if {$sock ne ""} { ::pvr::Fail STATE "$name is already open on $opt(-host):$opt(-port): close it first" }
     set token [ReadToken $opt(-tokenfile)]
     if {[catch {socket $opt(-host) $opt(-port)} s]} {
-        return -code error "$name open: cannot connect to $opt(-host):$opt(-port): $s"
+        ::pvr::Fail CONNECT "$name open: cannot connect to $opt(-host):$opt(-port): $s"
     }
     set sock $s
     chan configure $sock -translation binary -blocking 0 -buffering none
     set ${ns}::decoder [::pvr::wire::decoder]
     fileevent $sock readable [list ::pvr::Receive $ns]
     if {[catch {
-        Call $ns HELLO [::pvr::wire::encode hello 1 1 "pvrsh [info patchlevel]"]
+        Call $ns HELLO [::pvr::wire::encode hello $::pvr::wire::protocol_version $::pvr::wire::protocol_version "pvrsh [info patchlevel]"]
         set reply [Call $ns AUTH [::pvr::wire::encode text $token]]
         set ${ns}::serverSession [dict get [::pvr::wire::json [::pvr::wire::decode text $reply]] session]
         Call $ns OPEN [::pvr::wire::encode open $opt(-nodes) ""]
@@ -194,10 +202,10 @@ proc ::pvr::M_open {ns args} {
 
 proc ::pvr::ReadToken {path} {
     if {![file readable $path]} {
-        return -code error "cannot read the token file \"$path\" (pvrd creates it on its first start; or configure -tokenfile)"
+        ::pvr::Fail TOKEN "cannot read the token file \"$path\" (pvrd creates it on its first start; or configure -tokenfile)"
     }
     if {$::tcl_platform(platform) eq "unix" && ([file attributes $path -permissions] & 077)} {
-        return -code error "the token file \"$path\" may be read or written by others: run chmod 600 on it"
+        ::pvr::Fail TOKEN "the token file \"$path\" may be read or written by others: run chmod 600 on it"
     }
     set f [open $path r]
     set token [string trim [gets $f]]
@@ -249,13 +257,13 @@ proc ::pvr::M_render {ns args} {
     set a [split $axis ,]
     if {[llength $a] != 3 || ![string is double -strict [lindex $a 0]] || ![string is double -strict [lindex $a 1]] ||
         ![string is double -strict [lindex $a 2]]} {
-        return -code error "bad axis \"$axis\": must be X,Y,Z"
+        ::pvr::Fail VALUE "bad axis \"$axis\": must be X,Y,Z"
     }
     if {![regexp {^([^,:]+),([^,:]+):([0-9]+)$} $range -> start end frames] ||
         ![string is double -strict $start] || ![string is double -strict $end] || $frames < 1} {
-        return -code error "bad range \"$range\": must be S,E:N with N a positive integer"
+        ::pvr::Fail VALUE "bad range \"$range\": must be S,E:N with N a positive integer"
     }
-    if {$sock eq ""} { return -code error "$name is not open: $name open host:port first" }
+    if {$sock eq ""} { ::pvr::Fail STATE "$name is not open: $name open host:port first" }
     set id [Send $ns RENDER [::pvr::wire::encode render {*}$a $start $end $frames]]
     dict set renders $id [dict create frames $frames received 0 started [clock milliseconds]]
     return $id
@@ -273,7 +281,7 @@ proc ::pvr::M_performance {ns args} {
             WrongArgs $usage
         }
     }
-    if {$sock eq ""} { return -code error "$name is not open: $name open host:port first" }
+    if {$sock eq ""} { ::pvr::Fail STATE "$name is not open: $name open host:port first" }
     set reply [Call $ns PERF [::pvr::wire::encode text [join $args " "]]]
     return [::pvr::wire::json [::pvr::wire::decode text $reply]]
 }
@@ -302,7 +310,7 @@ proc ::pvr::M_wait {ns args} {
     if {[llength $args] == 2 && [lindex $args 0] eq "-timeout"} {
         set timeout [lindex $args 1]
         if {![string is integer -strict $timeout] || $timeout < 0} {
-            return -code error "expected a non-negative number of milliseconds but got \"$timeout\""
+            ::pvr::Fail VALUE "expected a non-negative number of milliseconds but got \"$timeout\""
         }
     } elseif {[llength $args] != 0} {
         if {[llength $args] == 2} { BadOption option [lindex $args 0] {-timeout} }
@@ -314,7 +322,7 @@ proc ::pvr::M_wait {ns args} {
         if {$left <= 0} {
             set got 0; set want 0
             dict for {id r} [set ${ns}::renders] { incr got [dict get $r received]; incr want [dict get $r frames] }
-            return -code error "$name wait: timed out after $timeout ms ($got of $want frames received)"
+            ::pvr::Fail TIMEOUT "$name wait: timed out after $timeout ms ($got of $want frames received)"
         }
         set timer [after $left [list set ${ns}::wake timeout]]
         vwait ${ns}::wake
@@ -324,21 +332,21 @@ proc ::pvr::M_wait {ns args} {
     set failures [set ${ns}::finished]
     set ${ns}::finished [dict create]
     dict for {id result} $failures {
-        if {[dict exists $result error]} { return -code error [dict get $result error] }
+        if {[dict exists $result error]} { ::pvr::Fail RENDER [dict get $result error] }
     }
     return [set ${ns}::framesReceived]
 }
 
 proc ::pvr::SessionNamespace {session} {
     set target [interp alias {} $session]
-    if {[lindex $target 0] ne "::pvr::Dispatch"} { return -code error "\"$session\" is not a pvr_session" }
+    if {[lindex $target 0] ne "::pvr::Dispatch"} { ::pvr::Fail VALUE "\"$session\" is not a pvr_session" }
     return [lindex $target 1]
 }
 
 # The result of the last finished render: its timing and model (a dict from the server's JSON).
 proc ::pvr::result {session} {
     set ns [SessionNamespace $session]
-    if {![info exists ${ns}::lastResult]} { return -code error "$session has finished no render yet" }
+    if {![info exists ${ns}::lastResult]} { ::pvr::Fail STATE "$session has finished no render yet" }
     return [set ${ns}::lastResult]
 }
 
@@ -346,11 +354,11 @@ proc ::pvr::result {session} {
 
 proc ::pvr::Send {ns type payload} {
     upvar #0 ${ns}::sock sock ${ns}::nextId nextId
-    if {$sock eq ""} { return -code error "the session is not open" }
+    if {$sock eq ""} { ::pvr::Fail STATE "the session is not open" }
     set id [incr nextId]
     if {[catch {puts -nonewline $sock [::pvr::wire::frame $type $id 0 $payload]} message]} {
         Disconnect $ns "cannot send to pvrd: $message"
-        return -code error "cannot send to pvrd: $message"
+        ::pvr::Fail CONNECT "cannot send to pvrd: $message"
     }
     return $id
 }
@@ -368,8 +376,8 @@ proc ::pvr::Call {ns type payload} {
     unset $var ${ns}::calling($id)
     switch -- $kind {
         ok { return $value }
-        timeout { return -code error "pvrd did not answer $type within $opt(-timeout) ms" }
-        default { return -code error $value }
+        timeout { ::pvr::Fail TIMEOUT "pvrd did not answer $type within $opt(-timeout) ms" }
+        default { ::pvr::Fail REMOTE $value }
     }
 }
 
@@ -473,7 +481,7 @@ proc ::pvr::Disconnect {ns why} {
 # The last image a session received, as RGB8 bytes (for callbacks that want pixels).
 proc ::pvr::last_image {session} {
     set ns [SessionNamespace $session]
-    if {![info exists ${ns}::lastImage]} { return -code error "$session has received no image yet" }
+    if {![info exists ${ns}::lastImage]} { ::pvr::Fail STATE "$session has received no image yet" }
     return [::pvr::wire::image rgb [set ${ns}::lastImage]]
 }
 
