@@ -4,6 +4,7 @@
 #   pipeline  per-rank balance (Figures 5/6), rotations through the MPI pipeline (13/14)
 #   session   pvrd/pvrsh: round-trip latency, image throughput with and without RLE
 #   tin       Greedy-Cuts weak/strong vs the greedy-insertion baseline and pydelatin (Table 1)
+#   compare REV  one case of each suite, REV's build against this tree's, interleaved
 #   irregular the sweep-plane caster: Blunt Fin and combustor knobs vs the reference, Figures 19/20,
 #             time against image and mesh size, lock-step on a disparate mesh
 # CSV files and PNG plots go to docs/bench/; docs/performance.md discusses them.
@@ -52,6 +53,18 @@ case "$suite" in
     fi
     /usr/bin/python3 "$root/scripts/bench_tin.py" "$build/bin/pvr" "$root/../shared/data/terrain" "$out" \
       "$venv/bin/python" "$@"
+    ;;
+  compare)
+    # scripts/bench.sh compare REV: REV built in build-compare/ (a git worktree), against this tree's build.
+    rev=${1:?usage: scripts/bench.sh compare REV}
+    "$root/scripts/build.sh"
+    old=$root/build-compare
+    git -C "$root" worktree remove --force "$old" 2>/dev/null || rm -rf "$old"
+    git -C "$root" worktree add --detach "$old" "$rev" >/dev/null
+    cmake -S "$old" -B "$old/build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DBUILD_TESTING=OFF >/dev/null
+    cmake --build "$old/build" --parallel "$(nproc)" --target pvr_cli
+    /usr/bin/python3 "$root/scripts/bench_compare.py" "$old/build/bin/pvr" "$build/bin/pvr"
+    git -C "$root" worktree remove --force "$old"
     ;;
   irregular)
     "$root/scripts/build.sh"
