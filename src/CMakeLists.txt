@@ -32,6 +32,7 @@ add_library(pvr
   io/procedural_height_field.cpp
   io/tin_writer.cpp
   io/json_file.cpp
+  io/frame_sequence.cpp
   tin/tin_checker.cpp
   irregular/tet_mesh.cpp
   irregular/mesh_readers.cpp

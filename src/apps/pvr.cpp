@@ -200,15 +200,7 @@ int main(int argc, char** argv) {
         throw pvr::InputError("meshes are rendered by one process (its threads, --threads) for now; run pvr render " + job.dataset +
                               " without mpirun");
       }
-      mesh_job.mesh = job.dataset;
-      mesh_job.tf = job.tf;
-      mesh_job.out_pattern = job.out_pattern;
-      mesh_job.stats_path = job.stats_path;
-      mesh_job.width = job.width;
-      mesh_job.height = job.height;
-      mesh_job.quiet = job.quiet;
-      mesh_job.rotation = job.rotation;
-      mesh_job.camera = job.camera;
+      static_cast<pvr::FrameJob&>(mesh_job) = job;  // the shared part, as parsed
       mesh_job.settings.integration = pvr::kSegmentIntegrationNames.parse(integration, "--integration");
       mesh_job.settings.order = pvr::kDepthOrderNames.parse(order, "--order");
       mesh_job.settings.slices = pvr::kSliceUpdateNames.parse(slices, "--slices");

@@ -7,10 +7,8 @@
 #include <nlohmann/json.hpp>
 
 #include "pvr/core/error.hpp"
-#include "pvr/core/image_size.hpp"
 #include "pvr/core/file_names.hpp"
-#include "pvr/core/progress.hpp"
-#include "pvr/io/image_io.hpp"
+#include "pvr/io/frame_sequence.hpp"
 #include "pvr/io/json_file.hpp"
 #include "pvr/irregular/mesh_camera.hpp"
 #include "pvr/irregular/mesh_readers.hpp"
@@ -32,18 +30,15 @@ bool is_mesh_dataset(const std::string& path) {
 }
 
 TetMesh load_mesh(const MeshRenderJob& job) {
-  if (!job.q_file.empty()) return read_plot3d(job.mesh, job.q_file, job.field, nullptr, job.stride);
+  if (!job.q_file.empty()) return read_plot3d(job.dataset, job.q_file, job.field, nullptr, job.stride);
   if (job.stride != 1) throw InputError("--stride applies to PLOT3D grids (with --q) only");
-  return read_tet_mesh(job.mesh);
+  return read_tet_mesh(job.dataset);
 }
 
 namespace {
 
-nlohmann::json frame_json(std::size_t f, double angle, const std::string& path, const MeshFrameStats& s) {
-  return {{"frame", f},
-          {"angle_degrees", angle},
-          {"file", path},
-          {"wall_seconds", s.wall_seconds},
+nlohmann::json frame_record(const MeshFrameStats& s) {
+  return {{"wall_seconds", s.wall_seconds},
           {"cpu_seconds", s.cpu_seconds},
           {"events", s.events},
           {"activations", s.activations},
@@ -61,19 +56,18 @@ nlohmann::json frame_json(std::size_t f, double angle, const std::string& path, 
 
 int run_mesh_render_job(const MeshRenderJob& job) {
   job.settings.validate();
-  validate_frame_pattern(job.out_pattern, job.rotation.frames);
-  check_image_size(job.width, job.height, "--size");
+  const FrameSequence sequence(job);
   const TransferFunction tf = load_transfer_function(job.tf);
   const TetMesh mesh = load_mesh(job);
   if (!job.quiet) {
     if (mesh.repaired_orientations) {
-      std::fprintf(stderr, "pvr: warning: %s: %zu inverted tetrahedra were reoriented\n", job.mesh.c_str(), mesh.repaired_orientations);
+      std::fprintf(stderr, "pvr: warning: %s: %zu inverted tetrahedra were reoriented\n", job.dataset.c_str(), mesh.repaired_orientations);
     }
     if (mesh.dropped_tets) {
-      std::fprintf(stderr, "pvr: warning: %s: %zu zero-volume tetrahedra of collapsed cells were left out\n", job.mesh.c_str(),
+      std::fprintf(stderr, "pvr: warning: %s: %zu zero-volume tetrahedra of collapsed cells were left out\n", job.dataset.c_str(),
                    mesh.dropped_tets);
     }
-    if (mesh.tets.empty()) std::fprintf(stderr, "pvr: warning: %s: the mesh has no tetrahedra; the images are empty\n", job.mesh.c_str());
+    if (mesh.tets.empty()) std::fprintf(stderr, "pvr: warning: %s: the mesh has no tetrahedra; the images are empty\n", job.dataset.c_str());
   }
 
   std::ofstream scanlines;
@@ -88,32 +82,21 @@ int run_mesh_render_job(const MeshRenderJob& job) {
   // Lock-step: the box tree is built once for all frames.
   const std::unique_ptr<const TetBoxTree> tree =
       settings.slices == SliceUpdate::LockStep && !settings.reference ? std::make_unique<const TetBoxTree>(mesh) : nullptr;
-  nlohmann::json frames = nlohmann::json::array();
-  const std::vector<double> angles = job.rotation.angles();
-  ProgressLine progress("pvr render", !job.quiet && ProgressLine::stderr_is_terminal());
   double seconds = 0;
-  for (std::size_t f = 0; f < angles.size(); ++f) {
-    CameraSpec spec = job.camera;
-    spec.rotation_axis = job.rotation.axis;
-    spec.rotation_degrees = angles[f];
-    const MeshCamera camera(mesh, spec, job.width, job.height);
-    const std::string detail = "frame " + std::to_string(f + 1) + "/" + std::to_string(angles.size());
-    const MeshProgress on_rows = [&](std::size_t done, std::size_t total) {
-      progress.update(f * total + done, angles.size() * total, detail);
-    };
+  const nlohmann::json frames = sequence.run([&](int f, const CameraSpec& view, const FrameSequence::Progress& on_rows,
+                                                 nlohmann::json& record) {
+    const MeshCamera camera(mesh, view, job.width, job.height);
     MeshFrameStats stats;
     const Image image = settings.reference ? render_mesh_reference(mesh, tf, camera, settings, &stats, on_rows)
                                            : render_mesh_sweep(mesh, tf, camera, settings, &stats, on_rows, tree.get());
     seconds += stats.wall_seconds;
-    const std::string path = format_frame_path(job.out_pattern, int(f));
-    write_image(path, image);
-    frames.push_back(frame_json(f, angles[f], path, stats));
+    record = frame_record(stats);
     for (const ScanlineStats& l : stats.scanlines) {
       scanlines << f << ',' << l.row << ',' << l.active_tets << ',' << l.active_edges << ',' << l.segments << ',' << l.events << ','
                 << l.seconds << '\n';
     }
-  }
-  progress.finish();
+    return image;
+  });
   if (scanlines.is_open() && !scanlines.flush()) throw Error(job.scanline_path + ": write failed");
 
   if (!job.stats_path.empty()) {
@@ -144,13 +127,11 @@ int run_mesh_render_job(const MeshRenderJob& job) {
     write_json_file(job.stats_path, doc);
   }
   if (!job.quiet) {
-    const std::string first = format_frame_path(job.out_pattern, 0);
-    std::fprintf(stderr, "pvr: %zu tetrahedra (%.0f bytes each), %zu frame%s in %.0f ms, %s%s%s\n", mesh.tets.size(),
-                 mesh.bytes_per_tet(), angles.size(), angles.size() == 1 ? "" : "s", seconds * 1e3, first.c_str(),
-                 angles.size() > 1 ? " .. " : "",
-                 angles.size() > 1 ? format_frame_path(job.out_pattern, int(angles.size()) - 1).c_str() : "");
+    std::fprintf(stderr, "pvr: %zu tetrahedra (%.0f bytes each), %zu frame%s in %.0f ms, %s\n", mesh.tets.size(),
+                 mesh.bytes_per_tet(), sequence.size(), sequence.size() == 1 ? "" : "s", seconds * 1e3,
+                 sequence.files().c_str());
   }
-  return int(angles.size());
+  return int(sequence.size());
 }
 
 }  // namespace pvr

@@ -4,29 +4,21 @@
 // regular-grid job's flags plus the mesh casters' knobs.
 #include <string>
 
-#include "pvr/core/camera.hpp"
-#include "pvr/core/frame_path.hpp"
-#include "pvr/core/rotation.hpp"
+#include "pvr/core/frame_job.hpp"
 #include "pvr/core/transfer_function.hpp"
 #include "pvr/irregular/mesh_render_settings.hpp"
 #include "pvr/irregular/tet_mesh.hpp"
 
 namespace pvr {
 
-struct MeshRenderJob {
-  std::string mesh;            // .tet, .node/.ele, .vtk (unstructured), or a PLOT3D XYZ file with q_file
+// A mesh's job: the shared part (its dataset: .tet, .node/.ele, .vtk unstructured,
+// or a PLOT3D XYZ file with q_file) plus the mesh casters' knobs.
+struct MeshRenderJob : FrameJob {
   std::string q_file;          // PLOT3D Q file
   std::string field = "density";
   int stride = 1;              // PLOT3D: every stride-th grid line
-  std::string tf;
-  std::string out_pattern;
-  std::string stats_path;      // JSON
   std::string scanline_path;   // CSV: frame,row,active_tets,active_edges,segments,events,seconds
-  int width = 512, height = 512;
-  Rotation rotation;
-  CameraSpec camera;
   MeshRenderSettings settings;
-  bool quiet = false;
 };
 
 // True for files the mesh job reads: .tet, .node, .ele, and .vtk files whose

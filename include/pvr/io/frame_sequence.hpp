@@ -1,0 +1,40 @@
+#pragma once
+// The frame loop every render job runs (volumes and meshes alike): one view per
+// angle of the rotation, one progress line over all frames, each image written
+// to its frame's path (or handed on), and each frame's statistics gathered.
+#include <functional>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "pvr/core/camera.hpp"
+#include "pvr/core/frame_job.hpp"
+#include "pvr/core/image.hpp"
+
+namespace pvr {
+
+class FrameSequence {
+ public:
+  using Progress = std::function<void(std::size_t done, std::size_t total)>;
+  // Renders frame `frame` seen from `view`, reporting its own progress, and fills
+  // `record` with what it measured.
+  using RenderFrame = std::function<Image(int frame, const CameraSpec& view, const Progress& progress, nlohmann::json& record)>;
+  // Where a finished image goes instead of a file (pvr serve); empty: its file.
+  using OnFrame = std::function<void(int frame, const Image& image)>;
+
+  // Checks the output pattern against the frame count (unless images are handed on) and the image size.
+  FrameSequence(const FrameJob& job, OnFrame on_frame = {});
+
+  std::size_t size() const { return angles_.size(); }
+  // Every frame in order; the records, each with its frame, angle and file added.
+  nlohmann::json run(const RenderFrame& render) const;
+  // "out/f000.png", or "out/f000.png .. out/f071.png".
+  std::string files() const;
+
+ private:
+  const FrameJob& job_;
+  OnFrame on_frame_;
+  std::vector<double> angles_;
+};
+
+}  // namespace pvr

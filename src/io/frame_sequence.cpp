@@ -1,0 +1,49 @@
+#include "pvr/io/frame_sequence.hpp"
+
+#include "pvr/core/frame_path.hpp"
+#include "pvr/core/image_size.hpp"
+#include "pvr/core/progress.hpp"
+#include "pvr/io/image_io.hpp"
+
+namespace pvr {
+
+FrameSequence::FrameSequence(const FrameJob& job, OnFrame on_frame)
+    : job_(job), on_frame_(std::move(on_frame)), angles_(job.rotation.angles()) {
+  if (!on_frame_) validate_frame_pattern(job.out_pattern, job.rotation.frames);
+  check_image_size(job.width, job.height, "--size");
+}
+
+nlohmann::json FrameSequence::run(const RenderFrame& render) const {
+  nlohmann::json records = nlohmann::json::array();
+  ProgressLine progress("pvr render", !job_.quiet && ProgressLine::stderr_is_terminal());
+  const std::size_t n = angles_.size();
+  for (std::size_t f = 0; f < n; ++f) {
+    CameraSpec view = job_.camera;
+    view.rotation_axis = job_.rotation.axis;
+    view.rotation_degrees = angles_[f];
+    const std::string detail = "frame " + std::to_string(f + 1) + "/" + std::to_string(n);
+    const Progress on_progress = [&](std::size_t done, std::size_t total) { progress.update(f * total + done, n * total, detail); };
+    nlohmann::json record = nlohmann::json::object();
+    const Image image = render(int(f), view, on_progress, record);
+    std::string path;
+    if (on_frame_) {
+      on_frame_(int(f), image);
+    } else {
+      path = format_frame_path(job_.out_pattern, int(f));
+      write_image(path, image);
+    }
+    record["frame"] = f;
+    record["angle_degrees"] = angles_[f];
+    record["file"] = path;
+    records.push_back(std::move(record));
+  }
+  progress.finish();
+  return records;
+}
+
+std::string FrameSequence::files() const {
+  const std::string first = format_frame_path(job_.out_pattern, 0);
+  return angles_.size() <= 1 ? first : first + " .. " + format_frame_path(job_.out_pattern, int(angles_.size()) - 1);
+}
+
+}  // namespace pvr
