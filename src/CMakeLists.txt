@@ -83,10 +83,14 @@ add_library(pvr
   session/renderer_process.cpp
   session/client_session.cpp
   session/daemon.cpp
+  commands/render_command.cpp
+  commands/tin_command.cpp
+  commands/compare_command.cpp
+  commands/serve_command.cpp
 )
 target_include_directories(pvr PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(pvr
-  PUBLIC glm::glm OpenMP::OpenMP_CXX MPI::MPI_CXX nlohmann_json::nlohmann_json
+  PUBLIC glm::glm OpenMP::OpenMP_CXX MPI::MPI_CXX nlohmann_json::nlohmann_json CLI11::CLI11
   PRIVATE OpenImageIO::OpenImageIO ${PVR_CGAL_LINK_LIBRARIES})
 
 # The code that uses CGAL's predicates compiles with CGAL's flags (-frounding-math

@@ -11,6 +11,7 @@
 #include <vector>
 #include <string>
 
+#include "pvr/core/enum_names.hpp"
 #include "pvr/io/height_field.hpp"
 #include "pvr/tin/tin.hpp"
 #include "pvr/tin/tin_features.hpp"
@@ -18,6 +19,7 @@
 namespace pvr {
 
 enum class Feasibility { Weak, Strong };
+inline constexpr EnumNames<Feasibility, 2> kFeasibilityNames{{{{Feasibility::Weak, "weak"}, {Feasibility::Strong, "strong"}}}};
 
 struct GreedyCutsOptions {
   double epsilon = 1.0;

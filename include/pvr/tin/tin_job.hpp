@@ -10,6 +10,7 @@
 namespace pvr {
 
 enum class TinMethod { GreedyCuts, Insertion };
+inline constexpr EnumNames<TinMethod, 2> kTinMethodNames{{{{TinMethod::GreedyCuts, "greedy-cuts"}, {TinMethod::Insertion, "insertion"}}}};
 
 struct TinJob {
   std::string dem;            // .asc, .dem, .hgt, .tif, gen:..., or raw with raw_layout
