@@ -42,6 +42,8 @@ add_library(pvr
   irregular/segment_integration.cpp
   irregular/mesh_render_settings.cpp
   irregular/tet_box_tree.cpp
+  irregular/segment_builder.cpp
+  irregular/band_planner.cpp
   irregular/sweep_caster.cpp
   irregular/naive_caster.cpp
   irregular/mesh_render_job.cpp

@@ -13,6 +13,10 @@
 
 #include "pvr/core/error.hpp"
 #include "pvr/irregular/tet_slot_map.hpp"
+#include "band_planner.hpp"
+#include "depth_orders.hpp"
+#include "segment_builder.hpp"
+#include "sweep_types.hpp"
 
 namespace pvr {
 
@@ -23,60 +27,7 @@ double default_unit_length(const TetMesh& mesh) {
 
 namespace {
 
-// Sweep order: screen y, then vertex index (the computational tie-break).
-struct Event {
-  double y;
-  std::uint32_t vertex;
-};
-bool before(double ya, std::uint32_t va, double yb, std::uint32_t vb) { return ya < yb || (ya == yb && va < vb); }
-struct LaterEvent {  // makes std::push_heap a min-heap
-  bool operator()(const Event& a, const Event& b) const { return before(b.y, b.vertex, a.y, a.vertex); }
-};
-
-constexpr std::uint32_t kNoPlace = 0xffffffffu;
-
-// An active tetrahedron keeps its vertices' screen coordinates and scalar
-// attributes (only the active ones have a transformed copy), and their sweep order.
-struct ActiveTet {
-  std::uint32_t tet;
-  std::uint8_t order[4];  // local vertex indices in sweep order; order[3] is the last
-  ScreenVertex s[4];
-  double q[4];            // the scalar's screen attribute (MeshCamera::attribute)
-  std::uint32_t place[4] = {kNoPlace, kNoPlace, kNoPlace, kNoPlace};  // DepthOrder::Coherent: face k's place on the last scanline
-};
-
-// Local edges (i, j), i < j, numbered 0..5; and a face's edges (faces as kFaceVertices).
-constexpr int kEdgeIndex[4][4] = {{-1, 0, 1, 2}, {0, -1, 3, 4}, {1, 3, -1, 5}, {2, 4, 5, -1}};
-constexpr int kEdgeEnds[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
-
-// A face's slice on the current scanline: (x, w, q) at both ends, x0 < x1.
-struct Segment {
-  double x0, w0, q0, x1, slope_w, slope_q;  // the far end is x1 along the slopes
-  std::int32_t tet_a, tet_b;  // the face's tetrahedra (tet_b -1 on the boundary)
-  std::uint32_t face;         // 4 tet + k: the last tie-break
-  int first, last;            // pixels covered, first..last
-  std::uint32_t slot;         // its tetrahedron's place in the active list (fixed during a scanline), and face
-  std::uint8_t k;
-  double w(double px) const { return px == x0 ? w0 : w0 + (px - x0) * slope_w; }
-  double q(double px) const { return px == x0 ? q0 : q0 + (px - x0) * slope_q; }
-};
-
-// Depth order of two segments covering the same pixel. Faces of a valid mesh
-// do not cross, so the order is the same all along the x-range both cover;
-// it is decided in the middle of that range, away from the end points they
-// may share (where their depths tie or round either way: comparing there by
-// slope would need to know whether the point starts or ends them). Faces in
-// one plane fall back to the face number, a consistent computational order.
-bool in_front(const Segment& a, const Segment& b) {
-  const double middle = 0.5 * (std::max(a.x0, b.x0) + std::min(a.x1, b.x1));
-  const double wa = a.w0 + (middle - a.x0) * a.slope_w, wb = b.w0 + (middle - b.x0) * b.slope_w;
-  if (wa != wb) return wa < wb;
-  return a.face < b.face;
-}
-
-struct Crossing {
-  double x, w, q;
-};
+using namespace sweep_detail;
 
 struct Context {
   const TetMesh& mesh;
@@ -92,13 +43,13 @@ struct Context {
   const TetBoxTree* tree;               // lock-step only
 };
 
-constexpr int kFaceVertices[4][3] = {{1, 2, 3}, {0, 2, 3}, {0, 1, 3}, {0, 1, 2}};
-
 class BandSweep {
  public:
   BandSweep(const Context& c, int row_begin, int row_end, bool first_band)
-      : c_(c), row_begin_(row_begin), row_end_(row_end), queued_(c.mesh.positions.size(), 0), tree_(TreeLess{this}, &pool_),
+      : c_(c), row_begin_(row_begin), row_end_(row_end), segment_builder_(c.mesh, c.width), queued_(c.mesh.positions.size(), 0),
+        depth_order_(std::in_place_type<IncrementalDepthOrder>, c.settings.order == DepthOrder::Coherent),
         search_(c.tree ? *c.tree : empty_tree()) {
+    if (c.settings.order == DepthOrder::Tree) depth_order_.emplace<TreeDepthOrder>();
     if (first_band) {
       seed_external_vertices();
     } else {
@@ -136,12 +87,10 @@ class BandSweep {
       } else {
         while (!heap_.empty() && heap_.front().y <= y) process(pop());
       }
-      build_segments(y);
-      if (c_.settings.order == DepthOrder::Tree) {
-        sweep_row_tree(row, y);
-      } else {
-        sweep_row_incremental(row, y);
-      }
+      segment_builder_.build(active_, y, segments_);
+      std::visit([&](auto& order) {
+        order.sweep_row(segments_, active_, c_.width, [&](int pixel, auto&& next) { shade(pixel, row, next); });
+      }, depth_order_);
       stats.segments += segments_.size();
       stats.peak_active_tets = std::max<std::uint64_t>(stats.peak_active_tets, active_.size());
       stats.peak_queue = std::max<std::uint64_t>(stats.peak_queue, heap_.size());
@@ -157,7 +106,9 @@ class BandSweep {
     }
   }
 
-  std::uint64_t comparisons() const { return comparisons_; }
+  std::uint64_t comparisons() const {
+    return std::visit([](const auto& order) { return order.comparisons(); }, depth_order_);
+  }
 
   static const TetBoxTree& empty_tree() {
     static const TetBoxTree empty{TetMesh{}};
@@ -167,27 +118,10 @@ class BandSweep {
   std::size_t bytes() const {
     return found_set_.bytes() + found_.capacity() * sizeof(std::uint32_t) + slots_.bytes() + queued_.capacity() +
            heap_.capacity() * sizeof(Event) + active_.capacity() * sizeof(ActiveTet) +
-           segments_.capacity() * sizeof(Segment) + (live_.capacity() + merged_.capacity() + fresh_.capacity()) * sizeof(Live) +
-           order_.capacity() * sizeof(std::uint32_t) + where_.capacity() * sizeof(Tree::iterator) +
-           tree_.size() * 48;  // red-black nodes
+           segments_.capacity() * sizeof(Segment) + std::visit([](const auto& order) { return order.bytes(); }, depth_order_);
   }
 
  private:
-  struct TreeLess {
-    const BandSweep* sweep;
-    bool operator()(std::uint32_t a, std::uint32_t b) const {
-      const Segment& sa = sweep->segments_[a];
-      const Segment& sb = sweep->segments_[b];
-      ++sweep->comparisons_;
-      return in_front(sa, sb);
-    }
-  };
-  using Tree = std::pmr::set<std::uint32_t, TreeLess>;
-  struct Live {
-    std::uint32_t segment;
-    int last;  // its last pixel, kept here so dropping ended segments reads no Segment
-  };
-
   ScreenVertex screen(std::uint32_t v) const { return c_.camera.screen(c_.mesh.positions[v]); }
   double vertex_y(std::uint32_t v) const { return c_.vertex_y ? (*c_.vertex_y)[v] : screen(v).y; }
 
@@ -378,100 +312,6 @@ class BandSweep {
     for (std::uint32_t u : neighbours_) active_edges_ += before(screen(u).y, u, vy, v) ? -1 : 1;
   }
 
-  // The scanline cuts a tetrahedron's edges from its vertices at or above y
-  // to those below (3 or 4 of them). Each crossing is computed from the
-  // edge's upper end, so every face and tetrahedron sharing the edge gets the
-  // same bits, and neighbouring segments meet exactly.
-  void build_segments(double y) {
-    segments_.clear();
-    const auto& m = c_.mesh;
-    for (std::uint32_t slot = 0; slot < active_.size(); ++slot) {
-      const ActiveTet& a = active_[slot];
-      int above = 0;
-      for (int i = 0; i < 4; ++i) above |= (a.s[i].y <= y) << i;
-      Crossing edge[6];
-      for (int e = 0; e < 6; ++e) {
-        int i = kEdgeEnds[e][0], j = kEdgeEnds[e][1];
-        if (((above >> i) & 1) == ((above >> j) & 1)) continue;
-        if (!((above >> i) & 1)) std::swap(i, j);
-        const ScreenVertex& p = a.s[i];
-        const ScreenVertex& r = a.s[j];
-        const double f = (y - p.y) / (r.y - p.y);
-        edge[e] = {p.x + f * (r.x - p.x), p.w + f * (r.w - p.w), a.q[i] + f * (a.q[j] - a.q[i])};
-      }
-      for (int k = 0; k < 4; ++k) {
-        const std::int32_t n = m.neighbours[a.tet][std::size_t(k)];
-        if (n >= 0 && std::uint32_t(n) < a.tet) continue;  // the face is the smaller tetrahedron's
-        const int* f = kFaceVertices[k];
-        const int face_above = ((above >> f[0]) & 1) + ((above >> f[1]) & 1) + ((above >> f[2]) & 1);
-        if (face_above == 0 || face_above == 3) continue;
-        Crossing ends[2];
-        int found = 0;
-        for (const auto& [i, j] : {std::pair{f[0], f[1]}, {f[0], f[2]}, {f[1], f[2]}})
-          if (((above >> i) & 1) != ((above >> j) & 1)) ends[found++] = edge[kEdgeIndex[i][j]];
-        if (ends[1].x < ends[0].x) std::swap(ends[0], ends[1]);
-        const Crossing& p = ends[0];
-        const Crossing& r = ends[1];
-        if (!(p.x < r.x)) continue;  // parallel to the rays: covers no pixel centre
-        // Pixels i with p.x <= sample_x(i) < r.x, clipped to the image.
-        const int i0 = first_sample_at_or_after(p.x), i1 = first_sample_at_or_after(r.x) - 1;
-        if (i0 > i1) continue;
-        const double dx = r.x - p.x;
-        segments_.push_back({p.x, p.w, p.q, r.x, (r.w - p.w) / dx, (r.q - p.q) / dx, std::int32_t(a.tet), n,
-                             a.tet * 4 + std::uint32_t(k), i0, i1, slot, std::uint8_t(k)});
-      }
-    }
-  }
-
-  // The first pixel i in 0..width whose sample_x(i) >= x (width: none).
-  int first_sample_at_or_after(double x) const {
-    const double guess = std::ceil(std::clamp(x - MeshCamera::sample_x(0), -1.0, double(c_.width)));
-    int i = std::max(0, int(guess));
-    while (i > 0 && MeshCamera::sample_x(i - 1) >= x) --i;  // the same expression as the pixels use
-    while (i < c_.width && MeshCamera::sample_x(i) < x) ++i;
-    return i;
-  }
-
-  // lower_bound in [from, end) searched outwards from a guess (an offset from
-  // `from`; negative: none), in O(log distance) comparisons.
-  template <class Less>
-  static std::vector<Live>::iterator gallop(std::vector<Live>::iterator from, std::vector<Live>::iterator end, const Live& f,
-                                            std::ptrdiff_t guess, Less&& less) {
-    if (guess < 0) return std::lower_bound(from, end, f, less);
-    const std::ptrdiff_t size = end - from;
-    const std::ptrdiff_t at = std::min(guess, size);
-    std::ptrdiff_t lo, hi, step = 1;
-    if (at < size && less(from[at], f)) {  // the place is right of `at`
-      lo = at + 1;
-      while (lo + step - 1 < size && less(from[lo + step - 1], f)) lo += step, step *= 2;
-      hi = std::min(size, lo + step - 1);
-    } else {  // at `at` or left of it
-      hi = at;
-      while (hi - step >= 0 && !less(from[hi - step], f)) hi -= step, step *= 2;
-      lo = std::max<std::ptrdiff_t>(0, hi - step + 1);
-    }
-    return std::lower_bound(from + lo, from + hi, f, less);
-  }
-
-  // Segments by a pixel of theirs (Segment::first or ::last), a counting sort:
-  // pixel i's are order[bucket[i - lo] .. bucket[i - lo + 1]).
-  void bucket_by(int Segment::*pixel, int lo, int hi, std::vector<std::uint32_t>& bucket, std::vector<std::uint32_t>& order) {
-    bucket.assign(std::size_t(hi - lo + 2), 0);
-    for (const Segment& s : segments_) ++bucket[std::size_t(s.*pixel - lo + 1)];
-    for (std::size_t i = 1; i < bucket.size(); ++i) bucket[i] += bucket[i - 1];
-    order.resize(segments_.size());
-    fill_ = bucket;
-    for (std::uint32_t s = 0; s < segments_.size(); ++s) order[fill_[std::size_t(segments_[s].*pixel - lo)]++] = s;
-  }
-
-  // The pixels the scanline's segments cover, lo..hi, with the segments bucketed by their first.
-  std::pair<int, int> bucket_by_first_pixel() {
-    int lo = c_.width, hi = -1;
-    for (const Segment& s : segments_) lo = std::min(lo, s.first), hi = std::max(hi, s.last);
-    bucket_by(&Segment::first, lo, hi, bucket_, order_);
-    return {lo, hi};
-  }
-
   // Integrates one pixel's depth-ordered segments, front to back. A ray
   // crosses a (convex) tetrahedron's faces twice, entering and leaving: its
   // first segment opens the tetrahedron and its second closes it, and the
@@ -516,106 +356,22 @@ class BandSweep {
     if (acc.a > 0.0) image_->at(px_index, row) = Pixel{float(acc.r), float(acc.g), float(acc.b), float(acc.a)};
   }
 
-  // The 2-D sweep with the previous pixel's depth order kept: segments that
-  // end are dropped, those that start are sorted and placed by binary search
-  // (segments do not cross, so the survivors keep their order). Depths and
-  // attributes are evaluated only for the segments a ray reaches before it
-  // is terminated.
-  void sweep_row_incremental(int row, double /*y*/) {
-    live_.clear();
-    if (segments_.empty()) return;
-    const auto [lo, hi] = bucket_by_first_pixel();
-    const auto less = [&](const Live& a, const Live& b) {
-      ++comparisons_;
-      return in_front(segments_[a.segment], segments_[b.segment]);
-    };
-    const bool coherent = c_.settings.order == DepthOrder::Coherent;
-    for (int i = lo; i <= hi; ++i) {
-      const double px = MeshCamera::sample_x(i);
-      std::size_t kept = 0;
-      for (const Live& e : live_)
-        if (e.last >= i) live_[kept++] = e;
-      live_.resize(kept);
-      const std::uint32_t b0 = bucket_[std::size_t(i - lo)], b1 = bucket_[std::size_t(i - lo + 1)];
-      if (b1 > b0) {
-        fresh_.clear();
-        for (std::uint32_t k = b0; k < b1; ++k) fresh_.push_back({order_[k], segments_[order_[k]].last});
-        std::sort(fresh_.begin(), fresh_.end(), less);
-        merged_.clear();
-        auto from = live_.begin();
-        for (const Live& f : fresh_) {
-          const Segment& fs = segments_[f.segment];
-          std::uint32_t& place = active_[fs.slot].place[fs.k];
-          // The place last scanline, in this scanline's list: merged_ holds what precedes `from`.
-          const std::ptrdiff_t guess =
-              place == kNoPlace ? -1 : std::max<std::ptrdiff_t>(0, std::ptrdiff_t(place) - std::ptrdiff_t(merged_.size()));
-          const auto at = coherent ? gallop(from, live_.end(), f, guess, less) : std::lower_bound(from, live_.end(), f, less);
-          merged_.insert(merged_.end(), from, at);
-          if (coherent) place = std::uint32_t(merged_.size());
-          merged_.push_back(f);
-          from = at;
-        }
-        merged_.insert(merged_.end(), from, live_.end());
-        live_.swap(merged_);
-      }
-      if (live_.empty()) continue;
-      std::size_t k = 0;
-      shade(i, row, [&](const Segment*& s, double& w, double& q) {
-        if (k == live_.size()) return false;
-        s = &segments_[live_[k++].segment];
-        w = s->w(px);
-        q = s->q(px);
-        return true;
-      });
-    }
-  }
-
-  void sweep_row_tree(int row, double /*y*/) {
-    tree_.clear();
-    if (segments_.empty()) return;
-    const auto [lo, hi] = bucket_by_first_pixel();
-    bucket_by(&Segment::last, lo, hi, ends_bucket_, ends_);  // removals after their last pixel
-    where_.resize(segments_.size());
-    for (int i = lo; i <= hi; ++i) {
-      px_ = MeshCamera::sample_x(i);
-      for (std::uint32_t k = bucket_[std::size_t(i - lo)]; k < bucket_[std::size_t(i - lo + 1)]; ++k)
-        where_[order_[k]] = tree_.insert(order_[k]).first;
-      if (!tree_.empty()) {
-        auto it = tree_.begin();
-        shade(i, row, [&](const Segment*& s, double& w, double& q) {
-          if (it == tree_.end()) return false;
-          s = &segments_[*it];
-          w = s->w(px_);
-          q = s->q(px_);
-          ++it;
-          return true;
-        });
-      }
-      for (std::uint32_t k = ends_bucket_[std::size_t(i - lo)]; k < ends_bucket_[std::size_t(i - lo + 1)]; ++k)
-        tree_.erase(where_[ends_[k]]);
-    }
-  }
-
   const Context& c_;
   int row_begin_, row_end_;
+  SegmentBuilder segment_builder_;
   TetSlotMap slots_;  // the active tetrahedra: their places in active_
   std::vector<std::uint8_t> queued_;  // the vertex flag: in the queue or passed
   std::vector<Event> heap_;
   std::vector<ActiveTet> active_;
   std::vector<Segment> segments_;
-  std::vector<std::uint32_t> order_, bucket_, fill_, ends_, ends_bucket_, neighbours_;
-  std::vector<Live> live_, fresh_, merged_;
+  std::vector<std::uint32_t> neighbours_;
   struct OpenTet {
     std::int32_t tet;
     double w, q;
   };
   std::vector<OpenTet> open_;  // tetrahedra the current ray is inside (one, more at ties)
-  std::pmr::unsynchronized_pool_resource pool_;
-  Tree tree_;
-  std::vector<Tree::iterator> where_;
-  double px_ = 0;
+  DepthOrders depth_order_;
   std::int64_t active_edges_ = 0;
-  mutable std::uint64_t comparisons_ = 0;
   PlaneSearch search_;
   std::vector<std::uint32_t> found_;  // lock-step: the rebuild's tetrahedra, and as a set
   TetSlotMap found_set_;
@@ -623,82 +379,6 @@ class BandSweep {
   MeshFrameStats* stats_ = nullptr;
   std::vector<ScanlineStats>* lines_ = nullptr;
 };
-
-// Rows [lo, hi) that the mesh's screen box can reach.
-std::pair<int, int> covered_rows(const TetMesh& mesh, const MeshCamera& camera, int height) {
-  double ymin = INFINITY, ymax = -INFINITY;
-  for (int c = 0; c < 8; ++c) {
-    const glm::dvec3 p{(c & 1) ? mesh.hi.x : mesh.lo.x, (c & 2) ? mesh.hi.y : mesh.lo.y, (c & 4) ? mesh.hi.z : mesh.lo.z};
-    if (camera.perspective() && !(camera.camera_depth(p) > 0.0)) return {0, height};
-    const double y = camera.screen(p).y;
-    ymin = std::min(ymin, y), ymax = std::max(ymax, y);
-  }
-  const int lo = int(std::clamp(std::floor(ymin - 0.5), 0.0, double(height)));
-  const int hi = int(std::clamp(std::ceil(ymax + 0.5), 0.0, double(height)));
-  return {lo, hi};
-}
-
-// Bands of rows of about equal work for the threads. The work of a row is
-// estimated from the vertices whose events fall in it and the tetrahedra
-// crossing it, each by its width in pixels (calibrated on the Blunt Fin: about
-// 0.6 us per event, 0.06 us per tetrahedron and row for its segments and 0.01
-// us per pixel it covers); one parallel pass over the vertices' screen
-// positions, whose y the bands' starts then read instead of projecting again.
-std::vector<int> balanced_bands(const TetMesh& mesh, const MeshCamera& camera, int row_lo, int row_hi, int bands, int threads,
-                                std::vector<double>& vertex_y) {
-  const std::size_t nv = mesh.positions.size();
-  vertex_y.resize(nv);
-  std::vector<double> vertex_x(nv);
-#pragma omp parallel for schedule(static) num_threads(threads)
-  for (std::size_t v = 0; v < nv; ++v) {
-    const ScreenVertex s = camera.screen(mesh.positions[v]);
-    vertex_x[v] = s.x, vertex_y[v] = s.y;
-  }
-  const double width = camera.camera().width();
-  const int rows = row_hi - row_lo;
-  // Row r's scanline is sample_y(r); a y range [lo, hi) holds rows ceil(lo - sample_y(0)) .. ceil(hi - sample_y(0)) - 1.
-  const auto row_at = [&](double y) {
-    return int(std::clamp(std::ceil(y - MeshCamera::sample_y(0)), double(row_lo), double(row_hi))) - row_lo;
-  };
-  std::vector<double> cost(std::size_t(rows) + 1, 0.0);
-  std::vector<std::vector<double>> partial(std::size_t(threads), std::vector<double>(std::size_t(rows) + 1, 0.0));
-#pragma omp parallel num_threads(threads)
-  {
-    std::vector<double>& d = partial[std::size_t(omp_get_thread_num())];
-#pragma omp for schedule(static)
-    for (std::size_t t = 0; t < mesh.tets.size(); ++t) {
-      double lo = INFINITY, hi = -INFINITY, left = INFINITY, right = -INFINITY;
-      for (std::uint32_t v : mesh.tets[t]) {
-        lo = std::min(lo, vertex_y[v]), hi = std::max(hi, vertex_y[v]);
-        left = std::min(left, vertex_x[v]), right = std::max(right, vertex_x[v]);
-      }
-      const double pixels = std::clamp(std::min(right, width) - std::max(left, 0.0), 0.0, width);
-      const double work = 0.06 + 0.01 * pixels;
-      d[std::size_t(row_at(lo))] += work;  // a difference array: + where it starts, - where it ends
-      d[std::size_t(row_at(hi))] -= work;
-    }
-#pragma omp for schedule(static)
-    for (std::size_t v = 0; v < nv; ++v) {
-      const std::size_t r = std::size_t(row_at(vertex_y[v]));
-      d[r] += 0.6;  // an event: counted in its row, undone in the next
-      d[std::min(r + 1, std::size_t(rows))] -= 0.6;
-    }
-  }
-  for (const auto& d : partial)
-    for (std::size_t r = 0; r <= std::size_t(rows); ++r) cost[r] += d[r];
-  for (std::size_t r = 1; r <= std::size_t(rows); ++r) cost[r] += cost[r - 1];  // per-row cost
-  double total = 0;
-  for (int r = 0; r < rows; ++r) total += std::max(0.0, cost[std::size_t(r)]) + 1e-3;  // + a little per row (pixels)
-  std::vector<int> bounds{row_lo};
-  double sum = 0;
-  for (int r = 0; r < rows && int(bounds.size()) < bands; ++r) {
-    sum += std::max(0.0, cost[std::size_t(r)]) + 1e-3;
-    if (sum >= total * double(bounds.size()) / bands && row_lo + r + 1 > bounds.back()) bounds.push_back(row_lo + r + 1);
-  }
-  if (bounds.back() != row_hi) bounds.push_back(row_hi);
-  return bounds;
-}
-
 
 }  // namespace
 

@@ -1,0 +1,209 @@
+#pragma once
+// The 2-D sweep along a scanline (internal to irregular/): the segments that
+// cover each pixel, front to back. Every depth order has one interface,
+//
+//   template <class Shade> void sweep_row(const std::vector<Segment>& segments,
+//                                         std::vector<ActiveTet>& active, int width, Shade&& shade);
+//
+// which calls shade(pixel, next) for each pixel some segment covers, where
+// next(const Segment*& s, double& w, double& q) yields its segments in depth
+// order with their depth and attribute at the pixel (false after the last).
+// Templates rather than virtual calls: next runs once per segment per pixel,
+// the caster's innermost loop. The sweep holds one of them (DepthOrders).
+#include <algorithm>
+#include <cstdint>
+#include <memory_resource>
+#include <set>
+#include <variant>
+#include <vector>
+
+#include "pvr/irregular/mesh_camera.hpp"
+#include "sweep_types.hpp"
+
+namespace pvr::sweep_detail {
+
+// Segments by a pixel of theirs (Segment::first or ::last), a counting sort:
+// pixel i's are order[bucket[i - lo] .. bucket[i - lo + 1]).
+class SegmentBuckets {
+ public:
+  void sort(const std::vector<Segment>& segments, int Segment::*pixel, int lo, int hi) {
+    bucket.assign(std::size_t(hi - lo + 2), 0);
+    for (const Segment& s : segments) ++bucket[std::size_t(s.*pixel - lo + 1)];
+    for (std::size_t i = 1; i < bucket.size(); ++i) bucket[i] += bucket[i - 1];
+    order.resize(segments.size());
+    fill_ = bucket;
+    for (std::uint32_t s = 0; s < segments.size(); ++s) order[fill_[std::size_t(segments[s].*pixel - lo)]++] = s;
+  }
+  // The pixels the segments cover, lo..hi (lo > hi: none), bucketed by their first.
+  std::pair<int, int> sort_by_first_pixel(const std::vector<Segment>& segments, int width) {
+    int lo = width, hi = -1;
+    for (const Segment& s : segments) lo = std::min(lo, s.first), hi = std::max(hi, s.last);
+    sort(segments, &Segment::first, lo, hi);
+    return {lo, hi};
+  }
+  std::size_t bytes() const { return (order.capacity() + bucket.capacity() + fill_.capacity()) * sizeof(std::uint32_t); }
+
+  std::vector<std::uint32_t> order, bucket;
+
+ private:
+  std::vector<std::uint32_t> fill_;
+};
+
+// DepthOrder::Incremental and ::Coherent: the previous pixel's depth order is
+// kept; segments that end are dropped, those that start are sorted and placed
+// by binary search (segments do not cross, so the survivors keep their order).
+// Coherent starts each face's search where it was placed on the previous
+// scanline (a galloping search). Depths and attributes are evaluated only for
+// the segments a ray reaches before it is terminated.
+class IncrementalDepthOrder {
+ public:
+  explicit IncrementalDepthOrder(bool coherent = false) : coherent_(coherent) {}
+
+  template <class Shade>
+  void sweep_row(const std::vector<Segment>& segments, std::vector<ActiveTet>& active, int width, Shade&& shade) {
+    live_.clear();
+    if (segments.empty()) return;
+    const auto [lo, hi] = first_.sort_by_first_pixel(segments, width);
+    const auto less = [&](const Live& a, const Live& b) {
+      ++comparisons_;
+      return in_front(segments[a.segment], segments[b.segment]);
+    };
+    for (int i = lo; i <= hi; ++i) {
+      const double px = MeshCamera::sample_x(i);
+      std::size_t kept = 0;
+      for (const Live& e : live_)
+        if (e.last >= i) live_[kept++] = e;
+      live_.resize(kept);
+      const std::uint32_t b0 = first_.bucket[std::size_t(i - lo)], b1 = first_.bucket[std::size_t(i - lo + 1)];
+      if (b1 > b0) {
+        fresh_.clear();
+        for (std::uint32_t k = b0; k < b1; ++k) fresh_.push_back({first_.order[k], segments[first_.order[k]].last});
+        std::sort(fresh_.begin(), fresh_.end(), less);
+        merged_.clear();
+        auto from = live_.begin();
+        for (const Live& f : fresh_) {
+          const Segment& fs = segments[f.segment];
+          std::uint32_t& place = active[fs.slot].place[fs.k];
+          // The place last scanline, in this scanline's list: merged_ holds what precedes `from`.
+          const std::ptrdiff_t guess =
+              place == kNoPlace ? -1 : std::max<std::ptrdiff_t>(0, std::ptrdiff_t(place) - std::ptrdiff_t(merged_.size()));
+          const auto at = coherent_ ? gallop(from, live_.end(), f, guess, less) : std::lower_bound(from, live_.end(), f, less);
+          merged_.insert(merged_.end(), from, at);
+          if (coherent_) place = std::uint32_t(merged_.size());
+          merged_.push_back(f);
+          from = at;
+        }
+        merged_.insert(merged_.end(), from, live_.end());
+        live_.swap(merged_);
+      }
+      if (live_.empty()) continue;
+      std::size_t k = 0;
+      shade(i, [&](const Segment*& s, double& w, double& q) {
+        if (k == live_.size()) return false;
+        s = &segments[live_[k++].segment];
+        w = s->w(px);
+        q = s->q(px);
+        return true;
+      });
+    }
+  }
+
+  std::uint64_t comparisons() const { return comparisons_; }
+  std::size_t bytes() const { return first_.bytes() + (live_.capacity() + merged_.capacity() + fresh_.capacity()) * sizeof(Live); }
+
+ private:
+  struct Live {
+    std::uint32_t segment;
+    int last;  // its last pixel, kept here so dropping ended segments reads no Segment
+  };
+
+  // lower_bound in [from, end) searched outwards from a guess (an offset from
+  // `from`; negative: none), in O(log distance) comparisons.
+  template <class Less>
+  static std::vector<Live>::iterator gallop(std::vector<Live>::iterator from, std::vector<Live>::iterator end, const Live& f,
+                                            std::ptrdiff_t guess, Less&& less) {
+    if (guess < 0) return std::lower_bound(from, end, f, less);
+    const std::ptrdiff_t size = end - from;
+    const std::ptrdiff_t at = std::min(guess, size);
+    std::ptrdiff_t lo, hi, step = 1;
+    if (at < size && less(from[at], f)) {  // the place is right of `at`
+      lo = at + 1;
+      while (lo + step - 1 < size && less(from[lo + step - 1], f)) lo += step, step *= 2;
+      hi = std::min(size, lo + step - 1);
+    } else {  // at `at` or left of it
+      hi = at;
+      while (hi - step >= 0 && !less(from[hi - step], f)) hi -= step, step *= 2;
+      lo = std::max<std::ptrdiff_t>(0, hi - step + 1);
+    }
+    return std::lower_bound(from + lo, from + hi, f, less);
+  }
+
+  bool coherent_;
+  SegmentBuckets first_;
+  std::vector<Live> live_, fresh_, merged_;
+  std::uint64_t comparisons_ = 0;
+};
+
+// DepthOrder::Tree, the dissertation's sweep status: a balanced tree of the
+// segments covering the pixel, entered at their first pixel, left after their last.
+class TreeDepthOrder {
+ public:
+  TreeDepthOrder() : tree_(Less{this}, &pool_) {}
+  TreeDepthOrder(const TreeDepthOrder&) = delete;  // the tree's order and nodes point into this
+  TreeDepthOrder& operator=(const TreeDepthOrder&) = delete;
+
+  template <class Shade>
+  void sweep_row(const std::vector<Segment>& segments, std::vector<ActiveTet>&, int width, Shade&& shade) {
+    tree_.clear();
+    if (segments.empty()) return;
+    segments_ = &segments;
+    const auto [lo, hi] = first_.sort_by_first_pixel(segments, width);
+    last_.sort(segments, &Segment::last, lo, hi);  // removals after their last pixel
+    where_.resize(segments.size());
+    for (int i = lo; i <= hi; ++i) {
+      const double px = MeshCamera::sample_x(i);
+      for (std::uint32_t k = first_.bucket[std::size_t(i - lo)]; k < first_.bucket[std::size_t(i - lo + 1)]; ++k)
+        where_[first_.order[k]] = tree_.insert(first_.order[k]).first;
+      if (!tree_.empty()) {
+        auto it = tree_.begin();
+        shade(i, [&](const Segment*& s, double& w, double& q) {
+          if (it == tree_.end()) return false;
+          s = &segments[*it];
+          w = s->w(px);
+          q = s->q(px);
+          ++it;
+          return true;
+        });
+      }
+      for (std::uint32_t k = last_.bucket[std::size_t(i - lo)]; k < last_.bucket[std::size_t(i - lo + 1)]; ++k)
+        tree_.erase(where_[last_.order[k]]);
+    }
+  }
+
+  std::uint64_t comparisons() const { return comparisons_; }
+  std::size_t bytes() const {
+    return first_.bytes() + last_.bytes() + where_.capacity() * sizeof(Tree::iterator) + tree_.size() * kTreeNodeBytes;
+  }
+
+ private:
+  static constexpr std::size_t kTreeNodeBytes = 48;  // a red-black node of a set of 32-bit ids
+  struct Less {
+    TreeDepthOrder* order;
+    bool operator()(std::uint32_t a, std::uint32_t b) const {
+      ++order->comparisons_;
+      return in_front((*order->segments_)[a], (*order->segments_)[b]);
+    }
+  };
+  using Tree = std::pmr::set<std::uint32_t, Less>;
+
+  const std::vector<Segment>* segments_ = nullptr;
+  SegmentBuckets first_, last_;
+  std::pmr::unsynchronized_pool_resource pool_;
+  Tree tree_;
+  std::vector<Tree::iterator> where_;
+  std::uint64_t comparisons_ = 0;
+};
+
+using DepthOrders = std::variant<IncrementalDepthOrder, TreeDepthOrder>;
+
+}  // namespace pvr::sweep_detail

@@ -1,0 +1,57 @@
+#include "segment_builder.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace pvr::sweep_detail {
+
+void SegmentBuilder::build(const std::vector<ActiveTet>& active, double y, std::vector<Segment>& segments) const {
+  segments.clear();
+  const auto& m = mesh_;
+  for (std::uint32_t slot = 0; slot < active.size(); ++slot) {
+    const ActiveTet& a = active[slot];
+    int above = 0;
+    for (int i = 0; i < 4; ++i) above |= (a.s[i].y <= y) << i;
+    Crossing edge[6];
+    for (int e = 0; e < 6; ++e) {
+      int i = kEdgeEnds[e][0], j = kEdgeEnds[e][1];
+      if (((above >> i) & 1) == ((above >> j) & 1)) continue;
+      if (!((above >> i) & 1)) std::swap(i, j);
+      const ScreenVertex& p = a.s[i];
+      const ScreenVertex& r = a.s[j];
+      const double f = (y - p.y) / (r.y - p.y);
+      edge[e] = {p.x + f * (r.x - p.x), p.w + f * (r.w - p.w), a.q[i] + f * (a.q[j] - a.q[i])};
+    }
+    for (int k = 0; k < 4; ++k) {
+      const std::int32_t n = m.neighbours[a.tet][std::size_t(k)];
+      if (n >= 0 && std::uint32_t(n) < a.tet) continue;  // the face is the smaller tetrahedron's
+      const int* f = kFaceVertices[k];
+      const int face_above = ((above >> f[0]) & 1) + ((above >> f[1]) & 1) + ((above >> f[2]) & 1);
+      if (face_above == 0 || face_above == 3) continue;
+      Crossing ends[2];
+      int found = 0;
+      for (const auto& [i, j] : {std::pair{f[0], f[1]}, {f[0], f[2]}, {f[1], f[2]}})
+        if (((above >> i) & 1) != ((above >> j) & 1)) ends[found++] = edge[kEdgeIndex[i][j]];
+      if (ends[1].x < ends[0].x) std::swap(ends[0], ends[1]);
+      const Crossing& p = ends[0];
+      const Crossing& r = ends[1];
+      if (!(p.x < r.x)) continue;  // parallel to the rays: covers no pixel centre
+      // Pixels i with p.x <= sample_x(i) < r.x, clipped to the image.
+      const int i0 = first_sample_at_or_after(p.x), i1 = first_sample_at_or_after(r.x) - 1;
+      if (i0 > i1) continue;
+      const double dx = r.x - p.x;
+      segments.push_back({p.x, p.w, p.q, r.x, (r.w - p.w) / dx, (r.q - p.q) / dx, std::int32_t(a.tet), n,
+                           a.tet * 4 + std::uint32_t(k), i0, i1, slot, std::uint8_t(k)});
+    }
+  }
+}
+
+int SegmentBuilder::first_sample_at_or_after(double x) const {
+  const double guess = std::ceil(std::clamp(x - MeshCamera::sample_x(0), -1.0, double(width_)));
+  int i = std::max(0, int(guess));
+  while (i > 0 && MeshCamera::sample_x(i - 1) >= x) --i;  // the same expression as the pixels use
+  while (i < width_ && MeshCamera::sample_x(i) < x) ++i;
+  return i;
+}
+
+}  // namespace pvr::sweep_detail
