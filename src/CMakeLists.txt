@@ -44,6 +44,7 @@ add_library(pvr
   irregular/tet_box_tree.cpp
   irregular/segment_builder.cpp
   irregular/band_planner.cpp
+  irregular/slice_sweep.cpp
   irregular/sweep_caster.cpp
   irregular/naive_caster.cpp
   irregular/mesh_render_job.cpp

@@ -5,17 +5,16 @@
 #include <cmath>
 #include <ctime>
 #include <memory>
-#include <memory_resource>
 #include <mutex>
-#include <set>
+#include <variant>
 
 #include <omp.h>
 
 #include "pvr/core/error.hpp"
-#include "pvr/irregular/tet_slot_map.hpp"
 #include "band_planner.hpp"
 #include "depth_orders.hpp"
 #include "segment_builder.hpp"
+#include "slice_sweep.hpp"
 #include "sweep_types.hpp"
 
 namespace pvr {
@@ -46,32 +45,13 @@ struct Context {
 class BandSweep {
  public:
   BandSweep(const Context& c, int row_begin, int row_end, bool first_band)
-      : c_(c), row_begin_(row_begin), row_end_(row_end), segment_builder_(c.mesh, c.width), queued_(c.mesh.positions.size(), 0),
-        depth_order_(std::in_place_type<IncrementalDepthOrder>, c.settings.order == DepthOrder::Coherent),
-        search_(c.tree ? *c.tree : empty_tree()) {
+      : c_(c),
+        row_begin_(row_begin),
+        row_end_(row_end),
+        slices_({c.mesh, c.camera, c.settings, c.width, c.vertex_y, c.tree}, row_begin, first_band),
+        segment_builder_(c.mesh, c.width),
+        depth_order_(std::in_place_type<IncrementalDepthOrder>, c.settings.order == DepthOrder::Coherent) {
     if (c.settings.order == DepthOrder::Tree) depth_order_.emplace<TreeDepthOrder>();
-    if (first_band) {
-      seed_external_vertices();
-    } else {
-      start_at(MeshCamera::sample_y(row_begin));
-    }
-  }
-
-  ActiveTet make_active(std::uint32_t t) const {
-    const auto& tet = c_.mesh.tets[t];
-    ActiveTet a{t, {0, 1, 2, 3}, {}, {}};
-    for (int i = 0; i < 4; ++i) {
-      a.s[i] = screen(tet[std::size_t(i)]);
-      a.q[i] = c_.camera.attribute(c_.mesh.scalars[tet[std::size_t(i)]], a.s[i].w);
-    }
-    // Insertion sort of four by (y, vertex index).
-    for (int i = 1; i < 4; ++i)
-      for (int j = i; j > 0; --j) {
-        const int u = a.order[j - 1], v = a.order[j];
-        if (!before(a.s[v].y, tet[std::size_t(v)], a.s[u].y, tet[std::size_t(u)])) break;
-        std::swap(a.order[j - 1], a.order[j]);
-      }
-    return a;
   }
 
   void run(Image& image, MeshFrameStats& stats, std::vector<ScanlineStats>* lines) {
@@ -82,20 +62,17 @@ class BandSweep {
       const auto t0 = std::chrono::steady_clock::now();
       const std::uint64_t events_before = stats.events;
       const double y = MeshCamera::sample_y(row);
-      if (c_.tree && row > row_begin_) {
-        advance_in_lock_step(y);
-      } else {
-        while (!heap_.empty() && heap_.front().y <= y) process(pop());
-      }
-      segment_builder_.build(active_, y, segments_);
+      slices_.advance_to(y, row > row_begin_, stats);  // the band's first slice is built, not raced for
+      std::vector<ActiveTet>& active = slices_.active();
+      segment_builder_.build(active, y, segments_);
       std::visit([&](auto& order) {
-        order.sweep_row(segments_, active_, c_.width, [&](int pixel, auto&& next) { shade(pixel, row, next); });
+        order.sweep_row(segments_, active, c_.width, [&](int pixel, auto&& next) { shade(pixel, row, next); });
       }, depth_order_);
       stats.segments += segments_.size();
-      stats.peak_active_tets = std::max<std::uint64_t>(stats.peak_active_tets, active_.size());
-      stats.peak_queue = std::max<std::uint64_t>(stats.peak_queue, heap_.size());
+      stats.peak_active_tets = std::max<std::uint64_t>(stats.peak_active_tets, active.size());
+      stats.peak_queue = std::max<std::uint64_t>(stats.peak_queue, slices_.queued());
       if (lines) {
-        lines->push_back({row, active_.size(), std::uint64_t(std::max<std::int64_t>(0, active_edges_)), segments_.size(),
+        lines->push_back({row, active.size(), std::uint64_t(std::max<std::int64_t>(0, slices_.active_edges())), segments_.size(),
                           stats.events - events_before,
                           std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()});
       }
@@ -110,208 +87,12 @@ class BandSweep {
     return std::visit([](const auto& order) { return order.comparisons(); }, depth_order_);
   }
 
-  static const TetBoxTree& empty_tree() {
-    static const TetBoxTree empty{TetMesh{}};
-    return empty;
-  }
-
   std::size_t bytes() const {
-    return found_set_.bytes() + found_.capacity() * sizeof(std::uint32_t) + slots_.bytes() + queued_.capacity() +
-           heap_.capacity() * sizeof(Event) + active_.capacity() * sizeof(ActiveTet) +
-           segments_.capacity() * sizeof(Segment) + std::visit([](const auto& order) { return order.bytes(); }, depth_order_);
+    return slices_.bytes() + segments_.capacity() * sizeof(Segment) +
+           std::visit([](const auto& order) { return order.bytes(); }, depth_order_);
   }
 
  private:
-  ScreenVertex screen(std::uint32_t v) const { return c_.camera.screen(c_.mesh.positions[v]); }
-  double vertex_y(std::uint32_t v) const { return c_.vertex_y ? (*c_.vertex_y)[v] : screen(v).y; }
-
-  void push(std::uint32_t v, double y) {
-    queued_[v] = 1;
-    heap_.push_back({y, v});
-    std::push_heap(heap_.begin(), heap_.end(), LaterEvent{});
-  }
-
-  // The dissertation's seeding: a vertex none of whose neighbours precedes it
-  // in sweep order lies on the boundary (an interior vertex's star surrounds
-  // it), so the external vertices are enough; the rest are fed lazily.
-  void seed_external_vertices() {
-    for (std::uint32_t v : c_.mesh.external_vertices) push(v, screen(v).y);
-  }
-
-  // A band starting below the top: the state after every event at or above y,
-  // from one pass over the tetrahedra (those crossing y are active and queue
-  // their vertices below it), plus the external vertices below y.
-  void start_at(double y) {
-    const auto& tets = c_.mesh.tets;
-    for (std::uint32_t t = 0; t < tets.size(); ++t) {
-      // Its y range first (cheap), the whole active record only when it crosses y.
-      double lo = INFINITY, hi = -INFINITY;
-      for (std::uint32_t v : tets[t]) {
-        const double vy = vertex_y(v);
-        lo = std::min(lo, vy), hi = std::max(hi, vy);
-      }
-      if (hi < y || lo > y) continue;  // above the band (no event of it comes) or below (activated later)
-      const ActiveTet a = make_active(t);
-      if (a.s[a.order[3]].y > y && a.s[a.order[0]].y <= y) {
-        insert_active(a);
-        for (int i = 0; i < 4; ++i) {
-          const std::uint32_t v = tets[t][std::size_t(i)];
-          if (!queued_[v] && a.s[i].y > y) push(v, a.s[i].y);
-        }
-      }
-    }
-    for (std::uint32_t v : c_.mesh.external_vertices)
-      if (!queued_[v]) {
-        const double vy = vertex_y(v);
-        if (vy > y) push(v, vy);
-      }
-    if (c_.settings.scanline_stats) active_edges_ = count_edges_crossing(y);
-  }
-
-  std::int64_t count_edges_crossing(double y) const {
-    std::vector<std::uint64_t> edges;
-    for (const ActiveTet& a : active_) {
-      const auto& t = c_.mesh.tets[a.tet];
-      for (int i = 0; i < 4; ++i)
-        for (int j = i + 1; j < 4; ++j) {
-          const double lo = std::min(a.s[i].y, a.s[j].y), hi = std::max(a.s[i].y, a.s[j].y);
-          if (lo <= y && y < hi) {
-            const std::uint32_t u = std::min(t[std::size_t(i)], t[std::size_t(j)]), v = std::max(t[std::size_t(i)], t[std::size_t(j)]);
-            edges.push_back(std::uint64_t(u) << 32 | v);
-          }
-        }
-    }
-    std::sort(edges.begin(), edges.end());
-    return std::int64_t(std::unique(edges.begin(), edges.end()) - edges.begin());
-  }
-
-  void insert_active(const ActiveTet& a) {
-    slots_.set(a.tet, std::uint32_t(active_.size()));
-    active_.push_back(a);
-  }
-
-  std::uint32_t pop() {
-    const std::uint32_t v = heap_.front().vertex;
-    std::pop_heap(heap_.begin(), heap_.end(), LaterEvent{});
-    heap_.pop_back();
-    return v;
-  }
-
-  // Lock-step (SliceUpdate::LockStep): one event of the sweep, then as many
-  // steps of the slice's rebuild as that event touched tetrahedra, until one
-  // of the two reaches the scanline.
-  void advance_in_lock_step(double y) {
-    const Camera& cam = c_.camera.camera();
-    glm::dvec3 normal;
-    double offset;
-    if (c_.camera.perspective()) {
-      normal = glm::normalize(glm::cross(cam.ray(0, y).direction, cam.ray(c_.width, y).direction));
-      offset = glm::dot(cam.eye(), normal);
-    } else {
-      normal = cam.up();
-      offset = glm::dot(cam.ray(0, y).origin, normal);
-    }
-    search_.start(normal, offset, 1e-9 * glm::length(c_.mesh.hi - c_.mesh.lo));
-    found_.clear();
-    found_set_.clear();
-    std::int64_t budget = 0;
-    while (!heap_.empty() && heap_.front().y <= y) {
-      budget += process(pop());
-      for (; budget > 0 && !search_.finished(); --budget) consider(search_.step(), y);
-      if (search_.finished()) return adopt_rebuilt_slice(y);
-    }
-  }
-
-  // A candidate of the rebuild: kept if the scanline cuts it (by the sweep's own rule).
-  void consider(std::int64_t t, double y) {
-    if (t < 0) return;
-    bool above = false, below = false;
-    for (std::uint32_t v : c_.mesh.tets[std::size_t(t)]) (vertex_y(v) <= y ? above : below) = true;
-    if (above && below) {
-      found_set_.set(std::uint32_t(t), 0);
-      found_.push_back(std::uint32_t(t));
-    }
-  }
-
-  // The rebuilt slice replaces the active set; the events left at or above y
-  // are dropped (they are the lower vertices of the previous slice's
-  // tetrahedra and external vertices, not the mesh between the scanlines),
-  // and the new tetrahedra's lower vertices are queued as an activation would.
-  void adopt_rebuilt_slice(double y) {
-    ++stats_->slices_rebuilt;
-    std::size_t kept = 0;
-    for (const ActiveTet& a : active_) {
-      if (found_set_.find(a.tet) == TetSlotMap::kNone) {
-        slots_.erase(a.tet);  // it ended between the scanlines
-      } else {
-        slots_.set(a.tet, std::uint32_t(kept));
-        active_[kept++] = a;
-      }
-    }
-    active_.resize(kept);
-    for (std::uint32_t t : found_) {
-      if (slots_.find(t) != TetSlotMap::kNone) continue;
-      ++stats_->activations;
-      const ActiveTet a = make_active(t);
-      insert_active(a);
-      for (int i = 0; i < 4; ++i) {
-        const std::uint32_t v = c_.mesh.tets[t][std::size_t(i)];
-        if (!queued_[v] && a.s[i].y > y) push(v, a.s[i].y);
-      }
-    }
-    while (!heap_.empty() && heap_.front().y <= y) pop();
-    if (lines_) active_edges_ = count_edges_crossing(y);  // the dropped events were not counted
-  }
-
-  // Returns the tetrahedra it looked at (the lock-step's unit of work).
-  std::int64_t process(std::uint32_t v) {
-    ++stats_->events;
-    const auto& m = c_.mesh;
-    if (lines_) count_edge_events(v);
-    for (std::uint32_t o = m.vertex_tet_offsets[v]; o < m.vertex_tet_offsets[v + 1]; ++o) {
-      const std::uint32_t t = m.vertex_tets[o];
-      // Not active: v is its topmost vertex (every vertex is an event once, in
-      // sweep order, so a tetrahedron that has ended is never met again).
-      const std::uint32_t s = slots_.find(t);
-      if (s == TetSlotMap::kNone) {
-        activate(t);
-        continue;
-      }
-      if (m.tets[t][active_[s].order[3]] == v) {  // its last vertex: it ends
-        slots_.erase(t);
-        if (s + 1 != active_.size()) {
-          active_[s] = active_.back();
-          slots_.set(active_[s].tet, s);
-        }
-        active_.pop_back();
-      }
-    }
-    return std::int64_t(m.vertex_tet_offsets[v + 1] - m.vertex_tet_offsets[v]) + 1;
-  }
-
-  void activate(std::uint32_t t) {
-    ++stats_->activations;
-    const auto& tet = c_.mesh.tets[t];
-    const ActiveTet a = make_active(t);
-    insert_active(a);
-    for (int i = 0; i < 4; ++i)
-      if (!queued_[tet[std::size_t(i)]]) push(tet[std::size_t(i)], a.s[i].y);
-  }
-
-  // Exact active-edge counts for --scanline-stats: v's edges to later
-  // vertices start here, those to earlier ones end.
-  void count_edge_events(std::uint32_t v) {
-    const auto& m = c_.mesh;
-    neighbours_.clear();
-    for (std::uint32_t o = m.vertex_tet_offsets[v]; o < m.vertex_tet_offsets[v + 1]; ++o)
-      for (std::uint32_t u : m.tets[m.vertex_tets[o]])
-        if (u != v) neighbours_.push_back(u);
-    std::sort(neighbours_.begin(), neighbours_.end());
-    neighbours_.erase(std::unique(neighbours_.begin(), neighbours_.end()), neighbours_.end());
-    const double vy = screen(v).y;
-    for (std::uint32_t u : neighbours_) active_edges_ += before(screen(u).y, u, vy, v) ? -1 : 1;
-  }
-
   // Integrates one pixel's depth-ordered segments, front to back. A ray
   // crosses a (convex) tetrahedron's faces twice, entering and leaving: its
   // first segment opens the tetrahedron and its second closes it, and the
@@ -358,23 +139,15 @@ class BandSweep {
 
   const Context& c_;
   int row_begin_, row_end_;
+  SliceSweep slices_;
   SegmentBuilder segment_builder_;
-  TetSlotMap slots_;  // the active tetrahedra: their places in active_
-  std::vector<std::uint8_t> queued_;  // the vertex flag: in the queue or passed
-  std::vector<Event> heap_;
-  std::vector<ActiveTet> active_;
   std::vector<Segment> segments_;
-  std::vector<std::uint32_t> neighbours_;
   struct OpenTet {
     std::int32_t tet;
     double w, q;
   };
   std::vector<OpenTet> open_;  // tetrahedra the current ray is inside (one, more at ties)
   DepthOrders depth_order_;
-  std::int64_t active_edges_ = 0;
-  PlaneSearch search_;
-  std::vector<std::uint32_t> found_;  // lock-step: the rebuild's tetrahedra, and as a set
-  TetSlotMap found_set_;
   Image* image_ = nullptr;
   MeshFrameStats* stats_ = nullptr;
   std::vector<ScanlineStats>* lines_ = nullptr;
