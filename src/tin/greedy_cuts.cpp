@@ -7,9 +7,8 @@
 #include <numeric>
 #include <unordered_map>
 
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-
 #include "domain_polygons.hpp"
+#include "grid_predicates.hpp"
 #include "polygon_set.hpp"
 #include "pvr/core/error.hpp"
 
@@ -18,8 +17,8 @@ namespace {
 
 using tin_detail::Box;
 using tin_detail::P;
+using namespace tin_detail;  // the grid predicates
 using tin_detail::PolygonSet;
-using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 constexpr int kBiteRetries = 2;
@@ -29,60 +28,6 @@ constexpr int kSafeDepth = 4096;  // safe(): long primitive edges shrink one ste
 // Ears and greedy bites keep their smallest angle above ~5.7 degrees (sin 0.1):
 // measured on the shared DEMs, 5-15% fewer triangles than with none.
 constexpr double kMinSine = 0.1;
-
-// Orientation by CGAL's exact predicate: +1 counter-clockwise (left turn), 0, -1.
-int orientation(P a, P b, P c) {
-  return int(CGAL::orientation(Kernel::Point_2(a.x, a.y), Kernel::Point_2(b.x, b.y), Kernel::Point_2(c.x, c.y)));
-}
-
-// The same sign with integers, for the per-grid-point scans (exact too).
-std::int64_t cross(P a, P b, P c) {
-  return std::int64_t(b.x - a.x) * (c.y - a.y) - std::int64_t(b.y - a.y) * (c.x - a.x);
-}
-
-bool in_closed_triangle(P a, P b, P c, P q) {  // (a, b, c) counter-clockwise
-  return orientation(a, b, q) >= 0 && orientation(b, c, q) >= 0 && orientation(c, a, q) >= 0;
-}
-
-bool on_segment(P a, P b, P q) {
-  return orientation(a, b, q) == 0 && std::min(a.x, b.x) <= q.x && q.x <= std::max(a.x, b.x) &&
-         std::min(a.y, b.y) <= q.y && q.y <= std::max(a.y, b.y);
-}
-
-// Closed segments share any point.
-bool segments_touch(P a, P b, P c, P d) {
-  const int o1 = orientation(a, b, c), o2 = orientation(a, b, d), o3 = orientation(c, d, a), o4 = orientation(c, d, b);
-  if (o1 * o2 < 0 && o3 * o4 < 0) return true;
-  return on_segment(a, b, c) || on_segment(a, b, d) || on_segment(c, d, a) || on_segment(c, d, b);
-}
-
-bool segments_cross_properly(P a, P b, P c, P d) {
-  return orientation(a, b, c) * orientation(a, b, d) < 0 && orientation(c, d, a) * orientation(c, d, b) < 0;
-}
-
-std::int64_t floor_div(std::int64_t a, std::int64_t b) {
-  const std::int64_t q = a / b;
-  return (a % b != 0 && ((a < 0) != (b < 0))) ? q - 1 : q;
-}
-
-std::int64_t ceil_div(std::int64_t a, std::int64_t b) { return -floor_div(-a, b); }
-
-Box box_of(P a, P b, P c) {
-  return {{std::min({a.x, b.x, c.x}), std::min({a.y, b.y, c.y})}, {std::max({a.x, b.x, c.x}), std::max({a.y, b.y, c.y})}};
-}
-
-// s, t with s*x + t*y = gcd(x, y) (> 0).
-void extended_gcd(std::int64_t x, std::int64_t y, std::int64_t& s, std::int64_t& t) {
-  std::int64_t r0 = std::abs(x), r1 = std::abs(y), s0 = 1, s1 = 0, t0 = 0, t1 = 1;
-  while (r1 != 0) {
-    const std::int64_t q = r0 / r1;
-    std::tie(r0, r1) = std::make_pair(r1, r0 - q * r1);
-    std::tie(s0, s1) = std::make_pair(s1, s0 - q * s1);
-    std::tie(t0, t1) = std::make_pair(t1, t0 - q * t1);
-  }
-  s = x < 0 ? -s0 : s0;
-  t = y < 0 ? -t0 : t0;
-}
 
 class Simplifier {
  public:

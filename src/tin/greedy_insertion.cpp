@@ -9,6 +9,7 @@
 #include <CGAL/Triangulation_face_base_with_info_2.h>
 
 #include "domain_polygons.hpp"
+#include "grid_predicates.hpp"
 #include "pvr/core/error.hpp"
 
 namespace pvr {
@@ -101,8 +102,7 @@ class Inserter {
     f->info().stamp = ++stamp_;
     f->info().in_domain = in_domain(a, b, c);
     if (!f->info().in_domain) return;
-    const auto cross = [](P p, P q, P r) { return std::int64_t(q.x - p.x) * (r.y - p.y) - std::int64_t(q.y - p.y) * (r.x - p.x); };
-    const double det = double(cross(a, b, c));
+    const double det = double(tin_detail::cross(a, b, c));
     if (det <= 0) return;
     double worst = -1;
     P worst_point{};
@@ -110,7 +110,7 @@ class Inserter {
       for (int x = std::min({a.x, b.x, c.x}); x <= std::max({a.x, b.x, c.x}); ++x) {
         const P q(x, y);
         if (q == a || q == b || q == c) continue;  // the plane passes through its vertices
-        const std::int64_t wa = cross(b, c, q), wb = cross(c, a, q), wc = cross(a, b, q);
+        const std::int64_t wa = tin_detail::cross(b, c, q), wb = tin_detail::cross(c, a, q), wc = tin_detail::cross(a, b, q);
         if (wa < 0 || wb < 0 || wc < 0) continue;
         // Barycentric fractions (each in [0, 1]) times heights: no product overflows.
         const double e = std::abs(double(wa) / det * z(a) + double(wb) / det * z(b) + double(wc) / det * z(c) - z(q));

@@ -9,15 +9,13 @@
 
 #include "pvr/core/error.hpp"
 #include "pvr/core/number_parsing.hpp"
+#include "grid_predicates.hpp"
 
 namespace pvr {
 namespace {
 
-std::int64_t cross(glm::ivec2 a, glm::ivec2 b, glm::ivec2 c) {
-  return std::int64_t(b.x - a.x) * (c.y - a.y) - std::int64_t(b.y - a.y) * (c.x - a.x);
-}
-
-int sign(std::int64_t v) { return (v > 0) - (v < 0); }
+using tin_detail::cross;
+using tin_detail::orientation;
 
 bool strictly_inside_segment(glm::ivec2 a, glm::ivec2 b, glm::ivec2 q) {
   return cross(a, b, q) == 0 && q != a && q != b && std::min(a.x, b.x) <= q.x && q.x <= std::max(a.x, b.x) &&
@@ -109,7 +107,7 @@ void validate_tin_features(const TinFeatures& f, const HeightField& dem) {
     for (std::size_t j = i + 1; j < f.edges.size(); ++j) {
       const auto [a, b] = f.edges[i];
       const auto [c, d] = f.edges[j];
-      const int o1 = sign(cross(a, b, c)), o2 = sign(cross(a, b, d)), o3 = sign(cross(c, d, a)), o4 = sign(cross(c, d, b));
+      const int o1 = orientation(a, b, c), o2 = orientation(a, b, d), o3 = orientation(c, d, a), o4 = orientation(c, d, b);
       const bool proper = o1 * o2 < 0 && o3 * o4 < 0;
       const bool overlap = o1 == 0 && o2 == 0 &&
                            (strictly_inside_segment(a, b, c) || strictly_inside_segment(a, b, d) ||
