@@ -52,6 +52,7 @@ add_library(pvr
   tin/tin_preview.cpp
   tin/polygon_set.cpp
   tin/domain_polygons.cpp
+  tin/greedy_cuts.cpp
   net/frame.cpp
   net/payload.cpp
   net/messages.cpp
@@ -96,9 +97,10 @@ target_link_libraries(pvr
   PUBLIC glm::glm OpenMP::OpenMP_CXX MPI::MPI_CXX nlohmann_json::nlohmann_json CLI11::CLI11
   PRIVATE OpenImageIO::OpenImageIO ${PVR_CGAL_LINK_LIBRARIES})
 
-# The code that uses CGAL's predicates compiles with CGAL's flags (-frounding-math
-# among them) on its own, so they do not slow the ray caster.
-add_library(pvr_cgal OBJECT tin/greedy_cuts.cpp tin/greedy_insertion.cpp)
+# The code that uses CGAL (greedy insertion's constrained Delaunay triangulation)
+# compiles with CGAL's flags (-frounding-math among them) on its own, so they do
+# not slow the rest.
+add_library(pvr_cgal OBJECT tin/greedy_insertion.cpp)
 target_include_directories(pvr_cgal PRIVATE ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(pvr_cgal PRIVATE CGAL::CGAL glm::glm)
 target_compile_options(pvr_cgal PRIVATE -O3)
