@@ -52,6 +52,7 @@ add_library(pvr
   tin/tin_preview.cpp
   tin/polygon_set.cpp
   tin/domain_polygons.cpp
+  tin/vertical_error.cpp
   tin/greedy_cuts.cpp
   net/frame.cpp
   net/payload.cpp

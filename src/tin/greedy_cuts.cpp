@@ -9,6 +9,7 @@
 
 #include "domain_polygons.hpp"
 #include "grid_predicates.hpp"
+#include "vertical_error.hpp"
 #include "polygon_set.hpp"
 #include "pvr/core/error.hpp"
 
@@ -32,18 +33,14 @@ constexpr double kMinSine = 0.1;
 class Simplifier {
  public:
   Simplifier(const HeightField& dem, const GreedyCutsOptions& o, const TriangleSink& emit)
-      : h_(dem), eps_(o.epsilon), bite_reach_(o.bite_reach), strong_(o.feasibility == Feasibility::Strong),
-        primitive_boxes_(o.primitive_edge_boxes), emit_(emit),
-        polys_(dem.width, dem.height), has_nodata_(dem.valid_count() != dem.heights.size()) {
-    double scale = 1;
-    for (std::size_t i = 0; i < dem.heights.size(); ++i)
-      if (dem.valid[i]) scale = std::max(scale, std::abs(dem.heights[i]));
-    tolerance_ = 1e-9 * scale;  // rounding of the plane evaluation, not a relaxation of epsilon
+      : h_(dem), error_(dem, o.epsilon, o.feasibility == Feasibility::Strong), bite_reach_(o.bite_reach),
+        strong_(o.feasibility == Feasibility::Strong), primitive_boxes_(o.primitive_edge_boxes), emit_(emit),
+        polys_(dem.width, dem.height) {
     mark_primitive_cells();
     const tin_detail::DomainPlan plan =
         tin_detail::plan_domain(dem, o.features, [this](P a, P b, int sides) {
           // Under strong feasibility a kept edge must also be closable from the domain's side(s).
-          return segment_deviation(a, b) <= eps_ + tolerance_ &&
+          return error_.segment(a, b) <= error_.limit() &&
                  (!strong_ || ((!(sides & 1) || safe(a, b)) && (!(sides & 2) || safe(b, a))));
         });
     constraint_edges_ = plan.constraint_edges;
@@ -97,87 +94,7 @@ class Simplifier {
   }
 
  private:
-  double z(P p) const { return h_.at(p.x, p.y); }
   bool alive(int v) const { return v >= 0 && polys_[v].alive; }
-
-  // Worst vertical deviation of triangle (a, b, c) (counter-clockwise) from the
-  // DEM, stopping early once over epsilon unless `full` is asked for. Rows are
-  // scanned as exact integer spans; a sparse pass first rejects most misfits cheaply.
-  double deviation(P a, P b, P c, bool full = false, bool at_grid_points_only = false) const {
-    const double limit = full ? kInfinity : eps_ + tolerance_;
-    const double det = double(cross(a, b, c));
-    const double za = z(a), dzb = z(b) - za, dzc = z(c) - za;
-    const double gx = (dzb * (c.y - a.y) - dzc * (b.y - a.y)) / det;
-    const double gy = (dzc * (b.x - a.x) - dzb * (c.x - a.x)) / det;
-    const Box box = box_of(a, b, c);
-    const P v[3] = {a, b, c};
-    double worst = 0;
-    const auto scan = [&](int stride) {
-      for (int y = box.lo.y; y <= box.hi.y; y += stride) {
-        std::int64_t lo = box.lo.x, hi = box.hi.x;
-        for (int k = 0; k < 3 && lo <= hi; ++k) {
-          const P p = v[k], q = v[(k + 1) % 3];
-          const std::int64_t dy = q.y - p.y, k_ = std::int64_t(q.x - p.x) * (y - p.y) + dy * p.x;
-          if (dy > 0) hi = std::min(hi, floor_div(k_, dy));
-          else if (dy < 0) lo = std::max(lo, ceil_div(k_, dy));
-          else if (std::int64_t(q.x - p.x) * (y - p.y) < 0) hi = lo - 1;
-        }
-        if (stride > 1) lo += (stride - (lo - box.lo.x) % stride) % stride;
-        const double row = za + gy * (y - a.y) - gx * a.x;
-        const double* heights = &h_.heights[h_.index(0, y)];
-        const std::uint8_t* valid = &h_.valid[h_.index(0, y)];
-        for (std::int64_t x = lo; x <= hi; x += stride) {
-          if (has_nodata_ && !valid[x]) return kInfinity;
-          worst = std::max(worst, std::abs(row + gx * double(x) - heights[x]));
-          if (worst > limit) return worst;
-        }
-      }
-      return worst;
-    };
-    const bool big = std::int64_t(box.hi.x - box.lo.x) * (box.hi.y - box.lo.y) > 256;
-    if (!full && big && scan(4) > limit) return worst;
-    if (scan(1) > limit) return worst;
-    if (strong_ && !at_grid_points_only) {
-      for (int k = 0; k < 3 && worst <= limit; ++k) worst = std::max(worst, edge_deviation(v[k], v[(k + 1) % 3]));
-    }
-    return worst;
-  }
-
-  // The DEM's own surface (squares split by their (x,y)-(x+1,y+1) diagonal) against the
-  // segment a-b where it crosses the grid's edges (Figure 25's circles).
-  double edge_deviation(P a, P b) const {
-    double worst = 0;
-    const glm::dvec2 da(a), db(b);
-    const double za = z(a), zb = z(b);
-    const auto at = [&](double u) {  // u in (0, 1) along a -> b
-      const double x = da.x + u * (db.x - da.x), y = da.y + u * (db.y - da.y);
-      const int ix = std::clamp(int(std::floor(x)), 0, h_.width - 2), iy = std::clamp(int(std::floor(y)), 0, h_.height - 2);
-      const double fx = x - ix, fy = y - iy;
-      const double h00 = h_.at(ix, iy), h11 = h_.at(ix + 1, iy + 1);
-      const double surface = fx >= fy ? h00 + fx * (h_.at(ix + 1, iy) - h00) + fy * (h11 - h_.at(ix + 1, iy))
-                                      : h00 + fy * (h_.at(ix, iy + 1) - h00) + fx * (h11 - h_.at(ix, iy + 1));
-      worst = std::max(worst, std::abs(za + u * (zb - za) - surface));
-    };
-    for (int i = std::min(a.x, b.x) + 1; i < std::max(a.x, b.x); ++i) at((i - da.x) / (db.x - da.x));
-    for (int j = std::min(a.y, b.y) + 1; j < std::max(a.y, b.y); ++j) at((j - da.y) / (db.y - da.y));
-    const int ka = a.x - a.y, kb = b.x - b.y;
-    for (int d = std::min(ka, kb) + 1; d < std::max(ka, kb); ++d) at(double(d - ka) / double(kb - ka));
-    return worst;
-  }
-
-  // Along a segment of the output by itself (the boundary and the edge features'
-  // 1-D pass): its grid points (weak), every grid-edge crossing (strong).
-  double segment_deviation(P a, P b) const {
-    if (strong_) return edge_deviation(a, b);
-    const int g = std::gcd(std::abs(b.x - a.x), std::abs(b.y - a.y));
-    const P step = (b - a) / std::max(g, 1);
-    double worst = 0;
-    for (int s = 1; s < g; ++s) {
-      const P q = a + step * s;
-      worst = std::max(worst, std::abs(z(a) + (z(b) - z(a)) * double(s) / g - z(q)));
-    }
-    return worst;
-  }
 
   // Section 6.3.2: a triangle may not hold a point feature except as a vertex,
   // nor cross an edge feature.
@@ -209,7 +126,7 @@ class Simplifier {
     return twice_area / (l[1] * l[2]) >= kMinSine;  // the sine of the smallest angle
   }
 
-  bool feasible(P a, P b, P c) const { return respects_features(a, b, c) && deviation(a, b, c) <= eps_ + tolerance_; }
+  bool feasible(P a, P b, P c) const { return respects_features(a, b, c) && error_.triangle(a, b, c) <= error_.limit(); }
 
   // The grid points on the first lattice line parallel to u -> w, on its left,
   // nearest the edge's middle first, while f returns false (at most `limit`).
@@ -254,8 +171,8 @@ class Simplifier {
     }
     bool result = false;
     if (depth < kSafeDepth) {
-      const auto valid = [&](P q) { return !has_nodata_ || h_.is_valid(q.x, q.y); };
-      const auto fits_along = [&](P a, P b) { return edge_deviation(a, b) <= eps_ + tolerance_; };
+      const auto valid = [&](P q) { return !error_.has_nodata() || h_.is_valid(q.x, q.y); };
+      const auto fits_along = [&](P a, P b) { return error_.edge(a, b) <= error_.limit(); };
       result = for_each_thin_apex(u, w, 1, [&](P q) {
         return valid(q) && fits_along(u, q) && fits_along(q, w) && safe(u, q, depth + 1) && safe(q, w, depth + 1);
       });
@@ -619,7 +536,7 @@ class Simplifier {
         if (empty && k != x && k != v && k != y && in_closed_triangle(a, tip, b, polys_.at(k))) empty = false;
       });
       if (!empty) continue;
-      const double d = deviation(a, tip, b, true);
+      const double d = error_.triangle(a, tip, b, true);
       if (d < best) best = d, best_v = v;
     }
     PVR_CHECK(best_v >= 0, "greedy-cuts: no triangle fits inside a polygon");
@@ -633,7 +550,7 @@ class Simplifier {
     stats_.worst_fallback_deviation = std::max(stats_.worst_fallback_deviation, best);
     {
       const int x = polys_.prev(best_v), y = polys_.next(best_v);
-      if (deviation(polys_.at(x), polys_.at(best_v), polys_.at(y), true, true) > eps_ + tolerance_) {
+      if (error_.triangle(polys_.at(x), polys_.at(best_v), polys_.at(y), true, true) > error_.limit()) {
         ++stats_.fallbacks_over_epsilon_at_grid_points;
       }
     }
@@ -645,15 +562,14 @@ class Simplifier {
   }
 
   const HeightField& h_;
-  double eps_, bite_reach_;
+  VerticalError error_;
+  double bite_reach_;
   bool strong_;
   std::vector<std::array<int, 4>> primitive_boxes_;
   std::vector<std::uint8_t> primitive_cells_;
   int primitive_cells_x_ = 0;
-  double tolerance_ = 0;
   const TriangleSink& emit_;
   PolygonSet polys_;
-  bool has_nodata_;
   std::vector<std::pair<P, P>> constraint_edges_;
   std::vector<P> constraint_points_;
   mutable std::unordered_map<std::uint64_t, std::pair<P, std::pair<P, bool>>> safe_memo_;
