@@ -53,6 +53,7 @@ add_library(pvr
   tin/polygon_set.cpp
   tin/domain_polygons.cpp
   tin/vertical_error.cpp
+  tin/safe_edges.cpp
   tin/greedy_cuts.cpp
   net/frame.cpp
   net/payload.cpp

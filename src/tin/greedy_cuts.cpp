@@ -9,6 +9,7 @@
 
 #include "domain_polygons.hpp"
 #include "grid_predicates.hpp"
+#include "safe_edges.hpp"
 #include "vertical_error.hpp"
 #include "polygon_set.hpp"
 #include "pvr/core/error.hpp"
@@ -24,8 +25,6 @@ using tin_detail::PolygonSet;
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 constexpr int kBiteRetries = 2;
 constexpr std::size_t kStrongPasses = 8;  // counting passes at most under strong feasibility
-constexpr int kPrimitiveCell = 8;
-constexpr int kSafeDepth = 4096;  // safe(): long primitive edges shrink one step a level
 // Ears and greedy bites keep their smallest angle above ~5.7 degrees (sin 0.1):
 // measured on the shared DEMs, 5-15% fewer triangles than with none.
 constexpr double kMinSine = 0.1;
@@ -34,14 +33,13 @@ class Simplifier {
  public:
   Simplifier(const HeightField& dem, const GreedyCutsOptions& o, const TriangleSink& emit)
       : h_(dem), error_(dem, o.epsilon, o.feasibility == Feasibility::Strong), bite_reach_(o.bite_reach),
-        strong_(o.feasibility == Feasibility::Strong), primitive_boxes_(o.primitive_edge_boxes), emit_(emit),
+        strong_(o.feasibility == Feasibility::Strong), safe_(dem, error_, o.primitive_edge_boxes), emit_(emit),
         polys_(dem.width, dem.height) {
-    mark_primitive_cells();
     const tin_detail::DomainPlan plan =
         tin_detail::plan_domain(dem, o.features, [this](P a, P b, int sides) {
           // Under strong feasibility a kept edge must also be closable from the domain's side(s).
           return error_.segment(a, b) <= error_.limit() &&
-                 (!strong_ || ((!(sides & 1) || safe(a, b)) && (!(sides & 2) || safe(b, a))));
+                 (!strong_ || ((!(sides & 1) || safe_.safe(a, b)) && (!(sides & 2) || safe_.safe(b, a))));
         });
     constraint_edges_ = plan.constraint_edges;
     constraint_points_ = plan.constraint_points;
@@ -128,91 +126,15 @@ class Simplifier {
 
   bool feasible(P a, P b, P c) const { return respects_features(a, b, c) && error_.triangle(a, b, c) <= error_.limit(); }
 
-  // The grid points on the first lattice line parallel to u -> w, on its left,
-  // nearest the edge's middle first, while f returns false (at most `limit`).
-  // A triangle (u, w, q) with such a q holds no grid point but its edge's own.
-  template <class F>
-  bool for_each_thin_apex(P u, P w, int limit, F&& f) const {
-    const int g = std::gcd(std::abs(w.x - u.x), std::abs(w.y - u.y));
-    const P step = (w - u) / g;
-    std::int64_t s, t;
-    extended_gcd(step.x, step.y, s, t);  // s*step.x + t*step.y = 1: (-t, s) lies on the line
-    const glm::dvec2 off(double(-t), double(s)), dir(step);
-    const std::int64_t centre = std::llround(g * 0.5 - glm::dot(off, dir) / glm::dot(dir, dir));
-    const auto inside = [&](P q) { return q.x >= 0 && q.y >= 0 && q.x < h_.width && q.y < h_.height; };
-    bool left_open = true, right_open = true;
-    for (int i = 0; i < limit && (left_open || right_open); ++i) {
-      const std::int64_t k = centre + ((i % 2) ? -(i + 1) / 2 : i / 2);
-      const P q = u + P(int(-t + k * step.x), int(s + k * step.y));
-      if (!inside(q)) {
-        ((i % 2) ? left_open : right_open) = false;
-        continue;
-      }
-      if (f(q)) return true;
-    }
-    return false;
-  }
-
-  // Strong feasibility can paint itself into a corner (section 6.3.3): a new
-  // polygon edge that no strongly feasible triangle on its inner side fits. So
-  // under strong feasibility every new edge must be safe: closable by thin
-  // triangles down to the grid. The middle thin apex q must give edges that fit
-  // along themselves (for a triangle with no grid point inside, that is strong
-  // feasibility) and are safe in turn; a unit edge of the grid is safe (the grid
-  // triangle beside it has no error). Memoised; an edge found too deep is unsafe.
-  // Measured: 20-50x fewer least-deviation ears than a one-step look-ahead.
-  bool safe(P u, P w, int depth = 0) const {
-    const P d = w - u;
-    if (std::max(std::abs(d.x), std::abs(d.y)) <= 1 && d != P(1, -1) && d != P(-1, 1)) return true;
-    const std::uint64_t key = (std::uint64_t(std::uint32_t(u.x)) * 73856093u) ^ (std::uint64_t(std::uint32_t(u.y)) << 20) ^
-                              (std::uint64_t(std::uint32_t(w.x)) << 40) ^ (std::uint64_t(std::uint32_t(w.y)) * 19349663u);
-    if (const auto it = safe_memo_.find(key); it != safe_memo_.end() && it->second.first == u && it->second.second.first == w) {
-      return it->second.second.second;
-    }
-    bool result = false;
-    if (depth < kSafeDepth) {
-      const auto valid = [&](P q) { return !error_.has_nodata() || h_.is_valid(q.x, q.y); };
-      const auto fits_along = [&](P a, P b) { return error_.edge(a, b) <= error_.limit(); };
-      result = for_each_thin_apex(u, w, 1, [&](P q) {
-        return valid(q) && fits_along(u, q) && fits_along(q, w) && safe(u, q, depth + 1) && safe(q, w, depth + 1);
-      });
-    }
-    if (safe_memo_.size() > 1u << 20) safe_memo_.clear();
-    safe_memo_[key] = {u, {w, result}};
-    return result;
-  }
-
   // feasible(), and under strong feasibility each new polygon edge safe:
   // `open_bc`/`open_ca` say that edge b-c / c-a of the triangle stays on a polygon.
   bool fits(P a, P b, P c, bool open_bc, bool open_ca) const {
     if (!feasible(a, b, c)) return false;
     if (!strong_) return true;
-    if (!primitive_boxes_.empty() && ((open_bc && must_be_primitive(b, c)) || (open_ca && must_be_primitive(c, a)))) {
+    if (safe_.any_primitive() && ((open_bc && safe_.must_be_primitive(b, c)) || (open_ca && safe_.must_be_primitive(c, a)))) {
       return false;
     }
-    return (!open_bc || safe(c, b)) && (!open_ca || safe(a, c));
-  }
-
-  // Near an earlier pass's dead ends a new edge may hold no grid point inside:
-  // such points can never become vertices, and that is how the dead ends arise.
-  bool must_be_primitive(P u, P w) const {
-    if (std::gcd(std::abs(w.x - u.x), std::abs(w.y - u.y)) <= 1) return false;
-    const P lo = glm::min(u, w) / kPrimitiveCell, hi = glm::max(u, w) / kPrimitiveCell;
-    for (int y = lo.y; y <= hi.y; ++y)
-      for (int x = lo.x; x <= hi.x; ++x)
-        if (primitive_cells_[std::size_t(y) * std::size_t(primitive_cells_x_) + std::size_t(x)]) return true;
-    return false;
-  }
-
-  void mark_primitive_cells() {
-    if (primitive_boxes_.empty()) return;
-    primitive_cells_x_ = h_.width / kPrimitiveCell + 1;
-    const int cells_y = h_.height / kPrimitiveCell + 1;
-    primitive_cells_.assign(std::size_t(primitive_cells_x_) * std::size_t(cells_y), 0);
-    for (const auto& b : primitive_boxes_)
-      for (int y = std::max(0, b[1] / kPrimitiveCell); y <= std::min(cells_y - 1, b[3] / kPrimitiveCell); ++y)
-        for (int x = std::max(0, b[0] / kPrimitiveCell); x <= std::min(primitive_cells_x_ - 1, b[2] / kPrimitiveCell); ++x)
-          primitive_cells_[std::size_t(y) * std::size_t(primitive_cells_x_) + std::size_t(x)] = 1;
+    return (!open_bc || safe_.safe(c, b)) && (!open_ca || safe_.safe(a, c));
   }
 
   void output(P a, P b, P c) {
@@ -500,7 +422,7 @@ class Simplifier {
       if (polys_[v].thin_failed_next == b) continue;
       bool blocked = false;
       const int g = std::gcd(std::abs(b.x - a.x), std::abs(b.y - a.y));
-      if (for_each_thin_apex(a, b, 2 * g + 64, [&](P q) { return try_apex(v, q, stats_.thin_bites, blocked); })) return true;
+      if (for_each_thin_apex(h_, a, b, 2 * g + 64, [&](P q) { return try_apex(v, q, stats_.thin_bites, blocked); })) return true;
       if (!blocked) polys_[v].thin_failed_next = b;
     }
     return false;
@@ -565,14 +487,11 @@ class Simplifier {
   VerticalError error_;
   double bite_reach_;
   bool strong_;
-  std::vector<std::array<int, 4>> primitive_boxes_;
-  std::vector<std::uint8_t> primitive_cells_;
-  int primitive_cells_x_ = 0;
+  SafeEdges safe_;
   const TriangleSink& emit_;
   PolygonSet polys_;
   std::vector<std::pair<P, P>> constraint_edges_;
   std::vector<P> constraint_points_;
-  mutable std::unordered_map<std::uint64_t, std::pair<P, std::pair<P, bool>>> safe_memo_;
   std::vector<Queues> queues_;  // by polygon id
   std::vector<int> order_;      // polygons to work on, the top first
   std::size_t queued_entries_ = 0, peak_queue_entries_ = 0;
