@@ -29,12 +29,40 @@ constexpr std::size_t kStrongPasses = 8;  // counting passes at most under stron
 // measured on the shared DEMs, 5-15% fewer triangles than with none.
 constexpr double kMinSine = 0.1;
 
+// What Greedy-Cuts learnt of a polygon node's failed tests, by node number
+// (positions, so recycling is safe): the ear (prev, this, next) and the bites on
+// the edge (this, next).
+struct NodeMemo {
+  P ear_tested_prev{-1, -1}, ear_tested_next{-1, -1}, bite_tested_next{-1, -1};
+  std::uint32_t bite_infeasible = 0;  // bit k: the k-th candidate apex of that edge does not fit
+  bool bite_exhausted = false;        // every candidate does not fit: never try the edge again
+  std::uint8_t bite_retries = 0;      // times retried because an apex was blocked
+  P split_failed_next{-1, -1};        // edge splitting found nothing that fits on (this, next)
+  P thin_failed_next{-1, -1};         // nor did the thin bites
+};
+
 class Simplifier {
  public:
   Simplifier(const HeightField& dem, const GreedyCutsOptions& o, const TriangleSink& emit)
       : h_(dem), error_(dem, o.epsilon, o.feasibility == Feasibility::Strong), bite_reach_(o.bite_reach),
         strong_(o.feasibility == Feasibility::Strong), safe_(dem, error_, o.primitive_edge_boxes), emit_(emit),
         polys_(dem.width, dem.height) {
+    polys_.set_listener({[this](int v) {
+                           if (std::size_t(v) >= memo_.size()) memo_.resize(std::size_t(v) + 1);
+                           memo_[std::size_t(v)] = NodeMemo{};
+                         },
+                         [this](int from, int to) {
+                           // The edge keeps what was learnt about it; `from` has a new edge.
+                           NodeMemo& f = memo_[std::size_t(from)];
+                           NodeMemo& t = memo_[std::size_t(to)];
+                           t.bite_tested_next = f.bite_tested_next;
+                           t.bite_infeasible = f.bite_infeasible;
+                           t.bite_exhausted = f.bite_exhausted;
+                           t.bite_retries = f.bite_retries;
+                           t.split_failed_next = f.split_failed_next;
+                           t.thin_failed_next = f.thin_failed_next;
+                           f.bite_tested_next = P(-1, -1);
+                         }});
     const tin_detail::DomainPlan plan =
         tin_detail::plan_domain(dem, o.features, [this](P a, P b, int sides) {
           // Under strong feasibility a kept edge must also be closable from the domain's side(s).
@@ -87,7 +115,7 @@ class Simplifier {
       }
     }
     stats_.peak_polygon_vertices = polys_.peak_nodes();
-    stats_.peak_polygon_bytes = polys_.peak_bytes() + peak_queue_entries_ * sizeof(int);
+    stats_.peak_polygon_bytes = polys_.peak_bytes() + polys_.peak_nodes() * sizeof(NodeMemo) + peak_queue_entries_ * sizeof(int);
     return stats_;
   }
 
@@ -212,11 +240,12 @@ class Simplifier {
 
   bool try_ear(int v) {
     if (!alive(v)) return false;
-    PolygonSet::Node& n = polys_[v];
+    const PolygonSet::Node& n = polys_[v];
+    NodeMemo& memo = memo_[std::size_t(v)];
     const int x = n.prev, y = n.next;
     const P a = polys_.at(x), tip = n.p, b = polys_.at(y);
-    if (n.ear_tested_prev == a && n.ear_tested_next == b) return false;
-    n.ear_tested_prev = a, n.ear_tested_next = b;
+    if (memo.ear_tested_prev == a && memo.ear_tested_next == b) return false;
+    memo.ear_tested_prev = a, memo.ear_tested_next = b;
     if (orientation(a, tip, b) <= 0) return false;
     const bool last = polys_.next(y) == x;
     if (!last) {
@@ -240,12 +269,13 @@ class Simplifier {
   // the midpoint, from distance reach * |e|, halving (the dissertation starts at |e|).
   bool try_bite(int v) {
     if (!alive(v)) return false;
-    PolygonSet::Node& n = polys_[v];
+    const PolygonSet::Node& n = polys_[v];
+    NodeMemo& memo = memo_[std::size_t(v)];
     const int b_node = n.next;
     const P a = n.p, b = polys_.at(b_node);
-    if (n.bite_tested_next != b) {
-      n.bite_tested_next = b, n.bite_infeasible = 0, n.bite_exhausted = false, n.bite_retries = 0;
-    } else if (n.bite_exhausted) {
+    if (memo.bite_tested_next != b) {
+      memo.bite_tested_next = b, memo.bite_infeasible = 0, memo.bite_exhausted = false, memo.bite_retries = 0;
+    } else if (memo.bite_exhausted) {
       return false;
     }
     const glm::dvec2 e(b - a), mid = (glm::dvec2(a) + glm::dvec2(b)) * 0.5;
@@ -255,17 +285,17 @@ class Simplifier {
     P previous(-1, -1);
     int k = 0;
     for (double d = len * bite_reach_; d >= 0.5 && k < 32; d *= 0.5, ++k) {
-      if (polys_[v].bite_infeasible & (1u << k)) continue;
+      if (memo_[std::size_t(v)].bite_infeasible & (1u << k)) continue;
       const glm::dvec2 c = mid + normal * d;
       const P p(int(std::lround(c.x)), int(std::lround(c.y)));
       if (p == previous || p.x < 0 || p.y < 0 || p.x >= h_.width || p.y >= h_.height) {
-        polys_[v].bite_infeasible |= 1u << k;
+        memo_[std::size_t(v)].bite_infeasible |= 1u << k;
         continue;
       }
       previous = p;
       const int ip = polys_.node_at(polys_[v].polygon, p);
       if (ip == v || ip == b_node) {  // an end of the edge itself: no triangle, ever
-        polys_[v].bite_infeasible |= 1u << k;
+        memo_[std::size_t(v)].bite_infeasible |= 1u << k;
         continue;
       }
       if (!valid_bite(v, p, ip)) {
@@ -273,11 +303,11 @@ class Simplifier {
         continue;
       }
       if (!well_shaped(a, b, p) || !feasible(a, b, p)) {
-        polys_[v].bite_infeasible |= 1u << k;
+        memo_[std::size_t(v)].bite_infeasible |= 1u << k;
         continue;
       }
       if (!fits(a, b, p, ip < 0 || ip != polys_.next(b_node), ip < 0 || ip != polys_.prev(v))) {
-        polys_[v].bite_infeasible |= 1u << k;
+        memo_[std::size_t(v)].bite_infeasible |= 1u << k;
         continue;
       }
       ++stats_.bites;
@@ -286,11 +316,11 @@ class Simplifier {
     }
     // A blocked apex may clear as the polygon shrinks: retried a few times, when
     // nothing else is left (more costs time quadratic in the boundary for little gain).
-    if (blocked && polys_[v].bite_retries < kBiteRetries) {
-      ++polys_[v].bite_retries;
+    if (blocked && memo_[std::size_t(v)].bite_retries < kBiteRetries) {
+      ++memo_[std::size_t(v)].bite_retries;
       queues(polys_[v].polygon).retry.push_back(v);
     } else if (!blocked) {
-      polys_[v].bite_exhausted = true;
+      memo_[std::size_t(v)].bite_exhausted = true;
     }
     return false;
   }
@@ -398,7 +428,7 @@ class Simplifier {
     std::stable_sort(nodes.begin(), nodes.end(), [&](int x, int y) { return length2(x) > length2(y); });
     for (int v : nodes) {
       const P a = polys_.at(v), b = polys_.at(polys_.next(v));
-      if (polys_[v].split_failed_next == b) continue;
+      if (memo_[std::size_t(v)].split_failed_next == b) continue;
       const glm::dvec2 e(b - a);
       const double len = glm::length(e);
       const glm::dvec2 normal(-e.y / len, e.x / len);
@@ -408,7 +438,7 @@ class Simplifier {
           const glm::dvec2 c = glm::dvec2(a) + e * f + normal * t;
           if (try_apex(v, P(int(std::lround(c.x)), int(std::lround(c.y))), stats_.edge_splits, blocked)) return true;
         }
-      if (!blocked) polys_[v].split_failed_next = b;  // nothing fits there, whatever the polygon does
+      if (!blocked) memo_[std::size_t(v)].split_failed_next = b;  // nothing fits there, whatever the polygon does
     }
     return false;
   }
@@ -419,11 +449,11 @@ class Simplifier {
     for (int v : nodes) {
       if (!alive(v)) continue;
       const P a = polys_.at(v), b = polys_.at(polys_.next(v));
-      if (polys_[v].thin_failed_next == b) continue;
+      if (memo_[std::size_t(v)].thin_failed_next == b) continue;
       bool blocked = false;
       const int g = std::gcd(std::abs(b.x - a.x), std::abs(b.y - a.y));
       if (for_each_thin_apex(h_, a, b, 2 * g + 64, [&](P q) { return try_apex(v, q, stats_.thin_bites, blocked); })) return true;
-      if (!blocked) polys_[v].thin_failed_next = b;
+      if (!blocked) memo_[std::size_t(v)].thin_failed_next = b;
     }
     return false;
   }
@@ -490,6 +520,7 @@ class Simplifier {
   SafeEdges safe_;
   const TriangleSink& emit_;
   PolygonSet polys_;
+  std::vector<NodeMemo> memo_;  // by polygon node
   std::vector<std::pair<P, P>> constraint_edges_;
   std::vector<P> constraint_points_;
   std::vector<Queues> queues_;  // by polygon id

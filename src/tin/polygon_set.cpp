@@ -75,6 +75,7 @@ int PolygonSet::allocate(P p, int polygon) {
   n.p = p;
   n.polygon = polygon;
   n.alive = true;
+  if (listener_.allocated) listener_.allocated(v);
   ++live_nodes_;
   peak_nodes_ = std::max(peak_nodes_, live_nodes_);
   return v;
@@ -149,23 +150,13 @@ int PolygonSet::split(int a, int p) {
   const int b = nodes_[std::size_t(a)].next, p_next = nodes_[std::size_t(p)].next;
   // Piece b..p closes with p -> b; piece p'..a closes with a -> p'.
   const int q = allocate(nodes_[std::size_t(p)].p, id);
-  {  // q's edge is p's old edge p -> p_next: what was learnt about it still holds
-    Node& from = nodes_[std::size_t(p)];
-    Node& to = nodes_[std::size_t(q)];
-    to.bite_tested_next = from.bite_tested_next;
-    to.bite_infeasible = from.bite_infeasible;
-    to.bite_exhausted = from.bite_exhausted;
-    to.bite_retries = from.bite_retries;
-    to.split_failed_next = from.split_failed_next;
-    to.thin_failed_next = from.thin_failed_next;
-  }
+  if (listener_.edge_moved) listener_.edge_moved(p, q);  // q's edge is p's old edge p -> p_next
   nodes_[std::size_t(p)].next = b;
   nodes_[std::size_t(b)].prev = p;
   nodes_[std::size_t(q)].next = p_next;
   nodes_[std::size_t(p_next)].prev = q;
   nodes_[std::size_t(a)].next = q;
   nodes_[std::size_t(q)].prev = a;
-  nodes_[std::size_t(p)].bite_tested_next = P(-1, -1);
   refile_edge(p);
   refile_edge(a);
   file_edge(q);

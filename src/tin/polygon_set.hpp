@@ -5,6 +5,7 @@
 // edges lie near this triangle" costs what is near, not the polygon's length.
 // Nodes are recycled, so memory follows the live boundary, not the output.
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -23,18 +24,19 @@ class PolygonSet {
     P p{};
     int prev = -1, next = -1, polygon = -1;
     bool alive = false;
-    // Greedy-Cuts' memory of failed tests (positions, so recycling is safe):
-    // the ear (prev, this, next) and the bites on edge (this, next).
-    P ear_tested_prev{-1, -1}, ear_tested_next{-1, -1}, bite_tested_next{-1, -1};
-    std::uint32_t bite_infeasible = 0;  // bit k: the k-th candidate apex of that edge does not fit
-    bool bite_exhausted = false;        // every candidate does not fit: never try the edge again
-    std::uint8_t bite_retries = 0;      // times retried because an apex was blocked
-    P split_failed_next{-1, -1};        // edge splitting found nothing that fits on (this, next)
-    P thin_failed_next{-1, -1};         // nor did the thin bites
     P indexed_from{}, indexed_to{};  // the edge as it is filed in the buckets
   };
 
   PolygonSet(int width, int height);
+
+  // For what its user keeps per node (Greedy-Cuts' memory of failed tests):
+  // told when a node is (re)allocated, and when split() moves a node's edge to a
+  // new node (the edge p -> next(p) becomes q -> next(q); p gets a new edge).
+  struct NodeListener {
+    std::function<void(int node)> allocated;
+    std::function<void(int from, int to)> edge_moved;
+  };
+  void set_listener(NodeListener listener) { listener_ = std::move(listener); }
 
   // A counter-clockwise loop of at least 3 distinct grid points; returns its polygon id.
   int add_polygon(const std::vector<P>& loop);
@@ -110,6 +112,7 @@ class PolygonSet {
   std::vector<int> heads_;  // polygon id -> a live node, or -1
   std::vector<int> free_ids_;
   std::size_t live_nodes_ = 0, peak_nodes_ = 0;
+  NodeListener listener_;
   std::size_t filed_entries_ = 0, peak_entries_ = 0;
 };
 
