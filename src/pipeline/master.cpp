@@ -13,6 +13,10 @@
 namespace pvr {
 namespace {
 
+// Between a paced request and the next: long enough to yield the core, short
+// against a frame (tens of milliseconds).
+constexpr auto kPacingPoll = std::chrono::microseconds(200);
+
 double seconds_since(std::chrono::steady_clock::time_point t) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
 }
@@ -99,7 +103,7 @@ nlohmann::json Master::render() {
       flag = 1;
     }
     if (!flag) {
-      std::this_thread::sleep_for(std::chrono::microseconds(200));
+      std::this_thread::sleep_for(kPacingPoll);
       ctx_.outbox.poll();
       continue;
     }

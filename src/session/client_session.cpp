@@ -124,7 +124,7 @@ class ClientSession {
       fds.push_back({renderer_->output_fd(), POLLIN, 0});
       for (auto& c : images_) fds.push_back({c->fd(), POLLIN, 0});
     }
-    if (::poll(fds.data(), fds.size(), 200) <= 0) return;
+    if (::poll(fds.data(), fds.size(), kPollMilliseconds) <= 0) return;
     try {
       if (fds[0].revents) from_client();
       if (!renderer_ || !client_.open()) return;
@@ -267,7 +267,7 @@ class ClientSession {
     }
     if (!open && renderer_ && &c == &renderer_->control()) {
       // The master's connection ended: the job is over or dying; let waitpid tell.
-      for (int i = 0; i < 50 && !renderer_->exited(); ++i) ::poll(nullptr, 0, 100);
+      for (int i = 0; i < kRendererExitPolls && !renderer_->exited(); ++i) ::poll(nullptr, 0, kRendererExitPollMilliseconds);
       if (renderer_->exited()) renderer_died();
       else stop_renderer();
     } else if (!open) {

@@ -78,7 +78,7 @@ int run_daemon(const DaemonConfig& config) {
   bool stopping = false;
   while (!stopping) {
     pollfd fds[2] = {{listener.fd(), POLLIN, 0}, {g_stop_pipe[0], POLLIN, 0}};
-    const int rc = ::poll(fds, 2, 500);
+    const int rc = ::poll(fds, 2, kAcceptPollMilliseconds);
     int status = 0;
     for (pid_t pid; (pid = waitpid(-1, &status, WNOHANG)) > 0;) {
       auto it = sessions.find(pid);
@@ -127,12 +127,12 @@ int run_daemon(const DaemonConfig& config) {
 
   log.line("stopping " + std::to_string(sessions.size()) + " sessions");
   for (const auto& [pid, number] : sessions) kill(pid, SIGTERM);
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+  const auto deadline = std::chrono::steady_clock::now() + kStopGrace;
   while (!sessions.empty() && std::chrono::steady_clock::now() < deadline) {
     int status = 0;
     const pid_t pid = waitpid(-1, &status, WNOHANG);
     if (pid > 0) sessions.erase(pid);
-    else std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    else std::this_thread::sleep_for(std::chrono::milliseconds(kExitPollMilliseconds));
   }
   for (const auto& [pid, number] : sessions) {
     kill(-pid, SIGKILL);

@@ -97,7 +97,7 @@ RendererProcess::RendererProcess(const DaemonConfig& config, int ranks, const st
                   " s" + (tail().empty() ? "" : ": " + tail()));
     }
     pollfd fds[2] = {{listener_.fd(), POLLIN, 0}, {output_.fd(), POLLIN, 0}};
-    if (::poll(fds, 2, 200) <= 0) continue;
+    if (::poll(fds, 2, kPollMilliseconds) <= 0) continue;
     if (fds[1].revents) read_output();
     if (fds[0].revents & POLLIN) control_ = accept_authenticated(config.handshake_timeout_ms, "pvr serve control");
   }
@@ -185,7 +185,7 @@ void RendererProcess::stop() {
     while (now_seconds() < end) {
       if (exited()) return true;
       read_output();
-      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+      std::this_thread::sleep_for(std::chrono::milliseconds(kExitPollMilliseconds));
     }
     return exited();
   };

@@ -165,7 +165,7 @@ const std::vector<Entry>& entries() {
         {{"-supervoxel", "supervoxel edge in voxels"},
          [](SessionSettings& s, auto& n, auto& v) { s.job.settings.supervoxel = integer_in(n, v, 1, 1024); }},
         {{"-tf", "transfer function: a file on the renderer's machine, or a list {s r g b o} ..."},
-         [](SessionSettings& s, auto& n, auto& v) {
+         [](SessionSettings& s, auto&, auto& v) {
            (void)load_transfer_function(v);
            s.job.tf = v;
          }},

@@ -89,25 +89,29 @@ void expect_tetgen_mesh_matches(const TetMesh& mesh, std::size_t components) {
   expect_matches_reference(mesh, ramp_tf(mesh.scalar_min, mesh.scalar_max), 96, 80);
 }
 
-TEST(SweepCaster, CubeWithCavityMatchesTheReference) {
+// TetGen meshes of the shapes the sweep must take: a cavity, a hole, two
+// components, a nonconvex boundary; each against the reference in every view.
+struct TetgenCase {
+  const char* name;
+  TetMesh (*make)(const test::TempDir&);
+  std::size_t components;
+};
+
+void PrintTo(const TetgenCase& c, std::ostream* os) { *os << c.name; }
+
+class TetgenMeshes : public ::testing::TestWithParam<TetgenCase> {};
+
+TEST_P(TetgenMeshes, MatchTheReference) {
   test::TempDir dir;
-  expect_tetgen_mesh_matches(test::cube_with_cavity(dir), 1);
+  expect_tetgen_mesh_matches(GetParam().make(dir), GetParam().components);
 }
 
-TEST(SweepCaster, TorusMatchesTheReference) {
-  test::TempDir dir;
-  expect_tetgen_mesh_matches(test::torus(dir), 1);
-}
-
-TEST(SweepCaster, TwoDisjointSpheresMatchTheReference) {
-  test::TempDir dir;
-  expect_tetgen_mesh_matches(test::two_spheres(dir), 2);
-}
-
-TEST(SweepCaster, NonconvexLShapeMatchesTheReference) {
-  test::TempDir dir;
-  expect_tetgen_mesh_matches(test::l_shape(dir), 1);
-}
+INSTANTIATE_TEST_SUITE_P(SweepCaster, TetgenMeshes,
+                         ::testing::Values(TetgenCase{"CubeWithCavity", test::cube_with_cavity, 1},
+                                           TetgenCase{"Torus", test::torus, 1},
+                                           TetgenCase{"TwoDisjointSpheres", test::two_spheres, 2},
+                                           TetgenCase{"NonconvexLShape", test::l_shape, 1}),
+                         [](const ::testing::TestParamInfo<TetgenCase>& info) { return std::string(info.param.name); });
 
 TEST(SweepCaster, CellsSpanningOneToHundredThousandMatchTheReference) {
   test::TempDir dir;
