@@ -9,6 +9,7 @@
 
 #include "domain_polygons.hpp"
 #include "grid_predicates.hpp"
+#include "polygon_schedule.hpp"
 #include "safe_edges.hpp"
 #include "vertical_error.hpp"
 #include "polygon_set.hpp"
@@ -72,54 +73,18 @@ class Simplifier {
     constraint_edges_ = plan.constraint_edges;
     constraint_points_ = plan.constraint_points;
     stats_.cut_columns = plan.cut_columns.size();
-    for (const auto& loop : plan.loops) {
-      const int id = polys_.add_polygon(loop);
-      order_.push_back(id);
-      int v = polys_.head(id);
-      do {
-        queue_ear(v), queue_bite(v);
-        v = polys_.next(v);
-      } while (v != polys_.head(id));
-    }
+    for (const auto& loop : plan.loops) schedule_.add_polygon(polys_.add_polygon(loop));
   }
 
-  // One polygon at a time, the smaller piece of a split first (like quicksort's
-  // recursion on the smaller half): the pending boundary stays near the
-  // domain's own, instead of a ragged front over the whole terrain.
   GreedyCutsStats run() {
-    while (!order_.empty()) {
-      const int id = order_.back();
-      if (!polys_.is_live_polygon(id)) {
-        order_.pop_back();
-        continue;
-      }
-      // No reference into queues_ is held across routed/try_ear/try_bite: they queue
-      // work for other (possibly new) polygons, which grows queues_ and moves it.
-      Queues& q = queues(id);
-      if (!q.ears.empty()) {
-        const int v = q.ears.back();
-        q.ears.pop_back();
-        if (routed(v, id, true) && try_ear(v)) queues(id).progress = true;
-      } else if (!q.bites.empty()) {
-        const int v = q.bites.front();
-        q.bites.pop_front();
-        if (routed(v, id, false) && try_bite(v)) queues(id).progress = true;
-      } else if (!q.retry.empty() && q.progress) {
-        q.bites.assign(q.retry.begin(), q.retry.end());  // their apexes were blocked; the polygon has changed since
-        q.retry.clear();
-        q.progress = false;
-      } else {
-        q.retry.clear();
-        q.progress = true;
-        unstick(polys_.head(id));
-      }
-    }
+    schedule_.run(*this);
     stats_.peak_polygon_vertices = polys_.peak_nodes();
-    stats_.peak_polygon_bytes = polys_.peak_bytes() + polys_.peak_nodes() * sizeof(NodeMemo) + peak_queue_entries_ * sizeof(int);
+    stats_.peak_polygon_bytes = polys_.peak_bytes() + polys_.peak_nodes() * sizeof(NodeMemo) + schedule_.peak_entries() * sizeof(int);
     return stats_;
   }
 
  private:
+  friend class tin_detail::PolygonSchedule;  // calls try_ear, try_bite and unstick
   bool alive(int v) const { return v >= 0 && polys_[v].alive; }
 
   // Section 6.3.2: a triangle may not hold a point feature except as a vertex,
@@ -193,51 +158,6 @@ class Simplifier {
     return ok;
   }
 
-  struct Queues {
-    std::vector<int> ears;
-    std::deque<int> bites;
-    std::vector<int> retry;
-    bool progress = true;
-  };
-
-  Queues& queues(int polygon) {
-    if (std::size_t(polygon) >= queues_.size()) queues_.resize(std::size_t(polygon) + 1);
-    return queues_[std::size_t(polygon)];
-  }
-
-  void count_queued() {
-    ++queued_entries_;
-    peak_queue_entries_ = std::max(peak_queue_entries_, queued_entries_);
-  }
-
-  void queue_ear(int v) {
-    if (!alive(v)) return;
-    queues(polys_[v].polygon).ears.push_back(v);
-    count_queued();
-  }
-  void queue_bite(int v) {
-    if (!alive(v)) return;
-    queues(polys_[v].polygon).bites.push_back(v);
-    count_queued();
-  }
-
-  // A queued node may have moved to another piece since (splits relabel): it is
-  // handed on there. True when it is for `polygon`.
-  bool routed(int v, int polygon, bool ear) {
-    --queued_entries_;
-    if (!alive(v)) return false;
-    if (polys_[v].polygon == polygon) return true;
-    if (ear) queue_ear(v);
-    else queue_bite(v);
-    return false;
-  }
-
-  // After a split of `old_id`: the piece with the new id is the smaller; it goes first.
-  void schedule_pieces(int old_id, std::initializer_list<int> nodes) {
-    for (int v : nodes)
-      if (alive(v) && polys_[v].polygon != old_id) order_.push_back(polys_[v].polygon);
-  }
-
   bool try_ear(int v) {
     if (!alive(v)) return false;
     const PolygonSet::Node& n = polys_[v];
@@ -260,7 +180,7 @@ class Simplifier {
     ++stats_.ears;
     polys_.remove(v);
     if (!last) {
-      queue_ear(x), queue_ear(y), queue_bite(x);
+      schedule_.queue_ear(x), schedule_.queue_ear(y), schedule_.queue_bite(x);
     }
     return true;
   }
@@ -318,7 +238,7 @@ class Simplifier {
     // nothing else is left (more costs time quadratic in the boundary for little gain).
     if (blocked && memo_[std::size_t(v)].bite_retries < kBiteRetries) {
       ++memo_[std::size_t(v)].bite_retries;
-      queues(polys_[v].polygon).retry.push_back(v);
+      schedule_.queue_retry(v);
     } else if (!blocked) {
       memo_[std::size_t(v)].bite_exhausted = true;
     }
@@ -334,12 +254,12 @@ class Simplifier {
       const int old_id = polys_[a].polygon;
       const int q = polys_.split(a, ip);
       ++stats_.splits;
-      queue_ear(a), queue_ear(b), queue_ear(ip), queue_ear(q), queue_bite(a), queue_bite(ip);
-      schedule_pieces(old_id, {a, b, ip, q});
+      schedule_.queue_ear(a), schedule_.queue_ear(b), schedule_.queue_ear(ip), schedule_.queue_ear(q), schedule_.queue_bite(a), schedule_.queue_bite(ip);
+      schedule_.schedule_pieces(old_id, {a, b, ip, q});
       return;
     }
     const int u = polys_.insert_after(a, p);
-    queue_ear(a), queue_ear(u), queue_ear(b), queue_bite(a), queue_bite(u);
+    schedule_.queue_ear(a), schedule_.queue_ear(u), schedule_.queue_ear(b), schedule_.queue_bite(a), schedule_.queue_bite(u);
     split_at_nearest_edge(u);
   }
 
@@ -366,8 +286,8 @@ class Simplifier {
     const int old_id = polys_[best].polygon;
     const int q = polys_.split(best, u);
     ++stats_.splits;
-    queue_ear(best), queue_ear(l), queue_ear(u), queue_ear(q), queue_bite(best), queue_bite(u);
-    schedule_pieces(old_id, {best, l, u, q});
+    schedule_.queue_ear(best), schedule_.queue_ear(l), schedule_.queue_ear(u), schedule_.queue_ear(q), schedule_.queue_bite(best), schedule_.queue_bite(u);
+    schedule_.schedule_pieces(old_id, {best, l, u, q});
   }
 
   std::vector<int> nodes_of(int head) const {
@@ -510,7 +430,7 @@ class Simplifier {
     output(polys_.at(x), polys_.at(best_v), polys_.at(y));
     const bool last = polys_.next(y) == x;
     polys_.remove(best_v);
-    if (!last) queue_ear(x), queue_ear(y), queue_bite(x);
+    if (!last) schedule_.queue_ear(x), schedule_.queue_ear(y), schedule_.queue_bite(x);
   }
 
   const HeightField& h_;
@@ -523,9 +443,7 @@ class Simplifier {
   std::vector<NodeMemo> memo_;  // by polygon node
   std::vector<std::pair<P, P>> constraint_edges_;
   std::vector<P> constraint_points_;
-  std::vector<Queues> queues_;  // by polygon id
-  std::vector<int> order_;      // polygons to work on, the top first
-  std::size_t queued_entries_ = 0, peak_queue_entries_ = 0;
+  PolygonSchedule schedule_{polys_};
   GreedyCutsStats stats_;
 };
 
