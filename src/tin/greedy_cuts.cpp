@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <deque>
 #include <limits>
 #include <numeric>
 #include <unordered_map>
@@ -10,10 +9,10 @@
 #include "domain_polygons.hpp"
 #include "grid_predicates.hpp"
 #include "polygon_schedule.hpp"
-#include "safe_edges.hpp"
-#include "vertical_error.hpp"
 #include "polygon_set.hpp"
 #include "pvr/core/error.hpp"
+#include "safe_edges.hpp"
+#include "vertical_error.hpp"
 
 namespace pvr {
 namespace {

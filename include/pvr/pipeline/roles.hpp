@@ -1,10 +1,8 @@
 #pragma once
 // The rank roles of the pipeline below the master.
-#include <array>
 #include <deque>
 #include <map>
 #include <memory>
-#include <optional>
 
 #include <nlohmann/json.hpp>
 
