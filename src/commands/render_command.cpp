@@ -1,10 +1,9 @@
 // `pvr render`: a volume (one process, or the MPI pipeline under mpirun) or a
 // tetrahedral mesh; the flags of the other kind are refused.
-#include <cstdio>
-
 #include "pvr/commands/command.hpp"
 #include "pvr/core/error.hpp"
 #include "pvr/core/image_size.hpp"
+#include "pvr/core/number_parsing.hpp"
 #include "pvr/irregular/mesh_render_job.hpp"
 #include "pvr/regular/render_job.hpp"
 #include "pvr/scenes/volume_pipeline_job.hpp"
@@ -13,12 +12,9 @@ namespace pvr {
 namespace {
 
 glm::dvec3 parse_vector(const std::string& text, const std::string& option) {
-  double v[3];
-  char extra = 0;
-  if (std::sscanf(text.c_str(), "%lf,%lf,%lf%c", &v[0], &v[1], &v[2], &extra) != 3) {
-    throw InputError(option + ": expected X,Y,Z, found '" + text + "'");
-  }
-  return {v[0], v[1], v[2]};
+  const auto v = parse_vector3(text);
+  if (!v) throw InputError(option + ": expected X,Y,Z, found '" + text + "'");
+  return *v;
 }
 
 class RenderCommand : public Command {

@@ -1,5 +1,6 @@
 #include "pvr/core/number_parsing.hpp"
 
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <string>
@@ -22,6 +23,22 @@ std::optional<long long> parse_integer(std::string_view token) {
   auto [end, ec] = std::from_chars(token.data(), token.data() + token.size(), v);
   if (token.empty() || ec != std::errc() || end != token.data() + token.size()) return std::nullopt;
   return v;
+}
+
+std::optional<glm::dvec3> parse_vector3(std::string_view text) {
+  glm::dvec3 out;
+  for (int i = 0; i < 3; ++i) {
+    const auto comma = text.find(',');
+    if ((comma == std::string_view::npos) != (i == 2)) return std::nullopt;  // exactly two commas
+    std::string_view part = text.substr(0, comma);
+    while (!part.empty() && std::isspace(static_cast<unsigned char>(part.front()))) part.remove_prefix(1);
+    while (!part.empty() && std::isspace(static_cast<unsigned char>(part.back()))) part.remove_suffix(1);
+    const auto v = parse_finite_real(part);
+    if (!v) return std::nullopt;
+    out[i] = *v;
+    if (comma != std::string_view::npos) text.remove_prefix(comma + 1);
+  }
+  return out;
 }
 
 std::string format_real(double v) {

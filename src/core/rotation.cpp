@@ -33,9 +33,9 @@ std::vector<double> Rotation::angles() const {
 
 Rotation parse_rotation(const std::string& axis, const std::string& range) {
   Rotation r;
-  const auto a = parse_numbers(axis, ',', "rotation axis");
-  if (a.size() != 3) throw InputError("rotation axis: expected X,Y,Z, found '" + axis + "'");
-  r.axis = {a[0], a[1], a[2]};
+  const auto a = parse_vector3(axis);
+  if (!a) throw InputError("rotation axis: expected X,Y,Z, found '" + axis + "'");
+  r.axis = *a;
   if (glm::length(r.axis) == 0.0) throw InputError("rotation axis: must not be 0,0,0");
   const auto colon = range.find(':');
   if (colon == std::string::npos) throw InputError("rotation range: expected S,E:N, found '" + range + "'");

@@ -6,10 +6,10 @@
 #include <map>
 
 #include "pvr/core/error.hpp"
-#include "pvr/core/number_parsing.hpp"
-#include "pvr/core/transfer_function.hpp"
 #include "pvr/core/image_size.hpp"
+#include "pvr/core/number_parsing.hpp"
 #include "pvr/core/strings.hpp"
+#include "pvr/core/transfer_function.hpp"
 #include "pvr/pipeline/cluster_layout.hpp"
 
 namespace pvr {
@@ -51,14 +51,9 @@ E named(const std::string& name, const std::string& v, const EnumNames<E, N>& na
 }
 
 glm::dvec3 vector3(const std::string& name, const std::string& v) {
-  const std::vector<std::string> parts = split(v, ',');
-  glm::dvec3 out;
-  for (int i = 0; i < 3; ++i) {
-    const auto x = parts.size() == 3 ? parse_finite_real(trim(parts[std::size_t(i)])) : std::nullopt;
-    if (!x) throw InputError(name + ": expected X,Y,Z but got \"" + v + "\"");
-    out[i] = *x;
-  }
-  return out;
+  const auto x = parse_vector3(v);
+  if (!x) throw InputError(name + ": expected X,Y,Z but got \"" + v + "\"");
+  return *x;
 }
 
 using Setter = std::function<void(SessionSettings&, const std::string& name, const std::string& value)>;

@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "pvr/io/binary_data.hpp"
+#include "pvr/core/number_parsing.hpp"
 #include "pvr/io/volume_readers.hpp"
 #include "test_support.hpp"
 
@@ -313,6 +314,21 @@ TEST(ProceduralVolume, DeterministicWithEmptySpace) {
   EXPECT_GT(a.max_value, 200.0f);
   const Volume c = read_volume("gen:blobs:16x24x40");
   EXPECT_EQ(c.dims, glm::ivec3(16, 24, 40));
+}
+
+}  // namespace
+}  // namespace pvr
+
+namespace pvr {
+namespace {
+
+// The one X,Y,Z parser (--eye/--center/--up, --rotate's axis, pvrsh's -eye/-center/-up).
+TEST(NumberParsing, Vector3TakesThreeFiniteRealsAndNothingElse) {
+  EXPECT_EQ(parse_vector3("1,-2.5,3e2"), glm::dvec3(1, -2.5, 300));
+  EXPECT_EQ(parse_vector3(" 0 , 1 ,0 "), glm::dvec3(0, 1, 0));
+  for (const char* bad : {"", "1,2", "1,2,3,4", "1,,3", "a,b,c", "1,2,inf", "1,2,nan", "1,2,3x", ","}) {
+    EXPECT_FALSE(parse_vector3(bad).has_value()) << bad;
+  }
 }
 
 }  // namespace
