@@ -151,7 +151,7 @@ bool BinarySwap::advance(FrameState& f) {
 
 nlohmann::json BinarySwap::report() const {
   if (schedule_.steps.empty()) return nullptr;
-  return {{"strategy", "binary-swap"}, {"memory_bytes", {{"images_peak", buffer_bytes_peak_}}}, {"frames", records_}};
+  return {{"strategy", to_string(Compositing::BinarySwap)}, {"memory_bytes", {{"images_peak", buffer_bytes_peak_}}}, {"frames", records_}};
 }
 
 }  // namespace pvr
