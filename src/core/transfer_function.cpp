@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -90,6 +91,8 @@ TransferFunction TransferFunction::parse_text(std::string_view text, const std::
 }
 
 TransferFunction TransferFunction::read_file(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw input_error(path, "is a directory, expected a transfer function file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw input_error(path, "cannot open transfer function file");
   std::ostringstream text;

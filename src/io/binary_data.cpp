@@ -3,6 +3,7 @@
 #include <bit>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 
 #include "pvr/core/error.hpp"
@@ -72,6 +73,9 @@ std::string scalar_type_name(ScalarType type) {
 }
 
 std::vector<std::uint8_t> read_file_bytes(const std::string& path) {
+  // A directory opens as a stream whose size reads as 2^63 - 1: refuse it first.
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw input_error(path, "is a directory, expected a file");
   std::ifstream in(path, std::ios::binary | std::ios::ate);
   if (!in) throw input_error(path, "cannot open file");
   const std::streamoff size = in.tellg();

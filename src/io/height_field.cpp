@@ -42,6 +42,9 @@ void check_height_range(const HeightField& dem, const std::string& source) {
 
 namespace {
 
+// No side of a grid beyond what an int indexes (and HeightField::allocate's 2e9 samples bound the product).
+constexpr long long kMaxGridSide = 2000000000;
+
 // Heights from a NODATA-able source: a NaN or infinite value is never a height.
 void set_height(HeightField& hf, std::size_t i, double v, const std::optional<double>& nodata) {
   if (!std::isfinite(v) || (nodata && v == *nodata)) return;
@@ -79,9 +82,9 @@ HeightField read_esri_ascii(const std::string& path) {
     return it->second;
   };
   const auto ncols = parse_integer(need("ncols")), nrows = parse_integer(need("nrows"));
-  if (!ncols || !nrows || *ncols < 1 || *nrows < 1) {
-    throw input_error(path, "ncols and nrows must be positive integers, found '" + need("ncols") + "' and '" +
-                                need("nrows") + "'");
+  if (!ncols || !nrows || *ncols < 1 || *nrows < 1 || *ncols > kMaxGridSide || *nrows > kMaxGridSide) {
+    throw input_error(path, "ncols and nrows must be positive integers up to " + std::to_string(kMaxGridSide) + ", found '" +
+                                need("ncols") + "' and '" + need("nrows") + "'");
   }
   HeightField hf;
   hf.allocate(int(*ncols), int(*nrows), path);

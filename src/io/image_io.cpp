@@ -9,6 +9,7 @@
 #include <OpenImageIO/imageio.h>
 
 #include "pvr/core/error.hpp"
+#include "pvr/core/file_names.hpp"
 #include "pvr/io/header_lines.hpp"
 
 namespace pvr {
@@ -48,12 +49,7 @@ void require_same_size(const Image& a, const Image& b) {
 }  // namespace
 
 void write_image(const std::string& path, const Image& image) {
-  const std::string dir = directory_of(path);
-  if (!dir.empty()) {
-    std::error_code ec;
-    std::filesystem::create_directories(dir, ec);
-    if (ec) throw Error(path + ": cannot create directory '" + dir + "': " + ec.message());
-  }
+  create_parent_directory(path);
   const auto dot = path.find_last_of('.');
   const std::string ext = dot == std::string::npos ? "" : to_lower(path.substr(dot));
   auto out = OIIO::ImageOutput::create(path);

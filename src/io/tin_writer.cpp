@@ -12,6 +12,7 @@ TinWriter::TinWriter(const std::string& path, const HeightField& dem, bool geore
   else if (ext == ".ply") format_ = Format::Ply;
   else if (ext == ".off") format_ = Format::Off;
   else throw InputError(path + ": unknown TIN format '" + ext + "', expected .obj, .ply or .off");
+  create_parent_directory(path);
   main_ = std::fopen(format_ == Format::Obj ? path.c_str() : (path + ".vertices.tmp").c_str(), "w");
   if (format_ != Format::Obj) faces_ = std::fopen((path + ".faces.tmp").c_str(), "w");
   if (!main_ || (format_ != Format::Obj && !faces_)) throw Error(path + ": cannot write TIN file");

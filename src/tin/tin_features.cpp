@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <numeric>
 #include <sstream>
@@ -42,6 +43,8 @@ bool in_valid_domain(const HeightField& dem, double x, double y) {
 }  // namespace
 
 TinFeatures read_tin_features(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw InputError(path + ": is a directory, expected a feature file");
   std::ifstream in(path);
   if (!in) throw InputError(path + ": cannot open the feature file");
   TinFeatures f;

@@ -128,6 +128,11 @@ TEST(PvrCli, OnceCrashingInputsGiveOneLine) {
   const std::string deep = dir.write("deep.asc", asc);
   expect_one_line_error("tin " + deep + " --method insertion --epsilon 1 --out " + dir.file("d.obj"),
                         {"deep.asc", "height -1e+308", "out of range"});
+  // TINs, like images, go into folders that do not exist yet.
+  const Result nested = run_pvr("tin " + test::shared_data("terrain/landlab_west_bijou_escarpment_129x67.asc") +
+                                " --epsilon 5 --out " + dir.file("new/folder/t.ply"));
+  EXPECT_EQ(nested.exit_code, 0) << nested.output;
+  EXPECT_TRUE(std::filesystem::exists(dir.file("new/folder/t.ply")));
 }
 
 TEST(PvrCli, TinFromAnEsriGrid) {

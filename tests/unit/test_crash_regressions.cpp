@@ -6,11 +6,13 @@
 
 #include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <future>
 
 #include "pvr/io/height_field.hpp"
 #include "pvr/io/procedural_volume.hpp"
 #include "pvr/io/volume_readers.hpp"
+#include "pvr/irregular/mesh_readers.hpp"
 #include "pvr/regular/ray_caster.hpp"
 #include "pvr/tin/greedy_cuts.hpp"
 #include "pvr/tin/greedy_insertion.hpp"
@@ -163,6 +165,32 @@ TEST(CrashRegressions, GreedyInsertionFinishesAtTheLargestHeights) {
     EXPECT_TRUE(check.covers_exactly_once()) << check.first_problem;
     EXPECT_LE(stats.insertions, std::size_t(dem.width * dem.height));
   }, 30);
+}
+
+// ncols 4294967297 was read as 1 column (truncated to int).
+TEST(CrashRegressions, GridSidesBeyondAnIntAreRefused) {
+  test::TempDir dir;
+  const std::string asc = dir.write("wide.asc", "ncols 4294967297\nnrows 1\nxllcorner 0\nyllcorner 0\ncellsize 1\n1 2\n");
+  test::expect_input_error([&] { read_height_field(asc); }, {"wide.asc", "ncols and nrows", "4294967297"});
+}
+
+// A directory where a file is expected asked read_file_bytes for 2^63 - 1 bytes.
+TEST(CrashRegressions, DirectoriesAreRefusedAsInput) {
+  test::TempDir dir;
+  for (const char* name : {"x.nrrd", "x.slc", "x.mhd", "x.tet", "x.asc", "x.dem", "x.hgt", "x.tf", "x.vtk"}) {
+    std::filesystem::create_directories(dir.file(name));
+  }
+  for (const char* volume : {"x.nrrd", "x.slc", "x.mhd", "x.vtk"}) {
+    test::expect_input_error([&] { read_volume(dir.file(volume)); }, {volume, "is a directory"});
+  }
+  for (const char* dem : {"x.asc", "x.dem", "x.hgt"}) {
+    test::expect_input_error([&] { read_height_field(dir.file(dem)); }, {dem, "is a directory"});
+  }
+  test::expect_input_error([&] { TransferFunction::read_file(dir.file("x.tf")); }, {"x.tf", "is a directory"});
+  test::expect_input_error([&] { read_tet_mesh(dir.file("x.tet")); }, {"x.tet", "is a directory"});
+  // A detached header whose data file is its own folder.
+  const std::string nhdr = dir.write("v.nhdr", "NRRD0005\ntype: uchar\ndimension: 3\nsizes: 2 2 2\nencoding: raw\ndata file: .\n");
+  test::expect_input_error([&] { read_volume(nhdr); }, {"is a directory"});
 }
 
 }  // namespace

@@ -1,7 +1,11 @@
 #pragma once
 // A path's extension and stem, for choosing a reader or writer by file name.
 #include <cctype>
+#include <filesystem>
 #include <string>
+#include <system_error>
+
+#include "pvr/core/error.hpp"
 
 namespace pvr {
 
@@ -17,6 +21,16 @@ inline std::string file_extension(const std::string& path) {
   std::string ext = path.substr(file_stem(path).size());
   for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
   return ext;
+}
+
+// Creates the folder an output file goes into, as image outputs always have;
+// throws Error naming the file when it cannot.
+inline void create_parent_directory(const std::string& path) {
+  const std::filesystem::path dir = std::filesystem::path(path).parent_path();
+  if (dir.empty()) return;
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw Error(path + ": cannot create directory '" + dir.string() + "': " + ec.message());
 }
 
 }  // namespace pvr
