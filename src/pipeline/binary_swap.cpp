@@ -66,11 +66,19 @@ std::vector<SwapSchedule> binary_swap_schedule(const BspTree& tree, PixelRect ba
   return out;
 }
 
-int binary_swap_pieces(const BspTree& tree) {
-  int pieces = 0;
-  for (const SwapSchedule& s : binary_swap_schedule(tree, PixelRect{0, 0, 1, 1 << 20})) pieces += s.to_collector;
-  return pieces;
+namespace {
+
+// holders_of's count alone: equal sides swap (twice the pieces), unequal ones fold (the larger count).
+int pieces_below(const BspTree& tree, int node) {
+  const BspNode& n = tree.nodes[std::size_t(node)];
+  if (n.axis < 0) return 1;
+  const int lower = pieces_below(tree, n.children[0]), upper = pieces_below(tree, n.children[1]);
+  return lower == upper ? 2 * lower : std::max(lower, upper);
 }
+
+}  // namespace
+
+int binary_swap_pieces(const BspTree& tree) { return pieces_below(tree, 0); }
 
 BinarySwap::BinarySwap(PipelineContext& ctx, int cluster, int leaf)
     : ctx_(ctx),

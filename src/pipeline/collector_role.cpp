@@ -30,16 +30,22 @@ void CollectorRole::on_band(const std::vector<std::uint8_t>& bytes) {
   }
 }
 
+int CollectorRole::pieces_expected(int group) {
+  if (pieces_per_group_.empty()) {  // once per configuration: bands come only once the trees are known
+    pieces_per_group_.assign(std::size_t(ctx_.layout.groups), 0);
+    for (std::size_t c = 0; c < ctx_.layout.render.size(); ++c) {
+      pieces_per_group_[std::size_t(ctx_.layout.render[c].group)] += band_pieces(ctx_, int(c));
+    }
+  }
+  return pieces_per_group_[std::size_t(group)];
+}
+
 bool CollectorRole::step() {
   bool did = false;
   while (true) {
     auto it = frames_.find(next_);
     if (it == frames_.end()) break;
-    int expected = 0;  // each rendering cluster of the frame's group sends its band in pieces
-    for (std::size_t c = 0; c < ctx_.layout.render.size(); ++c) {
-      if (ctx_.layout.render[c].group == ctx_.group_of(next_)) expected += band_pieces(ctx_, int(c));
-    }
-    if (it->second.bands < expected) break;
+    if (it->second.bands < pieces_expected(ctx_.group_of(next_))) break;
     const std::vector<std::uint8_t> rle = rle_encode_rgb8(it->second.rgb);
     raw_bytes_ += it->second.rgb.size();
     rle_bytes_ += rle.size();

@@ -121,7 +121,6 @@ void ServingRank::configure(ByteReader& args) {
   collector_.reset();
   ctx_.generation = args.get<std::uint32_t>();
   std::string tf_text;
-  ctx_.scene.reset();
   ctx_.scene = decode_configure(args, decode_scene_, ctx_.job, tf_text, ctx_.options);
   ctx_.tf = std::make_unique<TransferFunction>(TransferFunction::parse_text(tf_text, "transfer function"));
   int world = 0;

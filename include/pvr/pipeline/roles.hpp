@@ -56,7 +56,10 @@ class CollectorRole {
     int bands = 0;
   };
   PipelineContext& ctx_;
+  // Pieces of a frame of each group: every rendering cluster of the group sends its band in pieces.
+  int pieces_expected(int group);
   std::map<std::uint32_t, Frame> frames_;
+  std::vector<int> pieces_per_group_;
   std::uint32_t next_ = 0;
   std::map<int, int> owed_;  // tokens owed to each cluster's root
   std::uint64_t raw_bytes_ = 0, rle_bytes_ = 0;
