@@ -48,6 +48,8 @@ add_library(pvr
   irregular/sweep_caster.cpp
   irregular/naive_caster.cpp
   irregular/mesh_render_job.cpp
+  irregular/mesh_partition.cpp
+  irregular/stencils.cpp
   tin/tin_features.cpp
   tin/tin_preview.cpp
   tin/polygon_set.cpp
@@ -83,6 +85,8 @@ add_library(pvr
   scenes/volume_scene.cpp
   scenes/scene_decoder.cpp
   scenes/volume_pipeline_job.cpp
+  scenes/mesh_scene.cpp
+  scenes/mesh_pipeline_job.cpp
   session/session_log.cpp
   session/session_settings.cpp
   session/renderer_service.cpp

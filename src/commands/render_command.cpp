@@ -6,6 +6,7 @@
 #include "pvr/core/number_parsing.hpp"
 #include "pvr/irregular/mesh_render_job.hpp"
 #include "pvr/regular/render_job.hpp"
+#include "pvr/scenes/mesh_pipeline_job.hpp"
 #include "pvr/scenes/volume_pipeline_job.hpp"
 
 namespace pvr {
@@ -64,19 +65,20 @@ class RenderCommand : public Command {
     mesh_only_.push_back(subcommand_->add_option("--scanline-stats", mesh_job_.scanline_path,
                                            "CSV per scanline: active tetrahedra and edges, segments, events, seconds")->group(mesh_options));
     auto* mpi_options = "MPI pipeline (under mpirun)";
-    regular_only_.push_back(subcommand_->add_option("--balance", balance_, "Partition: content (full supervoxels) or naive (equal volume)")
-        ->check(CLI::IsMember(kBalanceNames.names()))->capture_default_str()->group(mpi_options));
+    subcommand_->add_option("--balance", balance_,
+                            "Partition: volumes content (full supervoxels, the default) or naive (equal volume); meshes "
+                            "vertices (the default) or work (estimated sweep work)")->group(mpi_options);
     regular_only_.push_back(subcommand_->add_option("--balance-supervoxel", pipeline_.balance_supervoxel, "Supervoxel edge the partition balances")
         ->capture_default_str()->group(mpi_options));
-    regular_only_.push_back(subcommand_->add_option("--compositing", compositing_,
+    subcommand_->add_option("--compositing", compositing_,
                                               "tree (compositing ranks, the BSP tree's shape) or binary-swap (the renderers swap halves)")
-        ->check(CLI::IsMember(kCompositingNames.names()))->capture_default_str()->group(mpi_options));
-    regular_only_.push_back(subcommand_->add_option("--tokens", pipeline_.tokens, "Sub-images a child may send ahead of its parent")
-        ->capture_default_str()->group(mpi_options));
-    regular_only_.push_back(subcommand_->add_option("--frames-in-flight", pipeline_.frames_in_flight, "Most frames requested and not yet done")
-        ->capture_default_str()->group(mpi_options));
-    regular_only_.push_back(subcommand_->add_option("--memory-cap", memory_cap_mib_, "Voxel memory per rendering rank, MiB (0: no cap)")->group(mpi_options));
-    regular_only_.push_back(subcommand_->add_flag("--discard", pipeline_.discard, "The collector drops frames (performance runs)")->group(mpi_options));
+        ->check(CLI::IsMember(kCompositingNames.names()))->capture_default_str()->group(mpi_options);
+    subcommand_->add_option("--tokens", pipeline_.tokens, "Sub-images a child may send ahead of its parent")
+        ->capture_default_str()->group(mpi_options);
+    subcommand_->add_option("--frames-in-flight", pipeline_.frames_in_flight, "Most frames requested and not yet done")
+        ->capture_default_str()->group(mpi_options);
+    subcommand_->add_option("--memory-cap", memory_cap_mib_, "Data memory per rendering rank, MiB (0: no cap)")->group(mpi_options);
+    subcommand_->add_flag("--discard", pipeline_.discard, "The collector drops frames (performance runs)")->group(mpi_options);
     // --cluster and --group are read before CLI11 (take_cluster_arguments); listed here for --help.
     subcommand_->add_option("--cluster", cluster_help_, "r,N | c[,N] | cache,1: a rendering, compositing or caching cluster")->group(mpi_options);
     subcommand_->add_option("--group", group_help_, "After --cluster: its clusters' group numbers, e.g. 0,0,1,1")->group(mpi_options);
@@ -103,19 +105,29 @@ class RenderCommand : public Command {
   int render_mesh(const CommandLine& line) {
     for (CLI::Option* o : regular_only_)
       if (o->count()) throw InputError(o->get_name() + " applies to regular volumes only, not to the mesh " + job_.dataset);
-    if (!line.clusters.empty()) throw InputError("--cluster applies to regular volumes only, not to the mesh " + job_.dataset);
-    if (line.world > 1) {
-      throw InputError("meshes are rendered by one process (its threads, --threads) for now; run pvr render " + job_.dataset +
-                       " without mpirun");
-    }
     static_cast<FrameJob&>(mesh_job_) = job_;  // the shared part, as parsed
     mesh_job_.settings.integration = kSegmentIntegrationNames.parse(integration_, "--integration");
     mesh_job_.settings.order = kDepthOrderNames.parse(order_, "--order");
     mesh_job_.settings.slices = kSliceUpdateNames.parse(slices_, "--slices");
     mesh_job_.settings.ert = job_.settings.ert;
     mesh_job_.settings.reference = job_.settings.reference;
+    const MeshBalance balance = kMeshBalanceNames.parse(balance_.empty() ? "vertices" : balance_, "--balance");
+    const PipelineOptions pipeline = pipeline_options(line);
+    if (line.world > 1) return run_mesh_pipeline_job(mesh_job_, balance, pipeline);
+    if (!line.clusters.empty()) throw InputError("--cluster needs mpirun: one process renders the mesh " + job_.dataset + " alone");
     run_mesh_render_job(mesh_job_);
     return 0;
+  }
+
+  // The pipeline's flags, alike for volumes and meshes.
+  PipelineOptions pipeline_options(const CommandLine& line) const {
+    PipelineOptions pipeline = pipeline_;
+    pipeline.clusters = line.clusters;
+    pipeline.compositing = parse_compositing(compositing_);
+    if (!(memory_cap_mib_ >= 0)) throw InputError("--memory-cap must be a non-negative number of MiB");
+    pipeline.memory_cap_bytes = std::uint64_t(memory_cap_mib_ * 1024 * 1024);
+    pipeline.validate();
+    return pipeline;
   }
 
   int render_volume(const CommandLine& line) {
@@ -124,13 +136,8 @@ class RenderCommand : public Command {
     job_.settings.presence = presence_ == "on";
     job_.settings.exponential = kExponentialModelNames.parse(exp_, "--exp");
     job_.settings.shading = kShadingNames.parse(shading_, "--shading");
-    PipelineOptions pipeline = pipeline_;
-    pipeline.clusters = line.clusters;
-    pipeline.balance = kBalanceNames.parse(balance_, "--balance");
-    pipeline.compositing = parse_compositing(compositing_);
-    if (!(memory_cap_mib_ >= 0)) throw InputError("--memory-cap must be a non-negative number of MiB");
-    pipeline.memory_cap_bytes = std::uint64_t(memory_cap_mib_ * 1024 * 1024);
-    pipeline.validate();
+    PipelineOptions pipeline = pipeline_options(line);
+    pipeline.balance = kBalanceNames.parse(balance_.empty() ? "content" : balance_, "--balance");
     if (line.world > 1) return run_pipeline_job(job_, pipeline);
     run_render_job(job_);  // one process: every role in one
     return 0;
@@ -144,7 +151,7 @@ class RenderCommand : public Command {
   std::string eye_, center_ = "0,0,0", up_ = "0,1,0";
   double fov_ = 0;
   std::string integration_ = "exact", order_ = "incremental", slices_ = "sweep";
-  std::string balance_ = "content", compositing_ = "tree";
+  std::string balance_, compositing_ = "tree";
   double memory_cap_mib_ = 0;
   std::string cluster_help_, group_help_;  // --cluster and --group are taken out before parsing; listed for --help
   std::vector<CLI::Option*> regular_only_, mesh_only_;

@@ -36,12 +36,51 @@ struct Context {
   std::size_t rows_total;
   const MeshCamera& camera;
   const MeshRenderSettings& settings;
-  const SegmentIntegrator& integrate;
   int width, height;
   const std::vector<double>* vertex_y;  // with several bands: every vertex's screen y (their starts read it)
   const TetBoxTree* tree;               // lock-step only
 };
 
+// render_mesh_sweep's sink: the stretches composited front to back into the pixel.
+class ImageSink {
+ public:
+  ImageSink(const SegmentIntegrator& integrate, const MeshCamera& camera, double ert, Image& image)
+      : integrate_(integrate), camera_(camera), ert_(ert), image_(image) {}
+  void begin_ray(int x, int row, double) {
+    x_ = x, row_ = row;
+    acc_ = {};
+  }
+  void stretch(double w0, double q0, double w1, double q1, double length) {
+    composite_over(acc_, integrate_(camera_.scalar(q0, w0), camera_.scalar(q1, w1), length));
+  }
+  bool ray_done() const { return acc_.a >= ert_; }
+  void end_ray() {
+    if (acc_.a > 0.0) image_.at(x_, row_) = Pixel{float(acc_.r), float(acc_.g), float(acc_.b), float(acc_.a)};
+  }
+
+ private:
+  const SegmentIntegrator& integrate_;
+  const MeshCamera& camera_;
+  double ert_;
+  Image& image_;
+  Rgba acc_;
+  int x_ = 0, row_ = 0;
+};
+
+// Any other sink, through its virtual interface.
+class ForwardingSink {
+ public:
+  explicit ForwardingSink(StretchSink& sink) : sink_(sink) {}
+  void begin_ray(int x, int row, double secant) { sink_.begin_ray(x, row, secant); }
+  void stretch(double w0, double q0, double w1, double q1, double length) { sink_.stretch(w0, q0, w1, q1, length); }
+  bool ray_done() const { return sink_.ray_done(); }
+  void end_ray() { sink_.end_ray(); }
+
+ private:
+  StretchSink& sink_;
+};
+
+template <class Sink>
 class BandSweep {
  public:
   BandSweep(const Context& c, int row_begin, int row_end, bool first_band)
@@ -54,8 +93,8 @@ class BandSweep {
     if (c.settings.order == DepthOrder::Tree) depth_order_.emplace<TreeDepthOrder>();
   }
 
-  void run(Image& image, MeshFrameStats& stats, std::vector<ScanlineStats>* lines) {
-    image_ = &image;
+  void run(Sink& sink, MeshFrameStats& stats, std::vector<ScanlineStats>* lines) {
+    sink_ = &sink;
     stats_ = &stats;
     lines_ = lines;
     for (int row = row_begin_; row < row_end_; ++row) {
@@ -105,7 +144,8 @@ class BandSweep {
   void shade(int px_index, int row, Next&& next) {
     const double px = MeshCamera::sample_x(px_index);
     const double secant = c_.camera.secant(px, MeshCamera::sample_y(row));
-    Rgba acc;
+    Sink& sink = *sink_;
+    sink.begin_ray(px_index, row, secant);
     bool any = false;
     std::uint64_t intervals = 0;
     open_.clear();
@@ -120,7 +160,7 @@ class BandSweep {
         const double length = c_.camera.length(entry.w, w, secant);
         if (length > 0.0) {
           ++intervals;
-          composite_over(acc, c_.integrate(c_.camera.scalar(entry.q, entry.w), c_.camera.scalar(q, w), length));
+          sink.stretch(entry.w, entry.q, w, q, length);
         }
         return;
       }
@@ -130,11 +170,11 @@ class BandSweep {
       any = true;
       cross_into(s->tet_a);
       if (s->tet_b >= 0) cross_into(s->tet_b);
-      if (acc.a >= c_.settings.ert) break;
+      if (sink.ray_done()) break;
     }
     stats_->intervals += intervals;
     if (any) ++stats_->pixels_covered;
-    if (acc.a > 0.0) image_->at(px_index, row) = Pixel{float(acc.r), float(acc.g), float(acc.b), float(acc.a)};
+    sink.end_ray();
   }
 
   const Context& c_;
@@ -148,42 +188,24 @@ class BandSweep {
   };
   std::vector<OpenTet> open_;  // tetrahedra the current ray is inside (one, more at ties)
   DepthOrders depth_order_;
-  Image* image_ = nullptr;
+  Sink* sink_ = nullptr;
   MeshFrameStats* stats_ = nullptr;
   std::vector<ScanlineStats>* lines_ = nullptr;
 };
 
-}  // namespace
-
-Image render_mesh_sweep(const TetMesh& mesh, const TransferFunction& tf, const MeshCamera& camera,
-                        const MeshRenderSettings& settings, MeshFrameStats* stats_out,
-                        const MeshProgress& progress, const TetBoxTree* given_tree) {
-  settings.validate();
-  const auto wall0 = std::chrono::steady_clock::now();
-  const std::clock_t cpu0 = std::clock();
+// The frame's sweep over rows [row_begin, row_end): bands of rows on the
+// threads, each band's stretches handed to make_sink(band)'s sink. Returns
+// the integrator's bytes to count in the working memory through `extra_bytes`.
+template <class MakeSink>
+void sweep_frame(const TetMesh& mesh, const MeshCamera& camera, const MeshRenderSettings& settings, int row_begin, int row_end,
+                 MeshFrameStats& stats, const MeshProgress& progress, const TetBoxTree* given_tree, std::size_t extra_bytes,
+                 MakeSink&& make_sink) {
   const Camera& cam = camera.camera();
-  Image image(cam.width(), cam.height());
-  MeshFrameStats stats;
-  stats.unit_length = settings.unit_length > 0 ? settings.unit_length : default_unit_length(mesh);
-  const auto finish = [&] {
-    stats.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-    stats.cpu_seconds = double(std::clock() - cpu0) / CLOCKS_PER_SEC;
-    if (stats_out) *stats_out = std::move(stats);
-    return image;
-  };
-  if (mesh.tets.empty() || !camera.mesh_in_front(mesh)) return finish();
-  const auto [row_lo, row_hi] = covered_rows(mesh, camera, cam.height());
-  if (row_lo >= row_hi) return finish();
-
-  // A typical stretch for the pre-integration table: the mean edge of a sample of tetrahedra.
-  double edge_sum = 0;
-  std::size_t edge_count = 0;
-  for (std::size_t t = 0; t < mesh.tets.size(); t += std::max<std::size_t>(1, mesh.tets.size() / 1000)) {
-    const auto& tet = mesh.tets[t];
-    edge_sum += glm::length(mesh.positions[tet[1]] - mesh.positions[tet[0]]);
-    ++edge_count;
-  }
-  const SegmentIntegrator integrate(tf, stats.unit_length, settings.integration, edge_sum / double(edge_count));
+  if (mesh.tets.empty() || !camera.mesh_in_front(mesh)) return;
+  auto [row_lo, row_hi] = covered_rows(mesh, camera, cam.height());
+  const bool from_top = row_begin <= row_lo;  // the first band starts from the external vertices
+  row_lo = std::max(row_lo, row_begin), row_hi = std::min(row_hi, row_end);
+  if (row_lo >= row_hi) return;
   std::mutex progress_mutex;
   std::size_t rows_done = 0;
   const int threads = settings.threads > 0 ? settings.threads : omp_get_max_threads();
@@ -204,7 +226,7 @@ Image render_mesh_sweep(const TetMesh& mesh, const TransferFunction& tf, const M
       for (std::size_t v = 0; v < vertex_y.size(); ++v) vertex_y[v] = camera.screen(mesh.positions[v]).y;
     }
   }
-  const Context context{mesh, progress, progress_mutex, rows_done, std::size_t(rows), camera, settings, integrate, cam.width(), cam.height(),
+  const Context context{mesh, progress, progress_mutex, rows_done, std::size_t(rows), camera, settings, cam.width(), cam.height(),
                         vertex_y.empty() ? nullptr : &vertex_y, tree};
   std::vector<std::vector<ScanlineStats>> lines(std::size_t(bands), std::vector<ScanlineStats>{});
   std::mutex merge;
@@ -215,8 +237,10 @@ Image render_mesh_sweep(const TetMesh& mesh, const TransferFunction& tf, const M
     try {
       const int r0 = bounds[std::size_t(b)], r1 = bounds[std::size_t(b) + 1];
       MeshFrameStats local;
-      BandSweep sweep(context, r0, r1, b == 0);
-      sweep.run(image, local, settings.scanline_stats ? &lines[std::size_t(b)] : nullptr);
+      auto sink = make_sink(b);
+      using Sink = std::remove_reference_t<decltype(*sink)>;
+      BandSweep<Sink> sweep(context, r0, r1, b == 0 && from_top);
+      sweep.run(*sink, local, settings.scanline_stats ? &lines[std::size_t(b)] : nullptr);
       const std::lock_guard lock(merge);
       stats.events += local.events;
       stats.activations += local.activations;
@@ -234,9 +258,70 @@ Image render_mesh_sweep(const TetMesh& mesh, const TransferFunction& tf, const M
     }
   }
   if (failure) std::rethrow_exception(failure);
-  stats.working_bytes = band_bytes * std::size_t(std::min(threads, bands)) + integrate.bytes() + vertex_y.capacity() * sizeof(double);
+  stats.working_bytes = band_bytes * std::size_t(std::min(threads, bands)) + extra_bytes + vertex_y.capacity() * sizeof(double);
   for (auto& band : lines) stats.scanlines.insert(stats.scanlines.end(), band.begin(), band.end());
-  return finish();
+}
+
+// Times a frame's work into stats.
+template <class Work>
+void timed(MeshFrameStats& stats, Work&& work) {
+  const auto wall0 = std::chrono::steady_clock::now();
+  const std::clock_t cpu0 = std::clock();
+  work();
+  stats.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  stats.cpu_seconds = double(std::clock() - cpu0) / CLOCKS_PER_SEC;
+}
+
+}  // namespace
+
+double typical_stretch_length(const TetMesh& mesh) {
+  // The mean edge of a sample of tetrahedra.
+  double edge_sum = 0;
+  std::size_t edge_count = 0;
+  for (std::size_t t = 0; t < mesh.tets.size(); t += std::max<std::size_t>(1, mesh.tets.size() / 1000)) {
+    const auto& tet = mesh.tets[t];
+    edge_sum += glm::length(mesh.positions[tet[1]] - mesh.positions[tet[0]]);
+    ++edge_count;
+  }
+  return edge_count ? edge_sum / double(edge_count) : 1.0;
+}
+
+Image render_mesh_sweep(const TetMesh& mesh, const TransferFunction& tf, const MeshCamera& camera,
+                        const MeshRenderSettings& settings, MeshFrameStats* stats_out,
+                        const MeshProgress& progress, const TetBoxTree* given_tree) {
+  settings.validate();
+  const Camera& cam = camera.camera();
+  Image image(cam.width(), cam.height());
+  MeshFrameStats stats;
+  stats.unit_length = settings.unit_length > 0 ? settings.unit_length : default_unit_length(mesh);
+  timed(stats, [&] {
+    if (mesh.tets.empty()) return;
+    const SegmentIntegrator integrate(tf, stats.unit_length, settings.integration, typical_stretch_length(mesh));
+    sweep_frame(mesh, camera, settings, 0, cam.height(), stats, progress, given_tree, integrate.bytes(),
+                [&](int) { return std::make_unique<ImageSink>(integrate, camera, settings.ert, image); });
+  });
+  if (stats_out) *stats_out = std::move(stats);
+  return image;
+}
+
+void sweep_mesh_stretches(const TetMesh& mesh, const MeshCamera& camera, const MeshRenderSettings& settings, int row_begin,
+                          int row_end, const std::function<std::unique_ptr<StretchSink>(int band)>& make_sink,
+                          MeshFrameStats* stats_out, const TetBoxTree* tree) {
+  settings.validate();
+  MeshFrameStats stats;
+  stats.unit_length = settings.unit_length > 0 ? settings.unit_length : default_unit_length(mesh);
+  timed(stats, [&] {
+    std::vector<std::unique_ptr<StretchSink>> sinks;  // outlive the bands' forwarders
+    std::mutex made;
+    sweep_frame(mesh, camera, settings, row_begin, row_end, stats, {}, tree, 0, [&](int band) {
+      std::unique_ptr<StretchSink> sink = make_sink(band);
+      auto forwarding = std::make_unique<ForwardingSink>(*sink);
+      const std::lock_guard lock(made);
+      sinks.push_back(std::move(sink));
+      return forwarding;
+    });
+  });
+  if (stats_out) *stats_out = std::move(stats);
 }
 
 }  // namespace pvr

@@ -37,6 +37,10 @@ Camera PipelineContext::make_camera(double angle_degrees) const {
   CameraSpec spec = job.camera;
   spec.rotation_axis = job.rotation.axis;
   spec.rotation_degrees = angle_degrees;
+  if (spec.look_at) {  // given in the data's coordinates; the camera's are centred on the grid
+    spec.look_at->eye -= centre;
+    spec.look_at->center -= centre;
+  }
   const double radius = 0.5 * glm::length(glm::dvec3(dims - 1) * spacing);
   return Camera(spec, radius, job.width, job.height);
 }
@@ -54,7 +58,7 @@ PixelRect PipelineContext::band_rect(int cluster) const {
 
 std::vector<std::uint8_t> encode_trees(const ScenePartition& partition) {
   ByteWriter w;
-  w.put(partition.dims).put(partition.spacing).put<std::uint32_t>(std::uint32_t(partition.trees.size()));
+  w.put(partition.dims).put(partition.spacing).put(partition.centre).put<std::uint32_t>(std::uint32_t(partition.trees.size()));
   for (const BspTree& t : partition.trees) {
     w.put<std::int32_t>(t.supervoxel).put(t.dims).put<std::uint32_t>(std::uint32_t(t.nodes.size()));
     for (const BspNode& n : t.nodes) w.put(n);
@@ -68,6 +72,7 @@ void decode_trees(const std::vector<std::uint8_t>& bytes, PipelineContext& ctx) 
   ByteReader r(bytes);
   ctx.dims = r.get<glm::ivec3>();
   ctx.spacing = r.get<glm::dvec3>();
+  ctx.centre = r.get<glm::dvec3>();
   const auto count = r.get<std::uint32_t>();
   ctx.trees.assign(count, BspTree{});
   ctx.bfs_index.assign(count, {});

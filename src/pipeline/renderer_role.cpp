@@ -53,6 +53,7 @@ void RendererRole::on_render(std::uint32_t frame) {
 }
 
 bool RendererRole::step(CompositingStrategy& compositing) {
+  if (leaf_renderer_ && leaf_renderer_->exchanges_fragments()) return step_exchange(compositing);
   // Render ahead only as far as the strategy takes images: further frames would only wait in memory.
   if (!leaf_renderer_ || pending_.empty() || !compositing.accepts_leaf_image()) return false;
   const std::uint32_t frame = pending_.front();
@@ -76,9 +77,106 @@ SubImage RendererRole::render(std::uint32_t frame) {
   return part;
 }
 
+std::vector<std::uint8_t> encode_fragment(std::uint32_t frame, int cluster, int from, const std::vector<std::uint8_t>& part) {
+  ByteWriter w;
+  w.put(frame).put<std::int32_t>(cluster).put<std::int32_t>(from);
+  w.put_bytes(part.data(), part.size());
+  return std::move(w.bytes());
+}
+
+namespace {
+
+// Frames whose fragments a rank may have sent and not yet merged: enough to
+// render the next frame while the last one's fragments travel, few enough to
+// bound what waits in memory.
+constexpr std::size_t kFragmentFramesAhead = 2;
+
+double seconds_since(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
+
+}  // namespace
+
+void RendererRole::on_fragment(const std::vector<std::uint8_t>& bytes) {
+  ByteReader r(bytes);
+  const auto frame = r.get<std::uint32_t>();
+  const int cluster = r.get<std::int32_t>(), from = r.get<std::int32_t>();
+  const int leaves = int(ctx_.layout.render[std::size_t(cluster_)].ranks.size());
+  if (cluster != cluster_ || from < 0 || from >= leaves) throw Error("fragments from an unknown leaf");
+  Exchange& e = exchanges_[frame];
+  if (e.parts.empty()) e.parts.resize(std::size_t(leaves)), e.arrived.assign(std::size_t(leaves), 0);
+  if (e.arrived[std::size_t(from)]) throw Error("fragments of frame " + std::to_string(frame) + " twice from leaf " + std::to_string(from));
+  e.arrived[std::size_t(from)] = 1;
+  ++e.count;
+  e.parts[std::size_t(from)].assign(bytes.begin() + std::ptrdiff_t(bytes.size() - r.remaining()), bytes.end());
+}
+
+bool RendererRole::step_exchange(CompositingStrategy& compositing) {
+  const int leaves = int(ctx_.layout.render[std::size_t(cluster_)].ranks.size());
+  // Merge first: it frees memory and feeds the tree.
+  if (!rendered_.empty() && compositing.accepts_leaf_image()) {
+    const std::uint32_t frame = rendered_.front();
+    auto it = exchanges_.find(frame);
+    if (it != exchanges_.end() && it->second.count == leaves) {
+      rendered_.pop_front();
+      compositing.on_leaf_image(frame, merge_fragments(frame));
+      return true;
+    }
+  }
+  if (pending_.empty() || rendered_.size() >= kFragmentFramesAhead) return false;
+  const std::uint32_t frame = pending_.front();
+  pending_.pop_front();
+  render_fragments(frame);
+  rendered_.push_back(frame);
+  return true;
+}
+
+void RendererRole::render_fragments(std::uint32_t frame) {
+  const Camera& camera = ctx_.cameras.at(frame);
+  LeafFrameStats stats;
+  std::vector<std::vector<std::uint8_t>> parts = leaf_renderer_->render_fragments(camera, ctx_.band_rect(cluster_), stats);
+  const auto& ranks = ctx_.layout.render[std::size_t(cluster_)].ranks;
+  PVR_CHECK(parts.size() == ranks.size(), "a leaf rendered fragments for another number of leaves");
+  std::uint64_t sent = 0;
+  for (std::size_t l = 0; l < ranks.size(); ++l) {
+    std::vector<std::uint8_t> message = encode_fragment(frame, cluster_, leaf_, parts[l]);
+    if (int(l) == leaf_) {
+      on_fragment(message);
+    } else {
+      sent += message.size();
+      ctx_.outbox.send(ranks[l], ctx_.tag(kTagFragment), std::move(message));
+    }
+  }
+  frame_records_[frame] = frames_.size();
+  frames_.push_back({{"frame", frame},
+                     {"render_wall_seconds", stats.wall_seconds},
+                     {"render_cpu_seconds", stats.cpu_seconds},
+                     {"samples", stats.samples},
+                     {"fragments_made", stats.fragments},
+                     {"fragment_bytes_sent", sent}});
+}
+
+SubImage RendererRole::merge_fragments(std::uint32_t frame) {
+  const auto t0 = std::chrono::steady_clock::now();
+  auto it = exchanges_.find(frame);
+  LeafFrameStats stats;
+  std::uint64_t received = 0;
+  for (const auto& p : it->second.parts) received += p.size();
+  SubImage part = leaf_renderer_->merge_fragments(it->second.parts, ctx_.band_rect(cluster_), stats);
+  exchanges_.erase(it);
+  image_bytes_peak_ = std::max<std::uint64_t>(image_bytes_peak_, std::uint64_t(part.rect.width()) * part.rect.height() * sizeof(Pixel));
+  nlohmann::json& record = frames_[frame_records_.at(frame)];
+  frame_records_.erase(frame);
+  record["merge_seconds"] = seconds_since(t0);
+  record["fragments_merged"] = stats.fragments;
+  record["fragment_bytes_received"] = received;
+  record["footprint_pixels"] = part.rect.width() * part.rect.height();
+  return part;
+}
+
 nlohmann::json RendererRole::report() const {
   const BspTree& tree = ctx_.trees[std::size_t(cluster_)];
-  return {{"role", "render"},
+  nlohmann::json report = {{"role", "render"},
           {"cluster", cluster_},
           {"leaf", leaf_},
           {"full_supervoxels", tree.nodes[std::size_t(tree.leaves[std::size_t(leaf_)])].full},
@@ -86,6 +184,9 @@ nlohmann::json RendererRole::report() const {
                             {"acceleration", leaf_renderer_ ? leaf_renderer_->acceleration_bytes() : 0},
                             {"images_peak", image_bytes_peak_}}},
           {"frames", frames_}};
+  const nlohmann::json content = leaf_renderer_ ? leaf_renderer_->describe() : nlohmann::json();
+  if (!content.is_null()) report["leaf_content"] = content;
+  return report;
 }
 
 }  // namespace pvr

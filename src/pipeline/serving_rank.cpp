@@ -92,6 +92,10 @@ void ServingRank::deliver(int tag, const std::vector<std::uint8_t>& bytes) {
       compositing_->on_token(cluster, node, count);
       break;
     }
+    case kTagFragment:
+      if (!renderer_) throw Error("fragments for a rank that does not render");
+      renderer_->on_fragment(bytes);
+      break;
     case kTagBand:
       if (!collector_) throw Error("a band for a rank that is not the collector");
       collector_->on_band(bytes);

@@ -72,7 +72,7 @@ ScenePartition VolumeScene::partition(const FrameJob& job, const TransferFunctio
   const TransferTable table(tf, s.reference ? std::min(s.step, 1.0 / 16) : s.step, s.exponential);
   SupervoxelGrid grid(volume, options.balance_supervoxel);
   grid.classify([&](float lo, float hi) { return table.opacity_nonzero_in(lo, hi); });
-  ScenePartition p{volume.dims, volume.spacing, {}};
+  ScenePartition p{volume.dims, volume.spacing, glm::dvec3(0.0), {}};
   for (int n : leaves) p.trees.push_back(feasible_partition(grid, n, options));
   return p;
 }

@@ -26,7 +26,8 @@ struct BspNode {
   int children[2] = {-1, -1};  // [lower side, upper side]
   int parent = -1;
   int leaf = -1;            // leaf number (0..leaves-1) for a leaf
-  std::uint64_t full = 0;   // full supervoxels inside
+  std::uint64_t full = 0;   // full supervoxels inside (a sub-mesh leaf: its tetrahedra)
+  std::uint64_t vertices = 0;  // a sub-mesh leaf: the vertices its tetrahedra use (0 for volumes)
 };
 
 struct BspTree {

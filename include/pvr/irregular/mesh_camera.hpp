@@ -36,6 +36,9 @@ class MeshCamera {
   static double sample_y(int row) { return row + 0.5 + kSampleDy; }
 
   MeshCamera(const TetMesh& mesh, const CameraSpec& spec, int width, int height);
+  // A camera made for the box centred on `centre` (the MPI pipeline's, for the
+  // whole mesh: every sub-mesh renders in the same coordinates).
+  MeshCamera(glm::dvec3 centre, const Camera& camera) : centre_(centre), camera_(camera) {}
 
   const Camera& camera() const { return camera_; }
   bool perspective() const { return camera_.projection() == Projection::Perspective; }

@@ -33,6 +33,9 @@
 // array of the vertices' screen y, 8 bytes a vertex, made once per frame). With
 // SliceUpdate::LockStep each step to the next scanline races the events
 // against rebuilding the slice from a TetBoxTree (architecture.md).
+#include <functional>
+#include <memory>
+
 #include "pvr/core/image.hpp"
 #include "pvr/core/transfer_function.hpp"
 #include "pvr/irregular/mesh_camera.hpp"
@@ -49,5 +52,31 @@ Image render_mesh_sweep(const TetMesh& mesh, const TransferFunction& tf, const M
                         const MeshRenderSettings& settings, MeshFrameStats* stats = nullptr,
                         const MeshProgress& progress = {}, const TetBoxTree* tree = nullptr);
 // settings.slices == LockStep uses `tree` (built from the same mesh), or builds one for the frame.
+
+// Where a ray's stretches inside tetrahedra go. render_mesh_sweep composites
+// them into its pixel; a sub-mesh of the MPI pipeline cuts them into stencils
+// at its regions' planes (irregular/stencils.hpp). One sink per band of rows,
+// used by one thread at a time.
+class StretchSink {
+ public:
+  virtual ~StretchSink() = default;
+  // Pixel (x, row)'s ray begins; `secant` as for MeshCamera::length.
+  virtual void begin_ray(int x, int row, double secant) = 0;
+  // Its next stretch inside a tetrahedron, front to back: screen depths w0 < w1
+  // with the scalar's attributes q0, q1 there (MeshCamera::scalar), and its world length > 0.
+  virtual void stretch(double w0, double q0, double w1, double q1, double length) = 0;
+  // True once the rest of the ray cannot matter (early termination).
+  virtual bool ray_done() const = 0;
+  virtual void end_ray() = 0;
+};
+
+// The sweep of render_mesh_sweep over rows [row_begin, row_end) only, each
+// ray's stretches handed to the sink make_sink(band) made for its band.
+void sweep_mesh_stretches(const TetMesh& mesh, const MeshCamera& camera, const MeshRenderSettings& settings, int row_begin,
+                          int row_end, const std::function<std::unique_ptr<StretchSink>(int band)>& make_sink,
+                          MeshFrameStats* stats = nullptr, const TetBoxTree* tree = nullptr);
+
+// The length the pre-integration table is made for: the mean edge of a sample of the tetrahedra.
+double typical_stretch_length(const TetMesh& mesh);
 
 }  // namespace pvr

@@ -4,15 +4,20 @@
 // pipeline sends that sub-image up the compositing tree; it never knows whether
 // the leaf is a sub-volume, a sub-mesh or anything else (see pipeline/scene.hpp).
 #include <cstdint>
+#include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "pvr/core/camera.hpp"
 #include "pvr/core/image.hpp"
+#include "pvr/core/sub_image.hpp"
 
 namespace pvr {
 
 struct LeafFrameStats {
   double wall_seconds = 0, cpu_seconds = 0;
   std::uint64_t samples = 0;  // the leaf's own unit of work (ray samples, segments, ...)
+  std::uint64_t fragments = 0;  // fragments made (render_fragments) or merged (merge_fragments)
 };
 
 class LeafRenderer {
@@ -25,6 +30,26 @@ class LeafRenderer {
   // Bytes held: the leaf's data, and what the renderer built on top of it.
   virtual std::uint64_t data_bytes() const = 0;
   virtual std::uint64_t acceleration_bytes() const = 0;
+  // What the leaf holds, for the rank's report (e.g. its tetrahedra); null for nothing more.
+  virtual nlohmann::json describe() const { return nullptr; }
+
+  // Leaves whose data reaches into other leaves' regions (a sub-mesh: its
+  // tetrahedra cross the cuts) cannot draw their region alone. They exchange
+  // fragments instead: each renders one message per leaf of its cluster (the
+  // fragments lying in that leaf's region, perhaps none), the pipeline sends
+  // them to the ranks rendering those leaves, and each leaf merges what every
+  // leaf sent it into its region's sub-image, which then goes up the
+  // compositing tree as any leaf image does.
+  virtual bool exchanges_fragments() const { return false; }
+  // Fragments on rows `band` of the image: element l for leaf l.
+  virtual std::vector<std::vector<std::uint8_t>> render_fragments(const Camera&, PixelRect /*band*/, LeafFrameStats&) const {
+    return {};
+  }
+  // The region's sub-image from every leaf's fragments for it (element l from
+  // leaf l, this one's included); throws Error for malformed fragments.
+  virtual SubImage merge_fragments(const std::vector<std::vector<std::uint8_t>>&, PixelRect /*band*/, LeafFrameStats&) const {
+    return {};
+  }
 };
 
 }  // namespace pvr

@@ -19,6 +19,7 @@ enum MessageTag : int {
   kTagBand = 5,       // compositing root -> collector: a frame's band as RGB8
   kTagFrameDone = 6,  // collector -> master: a frame is complete
   kTagReport = 7,     // every rank -> master at the end: its performance record (JSON)
+  kTagFragment = 8,   // renderer -> renderer of its cluster: a frame's fragments in that one's region
 };
 
 // Every message but actions also carries the configuration generation it

@@ -52,6 +52,7 @@ struct PipelineContext {
   // Set once the data is loaded: the whole volume's shape and each render cluster's tree.
   glm::ivec3 dims{0};
   glm::dvec3 spacing{1.0};
+  glm::dvec3 centre{0.0};      // the grid's centre in the data's coordinates
   std::vector<BspTree> trees;  // per render cluster
   std::vector<std::vector<int>> bfs_index;  // per cluster: node -> breadth-first index among internal nodes
   std::map<std::uint32_t, Camera> cameras;  // frames announced and not yet finished

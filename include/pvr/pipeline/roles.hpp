@@ -27,16 +27,31 @@ class RendererRole {
   RendererRole(PipelineContext& ctx, int cluster, int leaf);
   void on_block(const std::vector<std::uint8_t>& bytes);
   void on_render(std::uint32_t frame);
+  // Another leaf's fragments in this leaf's region (LeafRenderer::exchanges_fragments).
+  void on_fragment(const std::vector<std::uint8_t>& bytes);
   // Renders the next frame when `compositing` takes its image; false when it must wait.
   bool step(CompositingStrategy& compositing);
   nlohmann::json report() const;
 
  private:
   SubImage render(std::uint32_t frame);
+  // Fragment-exchanging leaves: render and send a frame's fragments, or merge a
+  // frame whose fragments have all come.
+  bool step_exchange(CompositingStrategy& compositing);
+  void render_fragments(std::uint32_t frame);
+  SubImage merge_fragments(std::uint32_t frame);
   PipelineContext& ctx_;
   int cluster_, leaf_;
   std::unique_ptr<LeafRenderer> leaf_renderer_;
   std::deque<std::uint32_t> pending_;
+  struct Exchange {
+    std::vector<std::vector<std::uint8_t>> parts;  // per leaf
+    std::vector<std::uint8_t> arrived;             // per leaf
+    int count = 0;
+  };
+  std::map<std::uint32_t, Exchange> exchanges_;  // frames with fragments here
+  std::deque<std::uint32_t> rendered_;           // frames whose fragments this rank sent, not yet merged
+  std::map<std::uint32_t, std::size_t> frame_records_;  // frame -> its entry in frames_
   nlohmann::json frames_ = nlohmann::json::array();
   std::uint64_t image_bytes_peak_ = 0;
 };
@@ -76,5 +91,7 @@ struct SubImageMessage {
 // Checks every field against the configuration before it allocates.
 SubImageMessage decode_subimage(const std::vector<std::uint8_t>& bytes, const PipelineContext& ctx);
 std::vector<std::uint8_t> encode_band(std::uint32_t frame, int cluster, const SubImage& image);
+// Fragments of `frame` from leaf `from` of `cluster` <-> message bytes.
+std::vector<std::uint8_t> encode_fragment(std::uint32_t frame, int cluster, int from, const std::vector<std::uint8_t>& part);
 
 }  // namespace pvr

@@ -21,11 +21,12 @@
 namespace pvr {
 
 // The partition every rank learns: the grid the trees' boxes are in (voxel
-// indices; dims and spacing place it in the world, centred on the origin) and
-// one tree per rendering cluster.
+// indices; dims and spacing place it in the world, centred on the origin,
+// which is `centre` in the data's own coordinates) and one tree per rendering cluster.
 struct ScenePartition {
   glm::ivec3 dims{0};
   glm::dvec3 spacing{1.0};
+  glm::dvec3 centre{0.0};  // the grid's centre in the data's coordinates (look-at views are given in those)
   std::vector<BspTree> trees;
 };
 

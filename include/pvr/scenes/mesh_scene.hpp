@@ -1,0 +1,84 @@
+#pragma once
+// The tetrahedral mesh as a pipeline Scene (Chapter 5): the data-reading rank
+// cuts the mesh into sub-meshes (irregular/mesh_partition) and sends each
+// rendering rank its own tetrahedra with just the vertices they use; the rank
+// rebuilds their topology and sweeps them (the sweep-plane caster), emitting
+// stencils clipped at the BSP planes (irregular/stencils) that it exchanges
+// with the other ranks of its cluster; each rank composites its region's.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "pvr/irregular/mesh_partition.hpp"
+#include "pvr/irregular/mesh_render_settings.hpp"
+#include "pvr/irregular/segment_integration.hpp"
+#include "pvr/irregular/tet_box_tree.hpp"
+#include "pvr/irregular/tet_mesh.hpp"
+#include "pvr/pipeline/scene.hpp"
+
+namespace pvr {
+
+// What a mesh scene reads and how it renders and cuts it.
+struct MeshSceneSettings {
+  std::string q_file;  // PLOT3D Q file: the dataset is a PLOT3D XYZ grid
+  std::string field = "density";
+  int stride = 1;
+  MeshRenderSettings render;
+  MeshBalance balance = MeshBalance::Vertices;
+};
+
+class MeshScene : public Scene {
+ public:
+  static constexpr const char* kKind = "mesh";
+
+  // `mesh`: already read (finished), or null to read the job's on partition().
+  explicit MeshScene(const MeshSceneSettings& settings, std::shared_ptr<const TetMesh> mesh = nullptr);
+  static std::unique_ptr<Scene> decode(ByteReader& r);
+
+  void validate() const override;
+  std::string kind() const override { return kKind; }
+  void encode(ByteWriter& w) const override;
+  ScenePartition partition(const FrameJob& job, const TransferFunction& tf, const std::vector<int>& leaves,
+                           const PipelineOptions& options) override;
+  std::vector<std::uint8_t> leaf_payload(const ScenePartition& p, int cluster, int leaf) const override;
+  void release_data() override;
+  std::unique_ptr<LeafRenderer> make_leaf(const std::vector<std::uint8_t>& payload,
+                                          const TransferFunction& tf) const override;
+  std::uint64_t leaf_bytes(const BspTree& tree, int leaf) const override;
+
+ private:
+  MeshSceneSettings settings_;
+  std::shared_ptr<const TetMesh> mesh_;
+  std::vector<MeshPartition> partitions_;  // per rendering cluster, on the data-reading rank
+  double unit_length_ = 0, table_length_ = 1;  // the whole mesh's, for every sub-mesh
+};
+
+// A rendering rank's sub-mesh, rendered as stencils for every region of its cluster.
+class MeshLeaf : public LeafRenderer {
+ public:
+  MeshLeaf(TetMesh sub_mesh, int leaf, RegionTree regions, glm::dvec3 centre, const TransferFunction& tf,
+           const MeshRenderSettings& settings, double table_length);
+  PixelRect footprint(const Camera& camera) const override;
+  Image render(const Camera& camera, PixelRect rect, LeafFrameStats& stats) const override;
+  std::uint64_t data_bytes() const override { return mesh_.bytes(); }
+  std::uint64_t acceleration_bytes() const override;
+  nlohmann::json describe() const override;
+
+  bool exchanges_fragments() const override { return true; }
+  std::vector<std::vector<std::uint8_t>> render_fragments(const Camera& camera, PixelRect band,
+                                                          LeafFrameStats& stats) const override;
+  SubImage merge_fragments(const std::vector<std::vector<std::uint8_t>>& parts, PixelRect band,
+                           LeafFrameStats& stats) const override;
+
+ private:
+  TetMesh mesh_;
+  int leaf_;
+  RegionTree regions_;
+  glm::dvec3 centre_;
+  TransferFunction tf_;
+  MeshRenderSettings settings_;  // unit_length: the whole mesh's
+  SegmentIntegrator integrate_;
+  std::unique_ptr<TetBoxTree> box_tree_;  // lock-step only
+};
+
+}  // namespace pvr

@@ -1,0 +1,247 @@
+#include "pvr/irregular/mesh_partition.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+
+#include "pvr/core/error.hpp"
+
+namespace pvr {
+namespace {
+
+// A tetrahedron's sweep cost in units of one ray integration: its events and
+// activation, its faces' segments on every row it spans, and the rays it
+// integrates (about half its screen box). From the per-frame counters of
+// MeshFrameStats; scripts/bench.sh irregular-mpi measures how well it predicts.
+constexpr double kActivationCost = 4.0, kRowCost = 0.5, kPixelCost = 0.5;
+
+struct Splitter {
+  const TetMesh& mesh;
+  const std::vector<double>& weights;
+  glm::dvec3 lo, extent;  // the root box
+  MeshPartition& out;
+  std::vector<int> vertex_leaf;
+
+  double plane_abs(int axis, int cut) const { return lo[axis] + extent[axis] * (double(cut) / kMeshCutGrid); }
+  double weight(std::uint32_t v) const { return weights.empty() ? 1.0 : weights[v]; }
+
+  // Splits node (its vertices in `verts`) into `leaves` leaves.
+  void split(int node, std::vector<std::uint32_t>& verts, int leaves) {
+    BspTree& tree = out.tree;
+    if (leaves == 1) {
+      const int leaf = int(tree.leaves.size());
+      tree.nodes[std::size_t(node)].leaf = leaf;
+      tree.leaves.push_back(node);
+      for (std::uint32_t v : verts) vertex_leaf[v] = leaf;
+      return;
+    }
+    const glm::ivec3 nlo = tree.nodes[std::size_t(node)].lo, nhi = tree.nodes[std::size_t(node)].hi;
+    // Longest axis in world units; one too thin to cut on the grid gives way to the next.
+    int axes[3] = {0, 1, 2};
+    const auto world_extent = [&](int a) { return extent[a] * double(nhi[a] - nlo[a]) / kMeshCutGrid; };
+    std::sort(axes, axes + 3, [&](int a, int b) { return world_extent(a) > world_extent(b) || (world_extent(a) == world_extent(b) && a < b); });
+    int axis = -1;
+    for (int a : axes) {
+      if (nhi[a] - nlo[a] >= 2 && extent[a] > 0) {
+        axis = a;
+        break;
+      }
+    }
+    PVR_CHECK(axis >= 0, "mesh partition: a box of the cut grid is too thin to cut");
+    const int lower_leaves = leaves / 2, upper_leaves = leaves - lower_leaves;
+    const double fraction = double(lower_leaves) / leaves;
+    // The weighted quantile of the vertices along the axis; an empty box is cut in proportion.
+    int cut = nlo[axis] + int(std::lround(fraction * (nhi[axis] - nlo[axis])));
+    if (!verts.empty()) {
+      std::sort(verts.begin(), verts.end(), [&](std::uint32_t a, std::uint32_t b) {
+        const double pa = mesh.positions[a][axis], pb = mesh.positions[b][axis];
+        return pa < pb || (pa == pb && a < b);
+      });
+      double total = 0;
+      for (std::uint32_t v : verts) total += weight(v);
+      double below = 0;
+      std::size_t k = 0;
+      while (k < verts.size() && below + 0.5 * weight(verts[k]) < fraction * total) below += weight(verts[k++]);
+      // The cut between vertex k - 1 and vertex k (k vertices below), on the grid.
+      const double hi_pos = k < verts.size() ? mesh.positions[verts[k]][axis] : lo[axis] + extent[axis];
+      const double lo_pos = k > 0 ? mesh.positions[verts[k - 1]][axis] : hi_pos;
+      const double at = 0.5 * (lo_pos + hi_pos);
+      cut = int(std::lround((at - lo[axis]) / extent[axis] * kMeshCutGrid));
+    }
+    cut = std::clamp(cut, nlo[axis] + 1, nhi[axis] - 1);
+    const double plane = plane_abs(axis, cut);
+    std::vector<std::uint32_t> lower, upper;
+    for (std::uint32_t v : verts) (mesh.positions[v][axis] >= plane ? upper : lower).push_back(v);
+    verts.clear();
+    verts.shrink_to_fit();
+
+    BspNode lo_node, hi_node;
+    lo_node.lo = nlo, lo_node.hi = nhi, hi_node.lo = nlo, hi_node.hi = nhi;
+    lo_node.hi[axis] = cut;
+    hi_node.lo[axis] = cut;
+    lo_node.parent = hi_node.parent = node;
+    const int li = int(tree.nodes.size());
+    tree.nodes.push_back(lo_node);
+    tree.nodes.push_back(hi_node);
+    BspNode& n = tree.nodes[std::size_t(node)];
+    n.axis = axis;
+    n.cut = cut;
+    n.children[0] = li;
+    n.children[1] = li + 1;
+    split(li, lower, lower_leaves);
+    split(li + 1, upper, upper_leaves);
+  }
+};
+
+}  // namespace
+
+void RegionTree::along_ray(const MeshCamera& camera, double px, double py, std::vector<Span>& spans) const {
+  spans.clear();
+  const Camera& cam = camera.camera();
+  const Ray ray = cam.ray(px, py);
+  const bool perspective = camera.perspective();
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  // Depth-first, the child the ray meets first pushed last (popped first).
+  struct Item {
+    int node;
+    double w0, w1;
+  };
+  Item stack[64];
+  int top = 0;
+  stack[top++] = {0, -kInf, kInf};
+  while (top > 0) {
+    const Item it = stack[--top];
+    const Node& n = nodes[std::size_t(it.node)];
+    if (n.axis < 0) {
+      if (it.w0 < it.w1 || spans.empty()) spans.push_back({n.leaf, it.w1});
+      continue;
+    }
+    const double d = ray.direction[n.axis], o = ray.origin[n.axis];
+    int first, second;
+    double w_cut;
+    if (d == 0.0) {  // along the plane: one side throughout
+      stack[top++] = {n.children[o >= n.plane ? 1 : 0], it.w0, it.w1};
+      continue;
+    }
+    first = d > 0 ? 0 : 1, second = 1 - first;
+    const double u = (n.plane - o) / d;
+    const double z = glm::dot(ray.origin + u * ray.direction - cam.eye(), cam.forward());
+    if (perspective && !(z > 0.0)) {  // the plane is crossed behind the eye: the visible ray is on the far side
+      stack[top++] = {n.children[second], it.w0, it.w1};
+      continue;
+    }
+    w_cut = perspective ? -1.0 / z : z;
+    const double mid = std::clamp(w_cut, it.w0, it.w1);
+    stack[top++] = {n.children[second], mid, it.w1};
+    stack[top++] = {n.children[first], it.w0, mid};
+  }
+  // Empty stretches were skipped: the last span runs to infinity.
+  spans.back().w_end = kInf;
+}
+
+std::vector<double> sweep_work_weights(const TetMesh& mesh, const MeshCamera& camera) {
+  std::vector<double> weights(mesh.positions.size(), 0.0);
+  std::vector<ScreenVertex> screen(mesh.positions.size());
+  for (std::size_t v = 0; v < screen.size(); ++v) screen[v] = camera.screen(mesh.positions[v]);
+  for (const auto& t : mesh.tets) {
+    double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY;
+    for (std::uint32_t v : t) {
+      x0 = std::min(x0, screen[v].x), x1 = std::max(x1, screen[v].x);
+      y0 = std::min(y0, screen[v].y), y1 = std::max(y1, screen[v].y);
+    }
+    const double rows = std::max(0.0, y1 - y0), cols = std::max(0.0, x1 - x0);
+    double cost = kActivationCost + kRowCost * rows + kPixelCost * rows * cols;
+    if (!std::isfinite(cost)) cost = kActivationCost;  // behind a perspective eye: not drawn
+    for (std::uint32_t v : t) weights[v] += 0.25 * cost;
+  }
+  return weights;
+}
+
+MeshPartition partition_mesh(const TetMesh& mesh, int leaves, const std::vector<double>& weights) {
+  if (leaves < 1) throw InputError("a mesh partition needs at least one leaf");
+  PVR_CHECK(weights.empty() || weights.size() == mesh.positions.size(), "mesh partition: one weight per vertex");
+  MeshPartition out;
+  glm::dvec3 extent = mesh.hi - mesh.lo;
+  for (int a = 0; a < 3; ++a)
+    if (!(extent[a] > 0)) extent[a] = 1.0;  // an empty or flat mesh still gets a grid
+  out.centre = 0.5 * (mesh.lo + mesh.hi);
+  out.dims = glm::ivec3(kMeshCutGrid + 1);
+  out.spacing = extent / double(kMeshCutGrid);
+  out.tree.supervoxel = 1;
+  out.tree.dims = out.dims;
+  BspNode root;
+  root.hi = glm::ivec3(kMeshCutGrid);
+  out.tree.nodes.push_back(root);
+  Splitter splitter{mesh, weights, mesh.lo, extent, out, std::vector<int>(mesh.positions.size(), 0)};
+  std::vector<std::uint32_t> verts(mesh.positions.size());
+  std::iota(verts.begin(), verts.end(), 0u);
+  splitter.split(0, verts, leaves);
+
+  // Each tetrahedron to the leaf holding most of its vertices, ties to the lowest.
+  out.leaf_tets.assign(std::size_t(leaves), {});
+  for (std::uint32_t t = 0; t < mesh.tets.size(); ++t) {
+    int leaf_of[4], count[4] = {0, 0, 0, 0};
+    for (int k = 0; k < 4; ++k) leaf_of[k] = splitter.vertex_leaf[mesh.tets[t][std::size_t(k)]];
+    for (int k = 0; k < 4; ++k)
+      for (int j = 0; j < 4; ++j) count[k] += leaf_of[j] == leaf_of[k];
+    int best = 0;
+    for (int k = 1; k < 4; ++k)
+      if (count[k] > count[best] || (count[k] == count[best] && leaf_of[k] < leaf_of[best])) best = k;
+    out.leaf_tets[std::size_t(leaf_of[best])].push_back(t);
+  }
+  // Counts up the tree: tetrahedra and the vertices they use.
+  std::vector<std::uint32_t> stamp(mesh.positions.size(), 0xffffffffu);
+  for (int l = 0; l < leaves; ++l) {
+    std::uint64_t used = 0;
+    for (std::uint32_t t : out.leaf_tets[std::size_t(l)])
+      for (std::uint32_t v : mesh.tets[t])
+        if (stamp[v] != std::uint32_t(l)) stamp[v] = std::uint32_t(l), ++used;
+    for (int n = out.tree.leaves[std::size_t(l)]; n >= 0; n = out.tree.nodes[std::size_t(n)].parent) {
+      out.tree.nodes[std::size_t(n)].full += out.leaf_tets[std::size_t(l)].size();
+      out.tree.nodes[std::size_t(n)].vertices += used;
+    }
+  }
+  // The planes in the camera's coordinates.
+  out.regions.leaves = leaves;
+  for (const BspNode& n : out.tree.nodes) {
+    RegionTree::Node r;
+    r.axis = n.axis, r.leaf = n.leaf;
+    r.children[0] = n.children[0], r.children[1] = n.children[1];
+    if (n.axis >= 0) r.plane = splitter.plane_abs(n.axis, n.cut) - out.centre[n.axis];
+    out.regions.nodes.push_back(r);
+  }
+  return out;
+}
+
+TetMesh extract_sub_mesh(const TetMesh& mesh, const std::vector<std::uint32_t>& tets) {
+  std::vector<std::uint32_t> used;
+  used.reserve(tets.size() * 2);
+  for (std::uint32_t t : tets)
+    for (std::uint32_t v : mesh.tets[t]) used.push_back(v);
+  std::sort(used.begin(), used.end());
+  used.erase(std::unique(used.begin(), used.end()), used.end());
+  TetMesh sub;
+  sub.description = mesh.description;
+  sub.positions.reserve(used.size());
+  sub.scalars.reserve(used.size());
+  for (std::uint32_t v : used) {
+    sub.positions.push_back(mesh.positions[v]);
+    sub.scalars.push_back(mesh.scalars[v]);
+  }
+  const auto renumber = [&](std::uint32_t v) { return std::uint32_t(std::lower_bound(used.begin(), used.end(), v) - used.begin()); };
+  sub.tets.reserve(tets.size());
+  for (std::uint32_t t : tets) {
+    const auto& tet = mesh.tets[t];
+    sub.tets.push_back({renumber(tet[0]), renumber(tet[1]), renumber(tet[2]), renumber(tet[3])});
+  }
+  return sub;
+}
+
+std::uint64_t predicted_mesh_bytes(std::uint64_t tets, std::uint64_t vertices) {
+  // As TetMesh::bytes: per tetrahedron its vertices, neighbours, component and
+  // four incidences; per vertex position, scalar, flag, offset and (at most) an external entry.
+  return tets * (16 + 16 + 4 + 16) + vertices * (24 + 8 + 1 + 4 + 4) + 4;
+}
+
+}  // namespace pvr

@@ -1,0 +1,290 @@
+#include "pvr/scenes/mesh_scene.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+#include "pvr/core/error.hpp"
+#include "pvr/irregular/mesh_camera.hpp"
+#include "pvr/irregular/mesh_readers.hpp"
+#include "pvr/irregular/stencils.hpp"
+#include "pvr/irregular/sweep_caster.hpp"
+
+namespace pvr {
+namespace {
+
+void put_settings(ByteWriter& w, const MeshRenderSettings& s) {
+  w.put<std::int32_t>(int(s.integration)).put<std::int32_t>(int(s.order)).put<std::int32_t>(int(s.slices));
+  w.put<std::int32_t>(s.threads).put(s.unit_length).put(s.ert);
+}
+
+MeshRenderSettings get_settings(ByteReader& r) {
+  MeshRenderSettings s;
+  s.integration = SegmentIntegration(r.get<std::int32_t>());
+  s.order = DepthOrder(r.get<std::int32_t>());
+  s.slices = SliceUpdate(r.get<std::int32_t>());
+  s.threads = r.get<std::int32_t>();
+  s.unit_length = r.get<double>();
+  s.ert = r.get<double>();
+  return s;
+}
+
+TetMesh read_mesh(const std::string& dataset, const MeshSceneSettings& s) {
+  if (!s.q_file.empty()) return read_plot3d(dataset, s.q_file, s.field, nullptr, s.stride);
+  if (s.stride != 1) throw InputError("--stride applies to PLOT3D grids (with --q) only");
+  return read_tet_mesh(dataset);
+}
+
+// The view of the first frame: what Balance "work" weighs the vertices in.
+CameraSpec first_view(const FrameJob& job) {
+  CameraSpec spec = job.camera;
+  spec.rotation_axis = job.rotation.axis;
+  const std::vector<double> angles = job.rotation.angles();
+  spec.rotation_degrees = angles.empty() ? 0.0 : angles.front();
+  return spec;
+}
+
+// A region's stencils on the wire: the band, then each row that has any:
+// row, count, and per stencil x - band.x0 (16 bits), w0, w1 and RGBA (floats).
+constexpr std::size_t kStencilWireBytes = 2 + 6 * 4;
+
+std::vector<std::uint8_t> encode_stencils(const StencilBand& band) {
+  ByteWriter w;
+  w.put(band.rect);
+  std::uint32_t rows = 0;
+  for (const auto& r : band.rows) rows += !r.empty();
+  w.put(rows);
+  for (std::size_t i = 0; i < band.rows.size(); ++i) {
+    const auto& row = band.rows[i];
+    if (row.empty()) continue;
+    w.put<std::int32_t>(band.rect.y0 + int(i)).put<std::uint32_t>(std::uint32_t(row.size()));
+    for (const Stencil& s : row) {
+      w.put<std::uint16_t>(std::uint16_t(s.x - band.rect.x0)).put(s.w0).put(s.w1);
+      w.put(s.colour.r).put(s.colour.g).put(s.colour.b).put(s.colour.a);
+    }
+  }
+  return std::move(w.bytes());
+}
+
+StencilBand decode_stencils(const std::vector<std::uint8_t>& bytes, PixelRect band, int from) {
+  const std::string what = "stencils from leaf " + std::to_string(from) + ": ";
+  ByteReader r(bytes);
+  const PixelRect rect = r.get<PixelRect>();
+  if (rect.x0 != band.x0 || rect.x1 != band.x1 || rect.y0 != band.y0 || rect.y1 != band.y1) {
+    throw Error(what + "for another band of rows");
+  }
+  StencilBand out(band);
+  const auto rows = r.get<std::uint32_t>();
+  if (rows > std::uint32_t(band.height())) throw Error(what + "more rows than the band has");
+  int last_row = band.y0 - 1;
+  for (std::uint32_t i = 0; i < rows; ++i) {
+    const int y = r.get<std::int32_t>();
+    const auto n = r.get<std::uint32_t>();
+    if (y <= last_row || y >= band.y1) throw Error(what + "row " + std::to_string(y) + " out of order or outside the band");
+    last_row = y;
+    if (n > r.remaining() / kStencilWireBytes) throw Error(what + "row " + std::to_string(y) + " is cut short");
+    auto& row = out.rows[std::size_t(y - band.y0)];
+    row.resize(n);
+    for (Stencil& s : row) {
+      s.x = band.x0 + r.get<std::uint16_t>();
+      s.w0 = r.get<float>();
+      s.w1 = r.get<float>();
+      s.colour = {r.get<float>(), r.get<float>(), r.get<float>(), r.get<float>()};
+      if (s.x >= band.x1 || !std::isfinite(s.w0) || !std::isfinite(s.w1) || !(s.colour.a >= 0.0f && s.colour.a <= 1.0f)) {
+        throw Error(what + "a stencil outside the band or with non-finite depth or opacity");
+      }
+    }
+  }
+  if (r.remaining() != 0) throw Error(what + std::to_string(r.remaining()) + " bytes too many");
+  return out;
+}
+
+}  // namespace
+
+MeshScene::MeshScene(const MeshSceneSettings& settings, std::shared_ptr<const TetMesh> mesh)
+    : settings_(settings), mesh_(std::move(mesh)) {}
+
+void MeshScene::validate() const {
+  settings_.render.validate();
+  if (settings_.render.reference) {
+    throw InputError("--reference (the naive caster) renders in one process only; run it without mpirun");
+  }
+  if (settings_.stride < 1) throw InputError("--stride must be at least 1");
+}
+
+void MeshScene::encode(ByteWriter& w) const {
+  w.put_string(settings_.q_file).put_string(settings_.field).put<std::int32_t>(settings_.stride);
+  put_settings(w, settings_.render);
+  w.put<std::int32_t>(int(settings_.balance));
+}
+
+std::unique_ptr<Scene> MeshScene::decode(ByteReader& r) {
+  MeshSceneSettings s;
+  s.q_file = r.get_string();
+  s.field = r.get_string();
+  s.stride = r.get<std::int32_t>();
+  s.render = get_settings(r);
+  s.balance = MeshBalance(r.get<std::int32_t>());
+  return std::make_unique<MeshScene>(s);
+}
+
+ScenePartition MeshScene::partition(const FrameJob& job, const TransferFunction&, const std::vector<int>& leaves,
+                                    const PipelineOptions& options) {
+  if (!mesh_) {
+    mesh_ = std::make_shared<const TetMesh>(read_mesh(job.dataset, settings_));
+    if (!job.quiet && mesh_->repaired_orientations) {
+      std::fprintf(stderr, "pvr: warning: %s: %zu inverted tetrahedra were reoriented\n", job.dataset.c_str(),
+                   mesh_->repaired_orientations);
+    }
+  }
+  const TetMesh& mesh = *mesh_;
+  unit_length_ = settings_.render.unit_length > 0 ? settings_.render.unit_length : default_unit_length(mesh);
+  table_length_ = typical_stretch_length(mesh);
+  std::vector<double> weights;
+  if (settings_.balance == MeshBalance::Work) {
+    weights = sweep_work_weights(mesh, MeshCamera(mesh, first_view(job), job.width, job.height));
+  }
+  partitions_.clear();
+  ScenePartition p;
+  for (int n : leaves) {
+    partitions_.push_back(partition_mesh(mesh, n, weights));
+    const MeshPartition& mp = partitions_.back();
+    p.dims = mp.dims, p.spacing = mp.spacing, p.centre = mp.centre;
+    p.trees.push_back(mp.tree);
+    if (options.memory_cap_bytes > 0) {
+      for (int l = 0; l < n; ++l) {
+        const std::uint64_t need = leaf_bytes(mp.tree, l);
+        if (need > options.memory_cap_bytes) {
+          throw InputError("sub-mesh " + std::to_string(l) + " of " + std::to_string(n) + " needs about " +
+                           std::to_string(need >> 20) + " MiB, over --memory-cap: use more rendering ranks or raise it");
+        }
+      }
+    }
+  }
+  return p;
+}
+
+std::vector<std::uint8_t> MeshScene::leaf_payload(const ScenePartition&, int cluster, int leaf) const {
+  PVR_CHECK(mesh_, "mesh scene: a leaf asked for before the mesh was read");
+  const MeshPartition& mp = partitions_[std::size_t(cluster)];
+  const TetMesh sub = extract_sub_mesh(*mesh_, mp.leaf_tets[std::size_t(leaf)]);
+  ByteWriter w;
+  w.put<std::int32_t>(leaf).put(mp.centre).put(unit_length_).put(table_length_);
+  w.put<std::uint32_t>(std::uint32_t(mp.regions.nodes.size())).put<std::int32_t>(mp.regions.leaves);
+  for (const RegionTree::Node& n : mp.regions.nodes) w.put(n);
+  w.put_string(sub.description);
+  w.put<std::uint64_t>(sub.positions.size()).put<std::uint64_t>(sub.tets.size());
+  w.put_bytes(sub.positions.data(), sub.positions.size() * sizeof(glm::dvec3));
+  w.put_bytes(sub.scalars.data(), sub.scalars.size() * sizeof(double));
+  w.put_bytes(sub.tets.data(), sub.tets.size() * sizeof(sub.tets[0]));
+  return std::move(w.bytes());
+}
+
+void MeshScene::release_data() {
+  mesh_.reset();
+  partitions_.clear();
+}
+
+std::unique_ptr<LeafRenderer> MeshScene::make_leaf(const std::vector<std::uint8_t>& payload, const TransferFunction& tf) const {
+  ByteReader r(payload);
+  const int leaf = r.get<std::int32_t>();
+  const auto centre = r.get<glm::dvec3>();
+  MeshRenderSettings settings = settings_.render;
+  settings.unit_length = r.get<double>();
+  const double table_length = r.get<double>();
+  RegionTree regions;
+  regions.nodes.resize(r.get<std::uint32_t>());
+  regions.leaves = r.get<std::int32_t>();
+  for (RegionTree::Node& n : regions.nodes) n = r.get<RegionTree::Node>();
+  TetMesh sub;
+  sub.description = r.get_string();
+  const auto vertices = r.get<std::uint64_t>(), tets = r.get<std::uint64_t>();
+  if (vertices > r.remaining() / (sizeof(glm::dvec3) + sizeof(double)) || tets > r.remaining() / sizeof(sub.tets[0])) {
+    throw Error("sub-mesh message is cut short");
+  }
+  sub.positions.resize(vertices);
+  sub.scalars.resize(vertices);
+  sub.tets.resize(tets);
+  r.get_bytes(sub.positions.data(), vertices * sizeof(glm::dvec3));
+  r.get_bytes(sub.scalars.data(), vertices * sizeof(double));
+  r.get_bytes(sub.tets.data(), tets * sizeof(sub.tets[0]));
+  if (r.remaining() != 0) throw Error("sub-mesh message has the wrong size");
+  finish_tet_mesh(sub, sub.description + " (sub-mesh " + std::to_string(leaf) + ")");
+  return std::make_unique<MeshLeaf>(std::move(sub), leaf, std::move(regions), centre, tf, settings, table_length);
+}
+
+std::uint64_t MeshScene::leaf_bytes(const BspTree& tree, int leaf) const {
+  const BspNode& n = tree.nodes[std::size_t(tree.leaves[std::size_t(leaf)])];
+  return predicted_mesh_bytes(n.full, n.vertices);
+}
+
+MeshLeaf::MeshLeaf(TetMesh sub_mesh, int leaf, RegionTree regions, glm::dvec3 centre, const TransferFunction& tf,
+                   const MeshRenderSettings& settings, double table_length)
+    : mesh_(std::move(sub_mesh)),
+      leaf_(leaf),
+      regions_(std::move(regions)),
+      centre_(centre),
+      tf_(tf),
+      settings_(settings),
+      integrate_(tf_, settings.unit_length, settings.integration, table_length) {
+  if (settings_.slices == SliceUpdate::LockStep && !mesh_.tets.empty()) box_tree_ = std::make_unique<TetBoxTree>(mesh_);
+}
+
+PixelRect MeshLeaf::footprint(const Camera& camera) const { return {0, 0, camera.width(), camera.height()}; }
+
+Image MeshLeaf::render(const Camera& camera, PixelRect rect, LeafFrameStats& stats) const {
+  // The sub-mesh alone (all regions of it), for callers outside the fragment exchange.
+  MeshFrameStats s;
+  const Image full = render_mesh_sweep(mesh_, tf_, MeshCamera(centre_, camera), settings_, &s, {}, box_tree_.get());
+  stats = {s.wall_seconds, s.cpu_seconds, s.intervals, 0};
+  Image out(rect.width(), rect.height());
+  for (int y = rect.y0; y < rect.y1; ++y)
+    for (int x = rect.x0; x < rect.x1; ++x) out.at(x - rect.x0, y - rect.y0) = full.at(x, y);
+  return out;
+}
+
+std::uint64_t MeshLeaf::acceleration_bytes() const { return box_tree_ ? box_tree_->bytes() : 0; }
+
+nlohmann::json MeshLeaf::describe() const {
+  return {{"tetrahedra", mesh_.tets.size()},
+          {"vertices", mesh_.positions.size()},
+          {"external_faces", mesh_.external_faces},
+          {"components", mesh_.components},
+          {"bytes_per_tet", mesh_.bytes_per_tet()}};
+}
+
+std::vector<std::vector<std::uint8_t>> MeshLeaf::render_fragments(const Camera& camera, PixelRect band,
+                                                                  LeafFrameStats& stats) const {
+  const MeshCamera mesh_camera(centre_, camera);
+  std::vector<StencilBand> bands(std::size_t(regions_.leaves), StencilBand(band));
+  MeshFrameStats s;
+  sweep_mesh_stretches(mesh_, mesh_camera, settings_, band.y0, band.y1, [&](int) {
+    return std::make_unique<StencilSink>(regions_, mesh_camera, integrate_, settings_.ert, bands);
+  }, &s, box_tree_.get());
+  std::vector<std::vector<std::uint8_t>> parts;
+  std::uint64_t stencils = 0;
+  for (const StencilBand& b : bands) {
+    stencils += b.count();
+    parts.push_back(encode_stencils(b));
+  }
+  stats = {s.wall_seconds, s.cpu_seconds, s.intervals, stencils};
+  return parts;
+}
+
+SubImage MeshLeaf::merge_fragments(const std::vector<std::vector<std::uint8_t>>& parts, PixelRect band,
+                                   LeafFrameStats& stats) const {
+  std::vector<StencilBand> decoded;
+  decoded.reserve(parts.size());
+  std::uint64_t stencils = 0;
+  for (std::size_t l = 0; l < parts.size(); ++l) {
+    decoded.push_back(decode_stencils(parts[l], band, int(l)));
+    stencils += decoded.back().count();
+  }
+  std::vector<const StencilBand*> pointers;
+  for (const StencilBand& b : decoded) pointers.push_back(&b);
+  SubImage out;
+  out.pixels = composite_stencils(pointers, settings_.ert, out.rect);
+  stats.fragments = stencils;
+  return out;
+}
+
+}  // namespace pvr
