@@ -75,6 +75,7 @@ add_library(pvr
   pipeline/compositing_strategy.cpp
   pipeline/tree_compositing.cpp
   pipeline/binary_swap.cpp
+  pipeline/scanline_compositing.cpp
   pipeline/collector_role.cpp
   pipeline/actions.cpp
   pipeline/serving_rank.cpp

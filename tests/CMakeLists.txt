@@ -36,6 +36,7 @@ pvr_test(test_sweep_degenerate unit/test_sweep_degenerate.cpp)
 pvr_test(test_gaussian_integrals unit/test_gaussian_integrals.cpp)
 pvr_test(test_mesh_analytic unit/test_mesh_analytic.cpp)
 pvr_test(test_tet_slot_map unit/test_tet_slot_map.cpp)
+pvr_test(test_mesh_stencils unit/test_mesh_stencils.cpp)
 pvr_test(test_cli cli/test_cli.cpp)
 add_dependencies(test_cli pvr_cli)
 
@@ -47,6 +48,9 @@ add_executable(reconfigure_session pipeline/reconfigure_session.cpp)
 target_link_libraries(reconfigure_session PRIVATE pvr)
 add_dependencies(test_pipeline reconfigure_session)
 target_compile_definitions(test_pipeline PRIVATE RECONFIGURE_SESSION="$<TARGET_FILE:reconfigure_session>")
+pvr_test(test_mesh_pipeline pipeline/test_mesh_pipeline.cpp)
+add_dependencies(test_mesh_pipeline pvr_cli)
+target_include_directories(test_mesh_pipeline PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/pipeline)
 
 # pvrd against broken and hostile clients.
 pvr_test(test_pvrd net/test_pvrd.cpp)

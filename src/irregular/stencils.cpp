@@ -1,6 +1,7 @@
 #include "pvr/irregular/stencils.hpp"
 
 #include <algorithm>
+#include <limits>
 
 namespace pvr {
 
@@ -17,16 +18,20 @@ std::size_t StencilBand::pixels() const {
   return n;
 }
 
-StencilSink::StencilSink(const RegionTree& regions, const MeshCamera& camera, const SegmentIntegrator& integrate, double ert,
+StencilSink::StencilSink(const StencilRouting& to, const MeshCamera& camera, const SegmentIntegrator& integrate, double ert,
                          std::vector<StencilBand>& bands)
-    : regions_(regions), camera_(camera), integrate_(integrate), ert_(ert), bands_(bands) {}
+    : to_(to), camera_(camera), integrate_(integrate), ert_(ert), bands_(bands) {}
 
 void StencilSink::begin_ray(int x, int row, double secant) {
   x_ = x, row_ = row, secant_ = secant;
   transmission_ = 1.0;
   open_ = false;
   span_ = 0;
-  regions_.along_ray(camera_, MeshCamera::sample_x(x), MeshCamera::sample_y(row), spans_);
+  if (to_.regions) {
+    to_.regions->along_ray(camera_, MeshCamera::sample_x(x), MeshCamera::sample_y(row), spans_);
+  } else {
+    spans_.assign(1, {(*to_.row_owner)[std::size_t(row - to_.first_row)], std::numeric_limits<double>::infinity()});
+  }
 }
 
 void StencilSink::stretch(double w0, double q0, double w1, double q1, double length) {

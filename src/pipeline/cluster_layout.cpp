@@ -117,11 +117,11 @@ int band_row_begin(int band, int bands, int height) { return int((long long)band
 
 RankLayout make_layout(const std::vector<ClusterSpec>& given, int world, Compositing compositing) {
   std::vector<ClusterSpec> specs = given;
-  const bool swap = compositing == Compositing::BinarySwap;
+  const bool swap = compositing != Compositing::Tree;  // the renderers composite
   for (const ClusterSpec& s : specs) {
     if (swap && s.kind == ClusterKind::Composite) {
-      throw InputError("--compositing binary-swap: the rendering ranks composite themselves; drop the compositing "
-                       "clusters (--cluster c)");
+      throw InputError("--compositing " + to_string(compositing) +
+                       ": the rendering ranks composite themselves; drop the compositing clusters (--cluster c)");
     }
   }
   if (specs.empty()) {

@@ -53,9 +53,11 @@ void RendererRole::on_render(std::uint32_t frame) {
 }
 
 bool RendererRole::step(CompositingStrategy& compositing) {
-  if (leaf_renderer_ && leaf_renderer_->exchanges_fragments()) return step_exchange(compositing);
+  if (!leaf_renderer_) return false;
+  if (leaf_renderer_->exchanges_fragments()) return step_exchange(compositing);
+  PVR_CHECK(ctx_.options.compositing != Compositing::Scanlines, "--compositing scanlines with a leaf that has no fragments");
   // Render ahead only as far as the strategy takes images: further frames would only wait in memory.
-  if (!leaf_renderer_ || pending_.empty() || !compositing.accepts_leaf_image()) return false;
+  if (pending_.empty() || !compositing.accepts_leaf_image()) return false;
   const std::uint32_t frame = pending_.front();
   pending_.pop_front();
   compositing.on_leaf_image(frame, render(frame));
@@ -134,7 +136,9 @@ bool RendererRole::step_exchange(CompositingStrategy& compositing) {
 void RendererRole::render_fragments(std::uint32_t frame) {
   const Camera& camera = ctx_.cameras.at(frame);
   LeafFrameStats stats;
-  std::vector<std::vector<std::uint8_t>> parts = leaf_renderer_->render_fragments(camera, ctx_.band_rect(cluster_), stats);
+  const FragmentRouting routing =
+      ctx_.options.compositing == Compositing::Scanlines ? FragmentRouting::ByScanline : FragmentRouting::ByRegion;
+  std::vector<std::vector<std::uint8_t>> parts = leaf_renderer_->render_fragments(camera, ctx_.band_rect(cluster_), routing, stats);
   const auto& ranks = ctx_.layout.render[std::size_t(cluster_)].ranks;
   PVR_CHECK(parts.size() == ranks.size(), "a leaf rendered fragments for another number of leaves");
   std::uint64_t sent = 0;
@@ -162,7 +166,11 @@ SubImage RendererRole::merge_fragments(std::uint32_t frame) {
   LeafFrameStats stats;
   std::uint64_t received = 0;
   for (const auto& p : it->second.parts) received += p.size();
-  SubImage part = leaf_renderer_->merge_fragments(it->second.parts, ctx_.band_rect(cluster_), stats);
+  const int leaves = int(ctx_.layout.render[std::size_t(cluster_)].ranks.size());
+  const PixelRect rows = ctx_.options.compositing == Compositing::Scanlines
+                             ? scanline_owner_rows(ctx_.band_rect(cluster_), leaf_, leaves)
+                             : ctx_.band_rect(cluster_);
+  SubImage part = leaf_renderer_->merge_fragments(it->second.parts, rows, stats);
   exchanges_.erase(it);
   image_bytes_peak_ = std::max<std::uint64_t>(image_bytes_peak_, std::uint64_t(part.rect.width()) * part.rect.height() * sizeof(Pixel));
   nlohmann::json& record = frames_[frame_records_.at(frame)];

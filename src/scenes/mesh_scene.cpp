@@ -8,6 +8,7 @@
 #include "pvr/irregular/mesh_readers.hpp"
 #include "pvr/irregular/stencils.hpp"
 #include "pvr/irregular/sweep_caster.hpp"
+#include "pvr/pipeline/compositing_strategy.hpp"
 
 namespace pvr {
 namespace {
@@ -252,13 +253,21 @@ nlohmann::json MeshLeaf::describe() const {
           {"bytes_per_tet", mesh_.bytes_per_tet()}};
 }
 
-std::vector<std::vector<std::uint8_t>> MeshLeaf::render_fragments(const Camera& camera, PixelRect band,
+std::vector<std::vector<std::uint8_t>> MeshLeaf::render_fragments(const Camera& camera, PixelRect band, FragmentRouting routing,
                                                                   LeafFrameStats& stats) const {
   const MeshCamera mesh_camera(centre_, camera);
-  std::vector<StencilBand> bands(std::size_t(regions_.leaves), StencilBand(band));
+  const bool by_region = routing == FragmentRouting::ByRegion;
+  std::vector<StencilBand> bands;
+  std::vector<int> row_owner(std::size_t(band.height()), 0);  // by scanline: the leaf owning each row of the band
+  for (int l = 0; l < regions_.leaves; ++l) {
+    const PixelRect rows = by_region ? band : scanline_owner_rows(band, l, regions_.leaves);
+    bands.emplace_back(rows);
+    for (int y = rows.y0; !by_region && y < rows.y1; ++y) row_owner[std::size_t(y - band.y0)] = l;
+  }
   MeshFrameStats s;
+  const StencilRouting to{by_region ? &regions_ : nullptr, &row_owner, band.y0};
   sweep_mesh_stretches(mesh_, mesh_camera, settings_, band.y0, band.y1, [&](int) {
-    return std::make_unique<StencilSink>(regions_, mesh_camera, integrate_, settings_.ert, bands);
+    return std::make_unique<StencilSink>(to, mesh_camera, integrate_, settings_.ert, bands);
   }, &s, box_tree_.get());
   std::vector<std::vector<std::uint8_t>> parts;
   std::uint64_t stencils = 0;
@@ -270,13 +279,13 @@ std::vector<std::vector<std::uint8_t>> MeshLeaf::render_fragments(const Camera& 
   return parts;
 }
 
-SubImage MeshLeaf::merge_fragments(const std::vector<std::vector<std::uint8_t>>& parts, PixelRect band,
+SubImage MeshLeaf::merge_fragments(const std::vector<std::vector<std::uint8_t>>& parts, PixelRect rows,
                                    LeafFrameStats& stats) const {
   std::vector<StencilBand> decoded;
   decoded.reserve(parts.size());
   std::uint64_t stencils = 0;
   for (std::size_t l = 0; l < parts.size(); ++l) {
-    decoded.push_back(decode_stencils(parts[l], band, int(l)));
+    decoded.push_back(decode_stencils(parts[l], rows, int(l)));
     stencils += decoded.back().count();
   }
   std::vector<const StencilBand*> pointers;

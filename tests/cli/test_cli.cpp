@@ -234,7 +234,10 @@ TEST(PvrCli, RendersTetrahedralMeshes) {
   r = test::run_command("timeout -k 5 60 mpirun --allow-run-as-root --oversubscribe -np 2 " + std::string(PVR_EXECUTABLE) + " render " +
                         mesh + " " + tf + out + " 2>&1");
   EXPECT_NE(r.exit_code, 0);
-  EXPECT_NE(r.output.find("without mpirun"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("at least 3 ranks"), std::string::npos) << r.output;
+  expect_one_line_error("render " + mesh + " " + tf + out + " --cluster r,2", {"--cluster", "mpirun"});
+  expect_one_line_error("render " + mesh + " " + tf + out + " --balance content", {"--balance", "content"});
+  expect_one_line_error("render gen:blobs:8 --tf " + tf_path() + out + " --balance work", {"--balance", "work"});
 }
 
 TEST(PvrCli, HelpExitsZeroAndNamesTheProgram) {

@@ -39,11 +39,19 @@ struct StencilBand {
   std::size_t pixels() const;  // pixels with at least one stencil
 };
 
-// Cuts a sub-mesh's stretches into stencils for every region (a StretchSink for
-// sweep_mesh_stretches), written into bands[region]; one sink per band of rows.
+// Where stencils go: cut at the regions' planes, to bands[region]; or, with
+// no regions (Ma's scheme), whole, to bands[row_owner[row - first_row]].
+struct StencilRouting {
+  const RegionTree* regions = nullptr;
+  const std::vector<int>* row_owner = nullptr;
+  int first_row = 0;
+};
+
+// Cuts a sub-mesh's stretches into stencils (a StretchSink for
+// sweep_mesh_stretches), written into the bands `to` names; one sink per band of rows.
 class StencilSink : public StretchSink {
  public:
-  StencilSink(const RegionTree& regions, const MeshCamera& camera, const SegmentIntegrator& integrate, double ert,
+  StencilSink(const StencilRouting& to, const MeshCamera& camera, const SegmentIntegrator& integrate, double ert,
               std::vector<StencilBand>& bands);
   void begin_ray(int x, int row, double secant) override;
   void stretch(double w0, double q0, double w1, double q1, double length) override;
@@ -52,7 +60,7 @@ class StencilSink : public StretchSink {
 
  private:
   void emit();
-  const RegionTree& regions_;
+  StencilRouting to_;
   const MeshCamera& camera_;
   const SegmentIntegrator& integrate_;
   double ert_;

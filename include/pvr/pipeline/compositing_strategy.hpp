@@ -7,6 +7,10 @@
 //                collector), pipelined, virtualised, with token flow control
 //   binary-swap  every rendering rank composites: sibling subtrees swap halves
 //                of their rows at each level of the BSP tree; no compositing cluster
+//   scanlines    Ma's scheme for leaves that exchange fragments (meshes' stencils,
+//                section 5.2): each rendering rank owns a block of whole scanlines,
+//                gets every fragment on them, depth-sorts and composites them; the
+//                result is final and goes to the collector (no tree)
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -19,11 +23,11 @@
 
 namespace pvr {
 
-enum class Compositing { Tree, BinarySwap };
-inline constexpr EnumNames<Compositing, 2> kCompositingNames{
-    {{{Compositing::Tree, "tree"}, {Compositing::BinarySwap, "binary-swap"}}}};
+enum class Compositing { Tree, BinarySwap, Scanlines };
+inline constexpr EnumNames<Compositing, 3> kCompositingNames{
+    {{{Compositing::Tree, "tree"}, {Compositing::BinarySwap, "binary-swap"}, {Compositing::Scanlines, "scanlines"}}}};
 std::string to_string(Compositing c);
-// "tree" or "binary-swap"; throws InputError naming --compositing otherwise.
+// "tree", "binary-swap" or "scanlines"; throws InputError naming --compositing otherwise.
 Compositing parse_compositing(const std::string& text);
 
 struct PipelineContext;
@@ -50,5 +54,7 @@ std::unique_ptr<CompositingStrategy> make_compositing_strategy(PipelineContext& 
 // owes the tree's root a token for each.
 int band_pieces(const PipelineContext& ctx, int cluster);
 bool collector_returns_tokens(const PipelineContext& ctx);
+// Scanlines: the rows of `band` that leaf `leaf` of `leaves` owns (contiguous blocks, by row count).
+PixelRect scanline_owner_rows(PixelRect band, int leaf, int leaves);
 
 }  // namespace pvr

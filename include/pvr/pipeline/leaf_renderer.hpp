@@ -14,6 +14,12 @@
 
 namespace pvr {
 
+// Where a fragment-exchanging leaf's fragments go: to the leaf owning their
+// region (they are clipped at the regions' planes, and each region's image
+// goes up the compositing tree), or to the leaf owning their scanlines (Ma's
+// scheme, --compositing scanlines: not clipped, and the merge is final).
+enum class FragmentRouting { ByRegion, ByScanline };
+
 struct LeafFrameStats {
   double wall_seconds = 0, cpu_seconds = 0;
   std::uint64_t samples = 0;  // the leaf's own unit of work (ray samples, segments, ...)
@@ -41,13 +47,16 @@ class LeafRenderer {
   // leaf sent it into its region's sub-image, which then goes up the
   // compositing tree as any leaf image does.
   virtual bool exchanges_fragments() const { return false; }
-  // Fragments on rows `band` of the image: element l for leaf l.
-  virtual std::vector<std::vector<std::uint8_t>> render_fragments(const Camera&, PixelRect /*band*/, LeafFrameStats&) const {
+  // Fragments on rows `band` of the image: element l for leaf l (ByScanline:
+  // for the rows scanline_owner_rows gives leaf l).
+  virtual std::vector<std::vector<std::uint8_t>> render_fragments(const Camera&, PixelRect /*band*/, FragmentRouting,
+                                                                  LeafFrameStats&) const {
     return {};
   }
-  // The region's sub-image from every leaf's fragments for it (element l from
-  // leaf l, this one's included); throws Error for malformed fragments.
-  virtual SubImage merge_fragments(const std::vector<std::vector<std::uint8_t>>&, PixelRect /*band*/, LeafFrameStats&) const {
+  // The sub-image of this leaf's region (ByRegion, `rows` the band) or of its
+  // scanlines (ByScanline, `rows` those) from every leaf's fragments for it
+  // (element l from leaf l, this one's included); throws Error for malformed fragments.
+  virtual SubImage merge_fragments(const std::vector<std::vector<std::uint8_t>>&, PixelRect /*rows*/, LeafFrameStats&) const {
     return {};
   }
 };

@@ -45,6 +45,7 @@ class MeshScene : public Scene {
   std::unique_ptr<LeafRenderer> make_leaf(const std::vector<std::uint8_t>& payload,
                                           const TransferFunction& tf) const override;
   std::uint64_t leaf_bytes(const BspTree& tree, int leaf) const override;
+  bool exchanges_fragments() const override { return true; }
 
  private:
   MeshSceneSettings settings_;
@@ -65,9 +66,9 @@ class MeshLeaf : public LeafRenderer {
   nlohmann::json describe() const override;
 
   bool exchanges_fragments() const override { return true; }
-  std::vector<std::vector<std::uint8_t>> render_fragments(const Camera& camera, PixelRect band,
+  std::vector<std::vector<std::uint8_t>> render_fragments(const Camera& camera, PixelRect band, FragmentRouting routing,
                                                           LeafFrameStats& stats) const override;
-  SubImage merge_fragments(const std::vector<std::vector<std::uint8_t>>& parts, PixelRect band,
+  SubImage merge_fragments(const std::vector<std::vector<std::uint8_t>>& parts, PixelRect rows,
                            LeafFrameStats& stats) const override;
 
  private:
