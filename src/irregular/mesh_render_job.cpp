@@ -56,9 +56,10 @@ nlohmann::json frame_record(const MeshFrameStats& s) {
 
 int run_mesh_render_job(const MeshRenderJob& job) {
   job.settings.validate();
-  const FrameSequence sequence(job);
+  const FrameSequence sequence(job, job.on_frame);
   const TransferFunction tf = load_transfer_function(job.tf);
-  const TetMesh mesh = load_mesh(job);
+  const std::shared_ptr<const TetMesh> loaded = job.mesh ? job.mesh : std::make_shared<const TetMesh>(load_mesh(job));
+  const TetMesh& mesh = *loaded;
   if (!job.quiet) {
     if (mesh.repaired_orientations) {
       std::fprintf(stderr, "pvr: warning: %s: %zu inverted tetrahedra were reoriented\n", job.dataset.c_str(), mesh.repaired_orientations);

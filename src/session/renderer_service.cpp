@@ -13,6 +13,8 @@
 #include "pvr/pipeline/master.hpp"
 #include "pvr/pipeline/performance_model.hpp"
 #include "pvr/pipeline/serving_rank.hpp"
+#include "pvr/irregular/mesh_render_job.hpp"
+#include "pvr/scenes/mesh_scene.hpp"
 #include "pvr/scenes/scene_decoder.hpp"
 #include "pvr/scenes/volume_scene.hpp"
 #include "pvr/session/session_log.hpp"
@@ -86,6 +88,11 @@ class RendererService {
     }
   }
 
+  // A caching rank reads the data: here only whether it is there is checked.
+  static void check_file(const std::string& path) {
+    if (!path.empty() && !std::filesystem::is_regular_file(path)) throw InputError(path + ": no such file on the renderer's machine");
+  }
+
   void reply(MessageType type, std::uint32_t id, const std::string& text) {
     control_.send(make_frame(type, id, encode_text(text), true));
   }
@@ -102,26 +109,48 @@ class RendererService {
     return volume_;
   }
 
+  // The mesh of the current settings, kept between renders while they name the same one.
+  std::shared_ptr<const TetMesh> mesh_for(const MeshRenderJob& job) {
+    const std::string name = job.dataset + "\n" + job.q_file + "\n" + job.field + "\n" + std::to_string(job.stride);
+    if (mesh_name_ != name || !mesh_) {
+      mesh_.reset();
+      mesh_ = std::make_shared<const TetMesh>(load_mesh(job));
+      mesh_name_ = name;
+    }
+    return mesh_;
+  }
+
+  void send_image(std::uint32_t id, int frame, const Image& image) {
+    control_.send(make_frame(MessageType::Image, id,
+                             encode_image(std::uint32_t(frame), std::uint32_t(image.width()), std::uint32_t(image.height()),
+                                          image.to_rgb8(), settings_.rle ? ImageEncoding::RleRgb8 : ImageEncoding::Rgb8),
+                             true));
+  }
+
   void render(std::uint32_t id, const RenderMessage& m) {
     check_ready_to_render(settings_);
+    const bool mesh = renders_mesh(settings_);
     RenderJob job = settings_.job;
     job.quiet = true;
     job.rotation.axis = {m.axis[0], m.axis[1], m.axis[2]};
     job.rotation.start_degrees = m.start_degrees;
     job.rotation.end_degrees = m.end_degrees;
     job.rotation.frames = int(m.frames);
+    MeshRenderJob meshes = mesh_job(settings_);
+    static_cast<FrameJob&>(meshes) = job;
     nlohmann::json result = {{"frames", m.frames}, {"ranks", world_}};
     if (!master_) {
       // One rank: render here and send each frame on the control connection.
-      job.volume = volume_for(job.dataset);
-      job.on_frame = [&](int frame, const Image& image) {
-        control_.send(make_frame(MessageType::Image, id,
-                                 encode_image(std::uint32_t(frame), std::uint32_t(image.width()), std::uint32_t(image.height()),
-                                              image.to_rgb8(), settings_.rle ? ImageEncoding::RleRgb8 : ImageEncoding::Rgb8),
-                                 true));
-      };
       const auto start = std::chrono::steady_clock::now();
-      run_render_job(job);
+      if (mesh) {
+        meshes.mesh = mesh_for(meshes);
+        meshes.on_frame = [&](int frame, const Image& image) { send_image(id, frame, image); };
+        run_mesh_render_job(meshes);
+      } else {
+        job.volume = volume_for(job.dataset);
+        job.on_frame = [&](int frame, const Image& image) { send_image(id, frame, image); };
+        run_render_job(job);
+      }
       result["timing"] = {{"total_seconds", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()}};
       last_model_ = nullptr;
     } else {
@@ -130,16 +159,23 @@ class RendererService {
       options.image_request_id = id;
       options.image_rle = settings_.rle;
       // Everything that can fail on bad input fails here, before any rank is told to work.
-      job.settings.validate();
       (void)make_layout(options.clusters, world_, options.compositing);
       const bool master_reads = std::none_of(options.clusters.begin(), options.clusters.end(),
                                              [](const ClusterSpec& c) { return c.kind == ClusterKind::Cache; });
-      std::shared_ptr<const Volume> volume;
-      if (master_reads) volume = volume_for(job.dataset);
-      else if (!job.dataset.starts_with("gen:") && !std::filesystem::is_regular_file(job.dataset)) {
-        throw InputError(job.dataset + ": no such file on the renderer's machine");
+      std::shared_ptr<Scene> scene;
+      if (mesh) {
+        std::shared_ptr<const TetMesh> data;
+        if (master_reads) data = mesh_for(meshes);
+        else check_file(meshes.dataset), check_file(meshes.q_file);
+        scene = std::make_shared<MeshScene>(settings_.mesh, std::move(data));
+      } else {
+        job.settings.validate();
+        std::shared_ptr<const Volume> volume;
+        if (master_reads) volume = volume_for(job.dataset);
+        else if (!job.dataset.starts_with("gen:")) check_file(job.dataset);
+        scene = std::make_shared<VolumeScene>(job.settings, std::move(volume));
       }
-      master_->configure(job, std::make_shared<VolumeScene>(job.settings, std::move(volume)), options);
+      master_->configure(job, std::move(scene), options);
       try {
         master_->load();
         result["timing"] = master_->render();
@@ -195,6 +231,8 @@ class RendererService {
   SessionSettings settings_;
   std::shared_ptr<const Volume> volume_;
   std::string volume_name_;
+  std::shared_ptr<const TetMesh> mesh_;
+  std::string mesh_name_;
   nlohmann::json last_model_;
   int renders_ = 0;
 };

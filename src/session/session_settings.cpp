@@ -75,9 +75,11 @@ struct Entry {
 const std::vector<Entry>& entries() {
   static const std::vector<Entry> table = [] {
     std::vector<Entry> t = {
-        {{"-balance", "content (full supervoxels) or naive (equal volume) partition"},
+        {{"-balance", "partition: volumes content or naive (full supervoxels or equal volume), meshes vertices or work"},
          [](SessionSettings& s, auto& n, auto& v) {
-           s.pipeline.balance = named(n, v, kBalanceNames);
+           const std::string b = one_of(n, v, {"content", "naive", "vertices", "work"});
+           if (b == "vertices" || b == "work") s.mesh.balance = kMeshBalanceNames.parse(b, n);
+           else s.pipeline.balance = kBalanceNames.parse(b, n);
          }},
         {{"-balance-supervoxel", "supervoxel edge the partition balances"},
          [](SessionSettings& s, auto& n, auto& v) { s.pipeline.balance_supervoxel = integer_in(n, v, 1, 1024); }},
@@ -96,14 +98,18 @@ const std::vector<Entry>& entries() {
            s.pipeline.clusters.insert(s.pipeline.clusters.end(), added.begin(), added.end());
            s.group_allowed = true;
          }},
-        {{"-compositing", "tree (compositing clusters) or binary-swap (the rendering ranks composite)"},
+        {{"-compositing", "tree (compositing clusters), binary-swap (the rendering ranks composite) or scanlines (meshes: Ma's scheme)"},
          [](SessionSettings& s, auto& n, auto& v) {
            s.pipeline.compositing = named(n, v, kCompositingNames);
          }},
         {{"-encoding", "rle or raw: how images travel to pvrsh"},
          [](SessionSettings& s, auto& n, auto& v) { s.rle = one_of(n, v, {"rle", "raw"}) == "rle"; }},
         {{"-ert", "early ray termination opacity (1 disables)"},
-         [](SessionSettings& s, auto& n, auto& v) { s.job.settings.ert = positive_real(n, v); }},
+         [](SessionSettings& s, auto& n, auto& v) {
+           const double ert = positive_real(n, v);
+           if (ert > 1) throw InputError(n + ": expected a number in (0, 1] but got \"" + v + "\"");
+           s.job.settings.ert = s.mesh.render.ert = ert;
+         }},
         {{"-exp", "exponential model: exact or taylor"},
          [](SessionSettings& s, auto& n, auto& v) {
            s.job.settings.exponential = named(n, v, kExponentialModelNames);
@@ -134,7 +140,7 @@ const std::vector<Entry>& entries() {
            s.job.width = size.width;
            s.job.height = size.height;
          }},
-        {{"-memory-cap", "voxel memory per rendering rank, MiB (0: no cap)"},
+        {{"-memory-cap", "data memory per rendering rank, MiB (0: no cap)"},
          [](SessionSettings& s, auto& n, auto& v) {
            s.pipeline.memory_cap_bytes = std::uint64_t(positive_real(n, v, true) * 1024 * 1024);
          }},
@@ -150,7 +156,9 @@ const std::vector<Entry>& entries() {
         {{"-presence", "PARC presence acceleration: on or off"},
          [](SessionSettings& s, auto& n, auto& v) { s.job.settings.presence = one_of(n, v, {"on", "off"}) == "on"; }},
         {{"-reference", "high-accuracy reference mode: on or off"},
-         [](SessionSettings& s, auto& n, auto& v) { s.job.settings.reference = one_of(n, v, {"on", "off"}) == "on"; }},
+         [](SessionSettings& s, auto& n, auto& v) {
+           s.job.settings.reference = s.mesh.render.reference = one_of(n, v, {"on", "off"}) == "on";
+         }},
         {{"-shading", "none, phong or phong-sobel"},
          [](SessionSettings& s, auto& n, auto& v) {
            s.job.settings.shading = named(n, v, kShadingNames);
@@ -170,7 +178,25 @@ const std::vector<Entry>& entries() {
          look_at_field(&LookAt::up)},
         {{"-zoom", "magnification (1 frames the volume's bounding sphere)"},
          [](SessionSettings& s, auto& n, auto& v) { s.job.camera.zoom = positive_real(n, v); }},
-        {{"-dataset", "volume file on the renderer's machine, or gen:blobs:SIZE"},
+        {{"-field", "PLOT3D quantity of the -q file: density, pressure, velocity, x-momentum, y-momentum, z-momentum or energy"},
+         [](SessionSettings& s, auto& n, auto& v) {
+           s.mesh.field = one_of(n, v, {"density", "pressure", "velocity", "x-momentum", "y-momentum", "z-momentum", "energy"});
+         }},
+        {{"-integration", "meshes: per-segment integration, exact, midpoint or preintegrated"},
+         [](SessionSettings& s, auto& n, auto& v) { s.mesh.render.integration = named(n, v, kSegmentIntegrationNames); }},
+        {{"-order", "meshes: depth order along a scanline, incremental, coherent or tree"},
+         [](SessionSettings& s, auto& n, auto& v) { s.mesh.render.order = named(n, v, kDepthOrderNames); }},
+        {{"-q", "PLOT3D Q file on the renderer's machine: -dataset is its XYZ grid (empty: not PLOT3D)"},
+         [](SessionSettings& s, auto&, auto& v) { s.mesh.q_file = trim(v); }},
+        {{"-slices", "meshes: scanline to scanline by sweep or lockstep"},
+         [](SessionSettings& s, auto& n, auto& v) { s.mesh.render.slices = named(n, v, kSliceUpdateNames); }},
+        {{"-stride", "PLOT3D: keep every Nth grid line"},
+         [](SessionSettings& s, auto& n, auto& v) { s.mesh.stride = integer_in(n, v, 1, 1 << 20); }},
+        {{"-threads", "meshes: threads of each rendering rank (0: all cores)"},
+         [](SessionSettings& s, auto& n, auto& v) { s.mesh.render.threads = integer_in(n, v, 0, 4096); }},
+        {{"-unit-length", "meshes: world length of one opacity unit (0: bounding-box diagonal / 100)"},
+         [](SessionSettings& s, auto& n, auto& v) { s.mesh.render.unit_length = positive_real(n, v, true); }},
+        {{"-dataset", "volume or tetrahedral mesh file on the renderer's machine (a PLOT3D grid with -q), or gen:blobs:SIZE"},
          [](SessionSettings& s, auto& n, auto& v) {
            if (trim(v).empty()) throw InputError(n + ": expected a file name or gen:blobs:SIZE but got \"\"");
            s.job.dataset = v;
@@ -223,6 +249,19 @@ int renderer_ranks(const SessionSettings& s, int default_ranks) {
 void check_ready_to_render(const SessionSettings& s) {
   if (s.job.dataset.empty()) throw InputError("no dataset: set -dataset first");
   if (s.job.tf.empty()) throw InputError("no transfer function: set -tf first");
+  if (s.mesh.stride != 1 && s.mesh.q_file.empty()) throw InputError("-stride applies to PLOT3D grids (with -q) only");
+}
+
+bool renders_mesh(const SessionSettings& s) { return !s.mesh.q_file.empty() || is_mesh_dataset(s.job.dataset); }
+
+MeshRenderJob mesh_job(const SessionSettings& s) {
+  MeshRenderJob job;
+  static_cast<FrameJob&>(job) = s.job;
+  job.q_file = s.mesh.q_file;
+  job.field = s.mesh.field;
+  job.stride = s.mesh.stride;
+  job.settings = s.mesh.render;
+  return job;
 }
 
 }  // namespace pvr

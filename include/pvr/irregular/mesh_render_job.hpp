@@ -2,9 +2,12 @@
 // `pvr render MESH`: a tetrahedral mesh (or a PLOT3D grid made into one), a
 // transfer function, a view or rotation, and where the frames go — the
 // regular-grid job's flags plus the mesh casters' knobs.
+#include <functional>
+#include <memory>
 #include <string>
 
 #include "pvr/core/frame_job.hpp"
+#include "pvr/core/image.hpp"
 #include "pvr/core/transfer_function.hpp"
 #include "pvr/irregular/mesh_render_settings.hpp"
 #include "pvr/irregular/tet_mesh.hpp"
@@ -19,6 +22,9 @@ struct MeshRenderJob : FrameJob {
   int stride = 1;              // PLOT3D: every stride-th grid line
   std::string scanline_path;   // CSV: frame,row,active_tets,active_edges,segments,events,seconds
   MeshRenderSettings settings;
+  // pvr serve: each finished frame goes here instead of its file; the mesh already read (or null).
+  std::function<void(int frame, const Image& image)> on_frame;
+  std::shared_ptr<const TetMesh> mesh;
 };
 
 // True for files the mesh job reads: .tet, .node, .ele, and .vtk files whose

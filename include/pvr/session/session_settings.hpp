@@ -8,7 +8,9 @@
 
 #include "pvr/net/messages.hpp"
 #include "pvr/pipeline/pipeline_options.hpp"
+#include "pvr/irregular/mesh_render_job.hpp"
 #include "pvr/regular/render_job.hpp"
+#include "pvr/scenes/mesh_scene.hpp"
 
 namespace pvr {
 
@@ -20,7 +22,8 @@ struct SessionOption {
 const std::vector<SessionOption>& session_options();
 
 struct SessionSettings {
-  RenderJob job;
+  RenderJob job;            // the frames, the view and (for volumes) the ray caster's knobs
+  MeshSceneSettings mesh;   // for meshes: -q, -field, -stride, the sweep's knobs and -balance vertices|work
   PipelineOptions pipeline;
   int nodes = 0;  // ranks for the renderer; 0: what the clusters need, or pvrd's default
   bool rle = true;
@@ -42,5 +45,10 @@ int renderer_ranks(const SessionSettings& s, int default_ranks);
 
 // Throws InputError when a RENDER cannot start: no dataset, no transfer function.
 void check_ready_to_render(const SessionSettings& s);
+
+// Whether the dataset is a tetrahedral mesh (a mesh file, or a PLOT3D grid with -q).
+bool renders_mesh(const SessionSettings& s);
+// The mesh job these settings make (the frames and view of s.job, the mesh knobs of s.mesh).
+MeshRenderJob mesh_job(const SessionSettings& s);
 
 }  // namespace pvr
