@@ -13,7 +13,7 @@ namespace eval ::pvrgui {
     variable v
     array set v {
         host 127.0.0.1 port 7470 tokenfile {} dataset {} axis 0,1,0 start 0 end 360 frames 36
-        width 256 height 256 shading none step 0.5 nodes 0 balance content clusters {}
+        width 256 height 256 shading none step 0.5 nodes 0 balance content mesh_balance vertices clusters {} q {}
         status "Not connected" progress 0 connected 0 busy 0
     }
     # Transfer-function control points: {scalar r g b opacity}, scalar 0..255.
@@ -47,6 +47,9 @@ proc ::pvrgui::build {args} {
     ttk::label .m.conn.dl -text "Dataset"
     ttk::entry .m.conn.d -textvariable ::pvrgui::v(dataset) -width 34
     grid .m.conn.dl .m.conn.d - - -sticky we -padx 2
+    ttk::label .m.conn.ql -text "PLOT3D Q"
+    ttk::entry .m.conn.q -textvariable ::pvrgui::v(q) -width 34
+    grid .m.conn.ql .m.conn.q - - -sticky we -padx 2
 
     ttk::labelframe .m.view -text "View" -padding 4
     foreach {key label} {axis "Axis X,Y,Z" start "Start" end "End" frames "Frames" width "Width" height "Height" step "Step"} {
@@ -105,10 +108,13 @@ proc ::pvrgui::build_cluster_window {} {
     ttk::spinbox .cluster.f.nodes -from 0 -to 4096 -textvariable ::pvrgui::v(nodes) -width 6
     ttk::radiobutton .cluster.f.content -text "Content balance" -variable ::pvrgui::v(balance) -value content
     ttk::radiobutton .cluster.f.naive -text "Naive balance" -variable ::pvrgui::v(balance) -value naive
+    ttk::radiobutton .cluster.f.vertices -text "Mesh: vertex balance" -variable ::pvrgui::v(mesh_balance) -value vertices
+    ttk::radiobutton .cluster.f.work -text "Mesh: work balance" -variable ::pvrgui::v(mesh_balance) -value work
     grid .cluster.f.help - -sticky w
     grid .cluster.f.lines - -sticky we
     grid .cluster.f.nl .cluster.f.nodes -sticky w
     grid .cluster.f.content .cluster.f.naive -sticky w
+    grid .cluster.f.vertices .cluster.f.work -sticky w
 }
 
 # ---- transfer-function editor -------------------------------------------------
@@ -241,7 +247,7 @@ proc ::pvrgui::render {} {
     pvrgui_image configure -width $v(width) -height $v(height)
     if {[catch {
         $session set -dataset $v(dataset) -tf [tf_list] -imagesz $v(width),$v(height) -shading $v(shading) \
-            -step $v(step) -nodes $v(nodes) -balance $v(balance) {*}[cluster_options]
+            -step $v(step) -nodes $v(nodes) -balance $v(balance) -balance $v(mesh_balance) -q $v(q) {*}[cluster_options]
         $session render rotate $v(axis) $v(start),$v(end):$v(frames)
     } message options]} {
         set v(status) "Error: $message"
