@@ -7,6 +7,8 @@
 #   compare REV  one case of each suite, REV's build against this tree's, interleaved
 #   irregular the sweep-plane caster: Blunt Fin and combustor knobs vs the reference, Figures 19/20,
 #             time against image and mesh size, lock-step on a disparate mesh
+#   irregular-mpi  meshes through the MPI pipeline: balance (vertices vs work), stencils, memory per
+#             rank, frames in flight, and ParaView (mpirun pvbatch, installed here) side by side
 # CSV files and PNG plots go to docs/bench/; docs/performance.md discusses them.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -70,8 +72,21 @@ case "$suite" in
     "$root/scripts/build.sh"
     /usr/bin/python3 "$root/scripts/bench_irregular.py" "$build/bin/pvr" "$root/../shared/data" "$root/docs/bench" "$@"
     ;;
+  irregular-mpi)
+    "$root/scripts/build.sh"
+    # The peer: Debian's ParaView (pvbatch with MPI and IceT) under Xvfb, installed for the benchmark only.
+    if ! command -v pvbatch >/dev/null || ! command -v xvfb-run >/dev/null; then
+      if [ "$(id -u)" -eq 0 ]; then
+        DEBIAN_FRONTEND=noninteractive apt-get install -y -q paraview xvfb >/dev/null ||
+          echo "bench: ParaView could not be installed; its rows are left out" >&2
+      else
+        echo "bench: pvbatch missing (apt-get install paraview xvfb as root); its rows are left out" >&2
+      fi
+    fi
+    /usr/bin/python3 "$root/scripts/bench_irregular_mpi.py" "$build/bin/pvr" "$root/../shared/data" "$root/docs/bench" "$@"
+    ;;
   *)
-    echo "usage: scripts/bench.sh regular|pipeline|session|tin|irregular [--quick]" >&2
+    echo "usage: scripts/bench.sh regular|pipeline|session|tin|irregular|irregular-mpi|compare REV [--quick]" >&2
     exit 2
     ;;
 esac

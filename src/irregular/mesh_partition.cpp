@@ -11,29 +11,44 @@ namespace pvr {
 namespace {
 
 // A tetrahedron's sweep cost in units of one ray integration: its events and
-// activation, its faces' segments on every row it spans, and the rays it
-// integrates (about half its screen box). From the per-frame counters of
-// MeshFrameStats; scripts/bench.sh irregular-mpi measures how well it predicts.
-constexpr double kActivationCost = 4.0, kRowCost = 0.5, kPixelCost = 0.5;
+// activation; the rays it integrates (its projected area in pixels: the pixel
+// centres it covers, on average); and its share of the pixels its sub-mesh
+// covers (each pixel's ray set-up, depth order and stencils: its volume over
+// the mesh's depth, in pixels, is the share of the pixels it covers that no
+// other tetrahedron behind or before it covers too). Fitted to eight ranks'
+// sweep CPU times on the Blunt Fin (about 0.94 us an activation, 0.086 us an
+// integration, 3.3 us a covered pixel); scripts/bench.sh irregular-mpi
+// measures the balance it gives.
+constexpr double kActivationCost = 11.0, kPixelCost = 1.0, kCoveredPixelCost = 38.0;
 
+double projected_area(const glm::dvec2* s) {
+  double twice = 0;
+  for (int k = 0; k < 4; ++k) {
+    const glm::dvec2 a = s[(k + 1) % 4], b = s[(k + 2) % 4], c = s[(k + 3) % 4];
+    twice += std::abs((b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x));
+  }
+  return 0.25 * twice;  // every point of the projection is covered by two faces, each half its cross product
+}
+
+
+
+// Cuts boxes at weighted quantiles of points: the vertices (weight 1 each),
+// or the tetrahedra's centroids weighted by their work.
 struct Splitter {
-  const TetMesh& mesh;
-  const std::vector<double>& weights;
+  const std::vector<glm::dvec3>& points;
+  const std::vector<double>& weights;  // empty: 1 each
   glm::dvec3 lo, extent;  // the root box
   MeshPartition& out;
-  std::vector<int> vertex_leaf;
 
   double plane_abs(int axis, int cut) const { return lo[axis] + extent[axis] * (double(cut) / kMeshCutGrid); }
   double weight(std::uint32_t v) const { return weights.empty() ? 1.0 : weights[v]; }
 
-  // Splits node (its vertices in `verts`) into `leaves` leaves.
+  // Splits node (its points in `verts`) into `leaves` leaves.
   void split(int node, std::vector<std::uint32_t>& verts, int leaves) {
     BspTree& tree = out.tree;
     if (leaves == 1) {
-      const int leaf = int(tree.leaves.size());
-      tree.nodes[std::size_t(node)].leaf = leaf;
+      tree.nodes[std::size_t(node)].leaf = int(tree.leaves.size());
       tree.leaves.push_back(node);
-      for (std::uint32_t v : verts) vertex_leaf[v] = leaf;
       return;
     }
     const glm::ivec3 nlo = tree.nodes[std::size_t(node)].lo, nhi = tree.nodes[std::size_t(node)].hi;
@@ -55,7 +70,7 @@ struct Splitter {
     int cut = nlo[axis] + int(std::lround(fraction * (nhi[axis] - nlo[axis])));
     if (!verts.empty()) {
       std::sort(verts.begin(), verts.end(), [&](std::uint32_t a, std::uint32_t b) {
-        const double pa = mesh.positions[a][axis], pb = mesh.positions[b][axis];
+        const double pa = points[a][axis], pb = points[b][axis];
         return pa < pb || (pa == pb && a < b);
       });
       double total = 0;
@@ -64,15 +79,15 @@ struct Splitter {
       std::size_t k = 0;
       while (k < verts.size() && below + 0.5 * weight(verts[k]) < fraction * total) below += weight(verts[k++]);
       // The cut between vertex k - 1 and vertex k (k vertices below), on the grid.
-      const double hi_pos = k < verts.size() ? mesh.positions[verts[k]][axis] : lo[axis] + extent[axis];
-      const double lo_pos = k > 0 ? mesh.positions[verts[k - 1]][axis] : hi_pos;
+      const double hi_pos = k < verts.size() ? points[verts[k]][axis] : lo[axis] + extent[axis];
+      const double lo_pos = k > 0 ? points[verts[k - 1]][axis] : hi_pos;
       const double at = 0.5 * (lo_pos + hi_pos);
       cut = int(std::lround((at - lo[axis]) / extent[axis] * kMeshCutGrid));
     }
     cut = std::clamp(cut, nlo[axis] + 1, nhi[axis] - 1);
     const double plane = plane_abs(axis, cut);
     std::vector<std::uint32_t> lower, upper;
-    for (std::uint32_t v : verts) (mesh.positions[v][axis] >= plane ? upper : lower).push_back(v);
+    for (std::uint32_t v : verts) (points[v][axis] >= plane ? upper : lower).push_back(v);
     verts.clear();
     verts.shrink_to_fit();
 
@@ -140,27 +155,39 @@ void RegionTree::along_ray(const MeshCamera& camera, double px, double py, std::
   spans.back().w_end = kInf;
 }
 
-std::vector<double> sweep_work_weights(const TetMesh& mesh, const MeshCamera& camera) {
-  std::vector<double> weights(mesh.positions.size(), 0.0);
+std::vector<double> sweep_work_weights(const TetMesh& mesh, const std::vector<MeshCamera>& views) {
+  std::vector<double> weights(mesh.tets.size(), 0.0);
   std::vector<ScreenVertex> screen(mesh.positions.size());
-  for (std::size_t v = 0; v < screen.size(); ++v) screen[v] = camera.screen(mesh.positions[v]);
-  for (const auto& t : mesh.tets) {
-    double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY;
-    for (std::uint32_t v : t) {
-      x0 = std::min(x0, screen[v].x), x1 = std::max(x1, screen[v].x);
-      y0 = std::min(y0, screen[v].y), y1 = std::max(y1, screen[v].y);
+  const double share = 1.0 / double(std::max<std::size_t>(1, views.size()));
+  for (const MeshCamera& camera : views) {
+    const glm::dvec3 right = camera.camera().right(), up = camera.camera().up(), forward = camera.camera().forward();
+    const glm::dvec3 extent = mesh.hi - mesh.lo;
+    const double depth = std::abs(forward.x) * extent.x + std::abs(forward.y) * extent.y + std::abs(forward.z) * extent.z;
+    for (std::size_t v = 0; v < screen.size(); ++v) screen[v] = camera.screen(mesh.positions[v]);
+    for (std::size_t i = 0; i < mesh.tets.size(); ++i) {
+      const auto& t = mesh.tets[i];
+      glm::dvec2 px[4], world[4];
+      for (int k = 0; k < 4; ++k) {
+        const glm::dvec3 p = mesh.positions[t[std::size_t(k)]] - mesh.lo;
+        px[k] = {screen[t[std::size_t(k)]].x, screen[t[std::size_t(k)]].y};
+        world[k] = {glm::dot(p, right), glm::dot(p, up)};
+      }
+      const glm::dvec3 a = mesh.positions[t[0]];
+      const double volume = std::abs(glm::dot(mesh.positions[t[1]] - a, glm::cross(mesh.positions[t[2]] - a, mesh.positions[t[3]] - a))) / 6.0;
+      const double area = projected_area(px), area_world = projected_area(world);
+      // Its share of covered pixels: its extent along the ray (volume / world area) over the mesh's depth, times its pixels.
+      const double covered = area_world > 0 && depth > 0 ? area * (volume / area_world) / depth : 0.0;
+      double cost = kActivationCost + kPixelCost * area + kCoveredPixelCost * covered;
+      if (!std::isfinite(cost)) cost = kActivationCost;  // behind a perspective eye: not drawn
+      weights[i] += share * cost;
     }
-    const double rows = std::max(0.0, y1 - y0), cols = std::max(0.0, x1 - x0);
-    double cost = kActivationCost + kRowCost * rows + kPixelCost * rows * cols;
-    if (!std::isfinite(cost)) cost = kActivationCost;  // behind a perspective eye: not drawn
-    for (std::uint32_t v : t) weights[v] += 0.25 * cost;
   }
   return weights;
 }
 
-MeshPartition partition_mesh(const TetMesh& mesh, int leaves, const std::vector<double>& weights) {
+MeshPartition partition_mesh(const TetMesh& mesh, int leaves, const std::vector<double>& tet_weights) {
   if (leaves < 1) throw InputError("a mesh partition needs at least one leaf");
-  PVR_CHECK(weights.empty() || weights.size() == mesh.positions.size(), "mesh partition: one weight per vertex");
+  PVR_CHECK(tet_weights.empty() || tet_weights.size() == mesh.tets.size(), "mesh partition: one weight per tetrahedron");
   MeshPartition out;
   glm::dvec3 extent = mesh.hi - mesh.lo;
   for (int a = 0; a < 3; ++a)
@@ -173,16 +200,35 @@ MeshPartition partition_mesh(const TetMesh& mesh, int leaves, const std::vector<
   BspNode root;
   root.hi = glm::ivec3(kMeshCutGrid);
   out.tree.nodes.push_back(root);
-  Splitter splitter{mesh, weights, mesh.lo, extent, out, std::vector<int>(mesh.positions.size(), 0)};
-  std::vector<std::uint32_t> verts(mesh.positions.size());
-  std::iota(verts.begin(), verts.end(), 0u);
-  splitter.split(0, verts, leaves);
+  // The points the cuts balance: the vertices, or the weighted tetrahedra's centroids.
+  std::vector<glm::dvec3> centroids;
+  if (!tet_weights.empty()) {
+    centroids.reserve(mesh.tets.size());
+    for (const auto& t : mesh.tets)
+      centroids.push_back(0.25 * (mesh.positions[t[0]] + mesh.positions[t[1]] + mesh.positions[t[2]] + mesh.positions[t[3]]));
+  }
+  const std::vector<glm::dvec3>& points = tet_weights.empty() ? mesh.positions : centroids;
+  Splitter splitter{points, tet_weights, mesh.lo, extent, out};
+  std::vector<std::uint32_t> order(points.size());
+  std::iota(order.begin(), order.end(), 0u);
+  splitter.split(0, order, leaves);
+  centroids = {};
+  // Each vertex in the box holding it (a vertex on a plane above it).
+  std::vector<int> vertex_leaf(mesh.positions.size());
+  for (std::size_t v = 0; v < vertex_leaf.size(); ++v) {
+    int n = 0;
+    while (out.tree.nodes[std::size_t(n)].axis >= 0) {
+      const BspNode& node = out.tree.nodes[std::size_t(n)];
+      n = node.children[mesh.positions[v][node.axis] >= splitter.plane_abs(node.axis, node.cut) ? 1 : 0];
+    }
+    vertex_leaf[v] = out.tree.nodes[std::size_t(n)].leaf;
+  }
 
   // Each tetrahedron to the leaf holding most of its vertices, ties to the lowest.
   out.leaf_tets.assign(std::size_t(leaves), {});
   for (std::uint32_t t = 0; t < mesh.tets.size(); ++t) {
     int leaf_of[4], count[4] = {0, 0, 0, 0};
-    for (int k = 0; k < 4; ++k) leaf_of[k] = splitter.vertex_leaf[mesh.tets[t][std::size_t(k)]];
+    for (int k = 0; k < 4; ++k) leaf_of[k] = vertex_leaf[mesh.tets[t][std::size_t(k)]];
     for (int k = 0; k < 4; ++k)
       for (int j = 0; j < 4; ++j) count[k] += leaf_of[j] == leaf_of[k];
     int best = 0;

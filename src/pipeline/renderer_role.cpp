@@ -157,6 +157,8 @@ void RendererRole::render_fragments(std::uint32_t frame) {
                      {"render_cpu_seconds", stats.cpu_seconds},
                      {"samples", stats.samples},
                      {"fragments_made", stats.fragments},
+                     {"pixels_covered", stats.pixels_covered},
+                     {"fragment_footprint_pixels", stats.footprint_pixels},
                      {"fragment_bytes_sent", sent}});
 }
 

@@ -35,13 +35,19 @@ TetMesh read_mesh(const std::string& dataset, const MeshSceneSettings& s) {
   return read_tet_mesh(dataset);
 }
 
-// The view of the first frame: what Balance "work" weighs the vertices in.
-CameraSpec first_view(const FrameJob& job) {
-  CameraSpec spec = job.camera;
-  spec.rotation_axis = job.rotation.axis;
+// The views Balance "work" weighs the vertices in: up to 8 of the animation's frames, evenly spread.
+std::vector<MeshCamera> balance_views(const TetMesh& mesh, const FrameJob& job) {
+  constexpr std::size_t kMostViews = 8;
   const std::vector<double> angles = job.rotation.angles();
-  spec.rotation_degrees = angles.empty() ? 0.0 : angles.front();
-  return spec;
+  std::vector<MeshCamera> views;
+  const std::size_t n = std::max<std::size_t>(1, std::min(kMostViews, angles.size()));
+  for (std::size_t i = 0; i < n; ++i) {
+    CameraSpec spec = job.camera;
+    spec.rotation_axis = job.rotation.axis;
+    spec.rotation_degrees = angles.empty() ? 0.0 : angles[i * angles.size() / n];
+    views.emplace_back(mesh, spec, job.width, job.height);
+  }
+  return views;
 }
 
 // A region's stencils on the wire: the band, then each row that has any:
@@ -142,7 +148,7 @@ ScenePartition MeshScene::partition(const FrameJob& job, const TransferFunction&
   table_length_ = typical_stretch_length(mesh);
   std::vector<double> weights;
   if (settings_.balance == MeshBalance::Work) {
-    weights = sweep_work_weights(mesh, MeshCamera(mesh, first_view(job), job.width, job.height));
+    weights = sweep_work_weights(mesh, balance_views(mesh, job));
   }
   partitions_.clear();
   ScenePartition p;
@@ -236,7 +242,7 @@ Image MeshLeaf::render(const Camera& camera, PixelRect rect, LeafFrameStats& sta
   // The sub-mesh alone (all regions of it), for callers outside the fragment exchange.
   MeshFrameStats s;
   const Image full = render_mesh_sweep(mesh_, tf_, MeshCamera(centre_, camera), settings_, &s, {}, box_tree_.get());
-  stats = {s.wall_seconds, s.cpu_seconds, s.intervals, 0};
+  stats = {s.wall_seconds, s.cpu_seconds, s.intervals, 0, s.pixels_covered, 0};
   Image out(rect.width(), rect.height());
   for (int y = rect.y0; y < rect.y1; ++y)
     for (int x = rect.x0; x < rect.x1; ++x) out.at(x - rect.x0, y - rect.y0) = full.at(x, y);
@@ -275,7 +281,16 @@ std::vector<std::vector<std::uint8_t>> MeshLeaf::render_fragments(const Camera& 
     stencils += b.count();
     parts.push_back(encode_stencils(b));
   }
-  stats = {s.wall_seconds, s.cpu_seconds, s.intervals, stencils};
+  stats = {s.wall_seconds, s.cpu_seconds, s.intervals, stencils, s.pixels_covered, 0};
+  // The bounding rectangle of its stencils: the RGBA sub-image a volume leaf would send instead.
+  int x0 = band.x1, x1 = band.x0, y0 = band.y1, y1 = band.y0;
+  for (const StencilBand& b : bands)
+    for (std::size_t r = 0; r < b.rows.size(); ++r)
+      for (const Stencil& st : b.rows[r]) {
+        x0 = std::min(x0, st.x), x1 = std::max(x1, st.x + 1);
+        y0 = std::min(y0, b.rect.y0 + int(r)), y1 = std::max(y1, b.rect.y0 + int(r) + 1);
+      }
+  if (x0 < x1) stats.footprint_pixels = std::uint64_t(x1 - x0) * std::uint64_t(y1 - y0);
   return parts;
 }
 

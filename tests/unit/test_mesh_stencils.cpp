@@ -169,15 +169,18 @@ TEST(MeshPartition, EveryTetrahedronOnceVerticesBalancedAnyLeafCount) {
     for (const glm::dvec3& v : mesh.positions) ++in_box[std::size_t(region_of(p, v))];
     const double mean = double(mesh.positions.size()) / leaves;
     for (std::size_t c : in_box) EXPECT_NEAR(double(c), mean, 0.01 * mean + 2) << leaves << " leaves";
-    // Work weights shift the cuts towards where the work is.
-    std::vector<double> weights(mesh.positions.size(), 1.0);
-    for (std::size_t v = 0; v < weights.size(); ++v)
-      if (mesh.positions[v].x < 1.0) weights[v] = 3.0;
+    // Work weights (per tetrahedron, at its centroid) shift the cuts towards where the work is.
+    std::vector<double> weights(mesh.tets.size(), 1.0);
+    std::vector<glm::dvec3> centroid(mesh.tets.size());
+    for (std::size_t t = 0; t < weights.size(); ++t) {
+      for (std::uint32_t v : mesh.tets[t]) centroid[t] += 0.25 * mesh.positions[v];
+      if (centroid[t].x < 1.5) weights[t] = 3.0;
+    }
     const MeshPartition w = partition_mesh(mesh, leaves, weights);
     std::vector<double> weight_in(std::size_t(leaves), 0.0);
     double total = 0;
-    for (std::size_t v = 0; v < weights.size(); ++v) weight_in[std::size_t(region_of(w, mesh.positions[v]))] += weights[v], total += weights[v];
-    for (double c : weight_in) EXPECT_NEAR(c, total / leaves, 0.015 * total / leaves + 6) << leaves << " leaves, weighted";
+    for (std::size_t t = 0; t < weights.size(); ++t) weight_in[std::size_t(region_of(w, centroid[t]))] += weights[t], total += weights[t];
+    for (double c : weight_in) EXPECT_NEAR(c, total / leaves, 0.01 * total / leaves + 6) << leaves << " leaves, weighted";
   }
   EXPECT_THROW(partition_mesh(mesh, 0), InputError);
 }

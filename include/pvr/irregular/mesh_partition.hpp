@@ -2,11 +2,10 @@
 // Cutting a tetrahedral mesh into sub-meshes for the MPI pipeline (section 5.3).
 //
 // Hierarchical cuts of the mesh's bounding box, each along the longest axis
-// of its box, placed so the vertices' weight on each side is in proportion
-// to the leaves there (any leaf count): weight 1 per vertex (Balance
-// "vertices"), or an estimate of each vertex's share of the sweep's work
-// (Balance "work", sweep_work_weights). A vertex exactly on a cut plane is
-// on its upper side. Each tetrahedron goes to the leaf holding most of its
+// of its box, placed so the weight on each side is in proportion to the
+// leaves there (any leaf count): the vertex count (Balance "vertices"), or the
+// tetrahedra's estimated sweep work, each at its centroid (Balance "work",
+// sweep_work_weights). A vertex exactly on a cut plane is on its upper side. Each tetrahedron goes to the leaf holding most of its
 // vertices, ties to the lowest leaf number. So a sub-mesh's tetrahedra reach
 // out of its box; the regions, not the sub-meshes, tile space, and stencils
 // are clipped at the regions' planes (irregular/stencils.hpp).
@@ -63,13 +62,15 @@ struct MeshPartition {
   std::vector<std::vector<std::uint32_t>> leaf_tets;  // per leaf, ascending
 };
 
-// Vertex weights for Balance "work" in the view `camera`: each tetrahedron's
-// estimated sweep cost (a fixed cost for its events and activation, plus its
-// screen box's area in pixels, the rays it integrates) shared among its vertices.
-std::vector<double> sweep_work_weights(const TetMesh& mesh, const MeshCamera& camera);
+// Tetrahedron weights for Balance "work": each one's estimated sweep cost (a
+// fixed cost for its events and activation, plus its projected area in
+// pixels: the rays it integrates), averaged over `views` (the frames of the
+// animation the partition serves).
+std::vector<double> sweep_work_weights(const TetMesh& mesh, const std::vector<MeshCamera>& views);
 
-// `weights`: per vertex, or empty for 1 each. Throws InputError for fewer than one leaf.
-MeshPartition partition_mesh(const TetMesh& mesh, int leaves, const std::vector<double>& weights = {});
+// `tet_weights`: per tetrahedron (balancing them), or empty (balancing the
+// vertex count). Throws InputError for fewer than one leaf.
+MeshPartition partition_mesh(const TetMesh& mesh, int leaves, const std::vector<double>& tet_weights = {});
 
 // The sub-mesh of `tets` (indices into mesh.tets): those tetrahedra with just
 // the vertices and scalars they use, renumbered in ascending order; not finished

@@ -24,6 +24,8 @@ struct LeafFrameStats {
   double wall_seconds = 0, cpu_seconds = 0;
   std::uint64_t samples = 0;  // the leaf's own unit of work (ray samples, segments, ...)
   std::uint64_t fragments = 0;  // fragments made (render_fragments) or merged (merge_fragments)
+  std::uint64_t pixels_covered = 0;  // render_fragments: pixels some fragment covers
+  std::uint64_t footprint_pixels = 0;  // render_fragments: their bounding rectangle (what a leaf image would send)
 };
 
 class LeafRenderer {
