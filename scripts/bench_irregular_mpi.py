@@ -18,11 +18,12 @@ and irregular_mpi_balance.png. Every configuration runs once per round, rounds
 interleaved; medians are quoted. All ranks oversubscribe this machine's cores, so
 CPU times (not wall times) measure the sweep.
 
-usage: bench_irregular_mpi.py PVR DATA_DIR OUT_DIR [--quick]"""
+usage: bench_irregular_mpi.py PVR DATA_DIR OUT_DIR [--quick] [--only balance|pipelining|paraview]"""
 import csv, json, os, shutil, statistics, subprocess, sys, tempfile
 
 pvr, data, out = sys.argv[1:4]
 quick = "--quick" in sys.argv[4:]
+only = sys.argv[sys.argv.index("--only") + 1] if "--only" in sys.argv else None
 rounds = 1 if quick else 3
 frames = 3 if quick else 4
 size = "256x256" if quick else "384x384"
@@ -85,7 +86,7 @@ def frame_args(name, view="rotation"):
 # 1. Balance, fragmentation, bytes: tree compositing on one virtualised compositing rank.
 balance_rows = []
 samples = {}
-for rnd in range(rounds):
+for rnd in range(rounds if only in (None, "balance") else 0):
     for name in MESHES:
       for view in VIEWS:
         for n in (4, 8):
@@ -117,15 +118,16 @@ for (name, view, n, balance), xs in samples.items():
                          "max_rank_bytes": int(m("max_held")), "whole_mesh_bytes": whole[name]["bytes"],
                          "max_rank_over_whole_per_n": round(m("max_held") / (whole[name]["bytes"] / n), 3),
                          "memory_target_bytes": int(m("target")), "rounds": len(xs)})
-with open(os.path.join(out, "irregular_mpi_balance.csv"), "w", newline="") as f:
-    w = csv.DictWriter(f, fieldnames=list(balance_rows[0]))
-    w.writeheader()
-    w.writerows(balance_rows)
+if balance_rows:
+    with open(os.path.join(out, "irregular_mpi_balance.csv"), "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=list(balance_rows[0]))
+        w.writeheader()
+        w.writerows(balance_rows)
 
 # 2. Frames in flight against one at a time; compositing's share; the model on N nodes.
 pipe_rows = []
 pipe = {}
-for rnd in range(rounds):
+for rnd in range(rounds if only in (None, "pipelining") else 0):
     for name in MESHES:
         for flight in (4, 1):
             for compositing in ("tree", "scanlines"):
@@ -133,31 +135,37 @@ for rnd in range(rounds):
                 s = pvr_run(10 + (compositing == "tree"), frame_args(name) + layout + [
                     "--compositing", compositing, "--frames-in-flight", str(flight), "--discard", "--balance", "work"], "pipe")
                 rs = renderers(s)
+                # CPU times: every rank shares this machine's cores, a cluster's node would not.
                 merge = median([max(r["frames"][i].get("merge_seconds", 0) for r in rs) for i in range(frames)])
+                sweep = median([max(r["frames"][i]["render_cpu_seconds"] for r in rs) for i in range(frames)])
                 tree = s["model"]["t_c_seconds"] * s["model"]["m_levels"]
                 pipe.setdefault((name, compositing, flight), []).append(dict(
                     interval=s["timing"]["steady_frame_seconds"], first=s["timing"]["first_frame_latency_seconds"],
-                    merge=merge, tree=tree, t_r=s["model"]["t_r_seconds"]))
+                    merge=merge, tree=tree, t_r=sweep, t_r_wall=s["model"]["t_r_seconds"]))
 for (name, compositing, flight), xs in pipe.items():
     m = lambda k: median([x[k] for x in xs])
     t_frame_model = m("t_r") + m("merge") + m("tree")
     pipe_rows.append({"mesh": name, "compositing": compositing, "frames_in_flight": flight,
                       "steady_frame_seconds": round(m("interval"), 4), "first_frame_seconds": round(m("first"), 4),
-                      "t_r_seconds": round(m("t_r"), 4), "stencil_merge_seconds": round(m("merge"), 4),
+                      "t_r_cpu_seconds": round(m("t_r"), 4), "t_r_wall_seconds": round(m("t_r_wall"), 4),
+                      "stencil_merge_seconds": round(m("merge"), 4),
                       "tree_compositing_seconds": round(m("tree"), 4),
                       "compositing_share": round((m("merge") + m("tree")) / max(t_frame_model, 1e-9), 3),
                       "model_frame_seconds_on_8_nodes": round(t_frame_model, 4), "rounds": len(xs)})
-with open(os.path.join(out, "irregular_mpi_pipelining.csv"), "w", newline="") as f:
-    w = csv.DictWriter(f, fieldnames=list(pipe_rows[0]))
-    w.writeheader()
-    w.writerows(pipe_rows)
+if pipe_rows:
+    with open(os.path.join(out, "irregular_mpi_pipelining.csv"), "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=list(pipe_rows[0]))
+        w.writeheader()
+        w.writerows(pipe_rows)
 
 # 3. ParaView at equal ranks, image and view, in the same rounds as pvr.
 pv_rows = []
 pvbatch = shutil.which("pvbatch")
 xvfb = shutil.which("xvfb-run")
 script = os.path.join(os.path.dirname(os.path.abspath(__file__)), "paraview_mesh_frames.py")
-if pvbatch and xvfb:
+if only not in (None, "paraview"):
+    pass
+elif pvbatch and xvfb:
     peer = {}
     for rnd in range(rounds):
         for name in MESHES:
@@ -193,16 +201,22 @@ if pv_rows:
         w.writeheader()
         w.writerows(pv_rows)
 
-# The balance plot.
+# The balance plot (from the CSV, so a run of another section keeps it).
+with open(os.path.join(out, "irregular_mpi_balance.csv")) as f:
+    plotted = list(csv.DictReader(f))
+for r in plotted:
+    r["renderers"] = int(r["renderers"])
+    r["sweep_cpu_max_over_min"] = float(r["sweep_cpu_max_over_min"])
 import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 fig, ax = plt.subplots(figsize=(10, 3.8))
-labels = ["%s\n%s, %d" % (r["mesh"], r["view"], r["renderers"]) for r in balance_rows if r["balance"] == "vertices"]
+labels = ["%s\n%s, %d" % (r["mesh"], r["view"], r["renderers"]) for r in plotted if r["balance"] == "vertices"]
 xs = range(len(labels))
 for i, balance in enumerate(("vertices", "work")):
-    ys = [r["sweep_cpu_max_over_min"] for r in balance_rows if r["balance"] == balance]
+    ys = [r["sweep_cpu_max_over_min"] for r in plotted if r["balance"] == balance]
     ax.bar([x + 0.4 * i for x in xs], ys, width=0.4, label="--balance " + balance)
+ax.set_yscale("log")
 ax.axhline(1.3, color="grey", linestyle="--", linewidth=1, label="target 1.3")
 ax.set_xticks([x + 0.2 for x in xs])
 ax.set_xticklabels(labels, fontsize=7)

@@ -14,6 +14,24 @@ glm::ivec3 BspTree::voxel_hi(int leaf) const {
   return glm::min(nodes[std::size_t(leaves[std::size_t(leaf)])].hi * supervoxel, dims - 1);
 }
 
+int BspTree::split_node(int node, int axis, int cut) {
+  BspNode lower, upper;
+  lower.lo = upper.lo = nodes[std::size_t(node)].lo;
+  lower.hi = upper.hi = nodes[std::size_t(node)].hi;
+  lower.hi[axis] = cut;
+  upper.lo[axis] = cut;
+  lower.parent = upper.parent = node;
+  const int li = int(nodes.size());
+  nodes.push_back(lower);
+  nodes.push_back(upper);
+  BspNode& n = nodes[std::size_t(node)];
+  n.axis = axis;
+  n.cut = cut;
+  n.children[0] = li;
+  n.children[1] = li + 1;
+  return li;
+}
+
 std::vector<int> BspTree::internal_breadth_first() const {
   std::vector<int> order;
   std::queue<int> q;

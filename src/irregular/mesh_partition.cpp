@@ -91,19 +91,7 @@ struct Splitter {
     verts.clear();
     verts.shrink_to_fit();
 
-    BspNode lo_node, hi_node;
-    lo_node.lo = nlo, lo_node.hi = nhi, hi_node.lo = nlo, hi_node.hi = nhi;
-    lo_node.hi[axis] = cut;
-    hi_node.lo[axis] = cut;
-    lo_node.parent = hi_node.parent = node;
-    const int li = int(tree.nodes.size());
-    tree.nodes.push_back(lo_node);
-    tree.nodes.push_back(hi_node);
-    BspNode& n = tree.nodes[std::size_t(node)];
-    n.axis = axis;
-    n.cut = cut;
-    n.children[0] = li;
-    n.children[1] = li + 1;
+    const int li = tree.split_node(node, axis, cut);
     split(li, lower, lower_leaves);
     split(li + 1, upper, upper_leaves);
   }

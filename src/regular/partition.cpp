@@ -135,24 +135,11 @@ void split(const SupervoxelGrid& grid, BspTree& tree, int node, int leaves, Bala
       }
     }
   }
-  BspNode lower, upper;
-  lower.lo = lo;
-  lower.hi = hi;
-  lower.hi[axis] = best_cut;
-  upper.lo = lo;
-  upper.lo[axis] = best_cut;
-  upper.hi = hi;
-  lower.parent = upper.parent = node;
-  lower.full = grid.full_count_in(lower.lo, lower.hi);
-  upper.full = grid.full_count_in(upper.lo, upper.hi);
-  const int li = int(tree.nodes.size());
-  tree.nodes.push_back(lower);
-  tree.nodes.push_back(upper);
-  BspNode& n = tree.nodes[std::size_t(node)];
-  n.axis = axis;
-  n.cut = best_cut;
-  n.children[0] = li;
-  n.children[1] = li + 1;
+  const int li = tree.split_node(node, axis, best_cut);
+  for (int c : {li, li + 1}) {
+    BspNode& child = tree.nodes[std::size_t(c)];
+    child.full = grid.full_count_in(child.lo, child.hi);
+  }
   split(grid, tree, li, lower_leaves, balance);
   split(grid, tree, li + 1, upper_leaves, balance);
 }

@@ -57,9 +57,16 @@ std::size_t total_tetrahedra(const std::string& stats_path) {
   return stats["mesh"]["tetrahedra"].get<std::size_t>();
 }
 
-// Every configuration against the single-process sweep; the stats of the last
-// show each rendering rank holding only its own tetrahedra.
-void expect_pipeline_matches(const test::TempDir& dir, const std::string& dataset, const std::string& tf, const std::string& size) {
+// The configurations `which` selects (every one, or every other from `first`)
+// against the single-process sweep, orthographic and perspective in turn; the
+// stats show each rendering rank holding only its own tetrahedra.
+struct Selection {
+  std::size_t first = 0, step = 1;
+  int phase = 0;  // the first run's projection (0: orthographic)
+};
+
+void expect_pipeline_matches(const test::TempDir& dir, const std::string& dataset, const std::string& tf, const std::string& size,
+                             Selection which = {}) {
   const std::string base = "render " + dataset + " --tf '" + tf + "' --size " + size + " --quiet --rotate 1,2,3 30,210:2 ";
   const char* projections[] = {"", "--perspective 40"};
   for (int p = 0; p < 2; ++p) {
@@ -69,9 +76,9 @@ void expect_pipeline_matches(const test::TempDir& dir, const std::string& datase
     ASSERT_EQ(r.exit_code, 0) << r.output;
   }
   const std::size_t tets = total_tetrahedra(dir.file("single.json"));
-  for (std::size_t i = 0; i < std::size(kConfigs); ++i) {
+  for (std::size_t i = which.first, run = 0; i < std::size(kConfigs); i += which.step, ++run) {
     const Config& c = kConfigs[i];
-    const int p = int(i % 2);
+    const int p = int((run + std::size_t(which.phase)) % 2);
     const std::string out = dir.file("mpi");
     std::filesystem::remove_all(out);
     const std::string what = dataset + ", np " + std::to_string(c.ranks) + " " + c.layout + " " + projections[p];
@@ -113,20 +120,22 @@ TEST(MeshPipeline, VtkTetraMesh) {
                           "64x48");
 }
 
-// TetGen meshes made here: the scalar's range from the mesh read back.
-void expect_tetgen_pipeline_matches(TetMesh (*make)(const test::TempDir&), const std::string& name) {
+// TetGen meshes made here: the scalar's range from the mesh read back. Each
+// takes every other configuration (the four of them cover each one in both
+// projections), to keep the suite's time.
+void expect_tetgen_pipeline_matches(TetMesh (*make)(const test::TempDir&), const std::string& name, Selection which) {
   test::TempDir dir;
   const TetMesh mesh = make(dir);
   const double lo = mesh.scalar_min, hi = mesh.scalar_max, mid = 0.5 * (lo + hi);
   const std::string tf = "{" + std::to_string(lo) + " 0.1 0.2 0.9 0.05} {" + std::to_string(mid) + " 0.9 0.8 0.1 0.4} {" +
                          std::to_string(hi) + " 1 0.1 0.1 0.1}";
-  expect_pipeline_matches(dir, dir.path() + "/" + name + ".1.node", tf, "56x48");
+  expect_pipeline_matches(dir, dir.path() + "/" + name + ".1.node", tf, "56x48", which);
 }
 
-TEST(MeshPipeline, TetGenTorus) { expect_tetgen_pipeline_matches(test::torus, "torus"); }
-TEST(MeshPipeline, TetGenCubeWithCavity) { expect_tetgen_pipeline_matches(test::cube_with_cavity, "cavity"); }
-TEST(MeshPipeline, TetGenTwoDisjointSpheres) { expect_tetgen_pipeline_matches(test::two_spheres, "spheres"); }
-TEST(MeshPipeline, TetGenCellsSpanning1To100000) { expect_tetgen_pipeline_matches(test::graded_cube, "graded"); }
+TEST(MeshPipeline, TetGenTorus) { expect_tetgen_pipeline_matches(test::torus, "torus", {0, 2, 0}); }
+TEST(MeshPipeline, TetGenCubeWithCavity) { expect_tetgen_pipeline_matches(test::cube_with_cavity, "cavity", {1, 2, 0}); }
+TEST(MeshPipeline, TetGenTwoDisjointSpheres) { expect_tetgen_pipeline_matches(test::two_spheres, "spheres", {1, 2, 1}); }
+TEST(MeshPipeline, TetGenCellsSpanning1To100000) { expect_tetgen_pipeline_matches(test::graded_cube, "graded", {0, 2, 1}); }
 
 // One tetrahedron on five renderers (four sub-meshes empty), and a zoomed view
 // that leaves regions unseen: every frame still completes.

@@ -54,7 +54,7 @@ TEST(ClusterLayout, BinarySwapRendersOnEveryRankAndTakesNoCompositingCluster) {
   test::expect_input_error([] { make_layout(specs({"--cluster", "r,4", "--cluster", "c,1"}), 7, Compositing::BinarySwap); },
                            {"binary-swap", "drop the compositing clusters"});
   EXPECT_EQ(parse_compositing("binary-swap"), Compositing::BinarySwap);
-  test::expect_input_error([] { parse_compositing("radix-k"); }, {"--compositing", "tree or binary-swap", "radix-k"});
+  test::expect_input_error([] { parse_compositing("radix-k"); }, {"--compositing", "tree, binary-swap or scanlines", "radix-k"});
 }
 
 TEST(ClusterLayout, ClearErrors) {

@@ -6,7 +6,6 @@
 // on pixel centres, empty sub-meshes and regions the view does not see.
 #include <gtest/gtest.h>
 
-#include <bit>
 #include <cmath>
 #include <set>
 
@@ -18,37 +17,15 @@
 #include "pvr/irregular/sweep_caster.hpp"
 #include "pvr/pipeline/compositing_strategy.hpp"
 #include "pvr/scenes/mesh_scene.hpp"
+#include "grid_meshes.hpp"
 #include "tetgen_meshes.hpp"
 #include "test_support.hpp"
 
 namespace pvr {
 namespace {
 
-TransferFunction ramp_tf(double lo, double hi) {
-  return TransferFunction({{lo, {0.1, 0.2, 0.9}, 0.05}, {0.5 * (lo + hi), {0.9, 0.8, 0.1}, 0.4}, {hi, {1.0, 0.1, 0.1}, 0.1}});
-}
-
-std::string be32(std::uint32_t v) {
-  std::string s(4, '\0');
-  for (int i = 0; i < 4; ++i) s[std::size_t(i)] = char((v >> (24 - 8 * i)) & 0xff);
-  return s;
-}
-std::string be_float(float f) { return be32(std::bit_cast<std::uint32_t>(f)); }
-
-// A rectilinear PLOT3D grid on the given lines (5 tetrahedra per cell).
-TetMesh grid_mesh(const test::TempDir& dir, const std::vector<double>& xs, const std::vector<double>& ys, const std::vector<double>& zs) {
-  std::string xyz = be32(std::uint32_t(xs.size())) + be32(std::uint32_t(ys.size())) + be32(std::uint32_t(zs.size()));
-  std::string q = xyz + be_float(0) + be_float(0) + be_float(0) + be_float(0);
-  for (int axis = 0; axis < 3; ++axis)
-    for (double z : zs)
-      for (double y : ys)
-        for (double x : xs) xyz += be_float(float(axis == 0 ? x : axis == 1 ? y : z));
-  for (int a = 0; a < 5; ++a)
-    for (double z : zs)
-      for (double y : ys)
-        for (double x : xs) q += be_float(a == 0 ? float(1.0 + 0.02 * x + 0.01 * y * y / 16 + 0.015 * z) : a == 4 ? 1.0f : 0.0f);
-  return read_plot3d(dir.write("g.xyz", xyz), dir.write("g.q", q), "density");
-}
+using test::grid_mesh;
+using test::ramp_tf;
 
 // What the pipeline's ranks do, in one process: partition, payloads, leaves,
 // fragments exchanged, merged and composited. Returns the frame.

@@ -40,6 +40,9 @@ struct BspTree {
   // upper face shared with a neighbour belongs to the neighbour).
   glm::ivec3 voxel_lo(int leaf) const;
   glm::ivec3 voxel_hi(int leaf) const;
+  // Cuts `node` (a leaf so far) along `axis` at `cut`: appends its two children,
+  // its box split there, and returns the lower one's index (the upper one follows).
+  int split_node(int node, int axis, int cut);
   // Internal nodes in breadth-first order (the order compositing is virtualised in).
   std::vector<int> internal_breadth_first() const;
   // Max/min of the leaves' full counts (infinite when a leaf is empty and another is not).

@@ -1,0 +1,43 @@
+#pragma once
+// Rectilinear PLOT3D grids written by the tests and read back as tetrahedral
+// meshes (5 per cell), and the transfer function the degenerate-case tests
+// use over a mesh's scalar range.
+#include <bit>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "pvr/core/transfer_function.hpp"
+#include "pvr/irregular/mesh_readers.hpp"
+#include "test_support.hpp"
+
+namespace pvr::test {
+
+inline std::string be32(std::uint32_t v) {
+  std::string s(4, '\0');
+  for (int i = 0; i < 4; ++i) s[std::size_t(i)] = char((v >> (24 - 8 * i)) & 0xff);
+  return s;
+}
+inline std::string be_float(float f) { return be32(std::bit_cast<std::uint32_t>(f)); }
+
+// A curvilinear (here rectilinear) PLOT3D grid on the given lines, density f(x, y, z).
+inline TetMesh grid_mesh(const TempDir& dir, const std::vector<double>& xs, const std::vector<double>& ys,
+                         const std::vector<double>& zs) {
+  std::string xyz = be32(std::uint32_t(xs.size())) + be32(std::uint32_t(ys.size())) + be32(std::uint32_t(zs.size()));
+  std::string q = xyz + be_float(0) + be_float(0) + be_float(0) + be_float(0);
+  for (int axis = 0; axis < 3; ++axis)
+    for (double z : zs)
+      for (double y : ys)
+        for (double x : xs) xyz += be_float(float(axis == 0 ? x : axis == 1 ? y : z));
+  for (int a = 0; a < 5; ++a)
+    for (double z : zs)
+      for (double y : ys)
+        for (double x : xs) q += be_float(a == 0 ? float(1.0 + 0.02 * x + 0.01 * y * y / 16 + 0.015 * z) : a == 4 ? 1.0f : 0.0f);
+  return read_plot3d(dir.write("g.xyz", xyz), dir.write("g.q", q), "density");
+}
+
+inline TransferFunction ramp_tf(double lo, double hi) {
+  return TransferFunction({{lo, {0.1, 0.2, 0.9}, 0.05}, {0.5 * (lo + hi), {0.9, 0.8, 0.1}, 0.4}, {hi, {1.0, 0.1, 0.1}, 0.1}});
+}
+
+}  // namespace pvr::test
