@@ -41,6 +41,12 @@ PixelRect scanline_owner_rows(PixelRect band, int leaf, int leaves) {
           band.y0 + band_row_begin(leaf + 1, leaves, band.height())};
 }
 
+PixelRect fragment_rows(PixelRect band, PixelRect rows, FragmentRouting routing, int leaf, int leaves) {
+  if (routing == FragmentRouting::ByRegion) return rows;
+  const PixelRect own = scanline_owner_rows(band, leaf, leaves).intersect(rows);
+  return own.height() > 0 ? own : PixelRect{rows.x0, rows.y0, rows.x1, rows.y0};
+}
+
 bool collector_returns_tokens(const PipelineContext& ctx) { return ctx.options.compositing == Compositing::Tree; }
 
 }  // namespace pvr

@@ -79,19 +79,24 @@ SubImage RendererRole::render(std::uint32_t frame) {
   return part;
 }
 
-std::vector<std::uint8_t> encode_fragment(std::uint32_t frame, int cluster, int from, const std::vector<std::uint8_t>& part) {
+std::vector<std::uint8_t> encode_fragment(std::uint32_t frame, int cluster, int from, int piece,
+                                          const std::vector<std::uint8_t>& part) {
   ByteWriter w;
-  w.put(frame).put<std::int32_t>(cluster).put<std::int32_t>(from);
+  w.put(frame).put<std::int32_t>(cluster).put<std::int32_t>(from).put<std::int32_t>(piece);
   w.put_bytes(part.data(), part.size());
   return std::move(w.bytes());
 }
 
 namespace {
 
-// Frames whose fragments a rank may have sent and not yet merged: enough to
-// render the next frame while the last one's fragments travel, few enough to
-// bound what waits in memory.
+// Frames a rank may have begun and not yet handed on: enough to render the
+// next frame while the last one's fragments travel, few enough to bound what
+// waits in memory.
 constexpr std::size_t kFragmentFramesAhead = 2;
+// A band's fragments go in this many pieces of rows (section 5.3's scanline
+// bands): each piece travels, and is merged, while the next is rendered. Each
+// piece restarts the sweep (one pass over the tetrahedra at its first row).
+constexpr int kFragmentPieces = 4;
 
 double seconds_since(std::chrono::steady_clock::time_point t) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
@@ -99,51 +104,83 @@ double seconds_since(std::chrono::steady_clock::time_point t) {
 
 }  // namespace
 
+int RendererRole::pieces() const { return std::max(1, std::min(kFragmentPieces, ctx_.band_rect(cluster_).height())); }
+
+PixelRect RendererRole::piece_rows(int piece) const {
+  const PixelRect band = ctx_.band_rect(cluster_);
+  return {band.x0, band.y0 + band_row_begin(piece, pieces(), band.height()), band.x1,
+          band.y0 + band_row_begin(piece + 1, pieces(), band.height())};
+}
+
+FragmentRouting RendererRole::routing() const {
+  return ctx_.options.compositing == Compositing::Scanlines ? FragmentRouting::ByScanline : FragmentRouting::ByRegion;
+}
+
 void RendererRole::on_fragment(const std::vector<std::uint8_t>& bytes) {
   ByteReader r(bytes);
   const auto frame = r.get<std::uint32_t>();
-  const int cluster = r.get<std::int32_t>(), from = r.get<std::int32_t>();
+  const int cluster = r.get<std::int32_t>(), from = r.get<std::int32_t>(), piece = r.get<std::int32_t>();
   const int leaves = int(ctx_.layout.render[std::size_t(cluster_)].ranks.size());
   if (cluster != cluster_ || from < 0 || from >= leaves) throw Error("fragments from an unknown leaf");
+  if (piece < 0 || piece >= pieces()) throw Error("fragments of an unknown piece of the band");
   Exchange& e = exchanges_[frame];
-  if (e.parts.empty()) e.parts.resize(std::size_t(leaves)), e.arrived.assign(std::size_t(leaves), 0);
-  if (e.arrived[std::size_t(from)]) throw Error("fragments of frame " + std::to_string(frame) + " twice from leaf " + std::to_string(from));
-  e.arrived[std::size_t(from)] = 1;
-  ++e.count;
-  e.parts[std::size_t(from)].assign(bytes.begin() + std::ptrdiff_t(bytes.size() - r.remaining()), bytes.end());
+  if (e.pieces.empty()) {
+    e.pieces.resize(std::size_t(pieces()));
+    for (Piece& p : e.pieces) p.parts.resize(std::size_t(leaves)), p.arrived.assign(std::size_t(leaves), 0);
+  }
+  Piece& p = e.pieces[std::size_t(piece)];
+  if (p.arrived[std::size_t(from)]) {
+    throw Error("fragments of frame " + std::to_string(frame) + " twice from leaf " + std::to_string(from));
+  }
+  p.arrived[std::size_t(from)] = 1;
+  ++p.count;
+  p.parts[std::size_t(from)].assign(bytes.begin() + std::ptrdiff_t(bytes.size() - r.remaining()), bytes.end());
 }
 
 bool RendererRole::step_exchange(CompositingStrategy& compositing) {
-  const int leaves = int(ctx_.layout.render[std::size_t(cluster_)].ranks.size());
-  // Merge first: it frees memory and feeds the tree.
-  if (!rendered_.empty() && compositing.accepts_leaf_image()) {
+  // Merging first frees memory and lets the frame go on.
+  if (merge_a_complete_piece()) return true;
+  if (!rendered_.empty() && (rendered_.size() > 1 || next_piece_ == pieces()) && compositing.accepts_leaf_image()) {
     const std::uint32_t frame = rendered_.front();
     auto it = exchanges_.find(frame);
-    if (it != exchanges_.end() && it->second.count == leaves) {
+    if (it != exchanges_.end() && it->second.merged == pieces()) {
+      SubImage part = std::move(it->second.image);
+      exchanges_.erase(it);
       rendered_.pop_front();
-      compositing.on_leaf_image(frame, merge_fragments(frame));
+      image_bytes_peak_ = std::max<std::uint64_t>(image_bytes_peak_, std::uint64_t(part.rect.width()) * part.rect.height() * sizeof(Pixel));
+      frames_[frame_records_.at(frame)]["footprint_pixels"] = part.rect.width() * part.rect.height();
+      frame_records_.erase(frame);
+      compositing.on_leaf_image(frame, std::move(part));
       return true;
     }
   }
+  if (!rendered_.empty() && next_piece_ < pieces()) {
+    render_piece(rendered_.back(), next_piece_++);
+    return true;
+  }
   if (pending_.empty() || rendered_.size() >= kFragmentFramesAhead) return false;
-  const std::uint32_t frame = pending_.front();
+  rendered_.push_back(pending_.front());
   pending_.pop_front();
-  render_fragments(frame);
-  rendered_.push_back(frame);
+  frame_records_[rendered_.back()] = frames_.size();
+  frames_.push_back({{"frame", rendered_.back()}, {"render_wall_seconds", 0.0}, {"render_cpu_seconds", 0.0}, {"samples", 0},
+                     {"fragments_made", 0}, {"pixels_covered", 0}, {"fragment_footprint_pixels", 0},
+                     {"fragment_bytes_sent", 0}, {"merge_seconds", 0.0}, {"fragments_merged", 0},
+                     {"fragment_bytes_received", 0}, {"pieces", pieces()}});
+  next_piece_ = 0;
+  render_piece(rendered_.back(), next_piece_++);
   return true;
 }
 
-void RendererRole::render_fragments(std::uint32_t frame) {
+void RendererRole::render_piece(std::uint32_t frame, int piece) {
   const Camera& camera = ctx_.cameras.at(frame);
   LeafFrameStats stats;
-  const FragmentRouting routing =
-      ctx_.options.compositing == Compositing::Scanlines ? FragmentRouting::ByScanline : FragmentRouting::ByRegion;
-  std::vector<std::vector<std::uint8_t>> parts = leaf_renderer_->render_fragments(camera, ctx_.band_rect(cluster_), routing, stats);
+  std::vector<std::vector<std::uint8_t>> parts =
+      leaf_renderer_->render_fragments(camera, ctx_.band_rect(cluster_), piece_rows(piece), routing(), stats);
   const auto& ranks = ctx_.layout.render[std::size_t(cluster_)].ranks;
   PVR_CHECK(parts.size() == ranks.size(), "a leaf rendered fragments for another number of leaves");
   std::uint64_t sent = 0;
   for (std::size_t l = 0; l < ranks.size(); ++l) {
-    std::vector<std::uint8_t> message = encode_fragment(frame, cluster_, leaf_, parts[l]);
+    std::vector<std::uint8_t> message = encode_fragment(frame, cluster_, leaf_, piece, parts[l]);
     if (int(l) == leaf_) {
       on_fragment(message);
     } else {
@@ -151,37 +188,40 @@ void RendererRole::render_fragments(std::uint32_t frame) {
       ctx_.outbox.send(ranks[l], ctx_.tag(kTagFragment), std::move(message));
     }
   }
-  frame_records_[frame] = frames_.size();
-  frames_.push_back({{"frame", frame},
-                     {"render_wall_seconds", stats.wall_seconds},
-                     {"render_cpu_seconds", stats.cpu_seconds},
-                     {"samples", stats.samples},
-                     {"fragments_made", stats.fragments},
-                     {"pixels_covered", stats.pixels_covered},
-                     {"fragment_footprint_pixels", stats.footprint_pixels},
-                     {"fragment_bytes_sent", sent}});
+  nlohmann::json& record = frames_[frame_records_.at(frame)];
+  record["render_wall_seconds"] = record["render_wall_seconds"].get<double>() + stats.wall_seconds;
+  record["render_cpu_seconds"] = record["render_cpu_seconds"].get<double>() + stats.cpu_seconds;
+  record["samples"] = record["samples"].get<std::uint64_t>() + stats.samples;
+  record["fragments_made"] = record["fragments_made"].get<std::uint64_t>() + stats.fragments;
+  record["pixels_covered"] = record["pixels_covered"].get<std::uint64_t>() + stats.pixels_covered;
+  record["fragment_footprint_pixels"] = record["fragment_footprint_pixels"].get<std::uint64_t>() + stats.footprint_pixels;
+  record["fragment_bytes_sent"] = record["fragment_bytes_sent"].get<std::uint64_t>() + sent;
 }
 
-SubImage RendererRole::merge_fragments(std::uint32_t frame) {
-  const auto t0 = std::chrono::steady_clock::now();
-  auto it = exchanges_.find(frame);
-  LeafFrameStats stats;
-  std::uint64_t received = 0;
-  for (const auto& p : it->second.parts) received += p.size();
+bool RendererRole::merge_a_complete_piece() {
   const int leaves = int(ctx_.layout.render[std::size_t(cluster_)].ranks.size());
-  const PixelRect rows = ctx_.options.compositing == Compositing::Scanlines
-                             ? scanline_owner_rows(ctx_.band_rect(cluster_), leaf_, leaves)
-                             : ctx_.band_rect(cluster_);
-  SubImage part = leaf_renderer_->merge_fragments(it->second.parts, rows, stats);
-  exchanges_.erase(it);
-  image_bytes_peak_ = std::max<std::uint64_t>(image_bytes_peak_, std::uint64_t(part.rect.width()) * part.rect.height() * sizeof(Pixel));
-  nlohmann::json& record = frames_[frame_records_.at(frame)];
-  frame_records_.erase(frame);
-  record["merge_seconds"] = seconds_since(t0);
-  record["fragments_merged"] = stats.fragments;
-  record["fragment_bytes_received"] = received;
-  record["footprint_pixels"] = part.rect.width() * part.rect.height();
-  return part;
+  for (auto& [frame, e] : exchanges_) {
+    for (int piece = 0; piece < int(e.pieces.size()); ++piece) {
+      Piece& p = e.pieces[std::size_t(piece)];
+      if (p.merged || p.count < leaves) continue;
+      const auto t0 = std::chrono::steady_clock::now();
+      std::uint64_t received = 0;
+      for (const auto& part : p.parts) received += part.size();
+      LeafFrameStats stats;
+      const PixelRect rows = fragment_rows(ctx_.band_rect(cluster_), piece_rows(piece), routing(), leaf_, leaves);
+      const SubImage merged = leaf_renderer_->merge_fragments(p.parts, rows, stats);
+      e.image = composite_over(e.image, merged);  // pieces hold disjoint rows: the union
+      p.merged = true;
+      p.parts = {};
+      ++e.merged;
+      nlohmann::json& record = frames_[frame_records_.at(frame)];
+      record["merge_seconds"] = record["merge_seconds"].get<double>() + seconds_since(t0);
+      record["fragments_merged"] = record["fragments_merged"].get<std::uint64_t>() + stats.fragments;
+      record["fragment_bytes_received"] = record["fragment_bytes_received"].get<std::uint64_t>() + received;
+      return true;
+    }
+  }
+  return false;
 }
 
 nlohmann::json RendererRole::report() const {

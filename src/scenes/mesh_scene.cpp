@@ -259,20 +259,20 @@ nlohmann::json MeshLeaf::describe() const {
           {"bytes_per_tet", mesh_.bytes_per_tet()}};
 }
 
-std::vector<std::vector<std::uint8_t>> MeshLeaf::render_fragments(const Camera& camera, PixelRect band, FragmentRouting routing,
-                                                                  LeafFrameStats& stats) const {
+std::vector<std::vector<std::uint8_t>> MeshLeaf::render_fragments(const Camera& camera, PixelRect band, PixelRect rows,
+                                                                  FragmentRouting routing, LeafFrameStats& stats) const {
   const MeshCamera mesh_camera(centre_, camera);
   const bool by_region = routing == FragmentRouting::ByRegion;
   std::vector<StencilBand> bands;
-  std::vector<int> row_owner(std::size_t(band.height()), 0);  // by scanline: the leaf owning each row of the band
+  std::vector<int> row_owner(std::size_t(rows.height()), 0);  // by scanline: the leaf owning each of the rows
   for (int l = 0; l < regions_.leaves; ++l) {
-    const PixelRect rows = by_region ? band : scanline_owner_rows(band, l, regions_.leaves);
-    bands.emplace_back(rows);
-    for (int y = rows.y0; !by_region && y < rows.y1; ++y) row_owner[std::size_t(y - band.y0)] = l;
+    const PixelRect to_leaf = fragment_rows(band, rows, routing, l, regions_.leaves);
+    bands.emplace_back(to_leaf);
+    for (int y = to_leaf.y0; !by_region && y < to_leaf.y1; ++y) row_owner[std::size_t(y - rows.y0)] = l;
   }
   MeshFrameStats s;
-  const StencilRouting to{by_region ? &regions_ : nullptr, &row_owner, band.y0};
-  sweep_mesh_stretches(mesh_, mesh_camera, settings_, band.y0, band.y1, [&](int) {
+  const StencilRouting to{by_region ? &regions_ : nullptr, &row_owner, rows.y0};
+  sweep_mesh_stretches(mesh_, mesh_camera, settings_, rows.y0, rows.y1, [&](int) {
     return std::make_unique<StencilSink>(to, mesh_camera, integrate_, settings_.ert, bands);
   }, &s, box_tree_.get());
   std::vector<std::vector<std::uint8_t>> parts;
@@ -283,7 +283,7 @@ std::vector<std::vector<std::uint8_t>> MeshLeaf::render_fragments(const Camera& 
   }
   stats = {s.wall_seconds, s.cpu_seconds, s.intervals, stencils, s.pixels_covered, 0};
   // The bounding rectangle of its stencils: the RGBA sub-image a volume leaf would send instead.
-  int x0 = band.x1, x1 = band.x0, y0 = band.y1, y1 = band.y0;
+  int x0 = rows.x1, x1 = rows.x0, y0 = rows.y1, y1 = rows.y0;
   for (const StencilBand& b : bands)
     for (std::size_t r = 0; r < b.rows.size(); ++r)
       for (const Stencil& st : b.rows[r]) {

@@ -15,6 +15,7 @@
 #include "pvr/irregular/mesh_readers.hpp"
 #include "pvr/irregular/stencils.hpp"
 #include "pvr/irregular/sweep_caster.hpp"
+#include "pvr/pipeline/cluster_layout.hpp"
 #include "pvr/pipeline/compositing_strategy.hpp"
 #include "pvr/scenes/mesh_scene.hpp"
 #include "grid_meshes.hpp"
@@ -51,18 +52,24 @@ Image render_through_stencils(const std::shared_ptr<const TetMesh>& mesh, const 
   if (centred.look_at) centred.look_at->eye -= p.centre, centred.look_at->center -= p.centre;
   const Camera camera(centred, 0.5 * glm::length(glm::dvec3(p.dims - 1) * p.spacing), width, height);
   const PixelRect band{0, 0, width, height};
-  std::vector<std::vector<std::vector<std::uint8_t>>> sent(static_cast<std::size_t>(leaves));  // [from][to]
-  for (int l = 0; l < leaves; ++l) {
-    LeafFrameStats stats;
-    sent[std::size_t(l)] = leaf[std::size_t(l)]->render_fragments(camera, band, routing, stats);
-  }
-  std::vector<SubImage> merged;
-  for (int r = 0; r < leaves; ++r) {
-    std::vector<std::vector<std::uint8_t>> received;
-    for (int l = 0; l < leaves; ++l) received.push_back(sent[std::size_t(l)][std::size_t(r)]);
-    LeafFrameStats stats;
-    const PixelRect rows = routing == FragmentRouting::ByRegion ? band : scanline_owner_rows(band, r, leaves);
-    merged.push_back(leaf[std::size_t(r)]->merge_fragments(received, rows, stats));
+  // The band in three pieces of rows, as the pipeline sends it: each piece's
+  // fragments exchanged and merged on its own, the pieces' images joined.
+  constexpr int kPieces = 3;
+  std::vector<SubImage> merged(static_cast<std::size_t>(leaves));
+  for (int piece = 0; piece < kPieces; ++piece) {
+    const PixelRect rows{0, band_row_begin(piece, kPieces, height), width, band_row_begin(piece + 1, kPieces, height)};
+    std::vector<std::vector<std::vector<std::uint8_t>>> sent(static_cast<std::size_t>(leaves));  // [from][to]
+    for (int l = 0; l < leaves; ++l) {
+      LeafFrameStats stats;
+      sent[std::size_t(l)] = leaf[std::size_t(l)]->render_fragments(camera, band, rows, routing, stats);
+    }
+    for (int r = 0; r < leaves; ++r) {
+      std::vector<std::vector<std::uint8_t>> received;
+      for (int l = 0; l < leaves; ++l) received.push_back(sent[std::size_t(l)][std::size_t(r)]);
+      LeafFrameStats stats;
+      const SubImage part = leaf[std::size_t(r)]->merge_fragments(received, fragment_rows(band, rows, routing, r, leaves), stats);
+      merged[std::size_t(r)] = composite_over(merged[std::size_t(r)], part);
+    }
   }
   Image frame(width, height);
   if (routing == FragmentRouting::ByScanline) {

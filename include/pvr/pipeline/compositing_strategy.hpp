@@ -20,6 +20,7 @@
 
 #include "pvr/core/enum_names.hpp"
 #include "pvr/core/sub_image.hpp"
+#include "pvr/pipeline/leaf_renderer.hpp"
 
 namespace pvr {
 
@@ -56,5 +57,9 @@ int band_pieces(const PipelineContext& ctx, int cluster);
 bool collector_returns_tokens(const PipelineContext& ctx);
 // Scanlines: the rows of `band` that leaf `leaf` of `leaves` owns (contiguous blocks, by row count).
 PixelRect scanline_owner_rows(PixelRect band, int leaf, int leaves);
+// The part of `rows` (a piece of `band`) whose fragments leaf `leaf` merges:
+// all of it by region, its own scanlines by scanline (an empty rectangle at
+// rows.y0 when it owns none of them). Senders and receivers agree on it.
+PixelRect fragment_rows(PixelRect band, PixelRect rows, FragmentRouting routing, int leaf, int leaves);
 
 }  // namespace pvr

@@ -49,15 +49,18 @@ class LeafRenderer {
   // leaf sent it into its region's sub-image, which then goes up the
   // compositing tree as any leaf image does.
   virtual bool exchanges_fragments() const { return false; }
-  // Fragments on rows `band` of the image: element l for leaf l (ByScanline:
-  // for the rows scanline_owner_rows gives leaf l).
-  virtual std::vector<std::vector<std::uint8_t>> render_fragments(const Camera&, PixelRect /*band*/, FragmentRouting,
-                                                                  LeafFrameStats&) const {
+  // Fragments on rows `rows` of the cluster's `band` (the pipeline sends a
+  // band's fragments in pieces of rows, so they travel while the next are
+  // rendered): element l for leaf l (ByScanline: on the part of `rows` that
+  // scanline_owner_rows gives leaf l).
+  virtual std::vector<std::vector<std::uint8_t>> render_fragments(const Camera&, PixelRect /*band*/, PixelRect /*rows*/,
+                                                                  FragmentRouting, LeafFrameStats&) const {
     return {};
   }
-  // The sub-image of this leaf's region (ByRegion, `rows` the band) or of its
-  // scanlines (ByScanline, `rows` those) from every leaf's fragments for it
-  // (element l from leaf l, this one's included); throws Error for malformed fragments.
+  // The sub-image of this leaf's region (ByRegion) or of its scanlines
+  // (ByScanline) on `rows` (the piece's, or their part this leaf owns) from
+  // every leaf's fragments for it (element l from leaf l, this one's
+  // included); throws Error for malformed fragments.
   virtual SubImage merge_fragments(const std::vector<std::vector<std::uint8_t>>&, PixelRect /*rows*/, LeafFrameStats&) const {
     return {};
   }

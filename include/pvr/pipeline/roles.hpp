@@ -35,22 +35,33 @@ class RendererRole {
 
  private:
   SubImage render(std::uint32_t frame);
-  // Fragment-exchanging leaves: render and send a frame's fragments, or merge a
-  // frame whose fragments have all come.
+  // Fragment-exchanging leaves, one step: merge a piece of rows whose
+  // fragments have all come, hand a merged frame to the strategy, or render
+  // and send the next piece.
   bool step_exchange(CompositingStrategy& compositing);
-  void render_fragments(std::uint32_t frame);
-  SubImage merge_fragments(std::uint32_t frame);
+  bool merge_a_complete_piece();
+  void render_piece(std::uint32_t frame, int piece);
+  int pieces() const;                 // pieces of rows a band's fragments go in
+  PixelRect piece_rows(int piece) const;
+  FragmentRouting routing() const;
   PipelineContext& ctx_;
   int cluster_, leaf_;
   std::unique_ptr<LeafRenderer> leaf_renderer_;
   std::deque<std::uint32_t> pending_;
-  struct Exchange {
+  struct Piece {
     std::vector<std::vector<std::uint8_t>> parts;  // per leaf
     std::vector<std::uint8_t> arrived;             // per leaf
     int count = 0;
+    bool merged = false;
+  };
+  struct Exchange {
+    std::vector<Piece> pieces;
+    SubImage image;  // the merged pieces so far
+    int merged = 0;
   };
   std::map<std::uint32_t, Exchange> exchanges_;  // frames with fragments here
-  std::deque<std::uint32_t> rendered_;           // frames whose fragments this rank sent, not yet merged
+  std::deque<std::uint32_t> rendered_;           // frames this rank renders or rendered, not yet handed on
+  int next_piece_ = 0;                           // of rendered_.back()
   std::map<std::uint32_t, std::size_t> frame_records_;  // frame -> its entry in frames_
   nlohmann::json frames_ = nlohmann::json::array();
   std::uint64_t image_bytes_peak_ = 0;
@@ -91,7 +102,8 @@ struct SubImageMessage {
 // Checks every field against the configuration before it allocates.
 SubImageMessage decode_subimage(const std::vector<std::uint8_t>& bytes, const PipelineContext& ctx);
 std::vector<std::uint8_t> encode_band(std::uint32_t frame, int cluster, const SubImage& image);
-// Fragments of `frame` from leaf `from` of `cluster` <-> message bytes.
-std::vector<std::uint8_t> encode_fragment(std::uint32_t frame, int cluster, int from, const std::vector<std::uint8_t>& part);
+// Fragments of piece `piece` of `frame` from leaf `from` of `cluster` <-> message bytes.
+std::vector<std::uint8_t> encode_fragment(std::uint32_t frame, int cluster, int from, int piece,
+                                          const std::vector<std::uint8_t>& part);
 
 }  // namespace pvr

@@ -66,8 +66,8 @@ class MeshLeaf : public LeafRenderer {
   nlohmann::json describe() const override;
 
   bool exchanges_fragments() const override { return true; }
-  std::vector<std::vector<std::uint8_t>> render_fragments(const Camera& camera, PixelRect band, FragmentRouting routing,
-                                                          LeafFrameStats& stats) const override;
+  std::vector<std::vector<std::uint8_t>> render_fragments(const Camera& camera, PixelRect band, PixelRect rows,
+                                                          FragmentRouting routing, LeafFrameStats& stats) const override;
   SubImage merge_fragments(const std::vector<std::vector<std::uint8_t>>& parts, PixelRect rows,
                            LeafFrameStats& stats) const override;
 
