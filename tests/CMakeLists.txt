@@ -12,7 +12,15 @@ function(pvr_test name)
     PVR_TEST_DATA_DIR="${PVR_TEST_DATA_DIR}"
     PVR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     PVR_EXECUTABLE="$<TARGET_FILE:pvr_cli>")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 ${PVR_TEST_PROPERTIES})
+endfunction()
+
+# Suites that run mpirun with up to 12 oversubscribed ranks: one at a time
+# (two such jobs on 2 cores spin against each other and both take longer);
+# the other tests run beside them.
+function(pvr_mpi_test name)
+  set(PVR_TEST_PROPERTIES RESOURCE_LOCK mpirun)
+  pvr_test(${name} ${ARGN})
 endfunction()
 
 pvr_test(test_optical_model unit/test_optical_model.cpp)
@@ -41,14 +49,14 @@ pvr_test(test_cli cli/test_cli.cpp)
 add_dependencies(test_cli pvr_cli)
 
 # The MPI pipeline, run through mpirun with oversubscribed ranks.
-pvr_test(test_pipeline pipeline/test_pipeline.cpp)
+pvr_mpi_test(test_pipeline pipeline/test_pipeline.cpp)
 add_dependencies(test_pipeline pvr_cli)
 target_include_directories(test_pipeline PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/pipeline)
 add_executable(reconfigure_session pipeline/reconfigure_session.cpp)
 target_link_libraries(reconfigure_session PRIVATE pvr)
 add_dependencies(test_pipeline reconfigure_session)
 target_compile_definitions(test_pipeline PRIVATE RECONFIGURE_SESSION="$<TARGET_FILE:reconfigure_session>")
-pvr_test(test_mesh_pipeline pipeline/test_mesh_pipeline.cpp)
+pvr_mpi_test(test_mesh_pipeline pipeline/test_mesh_pipeline.cpp)
 add_dependencies(test_mesh_pipeline pvr_cli)
 target_include_directories(test_mesh_pipeline PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/pipeline)
 
@@ -88,6 +96,9 @@ set(pvrsh_test_env PVRSH_LIBDIR=${PROJECT_BINARY_DIR}/lib PVR_BIN_DIR=${PROJECT_
 foreach(t arguments session)
   add_test(NAME pvrsh.${t} COMMAND tclsh8.6 ${PROJECT_SOURCE_DIR}/pvrsh/tests/${t}.test)
   set_tests_properties(pvrsh.${t} PROPERTIES ENVIRONMENT "${pvrsh_test_env}" TIMEOUT 600)
+  if(t STREQUAL "session")
+    set_tests_properties(pvrsh.${t} PROPERTIES RESOURCE_LOCK mpirun)  # pvrd starts mpirun jobs
+  endif()
 endforeach()
 add_test(NAME pvrsh.gui COMMAND xvfb-run -a -s "-screen 0 1280x1024x24" wish8.6 ${PROJECT_SOURCE_DIR}/pvrsh/tests/gui.test)
 set_tests_properties(pvrsh.gui PROPERTIES ENVIRONMENT "${pvrsh_test_env}" TIMEOUT 600)

@@ -35,8 +35,13 @@ void check_volume_geometry(const Volume& volume, const std::string& source) {
                                     format_real(std::numeric_limits<double>::max()));
     }
   }
-  if (!std::isfinite(glm::length(volume.physical_extent()))) {
-    throw input_error(source, "spacing " + spacings + ": the volume's extent overflows a double");
+  const double extent = glm::length(volume.physical_extent());
+  if (!std::isfinite(extent)) throw input_error(source, "spacing " + spacings + ": the volume's extent overflows a double");
+  // The camera frames the extent's length, whose square must not underflow (below about 1e-154).
+  if (!std::isnormal(extent * extent)) {
+    throw input_error(source, "spacing " + spacings + ": the volume's extent " + format_real(extent) +
+                                  " is too small to frame, expected at least " +
+                                  format_real(std::sqrt(std::numeric_limits<double>::min())));
   }
 }
 

@@ -112,17 +112,19 @@ TEST(MeshPipeline, BluntFin) {
 
 TEST(MeshPipeline, Combustor) {
   const std::string comb = test::shared_data("plot3d/combxyz.bin") + " --q " + test::shared_data("plot3d/combq.bin") + " --stride 2";
-  expect_pipeline_matches(test::TempDir(), comb, "{0.2 0.1 0.2 0.9 0.05} {0.45 0.9 0.8 0.1 0.6} {0.71 1 0.1 0.1 0.2}", "80x60");
+  expect_pipeline_matches(test::TempDir(), comb, "{0.2 0.1 0.2 0.9 0.05} {0.45 0.9 0.8 0.1 0.6} {0.71 1 0.1 0.1 0.2}", "80x60",
+                          {1, 2, 0});
 }
 
 TEST(MeshPipeline, VtkTetraMesh) {
   expect_pipeline_matches(test::TempDir(), test::shared_data("tets/tetraMesh.vtk"), "{0 0.1 0.2 0.9 0.02} {0.5 0.9 0.8 0.1 0.3} {1 1 0.1 0.1 0.05}",
-                          "64x48");
+                          "64x48", {0, 2, 1});
 }
 
-// TetGen meshes made here: the scalar's range from the mesh read back. Each
-// takes every other configuration (the four of them cover each one in both
-// projections), to keep the suite's time.
+// TetGen meshes made here: the scalar's range from the mesh read back. Like
+// the combustor and tetraMesh.vtk, each takes every other configuration (the
+// four TetGen meshes cover each one in both projections; the Blunt Fin takes
+// them all), to keep the suite's time.
 void expect_tetgen_pipeline_matches(TetMesh (*make)(const test::TempDir&), const std::string& name, Selection which) {
   test::TempDir dir;
   const TetMesh mesh = make(dir);

@@ -103,6 +103,9 @@ TEST(CrashRegressions, ExtremeSpacingsAreRefused) {
                            {"subnormal.nrrd", "line 5", "1e-308", "too small"});
   test::expect_input_error([&] { read_volume(nrrd_with_spacings(dir, "huge.nrrd", "1e308 1e308 1e308")); },
                            {"huge.nrrd", "extent overflows"});
+  // Normal doubles whose squares underflow: the camera saw no extent ("camera: volume has no extent", no file).
+  test::expect_input_error([&] { read_volume(nrrd_with_spacings(dir, "tiny.nrrd", "1e-300 1e-300 1e-300")); },
+                           {"tiny.nrrd", "spacing 1e-300", "too small to frame"});
   // 1e-300 is a normal double, but a step in its units takes 1e300 samples a ray.
   const Volume thin = read_volume(nrrd_with_spacings(dir, "thin.nrrd", "1 1 1e-300"));
   const TransferFunction tf({{0.0, glm::dvec3(1), 0.0}, {255.0, glm::dvec3(1), 1.0}});
