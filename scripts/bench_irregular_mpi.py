@@ -68,6 +68,16 @@ def median(xs):
     return statistics.median(xs) if xs else float("nan")
 
 
+def write_csv(name, rows):
+    """Writes rows (dicts) to OUT_DIR/name; nothing when a section did not run."""
+    if not rows:
+        return
+    with open(os.path.join(out, name), "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=list(rows[0]))
+        w.writeheader()
+        w.writerows(rows)
+
+
 # The whole mesh once, on one process: its bytes, its scalar range, the single-process frame time.
 whole = {}
 for name in MESHES:
@@ -118,11 +128,7 @@ for (name, view, n, balance), xs in samples.items():
                          "max_rank_bytes": int(m("max_held")), "whole_mesh_bytes": whole[name]["bytes"],
                          "max_rank_over_whole_per_n": round(m("max_held") / (whole[name]["bytes"] / n), 3),
                          "memory_target_bytes": int(m("target")), "rounds": len(xs)})
-if balance_rows:
-    with open(os.path.join(out, "irregular_mpi_balance.csv"), "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=list(balance_rows[0]))
-        w.writeheader()
-        w.writerows(balance_rows)
+write_csv("irregular_mpi_balance.csv", balance_rows)
 
 # 2. Frames in flight against one at a time; compositing's share; the model on N nodes.
 pipe_rows = []
@@ -152,11 +158,7 @@ for (name, compositing, flight), xs in pipe.items():
                       "tree_compositing_seconds": round(m("tree"), 4),
                       "compositing_share": round((m("merge") + m("tree")) / max(t_frame_model, 1e-9), 3),
                       "model_frame_seconds_on_8_nodes": round(t_frame_model, 4), "rounds": len(xs)})
-if pipe_rows:
-    with open(os.path.join(out, "irregular_mpi_pipelining.csv"), "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=list(pipe_rows[0]))
-        w.writeheader()
-        w.writerows(pipe_rows)
+write_csv("irregular_mpi_pipelining.csv", pipe_rows)
 
 # 3. ParaView at equal ranks, image and view, in the same rounds as pvr.
 pv_rows = []
@@ -195,11 +197,7 @@ elif pvbatch and xvfb:
                         "paraview_processes": int(m("pv_processes")), "rounds": len(xs)})
 else:
     print("bench: pvbatch or xvfb-run missing; the ParaView rows are left out", file=sys.stderr)
-if pv_rows:
-    with open(os.path.join(out, "irregular_mpi_paraview.csv"), "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=list(pv_rows[0]))
-        w.writeheader()
-        w.writerows(pv_rows)
+write_csv("irregular_mpi_paraview.csv", pv_rows)
 
 # The balance plot (from the CSV, so a run of another section keeps it).
 with open(os.path.join(out, "irregular_mpi_balance.csv")) as f:
