@@ -74,22 +74,29 @@ void StencilSink::emit() {
 
 void StencilSink::end_ray() { emit(); }
 
+PixelRect stencil_bounds(const std::vector<const StencilBand*>& parts) {
+  int x0 = 0, x1 = 0, y0 = 0, y1 = 0;
+  bool any = false;
+  for (const StencilBand* p : parts)
+    for (std::size_t r = 0; r < p->rows.size(); ++r)
+      for (const Stencil& s : p->rows[r]) {
+        const int y = p->rect.y0 + int(r);
+        if (!any) x0 = s.x, x1 = s.x + 1, y0 = y, y1 = y + 1, any = true;
+        x0 = std::min(x0, s.x), x1 = std::max(x1, s.x + 1);
+        y0 = std::min(y0, y), y1 = std::max(y1, y + 1);
+      }
+  return any ? PixelRect{x0, y0, x1, y1} : PixelRect{};
+}
+
 Image composite_stencils(const std::vector<const StencilBand*>& parts, double ert, PixelRect& rect) {
   rect = {};
   if (parts.empty()) return {};
   const PixelRect band = parts.front()->rect;
-  int x0 = band.x1, x1 = band.x0, y0 = band.y1, y1 = band.y0;
-  for (const StencilBand* p : parts)
-    for (int r = 0; r < band.height(); ++r)
-      for (const Stencil& s : p->rows[std::size_t(r)]) {
-        x0 = std::min(x0, s.x), x1 = std::max(x1, s.x + 1);
-        y0 = std::min(y0, band.y0 + r), y1 = std::max(y1, band.y0 + r + 1);
-      }
-  if (x0 >= x1) return {};
-  rect = {x0, y0, x1, y1};
+  rect = stencil_bounds(parts);
+  if (rect.empty()) return {};
   Image image(rect.width(), rect.height());
   std::vector<Stencil> row;
-  for (int y = y0; y < y1; ++y) {
+  for (int y = rect.y0; y < rect.y1; ++y) {
     row.clear();
     for (const StencilBand* p : parts) {
       const auto& r = p->rows[std::size_t(y - band.y0)];
@@ -108,7 +115,7 @@ Image composite_stencils(const std::vector<const StencilBand*>& parts, double er
         const Pixel& c = row[i].colour;
         composite_over(acc, Rgba{c.r, c.g, c.b, c.a});
       }
-      image.at(x - x0, y - y0) = Pixel{float(acc.r), float(acc.g), float(acc.b), float(acc.a)};
+      image.at(x - rect.x0, y - rect.y0) = Pixel{float(acc.r), float(acc.g), float(acc.b), float(acc.a)};
     }
   }
   return image;

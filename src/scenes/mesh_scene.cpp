@@ -5,7 +5,7 @@
 
 #include "pvr/core/error.hpp"
 #include "pvr/irregular/mesh_camera.hpp"
-#include "pvr/irregular/mesh_readers.hpp"
+#include "pvr/irregular/mesh_render_job.hpp"
 #include "pvr/irregular/stencils.hpp"
 #include "pvr/irregular/sweep_caster.hpp"
 #include "pvr/pipeline/compositing_strategy.hpp"
@@ -30,9 +30,12 @@ MeshRenderSettings get_settings(ByteReader& r) {
 }
 
 TetMesh read_mesh(const std::string& dataset, const MeshSceneSettings& s) {
-  if (!s.q_file.empty()) return read_plot3d(dataset, s.q_file, s.field, nullptr, s.stride);
-  if (s.stride != 1) throw InputError("--stride applies to PLOT3D grids (with --q) only");
-  return read_tet_mesh(dataset);
+  MeshRenderJob job;  // what load_mesh reads: the dataset and the PLOT3D options
+  job.dataset = dataset;
+  job.q_file = s.q_file;
+  job.field = s.field;
+  job.stride = s.stride;
+  return load_mesh(job);
 }
 
 // The views Balance "work" weighs the vertices in: up to 8 of the animation's frames, evenly spread.
@@ -283,14 +286,10 @@ std::vector<std::vector<std::uint8_t>> MeshLeaf::render_fragments(const Camera& 
   }
   stats = {s.wall_seconds, s.cpu_seconds, s.intervals, stencils, s.pixels_covered, 0};
   // The bounding rectangle of its stencils: the RGBA sub-image a volume leaf would send instead.
-  int x0 = rows.x1, x1 = rows.x0, y0 = rows.y1, y1 = rows.y0;
-  for (const StencilBand& b : bands)
-    for (std::size_t r = 0; r < b.rows.size(); ++r)
-      for (const Stencil& st : b.rows[r]) {
-        x0 = std::min(x0, st.x), x1 = std::max(x1, st.x + 1);
-        y0 = std::min(y0, b.rect.y0 + int(r)), y1 = std::max(y1, b.rect.y0 + int(r) + 1);
-      }
-  if (x0 < x1) stats.footprint_pixels = std::uint64_t(x1 - x0) * std::uint64_t(y1 - y0);
+  std::vector<const StencilBand*> all;
+  for (const StencilBand& b : bands) all.push_back(&b);
+  const PixelRect covered = stencil_bounds(all);
+  stats.footprint_pixels = std::uint64_t(covered.width()) * std::uint64_t(covered.height());
   return parts;
 }
 

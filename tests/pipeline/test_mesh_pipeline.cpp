@@ -99,7 +99,9 @@ void expect_pipeline_matches(const test::TempDir& dir, const std::string& datase
     // Each cluster holds the mesh once, split among its ranks.
     const std::size_t clusters = stats["model"]["memory_per_cluster"].size();
     EXPECT_EQ(held, tets * clusters) << what;
-    if (renderers > clusters) EXPECT_LT(most, tets) << what << ": no rendering rank holds the whole mesh";
+    if (renderers > clusters) {
+      EXPECT_LT(most, tets) << what << ": no rendering rank holds the whole mesh";
+    }
   }
 }
 

@@ -227,7 +227,9 @@ TEST(RegionTree, SpansFollowThePlanesAlongTheRay) {
         std::set<int> leaves;
         for (std::size_t i = 0; i < spans.size(); ++i) {
           EXPECT_TRUE(leaves.insert(spans[i].leaf).second) << "a convex region is crossed once";
-          if (i > 0) EXPECT_LT(spans[i - 1].w_end, spans[i].w_end);
+          if (i > 0) {
+            EXPECT_LT(spans[i - 1].w_end, spans[i].w_end);
+          }
         }
         // The midpoint of each finite span lies in its region.
         const Ray ray = camera.camera().ray(MeshCamera::sample_x(x), MeshCamera::sample_y(y));

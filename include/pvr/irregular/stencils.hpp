@@ -75,6 +75,9 @@ class StencilSink : public StretchSink {
   Rgba open_colour_;
 };
 
+// The rectangle of the pixels the bands' stencils cover (empty: none).
+PixelRect stencil_bounds(const std::vector<const StencilBand*>& parts);
+
 // A region's sub-image from every rank's stencils for it (each a band over the
 // same rows): front to back per pixel, stopping at `ert`. `rect` is set to the
 // pixels some stencil covers (empty: none) and the image has its size.
