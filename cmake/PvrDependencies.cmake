@@ -60,6 +60,16 @@ if(NOT nlohmann_json_FOUND)
   pvr_missing("nlohmann-json" "nlohmann-json3-dev")
 endif()
 
+find_package(pugixml CONFIG QUIET)
+if(NOT pugixml_FOUND)
+  pvr_missing("pugixml" "libpugixml-dev")
+endif()
+
+find_package(ZLIB QUIET)
+if(NOT ZLIB_FOUND)
+  pvr_missing("zlib" "zlib1g-dev")
+endif()
+
 find_package(TCL QUIET)
 if(NOT TCL_FOUND OR NOT TK_FOUND)
   pvr_missing("Tcl/Tk 8.6 development files" "tcl8.6-dev and tk8.6-dev")
@@ -86,4 +96,4 @@ endif()
 
 message(STATUS "PVR dependencies: OpenMP ${OpenMP_CXX_VERSION}, MPI ${MPI_CXX_VERSION}, "
                "OpenImageIO ${OpenImageIO_VERSION}, GLM, CGAL ${CGAL_VERSION}, CLI11, "
-               "nlohmann_json ${nlohmann_json_VERSION}, Tcl/Tk, TetGen, GoogleTest")
+               "nlohmann_json ${nlohmann_json_VERSION}, pugixml ${pugixml_VERSION}, zlib ${ZLIB_VERSION_STRING}, Tcl/Tk, TetGen, GoogleTest")

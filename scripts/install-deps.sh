@@ -13,6 +13,7 @@ packages=(
   libtet1.5-dev tetgen                           # TetGen (library; the program builds test meshes)
   libgtest-dev                                   # tests
   libcli11-dev nlohmann-json3-dev                # command lines, JSON
+  libpugixml-dev zlib1g-dev                      # VTK XML files: the XML, zlib-compressed arrays
   xvfb imagemagick                               # headless Tk tests, GUI screenshots
   clang libclang-rt-14-dev                       # the libFuzzer target of the frame parser
   python3-matplotlib                             # benchmark plots

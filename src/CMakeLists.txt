@@ -32,11 +32,15 @@ add_library(pvr
   io/procedural_height_field.cpp
   io/tin_writer.cpp
   io/json_file.cpp
+  io/base64.cpp
+  io/vtk_xml_file.cpp
+  io/vtk_xml_image.cpp
   io/frame_sequence.cpp
   tin/tin_checker.cpp
   irregular/tet_mesh.cpp
   irregular/mesh_readers.cpp
   irregular/cell_splitting.cpp
+  irregular/vtk_xml_mesh.cpp
   irregular/plot3d_reader.cpp
   irregular/mesh_camera.cpp
   irregular/segment_integration.cpp
@@ -101,8 +105,8 @@ add_library(pvr
 )
 target_include_directories(pvr PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(pvr
-  PUBLIC glm::glm OpenMP::OpenMP_CXX MPI::MPI_CXX nlohmann_json::nlohmann_json CLI11::CLI11
-  PRIVATE OpenImageIO::OpenImageIO ${PVR_CGAL_LINK_LIBRARIES})
+  PUBLIC glm::glm OpenMP::OpenMP_CXX MPI::MPI_CXX nlohmann_json::nlohmann_json CLI11::CLI11 pugixml::pugixml
+  PRIVATE OpenImageIO::OpenImageIO ZLIB::ZLIB ${PVR_CGAL_LINK_LIBRARIES})
 
 # The code that uses CGAL (greedy insertion's constrained Delaunay triangulation)
 # compiles with CGAL's flags (-frounding-math among them) on its own, so they do

@@ -27,6 +27,9 @@ pvr_test(test_optical_model unit/test_optical_model.cpp)
 pvr_test(test_transfer_function unit/test_transfer_function.cpp)
 pvr_test(test_camera unit/test_camera.cpp)
 pvr_test(test_readers unit/test_readers.cpp)
+pvr_test(test_vtk_xml unit/test_vtk_xml.cpp)
+target_link_libraries(test_vtk_xml PRIVATE ZLIB::ZLIB)
+add_dependencies(test_vtk_xml pvr_cli)
 pvr_test(test_supervoxels unit/test_supervoxels.cpp)
 pvr_test(test_ray_caster unit/test_ray_caster.cpp)
 pvr_test(test_accuracy unit/test_accuracy.cpp)
@@ -59,6 +62,10 @@ target_compile_definitions(test_pipeline PRIVATE RECONFIGURE_SESSION="$<TARGET_F
 pvr_mpi_test(test_mesh_pipeline pipeline/test_mesh_pipeline.cpp)
 add_dependencies(test_mesh_pipeline pvr_cli)
 target_include_directories(test_mesh_pipeline PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/pipeline)
+pvr_mpi_test(test_vtk_xml_pipeline pipeline/test_vtk_xml_pipeline.cpp)
+add_dependencies(test_vtk_xml_pipeline pvr_cli)
+target_include_directories(test_vtk_xml_pipeline PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/pipeline)
+target_link_libraries(test_vtk_xml_pipeline PRIVATE ZLIB::ZLIB)
 
 # pvrd against broken and hostile clients.
 pvr_test(test_pvrd net/test_pvrd.cpp)
@@ -89,6 +96,27 @@ set_tests_properties(fuzz_seeds PROPERTIES FIXTURES_SETUP fuzz_corpus)
 add_test(NAME fuzz_frame_parser COMMAND ${fuzzer} -max_total_time=30 -timeout=10 -rss_limit_mb=2048
   -print_final_stats=1 ${fuzz_dir}/found ${fuzz_dir}/seeds)
 set_tests_properties(fuzz_frame_parser PROPERTIES FIXTURES_REQUIRED fuzz_corpus TIMEOUT 120)
+
+# The VTK XML readers under libFuzzer, seeded with the files VTK wrote (tests/data/vtk_xml).
+set(vtk_xml_fuzz_sources ${PROJECT_SOURCE_DIR}/tests/fuzz/vtk_xml_fuzzer.cpp)
+foreach(source io/vtk_xml_file.cpp io/vtk_xml_image.cpp io/base64.cpp io/binary_data.cpp core/volume.cpp core/error.cpp
+               core/strings.cpp core/number_parsing.cpp irregular/vtk_xml_mesh.cpp irregular/cell_splitting.cpp irregular/tet_mesh.cpp)
+  list(APPEND vtk_xml_fuzz_sources ${PROJECT_SOURCE_DIR}/src/${source})
+endforeach()
+set(vtk_xml_fuzzer ${PROJECT_BINARY_DIR}/bin/pvr-vtk-xml-fuzzer)
+add_custom_command(OUTPUT ${vtk_xml_fuzzer}
+  COMMAND ${PVR_CLANGXX} -std=c++20 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
+          -I${PROJECT_SOURCE_DIR}/include ${vtk_xml_fuzz_sources} -lpugixml -lz -o ${vtk_xml_fuzzer}
+  DEPENDS ${vtk_xml_fuzz_sources}
+  COMMENT "Building the VTK XML libFuzzer target with clang")
+add_custom_target(pvr_vtk_xml_fuzzer ALL DEPENDS ${vtk_xml_fuzzer})
+set(vtk_xml_fuzz_dir ${PROJECT_BINARY_DIR}/fuzz-vtk-xml)
+add_test(NAME fuzz_vtk_xml_seeds COMMAND ${CMAKE_COMMAND} -E env sh -c
+  "rm -rf ${vtk_xml_fuzz_dir} && mkdir -p ${vtk_xml_fuzz_dir}/seeds ${vtk_xml_fuzz_dir}/found && cp ${PROJECT_SOURCE_DIR}/tests/data/vtk_xml/*.v* ${PROJECT_SOURCE_DIR}/tests/data/vtk_xml/*.pv* ${vtk_xml_fuzz_dir}/seeds/")
+set_tests_properties(fuzz_vtk_xml_seeds PROPERTIES FIXTURES_SETUP vtk_xml_corpus)
+add_test(NAME fuzz_vtk_xml_readers COMMAND ${vtk_xml_fuzzer} -max_total_time=20 -timeout=10 -rss_limit_mb=2048 -max_len=65536
+  -print_final_stats=1 ${vtk_xml_fuzz_dir}/found ${vtk_xml_fuzz_dir}/seeds)
+set_tests_properties(fuzz_vtk_xml_readers PROPERTIES FIXTURES_REQUIRED vtk_xml_corpus TIMEOUT 120)
 
 # pvrsh: tcltest files, each its own ctest; a private pvrd per file.
 set(pvrsh_test_env PVRSH_LIBDIR=${PROJECT_BINARY_DIR}/lib PVR_BIN_DIR=${PROJECT_BINARY_DIR}/bin

@@ -23,8 +23,9 @@ class RenderCommand : public Command {
   explicit RenderCommand(CLI::App& app)
       : Command(app.add_subcommand("render", "Render a regular volume or a tetrahedral mesh to image files")) {
     subcommand_->add_option("dataset", job_.dataset,
-                       "Volume file (.slc .nrrd .nhdr .mhd .mha .vtk) or gen:blobs:SIZE; or a tetrahedral mesh "
-                       "(.tet .node/.ele, .vtk UNSTRUCTURED_GRID) or a PLOT3D XYZ file with --q")->required();
+                       "Volume file (.slc .nrrd .nhdr .mhd .mha .vtk .vti .pvti) or gen:blobs:SIZE; or a tetrahedral mesh "
+                       "(.tet .node/.ele, .vtk UNSTRUCTURED_GRID, .vtu .pvtu) or a PLOT3D XYZ file with --q")->required();
+    subcommand_->add_option("--array", job_.array, "VTK XML files: the point-data array to render (default: the active scalars, else the first one-component array)");
     subcommand_->add_option("--tf", job_.tf, "Transfer function file, or an inline list \"{s r g b o} ...\"")->required();
     subcommand_->add_option("--size", size_, "Image size WxH")->capture_default_str();
     subcommand_->add_option("--out", job_.out_pattern, "Output path, printf-style frame number (out/f%03d.png); .png or .exr")->required();

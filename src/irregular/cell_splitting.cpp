@@ -64,7 +64,16 @@ std::size_t split_vtk_cell(int type, std::span<const std::uint32_t> points, cons
     std::swap(v[6], v[7]);
   }
   const CellFaces& faces = type == 13 ? kWedgeFaces : type == 14 ? kPyramidFaces : kHexFaces;
-  const std::uint32_t apex = *std::min_element(v, v + n);
+  // "Smallest" by position (x, then y, then z; the index breaks ties): the same
+  // for every cell sharing a face, even cells of pieces that number their points apart.
+  const auto precedes = [&](std::uint32_t a, std::uint32_t b) {
+    const glm::dvec3 &pa = positions[a], &pb = positions[b];
+    if (pa.x != pb.x) return pa.x < pb.x;
+    if (pa.y != pb.y) return pa.y < pb.y;
+    if (pa.z != pb.z) return pa.z < pb.z;
+    return a < b;
+  };
+  const std::uint32_t apex = *std::min_element(v, v + n, precedes);
   for (int f = 0; f < faces.count; ++f) {
     const int* fv = faces.v[f];
     const int size = faces.sizes[f];
@@ -78,7 +87,7 @@ std::size_t split_vtk_cell(int type, std::span<const std::uint32_t> points, cons
     // The diagonal through the face's smallest vertex.
     int m = 0;
     for (int i = 1; i < 4; ++i)
-      if (v[fv[i]] < v[fv[m]]) m = i;
+      if (precedes(v[fv[i]], v[fv[m]])) m = i;
     const std::uint32_t a = v[fv[m]], b = v[fv[(m + 1) % 4]], c = v[fv[(m + 2) % 4]], d = v[fv[(m + 3) % 4]];
     add_oriented({apex, a, b, c}, positions, out, collapsed);
     add_oriented({apex, a, c, d}, positions, out, collapsed);

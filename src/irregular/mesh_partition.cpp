@@ -173,6 +173,30 @@ std::vector<double> sweep_work_weights(const TetMesh& mesh, const std::vector<Me
   return weights;
 }
 
+int MeshLeafLocator::leaf_of(const glm::dvec3& p) const {
+  int n = 0;
+  while (nodes[std::size_t(n)].axis >= 0) {
+    const Node& node = nodes[std::size_t(n)];
+    n = node.children[p[node.axis] >= node.plane ? 1 : 0];
+  }
+  return nodes[std::size_t(n)].leaf;
+}
+
+int MeshLeafLocator::leaf_of_tet(const int leaf_of[4]) const {
+  int count[4] = {0, 0, 0, 0};
+  for (int k = 0; k < 4; ++k)
+    for (int j = 0; j < 4; ++j) count[k] += leaf_of[j] == leaf_of[k];
+  int best = 0;
+  for (int k = 1; k < 4; ++k)
+    if (count[k] > count[best] || (count[k] == count[best] && leaf_of[k] < leaf_of[best])) best = k;
+  return leaf_of[best];
+}
+
+int MeshLeafLocator::leaf_of_tet(const std::array<glm::dvec3, 4>& corners) const {
+  const int leaves[4] = {leaf_of(corners[0]), leaf_of(corners[1]), leaf_of(corners[2]), leaf_of(corners[3])};
+  return leaf_of_tet(leaves);
+}
+
 MeshPartition partition_mesh(const TetMesh& mesh, int leaves, const std::vector<double>& tet_weights) {
   if (leaves < 1) throw InputError("a mesh partition needs at least one leaf");
   PVR_CHECK(tet_weights.empty() || tet_weights.size() == mesh.tets.size(), "mesh partition: one weight per tetrahedron");
@@ -201,28 +225,29 @@ MeshPartition partition_mesh(const TetMesh& mesh, int leaves, const std::vector<
   std::iota(order.begin(), order.end(), 0u);
   splitter.split(0, order, leaves);
   centroids = {};
+  for (const BspNode& n : out.tree.nodes) {
+    MeshLeafLocator::Node l;
+    l.axis = n.axis, l.leaf = n.leaf;
+    l.children[0] = n.children[0], l.children[1] = n.children[1];
+    if (n.axis >= 0) l.plane = splitter.plane_abs(n.axis, n.cut);
+    out.locator.nodes.push_back(l);
+  }
+  for (int l = 0; l < leaves; ++l) {
+    const BspNode& n = out.tree.nodes[std::size_t(out.tree.leaves[std::size_t(l)])];
+    glm::dvec3 lo, hi;
+    for (int a = 0; a < 3; ++a) lo[a] = splitter.plane_abs(a, n.lo[a]), hi[a] = splitter.plane_abs(a, n.hi[a]);
+    out.leaf_boxes.emplace_back(lo, hi);
+  }
   // Each vertex in the box holding it (a vertex on a plane above it).
   std::vector<int> vertex_leaf(mesh.positions.size());
-  for (std::size_t v = 0; v < vertex_leaf.size(); ++v) {
-    int n = 0;
-    while (out.tree.nodes[std::size_t(n)].axis >= 0) {
-      const BspNode& node = out.tree.nodes[std::size_t(n)];
-      n = node.children[mesh.positions[v][node.axis] >= splitter.plane_abs(node.axis, node.cut) ? 1 : 0];
-    }
-    vertex_leaf[v] = out.tree.nodes[std::size_t(n)].leaf;
-  }
+  for (std::size_t v = 0; v < vertex_leaf.size(); ++v) vertex_leaf[v] = out.locator.leaf_of(mesh.positions[v]);
 
   // Each tetrahedron to the leaf holding most of its vertices, ties to the lowest.
   out.leaf_tets.assign(std::size_t(leaves), {});
   for (std::uint32_t t = 0; t < mesh.tets.size(); ++t) {
-    int leaf_of[4], count[4] = {0, 0, 0, 0};
+    int leaf_of[4];
     for (int k = 0; k < 4; ++k) leaf_of[k] = vertex_leaf[mesh.tets[t][std::size_t(k)]];
-    for (int k = 0; k < 4; ++k)
-      for (int j = 0; j < 4; ++j) count[k] += leaf_of[j] == leaf_of[k];
-    int best = 0;
-    for (int k = 1; k < 4; ++k)
-      if (count[k] > count[best] || (count[k] == count[best] && leaf_of[k] < leaf_of[best])) best = k;
-    out.leaf_tets[std::size_t(leaf_of[best])].push_back(t);
+    out.leaf_tets[std::size_t(out.locator.leaf_of_tet(leaf_of))].push_back(t);
   }
   // Counts up the tree: tetrahedra and the vertices they use.
   std::vector<std::uint32_t> stamp(mesh.positions.size(), 0xffffffffu);

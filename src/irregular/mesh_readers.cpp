@@ -9,6 +9,7 @@
 #include "pvr/core/file_names.hpp"
 #include "pvr/core/number_parsing.hpp"
 #include "pvr/irregular/cell_splitting.hpp"
+#include "pvr/irregular/vtk_xml_mesh.hpp"
 #include "pvr/io/binary_data.hpp"
 
 namespace pvr {
@@ -352,12 +353,14 @@ TetMesh read_vtk_unstructured(const std::string& path) {
   return m;
 }
 
-TetMesh read_tet_mesh(const std::string& path) {
+TetMesh read_tet_mesh(const std::string& path, const std::string& array) {
   const std::string ext = file_extension(path);
+  if (ext == ".vtu" || ext == ".pvtu") return read_vtk_mesh(path, array);
+  if (!array.empty()) throw input_error(path, "--array names a point-data array of a VTK XML file (.vtu, .pvtu); this is a " + ext + " file");
   if (ext == ".tet") return read_tet_file(path);
   if (ext == ".node" || ext == ".ele") return read_tetgen(path);
   if (ext == ".vtk") return read_vtk_unstructured(path);
-  throw input_error(path, "unknown mesh format '" + ext + "', expected .tet, .node/.ele (TetGen) or .vtk");
+  throw input_error(path, "unknown mesh format '" + ext + "', expected .tet, .node/.ele (TetGen), .vtk, .vtu or .pvtu");
 }
 
 }  // namespace pvr

@@ -19,7 +19,7 @@ namespace pvr {
 
 bool is_mesh_dataset(const std::string& path) {
   const std::string ext = file_extension(path);
-  if (ext == ".tet" || ext == ".node" || ext == ".ele") return true;
+  if (ext == ".tet" || ext == ".node" || ext == ".ele" || ext == ".vtu" || ext == ".pvtu") return true;
   if (ext != ".vtk") return false;
   // The DATASET line follows the three header lines (and perhaps blank ones).
   std::ifstream in(path, std::ios::binary);
@@ -30,9 +30,12 @@ bool is_mesh_dataset(const std::string& path) {
 }
 
 TetMesh load_mesh(const MeshRenderJob& job) {
-  if (!job.q_file.empty()) return read_plot3d(job.dataset, job.q_file, job.field, nullptr, job.stride);
+  if (!job.q_file.empty()) {
+    if (!job.array.empty()) throw InputError("--array applies to VTK XML files; a PLOT3D grid's quantity is chosen with --field");
+    return read_plot3d(job.dataset, job.q_file, job.field, nullptr, job.stride);
+  }
   if (job.stride != 1) throw InputError("--stride applies to PLOT3D grids (with --q) only");
-  return read_tet_mesh(job.dataset);
+  return read_tet_mesh(job.dataset, job.array);
 }
 
 namespace {

@@ -40,7 +40,7 @@ std::vector<std::uint8_t> encode_action(ActionId id, const std::vector<std::uint
 std::vector<std::uint8_t> encode_configure(const FrameJob& job, const std::string& tf_text, const Scene& scene,
                                            const PipelineOptions& o) {
   ByteWriter w;
-  w.put_string(job.dataset).put_string(tf_text).put_string(job.out_pattern);
+  w.put_string(job.dataset).put_string(job.array).put_string(tf_text).put_string(job.out_pattern);
   w.put<std::int32_t>(job.width).put<std::int32_t>(job.height);
   w.put(job.rotation.axis).put(job.rotation.start_degrees).put(job.rotation.end_degrees).put<std::int32_t>(job.rotation.frames);
   const CameraSpec& c = job.camera;
@@ -61,6 +61,7 @@ std::vector<std::uint8_t> encode_configure(const FrameJob& job, const std::strin
 std::unique_ptr<Scene> decode_configure(ByteReader& r, const SceneDecoder& decode, FrameJob& job, std::string& tf_text,
                                         PipelineOptions& o) {
   job.dataset = r.get_string();
+  job.array = r.get_string();
   tf_text = r.get_string();
   job.out_pattern = r.get_string();
   job.width = r.get<std::int32_t>();

@@ -35,6 +35,10 @@ void write_stats(const FrameJob& job, const Master& master, const nlohmann::json
                         {"timing", timing},
                         {"model", performance_model(ctx, ranks, timing)},
                         {"ranks", ranks}};
+  // Data read in place: what the data-reading rank read to cut it (the master, without a caching rank).
+  if (ctx.layout.cache < 0) {
+    if (const nlohmann::json reads = ctx.scene->data_reads(); !reads.is_null()) doc["data_reads"] = reads;
+  }
   write_json_file(job.stats_path, doc);
 }
 

@@ -170,7 +170,10 @@ void ServingRank::finish(ByteReader&) {
     role = "collector";
   }
   if (collector_) report["collector"] = collector_->report();
-  if (ctx_.rank == ctx_.layout.cache) role = "cache";
+  if (ctx_.rank == ctx_.layout.cache) {
+    role = "cache";
+    if (const nlohmann::json reads = ctx_.scene->data_reads(); !reads.is_null()) report["data_reads"] = reads;
+  }
   report["role"] = role;
   ctx_.outbox.send(0, ctx_.tag(kTagReport), [&] {
     const std::string text = report.dump();

@@ -17,7 +17,7 @@ int run_render_job(const RenderJob& job) {
   job.settings.validate();
   const FrameSequence sequence(job, job.on_frame);
   const TransferFunction tf = load_transfer_function(job.tf);
-  const std::shared_ptr<const Volume> volume = job.volume ? job.volume : std::make_shared<const Volume>(read_volume(job.dataset));
+  const std::shared_ptr<const Volume> volume = job.volume ? job.volume : std::make_shared<const Volume>(read_volume(job.dataset, job.array));
   const RayCaster caster(*volume, tf, job.settings);
 
   const nlohmann::json frames = sequence.run([&](int, const CameraSpec& view, const FrameSequence::Progress& progress,

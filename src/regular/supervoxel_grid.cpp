@@ -7,7 +7,7 @@
 
 namespace pvr {
 
-SupervoxelGrid::SupervoxelGrid(const Volume& volume, int k) : k_(k), dims_(volume.dims) {
+SupervoxelGrid::SupervoxelGrid(glm::ivec3 dims, int k) : k_(k), dims_(dims) {
   if (k < 1) throw InputError("supervoxel size must be at least 1, found " + std::to_string(k));
   // Cells span [0, n-1]: ceil((n-1)/k) supervoxels per axis.
   counts_ = (dims_ - 1 + k - 1) / k;
@@ -15,16 +15,24 @@ SupervoxelGrid::SupervoxelGrid(const Volume& volume, int k) : k_(k), dims_(volum
   min_.assign(n, std::numeric_limits<float>::max());
   max_.assign(n, std::numeric_limits<float>::lowest());
   full_.assign(n, 0);
+}
+
+SupervoxelGrid::SupervoxelGrid(const Volume& volume, int k) : SupervoxelGrid(volume.dims, k) { add_block(volume, glm::ivec3(0)); }
+
+void SupervoxelGrid::add_block(const Volume& block, glm::ivec3 offset) {
+  // Supervoxel c spans voxels c*k .. c*k + k, so voxel g lies in supervoxels (g-1)/k .. g/k.
+  const glm::ivec3 last = offset + block.dims - 1;
+  const glm::ivec3 c_lo = glm::max(offset - 1, glm::ivec3(0)) / k_, c_hi = glm::min(last / k_, counts_ - 1);
 #pragma omp parallel for schedule(dynamic, 1) collapse(2)
-  for (int cz = 0; cz < counts_.z; ++cz) {
-    for (int cy = 0; cy < counts_.y; ++cy) {
-      for (int cx = 0; cx < counts_.x; ++cx) {
-        const glm::ivec3 c(cx, cy, cz), a = first_voxel(c), b = last_voxel(c);
-        float lo = std::numeric_limits<float>::max(), hi = std::numeric_limits<float>::lowest();
+  for (int cz = c_lo.z; cz <= c_hi.z; ++cz) {
+    for (int cy = c_lo.y; cy <= c_hi.y; ++cy) {
+      for (int cx = c_lo.x; cx <= c_hi.x; ++cx) {
+        const glm::ivec3 c(cx, cy, cz), a = glm::max(first_voxel(c), offset), b = glm::min(last_voxel(c), last);
+        float lo = min_[index(c)], hi = max_[index(c)];
         for (int z = a.z; z <= b.z; ++z) {
           for (int y = a.y; y <= b.y; ++y) {
-            const float* row = &volume.values[volume.index(0, y, z)];
-            for (int x = a.x; x <= b.x; ++x) {
+            const float* row = &block.values[block.index(0, y - offset.y, z - offset.z)];
+            for (int x = a.x - offset.x; x <= b.x - offset.x; ++x) {
               lo = std::min(lo, row[x]);
               hi = std::max(hi, row[x]);
             }

@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
+#include <unordered_set>
 
 #include "pvr/core/error.hpp"
 #include "pvr/irregular/mesh_camera.hpp"
@@ -12,6 +14,14 @@
 
 namespace pvr {
 namespace {
+
+// Exact positions, for counting a point shared by pieces once (+0.0 and -0.0 alike: callers add 0.0).
+struct DvecHash {
+  std::size_t operator()(const glm::dvec3& p) const {
+    const auto h = [](double v) { return std::hash<double>()(v); };
+    return h(p.x) * 0x9E3779B97F4A7C15ull ^ h(p.y) * 0xC2B2AE3D27D4EB4Full ^ h(p.z);
+  }
+};
 
 void put_settings(ByteWriter& w, const MeshRenderSettings& s) {
   w.put<std::int32_t>(int(s.integration)).put<std::int32_t>(int(s.order)).put<std::int32_t>(int(s.slices));
@@ -29,9 +39,10 @@ MeshRenderSettings get_settings(ByteReader& r) {
   return s;
 }
 
-TetMesh read_mesh(const std::string& dataset, const MeshSceneSettings& s) {
-  MeshRenderJob job;  // what load_mesh reads: the dataset and the PLOT3D options
-  job.dataset = dataset;
+TetMesh read_mesh(const FrameJob& frame_job, const MeshSceneSettings& s) {
+  MeshRenderJob job;  // what load_mesh reads: the dataset, its array and the PLOT3D options
+  job.dataset = frame_job.dataset;
+  job.array = frame_job.array;
   job.q_file = s.q_file;
   job.field = s.field;
   job.stride = s.stride;
@@ -137,10 +148,61 @@ std::unique_ptr<Scene> MeshScene::decode(ByteReader& r) {
   return std::make_unique<MeshScene>(s);
 }
 
+// A .pvtu: the pieces' points, a position shared by pieces counted once, cut
+// by the vertex balance; the rendering ranks read their own tetrahedra.
+ScenePartition MeshScene::partition_pieces(const FrameJob& job, const std::vector<int>& leaves) {
+  if (settings_.balance == MeshBalance::Work) {
+    throw InputError(job.dataset + ": --balance work weighs every tetrahedron on the data-reading rank; a .pvtu read in place "
+                                   "is balanced by its vertices (--balance vertices)");
+  }
+  pieces_ = std::make_shared<const VtkMeshIndex>(read_vtk_mesh_index(job.dataset, job.array));
+  TetMesh points;  // positions only: what the cuts balance
+  points.description = job.dataset;
+  std::unordered_set<glm::dvec3, DvecHash> seen;
+  PieceReads reads;
+  piece_boxes_.clear();
+  for (std::size_t i = 0; i < pieces_->files.size(); ++i) {
+    glm::dvec3 lo(std::numeric_limits<double>::max()), hi(std::numeric_limits<double>::lowest());
+    for (const glm::dvec3& p : read_vtk_mesh_points(*pieces_, int(i), &reads)) {
+      lo = glm::min(lo, p), hi = glm::max(hi, p);
+      if (seen.insert(p + 0.0).second) points.positions.push_back(p);
+    }
+    piece_boxes_.emplace_back(lo, hi);
+  }
+  if (points.positions.empty()) throw input_error(job.dataset, "its pieces hold no points");
+  points.lo = points.hi = points.positions[0];
+  for (const glm::dvec3& p : points.positions) points.lo = glm::min(points.lo, p), points.hi = glm::max(points.hi, p);
+  reads_ = {{"index", pieces_->path}, {"pieces_read", reads.files}, {"bytes_read", reads.bytes},
+            {"why", "the vertex balance needs every piece's points"}};
+  unit_length_ = settings_.render.unit_length > 0 ? settings_.render.unit_length : default_unit_length(points);
+  // The pre-integration table's length: the mean spacing of the vertices (the
+  // whole mesh's edges are not read here).
+  const glm::dvec3 e = points.hi - points.lo;
+  table_length_ = std::cbrt(std::max(e.x, 1e-300) * std::max(e.y, 1e-300) * std::max(e.z, 1e-300) / double(points.positions.size()));
+  if (!(table_length_ > 0) || !std::isfinite(table_length_)) table_length_ = glm::length(e) > 0 ? glm::length(e) / 100 : 1.0;
+  partitions_.clear();
+  ScenePartition p;
+  for (int n : leaves) {
+    partitions_.push_back(partition_mesh(points, n));
+    MeshPartition& mp = partitions_.back();
+    // The leaves' vertex counts (their tetrahedra are not known here).
+    for (const glm::dvec3& v : points.positions) {
+      for (int node = mp.tree.leaves[std::size_t(mp.locator.leaf_of(v))]; node >= 0; node = mp.tree.nodes[std::size_t(node)].parent) {
+        ++mp.tree.nodes[std::size_t(node)].vertices;
+      }
+    }
+    p.dims = mp.dims, p.spacing = mp.spacing, p.centre = mp.centre;
+    p.trees.push_back(mp.tree);
+  }
+  return p;
+}
+
 ScenePartition MeshScene::partition(const FrameJob& job, const TransferFunction&, const std::vector<int>& leaves,
                                     const PipelineOptions& options) {
+  if (!mesh_ && settings_.q_file.empty() && is_vtk_piece_index(job.dataset)) return partition_pieces(job, leaves);
+  pieces_.reset();
   if (!mesh_) {
-    mesh_ = std::make_shared<const TetMesh>(read_mesh(job.dataset, settings_));
+    mesh_ = std::make_shared<const TetMesh>(read_mesh(job, settings_));
     if (!job.quiet && mesh_->repaired_orientations) {
       std::fprintf(stderr, "pvr: warning: %s: %zu inverted tetrahedra were reoriented\n", job.dataset.c_str(),
                    mesh_->repaired_orientations);
@@ -174,13 +236,29 @@ ScenePartition MeshScene::partition(const FrameJob& job, const TransferFunction&
 }
 
 std::vector<std::uint8_t> MeshScene::leaf_payload(const ScenePartition&, int cluster, int leaf) const {
-  PVR_CHECK(mesh_, "mesh scene: a leaf asked for before the mesh was read");
+  PVR_CHECK(mesh_ || pieces_, "mesh scene: a leaf asked for before the mesh was read");
   const MeshPartition& mp = partitions_[std::size_t(cluster)];
-  const TetMesh sub = extract_sub_mesh(*mesh_, mp.leaf_tets[std::size_t(leaf)]);
   ByteWriter w;
+  w.put<std::uint8_t>(pieces_ ? 1 : 0);
   w.put<std::int32_t>(leaf).put(mp.centre).put(unit_length_).put(table_length_);
   w.put<std::uint32_t>(std::uint32_t(mp.regions.nodes.size())).put<std::int32_t>(mp.regions.leaves);
   for (const RegionTree::Node& n : mp.regions.nodes) w.put(n);
+  if (pieces_) {
+    // Read in place: the pieces reaching the leaf's box, and the rule that picks its tetrahedra.
+    const auto& [lo, hi] = mp.leaf_boxes[std::size_t(leaf)];
+    std::vector<std::int32_t> wanted;
+    for (std::size_t i = 0; i < piece_boxes_.size(); ++i) {
+      const auto& [plo, phi] = piece_boxes_[i];
+      if (glm::all(glm::lessThanEqual(plo, hi)) && glm::all(glm::lessThanEqual(lo, phi))) wanted.push_back(std::int32_t(i));
+    }
+    w.put_string(pieces_->path).put_string(pieces_->array).put(lo).put(hi);
+    w.put<std::uint32_t>(std::uint32_t(mp.locator.nodes.size()));
+    for (const MeshLeafLocator::Node& n : mp.locator.nodes) w.put(n);
+    w.put<std::uint32_t>(std::uint32_t(wanted.size()));
+    for (std::int32_t i : wanted) w.put(i);
+    return std::move(w.bytes());
+  }
+  const TetMesh sub = extract_sub_mesh(*mesh_, mp.leaf_tets[std::size_t(leaf)]);
   w.put_string(sub.description);
   w.put<std::uint64_t>(sub.positions.size()).put<std::uint64_t>(sub.tets.size());
   w.put_bytes(sub.positions.data(), sub.positions.size() * sizeof(glm::dvec3));
@@ -196,15 +274,40 @@ void MeshScene::release_data() {
 
 std::unique_ptr<LeafRenderer> MeshScene::make_leaf(const std::vector<std::uint8_t>& payload, const TransferFunction& tf) const {
   ByteReader r(payload);
+  const bool in_place = r.get<std::uint8_t>() != 0;
   const int leaf = r.get<std::int32_t>();
   const auto centre = r.get<glm::dvec3>();
   MeshRenderSettings settings = settings_.render;
   settings.unit_length = r.get<double>();
   const double table_length = r.get<double>();
   RegionTree regions;
-  regions.nodes.resize(r.get<std::uint32_t>());
+  const auto region_nodes = r.get<std::uint32_t>();
+  if (region_nodes > r.remaining() / sizeof(RegionTree::Node)) throw Error("sub-mesh message is cut short");
+  regions.nodes.resize(region_nodes);
   regions.leaves = r.get<std::int32_t>();
   for (RegionTree::Node& n : regions.nodes) n = r.get<RegionTree::Node>();
+  if (in_place) {
+    const std::string path = r.get_string(), array = r.get_string();
+    const auto box_lo = r.get<glm::dvec3>(), box_hi = r.get<glm::dvec3>();
+    MeshLeafLocator locator;
+    const auto nodes = r.get<std::uint32_t>();
+    if (nodes > r.remaining() / sizeof(MeshLeafLocator::Node)) throw Error("sub-mesh message is cut short");
+    locator.nodes.resize(nodes);
+    for (MeshLeafLocator::Node& n : locator.nodes) n = r.get<MeshLeafLocator::Node>();
+    std::vector<int> wanted(r.get<std::uint32_t>());
+    if (wanted.size() > r.remaining() / sizeof(std::int32_t)) throw Error("sub-mesh message is cut short");
+    for (int& i : wanted) i = r.get<std::int32_t>();
+    const VtkMeshIndex index = read_vtk_mesh_index(path, array);
+    for (int i : wanted) {
+      if (i < 0 || std::size_t(i) >= index.files.size()) throw InputError(path + ": the index changed while the job ran");
+    }
+    PieceReads reads;
+    TetMesh sub = read_vtk_mesh_pieces(
+        index, wanted, [&](const std::array<glm::dvec3, 4>& corners) { return locator.leaf_of_tet(corners) == leaf; }, &reads);
+    auto made = std::make_unique<MeshLeaf>(std::move(sub), leaf, std::move(regions), centre, tf, settings, table_length, std::move(reads));
+    made->box_ = {box_lo, box_hi};
+    return made;
+  }
   TetMesh sub;
   sub.description = r.get_string();
   const auto vertices = r.get<std::uint64_t>(), tets = r.get<std::uint64_t>();
@@ -228,8 +331,9 @@ std::uint64_t MeshScene::leaf_bytes(const BspTree& tree, int leaf) const {
 }
 
 MeshLeaf::MeshLeaf(TetMesh sub_mesh, int leaf, RegionTree regions, glm::dvec3 centre, const TransferFunction& tf,
-                   const MeshRenderSettings& settings, double table_length)
+                   const MeshRenderSettings& settings, double table_length, PieceReads reads)
     : mesh_(std::move(sub_mesh)),
+      reads_(std::move(reads)),
       leaf_(leaf),
       regions_(std::move(regions)),
       centre_(centre),
@@ -255,11 +359,16 @@ Image MeshLeaf::render(const Camera& camera, PixelRect rect, LeafFrameStats& sta
 std::uint64_t MeshLeaf::acceleration_bytes() const { return box_tree_ ? box_tree_->bytes() : 0; }
 
 nlohmann::json MeshLeaf::describe() const {
-  return {{"tetrahedra", mesh_.tets.size()},
-          {"vertices", mesh_.positions.size()},
-          {"external_faces", mesh_.external_faces},
-          {"components", mesh_.components},
-          {"bytes_per_tet", mesh_.bytes_per_tet()}};
+  nlohmann::json d = {{"tetrahedra", mesh_.tets.size()},
+                      {"vertices", mesh_.positions.size()},
+                      {"external_faces", mesh_.external_faces},
+                      {"components", mesh_.components},
+                      {"bytes_per_tet", mesh_.bytes_per_tet()}};
+  if (!reads_.files.empty()) {
+    d["pieces_read"] = reads_.files, d["bytes_read"] = reads_.bytes;
+    d["box"] = {{box_.first.x, box_.first.y, box_.first.z}, {box_.second.x, box_.second.y, box_.second.z}};
+  }
+  return d;
 }
 
 std::vector<std::vector<std::uint8_t>> MeshLeaf::render_fragments(const Camera& camera, PixelRect band, PixelRect rows,

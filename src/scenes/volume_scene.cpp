@@ -1,6 +1,7 @@
 #include "pvr/scenes/volume_scene.hpp"
 
 #include <cstdio>
+#include <optional>
 
 #include "pvr/core/error.hpp"
 #include "pvr/core/transfer_table.hpp"
@@ -63,27 +64,59 @@ std::unique_ptr<Scene> VolumeScene::decode(ByteReader& r) {
   return std::make_unique<VolumeScene>(s);
 }
 
+// The supervoxel grid of a .pvti: for the content balance, each piece read in
+// turn and dropped (one piece in memory at a time); for the equal-volume one, no data.
+SupervoxelGrid VolumeScene::pieces_grid(const VtkImageIndex& index, int k, bool content) {
+  SupervoxelGrid grid(index.dims(), k);
+  PieceReads reads;
+  if (content) {
+    for (std::size_t i = 0; i < index.pieces.size(); ++i) {
+      glm::ivec3 lo, hi;
+      index.piece_box(index.pieces[i], lo, hi);
+      grid.add_block(read_vtk_image_block(index, lo, hi, &reads, int(i)), lo);
+    }
+  }
+  reads_ = {{"index", index.path}, {"pieces_read", reads.files}, {"bytes_read", reads.bytes},
+            {"why", content ? "the content balance needs every piece's supervoxel ranges" : "the equal-volume balance needs the index alone"}};
+  return grid;
+}
+
 ScenePartition VolumeScene::partition(const FrameJob& job, const TransferFunction& tf, const std::vector<int>& leaves,
                                       const PipelineOptions& options) {
-  if (!volume_) volume_ = std::make_shared<const Volume>(read_volume(job.dataset));
-  const Volume& volume = *volume_;
   // Balanced on what the casters will find full: the same table they classify with.
   const RenderSettings& s = settings_;
   const TransferTable table(tf, s.reference ? std::min(s.step, 1.0 / 16) : s.step, s.exponential);
-  SupervoxelGrid grid(volume, options.balance_supervoxel);
-  grid.classify([&](float lo, float hi) { return table.opacity_nonzero_in(lo, hi); });
-  ScenePartition p{volume.dims, volume.spacing, glm::dvec3(0.0), {}};
-  for (int n : leaves) p.trees.push_back(feasible_partition(grid, n, options));
+  std::optional<SupervoxelGrid> grid;
+  ScenePartition p;
+  if (!volume_ && is_vtk_piece_index(job.dataset)) {
+    pieces_ = std::make_shared<const VtkImageIndex>(read_vtk_image_index(job.dataset, job.array));
+    grid.emplace(pieces_grid(*pieces_, options.balance_supervoxel, options.balance == Balance::Content));
+    p = {pieces_->dims(), pieces_->world_spacing(), glm::dvec3(0.0), {}};
+    Volume geometry;  // the checks a whole read makes, on the index's numbers
+    geometry.dims = p.dims, geometry.spacing = p.spacing;
+    check_volume_geometry(geometry, job.dataset);
+  } else {
+    if (!volume_) volume_ = std::make_shared<const Volume>(read_volume(job.dataset, job.array));
+    grid.emplace(*volume_, options.balance_supervoxel);
+    p = {volume_->dims, volume_->spacing, glm::dvec3(0.0), {}};
+  }
+  grid->classify([&](float lo, float hi) { return table.opacity_nonzero_in(lo, hi); });
+  for (int n : leaves) p.trees.push_back(feasible_partition(*grid, n, options));
   return p;
 }
 
 std::vector<std::uint8_t> VolumeScene::leaf_payload(const ScenePartition& p, int cluster, int leaf) const {
-  PVR_CHECK(volume_, "volume scene: a leaf asked for before the data was read");
+  PVR_CHECK(volume_ || pieces_, "volume scene: a leaf asked for before the data was read");
   const BspTree& tree = p.trees[std::size_t(cluster)];
-  const VolumeBlock block = VolumeBlock::for_region(volume_->dims, tree.voxel_lo(leaf), tree.voxel_hi(leaf));
-  const Volume data = extract_block(*volume_, block);
+  const VolumeBlock block = VolumeBlock::for_region(p.dims, tree.voxel_lo(leaf), tree.voxel_hi(leaf));
   ByteWriter w;
-  w.put(block).put(volume_->spacing);
+  if (pieces_) {
+    // Read in place: the rank is told where, not sent the voxels.
+    w.put<std::uint8_t>(1).put(block).put_string(pieces_->path).put_string(pieces_->array);
+    return std::move(w.bytes());
+  }
+  const Volume data = extract_block(*volume_, block);
+  w.put<std::uint8_t>(0).put(block).put(volume_->spacing);
   w.put_bytes(data.values.data(), data.values.size() * sizeof(float));
   return std::move(w.bytes());
 }
@@ -91,7 +124,17 @@ std::vector<std::uint8_t> VolumeScene::leaf_payload(const ScenePartition& p, int
 std::unique_ptr<LeafRenderer> VolumeScene::make_leaf(const std::vector<std::uint8_t>& payload,
                                                      const TransferFunction& tf) const {
   ByteReader r(payload);
+  const bool in_place = r.get<std::uint8_t>() != 0;
   const auto block = r.get<VolumeBlock>();
+  if (in_place) {
+    const std::string path = r.get_string(), array = r.get_string();
+    const VtkImageIndex index = read_vtk_image_index(path, array);
+    if (index.dims() != block.global_dims) throw InputError(path + ": the index changed while the job ran");
+    PieceReads reads;
+    Volume data = read_vtk_image_block(index, block.offset, block.offset + block.block_dims() - 1, &reads);
+    auto leaf = std::make_unique<VolumeLeaf>(std::move(data), block, tf, settings_, std::move(reads));
+    return leaf;
+  }
   Volume data;
   allocate_volume(data, block.block_dims(), "block");
   data.spacing = r.get<glm::dvec3>();
@@ -104,8 +147,15 @@ std::unique_ptr<LeafRenderer> VolumeScene::make_leaf(const std::vector<std::uint
 std::uint64_t VolumeScene::leaf_bytes(const BspTree& tree, int leaf) const { return pvr::leaf_bytes(tree, leaf); }
 
 VolumeLeaf::VolumeLeaf(Volume block_data, const VolumeBlock& block, const TransferFunction& tf,
-                       const RenderSettings& settings)
-    : data_(std::move(block_data)), tf_(tf), caster_(std::make_unique<RayCaster>(data_, tf_, settings, block)) {}
+                       const RenderSettings& settings, PieceReads reads)
+    : reads_(std::move(reads)), block_(block), data_(std::move(block_data)), tf_(tf),
+      caster_(std::make_unique<RayCaster>(data_, tf_, settings, block)) {}
+
+nlohmann::json VolumeLeaf::describe() const {
+  if (reads_.files.empty()) return nullptr;
+  const glm::ivec3 lo = block_.offset, hi = block_.offset + block_.block_dims() - 1;
+  return {{"pieces_read", reads_.files}, {"bytes_read", reads_.bytes}, {"block", {{lo.x, lo.y, lo.z}, {hi.x, hi.y, hi.z}}}};
+}
 
 Image VolumeLeaf::render(const Camera& camera, PixelRect rect, LeafFrameStats& stats) const {
   FrameStats s;

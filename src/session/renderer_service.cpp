@@ -7,6 +7,7 @@
 
 #include "pvr/core/error.hpp"
 #include "pvr/io/volume_readers.hpp"
+#include "pvr/io/vtk_xml_image.hpp"
 #include "pvr/net/messages.hpp"
 #include "pvr/pipeline/cluster_layout.hpp"
 #include "pvr/pipeline/image_uplink.hpp"
@@ -100,18 +101,19 @@ class RendererService {
     control_.send(make_frame(MessageType::Error, id, encode_error({code, text}), true));
   }
 
-  std::shared_ptr<const Volume> volume_for(const std::string& dataset) {
-    if (volume_name_ != dataset || !volume_) {
+  std::shared_ptr<const Volume> volume_for(const std::string& dataset, const std::string& array) {
+    const std::string name = dataset + "\n" + array;
+    if (volume_name_ != name || !volume_) {
       volume_.reset();
-      volume_ = std::make_shared<const Volume>(read_volume(dataset));
-      volume_name_ = dataset;
+      volume_ = std::make_shared<const Volume>(read_volume(dataset, array));
+      volume_name_ = name;
     }
     return volume_;
   }
 
   // The mesh of the current settings, kept between renders while they name the same one.
   std::shared_ptr<const TetMesh> mesh_for(const MeshRenderJob& job) {
-    const std::string name = job.dataset + "\n" + job.q_file + "\n" + job.field + "\n" + std::to_string(job.stride);
+    const std::string name = job.dataset + "\n" + job.array + "\n" + job.q_file + "\n" + job.field + "\n" + std::to_string(job.stride);
     if (mesh_name_ != name || !mesh_) {
       mesh_.reset();
       mesh_ = std::make_shared<const TetMesh>(load_mesh(job));
@@ -147,7 +149,7 @@ class RendererService {
         meshes.on_frame = [&](int frame, const Image& image) { send_image(id, frame, image); };
         run_mesh_render_job(meshes);
       } else {
-        job.volume = volume_for(job.dataset);
+        job.volume = volume_for(job.dataset, job.array);
         job.on_frame = [&](int frame, const Image& image) { send_image(id, frame, image); };
         run_render_job(job);
       }
@@ -160,18 +162,20 @@ class RendererService {
       options.image_rle = settings_.rle;
       // Everything that can fail on bad input fails here, before any rank is told to work.
       (void)make_layout(options.clusters, world_, options.compositing);
-      const bool master_reads = std::none_of(options.clusters.begin(), options.clusters.end(),
+      // A .pvti or .pvtu is read in place by the ranks, never whole here.
+      const bool master_reads = !is_vtk_piece_index(job.dataset) && std::none_of(options.clusters.begin(), options.clusters.end(),
                                              [](const ClusterSpec& c) { return c.kind == ClusterKind::Cache; });
       std::shared_ptr<Scene> scene;
       if (mesh) {
         std::shared_ptr<const TetMesh> data;
         if (master_reads) data = mesh_for(meshes);
-        else check_file(meshes.dataset), check_file(meshes.q_file);
+        else if (!is_vtk_piece_index(job.dataset)) check_file(meshes.dataset), check_file(meshes.q_file);
+        else check_file(meshes.dataset);
         scene = std::make_shared<MeshScene>(settings_.mesh, std::move(data));
       } else {
         job.settings.validate();
         std::shared_ptr<const Volume> volume;
-        if (master_reads) volume = volume_for(job.dataset);
+        if (master_reads) volume = volume_for(job.dataset, job.array);
         else if (!job.dataset.starts_with("gen:")) check_file(job.dataset);
         scene = std::make_shared<VolumeScene>(job.settings, std::move(volume));
       }

@@ -196,7 +196,9 @@ const std::vector<Entry>& entries() {
          [](SessionSettings& s, auto& n, auto& v) { s.mesh.render.threads = integer_in(n, v, 0, 4096); }},
         {{"-unit-length", "meshes: world length of one opacity unit (0: bounding-box diagonal / 100)"},
          [](SessionSettings& s, auto& n, auto& v) { s.mesh.render.unit_length = positive_real(n, v, true); }},
-        {{"-dataset", "volume or tetrahedral mesh file on the renderer's machine (a PLOT3D grid with -q), or gen:blobs:SIZE"},
+        {{"-array", "VTK XML files (.vti .pvti .vtu .pvtu): the point-data array to render (\"\": the active scalars)"},
+         [](SessionSettings& s, auto&, auto& v) { s.job.array = trim(v); }},
+        {{"-dataset", "volume or tetrahedral mesh file on the renderer's machine (a PLOT3D grid with -q, VTK XML .vti .pvti .vtu .pvtu), or gen:blobs:SIZE"},
          [](SessionSettings& s, auto& n, auto& v) {
            if (trim(v).empty()) throw InputError(n + ": expected a file name or gen:blobs:SIZE but got \"\"");
            s.job.dataset = v;

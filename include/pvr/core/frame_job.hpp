@@ -12,6 +12,7 @@ namespace pvr {
 
 struct FrameJob {
   std::string dataset;     // file or generator spec (gen:blobs:SIZE)
+  std::string array;       // VTK XML files: the point-data array to render (empty: the active scalars)
   std::string tf;          // transfer-function file, or an inline list "{s r g b o} ..."
   std::string out_pattern;
   std::string stats_path;  // optional JSON

@@ -13,8 +13,9 @@ Volume read_nrrd(const std::string& path);                    // .nrrd (attached
 Volume read_metaimage(const std::string& path);               // .mhd (detached) or .mha (local data)
 Volume read_vtk_structured_points(const std::string& path);   // legacy VTK, ASCII or BINARY
 
-// Picks the reader by extension; "gen:NAME:SIZE" makes a procedural volume
-// (see procedural_volume.hpp).
-Volume read_volume(const std::string& spec);
+// Picks the reader by extension (.vti and .pvti: vtk_xml_image.hpp, where
+// `array` names the point-data array; empty: the active scalars); "gen:NAME:SIZE"
+// makes a procedural volume (see procedural_volume.hpp).
+Volume read_volume(const std::string& spec, const std::string& array = "");
 
 }  // namespace pvr

@@ -1,8 +1,10 @@
 #pragma once
 // Splitting VTK's linear cells into tetrahedra so that neighbouring cells agree
 // on their shared faces: every quadrilateral face is cut along the diagonal
-// through its smallest (global) vertex index — a rule both cells sharing the
-// face apply alike — and the cell is the cone from its smallest vertex over the
+// through its smallest vertex — smallest by position (x, then y, then z; the
+// index breaks ties), a rule both cells sharing the face apply alike even when
+// they come from pieces that number their points apart — and the cell is the
+// cone from its smallest vertex over the
 // triangles of the faces not containing it (a convex cell is star-shaped from
 // any vertex). A hexahedron gives 6 tetrahedra, a wedge 3, a pyramid 2.
 // Tetrahedra repeating a vertex (cells collapsed by repeated points) are left

@@ -53,13 +53,33 @@ struct RegionTree {
   void along_ray(const MeshCamera& camera, double px, double py, std::vector<Span>& spans) const;
 };
 
+// Where partition_mesh puts a vertex (the leaf whose box holds it, a vertex on a
+// plane above it) and a tetrahedron (the leaf holding most of its vertices, ties
+// to the lowest): the same rule, in the same arithmetic, for a rank that reads
+// its own tetrahedra from pieces of the mesh.
+struct MeshLeafLocator {
+  struct Node {
+    int axis = -1;       // -1: a leaf
+    double plane = 0;    // absolute, along axis
+    int children[2] = {-1, -1};
+    int leaf = -1;
+  };
+  std::vector<Node> nodes;
+
+  int leaf_of(const glm::dvec3& p) const;
+  int leaf_of_tet(const int vertex_leaves[4]) const;
+  int leaf_of_tet(const std::array<glm::dvec3, 4>& corners) const;
+};
+
 struct MeshPartition {
   BspTree tree;
+  MeshLeafLocator locator;
   glm::ivec3 dims{0};           // the virtual grid
   glm::dvec3 spacing{1.0};
   glm::dvec3 centre{0.0};       // of the mesh's box, where the grid is centred
   RegionTree regions;
   std::vector<std::vector<std::uint32_t>> leaf_tets;  // per leaf, ascending
+  std::vector<std::pair<glm::dvec3, glm::dvec3>> leaf_boxes;  // per leaf, world coordinates (closed)
 };
 
 // Tetrahedron weights for Balance "work": each one's estimated sweep cost (a

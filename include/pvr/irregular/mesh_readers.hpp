@@ -6,6 +6,7 @@
 //   .node/.ele  TetGen (either name; the scalar is the first point attribute)
 //   .vtk        legacy VTK UNSTRUCTURED_GRID, ASCII or BINARY, tetrahedra (cell type 10),
 //               the first POINT_DATA SCALARS array
+//   .vtu .pvtu  VTK XML UnstructuredGrid (vtk_xml_mesh.hpp)
 #include <string>
 
 #include "pvr/irregular/tet_mesh.hpp"
@@ -16,8 +17,9 @@ TetMesh read_tet_file(const std::string& path);
 TetMesh read_tetgen(const std::string& path);
 TetMesh read_vtk_unstructured(const std::string& path);
 
-// By extension.
-TetMesh read_tet_mesh(const std::string& path);
+// By extension (.vtu and .pvtu: vtk_xml_mesh.hpp, where `array` names the
+// point-data array; empty: the active scalars).
+TetMesh read_tet_mesh(const std::string& path, const std::string& array = "");
 
 }  // namespace pvr
 

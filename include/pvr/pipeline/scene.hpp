@@ -55,6 +55,9 @@ class Scene {
                                                   const TransferFunction& tf) const = 0;
   // What a rendering rank needs for a leaf, predicted from the tree (the performance model's).
   virtual std::uint64_t leaf_bytes(const BspTree& tree, int leaf) const = 0;
+  // What the data-reading rank read (files and bytes) when the data is read in
+  // place by the rendering ranks, for --stats; null otherwise.
+  virtual nlohmann::json data_reads() const { return nullptr; }
   // Whether its leaves exchange fragments (LeafRenderer::exchanges_fragments):
   // only those can be composited by scanlines (Ma's scheme).
   virtual bool exchanges_fragments() const { return false; }

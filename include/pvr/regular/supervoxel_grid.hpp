@@ -18,6 +18,11 @@ namespace pvr {
 class SupervoxelGrid {
  public:
   SupervoxelGrid(const Volume& volume, int k);
+  // A grid over a volume of `dims` holding no voxels yet (every supervoxel empty
+  // until add_block): for data read piece by piece.
+  SupervoxelGrid(glm::ivec3 dims, int k);
+  // Widens the supervoxels' ranges with a block of voxels whose first is at `offset`.
+  void add_block(const Volume& block, glm::ivec3 offset);
 
   // Marks each supervoxel full when opacity_nonzero(min, max).
   void classify(const std::function<bool(float lo, float hi)>& opacity_nonzero);

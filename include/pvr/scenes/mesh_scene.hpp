@@ -5,6 +5,10 @@
 // rebuilds their topology and sweeps them (the sweep-plane caster), emitting
 // stencils clipped at the BSP planes (irregular/stencils) that it exchanges
 // with the other ranks of its cluster; each rank composites its region's.
+// A .pvtu is read in place: the data-reading rank reads every piece's points
+// (the vertex balance needs them; it keeps only the positions), and each
+// rendering rank reads the pieces whose points reach its region's box, keeping
+// the tetrahedra partition_mesh's rule gives it.
 #include <memory>
 #include <string>
 #include <vector>
@@ -14,6 +18,7 @@
 #include "pvr/irregular/segment_integration.hpp"
 #include "pvr/irregular/tet_box_tree.hpp"
 #include "pvr/irregular/tet_mesh.hpp"
+#include "pvr/irregular/vtk_xml_mesh.hpp"
 #include "pvr/pipeline/scene.hpp"
 
 namespace pvr {
@@ -46,9 +51,15 @@ class MeshScene : public Scene {
                                           const TransferFunction& tf) const override;
   std::uint64_t leaf_bytes(const BspTree& tree, int leaf) const override;
   bool exchanges_fragments() const override { return true; }
+  nlohmann::json data_reads() const override { return reads_; }
 
  private:
+  ScenePartition partition_pieces(const FrameJob& job, const std::vector<int>& leaves);
+
   MeshSceneSettings settings_;
+  std::shared_ptr<const VtkMeshIndex> pieces_;                  // a .pvtu read in place
+  std::vector<std::pair<glm::dvec3, glm::dvec3>> piece_boxes_;  // each piece's points' box
+  nlohmann::json reads_;
   std::shared_ptr<const TetMesh> mesh_;
   std::vector<MeshPartition> partitions_;  // per rendering cluster, on the data-reading rank
   double unit_length_ = 0, table_length_ = 1;  // the whole mesh's, for every sub-mesh
@@ -58,7 +69,7 @@ class MeshScene : public Scene {
 class MeshLeaf : public LeafRenderer {
  public:
   MeshLeaf(TetMesh sub_mesh, int leaf, RegionTree regions, glm::dvec3 centre, const TransferFunction& tf,
-           const MeshRenderSettings& settings, double table_length);
+           const MeshRenderSettings& settings, double table_length, PieceReads reads = {});
   PixelRect footprint(const Camera& camera) const override;
   Image render(const Camera& camera, PixelRect rect, LeafFrameStats& stats) const override;
   std::uint64_t data_bytes() const override { return mesh_.bytes(); }
@@ -73,6 +84,9 @@ class MeshLeaf : public LeafRenderer {
 
  private:
   TetMesh mesh_;
+  friend class MeshScene;
+  PieceReads reads_;  // the pieces it read in place, if it did
+  std::pair<glm::dvec3, glm::dvec3> box_;  // then: the region's box, which those pieces reach
   int leaf_;
   RegionTree regions_;
   glm::dvec3 centre_;

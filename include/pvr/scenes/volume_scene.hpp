@@ -1,13 +1,18 @@
 #pragma once
 // The regular grid as a pipeline Scene: content-balanced BSP leaves of the
 // volume (section 3.2), each rendered by a PARC ray caster over its block of
-// voxels (section 3.3's rendering clusters).
+// voxels (section 3.3's rendering clusters). A .pvti is read in place: the
+// data-reading rank reads its index (and, for the content balance, streams the
+// pieces one at a time into the supervoxel grid); each rendering rank reads
+// the pieces overlapping its block and no other.
 #include <memory>
 
 #include "pvr/core/volume.hpp"
+#include "pvr/io/vtk_xml_image.hpp"
 #include "pvr/pipeline/scene.hpp"
 #include "pvr/regular/ray_caster.hpp"
 #include "pvr/regular/render_settings.hpp"
+#include "pvr/regular/supervoxel_grid.hpp"
 
 namespace pvr {
 
@@ -29,23 +34,32 @@ class VolumeScene : public Scene {
   std::unique_ptr<LeafRenderer> make_leaf(const std::vector<std::uint8_t>& payload,
                                           const TransferFunction& tf) const override;
   std::uint64_t leaf_bytes(const BspTree& tree, int leaf) const override;
+  nlohmann::json data_reads() const override { return reads_; }
 
  private:
+  SupervoxelGrid pieces_grid(const VtkImageIndex& index, int k, bool content);
+
   RenderSettings settings_;
   std::shared_ptr<const Volume> volume_;
+  std::shared_ptr<const VtkImageIndex> pieces_;  // a .pvti read in place
+  nlohmann::json reads_;
 };
 
 // A rendering rank's sub-volume: its block of voxels (the region plus ghost
 // voxels) and the caster over it, sampling in the whole volume's coordinates.
 class VolumeLeaf : public LeafRenderer {
  public:
-  VolumeLeaf(Volume block_data, const VolumeBlock& block, const TransferFunction& tf, const RenderSettings& settings);
+  VolumeLeaf(Volume block_data, const VolumeBlock& block, const TransferFunction& tf, const RenderSettings& settings,
+             PieceReads reads = {});
   PixelRect footprint(const Camera& camera) const override { return caster_->footprint(camera); }
   Image render(const Camera& camera, PixelRect rect, LeafFrameStats& stats) const override;
   std::uint64_t data_bytes() const override { return data_.bytes(); }
   std::uint64_t acceleration_bytes() const override { return caster_->bytes(); }
+  nlohmann::json describe() const override;
 
  private:
+  PieceReads reads_;  // the pieces it read in place, if it did
+  VolumeBlock block_;
   Volume data_;
   TransferFunction tf_;  // the caster keeps a reference
   std::unique_ptr<RayCaster> caster_;
