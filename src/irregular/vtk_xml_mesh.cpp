@@ -3,7 +3,9 @@
 #include <bit>
 #include <filesystem>
 #include <numeric>
+#include <limits>
 #include <unordered_map>
+#include <unordered_set>
 
 #include "pvr/core/error.hpp"
 #include "pvr/io/vtk_xml_file.hpp"
@@ -220,16 +222,22 @@ TetMesh read_vtk_mesh_pieces(const VtkMeshIndex& index, const std::vector<int>& 
   return assembler.finish(index.path);
 }
 
-std::vector<glm::dvec3> read_vtk_mesh_points(const VtkMeshIndex& index, int piece, PieceReads* reads) {
-  const std::string& file = index.files.at(std::size_t(piece));
-  const VtkXmlFile f(file, {"UnstructuredGrid"});
-  if (reads) reads->files.push_back(file), reads->bytes += f.file_bytes();
-  std::vector<glm::dvec3> all;
-  for (pugi::xml_node p : pieces_of(f)) {
-    const auto points = piece_points(f, p);
-    all.insert(all.end(), points.begin(), points.end());
+VtkMeshPoints read_vtk_mesh_points(const VtkMeshIndex& index, PieceReads* reads) {
+  VtkMeshPoints out;
+  std::unordered_set<PositionKey, PositionHash> seen;
+  for (const std::string& file : index.files) {
+    const VtkXmlFile f(file, {"UnstructuredGrid"});
+    if (reads) reads->files.push_back(file), reads->bytes += f.file_bytes();
+    glm::dvec3 lo(std::numeric_limits<double>::max()), hi(std::numeric_limits<double>::lowest());
+    for (pugi::xml_node piece : pieces_of(f)) {
+      for (const glm::dvec3& p : piece_points(f, piece)) {
+        lo = glm::min(lo, p), hi = glm::max(hi, p);
+        if (seen.insert(key_of(p)).second) out.distinct.push_back(p);
+      }
+    }
+    out.piece_boxes.emplace_back(lo, hi);
   }
-  return all;
+  return out;
 }
 
 TetMesh read_vtk_mesh(const std::string& path, const std::string& array) {

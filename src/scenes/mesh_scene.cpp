@@ -2,8 +2,6 @@
 
 #include <cmath>
 #include <cstdio>
-#include <limits>
-#include <unordered_set>
 
 #include "pvr/core/error.hpp"
 #include "pvr/irregular/mesh_camera.hpp"
@@ -14,14 +12,6 @@
 
 namespace pvr {
 namespace {
-
-// Exact positions, for counting a point shared by pieces once (+0.0 and -0.0 alike: callers add 0.0).
-struct DvecHash {
-  std::size_t operator()(const glm::dvec3& p) const {
-    const auto h = [](double v) { return std::hash<double>()(v); };
-    return h(p.x) * 0x9E3779B97F4A7C15ull ^ h(p.y) * 0xC2B2AE3D27D4EB4Full ^ h(p.z);
-  }
-};
 
 void put_settings(ByteWriter& w, const MeshRenderSettings& s) {
   w.put<std::int32_t>(int(s.integration)).put<std::int32_t>(int(s.order)).put<std::int32_t>(int(s.slices));
@@ -156,19 +146,12 @@ ScenePartition MeshScene::partition_pieces(const FrameJob& job, const std::vecto
                                    "is balanced by its vertices (--balance vertices)");
   }
   pieces_ = std::make_shared<const VtkMeshIndex>(read_vtk_mesh_index(job.dataset, job.array));
+  PieceReads reads;
+  VtkMeshPoints gathered = read_vtk_mesh_points(*pieces_, &reads);
+  piece_boxes_ = std::move(gathered.piece_boxes);
   TetMesh points;  // positions only: what the cuts balance
   points.description = job.dataset;
-  std::unordered_set<glm::dvec3, DvecHash> seen;
-  PieceReads reads;
-  piece_boxes_.clear();
-  for (std::size_t i = 0; i < pieces_->files.size(); ++i) {
-    glm::dvec3 lo(std::numeric_limits<double>::max()), hi(std::numeric_limits<double>::lowest());
-    for (const glm::dvec3& p : read_vtk_mesh_points(*pieces_, int(i), &reads)) {
-      lo = glm::min(lo, p), hi = glm::max(hi, p);
-      if (seen.insert(p + 0.0).second) points.positions.push_back(p);
-    }
-    piece_boxes_.emplace_back(lo, hi);
-  }
+  points.positions = std::move(gathered.distinct);
   if (points.positions.empty()) throw input_error(job.dataset, "its pieces hold no points");
   points.lo = points.hi = points.positions[0];
   for (const glm::dvec3& p : points.positions) points.lo = glm::min(points.lo, p), points.hi = glm::max(points.hi, p);
@@ -294,8 +277,9 @@ std::unique_ptr<LeafRenderer> MeshScene::make_leaf(const std::vector<std::uint8_
     if (nodes > r.remaining() / sizeof(MeshLeafLocator::Node)) throw Error("sub-mesh message is cut short");
     locator.nodes.resize(nodes);
     for (MeshLeafLocator::Node& n : locator.nodes) n = r.get<MeshLeafLocator::Node>();
-    std::vector<int> wanted(r.get<std::uint32_t>());
-    if (wanted.size() > r.remaining() / sizeof(std::int32_t)) throw Error("sub-mesh message is cut short");
+    const auto count = r.get<std::uint32_t>();
+    if (count > r.remaining() / sizeof(std::int32_t)) throw Error("sub-mesh message is cut short");
+    std::vector<int> wanted(count);
     for (int& i : wanted) i = r.get<std::int32_t>();
     const VtkMeshIndex index = read_vtk_mesh_index(path, array);
     for (int i : wanted) {
@@ -304,9 +288,8 @@ std::unique_ptr<LeafRenderer> MeshScene::make_leaf(const std::vector<std::uint8_
     PieceReads reads;
     TetMesh sub = read_vtk_mesh_pieces(
         index, wanted, [&](const std::array<glm::dvec3, 4>& corners) { return locator.leaf_of_tet(corners) == leaf; }, &reads);
-    auto made = std::make_unique<MeshLeaf>(std::move(sub), leaf, std::move(regions), centre, tf, settings, table_length, std::move(reads));
-    made->box_ = {box_lo, box_hi};
-    return made;
+    return std::make_unique<MeshLeaf>(std::move(sub), leaf, std::move(regions), centre, tf, settings, table_length,
+                                      InPlaceReads{std::move(reads), {box_lo, box_hi}});
   }
   TetMesh sub;
   sub.description = r.get_string();
@@ -331,7 +314,7 @@ std::uint64_t MeshScene::leaf_bytes(const BspTree& tree, int leaf) const {
 }
 
 MeshLeaf::MeshLeaf(TetMesh sub_mesh, int leaf, RegionTree regions, glm::dvec3 centre, const TransferFunction& tf,
-                   const MeshRenderSettings& settings, double table_length, PieceReads reads)
+                   const MeshRenderSettings& settings, double table_length, InPlaceReads reads)
     : mesh_(std::move(sub_mesh)),
       reads_(std::move(reads)),
       leaf_(leaf),
@@ -364,9 +347,10 @@ nlohmann::json MeshLeaf::describe() const {
                       {"external_faces", mesh_.external_faces},
                       {"components", mesh_.components},
                       {"bytes_per_tet", mesh_.bytes_per_tet()}};
-  if (!reads_.files.empty()) {
-    d["pieces_read"] = reads_.files, d["bytes_read"] = reads_.bytes;
-    d["box"] = {{box_.first.x, box_.first.y, box_.first.z}, {box_.second.x, box_.second.y, box_.second.z}};
+  if (!reads_.pieces.files.empty()) {
+    const auto& [lo, hi] = reads_.box;
+    d["pieces_read"] = reads_.pieces.files, d["bytes_read"] = reads_.pieces.bytes;
+    d["box"] = {{lo.x, lo.y, lo.z}, {hi.x, hi.y, hi.z}};
   }
   return d;
 }

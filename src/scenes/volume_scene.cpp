@@ -132,8 +132,7 @@ std::unique_ptr<LeafRenderer> VolumeScene::make_leaf(const std::vector<std::uint
     if (index.dims() != block.global_dims) throw InputError(path + ": the index changed while the job ran");
     PieceReads reads;
     Volume data = read_vtk_image_block(index, block.offset, block.offset + block.block_dims() - 1, &reads);
-    auto leaf = std::make_unique<VolumeLeaf>(std::move(data), block, tf, settings_, std::move(reads));
-    return leaf;
+    return std::make_unique<VolumeLeaf>(std::move(data), block, tf, settings_, std::move(reads));
   }
   Volume data;
   allocate_volume(data, block.block_dims(), "block");

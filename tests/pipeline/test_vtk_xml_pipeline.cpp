@@ -103,12 +103,7 @@ TEST(PiecesInPlace, PvtuOfThreePiecesRendersAsTheWholeFile) {
 
   const nlohmann::json stats = read_stats(dir.file("s.json"));
   const VtkMeshIndex index = read_vtk_mesh_index(dir.file("fin3.pvtu"), "");
-  std::vector<std::pair<glm::dvec3, glm::dvec3>> boxes;
-  for (int i = 0; i < int(index.files.size()); ++i) {
-    glm::dvec3 lo(1e300), hi(-1e300);
-    for (const glm::dvec3& p : read_vtk_mesh_points(index, i)) lo = glm::min(lo, p), hi = glm::max(hi, p);
-    boxes.emplace_back(lo, hi);
-  }
+  const auto boxes = read_vtk_mesh_points(index).piece_boxes;
   std::size_t tets = 0;
   int fewer = 0;
   for (const auto& rank : stats["ranks"]) {

@@ -31,8 +31,13 @@ using TetFilter = std::function<bool(const std::array<glm::dvec3, 4>&)>;
 TetMesh read_vtk_mesh_pieces(const VtkMeshIndex& index, const std::vector<int>& pieces, const TetFilter& keep = {},
                              PieceReads* reads = nullptr);
 
-// Every point of the file `piece`, and its bounding box: what a partition needs.
-std::vector<glm::dvec3> read_vtk_mesh_points(const VtkMeshIndex& index, int piece, PieceReads* reads = nullptr);
+// What a partition of the pieces needs, read piece by piece: every distinct
+// position (a point shared by pieces once), and each piece's points' box.
+struct VtkMeshPoints {
+  std::vector<glm::dvec3> distinct;
+  std::vector<std::pair<glm::dvec3, glm::dvec3>> piece_boxes;  // per file of the index
+};
+VtkMeshPoints read_vtk_mesh_points(const VtkMeshIndex& index, PieceReads* reads = nullptr);
 
 // The whole mesh.
 TetMesh read_vtk_mesh(const std::string& path, const std::string& array);

@@ -65,11 +65,17 @@ class MeshScene : public Scene {
   double unit_length_ = 0, table_length_ = 1;  // the whole mesh's, for every sub-mesh
 };
 
+// What a rank that read its sub-mesh in place read, and the region's box that chose the pieces.
+struct InPlaceReads {
+  PieceReads pieces;
+  std::pair<glm::dvec3, glm::dvec3> box;
+};
+
 // A rendering rank's sub-mesh, rendered as stencils for every region of its cluster.
 class MeshLeaf : public LeafRenderer {
  public:
   MeshLeaf(TetMesh sub_mesh, int leaf, RegionTree regions, glm::dvec3 centre, const TransferFunction& tf,
-           const MeshRenderSettings& settings, double table_length, PieceReads reads = {});
+           const MeshRenderSettings& settings, double table_length, InPlaceReads reads = {});
   PixelRect footprint(const Camera& camera) const override;
   Image render(const Camera& camera, PixelRect rect, LeafFrameStats& stats) const override;
   std::uint64_t data_bytes() const override { return mesh_.bytes(); }
@@ -84,9 +90,7 @@ class MeshLeaf : public LeafRenderer {
 
  private:
   TetMesh mesh_;
-  friend class MeshScene;
-  PieceReads reads_;  // the pieces it read in place, if it did
-  std::pair<glm::dvec3, glm::dvec3> box_;  // then: the region's box, which those pieces reach
+  InPlaceReads reads_;  // if it read its tetrahedra in place
   int leaf_;
   RegionTree regions_;
   glm::dvec3 centre_;
