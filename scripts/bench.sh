@@ -7,6 +7,7 @@
 #   compare REV  one case of each suite, REV's build against this tree's, interleaved
 #   irregular the sweep-plane caster: Blunt Fin and combustor knobs vs the reference, Figures 19/20,
 #             time against image and mesh size, lock-step on a disparate mesh
+#   vtk-xml   reading VTK XML files (.vti .pvti .vtu .pvtu) against VTK 9.7.1's readers, side by side
 #   irregular-mpi  meshes through the MPI pipeline: balance (vertices vs work), stencils, memory per
 #             rank, frames in flight, and ParaView (mpirun pvbatch, installed here) side by side
 # CSV files and PNG plots go to docs/bench/; docs/performance.md discusses them.
@@ -85,8 +86,18 @@ case "$suite" in
     fi
     /usr/bin/python3 "$root/scripts/bench_irregular_mpi.py" "$build/bin/pvr" "$root/../shared/data" "$root/docs/bench" "$@"
     ;;
+  vtk-xml)
+    "$root/scripts/build.sh"
+    # The peer: VTK 9.7.1 from PyPI, in the benchmarks' own virtual environment.
+    venv="$build/bench-venv"
+    if [ ! -x "$venv/bin/python" ] || ! "$venv/bin/python" -c "import vtk" 2>/dev/null; then
+      (python3 -m venv "$venv" && "$venv/bin/pip" install -q vtk==9.7.1 numpy) >/dev/null 2>&1 ||
+        { echo "bench: VTK 9.7.1 could not be installed from PyPI" >&2; exit 1; }
+    fi
+    /usr/bin/python3 "$root/scripts/bench_vtk_xml.py" "$build/bin/pvr-load-bench" "$venv/bin/python" "$root/docs/bench" "$@"
+    ;;
   *)
-    echo "usage: scripts/bench.sh regular|pipeline|session|tin|irregular|irregular-mpi|compare REV [--quick]" >&2
+    echo "usage: scripts/bench.sh regular|pipeline|session|tin|irregular|irregular-mpi|vtk-xml|compare REV [--quick]" >&2
     exit 2
     ;;
 esac

@@ -127,6 +127,10 @@ set_target_properties(pvrd PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_
 target_link_libraries(pvrd PRIVATE pvr CLI11::CLI11)
 add_dependencies(pvrd pvr_cli)  # pvrd starts pvr serve from beside itself
 
+add_executable(pvr_load_bench bench/load_bench.cpp)
+set_target_properties(pvr_load_bench PROPERTIES OUTPUT_NAME pvr-load-bench RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+target_link_libraries(pvr_load_bench PRIVATE pvr CLI11::CLI11)
+
 add_executable(pvr_bench bench/regular_bench.cpp)
 set_target_properties(pvr_bench PROPERTIES OUTPUT_NAME pvr-bench RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 target_link_libraries(pvr_bench PRIVATE pvr CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -1,7 +1,6 @@
 #include "pvr/io/base64.hpp"
 
 #include <array>
-#include <cctype>
 
 namespace pvr {
 namespace {
@@ -24,7 +23,18 @@ std::vector<std::uint8_t> decode_base64(std::string_view text, std::size_t max_b
   int n = 0, padding = 0;
   for (std::size_t i = 0; i < text.size() && out.size() < max_bytes; ++i) {
     const unsigned char c = static_cast<unsigned char>(text[i]);
-    if (std::isspace(c)) continue;
+    if (kValues[c] >= 0 && n == 0 && padding == 0 && i + 4 <= text.size() && out.size() + 3 <= max_bytes) {
+      // The common case: a whole quartet of alphabet characters.
+      const int b = kValues[static_cast<unsigned char>(text[i + 1])], cc = kValues[static_cast<unsigned char>(text[i + 2])],
+                d = kValues[static_cast<unsigned char>(text[i + 3])];
+      if ((b | cc | d) >= 0) {
+        const std::uint32_t bits = std::uint32_t(kValues[c]) << 18 | std::uint32_t(b) << 12 | std::uint32_t(cc) << 6 | std::uint32_t(d);
+        out.push_back(std::uint8_t(bits >> 16)), out.push_back(std::uint8_t(bits >> 8)), out.push_back(std::uint8_t(bits));
+        i += 3;
+        continue;
+      }
+    }
+    if (c == ' ' || c == '\n' || c == '\r' || c == '\t' || c == '\v' || c == '\f') continue;
     if (c == '=') {
       // '=' pads the last one or two places of a quartet holding at least two characters.
       if (n < 2) {

@@ -341,18 +341,29 @@ std::vector<std::uint8_t> VtkXmlFile::inflate_blocks(pugi::xml_node array, const
                            std::to_string(data_bytes) + " bytes");
   }
   std::vector<std::uint8_t> out(data_bytes);
-  std::uint64_t in_at = header_bytes, out_at = 0;
-  for (std::uint64_t b = 0; b < blocks; ++b) {
-    const std::uint64_t expect = b + 1 == blocks ? last : block_size;
+  // The blocks are independent: inflated in parallel, each at its own offsets.
+  std::vector<std::uint64_t> in_at(blocks);
+  for (std::uint64_t b = 0, at = header_bytes; b < blocks; ++b) in_at[b] = at, at += compressed[b];
+  struct Failure {
+    std::uint64_t block = 0, got = 0;
+    int rc = Z_OK;
+  };
+  std::optional<Failure> failure;
+#pragma omp parallel for schedule(dynamic, 4)
+  for (std::int64_t i = 0; i < std::int64_t(blocks); ++i) {
+    const std::uint64_t b = std::uint64_t(i), expect = b + 1 == blocks ? last : block_size;
     uLongf got = uLongf(expect);
-    const int rc = uncompress(out.data() + out_at, &got, p.data + in_at, uLong(compressed[b]));
+    const int rc = uncompress(out.data() + b * block_size, &got, p.data + in_at[b], uLong(compressed[b]));
     if (rc != Z_OK || got != expect) {
-      throw input_error_at_offset(path_, p.file_offset, describe_element(array) + ": compressed block " + std::to_string(b) +
-                                                            " does not inflate to its stated " + std::to_string(expect) + " bytes (" +
-                                                            (rc == Z_OK ? std::to_string(got) + " bytes" : std::string(zError(rc))) + ")");
+#pragma omp critical(pvr_inflate_failure)
+      if (!failure || b < failure->block) failure = Failure{b, got, rc};
     }
-    in_at += compressed[b];
-    out_at += expect;
+  }
+  if (failure) {
+    const std::uint64_t b = failure->block, expect = b + 1 == blocks ? last : block_size;
+    throw input_error_at_offset(path_, p.file_offset, describe_element(array) + ": compressed block " + std::to_string(b) +
+                                                          " does not inflate to its stated " + std::to_string(expect) + " bytes (" +
+                                                          (failure->rc == Z_OK ? std::to_string(failure->got) + " bytes" : std::string(zError(failure->rc))) + ")");
   }
   return out;
 }

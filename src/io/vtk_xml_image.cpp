@@ -237,12 +237,21 @@ Volume read_block(const VtkImageIndex& index, glm::ivec3 lo, glm::ivec3 hi, Piec
         }
         return (std::size_t(q.z) * std::size_t(n.y) + std::size_t(q.y)) * std::size_t(n.x) + std::size_t(q.x);
       };
+      // Without a Direction the file's rows are the block's: copy them whole.
+      const bool same_axes = index.axis == std::array<int, 3>{0, 1, 2} && index.flip == std::array<bool, 3>{false, false, false};
       for (int z = from.z; z <= to.z; ++z) {
         for (int y = from.y; y <= to.y; ++y) {
-          for (int x = from.x; x <= to.x; ++x) {
-            const std::size_t at = block.index(x - lo.x, y - lo.y, z - lo.z);
-            block.values[at] = values[file_index({x, y, z})];
-            if (several && !covered[at]) covered[at] = 1, ++covered_count;
+          const std::size_t row = block.index(from.x - lo.x, y - lo.y, z - lo.z);
+          if (same_axes) {
+            const float* src = &values[file_index({from.x, y, z})];
+            std::copy(src, src + (to.x - from.x + 1), &block.values[row]);
+          } else {
+            for (int x = from.x; x <= to.x; ++x) block.values[row + std::size_t(x - from.x)] = values[file_index({x, y, z})];
+          }
+          if (several) {
+            for (std::size_t at = row; at <= row + std::size_t(to.x - from.x); ++at) {
+              if (!covered[at]) covered[at] = 1, ++covered_count;
+            }
           }
         }
       }
