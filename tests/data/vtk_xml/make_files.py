@@ -46,24 +46,31 @@ def blob_image():
     return img
 
 
-def write_vti(img, name, mode, compressor=None, header64=False, big_endian=False, encode=False):
-    w = vtk.vtkXMLImageDataWriter()
+def write_xml(writer, data, name, mode, compressor=None, header64=False, big_endian=False, encode=False, block_size=None):
+    w = writer()
     w.SetFileName(path(name))
-    w.SetInputData(img)
+    w.SetInputData(data)
     {"ascii": w.SetDataModeToAscii, "binary": w.SetDataModeToBinary, "appended": w.SetDataModeToAppended}[mode]()
     w.SetEncodeAppendedData(1 if encode else 0)
     if compressor is None:
         w.SetCompressorTypeToNone()
     else:
         w.SetCompressorTypeToZLib()
-        w.SetBlockSize(512)  # several blocks, the last one short
-    if header64:
-        w.SetHeaderTypeToUInt64()
-    else:
-        w.SetHeaderTypeToUInt32()
+        if block_size:
+            w.SetBlockSize(block_size)
+    w.SetHeaderTypeToUInt64() if header64 else w.SetHeaderTypeToUInt32()
     if big_endian:
         w.SetByteOrderToBigEndian()
     assert w.Write() == 1, name
+
+
+def write_vti(img, name, mode, **options):
+    # Small zlib blocks: several of them, the last one short.
+    write_xml(vtk.vtkXMLImageDataWriter, img, name, mode, block_size=512, **options)
+
+
+def write_vtu(ug, name, mode, **options):
+    write_xml(vtk.vtkXMLUnstructuredGridWriter, ug, name, mode, **options)
 
 
 def legacy(data, name, writer):
@@ -113,22 +120,6 @@ def cells_grid():
         s.InsertNextValue(10.0 * x + 3.0 * y * y + 7.0 * z)
     ug.GetPointData().SetScalars(s)
     return ug
-
-
-def write_vtu(ug, name, mode, compressor=None, header64=False, big_endian=False, encode=False):
-    w = vtk.vtkXMLUnstructuredGridWriter()
-    w.SetFileName(path(name))
-    w.SetInputData(ug)
-    {"ascii": w.SetDataModeToAscii, "binary": w.SetDataModeToBinary, "appended": w.SetDataModeToAppended}[mode]()
-    w.SetEncodeAppendedData(1 if encode else 0)
-    if compressor is None:
-        w.SetCompressorTypeToNone()
-    else:
-        w.SetCompressorTypeToZLib()
-    w.SetHeaderTypeToUInt64() if header64 else w.SetHeaderTypeToUInt32()
-    if big_endian:
-        w.SetByteOrderToBigEndian()
-    assert w.Write() == 1, name
 
 
 def main():
