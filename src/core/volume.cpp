@@ -45,7 +45,7 @@ void check_volume_geometry(const Volume& volume, const std::string& source) {
   }
 }
 
-void allocate_volume(Volume& volume, glm::ivec3 dims, const std::string& source) {
+void set_volume_dims(Volume& volume, glm::ivec3 dims, const std::string& source) {
   for (int axis = 0; axis < 3; ++axis) {
     if (dims[axis] < 2) {
       throw input_error(source, "dimension " + std::to_string(axis) + " is " + std::to_string(dims[axis]) +
@@ -59,6 +59,10 @@ void allocate_volume(Volume& volume, glm::ivec3 dims, const std::string& source)
                                   std::to_string(dims.z) + " are too large to address");
   }
   volume.dims = dims;
+}
+
+void allocate_volume(Volume& volume, glm::ivec3 dims, const std::string& source) {
+  set_volume_dims(volume, dims, source);
   volume.values.assign(volume.voxel_count(), 0.0f);
 }
 

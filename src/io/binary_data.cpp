@@ -86,6 +86,19 @@ std::vector<std::uint8_t> read_file_bytes(const std::string& path) {
   return bytes;
 }
 
+void check_room(std::uint64_t values, double min_bytes_each, std::uint64_t available, const std::string& file,
+                const std::string& what) {
+  // Small claims are left to the reader, which finds the exact line or offset where the data ends.
+  constexpr double kSmallBytes = 16.0 * 1024 * 1024;
+  if (double(values) * 8.0 < kSmallBytes) return;
+  const double need = double(values) * min_bytes_each;
+  if (need > double(available)) {
+    throw input_error(file, "truncated: " + what + ": " + std::to_string(values) + " values need at least " +
+                                std::to_string(std::uint64_t(std::ceil(need))) + " bytes, the file has " + std::to_string(available) +
+                                " left");
+  }
+}
+
 std::uint64_t payload_offset(const std::vector<std::uint8_t>& data, std::uint64_t start, long long skip,
                              std::uint64_t payload_bytes, const std::string& file) {
   if (skip != -1) return start + std::uint64_t(skip);
@@ -113,6 +126,7 @@ void decode_voxels(const std::vector<std::uint8_t>& bytes, std::uint64_t offset,
                                     " bytes but the file holds " + std::to_string(have) +
                                     " (the header's dimensions or type do not match the data)");
   }
+  if (volume.values.size() != volume.voxel_count()) volume.values.assign(volume.voxel_count(), 0.0f);
   const bool swap = (order == ByteOrder::Big) != (std::endian::native == std::endian::big);
   const std::uint8_t* src = bytes.data() + offset;
   float* dst = volume.values.data();

@@ -2,6 +2,7 @@
 #include <bit>
 #include <cstring>
 #include <cmath>
+#include <filesystem>
 #include <map>
 
 #include <OpenImageIO/imageio.h>
@@ -9,6 +10,7 @@
 #include "pvr/core/error.hpp"
 #include "pvr/core/file_names.hpp"
 #include "pvr/core/number_parsing.hpp"
+#include "pvr/io/binary_data.hpp"
 #include "pvr/io/header_lines.hpp"
 #include "pvr/io/height_field.hpp"
 #include "pvr/io/procedural_height_field.hpp"
@@ -86,6 +88,9 @@ HeightField read_esri_ascii(const std::string& path) {
     throw input_error(path, "ncols and nrows must be positive integers up to " + std::to_string(kMaxGridSide) + ", found '" +
                                 need("ncols") + "' and '" + need("nrows") + "'");
   }
+  // Each height takes a digit and a separator: a header the data cannot fill is refused before allocating.
+  check_room(std::uint64_t(*ncols) * std::uint64_t(*nrows), 2.0, bytes.size() - data_start + 1, path,
+             "the " + std::to_string(*ncols) + "x" + std::to_string(*nrows) + " heights");
   HeightField hf;
   hf.allocate(int(*ncols), int(*nrows), path);
   std::optional<double> nodata;
@@ -268,15 +273,15 @@ HeightField read_raw_dem(const std::string& path, const RawDemLayout& layout) {
   const std::vector<std::uint8_t> bytes = read_file_bytes(path);
   if (layout.width < 1 || layout.height < 1) throw input_error(path, "raw DEM size must be at least 1x1");
   // NaN in a float DEM is a void, not an error: decode integers strictly, floats by hand.
-  HeightField hf;
-  hf.allocate(layout.width, layout.height, path);
   const std::uint64_t need = std::uint64_t(layout.width) * layout.height * scalar_size(layout.type);
+  HeightField hf;
   if (bytes.size() != need) {
     throw input_error(path, (bytes.size() < need ? "truncated: expected " : "size mismatch: expected ") +
                                 std::to_string(need) + " bytes of " + std::to_string(layout.width) + "x" +
                                 std::to_string(layout.height) + " " + scalar_type_name(layout.type) + ", found " +
                                 std::to_string(bytes.size()));
   }
+  hf.allocate(layout.width, layout.height, path);
   if (layout.type == ScalarType::F32 || layout.type == ScalarType::F64) {
     const bool swap = (layout.order == ByteOrder::Big) != (std::endian::native == std::endian::big);
     const std::size_t size = scalar_size(layout.type);
@@ -366,6 +371,12 @@ HeightField read_geotiff(const std::string& path) {
   auto in = OIIO::ImageInput::open(path);
   if (!in) throw input_error(path, "cannot read image: " + OIIO::geterror());
   const OIIO::ImageSpec& spec = in->spec();
+  // Before allocating: the file must be able to hold the pixels (compressed TIFF at most about 1100:1).
+  std::error_code ec;
+  const std::uint64_t file_bytes = std::filesystem::file_size(path, ec);
+  if (spec.width < 1 || spec.height < 1 || spec.depth > 1) throw input_error(path, "expected a 2-D image of at least 1x1 pixels");
+  check_room(std::uint64_t(spec.width) * std::uint64_t(spec.height), double(spec.format.size()) / 1100.0, ec ? 0 : file_bytes, path,
+             "the " + std::to_string(spec.width) + "x" + std::to_string(spec.height) + " pixels");
   std::vector<float> data(std::size_t(spec.width) * spec.height);
   if (!in->read_image(0, 0, 0, 1, OIIO::TypeDesc::FLOAT, data.data())) {
     throw input_error(path, "cannot read image: " + in->geterror());

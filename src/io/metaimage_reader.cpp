@@ -72,7 +72,7 @@ Volume read_metaimage(const std::string& path) {
   if (!type) throw input_error(path, "header has no ElementType line");
 
   Volume volume;
-  allocate_volume(volume, *dims, path);
+  set_volume_dims(volume, *dims, path);
   volume.spacing = spacing;
   if (data_file == "LIST" || data_file.find('%') != std::string::npos) {
     throw input_error(path, "ElementDataFile '" + data_file + "': multi-file data is not supported");

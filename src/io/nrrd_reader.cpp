@@ -97,7 +97,7 @@ Volume read_nrrd(const std::string& path) {
   if (scalar_size(*type) > 1 && !order) throw input_error(path, "header has no 'endian:' field, needed for " + scalar_type_name(*type));
 
   Volume volume;
-  allocate_volume(volume, *sizes, path);
+  set_volume_dims(volume, *sizes, path);
   volume.spacing = spacing;
 
   std::string data_path = path;

@@ -102,7 +102,11 @@ Volume read_slc(const std::string& path) {
   in.expect("X");
   in.skip(std::uint64_t(icon_w * icon_h * 3), "icon");
 
-  allocate_volume(volume, dims, path);
+  // Each slice takes at least its "N X" line and, run-length coded, 2 bytes a 127 voxels.
+  set_volume_dims(volume, dims, path);
+  check_room(volume.voxel_count(), compression ? 2.0 / 127 : 1.0, bytes.size() - in.position(), path, "the slices' voxels");
+  check_room(std::uint64_t(dims.z), 4.0, bytes.size() - in.position(), path, "the slices' byte counts");
+  volume.values.assign(volume.voxel_count(), 0.0f);
   const std::size_t slice_size = std::size_t(dims.x) * dims.y;
   for (int z = 0; z < dims.z; ++z) {
     const std::string slice = "slice " + std::to_string(z);

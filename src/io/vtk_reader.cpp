@@ -119,12 +119,14 @@ Volume read_vtk_structured_points(const std::string& path) {
   if (!lookup_seen) throw input_error_at_line(path, header.line_number(), "truncated: expected LOOKUP_TABLE and data");
 
   Volume volume;
-  allocate_volume(volume, *dims, path);
+  set_volume_dims(volume, *dims, path);
   volume.spacing = spacing;
   if (binary) {
     // Later sections (other arrays) may follow the payload, so trailing bytes are allowed.
     decode_voxels(bytes, header.offset(), *type, ByteOrder::Big, volume, path, /*exact_size=*/false);
   } else {
+    check_room(volume.voxel_count(), 2.0, bytes.size() - header.offset(), path, "ASCII scalars");
+    volume.values.assign(volume.voxel_count(), 0.0f);
     read_ascii_values(bytes, header.offset(), header.line_number() + 1, volume, path);
   }
   volume.description = path;

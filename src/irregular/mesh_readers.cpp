@@ -62,6 +62,7 @@ class Tokens {
   }
   InputError error(const std::string& what) const { return input_error_at_line(file_, line_, what); }
   std::size_t offset() const { return at_; }
+  std::uint64_t remaining() const { return bytes_.size() - std::min<std::size_t>(at_, bytes_.size()); }
   void seek(std::size_t at) { at_ = at; }
   std::size_t line() const { return line_; }
   const std::string& file() const { return file_; }
@@ -83,6 +84,8 @@ TetMesh read_tet_file(const std::string& path) {
   TetMesh m;
   m.description = path;
   const long long nv = in.integer("the vertex count", 0, kMaxCount), nt = in.integer("the tetrahedron count", 0, kMaxCount);
+  // "x y z s" and "i j k l": at least 8 characters each.
+  check_room(std::uint64_t(nv) + std::uint64_t(nt), 8.0, in.remaining(), path, "the vertices and tetrahedra");
   m.positions.resize(std::size_t(nv));
   m.scalars.resize(std::size_t(nv));
   for (long long i = 0; i < nv; ++i) {
@@ -115,6 +118,7 @@ TetMesh read_tetgen(const std::string& path) {
     const long long attributes = in.integer("the attribute count", 0, 1 << 20);
     const long long markers = in.integer("the boundary-marker flag (0 or 1)", 0, 1);
     if (attributes < 1) throw in.error("the points have no attribute: the first attribute is the scalar to render");
+    check_room(std::uint64_t(n), 2.0 * double(4 + attributes + markers), in.remaining(), node_path, "the points");
     m.positions.resize(std::size_t(n));
     m.scalars.resize(std::size_t(n));
     for (long long i = 0; i < n; ++i) {
@@ -135,6 +139,7 @@ TetMesh read_tetgen(const std::string& path) {
     if (per != 4 && per != 10) throw in.error("expected 4 or 10 nodes per tetrahedron");
     const long long attributes = in.integer("the region-attribute count", 0, 1 << 20);
     const long long count = (long long)m.positions.size();
+    check_room(std::uint64_t(n), 2.0 * double(1 + per + attributes), in.remaining(), ele_path, "the tetrahedra");
     m.tets.resize(std::size_t(n));
     for (long long t = 0; t < n; ++t) {
       in.integer("the index of tetrahedron " + std::to_string(t), 0, kMaxCount);
@@ -251,6 +256,7 @@ TetMesh read_vtk_unstructured(const std::string& path) {
     if (word == "POINTS") {
       const auto n = std::size_t(tokens.integer("the point count", 0, kMaxCount));
       const std::string type = tokens.expect("the point type");
+      check_room(n, binary ? (type == "double" ? 24.0 : 12.0) : 6.0, tokens.remaining(), path, "POINTS");
       m.positions.resize(n);
       read_reals(n * 3, type, "POINTS", [&](std::size_t i, double v) { m.positions[i / 3][int(i % 3)] = v; });
     } else if (word == "CELLS") {
@@ -261,6 +267,7 @@ TetMesh read_vtk_unstructured(const std::string& path) {
       if (tokens.next(peek) && peek == "OFFSETS") {
         // VTK 5.1: CELLS <offsets> <connectivity size>, then the two arrays; as the legacy list.
         if (cell_count < 1) throw tokens.error("CELLS: a 5.1 offsets array has at least one entry");
+        check_room(std::uint64_t(cell_count) + size, binary ? 4.0 : 2.0, tokens.remaining(), path, "OFFSETS and CONNECTIVITY");
         std::vector<long long> offsets(cell_count), connectivity(size);
         read_ints(cell_count, "OFFSETS", [&](std::size_t i, long long v) { offsets[i] = v; }, int_width(tokens.expect("the offsets type")));
         if (tokens.expect("CONNECTIVITY") != "CONNECTIVITY") throw tokens.error("expected CONNECTIVITY after OFFSETS");
@@ -278,12 +285,14 @@ TetMesh read_vtk_unstructured(const std::string& path) {
         }
       } else {
         tokens.seek(here);
+        check_room(size, binary ? 4.0 : 2.0, tokens.remaining(), path, "CELLS");
         cells.resize(size);
         read_ints(size, "CELLS", [&](std::size_t i, long long v) { cells[i] = v; });
       }
     } else if (word == "CELL_TYPES") {
       const auto n = std::size_t(tokens.integer("the cell-type count", 0, kMaxCount));
       if (n != cell_count) throw tokens.error("CELL_TYPES " + std::to_string(n) + " but CELLS " + std::to_string(cell_count));
+      check_room(n, binary ? 4.0 : 2.0, tokens.remaining(), path, "CELL_TYPES");
       types.resize(n);
       read_ints(n, "CELL_TYPES", [&](std::size_t i, long long v) { types[i] = v; });
     } else if (word == "POINT_DATA") {
@@ -305,6 +314,7 @@ TetMesh read_vtk_unstructured(const std::string& path) {
       tokens.expect("the lookup table's name");
       const bool wanted = !in_cells && !have_scalars;
       const std::size_t n = in_cells ? cell_count : m.positions.size();
+      check_room(n, binary ? 4.0 : 2.0, tokens.remaining(), path, "SCALARS");
       if (wanted) m.scalars.resize(n);
       const auto store = [&](std::size_t i, double v) {
         if (wanted) m.scalars[i] = v;

@@ -135,6 +135,51 @@ TEST(PvrCli, OnceCrashingInputsGiveOneLine) {
   EXPECT_TRUE(std::filesystem::exists(dir.file("new/folder/t.ply")));
 }
 
+// Headers that claim far more than their file holds are refused from the file's
+// size, before anything is allocated: run under a 1 GB address-space limit, each
+// ends with its one line (not std::bad_alloc, not minutes of swapping).
+TEST(PvrCli, HeadersClaimingMoreThanTheFileHoldsAreRefusedBeforeAllocating) {
+  test::TempDir dir;
+  const std::string tf = " --tf " + tf_path() + " --size 8x8 --out " + dir.file("o.png");
+  const auto refused = [&](const std::string& args, const std::vector<std::string>& fragments) {
+    const Result r = test::run_command("(ulimit -v 1000000; " + std::string(PVR_EXECUTABLE) + " " + args + " 2>&1 >/dev/null)");
+    EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.output;
+    EXPECT_EQ(r.output.find('\n'), r.output.size() - 1) << "not a single line: " << r.output;
+    for (const auto& f : fragments) EXPECT_NE(r.output.find(f), std::string::npos) << r.output << "\nmissing: " << f;
+  };
+  const std::string nrrd = dir.write("big.nrrd", "NRRD0004\ntype: uint8\ndimension: 3\nsizes: 1200 1200 1200\nencoding: raw\n\nabc");
+  refused("render " + nrrd + tf, {"big.nrrd", "truncated", "1728000000 bytes"});
+  const std::string mhd = dir.write("big.mha", "NDims = 3\nDimSize = 1200 1200 1200\nElementType = MET_FLOAT\nElementDataFile = LOCAL\nabc");
+  refused("render " + mhd + tf, {"big.mha", "truncated"});
+  const std::string vtk = dir.write("big.vtk", "# vtk DataFile Version 3.0\nt\nASCII\nDATASET STRUCTURED_POINTS\nDIMENSIONS 1200 1200 1200\n"
+                                               "POINT_DATA 1728000000\nSCALARS s float\nLOOKUP_TABLE default\n1 2 3\n");
+  refused("render " + vtk + tf, {"big.vtk", "truncated", "ASCII scalars"});
+  const std::string tet = dir.write("big.tet", "TET\n300000000 0\n");
+  refused("render " + tet + tf, {"big.tet", "truncated", "300000000 values"});
+  const std::string ug = dir.write("big_ug.vtk", "# vtk DataFile Version 3.0\nt\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS 300000000 float\n0 0 0\n");
+  refused("render " + ug + tf, {"big_ug.vtk", "truncated", "POINTS"});
+  const std::string node = dir.write("big.node", "300000000 3 1 0\n1 0 0 0 0\n");
+  dir.write("big.ele", "1 4 0\n1 1 1 1 1\n");
+  refused("render " + node + tf, {"big.node", "truncated", "the points"});
+  const std::string asc = dir.write("big.asc", "ncols 30000\nnrows 20000\nxllcorner 0\nyllcorner 0\ncellsize 1\n1 2 3\n");
+  refused("tin " + asc + " --epsilon 1 --out " + dir.file("t.obj"), {"big.asc", "truncated", "30000x20000"});
+  // A 300-byte TIFF whose header says 30000x30000 16-bit pixels, uncompressed.
+  std::string tif = std::string("II*\0\x08\0\0\0", 8);
+  const auto u16 = [&](unsigned v) { tif += char(v & 255), tif += char(v >> 8); };
+  const auto u32 = [&](unsigned v) { u16(v & 0xffff), u16(v >> 16); };
+  const unsigned entries[][3] = {{256, 4, 30000}, {257, 4, 30000}, {258, 3, 16}, {259, 3, 1}, {262, 3, 1},
+                                 {273, 4, 200},   {277, 3, 1},     {278, 4, 30000}, {279, 4, 1800000000u}, {339, 3, 1}};
+  u16(10);
+  for (const auto& e : entries) {
+    u16(e[0]), u16(e[1]), u32(1);
+    if (e[1] == 3) u16(e[2]), u16(0);
+    else u32(e[2]);
+  }
+  u32(0);
+  tif.resize(300, '\0');
+  refused("tin " + dir.write("lie.tif", tif) + " --epsilon 1 --out " + dir.file("t.obj"), {"lie.tif", "truncated", "30000x30000 pixels"});
+}
+
 TEST(PvrCli, TinFromAnEsriGrid) {
   test::TempDir dir;
   const std::string dem = test::shared_data("terrain/landlab_west_bijou_escarpment_129x67.asc");

@@ -40,7 +40,10 @@ struct Volume {
 // finite. Throws InputError naming `source` and the spacings.
 void check_volume_geometry(const Volume& volume, const std::string& source);
 
-// Checks dims (each >= 2, product fits), allocates values; throws InputError naming `source`.
+// Checks dims (each >= 2, product fits) and sets them, allocating nothing (a
+// reader first checks its file can hold them); throws InputError naming `source`.
+void set_volume_dims(Volume& volume, glm::ivec3 dims, const std::string& source);
+// set_volume_dims, then allocates the values.
 void allocate_volume(Volume& volume, glm::ivec3 dims, const std::string& source);
 
 }  // namespace pvr
