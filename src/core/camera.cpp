@@ -49,11 +49,16 @@ Camera::Camera(const CameraSpec& spec, double radius, int width, int height)
     up_hint = r * glm::dvec3(0, 1, 0);
   }
   const glm::dvec3 view = center - eye_;
-  if (!(glm::length(view) > 0.0)) throw InputError("look-at: eye and center coincide");
+  if (!(glm::length(view) > 0.0)) {
+    throw InputError("--eye and --center are the same point: the look-at view needs the eye away from the point it looks at");
+  }
   // Scaled first: the squared length of a far eye's view vector (1e300) overflows.
   forward_ = glm::normalize(view / std::max({std::abs(view.x), std::abs(view.y), std::abs(view.z)}));
   right_ = glm::cross(forward_, up_hint);
-  if (!(glm::length(right_) > 1e-12)) throw InputError("look-at: up vector is parallel to the view direction");
+  if (!(glm::length(right_) > 1e-12)) {
+    throw InputError(spec.look_at ? "--up is parallel to the view direction (from --eye to --center): choose another up"
+                                  : "the rotation's up vector is parallel to the view direction");
+  }
   right_ = glm::normalize(right_);
   up_ = glm::cross(right_, forward_);
 

@@ -48,6 +48,7 @@ TinFeatures read_tin_features(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw InputError(path + ": cannot open the feature file");
   TinFeatures f;
+  f.source = path;
   std::string line;
   for (int number = 1; std::getline(in, line); ++number) {
     if (const auto hash = line.find('#'); hash != std::string::npos) line.resize(hash);
@@ -67,6 +68,7 @@ TinFeatures read_tin_features(const std::string& path) {
     if (kind == "point") {
       if (values.size() != 2) throw InputError(path + ":" + std::to_string(number) + ": 'point' takes COLUMN ROW");
       f.points.emplace_back(values[0], values[1]);
+      f.point_lines.push_back(number);
     } else if (kind == "line") {
       if (values.size() < 4 || values.size() % 2) {
         throw InputError(path + ":" + std::to_string(number) + ": 'line' takes two or more COLUMN ROW pairs");
@@ -75,6 +77,7 @@ TinFeatures read_tin_features(const std::string& path) {
         const glm::ivec2 a(values[i - 2], values[i - 1]), b(values[i], values[i + 1]);
         if (a == b) throw InputError(path + ":" + std::to_string(number) + ": a line repeats the point " + point_text(a));
         f.edges.emplace_back(a, b);
+        f.edge_lines.push_back(number);
       }
     } else {
       throw InputError(path + ":" + std::to_string(number) + ": unknown feature '" + kind + "', expected point or line");
@@ -84,24 +87,31 @@ TinFeatures read_tin_features(const std::string& path) {
 }
 
 void validate_tin_features(const TinFeatures& f, const HeightField& dem) {
-  const auto check_point = [&](glm::ivec2 p, const std::string& what) {
-    if (p.x < 0 || p.y < 0 || p.x >= dem.width || p.y >= dem.height) {
-      throw InputError(what + " " + point_text(p) + " lies outside the " + std::to_string(dem.width) + "x" +
-                       std::to_string(dem.height) + " grid");
-    }
-    if (!dem.is_valid(p.x, p.y)) throw InputError(what + " " + point_text(p) + " is a NODATA sample");
+  // "FILE:LINE: " of a feature read from a file.
+  const auto where = [&](const std::vector<int>& lines, std::size_t i) {
+    if (f.source.empty()) return std::string();
+    return f.source + (i < lines.size() ? ":" + std::to_string(lines[i]) : std::string()) + ": ";
   };
-  for (glm::ivec2 p : f.points) check_point(p, "point feature");
-  for (const auto& [a, b] : f.edges) {
-    check_point(a, "edge feature end");
-    check_point(b, "edge feature end");
+  const auto check_point = [&](glm::ivec2 p, const std::string& what, const std::string& at) {
+    if (p.x < 0 || p.y < 0 || p.x >= dem.width || p.y >= dem.height) {
+      throw InputError(at + what + " " + point_text(p) + " lies outside the " + std::to_string(dem.width) + "x" +
+                       std::to_string(dem.height) + " grid of " + dem.description);
+    }
+    if (!dem.is_valid(p.x, p.y)) throw InputError(at + what + " " + point_text(p) + " is a NODATA sample of " + dem.description);
+  };
+  for (std::size_t i = 0; i < f.points.size(); ++i) check_point(f.points[i], "point feature", where(f.point_lines, i));
+  for (std::size_t e = 0; e < f.edges.size(); ++e) {
+    const auto [a, b] = f.edges[e];
+    const std::string at = where(f.edge_lines, e);
+    check_point(a, "edge feature end", at);
+    check_point(b, "edge feature end", at);
     const double length = glm::length(glm::dvec2(b - a));
     const int samples = int(std::ceil(length * 4)) + 1;
     for (int s = 0; s <= samples; ++s) {
       const double t = double(s) / samples;
       const double x = a.x + t * (b.x - a.x), y = a.y + t * (b.y - a.y);
       if (!in_valid_domain(dem, x, y)) {
-        throw InputError("edge feature " + point_text(a) + "-" + point_text(b) + " crosses NODATA near (" +
+        throw InputError(at + "edge feature " + point_text(a) + "-" + point_text(b) + " crosses NODATA near (" +
                          std::to_string(x) + ", " + std::to_string(y) + ")");
       }
     }
@@ -117,8 +127,9 @@ void validate_tin_features(const TinFeatures& f, const HeightField& dem) {
                             strictly_inside_segment(c, d, a) || strictly_inside_segment(c, d, b) || (a == c && b == d) ||
                             (a == d && b == c));
       if (proper || overlap) {
-        throw InputError("edge features " + point_text(a) + "-" + point_text(b) + " and " + point_text(c) + "-" +
-                         point_text(d) + (proper ? " cross between grid points" : " overlap"));
+        const std::string also = f.source.empty() || j >= f.edge_lines.size() ? "" : " (line " + std::to_string(f.edge_lines[j]) + ")";
+        throw InputError(where(f.edge_lines, i) + "edge features " + point_text(a) + "-" + point_text(b) + " and " + point_text(c) + "-" +
+                         point_text(d) + also + (proper ? " cross between grid points" : " overlap"));
       }
     }
 }

@@ -203,7 +203,7 @@ TEST(PvrCli, TinFromAnEsriGrid) {
   expect_one_line_error("tin " + dem + " --epsilon 1 --features " + dir.write("bad.txt", "point 1 2\nedge 1 2 3 4\n"),
                         {"bad.txt:2", "unknown feature"});
   expect_one_line_error("tin " + dem + " --epsilon 1 --features " + dir.write("out.txt", "point 500 2\n"),
-                        {"outside", "(500, 2)"});
+                        {"out.txt:1", "outside", "(500, 2)", "landlab_west_bijou"});
   expect_one_line_error("tin /nonexistent.asc --epsilon 1", {"/nonexistent.asc", "cannot open"});
   expect_one_line_error("tin " + dem + " --epsilon 1 --out " + dir.file("t.stl"), {"unknown TIN format"});
   expect_one_line_error("tin x.raw --raw 3x --epsilon 1", {"WxH:TYPE"});

@@ -61,7 +61,7 @@ TEST(Camera, RejectsDegenerateViews) {
   spec.look_at = LookAt{{0, 5, 0}, {0, 0, 0}, {0, 1, 0}};
   test::expect_input_error([&] { Camera(spec, 1.0, 8, 8); }, {"parallel"});
   spec.look_at = LookAt{{0, 0, 0}, {0, 0, 0}, {0, 1, 0}};
-  test::expect_input_error([&] { Camera(spec, 1.0, 8, 8); }, {"coincide"});
+  test::expect_input_error([&] { Camera(spec, 1.0, 8, 8); }, {"--eye and --center are the same point"});
   CameraSpec axis;
   axis.rotation_axis = {0, 0, 0};
   test::expect_input_error([&] { Camera(axis, 1.0, 8, 8); }, {"rotation axis"});

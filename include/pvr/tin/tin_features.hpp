@@ -18,12 +18,16 @@ namespace pvr {
 struct TinFeatures {
   std::vector<glm::ivec2> points;
   std::vector<std::pair<glm::ivec2, glm::ivec2>> edges;
+  // Where they were read (read_tin_features), for messages: the file and each one's line.
+  std::string source;
+  std::vector<int> point_lines, edge_lines;
   bool empty() const { return points.empty() && edges.empty(); }
 };
 
 TinFeatures read_tin_features(const std::string& path);  // InputError with file:line
 
-// Throws InputError (naming the feature) for one outside the grid, on NODATA,
+// Throws InputError (naming the feature, and its file and line when read from
+// one) for one outside the grid, on NODATA,
 // crossing a NODATA hole, or crossing another edge feature between grid points.
 void validate_tin_features(const TinFeatures& features, const HeightField& dem);
 
