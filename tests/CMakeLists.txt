@@ -97,26 +97,31 @@ add_test(NAME fuzz_frame_parser COMMAND ${fuzzer} -max_total_time=30 -timeout=10
   -print_final_stats=1 ${fuzz_dir}/found ${fuzz_dir}/seeds)
 set_tests_properties(fuzz_frame_parser PROPERTIES FIXTURES_REQUIRED fuzz_corpus TIMEOUT 120)
 
-# The VTK XML readers under libFuzzer, seeded with the files VTK wrote (tests/data/vtk_xml).
-set(vtk_xml_fuzz_sources ${PROJECT_SOURCE_DIR}/tests/fuzz/vtk_xml_fuzzer.cpp)
-foreach(source io/vtk_xml_file.cpp io/vtk_xml_image.cpp io/base64.cpp io/binary_data.cpp core/volume.cpp core/error.cpp
-               core/strings.cpp core/number_parsing.cpp irregular/vtk_xml_mesh.cpp irregular/cell_splitting.cpp irregular/tet_mesh.cpp)
-  list(APPEND vtk_xml_fuzz_sources ${PROJECT_SOURCE_DIR}/src/${source})
+# Every reader family under libFuzzer (tests/fuzz/readers_fuzzer.cpp: the first
+# byte picks the family), seeded with small files of each (make_reader_seeds.sh).
+set(readers_fuzz_sources ${PROJECT_SOURCE_DIR}/tests/fuzz/readers_fuzzer.cpp)
+foreach(source core/volume.cpp core/error.cpp core/strings.cpp core/number_parsing.cpp core/transfer_function.cpp
+               io/binary_data.cpp io/header_lines.cpp io/scalar_type_names.cpp io/slc_reader.cpp io/nrrd_reader.cpp
+               io/metaimage_reader.cpp io/vtk_reader.cpp io/procedural_volume.cpp io/read_volume.cpp io/height_field.cpp
+               io/procedural_height_field.cpp io/base64.cpp io/vtk_xml_file.cpp io/vtk_xml_image.cpp
+               irregular/mesh_readers.cpp irregular/cell_splitting.cpp irregular/tet_mesh.cpp irregular/plot3d_reader.cpp
+               irregular/vtk_xml_mesh.cpp tin/tin_features.cpp)
+  list(APPEND readers_fuzz_sources ${PROJECT_SOURCE_DIR}/src/${source})
 endforeach()
-set(vtk_xml_fuzzer ${PROJECT_BINARY_DIR}/bin/pvr-vtk-xml-fuzzer)
-add_custom_command(OUTPUT ${vtk_xml_fuzzer}
+set(readers_fuzzer ${PROJECT_BINARY_DIR}/bin/pvr-readers-fuzzer)
+add_custom_command(OUTPUT ${readers_fuzzer}
   COMMAND ${PVR_CLANGXX} -std=c++20 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
-          -I${PROJECT_SOURCE_DIR}/include ${vtk_xml_fuzz_sources} -lpugixml -lz -o ${vtk_xml_fuzzer}
-  DEPENDS ${vtk_xml_fuzz_sources}
-  COMMENT "Building the VTK XML libFuzzer target with clang")
-add_custom_target(pvr_vtk_xml_fuzzer ALL DEPENDS ${vtk_xml_fuzzer})
-set(vtk_xml_fuzz_dir ${PROJECT_BINARY_DIR}/fuzz-vtk-xml)
-add_test(NAME fuzz_vtk_xml_seeds COMMAND ${CMAKE_COMMAND} -E env sh -c
-  "rm -rf ${vtk_xml_fuzz_dir} && mkdir -p ${vtk_xml_fuzz_dir}/seeds ${vtk_xml_fuzz_dir}/found && cp ${PROJECT_SOURCE_DIR}/tests/data/vtk_xml/*.v* ${PROJECT_SOURCE_DIR}/tests/data/vtk_xml/*.pv* ${vtk_xml_fuzz_dir}/seeds/")
-set_tests_properties(fuzz_vtk_xml_seeds PROPERTIES FIXTURES_SETUP vtk_xml_corpus)
-add_test(NAME fuzz_vtk_xml_readers COMMAND ${vtk_xml_fuzzer} -max_total_time=20 -timeout=10 -rss_limit_mb=2048 -max_len=65536
-  -print_final_stats=1 ${vtk_xml_fuzz_dir}/found ${vtk_xml_fuzz_dir}/seeds)
-set_tests_properties(fuzz_vtk_xml_readers PROPERTIES FIXTURES_REQUIRED vtk_xml_corpus TIMEOUT 120)
+          -I${PROJECT_SOURCE_DIR}/include ${OIIO_CFLAGS} ${readers_fuzz_sources} -lpugixml -lz ${OIIO_LDFLAGS} -o ${readers_fuzzer}
+  DEPENDS ${readers_fuzz_sources}
+  COMMENT "Building the readers' libFuzzer target with clang")
+add_custom_target(pvr_readers_fuzzer ALL DEPENDS ${readers_fuzzer})
+set(readers_fuzz_dir ${PROJECT_BINARY_DIR}/fuzz-readers)
+add_test(NAME fuzz_reader_seeds COMMAND ${CMAKE_COMMAND} -E env sh -c
+  "rm -rf ${readers_fuzz_dir} && mkdir -p ${readers_fuzz_dir}/found && ${PROJECT_SOURCE_DIR}/tests/fuzz/make_reader_seeds.sh ${PROJECT_SOURCE_DIR} ${PVR_TEST_DATA_DIR} ${readers_fuzz_dir}/seeds")
+set_tests_properties(fuzz_reader_seeds PROPERTIES FIXTURES_SETUP readers_corpus)
+add_test(NAME fuzz_readers COMMAND ${readers_fuzzer} -max_total_time=40 -timeout=10 -rss_limit_mb=2048 -max_len=65536
+  -print_final_stats=1 ${readers_fuzz_dir}/found ${readers_fuzz_dir}/seeds)
+set_tests_properties(fuzz_readers PROPERTIES FIXTURES_REQUIRED readers_corpus TIMEOUT 120)
 
 # pvrsh: tcltest files, each its own ctest; a private pvrd per file.
 set(pvrsh_test_env PVRSH_LIBDIR=${PROJECT_BINARY_DIR}/lib PVR_BIN_DIR=${PROJECT_BINARY_DIR}/bin

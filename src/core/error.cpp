@@ -8,16 +8,33 @@ void throw_internal_error(const char* file, int line, const std::string& what) {
   throw InternalError("internal error at " + where + ":" + std::to_string(line) + ": " + what);
 }
 
+namespace {
+
+// A message as one line: control characters (a newline in a path, or in the text
+// a message quotes from a file) written as escapes.
+std::string one_line(const std::string& s) {
+  std::string out;
+  for (const char c : s) {
+    if (c == '\n') out += "\\n";
+    else if (c == '\r') out += "\\r";
+    else if (static_cast<unsigned char>(c) < 0x20) out += "\\x" + std::string(1, "0123456789abcdef"[(c >> 4) & 15]) + "0123456789abcdef"[c & 15];
+    else out += c;
+  }
+  return out;
+}
+
+}  // namespace
+
 InputError input_error_at_line(const std::string& file, std::size_t line, const std::string& what) {
-  return InputError(file + ": line " + std::to_string(line) + ": " + what);
+  return InputError(one_line(file + ": line " + std::to_string(line) + ": " + what));
 }
 
 InputError input_error_at_offset(const std::string& file, std::uint64_t offset, const std::string& what) {
-  return InputError(file + ": offset " + std::to_string(offset) + ": " + what);
+  return InputError(one_line(file + ": offset " + std::to_string(offset) + ": " + what));
 }
 
 InputError input_error(const std::string& file, const std::string& what) {
-  return InputError(file + ": " + what);
+  return InputError(one_line(file + ": " + what));
 }
 
 }  // namespace pvr

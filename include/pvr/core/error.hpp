@@ -32,7 +32,7 @@ class InternalError : public Error {
     if (!(condition)) ::pvr::throw_internal_error(__FILE__, __LINE__, (what)); \
   } while (false)
 
-// "FILE: line N: WHAT"
+// "FILE: line N: WHAT", on one line (control characters escaped)
 InputError input_error_at_line(const std::string& file, std::size_t line, const std::string& what);
 // "FILE: offset N: WHAT"
 InputError input_error_at_offset(const std::string& file, std::uint64_t offset, const std::string& what);
