@@ -243,6 +243,30 @@ void VtkXmlFile::check_number_type(pugi::xml_node array) const {
   }
 }
 
+pugi::xml_node VtkXmlFile::scalar_array(pugi::xml_node point_data, const char* element, const std::string& wanted) const {
+  const std::string active = point_data.attribute("Scalars").value();
+  std::string names;
+  pugi::xml_node chosen;
+  for (pugi::xml_node a : point_data.children(element)) {
+    const std::string name = a.attribute("Name").value();
+    const int c = components(a);
+    names += (names.empty() ? "" : ", ") + name + (c > 1 ? "(" + std::to_string(c) + ")" : "");
+    const bool match = !wanted.empty() ? name == wanted : !active.empty() ? name == active : c == 1 && name != "vtkGhostType";
+    if (match && !chosen) chosen = a;
+  }
+  if (!chosen) {
+    const std::string what = !wanted.empty() ? "no point-data array \"" + wanted + "\"" :
+                             !active.empty() ? "the active scalars \"" + active + "\" are not among the arrays" :
+                                               std::string("no one-component point-data array to render");
+    throw error(point_data, what + "; the arrays are: " + (names.empty() ? "none" : names));
+  }
+  if (components(chosen) != 1) {
+    throw error(chosen, "has " + std::to_string(components(chosen)) + " components: PVR renders one-component scalars (pick another with --array)");
+  }
+  check_number_type(chosen);
+  return chosen;
+}
+
 VtkXmlFile::Payload VtkXmlFile::payload(pugi::xml_node array, std::uint64_t data_bytes) const {
   const std::string format = attribute(array, "format");
   Payload p;

@@ -63,37 +63,6 @@ void read_direction(const VtkXmlFile& f, pugi::xml_node node, VtkImageIndex& ind
   }
 }
 
-// The array to render among <DataArray>s or <PDataArray>s of a point-data element.
-pugi::xml_node choose_array(const VtkXmlFile& f, pugi::xml_node point_data, const char* element, const std::string& wanted) {
-  std::string names;
-  pugi::xml_node first_scalar;
-  for (pugi::xml_node a : point_data.children(element)) {
-    const std::string name = a.attribute("Name").value();
-    names += (names.empty() ? "" : ", ") + name + (f.components(a) > 1 ? "(" + std::to_string(f.components(a)) + ")" : "");
-    if (!wanted.empty() && name == wanted) return a;
-    if (!first_scalar && f.components(a) == 1) first_scalar = a;
-  }
-  if (!wanted.empty()) throw f.error(point_data, "no point-data array \"" + wanted + "\"; the arrays are: " + (names.empty() ? "none" : names));
-  const std::string active = point_data.attribute("Scalars").value();
-  if (!active.empty()) {
-    for (pugi::xml_node a : point_data.children(element)) {
-      if (active == a.attribute("Name").value()) return a;
-    }
-    throw f.error(point_data, "the active scalars \"" + active + "\" are not among the arrays (" + names + ")");
-  }
-  if (!first_scalar) throw f.error(point_data, "no one-component point-data array to render; the arrays are: " + (names.empty() ? "none" : names));
-  return first_scalar;
-}
-
-pugi::xml_node checked_array(const VtkXmlFile& f, pugi::xml_node point_data, const char* element, const std::string& wanted) {
-  const pugi::xml_node a = choose_array(f, point_data, element, wanted);
-  if (f.components(a) != 1) {
-    throw f.error(a, "has " + std::to_string(f.components(a)) + " components: PVR renders one-component scalars (pick another with --array)");
-  }
-  f.check_number_type(a);
-  return a;
-}
-
 }  // namespace
 
 glm::ivec3 VtkImageIndex::dims() const {
@@ -135,7 +104,7 @@ VtkImageIndex index_of(const VtkXmlFile& f, const std::string& array) {
   const bool parallel = f.type() == "PImageData";
   if (parallel) {
     const pugi::xml_node point_data = f.child(image, "PPointData");
-    index.array = checked_array(f, point_data, "PDataArray", array).attribute("Name").value();
+    index.array = f.scalar_array(point_data, "PDataArray", array).attribute("Name").value();
   }
   const std::filesystem::path dir = std::filesystem::path(path).parent_path();
   int in_file = 0;
@@ -151,7 +120,7 @@ VtkImageIndex index_of(const VtkXmlFile& f, const std::string& array) {
     } else {
       p.file = path;
       p.piece_in_file = in_file++;
-      if (index.array.empty()) index.array = checked_array(f, f.child(piece, "PointData"), "DataArray", array).attribute("Name").value();
+      if (index.array.empty()) index.array = f.scalar_array(f.child(piece, "PointData"), "DataArray", array).attribute("Name").value();
     }
     index.pieces.push_back(std::move(p));
   }
@@ -219,7 +188,7 @@ Volume read_block(const VtkImageIndex& index, glm::ivec3 lo, glm::ivec3 hi, Piec
       } else {
         node = nodes.at(std::size_t(piece->piece_in_file));
       }
-      const pugi::xml_node array = checked_array(f, f.child(node, "PointData"), "DataArray", index.array);
+      const pugi::xml_node array = f.scalar_array(f.child(node, "PointData"), "DataArray", index.array);
       const VtkExtent& e = piece->extent;
       const glm::ivec3 n(int(e[1] - e[0] + 1), int(e[3] - e[2] + 1), int(e[5] - e[4] + 1));
       std::vector<float> values;

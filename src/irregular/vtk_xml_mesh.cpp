@@ -23,32 +23,6 @@ pugi::xml_node named_array(const VtkXmlFile& f, pugi::xml_node parent, const cha
   throw f.error(parent, std::string("no <DataArray Name=\"") + name + "\">");
 }
 
-// The point-data array to render (as for images: --array, the active scalars, or the first one-component array).
-pugi::xml_node scalar_array(const VtkXmlFile& f, pugi::xml_node point_data, const char* element, const std::string& wanted) {
-  std::string names;
-  pugi::xml_node first;
-  const std::string active = point_data.attribute("Scalars").value();
-  for (pugi::xml_node a : point_data.children(element)) {
-    const std::string name = a.attribute("Name").value();
-    names += (names.empty() ? "" : ", ") + name;
-    if (!wanted.empty() ? name == wanted : (!active.empty() ? name == active : (!first && f.components(a) == 1 && name != "vtkGhostType"))) {
-      first = a;
-      if (!wanted.empty() || !active.empty()) break;
-    }
-  }
-  if (!first) {
-    const std::string what = !wanted.empty() ? "no point-data array \"" + wanted + "\"" :
-                             !active.empty() ? "the active scalars \"" + active + "\" are not among the arrays" :
-                                               std::string("no one-component point-data array to render");
-    throw f.error(point_data, what + "; the arrays are: " + (names.empty() ? "none" : names));
-  }
-  if (f.components(first) != 1) {
-    throw f.error(first, "has " + std::to_string(f.components(first)) + " components: PVR renders one-component scalars (pick another with --array)");
-  }
-  f.check_number_type(first);
-  return first;
-}
-
 std::uint64_t count_attribute(const VtkXmlFile& f, pugi::xml_node piece, const char* name) {
   const long long n = f.integers(piece, name, 1)[0];
   if (n < 0 || std::uint64_t(n) >= kMaxPoints) throw f.error(piece, std::string(name) + " " + std::to_string(n) + ", expected 0 to 2^31 - 1");
@@ -91,7 +65,7 @@ class MeshAssembler {
     const std::uint64_t n = positions.size();
     const std::uint64_t cells = count_attribute(f, piece, "NumberOfCells");
     std::vector<double> scalars;
-    if (n > 0) f.read_array(scalar_array(f, f.child(piece, "PointData"), "DataArray", array_name), n, scalars);
+    if (n > 0) f.read_array(f.scalar_array(f.child(piece, "PointData"), "DataArray", array_name), n, scalars);
     if (cells == 0) return;
     const pugi::xml_node cell_node = f.child(piece, "Cells");
     std::vector<std::int64_t> offsets, types, connectivity, ghosts;
@@ -192,7 +166,7 @@ VtkMeshIndex read_vtk_mesh_index(const std::string& path, const std::string& arr
   VtkMeshIndex index;
   index.path = path;
   if (f.type() == "PUnstructuredGrid") {
-    index.array = scalar_array(f, f.child(f.dataset(), "PPointData"), "PDataArray", array).attribute("Name").value();
+    index.array = f.scalar_array(f.child(f.dataset(), "PPointData"), "PDataArray", array).attribute("Name").value();
     const std::filesystem::path dir = std::filesystem::path(path).parent_path();
     for (pugi::xml_node piece : f.dataset().children("Piece")) {
       index.files.push_back((dir / f.attribute(piece, "Source")).lexically_normal().string());
@@ -202,7 +176,7 @@ VtkMeshIndex read_vtk_mesh_index(const std::string& path, const std::string& arr
     const auto pieces = pieces_of(f);
     for (pugi::xml_node piece : pieces) {
       if (count_attribute(f, piece, "NumberOfPoints") > 0) {
-        index.array = scalar_array(f, f.child(piece, "PointData"), "DataArray", array).attribute("Name").value();
+        index.array = f.scalar_array(f.child(piece, "PointData"), "DataArray", array).attribute("Name").value();
         break;
       }
     }

@@ -39,6 +39,11 @@ class VtkXmlFile {
   int components(pugi::xml_node array) const;
   // Checks that the array's type attribute names a number type VTK writes.
   void check_number_type(pugi::xml_node array) const;
+  // The array to render among the <DataArray>s (or <PDataArray>s: `element`) of
+  // a point-data element: `wanted` by name, else the active scalars (its
+  // Scalars attribute), else the first one-component array but vtkGhostType;
+  // one component and a number type, or an error listing the arrays.
+  pugi::xml_node scalar_array(pugi::xml_node point_data, const char* element, const std::string& wanted) const;
 
   // Decodes <DataArray> `array` holding exactly `values` numbers (tuples x
   // components) into `out`. Floats must be finite and, for T = float, fit a float.
