@@ -4,6 +4,7 @@ add_library(pvr
   core/error.cpp
   core/number_parsing.cpp
   core/strings.cpp
+  core/memory_limit.cpp
   core/image_size.cpp
   core/rotation.cpp
   core/frame_path.cpp
@@ -95,6 +96,7 @@ add_library(pvr
   session/session_log.cpp
   session/session_settings.cpp
   session/renderer_service.cpp
+  session/launcher_report.cpp
   session/renderer_process.cpp
   session/client_session.cpp
   session/daemon.cpp

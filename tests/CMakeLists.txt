@@ -77,16 +77,37 @@ find_program(PVR_CLANGXX NAMES clang++ clang++-14)
 if(NOT PVR_CLANGXX)
   pvr_missing("clang++ (for the libFuzzer target)" "clang and libclang-rt-14-dev")
 endif()
-set(fuzz_sources ${PROJECT_SOURCE_DIR}/tests/fuzz/frame_fuzzer.cpp ${PROJECT_SOURCE_DIR}/src/net/frame.cpp
-  ${PROJECT_SOURCE_DIR}/src/net/payload.cpp ${PROJECT_SOURCE_DIR}/src/net/messages.cpp
-  ${PROJECT_SOURCE_DIR}/src/core/rle.cpp ${PROJECT_SOURCE_DIR}/src/core/error.cpp)
+# pvr_clang_fuzzer(TARGET OUTPUT SOURCES... [LIBS flags...]): each source compiled
+# apart (so ninja builds them side by side, and a change recompiles one), then
+# linked with libFuzzer; ASan + UBSan throughout.
+function(pvr_clang_fuzzer target output)
+  cmake_parse_arguments(F "" "" "SOURCES;LIBS" ${ARGN})
+  set(flags -std=c++20 -O1 -g -fsanitize=address,undefined -fno-sanitize-recover=undefined -I${PROJECT_SOURCE_DIR}/include
+            ${OIIO_CFLAGS})
+  set(objects)
+  foreach(source ${F_SOURCES})
+    file(RELATIVE_PATH name ${PROJECT_SOURCE_DIR} ${source})
+    string(REPLACE "/" "_" name ${name})
+    set(object ${CMAKE_CURRENT_BINARY_DIR}/${target}_objects/${name}.o)
+    add_custom_command(OUTPUT ${object}
+      COMMAND ${PVR_CLANGXX} ${flags} -fsanitize=fuzzer-no-link -MD -MF ${object}.d -c ${source} -o ${object}
+      DEPENDS ${source} DEPFILE ${object}.d
+      COMMENT "clang (fuzzer) ${name}")
+    list(APPEND objects ${object})
+  endforeach()
+  add_custom_command(OUTPUT ${output}
+    COMMAND ${PVR_CLANGXX} -fsanitize=fuzzer,address,undefined ${objects} ${F_LIBS} -o ${output}
+    DEPENDS ${objects}
+    COMMENT "Linking the libFuzzer target ${target}")
+  add_custom_target(${target} ALL DEPENDS ${output})
+endfunction()
+
 set(fuzzer ${PROJECT_BINARY_DIR}/bin/pvr-frame-fuzzer)
-add_custom_command(OUTPUT ${fuzzer}
-  COMMAND ${PVR_CLANGXX} -std=c++20 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
-          -I${PROJECT_SOURCE_DIR}/include ${fuzz_sources} -o ${fuzzer}
-  DEPENDS ${fuzz_sources}
-  COMMENT "Building the libFuzzer target with clang")
-add_custom_target(pvr_frame_fuzzer ALL DEPENDS ${fuzzer})
+set(frame_fuzz_sources ${PROJECT_SOURCE_DIR}/tests/fuzz/frame_fuzzer.cpp)
+foreach(source net/frame.cpp net/payload.cpp net/messages.cpp core/rle.cpp core/error.cpp)
+  list(APPEND frame_fuzz_sources ${PROJECT_SOURCE_DIR}/src/${source})
+endforeach()
+pvr_clang_fuzzer(pvr_frame_fuzzer ${fuzzer} SOURCES ${frame_fuzz_sources})
 add_executable(make_fuzz_seeds fuzz/make_seeds.cpp)
 target_link_libraries(make_fuzz_seeds PRIVATE pvr)
 set(fuzz_dir ${PROJECT_BINARY_DIR}/fuzz)
@@ -100,7 +121,7 @@ set_tests_properties(fuzz_frame_parser PROPERTIES FIXTURES_REQUIRED fuzz_corpus 
 # Every reader family under libFuzzer (tests/fuzz/readers_fuzzer.cpp: the first
 # byte picks the family), seeded with small files of each (make_reader_seeds.sh).
 set(readers_fuzz_sources ${PROJECT_SOURCE_DIR}/tests/fuzz/readers_fuzzer.cpp)
-foreach(source core/volume.cpp core/error.cpp core/strings.cpp core/number_parsing.cpp core/transfer_function.cpp
+foreach(source core/volume.cpp core/memory_limit.cpp core/error.cpp core/strings.cpp core/number_parsing.cpp core/transfer_function.cpp
                io/binary_data.cpp io/header_lines.cpp io/scalar_type_names.cpp io/slc_reader.cpp io/nrrd_reader.cpp
                io/metaimage_reader.cpp io/vtk_reader.cpp io/procedural_volume.cpp io/read_volume.cpp io/height_field.cpp
                io/procedural_height_field.cpp io/base64.cpp io/vtk_xml_file.cpp io/vtk_xml_image.cpp
@@ -109,12 +130,8 @@ foreach(source core/volume.cpp core/error.cpp core/strings.cpp core/number_parsi
   list(APPEND readers_fuzz_sources ${PROJECT_SOURCE_DIR}/src/${source})
 endforeach()
 set(readers_fuzzer ${PROJECT_BINARY_DIR}/bin/pvr-readers-fuzzer)
-add_custom_command(OUTPUT ${readers_fuzzer}
-  COMMAND ${PVR_CLANGXX} -std=c++20 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
-          -I${PROJECT_SOURCE_DIR}/include ${OIIO_CFLAGS} ${readers_fuzz_sources} -lpugixml -lz ${OIIO_LDFLAGS} -o ${readers_fuzzer}
-  DEPENDS ${readers_fuzz_sources}
-  COMMENT "Building the readers' libFuzzer target with clang")
-add_custom_target(pvr_readers_fuzzer ALL DEPENDS ${readers_fuzzer})
+pvr_clang_fuzzer(pvr_readers_fuzzer ${readers_fuzzer} SOURCES ${readers_fuzz_sources}
+  LIBS -lpugixml -lz ${OIIO_LDFLAGS})
 set(readers_fuzz_dir ${PROJECT_BINARY_DIR}/fuzz-readers)
 add_test(NAME fuzz_reader_seeds COMMAND ${CMAKE_COMMAND} -E env sh -c
   "rm -rf ${readers_fuzz_dir} && mkdir -p ${readers_fuzz_dir}/found && ${PROJECT_SOURCE_DIR}/tests/fuzz/make_reader_seeds.sh ${PROJECT_SOURCE_DIR} ${PVR_TEST_DATA_DIR} ${readers_fuzz_dir}/seeds")
@@ -126,10 +143,10 @@ set_tests_properties(fuzz_readers PROPERTIES FIXTURES_REQUIRED readers_corpus TI
 # pvrsh: tcltest files, each its own ctest; a private pvrd per file.
 set(pvrsh_test_env PVRSH_LIBDIR=${PROJECT_BINARY_DIR}/lib PVR_BIN_DIR=${PROJECT_BINARY_DIR}/bin
   PVR_TEST_DATA_DIR=${PVR_TEST_DATA_DIR} PVR_SOURCE_DIR=${PROJECT_SOURCE_DIR})
-foreach(t arguments session)
+foreach(t arguments session faults)
   add_test(NAME pvrsh.${t} COMMAND tclsh8.6 ${PROJECT_SOURCE_DIR}/pvrsh/tests/${t}.test)
   set_tests_properties(pvrsh.${t} PROPERTIES ENVIRONMENT "${pvrsh_test_env}" TIMEOUT 600)
-  if(t STREQUAL "session")
+  if(t STREQUAL "session" OR t STREQUAL "faults")
     set_tests_properties(pvrsh.${t} PROPERTIES RESOURCE_LOCK mpirun)  # pvrd starts mpirun jobs
   endif()
 endforeach()

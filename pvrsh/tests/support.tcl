@@ -30,7 +30,9 @@ proc start_pvrd {dir args} {
     set token [file join $dir token]
     if {![file exists $token]} { write_token $token "test-secret-[clock clicks]" }
     set log [file join $dir pvrd-[clock clicks].log]
-    set chan [open |[list $::bin/pvrd --listen 127.0.0.1:0 --token-file $token --mpirun $::mpirun {*}$args 2> $log] r]
+    # The launcher is the tests' own unless the caller names one.
+    if {"--mpirun" ni $args} { set args [list --mpirun $::mpirun {*}$args] }
+    set chan [open |[list $::bin/pvrd --listen 127.0.0.1:0 --token-file $token {*}$args 2> $log] r]
     set line [gets $chan]
     if {![regexp {listening on 127\.0\.0\.1:([0-9]+)} $line -> port]} {
         error "pvrd did not start: $line [read_file $log]"

@@ -10,6 +10,7 @@
 
 #include "pvr/commands/command.hpp"
 #include "pvr/core/error.hpp"
+#include "pvr/core/memory_limit.hpp"
 
 int main(int argc, char** argv) {
   pvr::CommandLine line;
@@ -35,6 +36,10 @@ int main(int argc, char** argv) {
 
   CLI::App app{"PVR: parallel volume renderer", "pvr"};  // named: arguments come as a vector, not argv
   app.require_subcommand(1);
+  app.fallthrough();  // --max-memory may come after the subcommand, as users write it
+  std::string max_memory;
+  app.add_option("--max-memory", max_memory,
+                 "Largest volume, mesh, height field or image to allocate, e.g. 8G (default: this machine's memory)");
   std::vector<std::unique_ptr<pvr::Command>> commands;
   commands.push_back(pvr::add_render_command(app));
   commands.push_back(pvr::add_tin_command(app));
@@ -46,6 +51,7 @@ int main(int argc, char** argv) {
     line.clusters = pvr::take_cluster_arguments(args);  // before CLI11: the pairs' order matters
     std::reverse(args.begin(), args.end());             // CLI11 takes a reversed vector
     app.parse(args);
+    if (!max_memory.empty()) pvr::set_memory_limit(pvr::parse_memory_size(max_memory, "--max-memory"));
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() == 0) return finish(rank == 0 ? app.exit(e) : 0);
     return fail(e.what(), 2);
@@ -60,7 +66,9 @@ int main(int argc, char** argv) {
   } catch (const pvr::InputError& e) {
     return fail(e.what(), 2);
   } catch (const std::bad_alloc&) {
-    return fail("out of memory: the data or the images do not fit in this machine's memory", 1);
+    return fail("out of memory: the data or the images do not fit in this machine's memory (" +
+                    pvr::format_bytes(double(pvr::memory_limit())) + "); --max-memory refuses them before they are read",
+                1);
   } catch (const std::exception& e) {
     return fail(std::string("error: ") + e.what(), 1);
   }

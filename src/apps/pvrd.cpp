@@ -7,6 +7,7 @@
 #include <CLI/CLI.hpp>
 
 #include "pvr/core/error.hpp"
+#include "pvr/core/memory_limit.hpp"
 #include "pvr/core/strings.hpp"
 #include "pvr/session/daemon.hpp"
 
@@ -19,6 +20,8 @@ int main(int argc, char** argv) {
   app.add_option("--max-sessions", config.max_sessions, "Sessions served at once")->check(CLI::Range(1, 1024))->capture_default_str();
   app.add_option("--mpirun", mpirun, "Launcher and its options, e.g. \"mpirun --oversubscribe\"")->capture_default_str();
   app.add_option("--np", config.np, "Renderer ranks when a session does not say")->check(CLI::Range(1, 100000))->capture_default_str();
+  app.add_option("--max-memory", config.max_memory,
+                 "Memory limit of pvrd and each renderer rank, e.g. 8G (default: the machine's memory)");
   app.add_option("--pvr", config.pvr, "The renderer binary (default: pvr beside pvrd)");
   app.add_option("--handshake-timeout", config.handshake_timeout_ms, "Milliseconds a client has for HELLO and AUTH")
       ->check(CLI::Range(100, 600000))->capture_default_str();
@@ -30,6 +33,7 @@ int main(int argc, char** argv) {
       if (!word.empty()) config.mpirun.push_back(word);
     }
     if (config.mpirun.empty()) throw pvr::InputError("--mpirun: empty launcher");
+    if (!config.max_memory.empty()) pvr::set_memory_limit(pvr::parse_memory_size(config.max_memory, "--max-memory"));
     if (config.pvr.empty()) {
       config.pvr = (std::filesystem::read_symlink("/proc/self/exe").parent_path() / "pvr").string();
     }

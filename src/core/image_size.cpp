@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "pvr/core/error.hpp"
+#include "pvr/core/memory_limit.hpp"
 
 namespace pvr {
 namespace {
@@ -19,6 +20,7 @@ ImageSize parse_image_size(const std::string& text, const std::string& what) {
     throw InputError(what + ": expected " + (what == "--size" ? "WxH" : "X,Y") + " with integers in 1.." +
                      std::to_string(kMaxImageSide) + " but got \"" + text + "\"");
   }
+  require_image_memory(s.width, s.height, what);
   return s;
 }
 
@@ -27,6 +29,12 @@ void check_image_size(int width, int height, const std::string& what) {
     throw InputError(what + ": width and height must be in 1.." + std::to_string(kMaxImageSide) + ", found " +
                      std::to_string(width) + "x" + std::to_string(height));
   }
+  require_image_memory(width, height, what);
+}
+
+void require_image_memory(int width, int height, const std::string& what) {
+  require_memory(double(width) * height * kImageBytesPerPixel,
+                 what + " " + std::to_string(width) + "x" + std::to_string(height) + ": the image");
 }
 
 }  // namespace pvr

@@ -7,6 +7,7 @@
 #include <glm/geometric.hpp>
 
 #include "pvr/core/error.hpp"
+#include "pvr/core/memory_limit.hpp"
 #include "pvr/core/number_parsing.hpp"
 
 namespace pvr {
@@ -61,9 +62,18 @@ void set_volume_dims(Volume& volume, glm::ivec3 dims, const std::string& source)
   volume.dims = dims;
 }
 
+void allocate_voxels(Volume& volume, const std::string& source) {
+  if (volume.values.size() == volume.voxel_count()) return;
+  const glm::ivec3 d = volume.dims;
+  require_memory(double(volume.voxel_count()) * sizeof(float), source + ": " + std::to_string(d.x) + "x" +
+                                                                    std::to_string(d.y) + "x" + std::to_string(d.z) +
+                                                                    " float32 voxels");
+  volume.values.assign(volume.voxel_count(), 0.0f);
+}
+
 void allocate_volume(Volume& volume, glm::ivec3 dims, const std::string& source) {
   set_volume_dims(volume, dims, source);
-  volume.values.assign(volume.voxel_count(), 0.0f);
+  allocate_voxels(volume, source);
 }
 
 }  // namespace pvr

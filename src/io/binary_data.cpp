@@ -126,7 +126,7 @@ void decode_voxels(const std::vector<std::uint8_t>& bytes, std::uint64_t offset,
                                     " bytes but the file holds " + std::to_string(have) +
                                     " (the header's dimensions or type do not match the data)");
   }
-  if (volume.values.size() != volume.voxel_count()) volume.values.assign(volume.voxel_count(), 0.0f);
+  allocate_voxels(volume, file);
   const bool swap = (order == ByteOrder::Big) != (std::endian::native == std::endian::big);
   const std::uint8_t* src = bytes.data() + offset;
   float* dst = volume.values.data();

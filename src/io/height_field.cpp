@@ -9,6 +9,7 @@
 
 #include "pvr/core/error.hpp"
 #include "pvr/core/file_names.hpp"
+#include "pvr/core/memory_limit.hpp"
 #include "pvr/core/number_parsing.hpp"
 #include "pvr/io/binary_data.hpp"
 #include "pvr/io/header_lines.hpp"
@@ -25,6 +26,8 @@ void HeightField::allocate(int columns, int rows, const std::string& source) {
     throw input_error(source, "grid size " + std::to_string(columns) + "x" + std::to_string(rows) +
                                   " is out of range, expected at least 1x1");
   }
+  require_memory(double(columns) * rows * (sizeof(double) + 1),
+                 source + ": " + std::to_string(columns) + "x" + std::to_string(rows) + " heights");
   width = columns;
   height = rows;
   heights.assign(std::size_t(columns) * rows, 0.0);
@@ -245,6 +248,16 @@ HeightField read_usgs_dem(const std::string& path) {
     throw input_error(path, "profiles span y from " + format_real(y_min) + " to " + format_real(y_max) +
                                 " at y resolution " + format_real(dy) + ": too many rows for a grid");
   }
+  // Profiles of a quadrangle start at different y, so the grid holds some voids;
+  // one mostly void is a header's lie, to refuse before allocating it.
+  std::uint64_t elevations = 0;
+  for (const Profile& c : cols) elevations += c.z.size();
+  const double cells = double(cols.size()) * (row_span + 1);
+  if (cells > double(1 << 21) && cells > 4.0 * double(elevations)) {
+    throw input_error(path, "profiles span " + format_real(row_span + 1) + " rows of " + std::to_string(cols.size()) +
+                                " profiles, but the file holds " + std::to_string(elevations) +
+                                " elevations: expected a grid at most 4 times larger");
+  }
   HeightField hf;
   hf.allocate(int(cols.size()), int(row_span) + 1, path);
   for (std::size_t c = 0; c < cols.size(); ++c) {
@@ -367,6 +380,23 @@ HeightField read_srtm_hgt(const std::string& path) {
   return hf;
 }
 
+namespace {
+
+double integer_sample(OIIO::TypeDesc type, const std::uint8_t* p) {
+  const auto load = [p](auto v) {
+    std::memcpy(&v, p, sizeof v);
+    return double(v);
+  };
+  if (type == OIIO::TypeDesc::UINT8) return load(std::uint8_t{});
+  if (type == OIIO::TypeDesc::INT8) return load(std::int8_t{});
+  if (type == OIIO::TypeDesc::UINT16) return load(std::uint16_t{});
+  if (type == OIIO::TypeDesc::INT16) return load(std::int16_t{});
+  if (type == OIIO::TypeDesc::UINT32) return load(std::uint32_t{});
+  return load(std::int32_t{});
+}
+
+}  // namespace
+
 HeightField read_geotiff(const std::string& path) {
   auto in = OIIO::ImageInput::open(path);
   if (!in) throw input_error(path, "cannot read image: " + OIIO::geterror());
@@ -377,9 +407,25 @@ HeightField read_geotiff(const std::string& path) {
   if (spec.width < 1 || spec.height < 1 || spec.depth > 1) throw input_error(path, "expected a 2-D image of at least 1x1 pixels");
   check_room(std::uint64_t(spec.width) * std::uint64_t(spec.height), double(spec.format.size()) / 1100.0, ec ? 0 : file_bytes, path,
              "the " + std::to_string(spec.width) + "x" + std::to_string(spec.height) + " pixels");
-  std::vector<float> data(std::size_t(spec.width) * spec.height);
-  if (!in->read_image(0, 0, 0, 1, OIIO::TypeDesc::FLOAT, data.data())) {
-    throw input_error(path, "cannot read image: " + in->geterror());
+  // Read in the file's own type: OpenImageIO's conversion to float normalises
+  // integers (int16 32767 -> 1.0), and a DEM's integers are heights.
+  const OIIO::TypeDesc type = spec.format;
+  const bool known = type == OIIO::TypeDesc::UINT8 || type == OIIO::TypeDesc::INT8 || type == OIIO::TypeDesc::UINT16 ||
+                     type == OIIO::TypeDesc::INT16 || type == OIIO::TypeDesc::UINT32 || type == OIIO::TypeDesc::INT32 ||
+                     type == OIIO::TypeDesc::HALF || type == OIIO::TypeDesc::FLOAT || type == OIIO::TypeDesc::DOUBLE;
+  if (!known) throw input_error(path, std::string("samples of type ") + type.c_str() + ", expected integers or floats");
+  std::vector<double> data(std::size_t(spec.width) * spec.height);
+  {
+    std::vector<std::uint8_t> raw(data.size() * type.size());
+    if (!in->read_image(0, 0, 0, 1, type, raw.data())) throw input_error(path, "cannot read image: " + in->geterror());
+    if (type == OIIO::TypeDesc::HALF || type == OIIO::TypeDesc::FLOAT || type == OIIO::TypeDesc::DOUBLE) {
+      // Floats are not normalised: convert them the usual way.
+      if (!OIIO::convert_pixel_values(type, raw.data(), OIIO::TypeDesc::DOUBLE, data.data(), int(data.size()))) {
+        throw input_error(path, "cannot convert the samples to heights");
+      }
+    } else {
+      for (std::size_t i = 0; i < data.size(); ++i) data[i] = integer_sample(type, raw.data() + i * type.size());
+    }
   }
   HeightField hf;
   hf.allocate(spec.width, spec.height, path);

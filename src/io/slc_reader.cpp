@@ -106,7 +106,7 @@ Volume read_slc(const std::string& path) {
   set_volume_dims(volume, dims, path);
   check_room(volume.voxel_count(), compression ? 2.0 / 127 : 1.0, bytes.size() - in.position(), path, "the slices' voxels");
   check_room(std::uint64_t(dims.z), 4.0, bytes.size() - in.position(), path, "the slices' byte counts");
-  volume.values.assign(volume.voxel_count(), 0.0f);
+  allocate_voxels(volume, path);
   const std::size_t slice_size = std::size_t(dims.x) * dims.y;
   for (int z = 0; z < dims.z; ++z) {
     const std::string slice = "slice " + std::to_string(z);

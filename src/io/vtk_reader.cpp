@@ -126,7 +126,7 @@ Volume read_vtk_structured_points(const std::string& path) {
     decode_voxels(bytes, header.offset(), *type, ByteOrder::Big, volume, path, /*exact_size=*/false);
   } else {
     check_room(volume.voxel_count(), 2.0, bytes.size() - header.offset(), path, "ASCII scalars");
-    volume.values.assign(volume.voxel_count(), 0.0f);
+    allocate_voxels(volume, path);
     read_ascii_values(bytes, header.offset(), header.line_number() + 1, volume, path);
   }
   volume.description = path;

@@ -6,6 +6,7 @@
 #include <unordered_map>
 
 #include "pvr/core/error.hpp"
+#include "pvr/core/memory_limit.hpp"
 
 namespace pvr {
 namespace {
@@ -37,6 +38,10 @@ std::size_t TetMesh::bytes() const {
 }
 
 void finish_tet_mesh(TetMesh& m, const std::string& file) {
+  // The topology's arrays and the face hash (about 100 bytes a tetrahedron at its peak,
+  // 41 a vertex) come on top of what the reader holds: refuse what cannot fit first.
+  require_memory(double(m.tets.size()) * 100.0 + double(m.positions.size()) * 41.0,
+                 file + ": " + std::to_string(m.tets.size()) + " tetrahedra");
   if (m.scalars.size() != m.positions.size()) {
     throw input_error(file, std::to_string(m.positions.size()) + " vertices but " + std::to_string(m.scalars.size()) +
                                 " scalars");

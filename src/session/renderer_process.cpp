@@ -57,6 +57,7 @@ RendererProcess::RendererProcess(const DaemonConfig& config, int ranks, const st
     argv.push_back(kSessionKeyVariable);
   }
   argv.insert(argv.end(), {config.pvr, "serve", "--connect", back.text()});
+  if (!config.max_memory.empty()) argv.insert(argv.end(), {"--max-memory", config.max_memory});
   std::vector<char*> c_argv;
   for (std::string& a : argv) c_argv.push_back(a.data());
   c_argv.push_back(nullptr);
@@ -93,8 +94,9 @@ RendererProcess::RendererProcess(const DaemonConfig& config, int ranks, const st
     if (exited()) throw Error("the renderer exited before it connected (" + exit_description() + ")");
     if (now_seconds() > deadline) {
       stop();
+      const auto summary = report_.summary();
       throw Error("the renderer did not connect within " + std::to_string(config.renderer_start_timeout_ms / 1000) +
-                  " s" + (tail().empty() ? "" : ": " + tail()));
+                  " s" + (summary ? ": " + *summary : tail().empty() ? "" : ": " + tail()));
     }
     pollfd fds[2] = {{listener_.fd(), POLLIN, 0}, {output_.fd(), POLLIN, 0}};
     if (::poll(fds, 2, kPollMilliseconds) <= 0) continue;
@@ -137,6 +139,7 @@ void RendererProcess::read_output() {
       partial_line_.erase(0, nl + 1);
       SessionLog(log_prefix_).line("renderer: " + line);
       tail_.push_back(line);
+      report_.take(line);
       if (tail_.size() > kTailLines) tail_.pop_front();
     }
   }
@@ -167,6 +170,8 @@ std::string RendererProcess::exit_description() const {
   std::string how = WIFEXITED(status_) ? "exit status " + std::to_string(WEXITSTATUS(status_))
                     : WIFSIGNALED(status_) ? std::string("killed by signal ") + strsignal(WTERMSIG(status_))
                                            : "ended";
+  // mpirun's messages, understood, rather than its wording (the log keeps that).
+  if (const auto summary = report_.summary()) return how + ": " + *summary;
   const std::string t = tail();
   return how + (t.empty() ? "" : ": " + t);
 }

@@ -180,6 +180,37 @@ TEST(PvrCli, HeadersClaimingMoreThanTheFileHoldsAreRefusedBeforeAllocating) {
   refused("tin " + dir.write("lie.tif", tif) + " --epsilon 1 --out " + dir.file("t.obj"), {"lie.tif", "truncated", "30000x30000 pixels"});
 }
 
+// --max-memory (default: the machine's memory, or a lower ulimit) refuses data and
+// images that cannot fit before they are allocated, naming what asked and the option.
+TEST(PvrCli, MemoryLimitRefusesWhatCannotFitBeforeAllocating) {
+  test::TempDir dir;
+  const std::string out = " --out " + dir.file("o.png");
+  expect_one_line_error("render gen:blobs:1100 --tf " + tf_path() + out + " --max-memory 2G",
+                        {"gen:blobs", "1100x1100x1100 float32 voxels", "needs 5.0 GiB", "limit of 2.0 GiB (--max-memory)"});
+  expect_one_line_error("--max-memory 4G render gen:blobs:16 --size 16384x16384 --tf " + tf_path() + out,
+                        {"--size 16384x16384: the image", "limit of 4.0 GiB"});
+  // The default follows a lower address-space limit.
+  const Result limited = test::run_command("(ulimit -v 3000000; " + std::string(PVR_EXECUTABLE) +
+                                           " render gen:blobs:16 --size 16384x16384 --tf " + tf_path() + out + " 2>&1 >/dev/null)");
+  EXPECT_EQ(limited.exit_code, 2) << limited.output;
+  EXPECT_NE(limited.output.find("--size 16384x16384: the image: needs 5.0 GiB, more than the memory limit of 2.9 GiB"),
+            std::string::npos) << limited.output;
+  const std::string dem = test::shared_data("terrain/SainteHelens.dem");
+  expect_one_line_error("tin " + dem + " --epsilon 5 --out " + dir.file("t.obj") + " --max-memory 1M",
+                        {"SainteHelens.dem: 327x466 heights", "(--max-memory)"});
+  const std::string fin = test::shared_data("plot3d/bluntfinxyz.bin");
+  expect_one_line_error("render " + fin + " --q " + test::shared_data("plot3d/bluntfinq.bin") + " --tf " + tf_path() +
+                            " --size 8x8" + out + " --max-memory 4M",
+                        {"bluntfinxyz.bin", "tetrahedra", "(--max-memory)"});
+  for (const char* bad : {"4Q", "100k", "-1G", "lots"}) {
+    expect_one_line_error("render gen:blobs:16 --tf " + tf_path() + out + " --max-memory " + bad,
+                          {"--max-memory: expected a size such as 4G", bad});
+  }
+  // Within the limit, nothing changes.
+  const Result fine = run_pvr("render gen:blobs:16 --tf " + tf_path() + " --size 16x16" + out + " --max-memory 64M");
+  EXPECT_EQ(fine.exit_code, 0) << fine.output;
+}
+
 TEST(PvrCli, TinFromAnEsriGrid) {
   test::TempDir dir;
   const std::string dem = test::shared_data("terrain/landlab_west_bijou_escarpment_129x67.asc");

@@ -39,3 +39,29 @@ printf '# a vent and a ridge\npoint 3 4\nline 1 1 5 6 7 2\n' | seed 13 features
 n=0
 for f in "$src"/tests/data/vtk_xml/*.vti "$src"/tests/data/vtk_xml/*.pvti; do n=$((n + 1)); seed 14 "vti_$n" < "$f"; done
 for f in "$src"/tests/data/vtk_xml/*.vtu "$src"/tests/data/vtk_xml/*.pvtu; do n=$((n + 1)); seed 15 "vtu_$n" < "$f"; done
+# 16 GeoTIFF DEMs: baseline TIFFs written here, 6x4 int16 and 5x3 float32 with a
+# GDAL NODATA tag (42113), one strip each, little- and big-endian.
+python3 - "$out" <<'PY'
+import struct, sys
+def tiff(endian, width, height, bits, fmt, values, nodata=None):
+    e = "<" if endian == "II" else ">"
+    data = b"".join(struct.pack(e + ("h" if fmt == 2 else "f"), v) for v in values)
+    tags = [(256, 3, 1, width), (257, 3, 1, height), (258, 3, 1, bits), (259, 3, 1, 1), (262, 3, 1, 1),
+            (273, 4, 1, 0), (277, 3, 1, 1), (278, 3, 1, height), (279, 4, 1, len(data)), (339, 3, 1, fmt)]
+    extra = b""
+    if nodata is not None:
+        extra = nodata.encode() + b"\0"
+        tags.append((42113, 2, len(extra), 0))
+    ifd_size = 2 + 12 * len(tags) + 4
+    data_at = 8 + ifd_size
+    extra_at = data_at + len(data)
+    out = (b"II*\0" if endian == "II" else b"MM\0*") + struct.pack(e + "I", 8) + struct.pack(e + "H", len(tags))
+    for tag, kind, count, value in tags:
+        if tag == 273: value = data_at
+        if tag == 42113: value = extra_at
+        packed = struct.pack(e + "H", value) + b"\0\0" if kind == 3 else struct.pack(e + "I", value)
+        out += struct.pack(e + "HHI", tag, kind, count) + packed
+    return out + struct.pack(e + "I", 0) + data + extra
+open(sys.argv[1] + "/tif_1", "wb").write(bytes([16]) + tiff("II", 6, 4, 16, 2, [i * 7 % 50 for i in range(24)]))
+open(sys.argv[1] + "/tif_2", "wb").write(bytes([16]) + tiff("MM", 5, 3, 32, 3, [0.5 * i for i in range(15)], "-9999"))
+PY

@@ -5,9 +5,9 @@
 // cut from the same bytes), ESRI ASCII, USGS DEM, SRTM .hgt, raw DEM layouts,
 // transfer-function files and lists, TIN feature files, VTK XML (.vti/.pvti and
 // .vtu/.pvtu: the XML, base64, zlib blocks, headers, extents, cells; seeded with
-// the files VTK wrote, tests/data/vtk_xml). Anything but a clean
-// result or a one-line InputError is a bug; allocations a file cannot justify
-// trip -rss_limit_mb.
+// the files VTK wrote, tests/data/vtk_xml), GeoTIFF DEMs (through OpenImageIO).
+// Anything but a clean result or a one-line InputError is a bug; allocations a
+// file cannot justify trip -rss_limit_mb (and the 512 MiB --max-memory set here).
 #include <unistd.h>
 
 #include <cstddef>
@@ -16,6 +16,7 @@
 #include <string>
 
 #include "pvr/core/error.hpp"
+#include "pvr/core/memory_limit.hpp"
 #include "pvr/core/transfer_function.hpp"
 #include "pvr/io/height_field.hpp"
 #include "pvr/io/volume_readers.hpp"
@@ -38,12 +39,17 @@ void write(const std::string& path, const std::uint8_t* data, std::size_t size) 
 
 }  // namespace
 
+extern "C" int LLVMFuzzerInitialize(int*, char***) {
+  pvr::set_memory_limit(512u << 20);
+  return 0;
+}
+
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size < 1) return 0;
-  const int family = data[0] % 16;
+  const int family = data[0] % 17;
   ++data, --size;
   static const char* kExtensions[] = {".slc", ".nrrd", ".mha", ".vtk", ".vtk", ".tet", ".node", ".xyz",
-                                      ".asc", ".dem",  ".hgt", ".raw", ".tf",  ".features", ".vti", ".vtu"};
+                                      ".asc", ".dem",  ".hgt", ".raw", ".tf",  ".features", ".vti", ".vtu", ".tif"};
   const std::string path = temp_path(kExtensions[family]);
   write(path, data, size);
   try {
@@ -64,7 +70,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         (void)pvr::read_plot3d(path, q, "pressure", nullptr, 1 + int(size % 3));
         break;
       }
-      case 8: case 9: case 10: (void)pvr::read_height_field(path); break;
+      case 8: case 9: case 10: case 16: (void)pvr::read_height_field(path); break;
       case 11: {
         const std::string layouts[] = {"4x3:int16:big", "3x3:float32:little:nodata=-1", "2x5:uint8"};
         (void)pvr::read_raw_dem(path, pvr::parse_raw_dem_layout(layouts[size % 3]));

@@ -222,6 +222,44 @@ TEST(Pipeline, FailuresEndTheJobWithAMessage) {
   }
 }
 
+// A rendering rank killed (SIGKILL) in the middle of an animation: the job ends
+// within 10 s with a message naming the rank, and no rank is left behind.
+TEST(Pipeline, AKilledRenderingRankEndsTheJobNamingIt) {
+  test::TempDir dir;
+  ::setenv("OMPI_ALLOW_RUN_AS_ROOT", "1", 1);
+  ::setenv("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1", 1);
+  const std::string out = dir.file("f%03d.png"), log = dir.file("log");
+  const std::string job = "timeout -k 5 120 mpirun --oversubscribe -np 5 " + std::string(PVR_EXECUTABLE) +
+                          " render gen:blobs:96 --tf " + PVR_SOURCE_DIR + "/data/tf/blobs.tf --size 256x256" +
+                          " --rotate 0,1,0 0,360:2000 --cluster r,2 --cluster c,1 --out " + out;
+  // Rank 2 is the second renderer (the layout line says "ranks 1-2"); it is found by
+  // its environment once three frames are out, so the kill lands mid-animation.
+  const std::string script =
+      job + " > " + log + " 2>&1 & job=$!\n"
+      "for i in $(seq 300); do [ -e " + dir.file("f003.png") + " ] && break; sleep 0.1; done\n"
+      "victim=''\n"
+      "for p in $(pgrep -f -- '" + out + "'); do\n"
+      "  tr '\\0' '\\n' < /proc/$p/environ 2>/dev/null | grep -qx OMPI_COMM_WORLD_RANK=2 && victim=$p\n"
+      "done\n"
+      "[ -n \"$victim\" ] || { echo 'no rank 2 found'; kill $job; exit 9; }\n"
+      "kill -9 $victim; start=$(date +%s%N)\n"
+      "wait $job; rc=$?; end=$(date +%s%N)\n"
+      "sleep 1\n"
+      "echo \"rc=$rc ms=$(( (end - start) / 1000000 )) left=$(pgrep -f -- '" + out + "' | wc -l)\"\n"
+      "cat " + log + "\n";
+  const std::string script_path = dir.write("kill.sh", script);
+  const test::CommandResult r = test::run_command("bash " + script_path);
+  int rc = -1, ms = -1, left = -1;
+  ASSERT_EQ(std::sscanf(r.output.c_str(), "rc=%d ms=%d left=%d", &rc, &ms, &left), 3) << r.output;
+  std::printf("rank 2 killed: the job ended %d ms later (exit %d)\n", ms, rc);
+  EXPECT_NE(rc, 0) << r.output;
+  EXPECT_LT(ms, 10000) << "the job took " << ms << " ms to end after the kill\n" << r.output;
+  EXPECT_EQ(left, 0) << "ranks left behind\n" << r.output;
+  EXPECT_NE(r.output.find("render cluster 0 (group 0, band 1/1): ranks 1-2"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("process rank 2"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("signal 9"), std::string::npos) << r.output;
+}
+
 TEST(Pipeline, MemoryCapFallsBackToAFeasiblePartition) {
   test::TempDir dir;
   // neghip in 3 leaves: the content cuts make the largest leaf 0.432 MiB, the

@@ -68,6 +68,18 @@ TEST(HeightField, UsgsDemCutShort) {
   expect_input_error([&] { read_usgs_dem(tiny); }, {"tiny.dem", "1024-byte A record"});
 }
 
+// Two profiles of 3 elevations, 3e8 m apart in y at 30 m rows: a grid of 2x10^7
+// mostly void cells, refused before it is allocated.
+TEST(HeightField, UsgsProfilesFarApartAreRefusedBeforeAllocating) {
+  test::TempDir dir;
+  auto bytes = read_file_bytes(std::string(PVR_SOURCE_DIR) + "/../shared/bad/repro_usgs_y1e300.dem");
+  const std::string y = "                  0.3D+09";
+  std::copy(y.end() - 24, y.end(), bytes.begin() + 1024 + 48);  // the first profile's y, columns 49-72
+  const std::string far = dir.write("far.dem", bytes);
+  expect_input_error([&] { read_usgs_dem(far); },
+                     {"far.dem", "profiles span 10000003 rows of 2 profiles", "holds 6 elevations", "at most 4 times"});
+}
+
 TEST(HeightField, EsriWithNodataAndCentres) {
   test::TempDir dir;
   const std::string p = dir.write("g.asc",
@@ -147,6 +159,27 @@ TEST(HeightField, GeoTiffThroughOpenImageIO) {
   EXPECT_EQ(h.height, 2);
   EXPECT_DOUBLE_EQ(h.at(2, 1), 60);
   expect_input_error([] { read_height_field("terrain.xyz"); }, {"unknown DEM format '.xyz'"});
+}
+
+// Integer GeoTIFFs (SRTM's are int16) hold heights, not intensities: OpenImageIO's
+// float conversion would give 1234 / 32767.
+TEST(HeightField, IntegerGeoTiffKeepsItsHeights) {
+  test::TempDir dir;
+  const std::string signed_path = dir.file("i16.tif"), unsigned_path = dir.file("u16.tif");
+  const std::int16_t z[6] = {-12, 0, 1234, 4321, -32767, 8848};
+  auto out = OIIO::ImageOutput::create(signed_path);
+  ASSERT_TRUE(out);
+  ASSERT_TRUE(out->open(signed_path, OIIO::ImageSpec(3, 2, 1, OIIO::TypeDesc::INT16)) &&
+              out->write_image(OIIO::TypeDesc::INT16, z) && out->close());
+  const HeightField h = read_height_field(signed_path);
+  for (int i = 0; i < 6; ++i) EXPECT_DOUBLE_EQ(h.at(i % 3, i / 3), z[i]) << i;
+  const std::uint16_t u[4] = {0, 1, 65535, 3000};
+  out = OIIO::ImageOutput::create(unsigned_path);
+  ASSERT_TRUE(out->open(unsigned_path, OIIO::ImageSpec(2, 2, 1, OIIO::TypeDesc::UINT16)) &&
+              out->write_image(OIIO::TypeDesc::UINT16, u) && out->close());
+  const HeightField hu = read_height_field(unsigned_path);
+  EXPECT_DOUBLE_EQ(hu.at(0, 1), 65535);
+  EXPECT_DOUBLE_EQ(hu.at(1, 1), 3000);
 }
 
 }  // namespace

@@ -43,7 +43,10 @@ void check_volume_geometry(const Volume& volume, const std::string& source);
 // Checks dims (each >= 2, product fits) and sets them, allocating nothing (a
 // reader first checks its file can hold them); throws InputError naming `source`.
 void set_volume_dims(Volume& volume, glm::ivec3 dims, const std::string& source);
-// set_volume_dims, then allocates the values.
+// Allocates the values for the dims set (zeros), unless they are there; refuses
+// what passes the memory limit (--max-memory) with an InputError naming `source`.
+void allocate_voxels(Volume& volume, const std::string& source);
+// set_volume_dims, then allocate_voxels.
 void allocate_volume(Volume& volume, glm::ivec3 dims, const std::string& source);
 
 }  // namespace pvr

@@ -25,6 +25,7 @@ struct DaemonConfig {
   std::vector<std::string> mpirun{"mpirun"};  // the launcher and its own options
   int np = 4;                             // ranks when the session does not say
   std::string pvr;                        // the renderer binary (default: pvr beside pvrd)
+  std::string max_memory;                 // --max-memory for pvrd and its renderers; empty: the machine's
   std::uint64_t payload_limit = kDefaultPayloadLimit;
   int handshake_timeout_ms = 10000;       // HELLO and AUTH must arrive within this
   int renderer_start_timeout_ms = 120000; // mpirun must connect back within this

@@ -11,6 +11,7 @@
 
 #include "pvr/net/socket.hpp"
 #include "pvr/session/daemon_config.hpp"
+#include "pvr/session/launcher_report.hpp"
 
 namespace pvr {
 
@@ -53,6 +54,7 @@ class RendererProcess {
   bool exited_ = false;
   std::unique_ptr<Connection> control_;
   std::deque<std::string> tail_;
+  LauncherReport report_;
   std::string partial_line_;
 };
 
