@@ -10,7 +10,7 @@ set(PVRSH_LIBDIR ${PROJECT_BINARY_DIR}/lib)
 add_library(pvrtcl MODULE src/pvr_tcl.cpp)
 target_compile_definitions(pvrtcl PRIVATE USE_TCL_STUBS USE_TK_STUBS)
 target_include_directories(pvrtcl PRIVATE ${TCL_INCLUDE_PATH} ${TK_INCLUDE_PATH})
-target_link_libraries(pvrtcl PRIVATE pvr OpenImageIO::OpenImageIO ${TCL_STUB_LIBRARY} ${TK_STUB_LIBRARY})
+target_link_libraries(pvrtcl PRIVATE pvr ${TCL_STUB_LIBRARY} ${TK_STUB_LIBRARY})
 target_link_options(pvrtcl PRIVATE -Wl,--as-needed)
 set_target_properties(pvrtcl PROPERTIES PREFIX "lib" LIBRARY_OUTPUT_DIRECTORY ${PVRSH_LIBDIR}/pvr)
 

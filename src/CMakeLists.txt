@@ -28,6 +28,7 @@ add_library(pvr
   io/vtk_reader.cpp
   io/procedural_volume.cpp
   io/read_volume.cpp
+  io/oiio_loader.cpp
   io/image_io.cpp
   io/height_field.cpp
   io/procedural_height_field.cpp
@@ -108,7 +109,17 @@ add_library(pvr
 target_include_directories(pvr PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(pvr
   PUBLIC glm::glm OpenMP::OpenMP_CXX MPI::MPI_CXX nlohmann_json::nlohmann_json CLI11::CLI11 pugixml::pugixml
-  PRIVATE OpenImageIO::OpenImageIO ZLIB::ZLIB ${PVR_CGAL_LINK_LIBRARIES})
+  PRIVATE ZLIB::ZLIB ${CMAKE_DL_LIBS} ${PVR_CGAL_LINK_LIBRARIES})
+
+# OpenImageIO in a plugin loaded on first use (include/pvr/io/oiio_plugin.hpp):
+# processes that write no image never pay for its 260 libraries.
+add_library(pvr_oiio MODULE io/oiio_plugin.cpp)
+target_include_directories(pvr_oiio PRIVATE ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(pvr_oiio PRIVATE OpenImageIO::OpenImageIO)
+set_target_properties(pvr_oiio PROPERTIES PREFIX "lib" LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib
+  CXX_VISIBILITY_PRESET hidden)
+add_dependencies(pvr pvr_oiio)
+target_compile_definitions(pvr PRIVATE PVR_OIIO_PLUGIN_PATH="$<TARGET_FILE:pvr_oiio>")
 
 # The code that uses CGAL (greedy insertion's constrained Delaunay triangulation)
 # compiles with CGAL's flags (-frounding-math among them) on its own, so they do

@@ -38,6 +38,7 @@ pvr_test(test_leaf_rendering unit/test_leaf_rendering.cpp)
 pvr_test(test_cluster_layout unit/test_cluster_layout.cpp)
 pvr_test(test_rle unit/test_rle.cpp)
 pvr_test(test_height_field unit/test_height_field.cpp)
+target_link_libraries(test_height_field PRIVATE OpenImageIO::OpenImageIO)  # writes the TIFFs it reads
 pvr_test(test_tin_checker unit/test_tin_checker.cpp)
 pvr_test(test_frame unit/test_frame.cpp)
 pvr_test(test_tin_writer unit/test_tin_writer.cpp)
@@ -126,12 +127,13 @@ foreach(source core/volume.cpp core/memory_limit.cpp core/error.cpp core/strings
                io/metaimage_reader.cpp io/vtk_reader.cpp io/procedural_volume.cpp io/read_volume.cpp io/height_field.cpp
                io/procedural_height_field.cpp io/base64.cpp io/vtk_xml_file.cpp io/vtk_xml_image.cpp
                irregular/mesh_readers.cpp irregular/cell_splitting.cpp irregular/tet_mesh.cpp irregular/plot3d_reader.cpp
-               irregular/vtk_xml_mesh.cpp tin/tin_features.cpp)
+               irregular/vtk_xml_mesh.cpp tin/tin_features.cpp io/oiio_loader.cpp)
   list(APPEND readers_fuzz_sources ${PROJECT_SOURCE_DIR}/src/${source})
 endforeach()
 set(readers_fuzzer ${PROJECT_BINARY_DIR}/bin/pvr-readers-fuzzer)
 pvr_clang_fuzzer(pvr_readers_fuzzer ${readers_fuzzer} SOURCES ${readers_fuzz_sources}
-  LIBS -lpugixml -lz ${OIIO_LDFLAGS})
+  LIBS -lpugixml -lz -ldl)
+add_dependencies(pvr_readers_fuzzer pvr_oiio)
 set(readers_fuzz_dir ${PROJECT_BINARY_DIR}/fuzz-readers)
 add_test(NAME fuzz_reader_seeds COMMAND ${CMAKE_COMMAND} -E env sh -c
   "rm -rf ${readers_fuzz_dir} && mkdir -p ${readers_fuzz_dir}/found && ${PROJECT_SOURCE_DIR}/tests/fuzz/make_reader_seeds.sh ${PROJECT_SOURCE_DIR} ${PVR_TEST_DATA_DIR} ${readers_fuzz_dir}/seeds")
@@ -146,7 +148,7 @@ set(pvrsh_test_env PVRSH_LIBDIR=${PROJECT_BINARY_DIR}/lib PVR_BIN_DIR=${PROJECT_
 foreach(t arguments session faults)
   add_test(NAME pvrsh.${t} COMMAND tclsh8.6 ${PROJECT_SOURCE_DIR}/pvrsh/tests/${t}.test)
   set_tests_properties(pvrsh.${t} PROPERTIES ENVIRONMENT "${pvrsh_test_env}" TIMEOUT 600)
-  if(t STREQUAL "session" OR t STREQUAL "faults")
+  if(t STREQUAL "session")
     set_tests_properties(pvrsh.${t} PROPERTIES RESOURCE_LOCK mpirun)  # pvrd starts mpirun jobs
   endif()
 endforeach()

@@ -5,14 +5,13 @@
 #include <filesystem>
 #include <map>
 
-#include <OpenImageIO/imageio.h>
-
 #include "pvr/core/error.hpp"
 #include "pvr/core/file_names.hpp"
 #include "pvr/core/memory_limit.hpp"
 #include "pvr/core/number_parsing.hpp"
 #include "pvr/io/binary_data.hpp"
 #include "pvr/io/header_lines.hpp"
+#include "pvr/io/oiio_plugin.hpp"
 #include "pvr/io/height_field.hpp"
 #include "pvr/io/procedural_height_field.hpp"
 #include "pvr/io/scalar_type_names.hpp"
@@ -380,60 +379,24 @@ HeightField read_srtm_hgt(const std::string& path) {
   return hf;
 }
 
-namespace {
-
-double integer_sample(OIIO::TypeDesc type, const std::uint8_t* p) {
-  const auto load = [p](auto v) {
-    std::memcpy(&v, p, sizeof v);
-    return double(v);
-  };
-  if (type == OIIO::TypeDesc::UINT8) return load(std::uint8_t{});
-  if (type == OIIO::TypeDesc::INT8) return load(std::int8_t{});
-  if (type == OIIO::TypeDesc::UINT16) return load(std::uint16_t{});
-  if (type == OIIO::TypeDesc::INT16) return load(std::int16_t{});
-  if (type == OIIO::TypeDesc::UINT32) return load(std::uint32_t{});
-  return load(std::int32_t{});
-}
-
-}  // namespace
-
 HeightField read_geotiff(const std::string& path) {
-  auto in = OIIO::ImageInput::open(path);
-  if (!in) throw input_error(path, "cannot read image: " + OIIO::geterror());
-  const OIIO::ImageSpec& spec = in->spec();
+  RasterInfo info;
+  std::string failed = oiio_plugin().info(path, info);
+  if (!failed.empty()) throw input_error(path, failed);
   // Before allocating: the file must be able to hold the pixels (compressed TIFF at most about 1100:1).
   std::error_code ec;
   const std::uint64_t file_bytes = std::filesystem::file_size(path, ec);
-  if (spec.width < 1 || spec.height < 1 || spec.depth > 1) throw input_error(path, "expected a 2-D image of at least 1x1 pixels");
-  check_room(std::uint64_t(spec.width) * std::uint64_t(spec.height), double(spec.format.size()) / 1100.0, ec ? 0 : file_bytes, path,
-             "the " + std::to_string(spec.width) + "x" + std::to_string(spec.height) + " pixels");
-  // Read in the file's own type: OpenImageIO's conversion to float normalises
-  // integers (int16 32767 -> 1.0), and a DEM's integers are heights.
-  const OIIO::TypeDesc type = spec.format;
-  const bool known = type == OIIO::TypeDesc::UINT8 || type == OIIO::TypeDesc::INT8 || type == OIIO::TypeDesc::UINT16 ||
-                     type == OIIO::TypeDesc::INT16 || type == OIIO::TypeDesc::UINT32 || type == OIIO::TypeDesc::INT32 ||
-                     type == OIIO::TypeDesc::HALF || type == OIIO::TypeDesc::FLOAT || type == OIIO::TypeDesc::DOUBLE;
-  if (!known) throw input_error(path, std::string("samples of type ") + type.c_str() + ", expected integers or floats");
-  std::vector<double> data(std::size_t(spec.width) * spec.height);
-  {
-    std::vector<std::uint8_t> raw(data.size() * type.size());
-    if (!in->read_image(0, 0, 0, 1, type, raw.data())) throw input_error(path, "cannot read image: " + in->geterror());
-    if (type == OIIO::TypeDesc::HALF || type == OIIO::TypeDesc::FLOAT || type == OIIO::TypeDesc::DOUBLE) {
-      // Floats are not normalised: convert them the usual way.
-      if (!OIIO::convert_pixel_values(type, raw.data(), OIIO::TypeDesc::DOUBLE, data.data(), int(data.size()))) {
-        throw input_error(path, "cannot convert the samples to heights");
-      }
-    } else {
-      for (std::size_t i = 0; i < data.size(); ++i) data[i] = integer_sample(type, raw.data() + i * type.size());
-    }
-  }
+  if (info.width < 1 || info.height < 1 || info.depth > 1) throw input_error(path, "expected a 2-D image of at least 1x1 pixels");
+  if (!info.integer_or_float) throw input_error(path, "samples of type " + info.type + ", expected integers or floats");
+  check_room(std::uint64_t(info.width) * std::uint64_t(info.height), double(info.sample_bytes) / 1100.0, ec ? 0 : file_bytes,
+             path, "the " + std::to_string(info.width) + "x" + std::to_string(info.height) + " pixels");
   HeightField hf;
-  hf.allocate(spec.width, spec.height, path);
+  hf.allocate(info.width, info.height, path);
+  std::vector<double> data;
+  failed = oiio_plugin().read_heights(path, data);
+  if (!failed.empty()) throw input_error(path, failed);
   std::optional<double> nodata;
-  for (const char* name : {"tiff:GDAL_NODATA", "GDAL_NODATA"}) {
-    const std::string v = spec.get_string_attribute(name);
-    if (!v.empty()) nodata = parse_finite_real(v);
-  }
+  if (!info.nodata.empty()) nodata = parse_finite_real(info.nodata);
   for (std::size_t i = 0; i < data.size(); ++i) set_height(hf, i, data[i], nodata);
   hf.description = path;
   return hf;

@@ -4,38 +4,30 @@
 #include <filesystem>
 #include <limits>
 
-#include <OpenImageIO/imagebuf.h>
-#include <OpenImageIO/imagebufalgo.h>
-#include <OpenImageIO/imageio.h>
-
 #include "pvr/core/error.hpp"
 #include "pvr/core/file_names.hpp"
+#include "pvr/core/image_size.hpp"
 #include "pvr/io/header_lines.hpp"
+#include "pvr/io/oiio_plugin.hpp"
 
 namespace pvr {
 namespace {
 
-OIIO::ImageBuf rgb_buffer(const Image& image, bool quantize) {
-  OIIO::ImageSpec spec(image.width(), image.height(), 3, OIIO::TypeDesc::FLOAT);
-  OIIO::ImageBuf buf(spec);
+std::vector<float> rgb_values(const Image& image, bool quantize) {
   std::vector<float> rgb(std::size_t(image.width()) * image.height() * 3);
   const auto& px = image.pixels();
   for (std::size_t i = 0; i < px.size(); ++i) {
     const float c[3] = {px[i].r, px[i].g, px[i].b};
     for (int k = 0; k < 3; ++k) rgb[3 * i + k] = quantize ? to_unorm8(c[k]) / 255.0f : c[k];
   }
-  buf.set_pixels(OIIO::ROI::All(), OIIO::TypeDesc::FLOAT, rgb.data());
-  return buf;
+  return rgb;
 }
 
-ImageDifference compare_buffers(const OIIO::ImageBuf& a, const OIIO::ImageBuf& b) {
-  // Thresholds beyond any difference: we want the statistics, not a verdict.
-  const OIIO::ImageBufAlgo::CompareResults r = OIIO::ImageBufAlgo::compare(a, b, 1e30f, 1e30f);
-  if (r.error) throw Error("image comparison failed: " + OIIO::geterror());
+ImageDifference compare_values(int width, int height, const std::vector<float>& a, const std::vector<float>& b) {
   ImageDifference d;
-  d.max_abs = r.maxerror;
-  d.rms = r.rms_error;
-  d.psnr = r.rms_error > 0 ? 20.0 * std::log10(1.0 / r.rms_error) : std::numeric_limits<double>::infinity();
+  const std::string failed = oiio_plugin().compare(width, height, a.data(), b.data(), d.max_abs, d.rms);
+  if (!failed.empty()) throw Error(failed);
+  d.psnr = d.rms > 0 ? 20.0 * std::log10(1.0 / d.rms) : std::numeric_limits<double>::infinity();
   return d;
 }
 
@@ -52,20 +44,15 @@ void write_image(const std::string& path, const Image& image) {
   create_parent_directory(path);
   const auto dot = path.find_last_of('.');
   const std::string ext = dot == std::string::npos ? "" : to_lower(path.substr(dot));
-  auto out = OIIO::ImageOutput::create(path);
-  if (!out) throw Error(path + ": no image writer for '" + ext + "' (" + OIIO::geterror() + ")");
-  bool ok;
+  std::string failed;
   if (ext == ".exr") {
-    OIIO::ImageSpec spec(image.width(), image.height(), 4, OIIO::TypeDesc::FLOAT);
-    spec.alpha_channel = 3;
-    ok = out->open(path, spec) && out->write_image(OIIO::TypeDesc::FLOAT, image.pixels().data());
+    failed = oiio_plugin().write(path, image.width(), image.height(), 4, true, image.pixels().data());
   } else {
-    OIIO::ImageSpec spec(image.width(), image.height(), 3, OIIO::TypeDesc::UINT8);
     const std::vector<std::uint8_t> rgb = image.to_rgb8();
-    ok = out->open(path, spec) && out->write_image(OIIO::TypeDesc::UINT8, rgb.data());
+    failed = oiio_plugin().write(path, image.width(), image.height(), 3, false, rgb.data());
   }
-  if (!ok) throw Error(path + ": cannot write image: " + out->geterror());
-  if (!out->close()) throw Error(path + ": cannot write image: " + out->geterror());
+  if (failed.rfind("no image writer", 0) == 0) throw Error(path + ": no image writer for '" + ext + "' " + failed.substr(16));
+  if (!failed.empty()) throw Error(path + ": " + failed);
 }
 
 void write_rgb8_image(const std::string& path, int width, int height, const std::vector<std::uint8_t>& rgb) {
@@ -77,16 +64,16 @@ void write_rgb8_image(const std::string& path, int width, int height, const std:
 }
 
 Image read_image(const std::string& path) {
-  auto in = OIIO::ImageInput::open(path);
-  if (!in) throw input_error(path, "cannot read image: " + OIIO::geterror());
-  const OIIO::ImageSpec& spec = in->spec();
-  const int channels = spec.nchannels;
+  RasterInfo info;
+  std::string failed = oiio_plugin().info(path, info);
+  if (!failed.empty()) throw input_error(path, failed);
+  const int channels = info.channels;
   if (channels < 3) throw input_error(path, "expected an RGB or RGBA image, found " + std::to_string(channels) + " channels");
-  std::vector<float> data(std::size_t(spec.width) * spec.height * channels);
-  if (!in->read_image(0, 0, 0, channels, OIIO::TypeDesc::FLOAT, data.data())) {
-    throw input_error(path, "cannot read image: " + in->geterror());
-  }
-  Image image(spec.width, spec.height);
+  require_image_memory(info.width, info.height, path);
+  std::vector<float> data;
+  failed = oiio_plugin().read_float(path, channels, data);
+  if (!failed.empty()) throw input_error(path, failed);
+  Image image(info.width, info.height);
   for (std::size_t i = 0; i < image.pixels().size(); ++i) {
     const float* p = &data[i * channels];
     image.pixels()[i] = {p[0], p[1], p[2], channels > 3 ? p[3] : 1.0f};
@@ -96,12 +83,12 @@ Image read_image(const std::string& path) {
 
 ImageDifference compare_rgb8(const Image& a, const Image& b) {
   require_same_size(a, b);
-  return compare_buffers(rgb_buffer(a, true), rgb_buffer(b, true));
+  return compare_values(a.width(), a.height(), rgb_values(a, true), rgb_values(b, true));
 }
 
 ImageDifference compare_float(const Image& a, const Image& b) {
   require_same_size(a, b);
-  return compare_buffers(rgb_buffer(a, false), rgb_buffer(b, false));
+  return compare_values(a.width(), a.height(), rgb_values(a, false), rgb_values(b, false));
 }
 
 }  // namespace pvr

@@ -1,6 +1,7 @@
 #pragma once
-// Image files through OpenImageIO: PNG (8-bit RGB over black) or EXR (float,
-// premultiplied RGBA), chosen by extension; and image comparison.
+// Image files through OpenImageIO (its plugin, io/oiio_plugin.hpp): PNG (8-bit
+// RGB over black) or EXR (float, premultiplied RGBA), chosen by extension; and
+// image comparison (OpenImageIO's compare).
 #include <string>
 
 #include "pvr/core/image.hpp"
