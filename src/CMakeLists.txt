@@ -1,6 +1,7 @@
 # libpvr: every algorithm, in modules that depend downward only, in the order
 # modules.txt draws (held by the ModuleOrder test); programs in apps/ are thin.
-add_library(pvr
+# The data modules (core io regular irregular tin): readers, casters, Greedy-Cuts.
+set(pvr_data_sources
   core/error.cpp
   core/number_parsing.cpp
   core/strings.cpp
@@ -63,17 +64,20 @@ add_library(pvr
   tin/vertical_error.cpp
   tin/safe_edges.cpp
   tin/greedy_cuts.cpp
-  net/frame.cpp
-  net/payload.cpp
-  net/messages.cpp
-  net/socket.cpp
-  net/token.cpp
   tin/tin_job.cpp
   regular/supervoxel_grid.cpp
   regular/render_settings.cpp
   regular/partition.cpp
   regular/ray_caster.cpp
   regular/render_job.cpp
+)
+# The running system on top of them: the wire, the MPI pipeline, sessions, commands.
+set(pvr_service_sources
+  net/frame.cpp
+  net/payload.cpp
+  net/messages.cpp
+  net/socket.cpp
+  net/token.cpp
   pipeline/cluster_layout.cpp
   pipeline/pipeline_context.cpp
   pipeline/load_and_scatter.cpp
@@ -106,6 +110,10 @@ add_library(pvr
   commands/compare_command.cpp
   commands/serve_command.cpp
 )
+add_library(pvr ${pvr_data_sources} ${pvr_service_sources})
+# Batches of 8 sources a translation unit: the heavy headers (glm, JSON, CLI11,
+# OpenMPI) are parsed an eighth as often, which is most of a clean build's time.
+set_target_properties(pvr PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
 target_include_directories(pvr PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(pvr
   PUBLIC glm::glm OpenMP::OpenMP_CXX MPI::MPI_CXX nlohmann_json::nlohmann_json CLI11::CLI11 pugixml::pugixml
@@ -147,3 +155,27 @@ target_link_libraries(pvr_load_bench PRIVATE pvr CLI11::CLI11)
 add_executable(pvr_bench bench/regular_bench.cpp)
 set_target_properties(pvr_bench PROPERTIES OUTPUT_NAME pvr-bench RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 target_link_libraries(pvr_bench PRIVATE pvr CLI11::CLI11 nlohmann_json::nlohmann_json)
+
+# The unit tests of the data modules also run under ASan + UBSan in every ctest
+# run (tests/CMakeLists.txt): the same sources, built once more with the
+# sanitizers at -O1 (the whole project sanitized is PVR_SANITIZE, scripts/sanitize.sh).
+option(PVR_SANITIZED_UNIT_TESTS "Build the data modules' unit tests once more under ASan + UBSan" ON)
+if(PVR_SANITIZED_UNIT_TESTS AND NOT PVR_SANITIZE)
+  set(pvr_sanitizer_flags -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_library(pvr_cgal_sanitized OBJECT tin/greedy_insertion.cpp)
+  target_include_directories(pvr_cgal_sanitized PRIVATE ${PROJECT_SOURCE_DIR}/include)
+  target_link_libraries(pvr_cgal_sanitized PRIVATE CGAL::CGAL glm::glm)
+  add_library(pvr_sanitized STATIC ${pvr_data_sources} $<TARGET_OBJECTS:pvr_cgal_sanitized>)
+  target_include_directories(pvr_sanitized PUBLIC ${PROJECT_SOURCE_DIR}/include)
+  target_link_libraries(pvr_sanitized
+    PUBLIC glm::glm OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json pugixml::pugixml
+    PRIVATE ZLIB::ZLIB ${CMAKE_DL_LIBS} ${PVR_CGAL_LINK_LIBRARIES})
+  target_compile_definitions(pvr_sanitized PRIVATE PVR_OIIO_PLUGIN_PATH="$<TARGET_FILE:pvr_oiio>")
+  # What links it links the sanitizers' runtimes; its own code need not be
+  # instrumented (the tests' is not: the library is what is under test).
+  target_compile_options(pvr_cgal_sanitized PRIVATE -O1 -g ${pvr_sanitizer_flags})
+  target_compile_options(pvr_sanitized PRIVATE -O1 -g ${pvr_sanitizer_flags})
+  target_link_options(pvr_sanitized PUBLIC ${pvr_sanitizer_flags})
+  add_dependencies(pvr_sanitized pvr_oiio)
+  set_target_properties(pvr_sanitized PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)  # as pvr
+endif()

@@ -158,3 +158,26 @@ pvr_test(test_sweep_caster unit/test_sweep_caster.cpp)
 pvr_test(test_crash_regressions unit/test_crash_regressions.cpp)
 pvr_test(test_module_order unit/test_module_order.cpp)
 pvr_test(test_binary_swap unit/test_binary_swap.cpp)
+
+# The data modules' unit tests once more, against libpvr_sanitized (ASan + UBSan,
+# src/CMakeLists.txt), as one executable; each test is a ctest named asan.SUITE.NAME.
+# The test code itself is not instrumented (it is not what is under test, and
+# instrumenting GoogleTest's macros doubled this build). Leaks are reported too:
+# these tests start no MPI and no Tcl.
+if(TARGET pvr_sanitized)
+  set(sanitized_unit_tests accuracy camera crash_regressions gaussian_integrals greedy_cuts height_field
+      leaf_rendering mesh_analytic optical_model partition ray_caster readers rle supervoxels sweep_caster
+      sweep_degenerate tet_mesh tet_slot_map tin_checker tin_writer transfer_function vtk_xml)
+  list(TRANSFORM sanitized_unit_tests REPLACE "(.+)" "unit/test_\\1.cpp")
+  add_executable(test_sanitized_units ${sanitized_unit_tests})
+  target_link_libraries(test_sanitized_units PRIVATE pvr_sanitized GTest::gtest_main OpenImageIO::OpenImageIO ZLIB::ZLIB)
+  target_include_directories(test_sanitized_units PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+  target_compile_options(test_sanitized_units PRIVATE -O1 -g)
+  target_compile_definitions(test_sanitized_units PRIVATE
+    PVR_TEST_DATA_DIR="${PVR_TEST_DATA_DIR}"
+    PVR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    PVR_EXECUTABLE="$<TARGET_FILE:pvr_cli>")
+  add_dependencies(test_sanitized_units pvr_cli)
+  gtest_discover_tests(test_sanitized_units TEST_PREFIX "asan." DISCOVERY_TIMEOUT 120
+    PROPERTIES TIMEOUT 600 ENVIRONMENT "ASAN_OPTIONS=abort_on_error=1;UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
+endif()

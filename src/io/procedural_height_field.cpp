@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "pvr/core/error.hpp"
+#include "pvr/core/strings.hpp"
 #include "pvr/core/number_parsing.hpp"
 
 namespace pvr {
@@ -40,17 +41,6 @@ double fractal(double x, double y, int size, std::uint64_t seed) {
     frequency *= 2;
   }
   return 1000.0 * sum / norm;
-}
-
-std::vector<std::string> split(const std::string& s, char sep) {
-  std::vector<std::string> parts;
-  std::size_t start = 0;
-  for (std::size_t i = 0; i <= s.size(); ++i)
-    if (i == s.size() || s[i] == sep) {
-      parts.push_back(s.substr(start, i - start));
-      start = i + 1;
-    }
-  return parts;
 }
 
 }  // namespace
