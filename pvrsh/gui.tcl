@@ -33,6 +33,8 @@ proc ::pvrgui::build {args} {
         }
         set v($key) $value
     }
+    # The token file sessions use ($PVR_TOKEN_FILE, else ~/.pvr/token), shown and editable.
+    if {$v(tokenfile) eq ""} { set v(tokenfile) [::pvr::default_token_file] }
     wm title . "PVR"
     wm geometry . +0+0
     ttk::frame .m -padding 6
@@ -44,6 +46,9 @@ proc ::pvrgui::build {args} {
     ttk::entry .m.conn.p -textvariable ::pvrgui::v(port) -width 6
     ttk::button .m.conn.go -text "Connect" -command ::pvrgui::connect
     grid .m.conn.hl .m.conn.h .m.conn.p .m.conn.go -padx 2
+    ttk::label .m.conn.tl -text "Token file"
+    ttk::entry .m.conn.t -textvariable ::pvrgui::v(tokenfile) -width 34
+    grid .m.conn.tl .m.conn.t - - -sticky we -padx 2
     ttk::label .m.conn.dl -text "Dataset"
     ttk::entry .m.conn.d -textvariable ::pvrgui::v(dataset) -width 34
     grid .m.conn.dl .m.conn.d - - -sticky we -padx 2

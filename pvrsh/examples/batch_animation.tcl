@@ -4,7 +4,7 @@
 #
 #   pvrsh batch_animation.tcl HOST:PORT DATASET TF OUTDIR ?NODES? ?FRAMES?
 #
-# The token is read from ~/.pvr/token unless $PVR_TOKEN_FILE names another.
+# The token is read from ~/.pvr/token unless $PVR_TOKEN_FILE names another (every session does so).
 if {[llength $argv] < 4} {
     puts stderr "usage: pvrsh batch_animation.tcl HOST:PORT DATASET TF OUTDIR ?NODES? ?FRAMES?"
     exit 2
@@ -23,7 +23,6 @@ proc progress {session frame width height} {
 }
 
 pvr_session :anim
-if {[info exists env(PVR_TOKEN_FILE)]} { :anim configure -tokenfile $env(PVR_TOKEN_FILE) }
 :anim image dir $outdir frame%03d.png
 :anim image callback progress
 :anim open $where

@@ -10,7 +10,6 @@ lassign $argv where a tf_a b tf_b
 proc arrived {session frame width height} { puts "$session: frame $frame" }
 foreach {name dataset tf nodes} [list :left $a $tf_a 4 :right $b $tf_b 1] {
     pvr_session $name
-    if {[info exists env(PVR_TOKEN_FILE)]} { $name configure -tokenfile $env(PVR_TOKEN_FILE) }
     $name image dir ./two_sessions/[string trimleft $name :] frame%03d.png
     $name image callback arrived
     $name open $where

@@ -1,5 +1,7 @@
 #include "pvr/session/client_session.hpp"
 
+#include <unistd.h>
+
 #include <poll.h>
 
 #include <cstdio>
@@ -58,7 +60,11 @@ class ClientSession {
       if (!same_secret(decode_text(*auth), token_)) {
         return refuse(ProtocolError::AuthenticationFailed, "authentication failed: wrong token", auth->request_id);
       }
-      reply_text(MessageType::Status, auth->request_id, nlohmann::json{{"authenticated", true}, {"session", number_}}.dump());
+      // The host tells pvrsh whether its relative paths name files pvrd can see.
+      char host[256] = {0};
+      if (gethostname(host, sizeof host - 1) != 0) host[0] = 0;
+      reply_text(MessageType::Status, auth->request_id,
+                 nlohmann::json{{"authenticated", true}, {"session", number_}, {"host", host}}.dump());
       return true;
     } catch (const ProtocolFailure& e) {
       return refuse(e.code(), e.what());

@@ -15,6 +15,10 @@ namespace eval ::pvr {
         -timeout 600000 -window {} -callback {} -file {} -dir {} -pattern frame%03d.png]
     variable methods {cget close configure destroy image list open performance render set wait}
     variable setOptions [dict keys [::pvr::wire::set_options]]
+    # The options naming files on the renderer's host, and this host's name (a
+    # relative path is sent absolute when pvrd runs here, refused otherwise).
+    variable pathOptions {-dataset -tf -q}
+    variable clientHost [info hostname]
 }
 
 # Tcl's own phrasing for a value outside a list: "a, b, or c".
@@ -42,6 +46,13 @@ proc ::pvr::BadOption {what value choices} {
 }
 
 # pvr_session name ?-option value ...?: creates the session command `name`.
+# The token file a new session reads: $PVR_TOKEN_FILE when it is set (read at
+# each session's creation), else the default (~/.pvr/token unless ~/.pvrshrc says).
+proc ::pvr::default_token_file {} {
+    if {[info exists ::env(PVR_TOKEN_FILE)] && $::env(PVR_TOKEN_FILE) ne ""} { return $::env(PVR_TOKEN_FILE) }
+    return $::pvr::defaults(-tokenfile)
+}
+
 proc ::pvr_session {args} {
     if {[llength $args] < 1 || [llength $args] % 2 != 1} {
         ::pvr::WrongArgs "pvr_session name ?-option value ...?"
@@ -53,6 +64,7 @@ proc ::pvr_session {args} {
     set ns ::pvr::s[incr ::pvr::nextSession]
     namespace eval $ns {}
     foreach {k v} [array get ::pvr::defaults] { set ${ns}::opt($k) $v }
+    set ${ns}::opt(-tokenfile) [::pvr::default_token_file]
     set ${ns}::name $name
     set ${ns}::sock {}
     set ${ns}::decoder {}
@@ -65,6 +77,7 @@ proc ::pvr_session {args} {
     set ${ns}::lastError {}
     set ${ns}::fileChannel {}
     set ${ns}::serverSession {}
+    set ${ns}::serverHost {}
     interp alias {} $name {} ::pvr::Dispatch $ns
     if {[llength $args] > 1} { ::pvr::Configure $ns {*}[lrange $args 1 end] }
     return $name
@@ -185,13 +198,15 @@ proc ::pvr::M_open {ns args} {
     if {[catch {
         Call $ns HELLO [::pvr::wire::encode hello $::pvr::wire::protocol_version $::pvr::wire::protocol_version "pvrsh [info patchlevel]"]
         set reply [Call $ns AUTH [::pvr::wire::encode text $token]]
-        set ${ns}::serverSession [dict get [::pvr::wire::json [::pvr::wire::decode text $reply]] session]
+        set welcome [::pvr::wire::json [::pvr::wire::decode text $reply]]
+        set ${ns}::serverSession [dict get $welcome session]
+        set ${ns}::serverHost [expr {[dict exists $welcome host] ? [dict get $welcome host] : ""}]
         Call $ns OPEN [::pvr::wire::encode open $opt(-nodes) ""]
         upvar #0 ${ns}::pendingSettings pending
         if {[llength $pending]} {
             set list $pending
             set pending {}
-            Call $ns SET [::pvr::wire::encode set $list]
+            Call $ns SET [::pvr::wire::encode set [ResolvePaths $ns $list]]
         }
     } message options]} {
         Disconnect $ns $message
@@ -244,8 +259,31 @@ proc ::pvr::M_set {ns args} {
         lappend pending {*}$args  ;# checked by pvrd when the session opens
         return
     }
-    Call $ns SET [::pvr::wire::encode set $args]
+    Call $ns SET [::pvr::wire::encode set [ResolvePaths $ns $args]]
     return
+}
+
+# Files are opened on pvrd's host: a relative path becomes absolute when pvrd
+# runs on this host (same host name), and is refused when it does not.
+proc ::pvr::ResolvePaths {ns settings} {
+    variable pathOptions
+    variable clientHost
+    upvar #0 ${ns}::serverHost serverHost
+    set out {}
+    foreach {o v} $settings {
+        # A single relative word: not gen:..., not an inline transfer-function list.
+        if {$o in $pathOptions && $v ne "" && ![string match gen:* $v] && [string first "\{" $v] < 0 &&
+            [llength $v] == 1 && [file pathtype $v] eq "relative"} {
+            if {$serverHost eq $clientHost} {
+                set v [file normalize $v]
+            } else {
+                ::pvr::Fail VALUE "$o: \"$v\" is a relative path, but files are opened on the renderer's host\
+                    \"$serverHost\", not this one (\"$clientHost\"): give the path there, from /"
+            }
+        }
+        lappend out $o $v
+    }
+    return $out
 }
 
 # render rotate|rotation X,Y,Z S,E:N: N frames at S + i (E - S) / N degrees.
