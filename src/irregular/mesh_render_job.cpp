@@ -1,5 +1,6 @@
 #include "pvr/irregular/mesh_render_job.hpp"
 
+#include <chrono>
 #include <cstdio>
 #include <fstream>
 #include <memory>
@@ -61,7 +62,11 @@ int run_mesh_render_job(const MeshRenderJob& job) {
   job.settings.validate();
   const FrameSequence sequence(job, job.on_frame);
   const TransferFunction tf = load_transfer_function(job.tf);
+  const auto load_start = std::chrono::steady_clock::now();
   const std::shared_ptr<const TetMesh> loaded = job.mesh ? job.mesh : std::make_shared<const TetMesh>(load_mesh(job));
+  // Reading and the topology (finish_tet_mesh); 0 for a mesh handed in.
+  const double load_seconds =
+      job.mesh ? 0.0 : std::chrono::duration<double>(std::chrono::steady_clock::now() - load_start).count();
   const TetMesh& mesh = *loaded;
   if (!job.quiet) {
     if (mesh.repaired_orientations) {
@@ -114,7 +119,8 @@ int run_mesh_render_job(const MeshRenderJob& job) {
           {"components", mesh.components},
           {"repaired_orientations", mesh.repaired_orientations},
           {"dropped_tets", mesh.dropped_tets},
-          {"scalar_range", {mesh.scalar_min, mesh.scalar_max}}}},
+          {"scalar_range", {mesh.scalar_min, mesh.scalar_max}},
+          {"load_seconds", load_seconds}}},
         {"image", {job.width, job.height}},
         {"settings",
          {{"integration", to_string(settings.integration)},

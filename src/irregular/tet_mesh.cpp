@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
-#include <unordered_map>
 
 #include "pvr/core/error.hpp"
 #include "pvr/core/memory_limit.hpp"
@@ -25,6 +24,72 @@ std::array<std::uint32_t, 3> face(const std::array<std::uint32_t, 4>& t, int k) 
 std::uint32_t find_root(std::vector<std::uint32_t>& parent, std::uint32_t i) {
   while (parent[i] != i) i = parent[i] = parent[parent[i]];
   return i;
+}
+
+// Neighbours across faces. Each of the 4T faces is keyed by its sorted vertex
+// triple; the keys are bucketed by their smallest vertex (a counting sort) and
+// each small bucket sorted, so equal faces end up side by side: a run of one is
+// a boundary face, of two a shared one. This replaced a hash map of vectors
+// that allocated per face and took most of the load time.
+void link_faces(TetMesh& m, const std::string& file) {
+  struct FaceKey {
+    std::uint32_t middle, largest, slot;  // slot = 4 * tetrahedron + face
+    bool operator<(const FaceKey& o) const {
+      return middle != o.middle ? middle < o.middle : largest != o.largest ? largest < o.largest : slot < o.slot;
+    }
+    bool same_face(const FaceKey& o) const { return middle == o.middle && largest == o.largest; }
+  };
+  const std::size_t slots = m.tets.size() * 4;
+  const auto sorted_face = [&](std::size_t slot) {
+    std::array<std::uint32_t, 3> f = face(m.tets[slot / 4], int(slot % 4));
+    std::sort(f.begin(), f.end());
+    return f;
+  };
+  std::vector<std::uint32_t> bucket_start(m.positions.size() + 1, 0);
+  for (std::size_t s = 0; s < slots; ++s) ++bucket_start[sorted_face(s)[0] + 1];
+  for (std::size_t v = 0; v < m.positions.size(); ++v) bucket_start[v + 1] += bucket_start[v];
+  std::vector<FaceKey> keys(slots);
+  {
+    std::vector<std::uint32_t> fill(bucket_start.begin(), bucket_start.end() - 1);
+    for (std::size_t s = 0; s < slots; ++s) {
+      const auto f = sorted_face(s);
+      keys[fill[f[0]]++] = {f[1], f[2], std::uint32_t(s)};
+    }
+  }
+#pragma omp parallel for schedule(dynamic, 1024)
+  for (std::ptrdiff_t v = 0; v < std::ptrdiff_t(m.positions.size()); ++v) {
+    std::sort(keys.begin() + bucket_start[std::size_t(v)], keys.begin() + bucket_start[std::size_t(v) + 1]);
+  }
+  m.neighbours.assign(m.tets.size(), {-1, -1, -1, -1});
+  for (std::size_t v = 0; v < m.positions.size(); ++v) {
+    const std::size_t end = bucket_start[v + 1];
+    for (std::size_t i = bucket_start[v]; i < end;) {
+      std::size_t run = 1;
+      while (i + run < end && keys[i + run].same_face(keys[i])) ++run;
+      if (run >= 2) {
+        const std::uint32_t a = keys[i].slot, b = keys[i + 1].slot;
+        const std::array<std::uint32_t, 3> fa = face(m.tets[a / 4], int(a % 4)), fb = face(m.tets[b / 4], int(b % 4));
+        // Seen from outside each tetrahedron, a shared face turns opposite ways.
+        const bool opposite = (fa[0] == fb[0] && fa[1] == fb[2] && fa[2] == fb[1]) ||
+                              (fa[0] == fb[1] && fa[1] == fb[0] && fa[2] == fb[2]) ||
+                              (fa[0] == fb[2] && fa[1] == fb[1] && fa[2] == fb[0]);
+        if (!opposite) {
+          throw input_error(file, "tetrahedra " + std::to_string(a / 4) + " and " + std::to_string(b / 4) +
+                                      " overlap: they lie on the same side of their shared face");
+        }
+        if (run > 2) {
+          const std::uint32_t c = keys[i + 2].slot;
+          const std::array<std::uint32_t, 3> fc = face(m.tets[c / 4], int(c % 4));
+          throw input_error(file, "face (" + std::to_string(fc[0]) + " " + std::to_string(fc[1]) + " " + std::to_string(fc[2]) +
+                                      ") is shared by more than two tetrahedra (" + std::to_string(a / 4) + ", " +
+                                      std::to_string(c / 4) + ", ...): the mesh is not manifold");
+        }
+        m.neighbours[a / 4][a % 4] = std::int32_t(b / 4);
+        m.neighbours[b / 4][b % 4] = std::int32_t(a / 4);
+      }
+      i += run;
+    }
+  }
 }
 
 }  // namespace
@@ -75,49 +140,7 @@ void finish_tet_mesh(TetMesh& m, const std::string& file) {
       ++m.repaired_orientations;
     }
   }
-  // Faces by their sorted vertex triple; a face seen twice joins two tetrahedra.
-  m.neighbours.assign(m.tets.size(), {-1, -1, -1, -1});
-  struct Seen {
-    std::uint32_t tet;
-    std::uint8_t face;
-    bool matched;
-  };
-  std::unordered_map<std::uint64_t, std::vector<std::pair<std::array<std::uint32_t, 3>, Seen>>> faces;
-  faces.reserve(m.tets.size() * 2);
-  for (std::uint32_t t = 0; t < m.tets.size(); ++t) {
-    for (int k = 0; k < 4; ++k) {
-      std::array<std::uint32_t, 3> f = face(m.tets[t], k), sorted = f;
-      std::sort(sorted.begin(), sorted.end());
-      const std::uint64_t key = (std::uint64_t(sorted[0]) * 0x9E3779B97F4A7C15ull) ^ (std::uint64_t(sorted[1]) << 21) ^
-                                (std::uint64_t(sorted[2]) * 0xC2B2AE3D27D4EB4Full);
-      auto& bucket = faces[key];
-      bool placed = false;
-      for (auto& [other, seen] : bucket) {
-        std::array<std::uint32_t, 3> o = other;
-        std::sort(o.begin(), o.end());
-        if (o != sorted) continue;
-        if (seen.matched) {
-          throw input_error(file, "face (" + std::to_string(f[0]) + " " + std::to_string(f[1]) + " " + std::to_string(f[2]) +
-                                      ") is shared by more than two tetrahedra (" + std::to_string(seen.tet) + ", " +
-                                      std::to_string(t) + ", ...): the mesh is not manifold");
-        }
-        // Seen from outside each tetrahedron, a shared face turns opposite ways.
-        const bool opposite = (other[0] == f[0] && other[1] == f[2] && other[2] == f[1]) ||
-                              (other[0] == f[1] && other[1] == f[0] && other[2] == f[2]) ||
-                              (other[0] == f[2] && other[1] == f[1] && other[2] == f[0]);
-        if (!opposite) {
-          throw input_error(file, "tetrahedra " + std::to_string(seen.tet) + " and " + std::to_string(t) +
-                                      " overlap: they lie on the same side of their shared face");
-        }
-        m.neighbours[seen.tet][seen.face] = std::int32_t(t);
-        m.neighbours[t][std::size_t(k)] = std::int32_t(seen.tet);
-        seen.matched = true;
-        placed = true;
-        break;
-      }
-      if (!placed) bucket.push_back({f, Seen{t, std::uint8_t(k), false}});
-    }
-  }
+  link_faces(m, file);
   m.vertex_external.assign(m.positions.size(), 0);
   m.external_faces = 0;
   for (std::uint32_t t = 0; t < m.tets.size(); ++t)
@@ -147,12 +170,14 @@ void finish_tet_mesh(TetMesh& m, const std::string& file) {
     for (std::int32_t n : m.neighbours[t])
       if (n >= 0) parent[find_root(parent, t)] = find_root(parent, std::uint32_t(n));
   m.component.assign(m.tets.size(), 0);
-  std::unordered_map<std::uint32_t, std::uint32_t> ids;
+  constexpr std::uint32_t kUnnumbered = UINT32_MAX;
+  std::vector<std::uint32_t> id_of_root(m.tets.size(), kUnnumbered);
+  m.components = 0;
   for (std::uint32_t t = 0; t < m.tets.size(); ++t) {
-    const auto [it, inserted] = ids.emplace(find_root(parent, t), std::uint32_t(ids.size()));
-    m.component[t] = it->second;
+    std::uint32_t& id = id_of_root[find_root(parent, t)];
+    if (id == kUnnumbered) id = std::uint32_t(m.components++);
+    m.component[t] = id;
   }
-  m.components = ids.size();
   if (!m.positions.empty()) {
     m.lo = m.hi = m.positions[0];
     for (const auto& p : m.positions) m.lo = glm::min(m.lo, p), m.hi = glm::max(m.hi, p);

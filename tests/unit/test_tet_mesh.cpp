@@ -142,6 +142,12 @@ TEST(TetMesh, BadInputGetsClearErrors) {
                                          "0 1 2 3\n0 2 1 4\n0 1 2 5\n"));
       },
       {"m.tet", "more than two"});
+  // Two tetrahedra on the same side of their shared face overlap.
+  test::expect_input_error(
+      [&] {
+        read_tet_mesh(dir.write("o.tet", "TET\n5 2\n0 0 0 0\n1 0 0 0\n0 1 0 0\n0 0 1 0\n1 1 1 0\n0 1 2 3\n0 1 2 4\n"));
+      },
+      {"o.tet", "tetrahedra 0 and 1 overlap", "same side of their shared face"});
   std::string hex = "# vtk DataFile Version 2.0\nh\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS 8 float\n";
   for (int i = 0; i < 8; ++i) hex += std::to_string(i & 1) + " " + std::to_string((i >> 1) & 1) + " " + std::to_string(i >> 2) + "\n";
   hex += "CELLS 1 9\n8 0 1 3 2 4 5 7 6\nCELL_TYPES 1\n12\nPOINT_DATA 8\nSCALARS s float\nLOOKUP_TABLE default\n0 0 0 0 0 0 0 0\n";
