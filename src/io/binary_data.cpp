@@ -86,6 +86,15 @@ std::vector<std::uint8_t> read_file_bytes(const std::string& path) {
   return bytes;
 }
 
+std::vector<std::uint8_t> read_detached_data(const std::string& header, const std::string& field, const std::string& name,
+                                             const std::string& path) {
+  try {
+    return read_file_bytes(path);
+  } catch (const InputError& e) {
+    throw input_error(header, field + " '" + name + "': " + e.what());
+  }
+}
+
 void check_room(std::uint64_t values, double min_bytes_each, std::uint64_t available, const std::string& file,
                 const std::string& what) {
   // Small claims are left to the reader, which finds the exact line or offset where the data ends.

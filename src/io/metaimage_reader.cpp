@@ -79,7 +79,7 @@ Volume read_metaimage(const std::string& path) {
   }
   const bool local = data_file == "LOCAL";
   const std::string data_path = local ? path : join_path(directory_of(path), data_file);
-  const std::vector<std::uint8_t> detached = local ? std::vector<std::uint8_t>{} : read_file_bytes(data_path);
+  const std::vector<std::uint8_t> detached = local ? std::vector<std::uint8_t>{} : read_detached_data(path, "ElementDataFile", data_file, data_path);
   const std::vector<std::uint8_t>& data = local ? bytes : detached;
   const std::uint64_t offset = payload_offset(data, local ? header.offset() : 0, header_size,
                                               std::uint64_t(volume.voxel_count()) * scalar_size(*type), data_path);

@@ -105,7 +105,7 @@ Volume read_nrrd(const std::string& path) {
   std::uint64_t offset = header.offset();
   if (!data_file.empty()) {
     data_path = join_path(directory_of(path), data_file);
-    detached = read_file_bytes(data_path);
+    detached = read_detached_data(path, "data file", data_file, data_path);
     offset = 0;
   } else if (!blank_seen) {
     throw input_error_at_line(path, header.line_number(), "header ends without the blank line that precedes attached data");

@@ -193,7 +193,7 @@ TEST(CrashRegressions, DirectoriesAreRefusedAsInput) {
   test::expect_input_error([&] { read_tet_mesh(dir.file("x.tet")); }, {"x.tet", "is a directory"});
   // A detached header whose data file is its own folder.
   const std::string nhdr = dir.write("v.nhdr", "NRRD0005\ntype: uchar\ndimension: 3\nsizes: 2 2 2\nencoding: raw\ndata file: .\n");
-  test::expect_input_error([&] { read_volume(nhdr); }, {"is a directory"});
+  test::expect_input_error([&] { read_volume(nhdr); }, {"v.nhdr: data file '.'", "is a directory"});
 }
 
 }  // namespace
