@@ -8,6 +8,8 @@ function(pvr_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE pvr GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+  # The test code at -O1: a third less to compile, and the time is spent in libpvr (-O3).
+  target_compile_options(${name} PRIVATE -O1)
   target_compile_definitions(${name} PRIVATE
     PVR_TEST_DATA_DIR="${PVR_TEST_DATA_DIR}"
     PVR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
