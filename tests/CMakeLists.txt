@@ -154,6 +154,9 @@ foreach(t arguments session faults)
     set_tests_properties(pvrsh.${t} PROPERTIES RESOURCE_LOCK mpirun)  # pvrd starts mpirun jobs
   endif()
 endforeach()
+# The long ones first (a clean clone has no timings for ctest to order by): the
+# soak alone takes two minutes and would otherwise run last, by itself.
+set_tests_properties(pvrsh.faults PROPERTIES COST 10000)
 add_test(NAME pvrsh.gui COMMAND xvfb-run -a -s "-screen 0 1280x1024x24" wish8.6 ${PROJECT_SOURCE_DIR}/pvrsh/tests/gui.test)
 set_tests_properties(pvrsh.gui PROPERTIES ENVIRONMENT "${pvrsh_test_env}" TIMEOUT 600)
 pvr_test(test_sweep_caster unit/test_sweep_caster.cpp)

@@ -98,7 +98,7 @@ std::size_t TetMesh::bytes() const {
   return positions.size() * sizeof(glm::dvec3) + scalars.size() * sizeof(double) +
          tets.size() * sizeof(std::array<std::uint32_t, 4>) + neighbours.size() * sizeof(std::array<std::int32_t, 4>) +
          vertex_external.size() +
-         (component.size() + external_vertices.size() + vertex_tet_offsets.size() + vertex_tets.size()) *
+         (external_vertices.size() + vertex_tet_offsets.size() + vertex_tets.size()) *
              sizeof(std::uint32_t);
 }
 
@@ -169,15 +169,9 @@ void finish_tet_mesh(TetMesh& m, const std::string& file) {
   for (std::uint32_t t = 0; t < m.tets.size(); ++t)
     for (std::int32_t n : m.neighbours[t])
       if (n >= 0) parent[find_root(parent, t)] = find_root(parent, std::uint32_t(n));
-  m.component.assign(m.tets.size(), 0);
-  constexpr std::uint32_t kUnnumbered = UINT32_MAX;
-  std::vector<std::uint32_t> id_of_root(m.tets.size(), kUnnumbered);
+  // Only their number is kept: nothing asks which component a tetrahedron is in.
   m.components = 0;
-  for (std::uint32_t t = 0; t < m.tets.size(); ++t) {
-    std::uint32_t& id = id_of_root[find_root(parent, t)];
-    if (id == kUnnumbered) id = std::uint32_t(m.components++);
-    m.component[t] = id;
-  }
+  for (std::uint32_t t = 0; t < m.tets.size(); ++t) m.components += find_root(parent, t) == t;
   if (!m.positions.empty()) {
     m.lo = m.hi = m.positions[0];
     for (const auto& p : m.positions) m.lo = glm::min(m.lo, p), m.hi = glm::max(m.hi, p);

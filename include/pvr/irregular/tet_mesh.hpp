@@ -26,7 +26,6 @@ struct TetMesh {
   std::vector<std::uint32_t> external_vertices;         // their indices: the sweep's seeds
   // Incident tetrahedra of vertex v: vertex_tets[vertex_tet_offsets[v] .. vertex_tet_offsets[v+1]).
   std::vector<std::uint32_t> vertex_tet_offsets, vertex_tets;
-  std::vector<std::uint32_t> component;                 // per tetrahedron
   std::size_t external_faces = 0, components = 0, repaired_orientations = 0;
   std::size_t dropped_tets = 0;  // set by readers: zero-volume pieces of collapsed cells left out
   glm::dvec3 lo{0}, hi{0};  // bounding box
