@@ -44,14 +44,13 @@ void write_image(const std::string& path, const Image& image) {
   create_parent_directory(path);
   const auto dot = path.find_last_of('.');
   const std::string ext = dot == std::string::npos ? "" : to_lower(path.substr(dot));
-  std::string failed;
+  std::string failed;  // the plugin's whole reason, "no image writer for '.xyz' (...)" among them
   if (ext == ".exr") {
     failed = oiio_plugin().write(path, image.width(), image.height(), 4, true, image.pixels().data());
   } else {
     const std::vector<std::uint8_t> rgb = image.to_rgb8();
     failed = oiio_plugin().write(path, image.width(), image.height(), 3, false, rgb.data());
   }
-  if (failed.rfind("no image writer", 0) == 0) throw Error(path + ": no image writer for '" + ext + "' " + failed.substr(16));
   if (!failed.empty()) throw Error(path + ": " + failed);
 }
 

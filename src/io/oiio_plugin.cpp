@@ -3,7 +3,9 @@
 // needs nothing from the program that loads it.
 #include "pvr/io/oiio_plugin.hpp"
 
+#include <cctype>
 #include <cstring>
+#include <filesystem>
 #include <memory>
 
 #include <OpenImageIO/imagebuf.h>
@@ -16,7 +18,11 @@ using OIIO::TypeDesc;
 
 std::string write(const std::string& path, int width, int height, int channels, bool is_float, const void* pixels) {
   auto out = OIIO::ImageOutput::create(path);
-  if (!out) return "no image writer (" + OIIO::geterror() + ")";
+  if (!out) {
+    std::string ext = std::filesystem::path(path).extension().string();
+    for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+    return "no image writer for '" + ext + "' (" + OIIO::geterror() + ")";
+  }
   OIIO::ImageSpec spec(width, height, channels, is_float ? TypeDesc::FLOAT : TypeDesc::UINT8);
   if (channels == 4) spec.alpha_channel = 3;
   if (!out->open(path, spec) || !out->write_image(spec.format, pixels)) return "cannot write image: " + out->geterror();

@@ -103,7 +103,7 @@ std::size_t TetMesh::bytes() const {
 }
 
 void finish_tet_mesh(TetMesh& m, const std::string& file) {
-  // The topology's arrays and the face hash (about 100 bytes a tetrahedron at its peak,
+  // The topology's arrays and the face keys (about 100 bytes a tetrahedron at its peak,
   // 41 a vertex) come on top of what the reader holds: refuse what cannot fit first.
   require_memory(double(m.tets.size()) * 100.0 + double(m.positions.size()) * 41.0,
                  file + ": " + std::to_string(m.tets.size()) + " tetrahedra");
