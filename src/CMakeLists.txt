@@ -62,6 +62,9 @@ set(pvr_data_sources
   tin/polygon_set.cpp
   tin/domain_polygons.cpp
   tin/vertical_error.cpp
+  tin/tin_mesh.cpp
+  tin/polygon_triangulation.cpp
+  tin/tin_decimation.cpp
   tin/safe_edges.cpp
   tin/greedy_cuts.cpp
   tin/tin_job.cpp

@@ -37,6 +37,12 @@ std::size_t peak_resident_bytes() {
   return std::size_t(usage.ru_maxrss) * 1024;
 }
 
+TinMethod resolve_decimation_start(const TinJob& job, const GreedyCutsOptions& options) {
+  if (job.start == TinMethod::Decimation) throw InputError("--start: decimation cannot start from itself (greedy-cuts or insertion)");
+  if (job.start) return *job.start;
+  return options.feasibility == Feasibility::Strong || !options.features.empty() ? TinMethod::GreedyCuts : TinMethod::Insertion;
+}
+
 std::string epsilon_text(double eps) {
   std::ostringstream s;
   s << eps;
@@ -71,10 +77,18 @@ std::size_t run_tin_job(const TinJob& job) {
   if (!job.window.empty()) dem = crop_height_field(dem, job.window);
   GreedyCutsOptions options = job.options;
   if (!job.features_path.empty()) {
-    if (job.method == TinMethod::Insertion) throw InputError("--features needs --method greedy-cuts");
     options.features = read_tin_features(job.features_path);
     validate_tin_features(options.features, dem);
   }
+  const bool decimate = job.method == TinMethod::Decimation;
+  const TinMethod made_by = decimate ? resolve_decimation_start(job, options) : job.method;
+  if (job.start && !decimate) throw InputError("--start needs --method decimation");
+  if (made_by == TinMethod::Insertion && !options.features.empty()) throw InputError("--features needs greedy-cuts (insertion keeps no features)");
+  if (made_by == TinMethod::Insertion && decimate && options.feasibility == Feasibility::Strong)
+    throw InputError("--feasibility strong needs --start greedy-cuts (insertion makes weakly feasible TINs only)");
+  // Decimation makes up for a start's extra triangles: Greedy-Cuts' one weak pass is enough.
+  GreedyCutsOptions start_options = options;
+  if (decimate) start_options.keep_smaller_strong = false;
   const std::size_t rss_input = resident_bytes();
   const std::vector<double> levels = job.hierarchy.empty() ? std::vector<double>{options.epsilon} : job.hierarchy;
   const bool multi = levels.size() > 1;
@@ -101,10 +115,26 @@ std::size_t run_tin_job(const TinJob& job) {
     const auto start = std::chrono::steady_clock::now();
     GreedyCutsStats gc;
     GreedyInsertionStats gi;
-    if (job.method == TinMethod::GreedyCuts) gc = greedy_cuts(dem, options, sink);
-    else gi = greedy_insertion(dem, eps, sink);
+    TinDecimationStats ds;
+    std::unique_ptr<TinDecimator> decimator;
+    if (decimate) {
+      TinDecimationOptions d;
+      d.epsilon = eps;
+      d.feasibility = options.feasibility;
+      d.features = options.features;
+      decimator = std::make_unique<TinDecimator>(dem, d);
+    }
+    const TriangleSink first = decimator ? decimator->sink() : TriangleSink(sink);
+    if (made_by == TinMethod::GreedyCuts) gc = greedy_cuts(dem, start_options, first);
+    else gi = greedy_insertion(dem, eps, first);
+    triangles = made_by == TinMethod::GreedyCuts ? gc.triangles : gi.triangles;
+    if (decimator) {
+      const double spent = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      decimator->set_seconds_budget(std::max(0.0, job.time_budget_seconds - spent));
+      ds = decimator->run(sink);
+      triangles = ds.triangles;
+    }
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    triangles = job.method == TinMethod::GreedyCuts ? gc.triangles : gi.triangles;
     if (writer) writer->close();
     if (!png.empty()) write_image(png, tin_preview(dem, kept));
     const bool strong = options.feasibility == Feasibility::Strong;
@@ -116,14 +146,15 @@ std::size_t run_tin_job(const TinJob& job) {
           {"valid_samples", dem.valid_count()},
           {"epsilon", eps},
           {"method", kTinMethodNames.name(job.method)},
-          {"feasibility", kFeasibilityNames.name(job.method == TinMethod::Insertion || !strong ? Feasibility::Weak : Feasibility::Strong)},
+          {"feasibility", kFeasibilityNames.name(made_by == TinMethod::Insertion || !strong ? Feasibility::Weak : Feasibility::Strong)},
           {"triangles", triangles},
           {"vertices", writer ? writer->vertex_count() : 0},
           {"seconds", seconds},
           {"input_bytes", dem.heights.size() * (sizeof(double) + sizeof(std::uint8_t))},
           {"peak_rss_beyond_input_bytes", peak_rss > rss_input ? peak_rss - rss_input : 0},
           {"triangles_kept_for_checking", keep}};
-      if (job.method == TinMethod::GreedyCuts) {
+      if (decimate) doc["start"] = kTinMethodNames.name(made_by);
+      if (made_by == TinMethod::GreedyCuts) {
         doc["working_bytes"] = gc.peak_polygon_bytes;
         doc["peak_polygon_vertices"] = gc.peak_polygon_vertices;
         doc["operations"] = {{"ears", gc.ears}, {"bites", gc.bites}, {"splits", gc.splits},
@@ -135,6 +166,14 @@ std::size_t run_tin_job(const TinJob& job) {
       } else {
         doc["working_bytes"] = gi.peak_bytes;
         doc["operations"] = {{"insertions", gi.insertions}};
+      }
+      if (decimator) {
+        doc["working_bytes"] = std::max<std::size_t>(doc["working_bytes"].get<std::size_t>(), ds.peak_bytes);
+        doc["decimation"] = {{"triangles_before", ds.triangles_before}, {"vertices_before", ds.vertices_before},
+                             {"removed_vertices", ds.removed},
+                             {"flips", ds.flips}, {"rounds", ds.rounds}, {"seconds", ds.seconds},
+                             {"stopped_by_budget", ds.stopped_by_budget}, {"polygons_too_large", ds.polygons_too_large},
+                             {"peak_bytes", ds.peak_bytes}};
       }
       if (check) {
         const TinCheck c = check_tin(dem, kept);

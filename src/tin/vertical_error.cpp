@@ -26,7 +26,11 @@ VerticalError::VerticalError(const HeightField& dem, double epsilon, bool strong
 }
 
 double VerticalError::triangle(P a, P b, P c, bool full, bool at_grid_points_only) const {
-  const double limit = full ? kInfinity : eps_ + tolerance_;
+  return triangle_up_to(a, b, c, full ? kInfinity : eps_ + tolerance_, at_grid_points_only);
+}
+
+double VerticalError::triangle_up_to(P a, P b, P c, double limit, bool at_grid_points_only) const {
+  const bool full = limit == kInfinity;
   const double det = double(cross(a, b, c));
   const double za = z(a), dzb = z(b) - za, dzc = z(c) - za;
   const double gx = (dzb * (c.y - a.y) - dzc * (b.y - a.y)) / det;

@@ -27,6 +27,8 @@ class VerticalError {
   // sparse pass first rejects most misfits cheaply. Strong: the edges too,
   // unless `at_grid_points_only`.
   double triangle(P a, P b, P c, bool full = false, bool at_grid_points_only = false) const;
+  // The same, stopping early once over `limit` (which may be below epsilon).
+  double triangle_up_to(P a, P b, P c, double limit, bool at_grid_points_only = false) const;
   // The segment a-b against the DEM's surface where it crosses the grid's edges.
   double edge(P a, P b) const;
   // A segment of the output by itself (the boundary and the edge features' 1-D

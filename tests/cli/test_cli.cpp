@@ -220,6 +220,8 @@ TEST(PvrCli, TinFromAnEsriGrid) {
   std::stringstream text;
   text << stats.rdbuf();
   EXPECT_NE(text.str().find("\"covers_exactly_once\": true"), std::string::npos) << text.str();
+  EXPECT_NE(text.str().find("\"method\": \"decimation\""), std::string::npos) << text.str();  // the default
+  EXPECT_NE(text.str().find("\"start\": \"insertion\""), std::string::npos) << text.str();
   std::ifstream off(dir.file("t.off"));
   std::string magic;
   off >> magic;
@@ -231,6 +233,10 @@ TEST(PvrCli, TinFromAnEsriGrid) {
   expect_one_line_error("tin " + dem + " --epsilon 1 --window 100,0,120,67", {"window 120x67 at (100, 0) leaves"});
   expect_one_line_error("tin " + dem + " --epsilon 1 --window 1,2,3", {"C0,R0,W,H"});
   expect_one_line_error("tin " + dem + " --epsilon 1 --method fastest", {"--method"});
+  expect_one_line_error("tin " + dem + " --epsilon 1 --method greedy-cuts --start insertion", {"--start needs --method decimation"});
+  expect_one_line_error("tin " + dem + " --epsilon 1 --start insertion --feasibility strong", {"--start greedy-cuts"});
+  expect_one_line_error("tin " + dem + " --epsilon 1 --start decimation", {"--start"});
+  expect_one_line_error("tin " + dem + " --epsilon 1 --time-budget -1", {"--time-budget"});
   expect_one_line_error("tin " + dem + " --epsilon 1 --features " + dir.write("bad.txt", "point 1 2\nedge 1 2 3 4\n"),
                         {"bad.txt:2", "unknown feature"});
   expect_one_line_error("tin " + dem + " --epsilon 1 --features " + dir.write("out.txt", "point 500 2\n"),

@@ -1,16 +1,22 @@
 #pragma once
-// `pvr tin`: DEM in, TIN out (Greedy-Cuts or the greedy-insertion baseline),
+// `pvr tin`: DEM in, TIN out (decimation, Greedy-Cuts or the greedy-insertion baseline),
 // checked by the brute-force checker when statistics are asked for; one TIN
 // per epsilon of a hierarchy, each written as it is made.
+#include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "pvr/tin/greedy_cuts.hpp"
+#include "pvr/tin/tin_decimation.hpp"
 
 namespace pvr {
 
-enum class TinMethod { GreedyCuts, Insertion };
-inline constexpr EnumNames<TinMethod, 2> kTinMethodNames{{{{TinMethod::GreedyCuts, "greedy-cuts"}, {TinMethod::Insertion, "insertion"}}}};
+// decimation: a TIN made by another method (its start), then decimated
+// (tin_decimation.hpp); the default, for it makes the smallest TINs.
+enum class TinMethod { GreedyCuts, Insertion, Decimation };
+inline constexpr EnumNames<TinMethod, 3> kTinMethodNames{
+    {{{TinMethod::GreedyCuts, "greedy-cuts"}, {TinMethod::Insertion, "insertion"}, {TinMethod::Decimation, "decimation"}}}};
 
 struct TinJob {
   std::string dem;            // .asc, .dem, .hgt, .tif, gen:..., or raw with raw_layout
@@ -21,7 +27,13 @@ struct TinJob {
   std::string png_path;       // preview: the shaded DEM with the TIN's edges
   std::string features_path;  // point and edge features (docs/formats.md)
   std::vector<double> hierarchy;  // decreasing epsilons; empty: options.epsilon alone
-  TinMethod method = TinMethod::GreedyCuts;
+  TinMethod method = TinMethod::Decimation;
+  // Decimation's start; by default insertion for weak feasibility, Greedy-Cuts
+  // for strong or with features (insertion keeps neither).
+  std::optional<TinMethod> start;
+  // Decimation stops once the level has taken this long (its TIN is valid at
+  // every step): the smallest TIN within a time budget.
+  double time_budget_seconds = std::numeric_limits<double>::infinity();
   GreedyCutsOptions options;
   bool check = true;          // with --stats: run the checker (keeps the triangles)
   bool georef = false;

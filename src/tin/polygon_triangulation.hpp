@@ -1,0 +1,33 @@
+#pragma once
+// The triangulation of a small simple polygon that keeps its worst triangle
+// best (internal to tin/): decimation fills the hole a removed vertex leaves
+// with it. Dynamic programming over the polygon's sub-chains (O(n^3) triangles
+// for n corners), using only diagonals that lie inside the polygon, decided by
+// exact integer predicates; the triangle cost is the caller's (the vertical
+// error), asked lazily and only where it could still improve the answer.
+#include <array>
+#include <functional>
+#include <limits>
+#include <vector>
+
+#include "polygon_set.hpp"
+
+namespace pvr::tin_detail {
+
+// Polygons with more corners than this are not triangulated (their vertex stays).
+inline constexpr int kMaxTriangulatedPolygon = 24;
+
+struct PolygonTriangulation {
+  double worst = std::numeric_limits<double>::infinity();  // the largest triangle cost; infinite: none within the limit
+  std::vector<std::array<int, 3>> triangles;                 // indices into the polygon, counter-clockwise
+  bool found() const { return worst != std::numeric_limits<double>::infinity(); }
+};
+
+// `polygon` is simple and counter-clockwise (consecutive collinear corners are
+// allowed: no triangle is made flat). cost(i, j, k) is asked only for
+// counter-clockwise triangles with inside diagonals; a cost over `limit`
+// rules the triangle out.
+using TriangleCost = std::function<double(int, int, int)>;
+PolygonTriangulation triangulate_min_max(const std::vector<P>& polygon, const TriangleCost& cost, double limit);
+
+}  // namespace pvr::tin_detail
