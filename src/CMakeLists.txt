@@ -34,6 +34,7 @@ set(pvr_data_sources
   io/height_field.cpp
   io/procedural_height_field.cpp
   io/tin_writer.cpp
+  io/height_field_writer.cpp
   io/json_file.cpp
   io/base64.cpp
   io/vtk_xml_file.cpp

@@ -37,6 +37,7 @@ class TinCommand : public Command {
                       "Strong: one pass, taking least-deviation ears at dead ends (the dissertation's relaxation)");
     subcommand_->add_flag("--one-pass", one_pass_, "Weak: only the weak pass (faster; by default the strong pass runs too and the smaller TIN is kept)");
     subcommand_->add_option("--window", tin_.window, "C0,R0,W,H: only this window of the DEM (e.g. Table 1's 120x120)");
+    subcommand_->add_option("--write-dem", tin_.dem_out, "Also write the DEM it simplifies (after --window) as an ESRI ASCII grid (.asc)");
     subcommand_->add_flag("--no-check", no_check_, "With --stats: skip the checker (and keeping the triangles), for memory runs");
     subcommand_->add_flag("--quiet", tin_.quiet, "No summary line");
   }

@@ -10,6 +10,7 @@
 
 #include "domain_polygons.hpp"
 #include "grid_predicates.hpp"
+#include "vertical_error.hpp"
 #include "pvr/core/error.hpp"
 
 namespace pvr {
@@ -37,11 +38,8 @@ struct Candidate {
 
 class Inserter {
  public:
-  Inserter(const HeightField& dem, double eps) : h_(dem), eps_(eps) {
-    double scale = 1;
-    for (std::size_t i = 0; i < dem.heights.size(); ++i)
-      if (dem.valid[i]) scale = std::max(scale, std::abs(dem.heights[i]));
-    tolerance_ = 1e-9 * scale;
+  Inserter(const HeightField& dem, double eps) : h_(dem), eps_(eps), error_(dem, eps, false) {
+    tolerance_ = error_.limit() - eps;
   }
 
   GreedyInsertionStats run(const TriangleSink& emit) {
@@ -102,25 +100,15 @@ class Inserter {
     f->info().stamp = ++stamp_;
     f->info().in_domain = in_domain(a, b, c);
     if (!f->info().in_domain) return;
-    const double det = double(tin_detail::cross(a, b, c));
-    if (det <= 0) return;
-    double worst = -1;
+    if (tin_detail::cross(a, b, c) <= 0) return;
     P worst_point{};
-    for (int y = std::min({a.y, b.y, c.y}); y <= std::max({a.y, b.y, c.y}); ++y)
-      for (int x = std::min({a.x, b.x, c.x}); x <= std::max({a.x, b.x, c.x}); ++x) {
-        const P q(x, y);
-        if (q == a || q == b || q == c) continue;  // the plane passes through its vertices
-        const std::int64_t wa = tin_detail::cross(b, c, q), wb = tin_detail::cross(c, a, q), wc = tin_detail::cross(a, b, q);
-        if (wa < 0 || wb < 0 || wc < 0) continue;
-        // Barycentric fractions (each in [0, 1]) times heights: no product overflows.
-        const double e = std::abs(double(wa) / det * z(a) + double(wb) / det * z(b) + double(wc) / det * z(c) - z(q));
-        if (e > worst) worst = e, worst_point = q;
-      }
+    const double worst = error_.worst_point(a, b, c, worst_point);
     if (worst > eps_ + tolerance_) heap_.push({worst, worst_point, f, f->info().stamp});
   }
 
   const HeightField& h_;
   double eps_, tolerance_ = 0;
+  tin_detail::VerticalError error_;
   Cdt cdt_;
   std::priority_queue<Candidate> heap_;
   std::uint64_t stamp_ = 0;

@@ -23,7 +23,7 @@ PolygonTriangulation triangulate_min_max(const std::vector<P>& polygon, const Tr
   if (n < 3 || n > kMaxTriangulatedPolygon) return result;
   const auto at = [&](int i) { return polygon[(i % n + n) % n]; };
   // inside[i][j]: i-j may be an edge of the triangulation (a side, or an inner diagonal).
-  std::vector<char> inside(std::size_t(n) * n, 0);
+  std::array<char, kMaxTriangulatedPolygon * kMaxTriangulatedPolygon> inside{};
   for (int i = 0; i < n; ++i) {
     inside[i * n + (i + 1) % n] = inside[((i + 1) % n) * n + i] = 1;
     for (int j = i + 2; j < n; ++j) {
@@ -40,8 +40,9 @@ PolygonTriangulation triangulate_min_max(const std::vector<P>& polygon, const Tr
     }
   }
   // best[i][j]: the sub-polygon i, i+1, ..., j closed by i-j; split[i][j]: its apex.
-  std::vector<double> best(std::size_t(n) * n, kUnfilled);
-  std::vector<int> split(std::size_t(n) * n, -1);
+  std::array<double, kMaxTriangulatedPolygon * kMaxTriangulatedPolygon> best;
+  std::array<int, kMaxTriangulatedPolygon * kMaxTriangulatedPolygon> split;
+  std::fill_n(best.begin(), n * n, kUnfilled);
   for (int i = 0; i + 1 < n; ++i) best[i * n + i + 1] = 0;
   for (int gap = 2; gap < n; ++gap)
     for (int i = 0; i + gap < n; ++i) {
@@ -60,15 +61,16 @@ PolygonTriangulation triangulate_min_max(const std::vector<P>& polygon, const Tr
     }
   if (best[n - 1] == kUnfilled) return result;
   result.worst = best[n - 1];
-  std::vector<std::array<int, 2>> todo{{0, n - 1}};
-  while (!todo.empty()) {
-    const auto [i, j] = todo.back();
-    todo.pop_back();
+  std::array<std::array<int, 2>, 2 * kMaxTriangulatedPolygon> todo;  // a depth-first stack: at most n - 1 deep
+  int pending = 0;
+  todo[pending++] = {0, n - 1};
+  while (pending > 0) {
+    const auto [i, j] = todo[--pending];
     if (j - i < 2) continue;
     const int k = split[i * n + j];
     result.triangles.push_back({i, k, j});
-    todo.push_back({i, k});
-    todo.push_back({k, j});
+    todo[pending++] = {i, k};
+    todo[pending++] = {k, j};
   }
   return result;
 }

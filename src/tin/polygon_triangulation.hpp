@@ -6,7 +6,6 @@
 // exact integer predicates; the triangle cost is the caller's (the vertical
 // error), asked lazily and only where it could still improve the answer.
 #include <array>
-#include <functional>
 #include <limits>
 #include <vector>
 
@@ -27,7 +26,19 @@ struct PolygonTriangulation {
 // allowed: no triangle is made flat). cost(i, j, k) is asked only for
 // counter-clockwise triangles with inside diagonals; a cost over `limit`
 // rules the triangle out.
-using TriangleCost = std::function<double(int, int, int)>;
+// A reference to the caller's cost (no copy, no allocation: it is asked in
+// the innermost loop); it must outlive the call it is passed to.
+class TriangleCost {
+ public:
+  template <class F>
+  TriangleCost(const F& f)  // NOLINT: implicit, as std::function's
+      : object_(&f), call_([](const void* o, int i, int j, int k) { return (*static_cast<const F*>(o))(i, j, k); }) {}
+  double operator()(int i, int j, int k) const { return call_(object_, i, j, k); }
+
+ private:
+  const void* object_;
+  double (*call_)(const void*, int, int, int);
+};
 PolygonTriangulation triangulate_min_max(const std::vector<P>& polygon, const TriangleCost& cost, double limit);
 
 }  // namespace pvr::tin_detail

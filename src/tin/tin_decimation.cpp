@@ -35,6 +35,10 @@ struct TinDecimator::Impl {
   TinMesh mesh;
   std::vector<char> locked;            // features and their edges' vertices
   std::vector<std::uint32_t> stamp;    // queue entries of an older stamp are stale
+  // A neighbour's removal changed the star: the entry's cost is a guess, and is
+  // recomputed when it comes up (once, however many neighbours went meanwhile).
+  std::vector<char> dirty;
+  std::vector<char> queued;            // has a current entry
   std::vector<float> triangle_error;   // per slot, for flips; NaN: not known
   std::priority_queue<Entry, std::vector<Entry>, std::greater<>> queue;
   std::size_t peak_queue = 0;
@@ -90,13 +94,24 @@ struct TinDecimator::Impl {
         polygon, [&](int i, int j, int k) { return error.triangle(polygon[i], polygon[j], polygon[k]); }, error.limit());
   }
 
+  void push(double cost, int v) {
+    queue.push({cost, v, stamp[v]});
+    queued[v] = 1;
+    peak_queue = std::max(peak_queue, queue.size());
+  }
+
   void evaluate(int v) {
     ++stamp[v];
+    dirty[v] = 0;
+    queued[v] = 0;
     const PolygonTriangulation r = removal(v);
-    if (r.found()) {
-      queue.push({r.worst, v, stamp[v]});
-      peak_queue = std::max(peak_queue, queue.size());
-    }
+    if (r.found()) push(r.worst, v);
+  }
+
+  // v's star changed: its entry (or a new one at the back) is re-evaluated when it comes up.
+  void mark_dirty(int v) {
+    dirty[v] = 1;
+    if (!queued[v]) push(error.limit(), v);
   }
 
   void forget_errors(const std::vector<int>& slots) {
@@ -112,14 +127,19 @@ struct TinDecimator::Impl {
       const Entry e = queue.top();
       queue.pop();
       if (e.stamp != stamp[e.vertex]) continue;
+      if (dirty[e.vertex]) {
+        evaluate(e.vertex);
+        continue;
+      }
       if ((removed & 255) == 0 && out_of_time()) break;
       const PolygonTriangulation r = removal(e.vertex);
       PVR_CHECK(r.found(), "TIN decimation: a vertex's removal no longer fits though its star is unchanged");
       neighbours = star.link;
       forget_errors(mesh.replace_star(star, r.triangles));
       ++stamp[e.vertex];
+      queued[e.vertex] = 0;
       ++removed;
-      for (int u : neighbours) evaluate(u);
+      for (int u : neighbours) mark_dirty(u);
     }
     return removed;
   }
@@ -177,6 +197,8 @@ struct TinDecimator::Impl {
     stats.vertices_before = std::size_t(mesh.vertex_count());
     lock_features();
     stamp.assign(mesh.vertex_count(), 0);
+    dirty.assign(mesh.vertex_count(), 0);
+    queued.assign(mesh.vertex_count(), 0);
     for (int v = 0; v < mesh.vertex_count(); ++v) evaluate(v);
     for (int round = 0; round < o.max_rounds; ++round) {
       ++stats.rounds;
@@ -186,10 +208,10 @@ struct TinDecimator::Impl {
       const std::vector<int> touched = flip_round();
       if (touched.empty() || out_of_time()) break;
       for (int v : touched)
-        if (mesh.triangles_at(v) > 0) evaluate(v);
+        if (mesh.triangles_at(v) > 0) mark_dirty(v);
     }
     stats.peak_bytes = mesh.memory_bytes() + peak_queue * sizeof(Entry) +
-                       locked.capacity() + stamp.capacity() * sizeof(std::uint32_t) + triangle_error.capacity() * sizeof(float);
+                       locked.capacity() + dirty.capacity() + queued.capacity() + stamp.capacity() * sizeof(std::uint32_t) + triangle_error.capacity() * sizeof(float);
     stats.triangles = mesh.triangle_count();
     stats.vertices = 0;
     for (int v = 0; v < mesh.vertex_count(); ++v) stats.vertices += mesh.triangles_at(v) > 0;

@@ -14,6 +14,7 @@
 #include "pvr/core/error.hpp"
 #include "pvr/core/file_names.hpp"
 #include "pvr/core/number_parsing.hpp"
+#include "pvr/io/height_field_writer.hpp"
 #include "pvr/io/image_io.hpp"
 #include "pvr/io/json_file.hpp"
 #include "pvr/io/tin_writer.hpp"
@@ -75,6 +76,7 @@ std::size_t run_tin_job(const TinJob& job) {
   HeightField dem = job.raw_layout.empty() ? read_height_field(job.dem)
                                            : read_raw_dem(job.dem, parse_raw_dem_layout(job.raw_layout));
   if (!job.window.empty()) dem = crop_height_field(dem, job.window);
+  if (!job.dem_out.empty()) write_esri_ascii(job.dem_out, dem);
   GreedyCutsOptions options = job.options;
   if (!job.features_path.empty()) {
     options.features = read_tin_features(job.features_path);

@@ -7,27 +7,47 @@
 
 namespace pvr::tin_detail {
 
-void TinMesh::add_triangle(P a, P b, P c) {
-  std::array<int, 3> t{};
-  const P corners[3] = {a, b, c};
-  for (int k = 0; k < 3; ++k) {
-    const std::uint64_t key = (std::uint64_t(std::uint32_t(corners[k].y)) << 32) | std::uint32_t(corners[k].x);
-    const auto [it, added] = vertex_of_position_.try_emplace(key, int(position_.size()));
-    if (added) {
-      position_.push_back(corners[k]);
-      triangles_at_.push_back(0);
-      some_triangle_.push_back(int(corners_.size()));
-    }
-    t[k] = it->second;
-    ++triangles_at_[t[k]];
-  }
-  corners_.push_back(t);
-  across_.push_back({kNone, kNone, kNone});
-  ++live_;
+namespace {
+
+// Interleaved bits of (x, y): the Z-order curve's index of a grid point.
+std::uint64_t z_order(P p) {
+  const auto spread = [](std::uint64_t v) {
+    v &= 0xffffffffu;
+    v = (v | (v << 16)) & 0x0000ffff0000ffffull;
+    v = (v | (v << 8)) & 0x00ff00ff00ff00ffull;
+    v = (v | (v << 4)) & 0x0f0f0f0f0f0f0f0full;
+    v = (v | (v << 2)) & 0x3333333333333333ull;
+    return (v | (v << 1)) & 0x5555555555555555ull;
+  };
+  return spread(std::uint32_t(p.x)) | (spread(std::uint32_t(p.y)) << 1);
 }
 
+}  // namespace
+
 void TinMesh::link() {
-  vertex_of_position_ = {};
+  // Triangles in the Z-order of their centroids, vertices in their own.
+  std::sort(pending_.begin(), pending_.end(), [](const auto& s, const auto& t) {
+    return z_order((s[0] + s[1] + s[2]) / 3) < z_order((t[0] + t[1] + t[2]) / 3);
+  });
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> corners;  // (z-order, 3 * triangle + corner)
+  corners.reserve(3 * pending_.size());
+  for (std::size_t t = 0; t < pending_.size(); ++t)
+    for (int k = 0; k < 3; ++k) corners.emplace_back(z_order(pending_[t][k]), std::uint32_t(3 * t + k));
+  std::sort(corners.begin(), corners.end());
+  corners_.assign(pending_.size(), {kNone, kNone, kNone});
+  across_.assign(pending_.size(), {kNone, kNone, kNone});
+  for (std::size_t k = 0; k < corners.size(); ++k) {
+    if (k == 0 || corners[k].first != corners[k - 1].first) {
+      position_.push_back(pending_[corners[k].second / 3][corners[k].second % 3]);
+      triangles_at_.push_back(0);
+      some_triangle_.push_back(int(corners[k].second / 3));
+    }
+    corners_[corners[k].second / 3][corners[k].second % 3] = int(position_.size()) - 1;
+    ++triangles_at_.back();
+  }
+  live_ = pending_.size();
+  pending_ = {};
+  corners = {};
   // Half-edges sorted by their undirected edge: the two sides of an inner edge meet.
   std::vector<std::tuple<int, int, int>> half_edges;
   half_edges.reserve(3 * corners_.size());

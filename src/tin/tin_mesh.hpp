@@ -5,7 +5,6 @@
 // recycled, so a vertex removal reuses the slots of the star it replaces.
 #include <array>
 #include <cstdint>
-#include <unordered_map>
 #include <vector>
 
 #include "polygon_set.hpp"
@@ -18,9 +17,11 @@ class TinMesh {
   static constexpr int kNone = -1;
 
   // From triangles given by their corners (counter-clockwise), as the
-  // simplifiers emit them. Edges shared by two triangles are linked; the others
-  // are the domain's boundary.
-  void add_triangle(P a, P b, P c);
+  // simplifiers emit them. link() numbers vertices and triangles along a
+  // Z-order curve (neighbours in space are neighbours in memory, which halves
+  // the passes' cache misses), links the edges shared by two triangles; the
+  // others are the domain's boundary.
+  void add_triangle(P a, P b, P c) { pending_.push_back({a, b, c}); }
   void link();  // after the last add_triangle
 
   Tin to_tin() const;  // live triangles, vertices numbered in first use
@@ -72,7 +73,7 @@ class TinMesh {
   std::vector<int> triangles_at_, some_triangle_;
   std::vector<int> free_slots_;
   std::size_t live_ = 0;
-  std::unordered_map<std::uint64_t, int> vertex_of_position_;  // while adding
+  std::vector<std::array<P, 3>> pending_;  // added, not linked yet
 };
 
 }  // namespace pvr::tin_detail

@@ -29,25 +29,59 @@ double VerticalError::triangle(P a, P b, P c, bool full, bool at_grid_points_onl
   return triangle_up_to(a, b, c, full ? kInfinity : eps_ + tolerance_, at_grid_points_only);
 }
 
+namespace {
+
+// The closed triangle's grid points on row y: columns lo..hi (exact integer spans).
+inline void row_span(const P v[3], int y, std::int64_t& lo, std::int64_t& hi) {
+  for (int k = 0; k < 3 && lo <= hi; ++k) {
+    const P p = v[k], q = v[(k + 1) % 3];
+    const std::int64_t dy = q.y - p.y, k_ = std::int64_t(q.x - p.x) * (y - p.y) + dy * p.x;
+    if (dy > 0) hi = std::min(hi, floor_div(k_, dy));
+    else if (dy < 0) lo = std::max(lo, ceil_div(k_, dy));
+    else if (std::int64_t(q.x - p.x) * (y - p.y) < 0) hi = lo - 1;
+  }
+}
+
+// The plane through the triangle's corners: z = za + gx (x - a.x) + gy (y - a.y).
+struct Plane {
+  double za, gx, gy;
+};
+
+inline Plane plane_of(P a, P b, P c, double za, double zb, double zc) {
+  const double det = double(cross(a, b, c)), dzb = zb - za, dzc = zc - za;
+  return {za, (dzb * (c.y - a.y) - dzc * (b.y - a.y)) / det, (dzc * (b.x - a.x) - dzb * (c.x - a.x)) / det};
+}
+
+}  // namespace
+
+double VerticalError::worst_point(P a, P b, P c, P& where) const {
+  const auto [za, gx, gy] = plane_of(a, b, c, z(a), z(b), z(c));
+  const Box box = box_of(a, b, c);
+  const P v[3] = {a, b, c};
+  double worst = 0;
+  for (int y = box.lo.y; y <= box.hi.y; ++y) {
+    std::int64_t lo = box.lo.x, hi = box.hi.x;
+    row_span(v, y, lo, hi);
+    const double row = za + gy * (y - a.y) - gx * a.x;
+    const double* heights = &h_.heights[h_.index(0, y)];
+    for (std::int64_t x = lo; x <= hi; ++x) {
+      const double e = std::abs(row + gx * double(x) - heights[x]);
+      if (e > worst && !(P(int(x), y) == a || P(int(x), y) == b || P(int(x), y) == c)) worst = e, where = P(int(x), y);
+    }
+  }
+  return worst;
+}
+
 double VerticalError::triangle_up_to(P a, P b, P c, double limit, bool at_grid_points_only) const {
   const bool full = limit == kInfinity;
-  const double det = double(cross(a, b, c));
-  const double za = z(a), dzb = z(b) - za, dzc = z(c) - za;
-  const double gx = (dzb * (c.y - a.y) - dzc * (b.y - a.y)) / det;
-  const double gy = (dzc * (b.x - a.x) - dzb * (c.x - a.x)) / det;
+  const auto [za, gx, gy] = plane_of(a, b, c, z(a), z(b), z(c));
   const Box box = box_of(a, b, c);
   const P v[3] = {a, b, c};
   double worst = 0;
   const auto scan = [&](int stride) {
     for (int y = box.lo.y; y <= box.hi.y; y += stride) {
       std::int64_t lo = box.lo.x, hi = box.hi.x;
-      for (int k = 0; k < 3 && lo <= hi; ++k) {
-        const P p = v[k], q = v[(k + 1) % 3];
-        const std::int64_t dy = q.y - p.y, k_ = std::int64_t(q.x - p.x) * (y - p.y) + dy * p.x;
-        if (dy > 0) hi = std::min(hi, floor_div(k_, dy));
-        else if (dy < 0) lo = std::max(lo, ceil_div(k_, dy));
-        else if (std::int64_t(q.x - p.x) * (y - p.y) < 0) hi = lo - 1;
-      }
+      row_span(v, y, lo, hi);
       if (stride > 1) lo += (stride - (lo - box.lo.x) % stride) % stride;
       const double row = za + gy * (y - a.y) - gx * a.x;
       const double* heights = &h_.heights[h_.index(0, y)];

@@ -29,6 +29,10 @@ class VerticalError {
   double triangle(P a, P b, P c, bool full = false, bool at_grid_points_only = false) const;
   // The same, stopping early once over `limit` (which may be below epsilon).
   double triangle_up_to(P a, P b, P c, double limit, bool at_grid_points_only = false) const;
+  // Greedy insertion's question: the grid point under triangle (a, b, c)
+  // (counter-clockwise, inside the domain) farthest from its plane, other than
+  // its corners, and how far; 0 (and `where` unchanged) when it holds none.
+  double worst_point(P a, P b, P c, P& where) const;
   // The segment a-b against the DEM's surface where it crosses the grid's edges.
   double edge(P a, P b) const;
   // A segment of the output by itself (the boundary and the edge features' 1-D

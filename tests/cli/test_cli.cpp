@@ -268,6 +268,28 @@ TEST(PvrCli, TinWithHolesFeaturesHierarchyPreviewAndBaseline) {
   EXPECT_NE(baseline.str().find("\"method\": \"insertion\""), std::string::npos);
 }
 
+// --write-dem: the DEM as simplified (a window of St Helens, NODATA mask and
+// all) written as an ESRI grid reads back to the same samples and the same TIN.
+TEST(PvrCli, TinWritesTheDemItSimplifiesForOtherTools) {
+  test::TempDir dir;
+  const std::string dem = test::shared_data("terrain/SainteHelens.dem");
+  const Result a = run_pvr("tin " + dem + " --window 0,150,200,120 --epsilon 5 --write-dem " + dir.file("w.asc") +
+                           " --stats " + dir.file("a.json"));
+  ASSERT_EQ(a.exit_code, 0) << a.output;
+  const Result b = run_pvr("tin " + dir.file("w.asc") + " --epsilon 5 --stats " + dir.file("b.json"));
+  ASSERT_EQ(b.exit_code, 0) << b.output;
+  const auto field = [&](const std::string& file, const std::string& key) {
+    std::stringstream text;
+    text << std::ifstream(dir.file(file)).rdbuf();
+    const std::size_t at = text.str().find("\"" + key + "\": ");
+    EXPECT_NE(at, std::string::npos) << key << " in " << text.str();
+    return at == std::string::npos ? std::string() : text.str().substr(at, text.str().find_first_of(",\n}", at) - at);
+  };
+  for (const char* key : {"triangles", "valid_samples", "vertices"}) EXPECT_EQ(field("a.json", key), field("b.json", key));
+  EXPECT_NE(field("a.json", "valid_samples"), "\"valid_samples\": 24000");  // the window holds NODATA
+  expect_one_line_error("tin " + dem + " --epsilon 5 --write-dem /nonexistent/w.asc", {"/nonexistent/w.asc", "cannot write"});
+}
+
 // `pvr render MESH`: the shared VTK mesh and the Blunt Fin (PLOT3D), stats,
 // the per-scanline CSV, the reference, and the flags of the other renderer refused.
 TEST(PvrCli, RendersTetrahedralMeshes) {

@@ -165,7 +165,7 @@ TEST(TinDecimation, PolygonTriangulationStaysInsideAndMinimisesTheWorst) {
     twice_area += std::int64_t(a.x) * b.y - std::int64_t(b.x) * a.y;
   }
   int asked = 0;
-  const tin_detail::TriangleCost area_cost = [&](int i, int j, int k) {
+  const auto area_cost = [&](int i, int j, int k) {
     ++asked;
     return double(tin_detail::cross(polygon[i], polygon[j], polygon[k]));
   };

@@ -23,6 +23,7 @@ struct TinJob {
   std::string raw_layout;     // "WxH:TYPE[:little|big][:nodata=V]" for raw files
   std::string window;         // "C0,R0,W,H": simplify only this part of the DEM
   std::string out;            // .obj, .ply or .off (empty: no file)
+  std::string dem_out;        // the DEM simplified (after the window) as an ESRI ASCII grid
   std::string stats_path;     // JSON
   std::string png_path;       // preview: the shaded DEM with the TIN's edges
   std::string features_path;  // point and edge features (docs/formats.md)
