@@ -150,7 +150,7 @@ std::size_t run_tin_job(const TinJob& job) {
           {"method", kTinMethodNames.name(job.method)},
           {"feasibility", kFeasibilityNames.name(made_by == TinMethod::Insertion || !strong ? Feasibility::Weak : Feasibility::Strong)},
           {"triangles", triangles},
-          {"vertices", writer ? writer->vertex_count() : 0},
+          {"vertices", writer ? writer->vertex_count() : decimator ? ds.vertices : 0},
           {"seconds", seconds},
           {"input_bytes", dem.heights.size() * (sizeof(double) + sizeof(std::uint8_t))},
           {"peak_rss_beyond_input_bytes", peak_rss > rss_input ? peak_rss - rss_input : 0},
