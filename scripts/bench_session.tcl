@@ -1,7 +1,8 @@
 # The session benchmark (scripts/bench.sh session): round-trip latency of a
 # STATUS request and of a 1-frame render, image throughput from the collector
 # to pvrsh for 512x512 frames with and without RLE, and the RLE ratio on real
-# frames. Writes CSV to OUT_CSV; every figure is a median of repeats.
+# frames, and `:s tin` against `pvr tin` (the protocol's overhead on a TIN).
+# Writes CSV to OUT_CSV (and OUT_CSV's _tin.csv); every figure is a median of repeats.
 #   pvrsh -nogui bench_session.tcl HOST:PORT DATA_DIR SOURCE_DIR OUT_CSV ?REPEATS?
 lassign $argv where data source csv repeats
 if {$repeats eq ""} { set repeats 5 }
@@ -75,7 +76,42 @@ foreach encoding {rle raw} {
     throughput gen:blobs:32 $blobs_tf 4 $encoding 24
     throughput $neghip $neghip_tf 4 $encoding 16
 }
+# 4. :s tin's round trip (request to the file written here) against `pvr tin`
+# run here as a process (start, read, simplify, write), interleaved rounds.
+set pvr [file join $source build bin pvr]
+set work [file join [file dirname $csv] .tin-bench-[pid]]
+file mkdir $work
+set tin_rows {}
+foreach {dem eps} [list [file join $data terrain landlab_west_bijou_escarpment_129x67.asc] 1 \
+                        [file join $data terrain landlab_pre_runout_DEM_80x122.asc] 0.5 \
+                        [file join $data terrain landlab_SRTMGL3_boulder_240x144.asc] 5 \
+                        [file join $data terrain SainteHelens.dem] 5 gen:fractal:1000x1000:1 5] {
+    set session {}
+    set process {}
+    for {set r 0} {$r < $repeats} {incr r} {
+        set t0 [clock microseconds]
+        :b tin -dem $dem -epsilon $eps -check 0 -out $work/s.obj
+        :b wait
+        lappend session [expr {([clock microseconds] - $t0) / 1e6}]
+        set t0 [clock microseconds]
+        exec $pvr tin $dem --epsilon $eps --out $work/p.obj --quiet
+        lappend process [expr {([clock microseconds] - $t0) / 1e6}]
+    }
+    set same [expr {[file size $work/s.obj] == [file size $work/p.obj]}]
+    set ts [median $session]
+    set tp [median $process]
+    set line [join [list [file tail $dem] $eps [dict get [::pvr::result :b] triangles] [format %.4f $ts] [format %.4f $tp] \
+        [format %.3f [expr {$ts / $tp}]] $same] ,]
+    lappend tin_rows $line
+    puts stderr "bench: tin $line"
+}
+file delete -force $work
 :b close
+
+set f [open [file rootname $csv]_tin.csv w]
+puts $f "dem,epsilon,triangles,session_seconds,pvr_tin_seconds,session_over_pvr_tin,same_file_size"
+foreach r $tin_rows { puts $f $r }
+close $f
 
 set f [open $csv w]
 puts $f "measure,dataset,image,encoding,nodes,frames,median_seconds,frames_per_second,megabytes_per_second,rle_ratio"

@@ -107,6 +107,8 @@ set(pvr_service_sources
   session/renderer_service.cpp
   session/launcher_report.cpp
   session/renderer_process.cpp
+  session/tin_request.cpp
+  session/tin_process.cpp
   session/client_session.cpp
   session/daemon.cpp
   commands/render_command.cpp

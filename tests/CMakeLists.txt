@@ -148,10 +148,10 @@ set_tests_properties(fuzz_readers PROPERTIES FIXTURES_REQUIRED readers_corpus TI
 # pvrsh: tcltest files, each its own ctest; a private pvrd per file.
 set(pvrsh_test_env PVRSH_LIBDIR=${PROJECT_BINARY_DIR}/lib PVR_BIN_DIR=${PROJECT_BINARY_DIR}/bin
   PVR_TEST_DATA_DIR=${PVR_TEST_DATA_DIR} PVR_SOURCE_DIR=${PROJECT_SOURCE_DIR})
-foreach(t arguments session faults)
+foreach(t arguments session faults tin)
   add_test(NAME pvrsh.${t} COMMAND tclsh8.6 ${PROJECT_SOURCE_DIR}/pvrsh/tests/${t}.test)
   set_tests_properties(pvrsh.${t} PROPERTIES ENVIRONMENT "${pvrsh_test_env}" TIMEOUT 600)
-  if(t STREQUAL "session")
+  if(t STREQUAL "session" OR t STREQUAL "tin")
     set_tests_properties(pvrsh.${t} PROPERTIES RESOURCE_LOCK mpirun)  # pvrd starts mpirun jobs
   endif()
 endforeach()

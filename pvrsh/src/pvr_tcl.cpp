@@ -1,6 +1,6 @@
 // The pvr Tcl package's C++ half: what Tcl is slow at or cannot check as
 // well (framing and decoding the wire protocol, RLE straight into a Tk photo,
-// PNG files, JSON into Tcl values). Commands live in ::pvr::wire; the session
+// PNG files, JSON into Tcl values, TIN files). Commands live in ::pvr::wire; the session
 // logic is Tcl (pvrsh/lib/pvr/session.tcl).
 #include <map>
 #include <memory>
@@ -9,8 +9,10 @@
 #include <nlohmann/json.hpp>
 
 #include "pvr/io/image_io.hpp"
+#include "pvr/io/tin_writer.hpp"
 #include "pvr/net/messages.hpp"
 #include "pvr/session/session_settings.hpp"
+#include "pvr/tin/tin_job.hpp"
 
 // Last: tk.h brings Xlib's macros (Status, None, ...), which PVR's names must not meet.
 #include <tcl.h>
@@ -66,13 +68,13 @@ Tcl_Obj* frame_obj(const Frame& f) {
 
 int type_from(Tcl_Interp* interp, Tcl_Obj* obj, MessageType& out) {
   const std::string name = Tcl_GetString(obj);
-  for (std::uint16_t v = 1; v <= 11; ++v) {
+  for (std::uint16_t v = 1; v <= 13; ++v) {
     if (pvr::to_string(MessageType(v)) == name) {
       out = MessageType(v);
       return TCL_OK;
     }
   }
-  return error(interp, "bad message type \"" + name + "\": must be HELLO, AUTH, OPEN, SET, RENDER, IMAGE, STATUS, PERF, ERROR, CLOSE, or BYE");
+  return error(interp, "bad message type \"" + name + "\": must be HELLO, AUTH, OPEN, SET, RENDER, IMAGE, STATUS, PERF, ERROR, CLOSE, BYE, TIN, or TIN_PART");
 }
 
 // ---- decoders: ::pvr::wire::decoder ?limit? -> a command with feed / finish
@@ -138,7 +140,7 @@ int frame_command(ClientData, Tcl_Interp* interp, int objc, Tcl_Obj* const objv[
 
 // Payload encoders: ::pvr::wire::encode KIND args...
 int encode_command(ClientData, Tcl_Interp* interp, int objc, Tcl_Obj* const objv[]) {
-  static const char* kinds[] = {"hello", "text", "open", "set", "render", nullptr};
+  static const char* kinds[] = {"hello", "text", "open", "set", "render", "tin", nullptr};
   int which = 0;
   if (objc < 2) return wrong_args(interp, objc, objv, 1, "kind ?arg ...?");
   if (Tcl_GetIndexFromObj(interp, objv[1], kinds, "kind", 0, &which) != TCL_OK) return TCL_ERROR;
@@ -156,12 +158,12 @@ int encode_command(ClientData, Tcl_Interp* interp, int objc, Tcl_Obj* const objv
     if (objc != 4) return wrong_args(interp, objc, objv, 2, "ranks dataset");
     if (Tcl_GetIntFromObj(interp, objv[2], &ranks) != TCL_OK) return TCL_ERROR;
     out = pvr::encode_open({std::uint32_t(ranks), utf8_of(objv[3])});
-  } else if (which == 3) {
+  } else if (which == 3 || which == 5) {  // set and tin: an option list
     int n = 0;
     Tcl_Obj** items = nullptr;
     if (objc != 3) return wrong_args(interp, objc, objv, 2, "optionValueList");
     if (Tcl_ListObjGetElements(interp, objv[2], &n, &items) != TCL_OK) return TCL_ERROR;
-    if (n % 2) return error(interp, "encode set: the option list must have an even number of elements");
+    if (n % 2) return error(interp, "encode " + std::string(kinds[which]) + ": the option list must have an even number of elements");
     pvr::OptionList options;
     for (int i = 0; i < n; i += 2) options.emplace_back(utf8_of(items[i]), utf8_of(items[i + 1]));
     out = pvr::encode_set(options);
@@ -266,6 +268,89 @@ int image_command(ClientData, Tcl_Interp* interp, int objc, Tcl_Obj* const objv[
   }
 }
 
+// ---- TINs streamed by pvrd: ::pvr::wire::tin_writer PATH GEOREF LEVELS -> a
+// command taking `part PAYLOAD` (TIN_PART payloads, in order) and `close`. It
+// writes each level with `pvr tin`'s own writer (PATH_e<E>.ext when LEVELS > 1;
+// no file for an empty PATH), so the files are the same byte for byte, and
+// checks that the parts follow each other.
+struct TinWriterState {
+  std::string path;
+  bool georef = false, hierarchy = false;
+  std::int64_t level = -1;
+  std::uint64_t vertices = 0, triangles = 0;  // of the level so far
+  std::unique_ptr<pvr::TinWriter> writer;
+};
+
+int tin_writer_command(ClientData data, Tcl_Interp* interp, int objc, Tcl_Obj* const objv[]) {
+  auto* state = static_cast<TinWriterState*>(data);
+  static const char* methods[] = {"part", "close", nullptr};
+  int which = 0;
+  if (objc < 2) return wrong_args(interp, objc, objv, 1, "part payload | close");
+  if (Tcl_GetIndexFromObj(interp, objv[1], methods, "method", 0, &which) != TCL_OK) return TCL_ERROR;
+  try {
+    if (which == 1) {
+      if (objc != 2) return wrong_args(interp, objc, objv, 2, "");
+      if (state->writer) state->writer->close();
+      state->writer.reset();
+      return TCL_OK;
+    }
+    if (objc != 3) return wrong_args(interp, objc, objv, 2, "payload");
+    const pvr::TinPartMessage m = pvr::decode_tin_part(frame_of(MessageType::TinPart, objv[2]));
+    if (std::int64_t(m.level) != state->level) {
+      if (std::int64_t(m.level) != state->level + 1 || m.first_vertex != 0) {
+        throw pvr::ProtocolFailure(pvr::ProtocolError::MalformedPayload,
+                                   "TIN_PART payload: level " + std::to_string(m.level) + " after level " + std::to_string(state->level));
+      }
+      if (state->writer) state->writer->close();
+      state->writer.reset();
+      state->level = m.level;
+      state->vertices = state->triangles = 0;
+      if (!state->path.empty()) {
+        const std::string out = state->hierarchy ? pvr::hierarchy_path(state->path, m.epsilon) : state->path;
+        state->writer = std::make_unique<pvr::TinWriter>(out, pvr::TinGrid{m.description, m.x0, m.y0, m.dx, m.dy}, state->georef);
+      }
+    }
+    if (m.first_vertex != state->vertices) {
+      throw pvr::ProtocolFailure(pvr::ProtocolError::MalformedPayload, "TIN_PART payload: its vertices start at " +
+                                     std::to_string(m.first_vertex) + ", after " + std::to_string(state->vertices));
+    }
+    for (const auto& v : m.vertices) {
+      if (state->writer) state->writer->add_vertex({v.column, v.row}, v.height);
+    }
+    state->vertices += m.vertices.size();
+    for (const auto& t : m.triangles) {
+      if (state->writer) state->writer->add_indexed_triangle(t[0], t[1], t[2]);
+    }
+    state->triangles += m.triangles.size();
+    Tcl_Obj* items[3] = {Tcl_NewWideIntObj(m.level), Tcl_NewDoubleObj(m.epsilon), Tcl_NewWideIntObj(Tcl_WideInt(state->triangles))};
+    Tcl_SetObjResult(interp, Tcl_NewListObj(3, items));
+    return TCL_OK;
+  } catch (const pvr::ProtocolFailure& e) {
+    return error(interp, std::string("PVR protocol error: ") + e.what(), "PROTOCOL");
+  } catch (const std::exception& e) {
+    return error(interp, e.what());
+  }
+}
+
+void delete_tin_writer(ClientData data) { delete static_cast<TinWriterState*>(data); }
+
+int new_tin_writer(ClientData, Tcl_Interp* interp, int objc, Tcl_Obj* const objv[]) {
+  int georef = 0, levels = 1;
+  if (objc != 4) return wrong_args(interp, objc, objv, 1, "path georef levels");
+  if (Tcl_GetBooleanFromObj(interp, objv[2], &georef) != TCL_OK || Tcl_GetIntFromObj(interp, objv[3], &levels) != TCL_OK) {
+    return TCL_ERROR;
+  }
+  auto state = std::make_unique<TinWriterState>();
+  state->path = utf8_of(objv[1]);
+  state->georef = georef != 0;
+  state->hierarchy = levels > 1;
+  static int counter = 0;
+  const std::string name = "::pvr::wire::tin_writer" + std::to_string(++counter);
+  Tcl_CreateObjCommand(interp, name.c_str(), tin_writer_command, state.release(), delete_tin_writer);
+  Tcl_SetObjResult(interp, Tcl_NewStringObj(name.c_str(), -1));
+  return TCL_OK;
+}
+
 // ---- JSON (the server's STATUS and PERF answers) as Tcl values: objects are
 // dicts, arrays lists, true/false 1/0, null the empty string.
 Tcl_Obj* json_obj(const nlohmann::json& j) {
@@ -321,6 +406,7 @@ extern "C" int Pvrtcl_Init(Tcl_Interp* interp) {
   Tcl_CreateObjCommand(interp, "::pvr::wire::image", image_command, nullptr, nullptr);
   Tcl_CreateObjCommand(interp, "::pvr::wire::json", json_command, nullptr, nullptr);
   Tcl_CreateObjCommand(interp, "::pvr::wire::set_options", set_options_command, nullptr, nullptr);
+  Tcl_CreateObjCommand(interp, "::pvr::wire::tin_writer", new_tin_writer, nullptr, nullptr);
   // The protocol version the HELLO offers, from the one constant (net/frame.hpp).
   Tcl_SetVar2Ex(interp, "::pvr::wire::protocol_version", nullptr, Tcl_NewIntObj(pvr::kProtocolVersion), 0);
   return Tcl_PkgProvide(interp, "pvrwire", "1.0");

@@ -22,15 +22,15 @@ constexpr std::uint8_t kMagic[4] = {'P', 'V', 'R', '1'};
 }  // namespace
 
 std::optional<MessageType> message_type_from(std::uint16_t value) {
-  if (value < 1 || value > 11) return std::nullopt;
+  if (value < 1 || value > 13) return std::nullopt;
   return MessageType(value);
 }
 
 std::string to_string(MessageType type) {
   static const char* names[] = {"?", "HELLO", "AUTH", "OPEN", "SET", "RENDER", "IMAGE",
-                                "STATUS", "PERF", "ERROR", "CLOSE", "BYE"};
+                                "STATUS", "PERF", "ERROR", "CLOSE", "BYE", "TIN", "TIN_PART"};
   const auto v = std::uint16_t(type);
-  return v <= 11 ? names[v] : "?";
+  return v <= 13 ? names[v] : "?";
 }
 
 std::vector<std::uint8_t> encode_frame(const Frame& frame) {

@@ -83,7 +83,8 @@ std::vector<std::uint8_t> encode_set(const OptionList& options) {
 }
 
 OptionList decode_set(const Frame& f) {
-  PayloadReader r = reader_for(f, MessageType::Set);
+  if (f.type != MessageType::Set && f.type != MessageType::Tin) (void)reader_for(f, MessageType::Set);
+  PayloadReader r(f.payload, to_string(f.type) + " payload");
   const std::uint32_t n = r.u32();
   // Each pair takes at least 8 bytes: a huge count cannot make us allocate.
   if (n > r.remaining() / 8) throw malformed(f, std::to_string(n) + " option pairs cannot fit in the payload");
@@ -116,6 +117,63 @@ RenderMessage decode_render(const Frame& f) {
   }
   if (m.axis[0] == 0 && m.axis[1] == 0 && m.axis[2] == 0) throw malformed(f, "the rotation axis is 0,0,0");
   if (m.frames < 1 || m.frames > 1000000) throw malformed(f, "frame count " + std::to_string(m.frames) + " is not in 1..1000000");
+  return m;
+}
+
+namespace {
+constexpr std::size_t kTinVertexBytes = 4 + 4 + 8, kTinTriangleBytes = 3 * 4;
+}
+
+std::vector<std::uint8_t> encode_tin_part(const TinPartMessage& m) {
+  PayloadWriter w;
+  w.u32(m.level).f64(m.epsilon).string(m.description).f64(m.x0).f64(m.y0).f64(m.dx).f64(m.dy).u32(m.first_vertex);
+  w.u32(std::uint32_t(m.vertices.size()));
+  for (const auto& v : m.vertices) w.u32(std::uint32_t(v.column)).u32(std::uint32_t(v.row)).f64(v.height);
+  w.u32(std::uint32_t(m.triangles.size()));
+  for (const auto& t : m.triangles) w.u32(t[0]).u32(t[1]).u32(t[2]);
+  return std::move(w.result());
+}
+
+TinPartMessage decode_tin_part(const Frame& f) {
+  PayloadReader r = reader_for(f, MessageType::TinPart);
+  TinPartMessage m;
+  m.level = r.u32();
+  m.epsilon = r.f64();
+  m.description = r.string();
+  m.x0 = r.f64();
+  m.y0 = r.f64();
+  m.dx = r.f64();
+  m.dy = r.f64();
+  m.first_vertex = r.u32();
+  for (double v : {m.epsilon, m.x0, m.y0, m.dx, m.dy})
+    if (!std::isfinite(v)) throw malformed(f, "epsilon or the map grid is not a finite number");
+  if (!(m.epsilon >= 0)) throw malformed(f, "epsilon is negative");
+  const std::uint32_t vertices = r.u32();
+  if (std::uint64_t(vertices) * kTinVertexBytes > r.remaining())
+    throw malformed(f, std::to_string(vertices) + " vertices need " + std::to_string(std::uint64_t(vertices) * kTinVertexBytes) +
+                           " bytes, " + std::to_string(r.remaining()) + " are left");
+  if (std::uint64_t(m.first_vertex) + vertices > 0xffffffffull) throw malformed(f, "more than 2^32 vertices in a level");
+  m.vertices.resize(vertices);
+  for (auto& v : m.vertices) {
+    v.column = std::int32_t(r.u32());
+    v.row = std::int32_t(r.u32());
+    v.height = r.f64();
+    if (v.column < 0 || v.row < 0) throw malformed(f, "a vertex has a negative column or row");
+    if (!std::isfinite(v.height)) throw malformed(f, "a vertex height is not a finite number");
+  }
+  const std::uint32_t triangles = r.u32();
+  if (std::uint64_t(triangles) * kTinTriangleBytes != r.remaining())
+    throw malformed(f, std::to_string(triangles) + " triangles need " + std::to_string(std::uint64_t(triangles) * kTinTriangleBytes) +
+                           " bytes, " + std::to_string(r.remaining()) + " are left");
+  const std::uint64_t given = std::uint64_t(m.first_vertex) + vertices;
+  m.triangles.resize(triangles);
+  for (auto& t : m.triangles) {
+    for (auto& corner : t) {
+      corner = r.u32();
+      if (corner >= given) throw malformed(f, "a triangle uses vertex " + std::to_string(corner) + " of " + std::to_string(given));
+    }
+  }
+  r.finish();
   return m;
 }
 

@@ -97,6 +97,14 @@ Socket connect_tcp(const Endpoint& where) {
   return s;
 }
 
+Socket accept_tcp(const Socket& listener) {
+  Socket s(::accept4(listener.fd(), nullptr, nullptr, SOCK_CLOEXEC));
+  if (!s.valid()) return s;
+  const int one = 1;
+  setsockopt(s.fd(), IPPROTO_TCP, TCP_NODELAY, &one, sizeof one);
+  return s;
+}
+
 bool wait_readable(int fd, int timeout_ms) {
   pollfd p{fd, POLLIN, 0};
   while (true) {

@@ -16,6 +16,8 @@
 #include "pvr/session/renderer_process.hpp"
 #include "pvr/session/session_log.hpp"
 #include "pvr/session/session_settings.hpp"
+#include "pvr/session/tin_process.hpp"
+#include "pvr/session/tin_request.hpp"
 
 namespace pvr {
 namespace {
@@ -124,23 +126,30 @@ class ClientSession {
     }
     if (!client_.open()) return;
     std::vector<pollfd> fds{{client_.fd(), POLLIN, 0}};
+    for (auto& t : tins_) fds.push_back({t->frames().fd(), POLLIN, 0});
+    const std::size_t renderer_fds = fds.size();
     if (renderer_) {
       fds.push_back({renderer_->control().fd(), POLLIN, 0});
       fds.push_back({renderer_->listener_fd(), POLLIN, 0});
       fds.push_back({renderer_->output_fd(), POLLIN, 0});
       for (auto& c : images_) fds.push_back({c->fd(), POLLIN, 0});
     }
+    const std::size_t tin_count = tins_.size();
     if (::poll(fds.data(), fds.size(), kPollMilliseconds) <= 0) return;
     try {
       if (fds[0].revents) from_client();
+      for (std::size_t i = tin_count; i-- > 0;)
+        if (fds[1 + i].revents) from_tin(i);
+      const std::size_t r = renderer_fds;
       if (!renderer_ || !client_.open()) return;
-      if (fds[1].revents) from_renderer(renderer_->control());
-      if (fds[2].revents & POLLIN) {
+      if (fds.size() <= r) return;  // the renderer started while the client's frames were handled
+      if (fds[r].revents) from_renderer(renderer_->control());
+      if (fds[r + 1].revents & POLLIN) {
         if (auto c = renderer_->accept_images()) images_.push_back(std::move(c));
       }
-      if (fds[3].revents) renderer_->read_output();
+      if (fds[r + 2].revents) renderer_->read_output();
       for (std::size_t i = 0; i < images_.size() && renderer_; ++i) {
-        if (fds.size() > 4 + i && fds[4 + i].revents) from_renderer(*images_[i]);
+        if (fds.size() > r + 3 + i && fds[r + 3 + i].revents) from_renderer(*images_[i]);
       }
     } catch (const ConnectionClosed&) {
       // The client went away (a write failed): end the session.
@@ -188,6 +197,13 @@ class ClientSession {
         case MessageType::Render:
           render(f);
           return;
+        case MessageType::Tin: {
+          // Run where the DEM lives, in a child: the session keeps relaying meanwhile.
+          const TinJob job = parse_tin_request(decode_set(f));
+          tins_.push_back(std::make_unique<TinProcess>(job, f.request_id, config_.payload_limit));
+          log_.line("tin " + job.dem + " (request " + std::to_string(f.request_id) + ")");
+          return;
+        }
         case MessageType::Status:
           reply_text(MessageType::Status, f.request_id, status().dump());
           return;
@@ -218,6 +234,33 @@ class ClientSession {
     } catch (const Error& e) {
       reply_error(f.request_id, e.what());
     }
+  }
+
+  // A TIN child's frames go to the client as they are (they carry the request's id);
+  // its end without a final STATUS or ERROR is a failure the client is told of.
+  void from_tin(std::size_t index) {
+    TinProcess& t = *tins_[index];
+    bool open = true, answered = false;
+    try {
+      open = t.frames().read_available();
+      while (auto f = t.frames().buffered()) {
+        if (f->type == MessageType::Status || f->type == MessageType::Error) answered = true;
+        client_.send(*f);
+      }
+    } catch (const ProtocolFailure& e) {
+      log_.line(std::string("protocol error from a TIN job: ") + e.what());
+      open = false;
+    }
+    if (answered) {
+      t.wait_exit();
+    } else if (!open) {
+      t.wait_exit();
+      reply_error(t.request_id(), "the TIN job ended without a result (" + t.exit_description() + ")");
+      log_.line("a TIN job died: " + t.exit_description());
+    } else {
+      return;
+    }
+    tins_.erase(tins_.begin() + std::ptrdiff_t(index));
   }
 
   void apply_and_log(const OptionList& options) {
@@ -318,6 +361,7 @@ class ClientSession {
             {"dataset", settings_.job.dataset},
             {"image", {settings_.job.width, settings_.job.height}},
             {"renders_pending", pending_.size()},
+            {"tins_running", tins_.size()},
             {"frames_relayed", frames_relayed_},
             {"options", options}};
   }
@@ -334,6 +378,7 @@ class ClientSession {
   std::unique_ptr<RendererProcess> renderer_;
   std::vector<std::unique_ptr<Connection>> images_;
   std::map<std::uint32_t, PendingRender> pending_;
+  std::vector<std::unique_ptr<TinProcess>> tins_;  // TIN requests running
   std::uint64_t frames_relayed_ = 0;
 };
 

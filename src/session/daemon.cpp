@@ -93,7 +93,7 @@ int run_daemon(const DaemonConfig& config) {
       break;
     }
     if (!(fds[0].revents & POLLIN)) continue;
-    Socket client(::accept4(listener.fd(), nullptr, nullptr, SOCK_CLOEXEC));
+    Socket client(accept_tcp(listener));
     if (!client.valid()) continue;
     if (int(sessions.size()) >= config.max_sessions) {
       log.line("refused a connection: " + std::to_string(sessions.size()) + " sessions running");

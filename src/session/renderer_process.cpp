@@ -108,7 +108,7 @@ RendererProcess::RendererProcess(const DaemonConfig& config, int ranks, const st
 RendererProcess::~RendererProcess() { stop(); }
 
 std::unique_ptr<Connection> RendererProcess::accept_authenticated(int timeout_ms, const std::string& expected_peer) {
-  Socket s(::accept4(listener_.fd(), nullptr, nullptr, SOCK_CLOEXEC));
+  Socket s(accept_tcp(listener_));
   if (!s.valid()) return nullptr;
   auto c = std::make_unique<Connection>(std::move(s), config_.payload_limit);
   try {

@@ -72,7 +72,7 @@ std::string hierarchy_path(const std::string& path, double eps) {
   return stem + "_e" + epsilon_text(eps) + path.substr(stem.size());
 }
 
-std::size_t run_tin_job(const TinJob& job) {
+std::size_t run_tin_job(const TinJob& job, TinStream* stream) {
   HeightField dem = job.raw_layout.empty() ? read_height_field(job.dem)
                                            : read_raw_dem(job.dem, parse_raw_dem_layout(job.raw_layout));
   if (!job.window.empty()) dem = crop_height_field(dem, job.window);
@@ -103,11 +103,14 @@ std::size_t run_tin_job(const TinJob& job) {
     std::unique_ptr<TinWriter> writer;
     if (!out.empty()) writer = std::make_unique<TinWriter>(out, dem, job.georef);
     // The checker and the preview need the triangles; they are kept only then.
-    const bool check = !job.stats_path.empty() && job.check;
+    const bool want_stats = !job.stats_path.empty() || stream != nullptr;
+    const bool check = want_stats && job.check;
     const bool keep = check || !png.empty();
     Tin kept;
+    if (stream) stream->begin(dem, eps, documents.size());
     const auto sink = [&](glm::ivec2 a, glm::ivec2 b, glm::ivec2 c) {
       if (writer) writer->add_triangle(a, b, c);
+      if (stream) stream->triangle(a, b, c);
       if (keep) {
         const auto n = std::uint32_t(kept.vertices.size());
         kept.vertices.insert(kept.vertices.end(), {a, b, c});
@@ -140,7 +143,7 @@ std::size_t run_tin_job(const TinJob& job) {
     if (writer) writer->close();
     if (!png.empty()) write_image(png, tin_preview(dem, kept));
     const bool strong = options.feasibility == Feasibility::Strong;
-    if (!job.stats_path.empty()) {
+    if (want_stats) {
       const std::size_t peak_rss = peak_resident_bytes();
       nlohmann::json doc = {
           {"dem", dem.description},
@@ -191,6 +194,7 @@ std::size_t run_tin_job(const TinJob& job) {
           doc["check"]["features_kept"] = f.ok();
         }
       }
+      if (stream) stream->end(doc.dump());
       documents.push_back(doc);
     }
     if (!job.quiet) {

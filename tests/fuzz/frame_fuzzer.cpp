@@ -21,6 +21,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
           case pvr::MessageType::Hello: (void)pvr::decode_hello(*f); break;
           case pvr::MessageType::Open: (void)pvr::decode_open(*f); break;
           case pvr::MessageType::Set: (void)pvr::decode_set(*f); break;
+          case pvr::MessageType::Tin: (void)pvr::decode_set(*f); break;
+          case pvr::MessageType::TinPart: (void)pvr::decode_tin_part(*f); break;
           case pvr::MessageType::Render: (void)pvr::decode_render(*f); break;
           case pvr::MessageType::Image: (void)pvr::image_rgb8(pvr::decode_image(*f)); break;
           case pvr::MessageType::Error: (void)pvr::decode_error(*f); break;

@@ -19,6 +19,14 @@ int main(int argc, char** argv) {
   const auto frame = [](MessageType t, std::vector<std::uint8_t> p) { return encode_frame(make_frame(t, 7, std::move(p))); };
   std::vector<std::uint8_t> rgb(16 * 8 * 3, 0);
   for (std::size_t i = 0; i < rgb.size(); i += 7) rgb[i] = std::uint8_t(i);
+  TinPartMessage part;
+  part.description = "gen:fractal:4x4:1";
+  part.vertices = {{0, 0, 1.5}, {3, 0, 2.5}, {3, 3, 0.5}, {0, 3, 4}};
+  part.triangles = {{0, 1, 2}, {0, 2, 3}};
+  TinPartMessage later = part;
+  later.first_vertex = 4;
+  later.vertices = {{1, 1, 7}};
+  later.triangles = {{4, 0, 1}};
   const std::vector<std::vector<std::uint8_t>> frames = {
       frame(MessageType::Hello, encode_hello({1, 1, "pvrsh"})),
       frame(MessageType::Auth, encode_text("secret")),
@@ -32,6 +40,9 @@ int main(int argc, char** argv) {
       frame(MessageType::Error, encode_error({ProtocolError::RequestFailed, "no dataset"})),
       frame(MessageType::Close, {}),
       frame(MessageType::Bye, {}),
+      frame(MessageType::Tin, encode_set({{"-dem", "gen:fractal:64x64:1"}, {"-epsilon", "2"}, {"-method", "decimation"}})),
+      frame(MessageType::TinPart, encode_tin_part(part)),
+      frame(MessageType::TinPart, encode_tin_part(later)),
   };
   std::vector<std::uint8_t> all;
   for (const auto& f : frames) {

@@ -14,6 +14,8 @@
 
 #include "pvr/net/messages.hpp"
 #include "pvr/net/socket.hpp"
+#include "pvr/tin/tin_job.hpp"
+#include <nlohmann/json.hpp>
 #include "test_support.hpp"
 
 namespace pvr {
@@ -213,6 +215,65 @@ TEST_F(Pvrd, RequestsInTheWrongOrderGetErrorsNotCrashes) {
   f = c.receive(5000);
   ASSERT_TRUE(f.has_value());
   EXPECT_EQ(f->type, MessageType::Bye);
+  expect_serving();
+}
+
+// :s tin's wire side: a TIN request is run where the DEM lives and comes back
+// as TIN_PART frames and a STATUS with the statistics: the same TIN as `pvr
+// tin`; bad requests are refused, a malformed one ends the connection.
+TEST_F(Pvrd, StreamsATinAndRefusesBadRequests) {
+  const std::string dem = test::shared_data("terrain/landlab_west_bijou_escarpment_129x67.asc");
+  Connection c = connect();
+  ASSERT_TRUE(handshake(c, "the-secret").has_value());
+  c.send(make_frame(MessageType::Tin, 20, encode_set({{"-dem", dem}, {"-epsilon", "1"}})));
+  std::size_t triangles = 0, vertices = 0, parts = 0;
+  std::optional<Frame> f;
+  while ((f = c.receive(20000)) && f->type == MessageType::TinPart) {
+    EXPECT_EQ(f->request_id, 20u);
+    const TinPartMessage m = decode_tin_part(*f);
+    EXPECT_EQ(m.first_vertex, vertices);
+    EXPECT_EQ(m.description, dem);
+    triangles += m.triangles.size();
+    vertices += m.vertices.size();
+    ++parts;
+  }
+  ASSERT_TRUE(f.has_value());
+  ASSERT_EQ(f->type, MessageType::Status) << (f->type == MessageType::Error ? decode_error(*f).message : "");
+  const auto status = nlohmann::json::parse(decode_text(*f));
+  ASSERT_EQ(status["levels"].size(), 1u);
+  EXPECT_EQ(status["levels"][0]["triangles"].get<std::size_t>(), triangles);
+  EXPECT_TRUE(status["levels"][0]["check"]["covers_exactly_once"].get<bool>());
+  EXPECT_GE(parts, 1u);
+  // The same as pvr tin in this process.
+  TinJob job;
+  job.dem = dem;
+  job.options.epsilon = 1;
+  job.quiet = true;
+  EXPECT_EQ(run_tin_job(job), triangles);
+  // Refused requests: the session stays.
+  const auto refused = [&](const OptionList& options, const std::string& says) {
+    c.send(make_frame(MessageType::Tin, 21, encode_set(options)));
+    const auto e = c.receive(20000);
+    ASSERT_TRUE(e.has_value());
+    ASSERT_EQ(e->type, MessageType::Error);
+    EXPECT_EQ(std::uint32_t(decode_error(*e).code), std::uint32_t(ProtocolError::RequestFailed));
+    EXPECT_NE(decode_error(*e).message.find(says), std::string::npos) << decode_error(*e).message;
+  };
+  refused({{"-dem", dem}, {"-epsilon", "1"}, {"-colour", "red"}}, "bad option \"-colour\": must be -check, -dem,");
+  refused({{"-dem", dem}}, "one of -epsilon E or -hierarchy");
+  refused({{"-epsilon", "1"}}, "tin needs -dem FILE");
+  refused({{"-dem", dem}, {"-epsilon", "x"}}, "expected a non-negative number for -epsilon");
+  refused({{"-dem", "/nonexistent.asc"}, {"-epsilon", "1"}}, "/nonexistent.asc");  // from the job's child
+  refused({{"-dem", dem}, {"-epsilon", "1"}, {"-feasibility", "strong"}, {"-start", "insertion"}}, "--start greedy-cuts");
+  c.send(make_frame(MessageType::Status, 22, encode_text("")));
+  const auto s = c.receive(5000);
+  ASSERT_TRUE(s.has_value());
+  EXPECT_NE(decode_text(*s).find("\"tins_running\":0"), std::string::npos) << decode_text(*s);
+  // A TIN payload claiming four billion pairs: malformed, the connection ends.
+  PayloadWriter lie;
+  lie.u32(0xffffffffu);
+  EXPECT_EQ(error_for(encode_frame(make_frame(MessageType::Tin, 23, std::move(lie.result()))), true),
+            std::uint32_t(ProtocolError::MalformedPayload));
   expect_serving();
 }
 

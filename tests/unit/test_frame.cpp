@@ -2,9 +2,11 @@
 // arrival, and every malformed frame rejected before anything is allocated.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 
 #include "pvr/net/frame.hpp"
+#include "pvr/net/messages.hpp"
 
 namespace pvr {
 namespace {
@@ -85,6 +87,78 @@ TEST(Frame, NothingIsAcceptedAfterAnError) {
   d.feed(good.data(), good.size());
   EXPECT_FALSE(d.next().has_value());
   EXPECT_TRUE(d.failed());
+}
+
+TinPartMessage tin_part() {
+  TinPartMessage m;
+  m.level = 1;
+  m.epsilon = 2.5;
+  m.description = "bijou.asc";
+  m.x0 = 500000, m.y0 = 4400000, m.dx = 30, m.dy = 30;
+  m.first_vertex = 10;
+  m.vertices = {{0, 0, 1.5}, {3, 0, 2.5}, {3, 3, -0.5}};
+  m.triangles = {{10, 11, 12}, {0, 11, 12}};
+  return m;
+}
+
+void expect_malformed_tin_part(const std::vector<std::uint8_t>& payload, const std::string& says) {
+  try {
+    decode_tin_part(make_frame(MessageType::TinPart, 1, payload));
+    ADD_FAILURE() << "accepted; expected: " << says;
+  } catch (const ProtocolFailure& e) {
+    EXPECT_EQ(e.code(), ProtocolError::MalformedPayload);
+    EXPECT_NE(std::string(e.what()).find(says), std::string::npos) << e.what();
+  }
+}
+
+// TIN_PART (a TIN streamed back for :s tin): round trip, and every count
+// checked against the bytes left before anything is allocated.
+TEST(Frame, TinPartsRoundTripAndBadOnesAreRefused) {
+  const TinPartMessage m = tin_part();
+  const TinPartMessage back = decode_tin_part(make_frame(MessageType::TinPart, 1, encode_tin_part(m)));
+  EXPECT_EQ(back.level, 1u);
+  EXPECT_EQ(back.epsilon, 2.5);
+  EXPECT_EQ(back.description, "bijou.asc");
+  EXPECT_EQ(back.dy, 30);
+  EXPECT_EQ(back.first_vertex, 10u);
+  ASSERT_EQ(back.vertices.size(), 3u);
+  EXPECT_EQ(back.vertices[2].height, -0.5);
+  EXPECT_EQ(back.triangles, m.triangles);
+  const std::vector<std::uint8_t> good = encode_tin_part(m);
+  // Truncated: every shorter payload is refused, none read past its end.
+  for (std::size_t n = 0; n < good.size(); ++n)
+    expect_malformed_tin_part(std::vector<std::uint8_t>(good.begin(), good.begin() + std::ptrdiff_t(n)), "payload");
+  std::vector<std::uint8_t> longer = good;
+  longer.push_back(0);
+  expect_malformed_tin_part(longer, "triangles need");
+  // A vertex count that the payload cannot hold: refused before allocating.
+  TinPartMessage lie = m;
+  lie.vertices.clear();
+  lie.triangles.clear();
+  std::vector<std::uint8_t> bytes = encode_tin_part(lie);
+  const std::size_t count_at = bytes.size() - 8;  // u32 vertices, u32 triangles
+  for (int k = 0; k < 4; ++k) bytes[count_at + k] = 0xff;
+  expect_malformed_tin_part(bytes, "vertices need");
+  TinPartMessage outside = m;
+  outside.triangles.push_back({0, 1, 13});
+  expect_malformed_tin_part(encode_tin_part(outside), "uses vertex 13 of 13");
+  TinPartMessage nan = m;
+  nan.vertices[1].height = std::nan("");
+  expect_malformed_tin_part(encode_tin_part(nan), "not a finite number");
+  TinPartMessage negative = m;
+  negative.vertices[0].column = -1;
+  expect_malformed_tin_part(encode_tin_part(negative), "negative column");
+  // The frame around it: a length over the limit is refused from the header alone.
+  Frame big = sample(MessageType::TinPart, 64, 3);
+  std::vector<std::uint8_t> header = encode_frame(big);
+  header.resize(kHeaderSize);
+  FrameDecoder d(32);
+  d.feed(header.data(), header.size());
+  EXPECT_FALSE(d.next().has_value());
+  ASSERT_TRUE(d.failed());
+  EXPECT_EQ(d.error(), ProtocolError::TooLong);
+  EXPECT_EQ(to_string(MessageType::Tin), "TIN");
+  EXPECT_EQ(to_string(MessageType::TinPart), "TIN_PART");
 }
 
 TEST(Frame, RandomAndMutatedInputNeverCrashes) {

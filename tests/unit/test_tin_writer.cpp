@@ -66,5 +66,32 @@ TEST(TinWriter, ObjPlyOff) {
   test::expect_input_error([&] { TinWriter(dir.file("t.stl"), dem); }, {"unknown TIN format '.stl'"});
 }
 
+// pvrsh writes a TIN streamed from pvrd, without the DEM: vertices by position
+// and height, triangles by index, in any order of the vertices given. The file
+// must be pvr tin's, byte for byte (vertices numbered in first use).
+TEST(TinWriter, VerticesByPositionGiveTheSameFile) {
+  test::TempDir dir;
+  const HeightField dem = small_dem();
+  for (const char* ext : {".obj", ".ply", ".off"}) {
+    for (bool georef : {false, true}) {
+      const std::string a = dir.file(std::string("a") + ext), b = dir.file(std::string("b") + ext);
+      {
+        TinWriter w(a, dem, georef);
+        write_two(w);
+      }
+      TinWriter w(b, tin_grid_of(dem), georef);
+      // Given in another order than they are used: (2,1) first, (0,1) last.
+      const glm::ivec2 points[4] = {{2, 1}, {0, 0}, {2, 0}, {0, 1}};
+      for (glm::ivec2 p : points) w.add_vertex(p, dem.at(p.x, p.y));
+      w.add_indexed_triangle(1, 2, 0);
+      w.add_indexed_triangle(1, 0, 3);
+      test::expect_input_error([&] { w.add_indexed_triangle(0, 1, 4); }, {"uses vertex 4", "only 4 were given"});
+      w.close();
+      EXPECT_EQ(w.vertex_count(), 4u);
+      EXPECT_EQ(slurp(a), slurp(b)) << ext << (georef ? " georef" : "");
+    }
+  }
+}
+
 }  // namespace
 }  // namespace pvr

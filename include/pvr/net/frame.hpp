@@ -12,7 +12,7 @@ namespace pvr {
 
 enum class MessageType : std::uint16_t {
   Hello = 1, Auth = 2, Open = 3, Set = 4, Render = 5, Image = 6,
-  Status = 7, Perf = 8, Error = 9, Close = 10, Bye = 11,
+  Status = 7, Perf = 8, Error = 9, Close = 10, Bye = 11, Tin = 12, TinPart = 13,
 };
 std::optional<MessageType> message_type_from(std::uint16_t value);
 std::string to_string(MessageType type);

@@ -37,6 +37,24 @@ struct ImageMessage {
   std::vector<std::uint8_t> pixels;  // as encoded
 };
 
+// TIN_PART: a piece of one level of a TIN that pvrd streams back for a TIN
+// request (whose payload is an option list, as SET's). Vertices are numbered
+// across the level's parts: a part's vertices follow those of the parts before
+// it, and its triangles may use any vertex given so far.
+struct TinPartMessage {
+  std::uint32_t level = 0;
+  double epsilon = 0;
+  std::string description;                 // the DEM's, for the file's comment
+  double x0 = 0, y0 = 0, dx = 1, dy = 1;   // the grid on the map (HeightField's)
+  std::uint32_t first_vertex = 0;          // vertices in the level's earlier parts
+  struct Vertex {
+    std::int32_t column = 0, row = 0;
+    double height = 0;
+  };
+  std::vector<Vertex> vertices;
+  std::vector<std::array<std::uint32_t, 3>> triangles;
+};
+
 struct ErrorMessage {
   ProtocolError code = ProtocolError::RequestFailed;
   std::string message;
@@ -52,9 +70,13 @@ std::string decode_text(const Frame& f);
 std::vector<std::uint8_t> encode_open(const OpenMessage& m);
 OpenMessage decode_open(const Frame& f);
 std::vector<std::uint8_t> encode_set(const OptionList& options);
-OptionList decode_set(const Frame& f);
+OptionList decode_set(const Frame& f);  // SET, and TIN (the same option list)
 std::vector<std::uint8_t> encode_render(const RenderMessage& m);
 RenderMessage decode_render(const Frame& f);  // also checks the axis is finite and not 0, frames >= 1
+std::vector<std::uint8_t> encode_tin_part(const TinPartMessage& m);
+// Every count is checked against the bytes left before anything is allocated;
+// heights and the map grid must be finite, triangle corners among the vertices given.
+TinPartMessage decode_tin_part(const Frame& f);
 std::vector<std::uint8_t> encode_error(const ErrorMessage& m);
 ErrorMessage decode_error(const Frame& f);
 

@@ -47,7 +47,18 @@ std::vector<double> parse_hierarchy(const std::string& list);
 // For level `eps` of a hierarchy: "out.obj" -> "out_e<eps>.obj".
 std::string hierarchy_path(const std::string& path, double eps);
 
+// Where a job's TINs go besides its own files: pvrd streams them to pvrsh.
+// Each level: begin, its triangles as they are emitted, then its statistics
+// (the JSON `--stats` writes, the checker's verdict included unless !job.check).
+class TinStream {
+ public:
+  virtual ~TinStream() = default;
+  virtual void begin(const HeightField& dem, double epsilon, std::size_t level) = 0;
+  virtual void triangle(glm::ivec2 a, glm::ivec2 b, glm::ivec2 c) = 0;
+  virtual void end(const std::string& stats_json) = 0;
+};
+
 // Returns the number of triangles (of the last level). Throws InputError for bad input.
-std::size_t run_tin_job(const TinJob& job);
+std::size_t run_tin_job(const TinJob& job, TinStream* stream = nullptr);
 
 }  // namespace pvr

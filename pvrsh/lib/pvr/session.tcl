@@ -12,12 +12,14 @@ namespace eval ::pvr {
     array set defaults [list \
         -host 127.0.0.1 -port 7470 -nodes 0 \
         -tokenfile [file join [expr {[info exists ::env(HOME)] ? $::env(HOME) : "."}] .pvr token] \
-        -timeout 600000 -window {} -callback {} -file {} -dir {} -pattern frame%03d.png]
-    variable methods {cget close configure destroy image list open performance render set wait}
+        -timeout 600000 -window {} -callback {} -tincallback {} -file {} -dir {} -pattern frame%03d.png]
+    variable methods {cget close configure destroy image list open performance render set tin wait}
     variable setOptions [dict keys [::pvr::wire::set_options]]
     # The options naming files on the renderer's host, and this host's name (a
     # relative path is sent absolute when pvrd runs here, refused otherwise).
-    variable pathOptions {-dataset -tf -q}
+    variable pathOptions {-dataset -tf -q -dem -features}
+    # tin's options: all but -out and -georef go to pvrd (session/tin_request.cpp).
+    variable tinOptions {-check -dem -epsilon -features -feasibility -georef -hierarchy -method -out -raw -start -time-budget -window}
     variable clientHost [info hostname]
 }
 
@@ -73,6 +75,7 @@ proc ::pvr_session {args} {
     set ${ns}::renders [dict create]
     set ${ns}::finished [dict create]
     set ${ns}::framesReceived 0
+    set ${ns}::tinTrianglesReceived 0
     set ${ns}::bytesReceived 0
     set ${ns}::lastError {}
     set ${ns}::fileChannel {}
@@ -307,6 +310,76 @@ proc ::pvr::M_render {ns args} {
     return $id
 }
 
+# tin -dem FILE (-epsilon E | -hierarchy E1,E2,...) ?-option value ...?: runs
+# `pvr tin` where the DEM lives (pvrd's host) and streams the TIN back; with
+# -out, writes it as it arrives, with pvr tin's own writer (the same file). Returns
+# at once, like render; `wait` waits for it, ::pvr::result holds its statistics.
+proc ::pvr::M_tin {ns args} {
+    variable tinOptions
+    upvar #0 ${ns}::name name ${ns}::sock sock ${ns}::renders renders
+    set usage "$name tin -dem file (-epsilon e | -hierarchy e1,e2,...) ?-option value ...?"
+    if {[llength $args] < 2 || [llength $args] % 2} { WrongArgs $usage }
+    set out {}
+    set georef 0
+    set send {}
+    set levels 0
+    foreach {o v} $args {
+        if {$o ni $tinOptions} { BadOption option $o $tinOptions }
+        switch -- $o {
+            -epsilon - -time-budget {
+                if {![string is double -strict $v] || $v < 0} {
+                    ::pvr::Fail VALUE "expected a non-negative number for $o but got \"$v\""
+                }
+                if {$o eq "-epsilon"} { set levels 1 }
+            }
+            -hierarchy {
+                set levels [llength [split $v ,]]
+                foreach e [split $v ,] {
+                    if {![string is double -strict $e] || $e < 0} {
+                        ::pvr::Fail VALUE "bad -hierarchy \"$v\": must be decreasing non-negative numbers E1,E2,..."
+                    }
+                }
+            }
+            -feasibility { if {$v ni {weak strong}} { BadOption feasibility $v {strong weak} } }
+            -method { if {$v ni {decimation greedy-cuts insertion}} { BadOption method $v {decimation greedy-cuts insertion} } }
+            -start { if {$v ni {greedy-cuts insertion}} { BadOption start $v {greedy-cuts insertion} } }
+            -check - -georef {
+                if {![string is boolean -strict $v]} { ::pvr::Fail VALUE "expected a boolean for $o but got \"$v\"" }
+                if {$o eq "-check"} { set v [expr {$v ? 1 : 0}] }
+            }
+            -out {
+                if {$v ne "" && [string tolower [file extension $v]] ni {.obj .ply .off}} {
+                    ::pvr::Fail VALUE "bad -out \"$v\": a TIN file is .obj, .ply or .off"
+                }
+            }
+        }
+        switch -- $o {
+            -out { set out $v }
+            -georef { set georef [expr {$v ? 1 : 0}] }
+            default { lappend send $o $v }
+        }
+    }
+    if {![dict exists $send -dem] || $levels == 0} { WrongArgs $usage }
+    if {$sock eq ""} { ::pvr::Fail STATE "$name is not open: $name open host:port first" }
+    if {$out ne ""} { file mkdir [file dirname [file normalize $out]] }
+    set writer [::pvr::wire::tin_writer $out $georef $levels]
+    if {[catch {Send $ns TIN [::pvr::wire::encode tin [ResolvePaths $ns $send]]} id options]} {
+        rename $writer {}
+        return -options $options $id
+    }
+    dict set renders $id [dict create kind tin frames 1 received 0 writer $writer started [clock milliseconds]]
+    return $id
+}
+
+proc ::pvr::TinPart {ns id payload} {
+    upvar #0 ${ns}::renders renders
+    if {![dict exists $renders $id]} return
+    lassign [[dict get $renders $id writer] part $payload] level epsilon triangles
+    set before [expr {[dict exists $renders $id triangles] ? [dict get $renders $id triangles] : 0}]
+    incr ${ns}::tinTrianglesReceived [expr {$triangles - $before}]
+    dict set renders $id triangles $triangles
+}
+
 proc ::pvr::M_performance {ns args} {
     upvar #0 ${ns}::name name ${ns}::sock sock
     set usage "$name performance memory cluster | comp cluster latency"
@@ -332,6 +405,7 @@ proc ::pvr::M_list {ns args} {
     }
     set status [dict create session $name connected [expr {$sock ne ""}] host $opt(-host) port $opt(-port) \
         nodes $opt(-nodes) frames_received [set ${ns}::framesReceived] bytes_received [set ${ns}::bytesReceived] \
+        tin_triangles_received [set ${ns}::tinTrianglesReceived] \
         renders_pending [dict size [set ${ns}::renders]] last_error [set ${ns}::lastError] \
         pending_settings [set ${ns}::pendingSettings]]
     if {$sock ne ""} {
@@ -370,7 +444,9 @@ proc ::pvr::M_wait {ns args} {
     set failures [set ${ns}::finished]
     set ${ns}::finished [dict create]
     dict for {id result} $failures {
-        if {[dict exists $result error]} { ::pvr::Fail RENDER [dict get $result error] }
+        if {[dict exists $result error]} {
+            ::pvr::Fail [expr {[dict exists $result kind] ? [dict get $result kind] : "RENDER"}] [dict get $result error]
+        }
     }
     return [set ${ns}::framesReceived]
 }
@@ -381,7 +457,8 @@ proc ::pvr::SessionNamespace {session} {
     return [lindex $target 1]
 }
 
-# The result of the last finished render: its timing and model (a dict from the server's JSON).
+# The result of the last finished render (its timing and model) or TIN (its
+# statistics): a dict from the server's JSON; a list of them for a TIN hierarchy.
 proc ::pvr::result {session} {
     set ns [SessionNamespace $session]
     if {![info exists ${ns}::lastResult]} { ::pvr::Fail STATE "$session has finished no render yet" }
@@ -448,10 +525,18 @@ proc ::pvr::Deliver {ns type id flags payload} {
     upvar #0 ${ns}::renders renders
     switch -- $type {
         IMAGE { Image $ns $id $payload }
+        TIN_PART {
+            if {[catch {TinPart $ns $id $payload} message]} {
+                catch { Send $ns BYE {} }
+                Disconnect $ns $message  ;# a stream that breaks the protocol: as for a bad frame
+            }
+        }
         ERROR {
             lassign [::pvr::wire::decode error $payload] code message
             if {[info exists ${ns}::calling($id)]} {
                 set ${ns}::reply($id) [list error $message]
+            } elseif {[dict exists $renders $id] && [dict exists [dict get $renders $id] writer]} {
+                Finish $ns $id [dict create error "tin failed: $message" kind TIN]
             } elseif {[dict exists $renders $id]} {
                 Finish $ns $id [dict create error "render failed: $message"]
             } else {
@@ -461,7 +546,9 @@ proc ::pvr::Deliver {ns type id flags payload} {
         }
         BYE { Disconnect $ns "pvrd said goodbye" }
         default {
-            if {[dict exists $renders $id] && $type eq "STATUS"} {
+            if {[dict exists $renders $id] && $type eq "STATUS" && [dict exists [dict get $renders $id] writer]} {
+                TinDone $ns $id [::pvr::wire::json [::pvr::wire::decode text $payload]]
+            } elseif {[dict exists $renders $id] && $type eq "STATUS"} {
                 set result [::pvr::wire::json [::pvr::wire::decode text $payload]]
                 set ${ns}::lastResult $result
                 Finish $ns $id [dict create result $result]
@@ -472,8 +559,31 @@ proc ::pvr::Deliver {ns type id flags payload} {
     }
 }
 
+# A TIN's end: its files complete, its statistics the result (one level: its
+# dict; a hierarchy: a list of them), the callback told of each level.
+proc ::pvr::TinDone {ns id status} {
+    upvar #0 ${ns}::opt opt ${ns}::name name
+    set levels [dict get $status levels]
+    set result [expr {[llength $levels] == 1 ? [lindex $levels 0] : $levels}]
+    if {[catch {[dict get [set ${ns}::renders] $id writer] close} message]} {
+        Finish $ns $id [dict create error "tin failed: $message" kind TIN]
+        return
+    }
+    set ${ns}::lastResult $result
+    Finish $ns $id [dict create result $result]
+    if {$opt(-tincallback) ne ""} {
+        set level 0
+        foreach stats $levels { uplevel #0 [list {*}$opt(-tincallback) $name $level $stats]; incr level }
+    }
+}
+
 proc ::pvr::Finish {ns id result} {
     upvar #0 ${ns}::renders renders ${ns}::finished finished
+    if {[dict exists $renders $id writer]} {
+        set writer [dict get $renders $id writer]
+        catch { $writer close }
+        rename $writer {}
+    }
     dict unset renders $id
     dict set finished $id $result
     if {[dict exists $result error]} { set ${ns}::lastError [dict get $result error] }

@@ -1,0 +1,131 @@
+#include "pvr/session/tin_request.hpp"
+
+#include <unordered_map>
+
+#include <nlohmann/json.hpp>
+
+#include "pvr/core/error.hpp"
+#include "pvr/core/number_parsing.hpp"
+
+namespace pvr {
+namespace {
+
+const std::vector<std::string> kTinOptions = {"-check", "-dem", "-epsilon", "-features", "-feasibility", "-hierarchy",
+                                              "-method", "-raw", "-start", "-time-budget", "-window"};
+
+std::string one_of(const std::vector<std::string>& names) {
+  std::string out;
+  for (std::size_t i = 0; i < names.size(); ++i)
+    out += (i == 0 ? "" : i + 1 == names.size() ? ", or " : ", ") + names[i];
+  return out;
+}
+
+double real_option(const std::string& option, const std::string& value, double lowest) {
+  const auto v = parse_finite_real(value);
+  if (!v || *v < lowest) throw InputError("expected a non-negative number for " + option + " but got \"" + value + "\"");
+  return *v;
+}
+
+// The Greedy-Cuts / decimation stream: each new grid point gets the next
+// number (first use, as TinWriter numbers them), and parts go out as they fill.
+class TinPartSender : public TinStream {
+ public:
+  TinPartSender(Connection& out, std::uint32_t request_id) : out_(out), id_(request_id) {}
+
+  void begin(const HeightField& dem, double epsilon, std::size_t level) override {
+    part_ = {};
+    part_.level = std::uint32_t(level);
+    part_.epsilon = epsilon;
+    part_.description = dem.description;
+    part_.x0 = dem.x0, part_.y0 = dem.y0, part_.dx = dem.dx, part_.dy = dem.dy;
+    dem_ = &dem;
+    numbers_.clear();
+  }
+
+  void triangle(glm::ivec2 a, glm::ivec2 b, glm::ivec2 c) override {
+    part_.triangles.push_back({number(a), number(b), number(c)});
+    if (part_.triangles.size() >= kTrianglesPerTinPart) flush();
+  }
+
+  void end(const std::string& stats_json) override {
+    flush();
+    levels_.push_back(nlohmann::json::parse(stats_json));
+  }
+
+  void finish() {
+    out_.send(make_frame(MessageType::Status, id_, encode_text(nlohmann::json{{"levels", levels_}}.dump()), true));
+  }
+
+ private:
+  std::uint32_t number(glm::ivec2 p) {
+    const std::uint64_t key = (std::uint64_t(std::uint32_t(p.x)) << 32) | std::uint32_t(p.y);
+    const auto [it, added] = numbers_.emplace(key, std::uint32_t(numbers_.size()));
+    if (added) part_.vertices.push_back({p.x, p.y, dem_->at(p.x, p.y)});
+    return it->second;
+  }
+
+  void flush() {
+    if (part_.vertices.empty() && part_.triangles.empty() && sent_in_level_) return;
+    out_.send(make_frame(MessageType::TinPart, id_, encode_tin_part(part_), true));
+    sent_in_level_ = true;
+    part_.first_vertex += std::uint32_t(part_.vertices.size());
+    part_.vertices.clear();
+    part_.triangles.clear();
+  }
+
+  Connection& out_;
+  std::uint32_t id_;
+  TinPartMessage part_;
+  const HeightField* dem_ = nullptr;
+  std::unordered_map<std::uint64_t, std::uint32_t> numbers_;
+  nlohmann::json levels_ = nlohmann::json::array();
+  bool sent_in_level_ = false;
+};
+
+}  // namespace
+
+TinJob parse_tin_request(const OptionList& options) {
+  TinJob job;
+  job.quiet = true;
+  bool have_epsilon = false;
+  for (const auto& [option, value] : options) {
+    if (option == "-dem") {
+      job.dem = value;
+    } else if (option == "-epsilon") {
+      job.options.epsilon = real_option(option, value, 0);
+      have_epsilon = true;
+    } else if (option == "-hierarchy") {
+      job.hierarchy = parse_hierarchy(value);
+    } else if (option == "-feasibility") {
+      job.options.feasibility = kFeasibilityNames.parse(value, "-feasibility");
+    } else if (option == "-method") {
+      job.method = kTinMethodNames.parse(value, "-method");
+    } else if (option == "-start") {
+      job.start = kTinMethodNames.parse(value, "-start");
+    } else if (option == "-features") {
+      job.features_path = value;
+    } else if (option == "-window") {
+      job.window = value;
+    } else if (option == "-raw") {
+      job.raw_layout = value;
+    } else if (option == "-time-budget") {
+      job.time_budget_seconds = real_option(option, value, 0);
+    } else if (option == "-check") {
+      if (value != "0" && value != "1") throw InputError("expected 0 or 1 for -check but got \"" + value + "\"");
+      job.check = value == "1";
+    } else {
+      throw InputError("bad option \"" + option + "\": must be " + one_of(kTinOptions));
+    }
+  }
+  if (job.dem.empty()) throw InputError("tin needs -dem FILE");
+  if (have_epsilon == !job.hierarchy.empty()) throw InputError("tin needs one of -epsilon E or -hierarchy E1,E2,...");
+  return job;
+}
+
+void stream_tin_job(const TinJob& job, Connection& out, std::uint32_t request_id) {
+  TinPartSender sender(out, request_id);
+  run_tin_job(job, &sender);
+  sender.finish();
+}
+
+}  // namespace pvr
