@@ -4,7 +4,11 @@
 #                       performance plot (per-frame latency, per-rank busy time);
 #   .cluster          - the cluster configuration (rendering/compositing
 #                       clusters and groups, nodes, balance);
-#   .image            - the image window, filled as frames arrive.
+#   .image            - the image window, filled as frames arrive; dragging in
+#                       it turns the view (a trackball): coarse frames while
+#                       the mouse moves, the full frame when it stops;
+#   the terrain frame - for a DEM: the shaded relief with the TIN's edges
+#                       (Figures 27-33), re-simplified as the epsilon slider moves.
 # Run it with `pvrsh gui.tcl ?-host H? ?-port P? ?-tokenfile F? ?-dataset D?`.
 package require Tk
 package require pvr
@@ -14,8 +18,15 @@ namespace eval ::pvrgui {
     array set v {
         host 127.0.0.1 port 7470 tokenfile {} dataset {} axis 0,1,0 start 0 end 360 frames 36
         width 256 height 256 shading none step 0.5 nodes 0 balance content mesh_balance vertices clusters {} q {}
-        status "Not connected" progress 0 connected 0 busy 0
+        status "Not connected" progress 0 connected 0 busy 0 kind volume
+        epsilon 5.0 feasibility weak tinstats "" tin_busy 0 tin_again 0 tin_triangles 0
+        view_busy 0 view_want {} view_sent {} settings_sent 0 dragging 0 frame_sizes {}
     }
+    # The trackball's orientation, a unit quaternion {w x y z}, and the last mouse position.
+    variable q {1.0 0.0 0.0 0.0}
+    variable mouse {0 0}
+    # While dragging: frames this many times smaller and the step this many times larger.
+    variable coarse 4
     # Transfer-function control points: {scalar r g b opacity}, scalar 0..255.
     variable points {{0 0 0 0 0} {40 0.2 0.3 1 0} {90 1 0.8 0.3 0.15} {180 1 1 1 0.6} {255 1 1 1 0.9}}
     variable drag -1
@@ -51,7 +62,12 @@ proc ::pvrgui::build {args} {
     grid .m.conn.tl .m.conn.t - - -sticky we -padx 2
     ttk::label .m.conn.dl -text "Dataset"
     ttk::entry .m.conn.d -textvariable ::pvrgui::v(dataset) -width 34
-    grid .m.conn.dl .m.conn.d - - -sticky we -padx 2
+    ttk::button .m.conn.browse -text "Browse..." -command ::pvrgui::choose_dataset
+    grid .m.conn.dl .m.conn.d - .m.conn.browse -sticky we -padx 2
+    ttk::label .m.conn.kl -text "Kind"
+    ttk::label .m.conn.k -textvariable ::pvrgui::v(kind)
+    grid .m.conn.kl .m.conn.k - - -sticky w -padx 2
+    trace add variable ::pvrgui::v(dataset) write ::pvrgui::dataset_changed
     ttk::label .m.conn.ql -text "PLOT3D Q"
     ttk::entry .m.conn.q -textvariable ::pvrgui::v(q) -width 34
     grid .m.conn.ql .m.conn.q - - -sticky we -padx 2
@@ -77,6 +93,15 @@ proc ::pvrgui::build {args} {
     bind .m.tf.c <ButtonRelease-1> {set ::pvrgui::drag -1}
     bind .m.tf.c <Double-Button-1> {::pvrgui::tf_colour %x %y}
 
+    ttk::labelframe .m.terrain -text "Terrain (a DEM as the dataset)" -padding 4
+    ttk::label .m.terrain.el -text "Epsilon"
+    ttk::scale .m.terrain.eps -from 0.5 -to 50 -variable ::pvrgui::v(epsilon) -length 160 -command ::pvrgui::epsilon_moved
+    ttk::label .m.terrain.ev -textvariable ::pvrgui::v(epsilon) -width 6
+    ttk::combobox .m.terrain.f -textvariable ::pvrgui::v(feasibility) -values {weak strong} -width 7 -state readonly
+    ttk::label .m.terrain.stats -textvariable ::pvrgui::v(tinstats) -anchor w
+    grid .m.terrain.el .m.terrain.eps .m.terrain.ev .m.terrain.f -padx 2
+    grid .m.terrain.stats - - - -sticky w
+
     ttk::frame .m.run
     ttk::button .m.run.render -text "Render" -command ::pvrgui::render
     ttk::button .m.run.clusters -text "Clusters..." -command {wm deiconify .cluster; raise .cluster}
@@ -89,16 +114,204 @@ proc ::pvrgui::build {args} {
     canvas .m.perf.c -width 300 -height 90 -background white -highlightthickness 0
     pack .m.perf.c
 
-    pack .m.conn .m.view .m.tf .m.run .m.status .m.perf -fill x -pady 3
+    pack .m.conn .m.view .m.tf .m.terrain .m.run .m.status .m.perf -fill x -pady 3
 
     build_cluster_window
     toplevel .image
     wm title .image "PVR image"
     wm geometry .image +420+0
     image create photo pvrgui_image -width $v(width) -height $v(height)
+    image create photo pvrgui_frame  ;# frames as they arrive, shown enlarged when coarse
     label .image.l -image pvrgui_image -background black
     pack .image.l
+    bind .image.l <ButtonPress-1> {::pvrgui::drag_start %x %y}
+    bind .image.l <B1-Motion> {::pvrgui::drag_move %x %y}
+    bind .image.l <ButtonRelease-1> {::pvrgui::drag_end}
     draw_tf
+    dataset_changed
+}
+
+# ---- the dataset chooser -------------------------------------------------------
+
+# What a dataset is, by its name: a DEM (simplified into a TIN), a mesh, or a volume.
+proc ::pvrgui::dataset_kind {path} {
+    variable v
+    if {[regexp {^gen:(fractal|flat|spike|ridge|step|noise|islands):} $path]} { return DEM }
+    if {[string match gen:* $path]} { return volume }
+    set ext [string tolower [file extension $path]]
+    if {$ext in {.asc .dem .hgt .tif .tiff}} { return DEM }
+    if {$ext in {.vtu .pvtu .ele .node} || $v(q) ne ""} { return mesh }
+    if {$ext eq ".vtk"} { return "volume or mesh" }
+    return volume
+}
+
+proc ::pvrgui::dataset_changed {args} {
+    variable v
+    set v(kind) [dataset_kind $v(dataset)]
+    set v(settings_sent) 0
+}
+
+proc ::pvrgui::choose_dataset {} {
+    variable v
+    set types {
+        {{Volumes} {.slc .vtk .vti .pvti .mhd .nhdr .nrrd .raw}}
+        {{Tetrahedral meshes} {.vtk .vtu .pvtu .ele .bin .xyz}}
+        {{DEMs} {.asc .dem .hgt .tif .tiff}}
+        {{All files} *}
+    }
+    set path [tk_getOpenFile -title "Dataset" -filetypes $types]
+    if {$path eq ""} return
+    set v(dataset) $path
+    # A PLOT3D grid needs its Q file: ask for it.
+    if {[string tolower [file extension $path]] in {.bin .xyz} && [string match -nocase *xyz* [file tail $path]]} {
+        set q [tk_getOpenFile -title "PLOT3D Q file for [file tail $path]" -initialdir [file dirname $path]]
+        if {$q ne ""} { set v(q) $q }
+    }
+    dataset_changed
+}
+
+# ---- terrains: the epsilon slider re-simplifies ----------------------------------
+
+proc ::pvrgui::epsilon_moved {value} {
+    variable v
+    set v(epsilon) [format %.2f $value]
+    if {$v(kind) eq "DEM" && $v(connected)} simplify
+}
+
+# One TIN at a time: while one is made, a moved slider asks for one more (the
+# latest epsilon); the values in between are never simplified.
+proc ::pvrgui::simplify {} {
+    variable v
+    variable session
+    if {!$v(connected)} connect
+    if {$v(tin_busy)} { set v(tin_again) 1; return }
+    set v(tin_busy) 1
+    set v(tin_again) 0
+    set v(tin_started) [clock milliseconds]
+    if {[catch {$session tin -dem $v(dataset) -epsilon $v(epsilon) -feasibility $v(feasibility) -preview 1} message]} {
+        set v(tin_busy) 0
+        set v(status) "Error: $message"
+        return
+    }
+    set v(status) "Simplifying at epsilon $v(epsilon)..."
+    after 20 ::pvrgui::watch_tin
+}
+
+proc ::pvrgui::watch_tin {} {
+    variable v
+    variable session
+    if {[::pvr::pending $session] > 0} { after 20 ::pvrgui::watch_tin; return }
+    set v(tin_busy) 0
+    if {[catch {$session wait -timeout 0} message]} {
+        set v(status) "Error: $message"
+    } else {
+        set r [::pvr::result $session]
+        set v(tin_triangles) [dict get $r triangles]
+        set v(tinstats) [format "%d triangles, %d vertices, max error %.3g, %.3f s (round trip %.3f s)" \
+            [dict get $r triangles] [dict get $r vertices] [dict get $r check max_error] [dict get $r seconds] \
+            [expr {([clock milliseconds] - $v(tin_started)) / 1000.0}]]
+        set v(status) "TIN at epsilon [dict get $r epsilon]"
+    }
+    if {$v(tin_again)} simplify
+}
+
+# ---- the trackball ---------------------------------------------------------------
+
+proc ::pvrgui::quaternion_multiply {a b} {
+    lassign $a aw ax ay az
+    lassign $b bw bx by bz
+    return [list [expr {$aw*$bw - $ax*$bx - $ay*$by - $az*$bz}] [expr {$aw*$bx + $ax*$bw + $ay*$bz - $az*$by}] \
+                 [expr {$aw*$by - $ax*$bz + $ay*$bw + $az*$bx}] [expr {$aw*$bz + $ax*$by - $ay*$bx + $az*$bw}]]
+}
+
+proc ::pvrgui::drag_start {x y} {
+    variable v
+    variable mouse
+    set mouse [list $x $y]
+    set v(dragging) 1
+}
+
+# A drag of (dx, dy) pixels turns the view about the screen axis across it, half
+# a degree a pixel.
+proc ::pvrgui::drag_move {x y} {
+    variable v
+    variable q
+    variable mouse
+    if {!$v(dragging)} return
+    lassign $mouse px py
+    set dx [expr {$x - $px}]
+    set dy [expr {$y - $py}]
+    set mouse [list $x $y]
+    set length [expr {hypot($dx, $dy)}]
+    if {$length == 0} return
+    set half [expr {$length * 0.5 * acos(-1) / 360.0}]
+    set s [expr {sin($half) / $length}]
+    set q [quaternion_multiply [list [expr {cos($half)}] [expr {$dy * $s}] [expr {$dx * $s}] 0.0] $q]
+    set n [expr {sqrt([tcl::mathop::+ {*}[lmap c $q {expr {$c * $c}}]])}]
+    set q [lmap c $q {expr {$c / $n}}]
+    request_view coarse
+}
+
+proc ::pvrgui::drag_end {} {
+    variable v
+    if {!$v(dragging)} return
+    set v(dragging) 0
+    request_view full
+}
+
+# The view as render's rotation: an axis and an angle, from the quaternion.
+proc ::pvrgui::view_rotation {} {
+    variable q
+    lassign $q w x y z
+    set w [expr {max(-1.0, min(1.0, $w))}]
+    set angle [expr {2 * acos($w) * 180 / acos(-1)}]
+    set s [expr {sqrt(max(0.0, 1 - $w * $w))}]
+    if {$s < 1e-9} { return [list 0,1,0 0] }
+    return [list [format %.9g,%.9g,%.9g [expr {$x / $s}] [expr {$y / $s}] [expr {$z / $s}]] [format %.6f $angle]]
+}
+
+# One view render in flight at most: a newer view replaces the one waiting, so a
+# stale frame is never rendered; coarse while dragging, full once the mouse is up.
+proc ::pvrgui::request_view {quality} {
+    variable v
+    set v(view_want) [list $quality {*}[view_rotation]]
+    if {!$v(view_busy)} send_view
+}
+
+proc ::pvrgui::send_view {} {
+    variable v
+    variable session
+    variable coarse
+    if {!$v(connected)} connect
+    lassign $v(view_want) quality axis angle
+    set v(view_sent) $v(view_want)
+    set w $v(width)
+    set h $v(height)
+    set step $v(step)
+    if {$quality eq "coarse"} {
+        set w [expr {max(16, $w / $coarse)}]
+        set h [expr {max(16, $h / $coarse)}]
+        set step [expr {$step * $coarse / 2.0}]
+    }
+    if {[catch {
+        if {!$v(settings_sent)} push_settings
+        $session set -imagesz $w,$h -step $step
+        $session render rotate $axis $angle,$angle:1
+    } message]} {
+        set v(status) "Error: $message"
+        return
+    }
+    set v(view_busy) 1
+    after 5 ::pvrgui::watch_view
+}
+
+proc ::pvrgui::watch_view {} {
+    variable v
+    variable session
+    if {[::pvr::pending $session] > 0} { after 5 ::pvrgui::watch_view; return }
+    set v(view_busy) 0
+    catch {$session wait -timeout 0}
+    if {$v(view_want) ne $v(view_sent)} send_view
 }
 
 proc ::pvrgui::build_cluster_window {} {
@@ -221,7 +434,7 @@ proc ::pvrgui::connect {} {
     if {[llength [info commands $session]] == 0} {
         pvr_session $session
         if {$v(tokenfile) ne ""} { $session configure -tokenfile $v(tokenfile) }
-        $session image window pvrgui_image
+        $session image window pvrgui_frame
         $session image callback ::pvrgui::on_image
     }
     if {[catch {$session open $v(host):$v(port)} message options]} {
@@ -244,15 +457,24 @@ proc ::pvrgui::cluster_options {} {
     return $opts
 }
 
+# The main window's settings to the session (a render's, or the first view's).
+proc ::pvrgui::push_settings {} {
+    variable v
+    variable session
+    $session set -dataset $v(dataset) -tf [tf_list] -imagesz $v(width),$v(height) -shading $v(shading) \
+        -step $v(step) -nodes $v(nodes) -balance $v(balance) -balance $v(mesh_balance) -q $v(q) {*}[cluster_options]
+    set v(settings_sent) 1
+}
+
 proc ::pvrgui::render {} {
     variable v
     variable session
     if {!$v(connected)} connect
+    if {$v(kind) eq "DEM"} { simplify; return }
     if {$v(busy)} { set v(status) "A render is running"; return }
     pvrgui_image configure -width $v(width) -height $v(height)
     if {[catch {
-        $session set -dataset $v(dataset) -tf [tf_list] -imagesz $v(width),$v(height) -shading $v(shading) \
-            -step $v(step) -nodes $v(nodes) -balance $v(balance) -balance $v(mesh_balance) -q $v(q) {*}[cluster_options]
+        push_settings
         $session render rotate $v(axis) $v(start),$v(end):$v(frames)
     } message options]} {
         set v(status) "Error: $message"
@@ -265,10 +487,19 @@ proc ::pvrgui::render {} {
     after 100 ::pvrgui::watch
 }
 
+# Each frame into the image window: a coarse one enlarged to the window's size.
 proc ::pvrgui::on_image {session frame width height} {
     variable v
-    set v(progress) [expr {$frame + 1}]
-    set v(status) "Frame [expr {$frame + 1}] of $v(frames) ($width x $height)"
+    set zoom [expr {max(1, $v(width) / $width)}]
+    pvrgui_image configure -width [expr {$width * $zoom}] -height [expr {$height * $zoom}]
+    pvrgui_image copy pvrgui_frame -zoom $zoom -compositingrule set
+    lappend v(frame_sizes) ${width}x$height
+    set v(frame_sizes) [lrange $v(frame_sizes) end-199 end]
+    set v(frame_ms) [clock milliseconds]
+    if {$v(busy)} {
+        set v(progress) [expr {$frame + 1}]
+        set v(status) "Frame [expr {$frame + 1}] of $v(frames) ($width x $height)"
+    }
 }
 
 # Polls the session (without blocking the GUI) until the render is done.
@@ -299,8 +530,11 @@ proc ::pvrgui::plot_performance {result} {
         foreach f [dict get $result timing frames] { lappend latencies [dict get $f latency_seconds] }
     }
     set busy {}
+    # One rank renders alone and reports only the count; the pipeline each rank's busy time.
     if {[dict exists $result ranks]} {
-        foreach r [dict get $result ranks] { lappend busy [dict get $r busy_seconds] }
+        foreach r [dict get $result ranks] {
+            if {[llength $r] % 2 == 0 && [dict exists $r busy_seconds]} { lappend busy [dict get $r busy_seconds] }
+        }
     }
     set top [expr {max(1e-9, [tcl::mathfunc::max 0 {*}$latencies {*}$busy])}]
     set n [llength $latencies]

@@ -2,7 +2,7 @@
 # Benchmarks: scripts/bench.sh SUITE [--quick]
 #   regular   PARC vs naive (Figure 12), the speed/accuracy table, memory
 #   pipeline  per-rank balance (Figures 5/6), rotations through the MPI pipeline (13/14)
-#   session   pvrd/pvrsh: round-trip latency, image throughput with and without RLE
+#   session   pvrd/pvrsh: round-trip latency, image throughput with and without RLE, :s tin, the GUI drag latency
 #   tin       Greedy-Cuts weak/strong vs the greedy-insertion baseline and pydelatin (Table 1)
 #   compare REV  one case of each suite, REV's build against this tree's, interleaved
 #   irregular the sweep-plane caster: Blunt Fin and combustor knobs vs the reference, Figures 19/20,
@@ -43,6 +43,9 @@ case "$suite" in
     port=$(sed -n 's/.*listening on .*:\([0-9]*\)$/\1/p' "$work/pvrd.out")
     PVR_TOKEN_FILE="$work/token" "$build/bin/pvrsh" -nogui "$root/scripts/bench_session.tcl" "127.0.0.1:$port" \
       "$root/../shared/data" "$root" "$out/session.csv" "$@"
+    # The GUI's drag-to-frame latency, under Xvfb.
+    xvfb-run -a -s "-screen 0 1280x1024x24" wish8.6 "$root/scripts/bench_interactive.tcl" "127.0.0.1:$port" \
+      "$work/token" "$root/../shared/data" "$root" "$out/session_interactive.csv"
     /usr/bin/python3 "$root/scripts/plot_bench.py" session "$out"
     ;;
   tin)

@@ -14,7 +14,7 @@
 
 namespace pvr {
 
-TinProcess::TinProcess(const TinJob& job, std::uint32_t request_id, std::uint64_t payload_limit)
+TinProcess::TinProcess(const TinRequest& request, std::uint32_t request_id, std::uint64_t payload_limit)
     : request_id_(request_id) {
   int ends[2];
   if (socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, ends) != 0) throw Error(std::string("socketpair: ") + std::strerror(errno));
@@ -32,7 +32,7 @@ TinProcess::TinProcess(const TinJob& job, std::uint32_t request_id, std::uint64_
     Connection out(std::move(theirs), payload_limit);
     int code = 0;
     try {
-      stream_tin_job(job, out, request_id);
+      stream_tin_job(request, out, request_id);
     } catch (const ConnectionClosed&) {
       code = 1;  // the session went away: nobody to tell
     } catch (const std::exception& e) {

@@ -11,7 +11,7 @@ namespace pvr {
 namespace {
 
 const std::vector<std::string> kTinOptions = {"-check", "-dem", "-epsilon", "-features", "-feasibility", "-hierarchy",
-                                              "-method", "-raw", "-start", "-time-budget", "-window"};
+                                              "-method", "-preview", "-raw", "-start", "-time-budget", "-window"};
 
 std::string one_of(const std::vector<std::string>& names) {
   std::string out;
@@ -30,7 +30,18 @@ double real_option(const std::string& option, const std::string& value, double l
 // number (first use, as TinWriter numbers them), and parts go out as they fill.
 class TinPartSender : public TinStream {
  public:
-  TinPartSender(Connection& out, std::uint32_t request_id) : out_(out), id_(request_id) {}
+  TinPartSender(Connection& out, std::uint32_t request_id, bool preview)
+      : out_(out), id_(request_id), preview_(preview) {}
+
+  bool wants_preview() const override { return preview_; }
+  // An IMAGE frame of the request, numbered by its level: pvrsh shows it as a render's frame.
+  void preview(const Image& image) override {
+    flush();
+    out_.send(make_frame(MessageType::Image, id_,
+                         encode_image(part_.level, std::uint32_t(image.width()), std::uint32_t(image.height()),
+                                      image.to_rgb8(), ImageEncoding::RleRgb8),
+                         true));
+  }
 
   void begin(const HeightField& dem, double epsilon, std::size_t level) override {
     part_ = {};
@@ -40,6 +51,7 @@ class TinPartSender : public TinStream {
     part_.x0 = dem.x0, part_.y0 = dem.y0, part_.dx = dem.dx, part_.dy = dem.dy;
     dem_ = &dem;
     numbers_.clear();
+    sent_in_level_ = false;
   }
 
   void triangle(glm::ivec2 a, glm::ivec2 b, glm::ivec2 c) override {
@@ -75,6 +87,7 @@ class TinPartSender : public TinStream {
 
   Connection& out_;
   std::uint32_t id_;
+  bool preview_;
   TinPartMessage part_;
   const HeightField* dem_ = nullptr;
   std::unordered_map<std::uint64_t, std::uint32_t> numbers_;
@@ -84,8 +97,9 @@ class TinPartSender : public TinStream {
 
 }  // namespace
 
-TinJob parse_tin_request(const OptionList& options) {
-  TinJob job;
+TinRequest parse_tin_request(const OptionList& options) {
+  TinRequest request;
+  TinJob& job = request.job;
   job.quiet = true;
   bool have_epsilon = false;
   for (const auto& [option, value] : options) {
@@ -110,21 +124,21 @@ TinJob parse_tin_request(const OptionList& options) {
       job.raw_layout = value;
     } else if (option == "-time-budget") {
       job.time_budget_seconds = real_option(option, value, 0);
-    } else if (option == "-check") {
-      if (value != "0" && value != "1") throw InputError("expected 0 or 1 for -check but got \"" + value + "\"");
-      job.check = value == "1";
+    } else if (option == "-check" || option == "-preview") {
+      if (value != "0" && value != "1") throw InputError("expected 0 or 1 for " + option + " but got \"" + value + "\"");
+      (option == "-check" ? job.check : request.preview) = value == "1";
     } else {
       throw InputError("bad option \"" + option + "\": must be " + one_of(kTinOptions));
     }
   }
   if (job.dem.empty()) throw InputError("tin needs -dem FILE");
   if (have_epsilon == !job.hierarchy.empty()) throw InputError("tin needs one of -epsilon E or -hierarchy E1,E2,...");
-  return job;
+  return request;
 }
 
-void stream_tin_job(const TinJob& job, Connection& out, std::uint32_t request_id) {
-  TinPartSender sender(out, request_id);
-  run_tin_job(job, &sender);
+void stream_tin_job(const TinRequest& request, Connection& out, std::uint32_t request_id) {
+  TinPartSender sender(out, request_id, request.preview);
+  run_tin_job(request.job, &sender);
   sender.finish();
 }
 

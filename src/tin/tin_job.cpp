@@ -105,7 +105,8 @@ std::size_t run_tin_job(const TinJob& job, TinStream* stream) {
     // The checker and the preview need the triangles; they are kept only then.
     const bool want_stats = !job.stats_path.empty() || stream != nullptr;
     const bool check = want_stats && job.check;
-    const bool keep = check || !png.empty();
+    const bool stream_preview = stream && stream->wants_preview();
+    const bool keep = check || !png.empty() || stream_preview;
     Tin kept;
     if (stream) stream->begin(dem, eps, documents.size());
     const auto sink = [&](glm::ivec2 a, glm::ivec2 b, glm::ivec2 c) {
@@ -142,6 +143,7 @@ std::size_t run_tin_job(const TinJob& job, TinStream* stream) {
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (writer) writer->close();
     if (!png.empty()) write_image(png, tin_preview(dem, kept));
+    if (stream_preview) stream->preview(tin_preview(dem, kept));
     const bool strong = options.feasibility == Feasibility::Strong;
     if (want_stats) {
       const std::size_t peak_rss = peak_resident_bytes();

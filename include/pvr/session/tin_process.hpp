@@ -9,13 +9,13 @@
 #include <string>
 
 #include "pvr/net/socket.hpp"
-#include "pvr/tin/tin_job.hpp"
+#include "pvr/session/tin_request.hpp"
 
 namespace pvr {
 
 class TinProcess {
  public:
-  TinProcess(const TinJob& job, std::uint32_t request_id, std::uint64_t payload_limit);
+  TinProcess(const TinRequest& request, std::uint32_t request_id, std::uint64_t payload_limit);
   ~TinProcess();  // kills a child still running
   TinProcess(const TinProcess&) = delete;
   TinProcess& operator=(const TinProcess&) = delete;

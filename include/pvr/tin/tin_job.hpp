@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "pvr/core/image.hpp"
 #include "pvr/tin/greedy_cuts.hpp"
 #include "pvr/tin/tin_decimation.hpp"
 
@@ -56,6 +57,9 @@ class TinStream {
   virtual void begin(const HeightField& dem, double epsilon, std::size_t level) = 0;
   virtual void triangle(glm::ivec2 a, glm::ivec2 b, glm::ivec2 c) = 0;
   virtual void end(const std::string& stats_json) = 0;
+  // The level's preview (the shaded DEM with the TIN's edges), before end(), when wanted.
+  virtual bool wants_preview() const { return false; }
+  virtual void preview(const Image&) {}
 };
 
 // Returns the number of triangles (of the last level). Throws InputError for bad input.

@@ -19,7 +19,7 @@ namespace eval ::pvr {
     # relative path is sent absolute when pvrd runs here, refused otherwise).
     variable pathOptions {-dataset -tf -q -dem -features}
     # tin's options: all but -out and -georef go to pvrd (session/tin_request.cpp).
-    variable tinOptions {-check -dem -epsilon -features -feasibility -georef -hierarchy -method -out -raw -start -time-budget -window}
+    variable tinOptions {-check -dem -epsilon -features -feasibility -georef -hierarchy -method -out -preview -raw -start -time-budget -window}
     variable clientHost [info hostname]
 }
 
@@ -343,9 +343,9 @@ proc ::pvr::M_tin {ns args} {
             -feasibility { if {$v ni {weak strong}} { BadOption feasibility $v {strong weak} } }
             -method { if {$v ni {decimation greedy-cuts insertion}} { BadOption method $v {decimation greedy-cuts insertion} } }
             -start { if {$v ni {greedy-cuts insertion}} { BadOption start $v {greedy-cuts insertion} } }
-            -check - -georef {
+            -check - -georef - -preview {
                 if {![string is boolean -strict $v]} { ::pvr::Fail VALUE "expected a boolean for $o but got \"$v\"" }
-                if {$o eq "-check"} { set v [expr {$v ? 1 : 0}] }
+                set v [expr {$v ? 1 : 0}]
             }
             -out {
                 if {$v ne "" && [string tolower [file extension $v]] ni {.obj .ply .off}} {
@@ -624,6 +624,13 @@ proc ::pvr::Disconnect {ns why} {
         if {![info exists ${ns}::reply($id)]} { set ${ns}::reply($id) [list error "pvrd: $why"] }
     }
     set ${ns}::wake disconnected
+}
+
+# Renders and TINs of the session not finished yet (no request to pvrd): for
+# event-driven clients such as the GUI's interactive view.
+proc ::pvr::pending {session} {
+    set ns [SessionNamespace $session]
+    return [dict size [set ${ns}::renders]]
 }
 
 # The last image a session received, as RGB8 bytes (for callbacks that want pixels).
