@@ -25,8 +25,11 @@ namespace eval ::pvrgui {
     # The trackball's orientation, a unit quaternion {w x y z}, and the last mouse position.
     variable q {1.0 0.0 0.0 0.0}
     variable mouse {0 0}
-    # While dragging: frames this many times smaller and the step this many times larger.
+    # While dragging: frames `coarse` times smaller each way and the step coarse/2
+    # times larger; coarse (2, 4 or 8) follows the frame-time budget, halving when
+    # a coarse frame takes under a quarter of it, doubling when one takes longer.
     variable coarse 4
+    variable frameBudgetMs 100
     # Transfer-function control points: {scalar r g b opacity}, scalar 0..255.
     variable points {{0 0 0 0 0} {40 0.2 0.3 1 0} {90 1 0.8 0.3 0.15} {180 1 1 1 0.6} {255 1 1 1 0.9}}
     variable drag -1
@@ -194,13 +197,20 @@ proc ::pvrgui::simplify {} {
         return
     }
     set v(status) "Simplifying at epsilon $v(epsilon)..."
-    after 20 ::pvrgui::watch_tin
+    when_done 20 ::pvrgui::tin_done
 }
 
-proc ::pvrgui::watch_tin {} {
+# Calls `done` once the session has nothing pending, checking every `ms`
+# milliseconds without blocking the GUI.
+proc ::pvrgui::when_done {ms done} {
+    variable session
+    if {[::pvr::pending $session] > 0} { after $ms [list ::pvrgui::when_done $ms $done]; return }
+    uplevel #0 $done
+}
+
+proc ::pvrgui::tin_done {} {
     variable v
     variable session
-    if {[::pvr::pending $session] > 0} { after 20 ::pvrgui::watch_tin; return }
     set v(tin_busy) 0
     if {[catch {$session wait -timeout 0} message]} {
         set v(status) "Error: $message"
@@ -302,16 +312,28 @@ proc ::pvrgui::send_view {} {
         return
     }
     set v(view_busy) 1
-    after 5 ::pvrgui::watch_view
+    set v(view_sent_ms) [clock milliseconds]
+    when_done 5 ::pvrgui::view_done
 }
 
-proc ::pvrgui::watch_view {} {
+proc ::pvrgui::view_done {} {
     variable v
     variable session
-    if {[::pvr::pending $session] > 0} { after 5 ::pvrgui::watch_view; return }
     set v(view_busy) 0
     catch {$session wait -timeout 0}
+    hold_budget [lindex $v(view_sent) 0] [expr {[clock milliseconds] - $v(view_sent_ms)}]
     if {$v(view_want) ne $v(view_sent)} send_view
+}
+
+proc ::pvrgui::hold_budget {quality milliseconds} {
+    variable coarse
+    variable frameBudgetMs
+    if {$quality ne "coarse"} return
+    if {$milliseconds > $frameBudgetMs && $coarse < 8} {
+        set coarse [expr {$coarse * 2}]
+    } elseif {$milliseconds < $frameBudgetMs / 4 && $coarse > 2} {
+        set coarse [expr {$coarse / 2}]
+    }
 }
 
 proc ::pvrgui::build_cluster_window {} {

@@ -46,6 +46,28 @@ foreach {nodes label} {1 "1 rank" 3 "3-rank pipeline"} {
     row render_round_trip gen:blobs:32 64x64 rle $nodes 1 [format %.6f [median $t]] - - -
 }
 
+# 2b. A 1-frame request when only the view changes (the ranks keep their data:
+# Reframe) against one that configures and loads again (a setting changed),
+# gen:blobs:256 at 256x256 through a 4-rank pipeline, interleaved.
+:b set -dataset gen:blobs:256 -tf $blobs_tf -imagesz 256,256 -nodes 4 -encoding rle -step 0.5
+:b render rotate 0,1,0 0,0:1
+:b wait
+set kept {}
+set again {}
+for {set i 0} {$i < $repeats} {incr i} {
+    set t0 [clock microseconds]
+    :b render rotate 0,1,0 $i,$i:1
+    :b wait
+    lappend kept [expr {([clock microseconds] - $t0) / 1e6}]
+    :b set -step [expr {$i % 2 ? 0.5 : 0.501}]  ;# a changed setting: Configure and Load again
+    set t0 [clock microseconds]
+    :b render rotate 0,1,0 $i,$i:1
+    :b wait
+    lappend again [expr {([clock microseconds] - $t0) / 1e6}]
+}
+row render_view_change_state_kept gen:blobs:256 256x256 rle 4 1 [format %.6f [median $kept]] - - -
+row render_reconfigured gen:blobs:256 256x256 rle 4 1 [format %.6f [median $again]] - - -
+
 # 3. Throughput of 512x512 frames, RLE vs raw, on a cheap dataset (so transport
 # shows) and on neghip (real frames); RLE ratio = raw bytes / bytes on the wire.
 proc throughput {dataset tf nodes encoding frames} {

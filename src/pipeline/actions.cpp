@@ -15,7 +15,7 @@ const std::map<ActionId, Handler>& action_table() {
   static const std::map<ActionId, Handler> table = {
       {ActionId::Configure, &ServingRank::configure}, {ActionId::Load, &ServingRank::load},
       {ActionId::Render, &ServingRank::render},       {ActionId::Finish, &ServingRank::finish},
-      {ActionId::Quit, &ServingRank::quit},
+      {ActionId::Quit, &ServingRank::quit},           {ActionId::Reframe, &ServingRank::reframe},
   };
   return table;
 }
@@ -35,6 +35,22 @@ std::vector<std::uint8_t> encode_action(ActionId id, const std::vector<std::uint
   w.put<std::uint32_t>(std::uint32_t(id));
   w.put_bytes(args.data(), args.size());
   return std::move(w.bytes());
+}
+
+std::vector<std::uint8_t> encode_reframe(std::uint32_t generation, const Rotation& rotation, std::uint32_t image_request_id) {
+  ByteWriter w;
+  w.put(generation).put(rotation.axis).put(rotation.start_degrees).put(rotation.end_degrees).put<std::int32_t>(rotation.frames);
+  w.put(image_request_id);
+  return std::move(w.bytes());
+}
+
+void decode_reframe(ByteReader& r, std::uint32_t& generation, Rotation& rotation, std::uint32_t& image_request_id) {
+  generation = r.get<std::uint32_t>();
+  rotation.axis = r.get<glm::dvec3>();
+  rotation.start_degrees = r.get<double>();
+  rotation.end_degrees = r.get<double>();
+  rotation.frames = r.get<std::int32_t>();
+  image_request_id = r.get<std::uint32_t>();
 }
 
 std::vector<std::uint8_t> encode_configure(const FrameJob& job, const std::string& tf_text, const Scene& scene,

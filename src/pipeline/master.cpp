@@ -54,6 +54,14 @@ void Master::configure(const FrameJob& job, std::shared_ptr<Scene> scene, const 
   if (!job.quiet) std::fprintf(stderr, "pvr: %d ranks: %s\n", world_, ctx_.layout.describe().c_str());
 }
 
+void Master::reframe(const Rotation& rotation, std::uint32_t image_request_id) {
+  ctx_.job.rotation = rotation;
+  ctx_.options.image_request_id = image_request_id;
+  ctx_.generation = ctx_.generation % (kGenerations - 1) + 1;
+  load_seconds_ = 0;
+  send_action(ActionId::Reframe, encode_reframe(ctx_.generation, rotation, image_request_id));
+}
+
 void Master::load() {
   const auto start = std::chrono::steady_clock::now();
   if (ctx_.layout.cache < 0) {

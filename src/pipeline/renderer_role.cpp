@@ -224,6 +224,15 @@ bool RendererRole::merge_a_complete_piece() {
   return false;
 }
 
+void RendererRole::restart() {
+  pending_.clear();
+  exchanges_.clear();
+  rendered_.clear();
+  next_piece_ = 0;
+  frame_records_.clear();
+  frames_ = nlohmann::json::array();
+}
+
 nlohmann::json RendererRole::report() const {
   const BspTree& tree = ctx_.trees[std::size_t(cluster_)];
   nlohmann::json report = {{"role", "render"},

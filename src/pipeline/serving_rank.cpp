@@ -144,6 +144,19 @@ void ServingRank::configure(ByteReader& args) {
   replay_early_messages();
 }
 
+void ServingRank::reframe(ByteReader& args) {
+  ctx_.outbox.drain();
+  decode_reframe(args, ctx_.generation, ctx_.job.rotation, ctx_.options.image_request_id);
+  // The data, the trees and the leaf renderers stay; frames start again from 0,
+  // and the new generation's tags keep any straggler of the last render out.
+  ctx_.cameras.clear();
+  early_frames_.clear();
+  if (renderer_) renderer_->restart();
+  if (ctx_.loaded()) compositing_ = make_compositing_strategy(ctx_);
+  if (collector_) collector_ = std::make_unique<CollectorRole>(ctx_);
+  replay_early_messages();
+}
+
 void ServingRank::load(ByteReader&) {
   if (ctx_.rank == ctx_.layout.cache) load_and_scatter(ctx_);
 }

@@ -9,6 +9,7 @@
 #include "pvr/io/volume_readers.hpp"
 #include "pvr/io/vtk_xml_image.hpp"
 #include "pvr/net/messages.hpp"
+#include "pvr/pipeline/actions.hpp"
 #include "pvr/pipeline/cluster_layout.hpp"
 #include "pvr/pipeline/image_uplink.hpp"
 #include "pvr/pipeline/master.hpp"
@@ -179,15 +180,26 @@ class RendererService {
         else if (!job.dataset.starts_with("gen:")) check_file(job.dataset);
         scene = std::make_shared<VolumeScene>(job.settings, std::move(volume));
       }
-      master_->configure(job, std::move(scene), options);
+      // Only the view changed since the last render: the ranks keep their data,
+      // partition and roles (Reframe), and the render costs the frames alone.
+      FrameJob unrotated = job;
+      unrotated.rotation = {};
+      PipelineOptions unrequested = options;
+      unrequested.image_request_id = 0;
+      const std::vector<std::uint8_t> key = encode_configure(unrotated, job.tf, *scene, unrequested);
+      const bool reframe = key == configured_;
+      if (!reframe) master_->configure(job, std::move(scene), options);
+      configured_ = key;
       try {
-        master_->load();
+        if (reframe) master_->reframe(job.rotation, id);
+        else master_->load();
         result["timing"] = master_->render();
         const nlohmann::json ranks = master_->finish();
         last_model_ = performance_model(master_->context(), ranks, result["timing"]);
         result["ranks"] = busy_time_per_rank(ranks);
         result["model"] = last_model_;
         result["layout"] = master_->context().layout.describe();
+        result["state_kept"] = reframe;
       } catch (const std::exception& e) {
         // The other ranks are mid-action: the job cannot go on. pvrd reports it.
         SessionLog("pvr serve").line(e.what());
@@ -232,6 +244,9 @@ class RendererService {
   Endpoint session_;
   int world_;
   std::unique_ptr<Master> master_;
+  // The last configuration the ranks hold (its Configure payload, rotation and
+  // request id left out): a render that matches it only reframes.
+  std::vector<std::uint8_t> configured_;
   SessionSettings settings_;
   std::shared_ptr<const Volume> volume_;
   std::string volume_name_;

@@ -15,6 +15,9 @@ class Master {
   // so a bad dataset is a reply, not a dead job) is partitioned from it.
   void configure(const FrameJob& job, std::shared_ptr<Scene> scene, const PipelineOptions& options);
   void load();
+  // The configuration as it stands with a new rotation (and image request id):
+  // no Configure and no Load, the ranks keep their data. Then render().
+  void reframe(const Rotation& rotation, std::uint32_t image_request_id);
   nlohmann::json render();  // every frame of the job's rotation; per-frame timings
   nlohmann::json finish();  // every rank's performance record
   void quit();

@@ -32,6 +32,7 @@ class RendererRole {
   // Renders the next frame when `compositing` takes its image; false when it must wait.
   bool step(CompositingStrategy& compositing);
   nlohmann::json report() const;
+  void restart();  // a new rotation (Reframe): per-frame state and records go, the leaf stays
 
  private:
   SubImage render(std::uint32_t frame);

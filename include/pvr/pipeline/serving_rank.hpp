@@ -17,6 +17,7 @@ class ServingRank {
   void render(ByteReader& args);
   void finish(ByteReader& args);
   void quit(ByteReader& args);
+  void reframe(ByteReader& args);
 
  private:
   void handle(const MPI_Status& status);
