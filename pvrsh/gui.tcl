@@ -18,6 +18,7 @@ namespace eval ::pvrgui {
     array set v {
         host 127.0.0.1 port 7470 tokenfile {} dataset {} axis 0,1,0 start 0 end 360 frames 36
         width 256 height 256 shading none step 0.5 nodes 0 balance content mesh_balance vertices clusters {} q {}
+        field density
         status "Not connected" progress 0 connected 0 busy 0 kind volume
         epsilon 5.0 feasibility weak tinstats "" tin_busy 0 tin_again 0 tin_triangles 0
         view_busy 0 view_want {} view_sent {} settings_sent 0 dragging 0 frame_sizes {}
@@ -74,6 +75,11 @@ proc ::pvrgui::build {args} {
     ttk::label .m.conn.ql -text "PLOT3D Q"
     ttk::entry .m.conn.q -textvariable ::pvrgui::v(q) -width 34
     grid .m.conn.ql .m.conn.q - - -sticky we -padx 2
+    ttk::label .m.conn.fl -text "Field"
+    ttk::combobox .m.conn.f -textvariable ::pvrgui::v(field) -state readonly -width 12 \
+        -values {density pressure velocity x-momentum y-momentum z-momentum energy}
+    grid .m.conn.fl .m.conn.f - - -sticky w -padx 2
+    trace add variable ::pvrgui::v(q) write ::pvrgui::dataset_changed
 
     ttk::labelframe .m.view -text "View" -padding 4
     foreach {key label} {axis "Axis X,Y,Z" start "Start" end "End" frames "Frames" width "Width" height "Height" step "Step"} {
@@ -485,6 +491,7 @@ proc ::pvrgui::push_settings {} {
     variable session
     $session set -dataset $v(dataset) -tf [tf_list] -imagesz $v(width),$v(height) -shading $v(shading) \
         -step $v(step) -nodes $v(nodes) -balance $v(balance) -balance $v(mesh_balance) -q $v(q) {*}[cluster_options]
+    if {$v(q) ne ""} { $session set -field $v(field) }  ;# the PLOT3D quantity to render
     set v(settings_sent) 1
 }
 
