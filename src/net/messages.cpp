@@ -83,8 +83,7 @@ std::vector<std::uint8_t> encode_set(const OptionList& options) {
 }
 
 OptionList decode_set(const Frame& f) {
-  if (f.type != MessageType::Set && f.type != MessageType::Tin) (void)reader_for(f, MessageType::Set);
-  PayloadReader r(f.payload, to_string(f.type) + " payload");
+  PayloadReader r = reader_for(f, f.type == MessageType::Tin ? MessageType::Tin : MessageType::Set);
   const std::uint32_t n = r.u32();
   // Each pair takes at least 8 bytes: a huge count cannot make us allocate.
   if (n > r.remaining() / 8) throw malformed(f, std::to_string(n) + " option pairs cannot fit in the payload");

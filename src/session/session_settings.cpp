@@ -13,15 +13,15 @@
 #include "pvr/pipeline/cluster_layout.hpp"
 
 namespace pvr {
-namespace {
 
-// Tcl's phrasing: "a", "a or b", "a, b, or c".
 std::string tcl_choice_list(const std::vector<std::string>& items) {
   if (items.size() == 2) return items[0] + " or " + items[1];
   std::string list;
   for (std::size_t i = 0; i < items.size(); ++i) list += (i ? (i + 1 == items.size() ? ", or " : ", ") : "") + items[i];
   return list;
 }
+
+namespace {
 
 double positive_real(const std::string& name, const std::string& v, bool allow_zero = false) {
   const auto x = parse_finite_real(v);

@@ -6,19 +6,13 @@
 
 #include "pvr/core/error.hpp"
 #include "pvr/core/number_parsing.hpp"
+#include "pvr/session/session_settings.hpp"
 
 namespace pvr {
 namespace {
 
 const std::vector<std::string> kTinOptions = {"-check", "-dem", "-epsilon", "-features", "-feasibility", "-hierarchy",
                                               "-method", "-preview", "-raw", "-start", "-time-budget", "-window"};
-
-std::string one_of(const std::vector<std::string>& names) {
-  std::string out;
-  for (std::size_t i = 0; i < names.size(); ++i)
-    out += (i == 0 ? "" : i + 1 == names.size() ? ", or " : ", ") + names[i];
-  return out;
-}
 
 double real_option(const std::string& option, const std::string& value, double lowest) {
   const auto v = parse_finite_real(value);
@@ -70,8 +64,7 @@ class TinPartSender : public TinStream {
 
  private:
   std::uint32_t number(glm::ivec2 p) {
-    const std::uint64_t key = (std::uint64_t(std::uint32_t(p.x)) << 32) | std::uint32_t(p.y);
-    const auto [it, added] = numbers_.emplace(key, std::uint32_t(numbers_.size()));
+    const auto [it, added] = numbers_.emplace(grid_point_key(p), std::uint32_t(numbers_.size()));
     if (added) part_.vertices.push_back({p.x, p.y, dem_->at(p.x, p.y)});
     return it->second;
   }
@@ -128,7 +121,7 @@ TinRequest parse_tin_request(const OptionList& options) {
       if (value != "0" && value != "1") throw InputError("expected 0 or 1 for " + option + " but got \"" + value + "\"");
       (option == "-check" ? job.check : request.preview) = value == "1";
     } else {
-      throw InputError("bad option \"" + option + "\": must be " + one_of(kTinOptions));
+      throw InputError("bad option \"" + option + "\": must be " + tcl_choice_list(kTinOptions));
     }
   }
   if (job.dem.empty()) throw InputError("tin needs -dem FILE");

@@ -498,8 +498,7 @@ Tin greedy_cuts_tin(const HeightField& dem, const GreedyCutsOptions& options, Gr
   Tin tin;
   std::unordered_map<std::uint64_t, std::uint32_t> ids;
   const auto id = [&](glm::ivec2 p) {
-    const std::uint64_t key = (std::uint64_t(std::uint32_t(p.x)) << 32) | std::uint32_t(p.y);
-    auto [it, inserted] = ids.emplace(key, std::uint32_t(tin.vertices.size()));
+    auto [it, inserted] = ids.emplace(grid_point_key(p), std::uint32_t(tin.vertices.size()));
     if (inserted) tin.vertices.push_back(p);
     return it->second;
   };

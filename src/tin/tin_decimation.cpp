@@ -58,11 +58,10 @@ struct TinDecimator::Impl {
   void lock_features() {
     locked.assign(mesh.vertex_count(), 0);
     std::unordered_set<std::uint64_t> points;
-    const auto key = [](P p) { return (std::uint64_t(std::uint32_t(p.y)) << 32) | std::uint32_t(p.x); };
-    for (P p : o.features.points) points.insert(key(p));
+    for (P p : o.features.points) points.insert(grid_point_key(p));
     for (int v = 0; v < mesh.vertex_count(); ++v) {
       const P p = mesh.position(v);
-      if (points.count(key(p))) locked[v] = 1;
+      if (points.count(grid_point_key(p))) locked[v] = 1;
       for (const auto& [a, b] : o.features.edges)
         if (tin_detail::on_segment(a, b, p)) locked[v] = 1;
     }
@@ -244,11 +243,7 @@ Tin decimate_tin(const HeightField& dem, const Tin& tin, const TinDecimationOpti
   const TriangleSink add = decimator.sink();
   for (const auto& t : tin.triangles) add(tin.vertices[t[0]], tin.vertices[t[1]], tin.vertices[t[2]]);
   Tin out;
-  const TinDecimationStats s = decimator.run([&](P a, P b, P c) {
-    const auto n = std::uint32_t(out.vertices.size());
-    out.vertices.insert(out.vertices.end(), {a, b, c});
-    out.triangles.push_back({n, n + 1, n + 2});
-  });
+  const TinDecimationStats s = decimator.run([&](P a, P b, P c) { append_triangle(out, a, b, c); });
   if (stats) *stats = s;
   return out;
 }

@@ -112,11 +112,7 @@ std::size_t run_tin_job(const TinJob& job, TinStream* stream) {
     const auto sink = [&](glm::ivec2 a, glm::ivec2 b, glm::ivec2 c) {
       if (writer) writer->add_triangle(a, b, c);
       if (stream) stream->triangle(a, b, c);
-      if (keep) {
-        const auto n = std::uint32_t(kept.vertices.size());
-        kept.vertices.insert(kept.vertices.end(), {a, b, c});
-        kept.triangles.push_back({n, n + 1, n + 2});
-      }
+      if (keep) append_triangle(kept, a, b, c);
     };
     const auto start = std::chrono::steady_clock::now();
     GreedyCutsStats gc;

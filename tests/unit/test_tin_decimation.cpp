@@ -19,11 +19,7 @@ namespace {
 
 Tin insertion_tin(const HeightField& dem, double eps) {
   Tin tin;
-  greedy_insertion(dem, eps, [&](glm::ivec2 a, glm::ivec2 b, glm::ivec2 c) {
-    const auto n = std::uint32_t(tin.vertices.size());
-    tin.vertices.insert(tin.vertices.end(), {a, b, c});
-    tin.triangles.push_back({n, n + 1, n + 2});
-  });
+  greedy_insertion(dem, eps, [&](glm::ivec2 a, glm::ivec2 b, glm::ivec2 c) { append_triangle(tin, a, b, c); });
   return tin;
 }
 
@@ -83,13 +79,10 @@ TEST(TinDecimation, FromTheFullGridDownToTwoTrianglesWhenFlat) {
                                test::generated(25, 17, [](int x, int y) { return 3.0 * x - 2.0 * y + 1e6; })}) {
     Tin grid;
     for (int y = 0; y + 1 < d.height; ++y)
-      for (int x = 0; x + 1 < d.width; ++x)
-        for (const auto& t : {std::array<glm::ivec2, 3>{{{x, y}, {x + 1, y}, {x + 1, y + 1}}},
-                              std::array<glm::ivec2, 3>{{{x, y}, {x + 1, y + 1}, {x, y + 1}}}}) {
-          const auto n = std::uint32_t(grid.vertices.size());
-          grid.vertices.insert(grid.vertices.end(), t.begin(), t.end());
-          grid.triangles.push_back({n, n + 1, n + 2});
-        }
+      for (int x = 0; x + 1 < d.width; ++x) {
+        append_triangle(grid, {x, y}, {x + 1, y}, {x + 1, y + 1});
+        append_triangle(grid, {x, y}, {x + 1, y + 1}, {x, y + 1});
+      }
     for (Feasibility f : {Feasibility::Weak, Feasibility::Strong}) {
       const Tin tin = expect_valid_decimation(d, grid, 0.0, f, "from the grid");
       EXPECT_EQ(tin.triangles.size(), 2u) << d.description;  // a plane: only the corners stay

@@ -21,6 +21,9 @@ struct SessionOption {
 // Every option `set` takes, sorted by name.
 const std::vector<SessionOption>& session_options();
 
+// Tcl's phrasing of a choice: "a", "a or b", "a, b, or c" (every refusal of a value or option).
+std::string tcl_choice_list(const std::vector<std::string>& items);
+
 struct SessionSettings {
   RenderJob job;            // the frames, the view and (for volumes) the ray caster's knobs
   MeshSceneSettings mesh;   // for meshes: -q, -field, -stride, the sweep's knobs and -balance vertices|work
