@@ -7,6 +7,8 @@
 #   compare REV  one case of each suite, REV's build against this tree's, interleaved
 #   irregular the sweep-plane caster: Blunt Fin and combustor knobs vs the reference, Figures 19/20,
 #             time against image and mesh size, lock-step on a disparate mesh
+#   peers     pvr against VTK 9.7.1's volume mappers, side by side: fixed-point ray casting (neghip,
+#             gen:blobs:512), Bunyk, projected tetrahedra and ZSweep (Blunt Fin, combustor)
 #   vtk-xml   reading VTK XML files (.vti .pvti .vtu .pvtu) against VTK 9.7.1's readers, side by side
 #   irregular-mpi  meshes through the MPI pipeline: balance (vertices vs work), stencils, memory per
 #             rank, frames in flight, and ParaView (mpirun pvbatch, installed here) side by side
@@ -89,6 +91,17 @@ case "$suite" in
     fi
     /usr/bin/python3 "$root/scripts/bench_irregular_mpi.py" "$build/bin/pvr" "$root/../shared/data" "$root/docs/bench" "$@"
     ;;
+  peers)
+    "$root/scripts/build.sh"
+    # The peer: VTK 9.7.1 from PyPI (its volume mappers render offscreen), in the benchmarks' own environment.
+    venv="$build/bench-venv"
+    if [ ! -x "$venv/bin/python" ] || ! "$venv/bin/python" -c "import vtk" 2>/dev/null; then
+      (python3 -m venv "$venv" && "$venv/bin/pip" install -q vtk==9.7.1 numpy) >/dev/null 2>&1 ||
+        { echo "bench: VTK 9.7.1 could not be installed from PyPI" >&2; exit 1; }
+    fi
+    /usr/bin/python3 "$root/scripts/bench_peers.py" "$build/bin/pvr" "$build/bin/pvr-bench" "$venv/bin/python" \
+      "$root/../shared/data" "$root/docs/bench" "$@"
+    ;;
   vtk-xml)
     "$root/scripts/build.sh"
     # The peer: VTK 9.7.1 from PyPI, in the benchmarks' own virtual environment.
@@ -100,7 +113,7 @@ case "$suite" in
     /usr/bin/python3 "$root/scripts/bench_vtk_xml.py" "$build/bin/pvr-load-bench" "$venv/bin/python" "$root/docs/bench" "$@"
     ;;
   *)
-    echo "usage: scripts/bench.sh regular|pipeline|session|tin|irregular|irregular-mpi|vtk-xml|compare REV [--quick]" >&2
+    echo "usage: scripts/bench.sh regular|pipeline|session|tin|irregular|irregular-mpi|peers|vtk-xml|compare REV [--quick]" >&2
     exit 2
     ;;
 esac

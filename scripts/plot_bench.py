@@ -39,25 +39,34 @@ def parc_vs_naive(directory):
 def pareto(directory):
     data = [r for r in rows(f"{directory}/regular_tradeoff.csv") if r["exponential"] != "reference"]
     pts = [(float(r["median_ms"]), float(r["rms_255"]), r) for r in data]
-    front, best = [], float("inf")
-    for ms, rms, r in sorted(pts, key=lambda p: (p[0], p[1])):
-        if rms < best:
-            front.append((ms, rms, r))
-            best = rms
+
+    def front_of(points):
+        front, best = [], float("inf")
+        for ms, rms, r in sorted(points, key=lambda p: (p[0], p[1])):
+            if rms < best:
+                front.append((ms, rms, r))
+                best = rms
+        return front
+
+    post_front = front_of([p for p in pts if p[2].get("classification", "post") == "post"])
+    front = front_of(pts)
     fig, ax = plt.subplots(figsize=(8, 5.5))
-    for exp, marker in (("exact", "o"), ("taylor", "^")):
-        sel = [p for p in pts if p[2]["exponential"] == exp]
-        ax.scatter([p[0] for p in sel], [p[1] for p in sel], marker=marker, alpha=0.5, label=f"{exp} exponential")
-    ax.plot([p[0] for p in front], [p[1] for p in front], "k-", lw=1, label="Pareto front")
+    groups = (("post", "exact", "o", "post, exact exponential"), ("post", "taylor", "^", "post, taylor exponential"),
+              ("preintegrated", "exact", "s", "pre-integrated"))
+    for cls, exp, marker, label in groups:
+        sel = [p for p in pts if p[2].get("classification", "post") == cls and p[2]["exponential"] == exp]
+        ax.scatter([p[0] for p in sel], [p[1] for p in sel], marker=marker, alpha=0.5, label=label)
+    ax.plot([p[0] for p in post_front], [p[1] for p in post_front], "b--", lw=1, label="front, post-classification only")
+    ax.plot([p[0] for p in front], [p[1] for p in front], "k-", lw=1, label="front, every mode")
     for ms, rms, r in front:
-        ax.annotate(f"step {r['step']}, ert {r['ert']}, k {r['supervoxel']}", (ms, rms), fontsize=7,
-                    xytext=(4, 4), textcoords="offset points")
+        ax.annotate(f"{r.get('classification', 'post')[:3]} step {r['step']}, ert {r['ert']}, k {r['supervoxel']}", (ms, rms),
+                    fontsize=7, xytext=(4, 4), textcoords="offset points")
     ax.axhline(2.0, color="r", ls=":", lw=1, label="2/255 target")
     ax.set_xlabel("ms per frame (median, neghip 512x512)")
     ax.set_ylabel("RMS error vs reference (x/255)")
     ax.set_yscale("log")
     ax.legend()
-    ax.set_title("Speed/accuracy trade-off: step x exponential x ERT x supervoxel")
+    ax.set_title("Speed/accuracy trade-off: step x classification x exponential x ERT x supervoxel")
     fig.tight_layout()
     fig.savefig(f"{directory}/regular_pareto.png", dpi=100)
 

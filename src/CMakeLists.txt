@@ -72,6 +72,7 @@ set(pvr_data_sources
   regular/supervoxel_grid.cpp
   regular/render_settings.cpp
   regular/partition.cpp
+  regular/preintegrated_table.cpp
   regular/ray_caster.cpp
   regular/render_job.cpp
 )

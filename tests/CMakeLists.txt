@@ -35,6 +35,8 @@ add_dependencies(test_vtk_xml pvr_cli)
 pvr_test(test_supervoxels unit/test_supervoxels.cpp)
 pvr_test(test_ray_caster unit/test_ray_caster.cpp)
 pvr_test(test_accuracy unit/test_accuracy.cpp)
+pvr_test(test_preintegrated unit/test_preintegrated.cpp)
+pvr_test(test_voxel_types unit/test_voxel_types.cpp)
 pvr_test(test_partition unit/test_partition.cpp)
 pvr_test(test_leaf_rendering unit/test_leaf_rendering.cpp)
 pvr_test(test_cluster_layout unit/test_cluster_layout.cpp)
@@ -172,8 +174,8 @@ pvr_test(test_binary_swap unit/test_binary_swap.cpp)
 # these tests start no MPI and no Tcl.
 if(TARGET pvr_sanitized)
   set(sanitized_unit_tests accuracy camera crash_regressions gaussian_integrals greedy_cuts height_field
-      leaf_rendering mesh_analytic optical_model partition ray_caster readers rle supervoxels sweep_caster
-      sweep_degenerate tet_mesh tet_slot_map tin_checker tin_decimation tin_writer transfer_function vtk_xml)
+      leaf_rendering mesh_analytic optical_model partition preintegrated ray_caster readers rle supervoxels sweep_caster
+      sweep_degenerate tet_mesh tet_slot_map tin_checker tin_decimation tin_writer transfer_function voxel_types vtk_xml)
   list(TRANSFORM sanitized_unit_tests REPLACE "(.+)" "unit/test_\\1.cpp")
   add_executable(test_sanitized_units ${sanitized_unit_tests})
   target_link_libraries(test_sanitized_units PRIVATE pvr_sanitized GTest::gtest_main OpenImageIO::OpenImageIO ZLIB::ZLIB)

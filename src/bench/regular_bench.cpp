@@ -117,7 +117,7 @@ void parc_vs_naive(const std::string& dir, const std::vector<BenchDataset>& data
   }
 }
 
-// Every knob against the reference: step x exponential x ert x supervoxel size.
+// Every knob against the reference: step x classification x exponential x ert x supervoxel size.
 void tradeoff(const std::string& dir, const std::string& spec, const std::string& tf_path, int image_size,
               int views_count, int repeats, bool quick) {
   const Volume volume = read_volume(spec);
@@ -136,9 +136,9 @@ void tradeoff(const std::string& dir, const std::string& spec, const std::string
   std::printf("reference (step %.4f, double, exact, no ert, no presence): %.0f ms/frame\n", reference.settings().step,
               median(ref_ms));
   auto csv = open_csv(dir, "regular_tradeoff.csv",
-                      "step,exponential,ert,supervoxel,median_ms,rms_255,psnr_db,max_abs_255,samples_per_frame");
-  csv << reference.settings().step << ",reference,1,0," << median(ref_ms) << ",0,inf,0,0\n";
-  const std::vector<double> steps = quick ? std::vector<double>{0.5, 1.0} : std::vector<double>{0.25, 0.5, 1.0, 2.0};
+                      "step,classification,exponential,ert,supervoxel,median_ms,rms_255,psnr_db,max_abs_255,samples_per_frame");
+  csv << reference.settings().step << ",reference,reference,1,0," << median(ref_ms) << ",0,inf,0,0\n";
+  const std::vector<double> steps = quick ? std::vector<double>{0.5, 1.0} : std::vector<double>{0.25, 0.5, 1.0, 1.5, 2.0};
   const std::vector<double> erts = quick ? std::vector<double>{0.995} : std::vector<double>{0.9, 0.98, 0.995, 1.0};
   const std::vector<int> ks = quick ? std::vector<int>{4} : std::vector<int>{2, 4, 8};
   for (double step : steps) {
@@ -154,6 +154,14 @@ void tradeoff(const std::string& dir, const std::string& spec, const std::string
           s.supervoxel = k;
           settings.push_back(s);
         }
+    // Pre-integrated: exact by construction; the ERT and supervoxel knobs act as above.
+    for (double ert : erts) {
+      RenderSettings s;
+      s.step = step;
+      s.classification = Classification::Preintegrated;
+      s.ert = ert;
+      settings.push_back(s);
+    }
     std::vector<std::unique_ptr<RayCaster>> casters;
     std::vector<const RayCaster*> pointers;
     for (const RenderSettings& s : settings) {
@@ -170,21 +178,21 @@ void tradeoff(const std::string& dir, const std::string& spec, const std::string
                                                  });
     for (std::size_t c = 0; c < settings.size(); ++c) {
       const RenderSettings& s = settings[c];
-      csv << s.step << ',' << to_string(s.exponential) << ',' << s.ert << ',' << s.supervoxel << ','
+      csv << s.step << ',' << to_string(s.classification) << ',' << to_string(s.exponential) << ',' << s.ert << ',' << s.supervoxel << ','
           << median(m[c].ms) << ',' << median(rms[c]) << ',' << median(psnr[c]) << ','
           << *std::max_element(max_abs[c].begin(), max_abs[c].end()) << ','
           << double(m[c].samples) / m[c].frames << '\n';
-      std::printf("step %-5g %-6s ert %-5g k %-2d %7.1f ms  rms %5.2f/255\n", s.step,
-                  to_string(s.exponential).c_str(), s.ert, s.supervoxel, median(m[c].ms), median(rms[c]));
+      std::printf("step %-5g %-13s %-6s ert %-5g k %-2d %7.1f ms  rms %5.2f/255\n", s.step,
+                  to_string(s.classification).c_str(), to_string(s.exponential).c_str(), s.ert, s.supervoxel, median(m[c].ms), median(rms[c]));
     }
     std::fflush(stdout);
   }
 }
 
-// Bytes per voxel: the volume as floats plus the PARC grid and the table.
+// Bytes per voxel: the volume as stored plus the PARC grid and the table.
 void memory(const std::string& dir, const std::vector<BenchDataset>& datasets) {
   auto csv = open_csv(dir, "regular_memory.csv",
-                      "dataset,voxels,supervoxel,volume_bytes,acceleration_bytes,bytes_per_voxel");
+                      "dataset,voxel_type,voxels,supervoxel,volume_bytes,acceleration_bytes,bytes_per_voxel");
   for (const auto& [spec, tf_path, views, repeats] : datasets) {
     const Volume volume = read_volume(spec);
     const TransferFunction tf = TransferFunction::read_file(tf_path);
@@ -192,10 +200,22 @@ void memory(const std::string& dir, const std::vector<BenchDataset>& datasets) {
       RenderSettings s;
       s.supervoxel = k;
       const RayCaster caster(volume, tf, s);
-      csv << display_name(spec) << ',' << volume.voxel_count() << ',' << k << ',' << volume.bytes() << ',' << caster.bytes() << ','
+      csv << display_name(spec) << ',' << voxel_type_name(volume.type) << ',' << volume.voxel_count() << ',' << k << ',' << volume.bytes() << ',' << caster.bytes() << ','
           << double(volume.bytes() + caster.bytes()) / volume.voxel_count() << '\n';
     }
   }
+}
+
+// The voxels as stored (little-endian raw, as this machine is) and their layout as JSON.
+void export_raw(const std::string& spec, const std::string& path) {
+  if (path.empty()) throw InputError("--export needs --to FILE");
+  const Volume v = read_volume(spec);
+  std::ofstream out(path, std::ios::binary);
+  v.visit([&](const auto* voxels) { out.write(reinterpret_cast<const char*>(voxels), std::streamsize(v.bytes())); });
+  if (!out) throw Error("cannot write " + path);
+  std::printf("{\"dims\": [%d, %d, %d], \"spacing\": [%.17g, %.17g, %.17g], \"type\": \"%s\", \"range\": [%.9g, %.9g]}\n",
+              v.dims.x, v.dims.y, v.dims.z, v.spacing.x, v.spacing.y, v.spacing.z, voxel_type_name(v.type).c_str(),
+              double(v.min_value), double(v.max_value));
 }
 
 }  // namespace
@@ -210,8 +230,16 @@ int main(int argc, char** argv) {
   app.add_option("--source", source_dir, "The project's source tree (for data/tf)")->capture_default_str();
   app.add_option("--large", large, "Edge of the generated large volume")->capture_default_str();
   app.add_flag("--quick", quick, "A small, fast subset (for a smoke run)");
+  std::string export_spec, export_to;
+  app.add_option("--export", export_spec, "Write this volume's voxels (as stored, little-endian raw) to --to, "
+                                         "its layout as JSON on stdout (for the peers' benchmarks), and exit");
+  app.add_option("--to", export_to, "Where --export writes");
   CLI11_PARSE(app, argc, argv);
   try {
+    if (!export_spec.empty()) {
+      export_raw(export_spec, export_to);
+      return 0;
+    }
     std::filesystem::create_directories(out_dir);
     const std::string neghip = data_dir + "/volumes/neghip.slc", neghip_tf = source_dir + "/data/tf/neghip.tf";
     const std::string blobs = "gen:blobs:" + std::to_string(quick ? 128 : large), blobs_tf = source_dir + "/data/tf/blobs.tf";

@@ -35,6 +35,9 @@ class RenderCommand : public Command {
     regular_only_.push_back(subcommand_->add_option("--supervoxel", job_.settings.supervoxel, "Supervoxel edge in voxels")->capture_default_str());
     regular_only_.push_back(subcommand_->add_option("--exp", exp_, "Exponential model")->check(CLI::IsMember(kExponentialModelNames.names()))->capture_default_str());
     subcommand_->add_option("--ert", job_.settings.ert, "Early ray termination opacity (1 disables)")->capture_default_str();
+    regular_only_.push_back(subcommand_->add_option("--classification", classification_,
+                                                    "post (classify each sample) or preintegrated (each step from the scalars at its two ends)")
+                                ->check(CLI::IsMember(kClassificationNames.names()))->capture_default_str());
     regular_only_.push_back(subcommand_->add_option("--shading", shading_, "Shading model")->check(CLI::IsMember(kShadingNames.names()))->capture_default_str());
     subcommand_->add_option("--perspective", fov_, "Perspective projection with this vertical field of view (degrees)");
     subcommand_->add_option("--zoom", job_.camera.zoom, "Magnification (1 frames the volume's bounding sphere)")->capture_default_str();
@@ -137,6 +140,7 @@ class RenderCommand : public Command {
     job_.settings.presence = presence_ == "on";
     job_.settings.exponential = kExponentialModelNames.parse(exp_, "--exp");
     job_.settings.shading = kShadingNames.parse(shading_, "--shading");
+    job_.settings.classification = kClassificationNames.parse(classification_, "--classification");
     PipelineOptions pipeline = pipeline_options(line);
     pipeline.balance = kBalanceNames.parse(balance_.empty() ? "content" : balance_, "--balance");
     if (line.world > 1) return run_pipeline_job(job_, pipeline);
@@ -147,7 +151,7 @@ class RenderCommand : public Command {
   RenderJob job_;
   MeshRenderJob mesh_job_;
   PipelineOptions pipeline_;  // the flags; the clusters come from the command line
-  std::string size_ = "512x512", presence_ = "on", exp_ = "exact", shading_ = "none";
+  std::string size_ = "512x512", presence_ = "on", exp_ = "exact", shading_ = "none", classification_ = "post";
   std::vector<std::string> rotate_;
   std::string eye_, center_ = "0,0,0", up_ = "0,1,0";
   double fov_ = 0;

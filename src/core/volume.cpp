@@ -17,13 +17,20 @@ double Volume::voxel_unit() const {
 }
 
 void Volume::update_range() {
-  if (values.empty()) {
+  const std::size_t n = values.size() + values_u8.size() + values_u16.size();
+  if (n == 0) {
     min_value = max_value = 0.0f;
     return;
   }
-  auto [lo, hi] = std::minmax_element(values.begin(), values.end());
-  min_value = *lo;
-  max_value = *hi;
+  visit([&](const auto* v) {
+    auto [lo, hi] = std::minmax_element(v, v + n);
+    min_value = float(*lo);
+    max_value = float(*hi);
+  });
+}
+
+std::string voxel_type_name(VoxelType type) {
+  return type == VoxelType::UInt8 ? "uint8" : type == VoxelType::UInt16 ? "uint16" : "float32";
 }
 
 void check_volume_geometry(const Volume& volume, const std::string& source) {
@@ -62,18 +69,30 @@ void set_volume_dims(Volume& volume, glm::ivec3 dims, const std::string& source)
   volume.dims = dims;
 }
 
-void allocate_voxels(Volume& volume, const std::string& source) {
-  if (volume.values.size() == volume.voxel_count()) return;
+void allocate_voxels(Volume& volume, const std::string& source, VoxelType type) {
+  const std::size_t n = volume.voxel_count();
+  if (volume.type == type && volume.values.size() + volume.values_u8.size() + volume.values_u16.size() == n) return;
+  volume.type = type;
   const glm::ivec3 d = volume.dims;
-  require_memory(double(volume.voxel_count()) * sizeof(float), source + ": " + std::to_string(d.x) + "x" +
-                                                                    std::to_string(d.y) + "x" + std::to_string(d.z) +
-                                                                    " float32 voxels");
-  volume.values.assign(volume.voxel_count(), 0.0f);
+  require_memory(double(n) * double(volume.bytes_per_voxel()),
+                 source + ": " + std::to_string(d.x) + "x" + std::to_string(d.y) + "x" + std::to_string(d.z) + " " +
+                     voxel_type_name(type) + " voxels");
+  volume.values.clear();
+  volume.values_u8.clear();
+  volume.values_u16.clear();
+  volume.values.shrink_to_fit();
+  volume.values_u8.shrink_to_fit();
+  volume.values_u16.shrink_to_fit();
+  switch (type) {
+    case VoxelType::UInt8: volume.values_u8.assign(n, 0); break;
+    case VoxelType::UInt16: volume.values_u16.assign(n, 0); break;
+    default: volume.values.assign(n, 0.0f); break;
+  }
 }
 
-void allocate_volume(Volume& volume, glm::ivec3 dims, const std::string& source) {
+void allocate_volume(Volume& volume, glm::ivec3 dims, const std::string& source, VoxelType type) {
   set_volume_dims(volume, dims, source);
-  allocate_voxels(volume, source);
+  allocate_voxels(volume, source, type);
 }
 
 }  // namespace pvr

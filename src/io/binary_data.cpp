@@ -135,11 +135,27 @@ void decode_voxels(const std::vector<std::uint8_t>& bytes, std::uint64_t offset,
                                     " bytes but the file holds " + std::to_string(have) +
                                     " (the header's dimensions or type do not match the data)");
   }
-  allocate_voxels(volume, file);
   const bool swap = (order == ByteOrder::Big) != (std::endian::native == std::endian::big);
   const std::uint8_t* src = bytes.data() + offset;
-  float* dst = volume.values.data();
   const std::size_t n = volume.voxel_count();
+  // 8- and 16-bit unsigned voxels are kept as they are stored: the same values in 1 or 2 bytes.
+  if (type == ScalarType::U8) {
+    allocate_voxels(volume, file, VoxelType::UInt8);
+    std::copy(src, src + n, volume.values_u8.data());
+    volume.update_range();
+    return;
+  }
+  if (type == ScalarType::U16) {
+    allocate_voxels(volume, file, VoxelType::UInt16);
+    std::uint16_t* dst = volume.values_u16.data();
+    std::memcpy(dst, src, n * 2);
+    if (swap)
+      for (std::size_t i = 0; i < n; ++i) dst[i] = std::uint16_t((dst[i] >> 8) | (dst[i] << 8));
+    volume.update_range();
+    return;
+  }
+  allocate_voxels(volume, file);
+  float* dst = volume.values.data();
   switch (type) {
     case ScalarType::U8: convert<std::uint8_t>(src, n, swap, dst, file, offset); break;
     case ScalarType::I8: convert<std::int8_t>(src, n, swap, dst, file, offset); break;

@@ -106,7 +106,7 @@ Volume read_slc(const std::string& path) {
   set_volume_dims(volume, dims, path);
   check_room(volume.voxel_count(), compression ? 2.0 / 127 : 1.0, bytes.size() - in.position(), path, "the slices' voxels");
   check_room(std::uint64_t(dims.z), 4.0, bytes.size() - in.position(), path, "the slices' byte counts");
-  allocate_voxels(volume, path);
+  allocate_voxels(volume, path, VoxelType::UInt8);  // SLC voxels are bytes: kept as bytes
   const std::size_t slice_size = std::size_t(dims.x) * dims.y;
   for (int z = 0; z < dims.z; ++z) {
     const std::string slice = "slice " + std::to_string(z);
@@ -115,7 +115,7 @@ Volume read_slc(const std::string& path) {
     in.expect("X");
     const std::uint64_t start = in.position();
     in.skip(std::uint64_t(nbytes), slice);
-    float* out = volume.values.data() + z * slice_size;
+    std::uint8_t* out = volume.values_u8.data() + z * slice_size;
     if (compression == 0) {
       if (std::size_t(nbytes) != slice_size) {
         throw input_error_at_offset(path, start, slice + " has " + std::to_string(nbytes) + " bytes, expected " +
@@ -143,7 +143,7 @@ Volume read_slc(const std::string& path) {
         for (std::size_t i = 0; i < n; ++i) out[produced++] = bytes[p++];
       } else {
         if (p >= end) throw input_error_at_offset(path, p, slice + ": repeat run lacks its value byte");
-        const float v = bytes[p++];
+        const std::uint8_t v = bytes[p++];
         for (std::size_t i = 0; i < n; ++i) out[produced++] = v;
       }
     }

@@ -162,6 +162,7 @@ Volume read_block(const VtkImageIndex& index, glm::ivec3 lo, glm::ivec3 hi, Piec
   const bool several = only_piece < 0 && index.pieces.size() > 1;
   std::vector<std::uint8_t> covered(several ? block.voxel_count() : 0);
   std::size_t covered_count = 0;
+  std::optional<std::string> stored_type;  // the pieces' DataArray type, when they agree
   for (const auto& [file, pieces] : by_file) {
     std::optional<VtkXmlFile> opened;
     if (!open_index || file != open_index->path()) opened.emplace(file, std::vector<std::string>{"ImageData"});
@@ -189,6 +190,9 @@ Volume read_block(const VtkImageIndex& index, glm::ivec3 lo, glm::ivec3 hi, Piec
         node = nodes.at(std::size_t(piece->piece_in_file));
       }
       const pugi::xml_node array = f.scalar_array(f.child(node, "PointData"), "DataArray", index.array);
+      const std::string type = array.attribute("type").as_string();
+      if (!stored_type) stored_type = type;
+      else if (*stored_type != type) stored_type = "mixed";
       const VtkExtent& e = piece->extent;
       const glm::ivec3 n(int(e[1] - e[0] + 1), int(e[3] - e[2] + 1), int(e[5] - e[4] + 1));
       std::vector<float> values;
@@ -239,6 +243,18 @@ Volume read_block(const VtkImageIndex& index, glm::ivec3 lo, glm::ivec3 hi, Piec
                                         extent_text(index.whole_extent) + ")");
     }
   }
+  // 8- and 16-bit unsigned arrays are kept as they are stored (the floats read are their exact values).
+  const auto keep = [&]<class T>(VoxelType type) {
+    Volume typed;
+    typed.spacing = block.spacing;
+    typed.description = block.description;
+    allocate_volume(typed, block.dims, index.path, type);
+    T* dst = const_cast<T*>(typed_voxels<T>(typed));
+    for (std::size_t i = 0; i < block.voxel_count(); ++i) dst[i] = T(block.values[i]);
+    block = std::move(typed);
+  };
+  if (stored_type == "UInt8") keep.template operator()<std::uint8_t>(VoxelType::UInt8);
+  else if (stored_type == "UInt16") keep.template operator()<std::uint16_t>(VoxelType::UInt16);
   block.update_range();
   return block;
 }

@@ -159,11 +159,11 @@ BspTree build_bsp(const SupervoxelGrid& grid, int leaves, Balance balance) {
   return tree;
 }
 
-std::uint64_t leaf_bytes(const BspTree& tree, int leaf) {
+std::uint64_t leaf_bytes(const BspTree& tree, int leaf, std::size_t bytes_per_voxel) {
   const glm::ivec3 lo = glm::max(tree.voxel_lo(leaf) - 1, glm::ivec3(0));
   const glm::ivec3 hi = glm::min(tree.voxel_hi(leaf) + 1, tree.dims - 1);
   const glm::ivec3 n = hi - lo + 1;
-  return std::uint64_t(n.x) * std::uint64_t(n.y) * std::uint64_t(n.z) * sizeof(float);
+  return std::uint64_t(n.x) * std::uint64_t(n.y) * std::uint64_t(n.z) * bytes_per_voxel;
 }
 
 }  // namespace pvr

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <ctime>
+#include <type_traits>
 
 #include <omp.h>
 
@@ -29,6 +30,11 @@ struct TableClassifier {
     const TransferTable::Entry e = table.lookup(s);
     return {e.r, e.g, e.b, e.alpha};
   }
+};
+
+// Pre-integrated: whole steps from the scalars at their two ends.
+struct PreintegratedClassifier {
+  const PreintegratedTable& table;
 };
 
 // Reference path: the transfer function itself and an exact exponential, in double.
@@ -101,13 +107,17 @@ glm::ivec3 VolumeBlock::block_dims() const { return glm::min(region_hi + 2, glob
 Volume extract_block(const Volume& whole, const VolumeBlock& block) {
   Volume out;
   const glm::ivec3 n = block.block_dims();
-  allocate_volume(out, n, whole.description + " block");
+  allocate_volume(out, n, whole.description + " block", whole.type);
   out.spacing = whole.spacing;
-  for (int z = 0; z < n.z; ++z)
-    for (int y = 0; y < n.y; ++y) {
-      const float* src = &whole.values[whole.index(block.offset.x, block.offset.y + y, block.offset.z + z)];
-      std::copy(src, src + n.x, &out.values[out.index(0, y, z)]);
-    }
+  whole.visit([&](const auto* voxels) {
+    using T = std::remove_cv_t<std::remove_pointer_t<decltype(voxels)>>;
+    T* dst = const_cast<T*>(typed_voxels<T>(out));
+    for (int z = 0; z < n.z; ++z)
+      for (int y = 0; y < n.y; ++y) {
+        const T* src = voxels + whole.index(block.offset.x, block.offset.y + y, block.offset.z + z);
+        std::copy(src, src + n.x, dst + out.index(0, y, z));
+      }
+  });
   out.update_range();
   out.description = whole.description;
   return out;
@@ -121,6 +131,8 @@ RayCaster::RayCaster(const Volume& volume, const TransferFunction& tf, const Ren
       settings_(settings.reference ? settings.reference_version() : settings),
       table_(tf, settings_.step, settings_.exponential),
       grid_(volume, settings.supervoxel) {
+  if (settings_.classification == Classification::Preintegrated && !settings_.reference)
+    preintegrated_.emplace(tf, settings_.step, volume.min_value, volume.max_value);
   settings_.validate();
   // Bounded work per ray: a step far below the voxel (or spacings far apart, as the
   // step is in units of the smallest) would take longer than anyone waits.
@@ -163,7 +175,9 @@ Camera RayCaster::camera(const CameraSpec& spec, int width, int height) const {
   return Camera(spec, bounding_radius(), width, height);
 }
 
-std::size_t RayCaster::bytes() const { return table_.bytes() + grid_.bytes(); }
+std::size_t RayCaster::bytes() const {
+  return table_.bytes() + grid_.bytes() + (preintegrated_ ? preintegrated_->bytes() : 0);
+}
 
 Image RayCaster::render(const Camera& camera, FrameStats* stats, const ProgressCallback& progress) const {
   return render_rect(camera, PixelRect{0, 0, camera.width(), camera.height()}, stats, progress);
@@ -204,29 +218,35 @@ void RayCaster::check_sample_indices(const Camera& camera) const {
 
 void RayCaster::dispatch_render(const Camera& camera, PixelRect rect, Image& image, FrameStats& s,
                                 const ProgressCallback& progress) const {
-  // One instantiation per mode, so the per-sample loop carries no mode tests.
-  const auto by_shading = [&]<class Real, class Classifier, bool kPresence>(const Classifier& classify) {
-    switch (settings_.shading) {
-      case Shading::None: render_tiles<Real, Classifier, Shading::None, kPresence>(camera, rect, classify, image, s, progress); break;
-      case Shading::Phong: render_tiles<Real, Classifier, Shading::Phong, kPresence>(camera, rect, classify, image, s, progress); break;
-      case Shading::PhongSobel: render_tiles<Real, Classifier, Shading::PhongSobel, kPresence>(camera, rect, classify, image, s, progress); break;
+  // One instantiation per mode and voxel type, so the per-sample loop carries no mode tests.
+  volume_.visit([&](const auto* voxels) {
+    using Voxel = std::remove_cv_t<std::remove_pointer_t<decltype(voxels)>>;
+    const auto by_shading = [&]<class Real, class Classifier, bool kPresence>(const Classifier& classify) {
+      switch (settings_.shading) {
+        case Shading::None: render_tiles<Real, Voxel, Classifier, Shading::None, kPresence>(camera, rect, classify, image, s, progress); break;
+        case Shading::Phong: render_tiles<Real, Voxel, Classifier, Shading::Phong, kPresence>(camera, rect, classify, image, s, progress); break;
+        case Shading::PhongSobel: render_tiles<Real, Voxel, Classifier, Shading::PhongSobel, kPresence>(camera, rect, classify, image, s, progress); break;
+      }
+    };
+    if (settings_.reference) {
+      by_shading.template operator()<double, ExactClassifier, false>(ExactClassifier{tf_, settings_.step});
+    } else if (preintegrated_) {
+      if (settings_.presence) by_shading.template operator()<float, PreintegratedClassifier, true>(PreintegratedClassifier{*preintegrated_});
+      else by_shading.template operator()<float, PreintegratedClassifier, false>(PreintegratedClassifier{*preintegrated_});
+    } else if (settings_.presence) {
+      by_shading.template operator()<float, TableClassifier, true>(TableClassifier{table_});
+    } else {
+      by_shading.template operator()<float, TableClassifier, false>(TableClassifier{table_});
     }
-  };
-  if (settings_.reference) {
-    by_shading.template operator()<double, ExactClassifier, false>(ExactClassifier{tf_, settings_.step});
-  } else if (settings_.presence) {
-    by_shading.template operator()<float, TableClassifier, true>(TableClassifier{table_});
-  } else {
-    by_shading.template operator()<float, TableClassifier, false>(TableClassifier{table_});
-  }
+  });
 }
 
-template <class Real, class Classifier, Shading kShading, bool kPresence>
+template <class Real, class Voxel, class Classifier, Shading kShading, bool kPresence>
 void RayCaster::render_tiles(const Camera& camera, PixelRect rect, const Classifier& classify, Image& image,
                              FrameStats& stats, const ProgressCallback& progress) const {
   // All ray geometry is in *global* voxel-index coordinates, so every block of
   // a partitioned volume computes the same parameters and sample positions.
-  const VolumeSampler<Real> sampler(volume_, block_.offset, block_.global_dims);
+  const VolumeSampler<Real, Voxel> sampler(volume_, block_.offset, block_.global_dims);
   const glm::dvec3 half_extent = glm::dvec3(block_.global_dims - 1) * 0.5;
   const glm::dvec3 inv_spacing = 1.0 / volume_.spacing;
   const glm::dvec3 region_lo(block_.region_lo), region_hi(block_.region_hi);
@@ -263,38 +283,122 @@ void RayCaster::render_tiles(const Camera& camera, PixelRect rect, const Classif
 
         // Samples k in [ka, kb]; false once the ray is opaque enough to stop.
         const auto march = [&](long ka, long kb) -> bool {
+          if constexpr (std::is_same_v<Classifier, PreintegratedClassifier>) return true;  // integrate() instead
+          else {
           samples += std::uint64_t(kb - ka + 1);
-          for (long k = ka; k <= kb; ++k) {
-            // Each position from k alone (no running sum): every traversal that
-            // takes sample k takes it at bit-identical coordinates.
-            const Real t = (Real(k) + Real(0.5)) * Real(dt);
-            const Real sx = ox + dx * t, sy = oy + dy * t, sz = oz + dz * t;
-            const ClassifiedSample<Real> c = classify(sampler.sample_inside(sx, sy, sz));
-            if (!(c.alpha > Real(0))) continue;
-            const Real alpha = c.alpha;
-            Real r = c.r, g = c.g, b = c.b;
-            if constexpr (kShading != Shading::None) {
-              Real grad[3];
-              if constexpr (kShading == Shading::Phong) sampler.gradient(sx, sy, sz, grad);
-              else sampler.sobel_gradient(sx, sy, sz, grad);
-              for (int a = 0; a < 3; ++a) grad[a] *= Real(inv_spacing[a]);
-              phong(r, g, b, grad, world_dir);
+          // In batches: the batch's trilinear samples are independent of one another
+          // and of the compositing chain, so their loads overlap.
+          constexpr int kBatch = 8;
+          for (long k0 = ka; k0 <= kb; k0 += kBatch) {
+            const int n = int(std::min<long>(kBatch, kb - k0 + 1));
+            Real scalar[kBatch];
+            for (int i = 0; i < n; ++i) {
+              // Each position from k alone (no running sum): every traversal that
+              // takes sample k takes it at bit-identical coordinates.
+              const Real t = (Real(k0 + i) + Real(0.5)) * Real(dt);
+              scalar[i] = sampler.sample_inside(ox + dx * t, oy + dy * t, oz + dz * t);
             }
-            const Real w = alpha * (Real(1) - aa);
-            ar += r * w;
-            ag += g * w;
-            ab += b * w;
-            aa += w;
-            if (use_ert && aa >= ert) {
-              samples -= std::uint64_t(kb - k);  // not taken after all
-              terminated = true;
-              return false;
+            for (int i = 0; i < n; ++i) {
+              const ClassifiedSample<Real> c = classify(scalar[i]);
+              if (!(c.alpha > Real(0))) continue;
+              const Real alpha = c.alpha;
+              Real r = c.r, g = c.g, b = c.b;
+              if constexpr (kShading != Shading::None) {
+                const Real t = (Real(k0 + i) + Real(0.5)) * Real(dt);
+                const Real sx = ox + dx * t, sy = oy + dy * t, sz = oz + dz * t;
+                Real grad[3];
+                if constexpr (kShading == Shading::Phong) sampler.gradient(sx, sy, sz, grad);
+                else sampler.sobel_gradient(sx, sy, sz, grad);
+                for (int a = 0; a < 3; ++a) grad[a] *= Real(inv_spacing[a]);
+                phong(r, g, b, grad, world_dir);
+              }
+              const Real w = alpha * (Real(1) - aa);
+              ar += r * w;
+              ag += g * w;
+              ab += b * w;
+              aa += w;
+              if (use_ert && aa >= ert) {
+                samples -= std::uint64_t(kb - (k0 + n - 1));  // the batches not taken
+                terminated = true;
+                return false;
+              }
+            }
+          }
+          return true;
+          }
+        };
+
+        // Pre-integrated: the ray in stretches between consecutive lattice samples.
+        // Stretch j runs from sample j to sample j + 1; the first (j = k_first - 1)
+        // starts where the ray enters the region and the last (j = k_last) ends where
+        // it leaves, so neighbouring regions tile the ray without gap or overlap.
+        // integrate(j0, j1) takes stretches j0..j1 not taken yet; PARC asks for those
+        // touching each run of full supervoxels, empty ones contributing nothing.
+        long next_stretch = k_first - 1;
+        Real t_prev = 0, s_prev = 0;
+        long prev_at = k_first - 2;  // the lattice index whose scalar s_prev holds (k_first - 1: the entry)
+        const auto integrate = [&](long j0, long j1) -> bool {
+          if constexpr (std::is_same_v<Classifier, PreintegratedClassifier>) {
+            j0 = std::max(j0, next_stretch);
+            j1 = std::min(j1, k_last);
+            if (j0 > j1) return true;
+            next_stretch = j1 + 1;
+            const auto point = [&](long k) -> Real {  // the ray parameter of stretch k's front
+              return k < k_first ? Real(t_enter) : k > k_last ? Real(t_exit) : (Real(k) + Real(0.5)) * Real(dt);
+            };
+            if (prev_at != j0) {
+              t_prev = point(j0);
+              s_prev = sampler.sample_inside(ox + dx * t_prev, oy + dy * t_prev, oz + dz * t_prev);
+              ++samples;
+            }
+            for (long j = j0; j <= j1; ++j) {
+              const Real t = point(j + 1);
+              const Real sx = ox + dx * t, sy = oy + dy * t, sz = oz + dz * t;
+              const Real s_here = sampler.sample_inside(sx, sy, sz);
+              ++samples;
+              const PreintegratedTable::Entry e = (j < k_first || j >= k_last)
+                                                      ? classify.table.stretch(s_prev, s_here, (t - t_prev) / Real(dt))
+                                                      : classify.table.step(s_prev, s_here);
+              t_prev = t;
+              s_prev = s_here;
+              prev_at = j + 1;
+              if (!(e.alpha > Real(0))) continue;
+              Real r = e.r, g = e.g, b = e.b;
+              if constexpr (kShading != Shading::None) {  // shaded at the stretch's back end
+                Real grad[3];
+                if constexpr (kShading == Shading::Phong) sampler.gradient(sx, sy, sz, grad);
+                else sampler.sobel_gradient(sx, sy, sz, grad);
+                for (int a = 0; a < 3; ++a) grad[a] *= Real(inv_spacing[a]);
+                const Real inv = Real(1) / e.alpha;
+                r *= inv, g *= inv, b *= inv;
+                phong(r, g, b, grad, world_dir);
+                r *= e.alpha, g *= e.alpha, b *= e.alpha;
+              }
+              const Real w = Real(1) - aa;
+              ar += r * w;
+              ag += g * w;
+              ab += b * w;
+              aa += e.alpha * w;
+              if (use_ert && aa >= ert) {
+                terminated = true;
+                return false;
+              }
             }
           }
           return true;
         };
 
-        if constexpr (kPresence) {
+        if constexpr (std::is_same_v<Classifier, PreintegratedClassifier>) {
+          if constexpr (kPresence) {
+            for_each_full_interval(grid_, o - block_offset, d, t_enter, t_exit, [&](double ta, double tb) {
+              // The run's lattice samples a..b (samples in [ta, tb)), and the stretches touching it.
+              const long a = long(std::ceil(ta / dt - 0.5)), b = long(std::ceil(tb / dt - 0.5)) - 1;
+              return integrate(a - 1, b);
+            });
+          } else {
+            integrate(k_first - 1, k_last);
+          }
+        } else if constexpr (kPresence) {
           long next_k = k_first;
           for_each_full_interval(grid_, o - block_offset, d, t_enter, t_exit, [&](double ta, double tb) {
             // Widen by a hair so a sample on a shared face is never lost to rounding.

@@ -47,6 +47,7 @@ int run_render_job(const RenderJob& job) {
           {"exponential", to_string(s.exponential)},
           {"ert", s.ert},
           {"shading", to_string(s.shading)},
+          {"classification", to_string(s.classification)},
           {"reference", s.reference},
           {"projection", job.camera.projection == Projection::Perspective ? "perspective" : "orthographic"}}},
         {"memory_bytes", {{"volume", volume->bytes()}, {"acceleration", caster.bytes()}}},

@@ -14,6 +14,7 @@ RenderSettings RenderSettings::reference_version() const {
   r.exponential = ExponentialModel::Exact;
   r.ert = 1.0;
   r.presence = false;
+  r.classification = Classification::Post;  // per-sample and exact at the reference's step
   return r;
 }
 
@@ -27,9 +28,14 @@ void RenderSettings::validate() const {
   if (!(ert > 0.0) || !(ert <= 1.0)) {
     throw InputError("early-termination threshold must be in (0, 1] (1 disables it), found " + std::to_string(ert));
   }
+  if (classification == Classification::Preintegrated && exponential == ExponentialModel::Taylor && !reference) {
+    throw InputError("pre-integrated classification integrates each step exactly: the Taylor exponential does not apply "
+                     "(use --exp exact, or --classification post)");
+  }
 }
 
 std::string to_string(Shading s) { return kShadingNames.name(s); }
 std::string to_string(ExponentialModel m) { return kExponentialModelNames.name(m); }
+std::string to_string(Classification c) { return kClassificationNames.name(c); }
 
 }  // namespace pvr

@@ -29,15 +29,17 @@ void SupervoxelGrid::add_block(const Volume& block, glm::ivec3 offset) {
       for (int cx = c_lo.x; cx <= c_hi.x; ++cx) {
         const glm::ivec3 c(cx, cy, cz), a = glm::max(first_voxel(c), offset), b = glm::min(last_voxel(c), last);
         float lo = min_[index(c)], hi = max_[index(c)];
-        for (int z = a.z; z <= b.z; ++z) {
-          for (int y = a.y; y <= b.y; ++y) {
-            const float* row = &block.values[block.index(0, y - offset.y, z - offset.z)];
-            for (int x = a.x - offset.x; x <= b.x - offset.x; ++x) {
-              lo = std::min(lo, row[x]);
-              hi = std::max(hi, row[x]);
+        block.visit([&](const auto* voxels) {
+          for (int z = a.z; z <= b.z; ++z) {
+            for (int y = a.y; y <= b.y; ++y) {
+              const auto* row = voxels + block.index(0, y - offset.y, z - offset.z);
+              for (int x = a.x - offset.x; x <= b.x - offset.x; ++x) {
+                lo = std::min(lo, float(row[x]));
+                hi = std::max(hi, float(row[x]));
+              }
             }
           }
-        }
+        });
         min_[index(c)] = lo;
         max_[index(c)] = hi;
       }

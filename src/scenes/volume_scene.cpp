@@ -13,26 +13,27 @@ namespace {
 
 double mib(std::uint64_t bytes) { return double(bytes) / (1024.0 * 1024.0); }
 
-std::uint64_t largest_leaf(const BspTree& tree) {
+std::uint64_t largest_leaf(const BspTree& tree, std::size_t bytes_per_voxel) {
   std::uint64_t most = 0;
-  for (int l = 0; l < int(tree.leaves.size()); ++l) most = std::max(most, leaf_bytes(tree, l));
+  for (int l = 0; l < int(tree.leaves.size()); ++l) most = std::max(most, leaf_bytes(tree, l, bytes_per_voxel));
   return most;
 }
 
 // The requested partition, or the equal-volume one when the requested one puts
 // more on a rank than the memory cap allows; refuses when neither fits.
-BspTree feasible_partition(const SupervoxelGrid& grid, int leaves, const PipelineOptions& options) {
+BspTree feasible_partition(const SupervoxelGrid& grid, int leaves, const PipelineOptions& options,
+                           std::size_t bytes_per_voxel) {
   BspTree tree = build_bsp(grid, leaves, options.balance);
   const std::uint64_t cap = options.memory_cap_bytes;
-  if (cap == 0 || largest_leaf(tree) <= cap) return tree;
-  const std::uint64_t wanted = largest_leaf(tree);
+  if (cap == 0 || largest_leaf(tree, bytes_per_voxel) <= cap) return tree;
+  const std::uint64_t wanted = largest_leaf(tree, bytes_per_voxel);
   if (options.balance == Balance::Content) {
     BspTree naive = build_bsp(grid, leaves, Balance::Naive);
-    if (largest_leaf(naive) <= cap) {
+    if (largest_leaf(naive, bytes_per_voxel) <= cap) {
       std::fprintf(stderr,
                    "pvr: the content-based partition needs %.1f MiB on one rendering rank, over the %.1f MiB cap; "
                    "using the equal-volume partition instead (%.1f MiB, full-supervoxel max/min %.2f)\n",
-                   mib(wanted), mib(cap), mib(largest_leaf(naive)), naive.imbalance());
+                   mib(wanted), mib(cap), mib(largest_leaf(naive, bytes_per_voxel)), naive.imbalance());
       return naive;
     }
   }
@@ -50,6 +51,7 @@ void VolumeScene::encode(ByteWriter& w) const {
   const RenderSettings& s = settings_;
   w.put(s.step).put<std::uint8_t>(s.presence).put<std::int32_t>(s.supervoxel).put<std::int32_t>(int(s.exponential));
   w.put(s.ert).put<std::int32_t>(int(s.shading)).put<std::uint8_t>(s.reference);
+  w.put<std::int32_t>(int(s.classification));
 }
 
 std::unique_ptr<Scene> VolumeScene::decode(ByteReader& r) {
@@ -61,6 +63,7 @@ std::unique_ptr<Scene> VolumeScene::decode(ByteReader& r) {
   s.ert = r.get<double>();
   s.shading = Shading(r.get<std::int32_t>());
   s.reference = r.get<std::uint8_t>();
+  s.classification = Classification(r.get<std::int32_t>());
   return std::make_unique<VolumeScene>(s);
 }
 
@@ -101,7 +104,8 @@ ScenePartition VolumeScene::partition(const FrameJob& job, const TransferFunctio
     p = {volume_->dims, volume_->spacing, glm::dvec3(0.0), {}};
   }
   grid->classify([&](float lo, float hi) { return table.opacity_nonzero_in(lo, hi); });
-  for (int n : leaves) p.trees.push_back(feasible_partition(*grid, n, options));
+  bytes_per_voxel_ = volume_ ? volume_->bytes_per_voxel() : sizeof(float);  // pieces: read as floats
+  for (int n : leaves) p.trees.push_back(feasible_partition(*grid, n, options, bytes_per_voxel_));
   return p;
 }
 
@@ -116,8 +120,8 @@ std::vector<std::uint8_t> VolumeScene::leaf_payload(const ScenePartition& p, int
     return std::move(w.bytes());
   }
   const Volume data = extract_block(*volume_, block);
-  w.put<std::uint8_t>(0).put(block).put(volume_->spacing);
-  w.put_bytes(data.values.data(), data.values.size() * sizeof(float));
+  w.put<std::uint8_t>(0).put(block).put(volume_->spacing).put<std::uint8_t>(std::uint8_t(data.type));
+  data.visit([&](const auto* voxels) { w.put_bytes(voxels, data.bytes()); });
   return std::move(w.bytes());
 }
 
@@ -135,15 +139,20 @@ std::unique_ptr<LeafRenderer> VolumeScene::make_leaf(const std::vector<std::uint
     return std::make_unique<VolumeLeaf>(std::move(data), block, tf, settings_, std::move(reads));
   }
   Volume data;
-  allocate_volume(data, block.block_dims(), "block");
   data.spacing = r.get<glm::dvec3>();
-  if (r.remaining() != data.values.size() * sizeof(float)) throw Error("block message has the wrong size");
-  r.get_bytes(data.values.data(), data.values.size() * sizeof(float));
+  const auto type = VoxelType(r.get<std::uint8_t>());
+  if (type != VoxelType::Float32 && type != VoxelType::UInt8 && type != VoxelType::UInt16)
+    throw Error("block message has an unknown voxel type");
+  allocate_volume(data, block.block_dims(), "block", type);
+  if (r.remaining() != data.bytes()) throw Error("block message has the wrong size");
+  data.visit([&](auto* voxels) { r.get_bytes(voxels, data.bytes()); });
   data.update_range();
   return std::make_unique<VolumeLeaf>(std::move(data), block, tf, settings_);
 }
 
-std::uint64_t VolumeScene::leaf_bytes(const BspTree& tree, int leaf) const { return pvr::leaf_bytes(tree, leaf); }
+std::uint64_t VolumeScene::leaf_bytes(const BspTree& tree, int leaf) const {
+  return pvr::leaf_bytes(tree, leaf, bytes_per_voxel_);
+}
 
 VolumeLeaf::VolumeLeaf(Volume block_data, const VolumeBlock& block, const TransferFunction& tf,
                        const RenderSettings& settings, PieceReads reads)

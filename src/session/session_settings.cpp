@@ -98,6 +98,10 @@ const std::vector<Entry>& entries() {
            s.pipeline.clusters.insert(s.pipeline.clusters.end(), added.begin(), added.end());
            s.group_allowed = true;
          }},
+        {{"-classification", "volumes: post (classify each sample) or preintegrated (each step from its two end scalars)"},
+         [](SessionSettings& s, auto& n, auto& v) {
+           s.job.settings.classification = named(n, v, kClassificationNames);
+         }},
         {{"-compositing", "tree (compositing clusters), binary-swap (the rendering ranks composite) or scanlines (meshes: Ma's scheme)"},
          [](SessionSettings& s, auto& n, auto& v) {
            s.pipeline.compositing = named(n, v, kCompositingNames);

@@ -262,10 +262,10 @@ TEST(Pipeline, AKilledRenderingRankEndsTheJobNamingIt) {
 
 TEST(Pipeline, MemoryCapFallsBackToAFeasiblePartition) {
   test::TempDir dir;
-  // neghip in 3 leaves: the content cuts make the largest leaf 0.432 MiB, the
-  // equal-volume cuts 0.408 MiB; a cap between the two forces the fallback.
+  // neghip (bytes, as stored) in 3 leaves: the content cuts make the largest leaf
+  // 0.108 MiB, the equal-volume cuts 0.102 MiB; a cap between the two forces the fallback.
   const test::CommandResult r = run_mpi_pvr(
-      6, common_args() + "--rotate 0,1,0 0,360:2 --cluster r,3 --cluster c,1 --memory-cap 0.42 --out " +
+      6, common_args() + "--rotate 0,1,0 0,360:2 --cluster r,3 --cluster c,1 --memory-cap 0.105 --out " +
              dir.file("f%03d.png"), 60);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("using the equal-volume partition instead"), std::string::npos) << r.output;

@@ -59,7 +59,11 @@ double expected(std::size_t i, ScalarType t) {
 
 void expect_values(const Volume& v, ScalarType t) {
   ASSERT_EQ(v.dims, kDims);
-  for (std::size_t i = 0; i < v.voxel_count(); ++i) ASSERT_DOUBLE_EQ(v.values[i], expected(i, t)) << "voxel " << i;
+  // 8- and 16-bit unsigned voxels are kept as stored; every other type becomes float32.
+  EXPECT_EQ(v.type, t == ScalarType::U8 ? VoxelType::UInt8 : t == ScalarType::U16 ? VoxelType::UInt16 : VoxelType::Float32)
+      << scalar_type_name(t);
+  EXPECT_EQ(v.bytes(), v.voxel_count() * (t == ScalarType::U8 ? 1 : t == ScalarType::U16 ? 2 : 4)) << scalar_type_name(t);
+  for (std::size_t i = 0; i < v.voxel_count(); ++i) ASSERT_DOUBLE_EQ(v.value(i), expected(i, t)) << "voxel " << i;
 }
 
 std::string nrrd_type(ScalarType t) {
@@ -273,7 +277,7 @@ TEST(SlcReader, DecodesRunsAndLiterals) {
   EXPECT_EQ(v.dims, glm::ivec3(3, 2, 2));
   EXPECT_EQ(v.spacing.z, 2.0);
   const float want[] = {9, 9, 9, 9, 1, 2, 1, 2, 3, 4, 5, 6};
-  for (int i = 0; i < 12; ++i) EXPECT_EQ(v.values[i], want[i]);
+  for (int i = 0; i < 12; ++i) EXPECT_EQ(v.value(std::size_t(i)), want[i]);
 }
 
 TEST(SlcReader, RejectsBadInput) {
@@ -306,9 +310,11 @@ TEST(ReadVolume, UnknownExtensionAndMissingFile) {
 
 TEST(ProceduralVolume, DeterministicWithEmptySpace) {
   const Volume a = read_volume("gen:blobs:32"), b = read_volume("gen:blobs:32");
+  EXPECT_EQ(a.type, b.type);
+  EXPECT_EQ(a.values_u8, b.values_u8);
   EXPECT_EQ(a.values, b.values);
   std::size_t zeros = 0;
-  for (float v : a.values) zeros += v == 0.0f;
+  for (std::size_t i = 0; i < a.voxel_count(); ++i) zeros += a.value(i) == 0.0f;
   EXPECT_GT(double(zeros) / a.voxel_count(), 0.5);
   EXPECT_LT(double(zeros) / a.voxel_count(), 0.95);
   EXPECT_GT(a.max_value, 200.0f);

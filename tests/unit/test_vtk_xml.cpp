@@ -28,9 +28,9 @@ std::string vtk_file(const std::string& name) { return std::string(PVR_SOURCE_DI
 void expect_same_volume(const Volume& a, const Volume& b, const std::string& what) {
   ASSERT_EQ(a.dims, b.dims) << what;
   EXPECT_EQ(a.spacing, b.spacing) << what;
-  ASSERT_EQ(a.values.size(), b.values.size()) << what;
+  ASSERT_EQ(a.voxel_count(), b.voxel_count()) << what;
   std::size_t differ = 0;
-  for (std::size_t i = 0; i < a.values.size(); ++i) differ += a.values[i] != b.values[i];
+  for (std::size_t i = 0; i < a.voxel_count(); ++i) differ += a.value(i) != b.value(i);
   EXPECT_EQ(differ, 0u) << what;
 }
 
@@ -102,6 +102,8 @@ TEST(VtkXmlImage, ArrayChoice) {
   EXPECT_EQ(read_volume(vtk_file("blob_appended.vti")).max_value, read_volume(vtk_file("blob.vtk")).max_value);
   const Volume ramp = read_volume(vtk_file("blob_binary_zlib.vti"), "ramp");
   EXPECT_EQ(ramp.at(3, 2, 1), float((3 * 7 + 2 * 3 + 1 * 11) % 256));
+  EXPECT_EQ(ramp.type, VoxelType::UInt8);  // kept as stored
+  EXPECT_EQ(read_volume(vtk_file("blob_binary_zlib.vti")).type, VoxelType::Float32);
   expect_input_error([] { read_volume(vtk_file("blob_appended.vti"), "gradient"); }, {"blob_appended.vti", "Name=\"gradient\"", "3 components"});
   expect_input_error([] { read_volume(vtk_file("blob_appended.vti"), "pressure"); }, {"blob_appended.vti", "no point-data array \"pressure\"", "density"});
   expect_input_error([] { read_volume(vtk_file("blob.vtk"), "ramp"); }, {"blob.vtk", "--array"});

@@ -33,6 +33,6 @@ BspTree build_bsp(const SupervoxelGrid& grid, int leaves, Balance balance);
 
 // Bytes a rendering rank needs for a leaf: its voxels as floats, with the one-voxel
 // ghost layer interpolation and gradients read.
-std::uint64_t leaf_bytes(const BspTree& tree, int leaf);
+std::uint64_t leaf_bytes(const BspTree& tree, int leaf, std::size_t bytes_per_voxel = sizeof(float));
 
 }  // namespace pvr

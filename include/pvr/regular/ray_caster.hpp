@@ -16,6 +16,7 @@
 #include "pvr/core/transfer_function.hpp"
 #include "pvr/core/transfer_table.hpp"
 #include "pvr/core/volume.hpp"
+#include "pvr/regular/preintegrated_table.hpp"
 #include "pvr/regular/render_settings.hpp"
 #include "pvr/regular/supervoxel_grid.hpp"
 
@@ -76,7 +77,7 @@ class RayCaster {
   // Throws InputError when the view puts sample indices beyond kMaxSampleIndex.
   void check_sample_indices(const Camera& camera) const;
 
-  template <class Real, class Classifier, Shading kShading, bool kPresence>
+  template <class Real, class Voxel, class Classifier, Shading kShading, bool kPresence>
   void render_tiles(const Camera& camera, PixelRect rect, const Classifier& classify, Image& image, FrameStats& stats,
                     const ProgressCallback& progress) const;
   void dispatch_render(const Camera& camera, PixelRect rect, Image& image, FrameStats& stats,
@@ -86,7 +87,8 @@ class RayCaster {
   VolumeBlock block_;
   const TransferFunction& tf_;
   RenderSettings settings_;
-  TransferTable table_;
+  TransferTable table_;  // classifies supervoxels in every mode, samples in post-classification
+  std::optional<PreintegratedTable> preintegrated_;  // built only for pre-integrated classification
   SupervoxelGrid grid_;
 };
 

@@ -17,6 +17,13 @@ enum class Shading { None, Phong, PhongSobel };
 inline constexpr EnumNames<Shading, 3> kShadingNames{
     {{{Shading::None, "none"}, {Shading::Phong, "phong"}, {Shading::PhongSobel, "phong-sobel"}}}};
 
+// Post: each sample classified through the transfer table, its opacity that of
+// one step. Preintegrated: each step from the scalars at its two ends
+// (preintegrated_table.hpp), so a sharp transfer function needs no fine step.
+enum class Classification { Post, Preintegrated };
+inline constexpr EnumNames<Classification, 2> kClassificationNames{
+    {{{Classification::Post, "post"}, {Classification::Preintegrated, "preintegrated"}}}};
+
 struct RenderSettings {
   double step = 0.5;         // sample spacing, voxel units (the smallest voxel spacing)
   bool presence = true;      // PARC: sample only inside full supervoxels
@@ -24,6 +31,7 @@ struct RenderSettings {
   ExponentialModel exponential = ExponentialModel::Exact;
   double ert = 0.995;        // early ray termination once opacity reaches this; >= 1 disables
   Shading shading = Shading::None;
+  Classification classification = Classification::Post;
   bool reference = false;    // see reference(): the yardstick for every fast mode
 
   // The reference mode: double precision, step <= 1/16 voxel, exact
@@ -46,5 +54,6 @@ struct FrameStats {
 
 std::string to_string(Shading s);
 std::string to_string(ExponentialModel m);
+std::string to_string(Classification c);
 
 }  // namespace pvr

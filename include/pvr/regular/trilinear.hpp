@@ -7,19 +7,20 @@
 
 namespace pvr {
 
-// Samples a block of voxels at *global* voxel-index coordinates: the block's
+// Samples a block of voxels (stored as Voxel: the volume's type, which the
+// caller checks) at *global* voxel-index coordinates: the block's
 // voxel 0 is global voxel `offset`. Subtracting an integer offset from a float
 // coordinate is exact, so a block samples bit-identically to the whole volume.
-template <class Real>
+template <class Real, class Voxel = float>
 struct VolumeSampler {
-  const float* values;
+  const Voxel* values;
   int nx, ny, nz;
   std::size_t sy, sz;         // strides of y and z in the block
   Real ox, oy, oz;            // block offset
   Real max_x, max_y, max_z;   // the whole volume's last index (clamping is global)
 
   VolumeSampler(const Volume& block, glm::ivec3 offset, glm::ivec3 global_dims)
-      : values(block.values.data()), nx(block.dims.x), ny(block.dims.y), nz(block.dims.z),
+      : values(typed_voxels<Voxel>(block)), nx(block.dims.x), ny(block.dims.y), nz(block.dims.z),
         sy(std::size_t(block.dims.x)), sz(std::size_t(block.dims.x) * block.dims.y),
         ox(Real(offset.x)), oy(Real(offset.y)), oz(Real(offset.z)),
         max_x(Real(global_dims.x - 1)), max_y(Real(global_dims.y - 1)), max_z(Real(global_dims.z - 1)) {}
@@ -39,11 +40,12 @@ struct VolumeSampler {
     z -= oz;
     const int ix = std::min(int(x), nx - 2), iy = std::min(int(y), ny - 2), iz = std::min(int(z), nz - 2);
     const Real fx = x - Real(ix), fy = y - Real(iy), fz = z - Real(iz);
-    const float* p = values + std::size_t(iz) * sz + std::size_t(iy) * sy + std::size_t(ix);
-    const Real c00 = p[0] + (p[1] - Real(p[0])) * fx;
-    const Real c10 = p[sy] + (p[sy + 1] - Real(p[sy])) * fx;
-    const Real c01 = p[sz] + (p[sz + 1] - Real(p[sz])) * fx;
-    const Real c11 = p[sz + sy] + (p[sz + sy + 1] - Real(p[sz + sy])) * fx;
+    const Voxel* p = values + std::size_t(iz) * sz + std::size_t(iy) * sy + std::size_t(ix);
+    const auto v = [p](std::size_t i) { return Real(p[i]); };
+    const Real c00 = v(0) + (v(1) - v(0)) * fx;
+    const Real c10 = v(sy) + (v(sy + 1) - v(sy)) * fx;
+    const Real c01 = v(sz) + (v(sz + 1) - v(sz)) * fx;
+    const Real c11 = v(sz + sy) + (v(sz + sy + 1) - v(sz + sy)) * fx;
     const Real c0 = c00 + (c10 - c00) * fy;
     const Real c1 = c01 + (c11 - c01) * fy;
     return c0 + (c1 - c0) * fz;

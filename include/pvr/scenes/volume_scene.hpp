@@ -41,6 +41,7 @@ class VolumeScene : public Scene {
 
   RenderSettings settings_;
   std::shared_ptr<const Volume> volume_;
+  std::size_t bytes_per_voxel_ = sizeof(float);  // of the data partitioned: leaf_bytes after release_data()
   std::shared_ptr<const VtkImageIndex> pieces_;  // a .pvti read in place
   nlohmann::json reads_;
 };

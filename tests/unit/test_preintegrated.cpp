@@ -1,0 +1,228 @@
+// Pre-integrated classification for regular grids: the table against the
+// model it integrates, the caster against closed forms and the reference, and
+// the properties the other modes have (PARC and leaves change nothing).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "pvr/core/optical_model.hpp"
+#include "pvr/core/sub_image.hpp"
+#include "pvr/core/view_order.hpp"
+#include "pvr/io/image_io.hpp"
+#include "pvr/io/volume_readers.hpp"
+#include "pvr/regular/partition.hpp"
+#include "pvr/regular/preintegrated_table.hpp"
+#include "pvr/regular/ray_caster.hpp"
+#include "test_support.hpp"
+
+namespace pvr {
+namespace {
+
+// A sharp function: nothing to 100, a ramp to 0.4 at 150, a step to 0 at 150.
+TransferFunction sharp_tf() {
+  return TransferFunction::parse_list("{0 0.1 0.2 0.9 0} {100 0.2 0.9 0.4 0} {150 1 0.5 0.1 0.4} {150 1 0.5 0.1 0}");
+}
+
+// The post-classified model integrated by brute force: `n` homogeneous
+// sub-steps of a stretch whose scalar runs linearly from a to b.
+PremultipliedRgba<double> brute_force(const TransferFunction& tf, double a, double b, double length, int n = 20000) {
+  PremultipliedRgba<double> sum;
+  for (int i = 0; i < n; ++i) {
+    const ColourOpacity co = tf.evaluate(a + (b - a) * (i + 0.5) / n);
+    const double alpha = segment_alpha(differential_opacity(co.opacity), length / n, ExponentialModel::Exact);
+    composite_over(sum, {co.colour.r * alpha, co.colour.g * alpha, co.colour.b * alpha, alpha});
+  }
+  return sum;
+}
+
+TEST(PreintegratedTable, EqualEndsArePostClassification) {
+  const TransferFunction tf = sharp_tf();
+  for (double step : {0.25, 1.0, 4.0}) {
+    const PreintegratedTable table(tf, step, 0, 150);
+    for (int i = 0; i < PreintegratedTable::kFunctionBins; i += 7) {
+      const float s = float(150.0 * i / (PreintegratedTable::kFunctionBins - 1));
+      const PreintegratedTable::Entry e = table.step(s, s);
+      const ColourOpacity co = tf.evaluate(s);
+      const double alpha = corrected_opacity(co.opacity, step);
+      EXPECT_NEAR(e.alpha, alpha, 1e-4) << "s " << s << " step " << step;
+      EXPECT_NEAR(e.r, co.colour.r * alpha, 1e-4) << "s " << s << " step " << step;
+    }
+  }
+}
+
+TEST(PreintegratedTable, StretchesMatchTheModelAcrossASharpStep) {
+  const TransferFunction tf = sharp_tf();
+  const PreintegratedTable table(tf, 2.0, 0, 150);
+  const auto lattice = [](int i) { return 150.0 * i / (PreintegratedTable::kFunctionBins - 1); };
+  double worst = 0;
+  for (int i = 0; i < PreintegratedTable::kFunctionBins; i += 9) {
+    for (int j = 0; j < PreintegratedTable::kFunctionBins; j += 5) {
+      const PreintegratedTable::Entry e = table.step(float(lattice(i)), float(lattice(j)));
+      const PremultipliedRgba<double> want = brute_force(tf, lattice(i), lattice(j), 2.0);
+      worst = std::max({worst, std::abs(e.alpha - want.a), std::abs(e.r - want.r), std::abs(e.g - want.g)});
+    }
+  }
+  EXPECT_LT(worst, 2e-3);
+  // Beyond the control points the end values hold: a stretch from 150 up to
+  // 300 (opacity 0 there) is clear, one from 140 to 300 is the 140..150 part alone.
+  const PreintegratedTable wide(tf, 2.0, 0, 300);
+  EXPECT_EQ(wide.step(200, 300).alpha, 0.0f);
+  const PremultipliedRgba<double> want = brute_force(tf, 140, 300, 2.0);
+  EXPECT_NEAR(wide.stretch(140, 300, 1.0f).alpha, want.a, 5e-3);
+  EXPECT_NEAR(table.stretch(140, 300, 1.0f).alpha, want.a, 5e-3);  // split where it leaves the table
+}
+
+TEST(PreintegratedTable, OpaqueAndClearExtremes) {
+  const TransferFunction opaque = TransferFunction::parse_list("{0 1 1 1 1} {10 1 1 1 1}");
+  const PreintegratedTable table(opaque, 0.5, 0, 10);
+  const PreintegratedTable::Entry e = table.step(3, 7);
+  EXPECT_EQ(e.alpha, 1.0f);
+  EXPECT_TRUE(std::isfinite(e.r));
+  // A millionth of a step of the capped extinction (kMaxDifferentialOpacity per voxel).
+  EXPECT_NEAR(table.stretch(3, 7, 1e-6f).alpha, -std::expm1(-kMaxDifferentialOpacity * 0.5e-6), 1e-4);
+  const TransferFunction clear = TransferFunction::parse_list("{0 1 1 1 0} {10 1 1 1 0}");
+  const PreintegratedTable none(clear, 0.5, -5, 50);
+  EXPECT_EQ(none.step(-5, 50).alpha, 0.0f);
+  EXPECT_EQ(none.stretch(3, 3, 0.5f).alpha, 0.0f);
+}
+
+Volume ramp_volume(glm::ivec3 dims, float per_voxel_z) {
+  Volume v;
+  allocate_volume(v, dims, "ramp");
+  for (int z = 0; z < dims.z; ++z)
+    for (int y = 0; y < dims.y; ++y)
+      for (int x = 0; x < dims.x; ++x) v.values[v.index(x, y, z)] = per_voxel_z * float(z);
+  v.update_range();
+  return v;
+}
+
+RenderSettings preintegrated(double step) {
+  RenderSettings s;
+  s.classification = Classification::Preintegrated;
+  s.step = step;
+  return s;
+}
+
+// A slab of constant opacity integrates to its closed form at any step: the
+// ray's region is covered exactly, partial stretches included.
+TEST(PreintegratedCaster, ConstantSlabIsExactAtAnyStep) {
+  Volume slab = ramp_volume({9, 9, 33}, 0.0f);
+  for (float& v : slab.values) v = 1.0f;
+  slab.update_range();
+  for (double opacity : {1e-6, 0.5, 1.0}) {
+    const TransferFunction tf({{0.0, glm::dvec3(0.8), opacity}, {2.0, glm::dvec3(0.8), opacity}});
+    for (double step : {0.3, 0.5, 2.0, 7.0}) {
+      RenderSettings s = preintegrated(step);
+      s.ert = 1.0;
+      const RayCaster caster(slab, tf, s);
+      const Image image = caster.render(caster.camera(CameraSpec{}, 1, 1));
+      const double want = slab_intensity_exact(0.8, opacity, 32.0);
+      EXPECT_NEAR(image.at(0, 0).r, want, 2e-5 + 1e-5 * want) << "O " << opacity << " step " << step;
+    }
+  }
+}
+
+// Along a ramp the scalar is linear, as the table assumes: a coarse step
+// crosses the sharp transfer function as the reference does, where
+// post-classification misses most of it.
+TEST(PreintegratedCaster, CoarseStepsThroughASharpFunctionOnARamp) {
+  const Volume ramp = ramp_volume({9, 9, 65}, 200.0f / 64);
+  const TransferFunction tf = sharp_tf();
+  RenderSettings ref;
+  ref.reference = true;
+  const RayCaster reference(ramp, tf, ref);
+  const CameraSpec view{};  // down the z axis
+  const Pixel want = reference.render(reference.camera(view, 1, 1)).at(0, 0);
+  RenderSettings post;
+  post.step = 4.0;
+  const RayCaster coarse_post(ramp, tf, post), coarse_pre(ramp, tf, preintegrated(4.0));
+  const Pixel a = coarse_post.render(coarse_post.camera(view, 1, 1)).at(0, 0);
+  const Pixel b = coarse_pre.render(coarse_pre.camera(view, 1, 1)).at(0, 0);
+  const double post_error = std::abs(a.a - want.a) + std::abs(a.r - want.r);
+  const double pre_error = std::abs(b.a - want.a) + std::abs(b.r - want.r);
+  EXPECT_LT(pre_error, 0.01) << "reference alpha " << want.a << ", pre-integrated " << b.a;
+  EXPECT_LT(pre_error * 5, post_error) << "post-classified alpha " << a.a;
+}
+
+std::vector<CameraSpec> some_views() {
+  std::vector<CameraSpec> out(4);
+  out[1].rotation_degrees = 90;
+  out[2].rotation_axis = {1, 1, 0}, out[2].rotation_degrees = 45;
+  out[3].rotation_axis = {1, 2, 3}, out[3].rotation_degrees = 130;
+  out[3].projection = Projection::Perspective;
+  return out;
+}
+
+TEST(PreintegratedCaster, ParcMatchesNaiveOnNeghip) {
+  const Volume v = read_volume(test::shared_data("volumes/neghip.slc"));
+  const TransferFunction tf = TransferFunction::read_file(std::string(PVR_SOURCE_DIR) + "/data/tf/neghip.tf");
+  for (double step : {0.5, 2.0}) {
+    RenderSettings naive_settings = preintegrated(step);
+    naive_settings.presence = false;
+    const RayCaster parc(v, tf, preintegrated(step)), naive(v, tf, naive_settings);
+    for (const CameraSpec& view : some_views()) {
+      FrameStats ps, ns;
+      const Image a = parc.render(parc.camera(view, 96, 96), &ps);
+      const Image b = naive.render(naive.camera(view, 96, 96), &ns);
+      EXPECT_LE(compare_rgb8(a, b).max_abs, 1.0 / 255 + 1e-9) << "step " << step << " angle " << view.rotation_degrees;
+      EXPECT_LT(ps.samples, ns.samples);
+    }
+  }
+}
+
+TEST(PreintegratedCaster, CompositedLeavesEqualTheSingleRender) {
+  const Volume v = read_volume(test::shared_data("volumes/neghip.slc"));
+  const TransferFunction tf = TransferFunction::read_file(std::string(PVR_SOURCE_DIR) + "/data/tf/neghip.tf");
+  RenderSettings ref_settings;
+  ref_settings.reference = true;
+  const RayCaster reference(v, tf, ref_settings);
+  for (double step : {0.5, 1.5}) {
+    const RenderSettings settings = preintegrated(step);
+    const RayCaster whole(v, tf, settings);
+    const BspTree tree = build_bsp(whole.supervoxels(), 5, Balance::Content);
+    for (const CameraSpec& view : some_views()) {
+      const Camera camera = whole.camera(view, 80, 72);
+      SubImage result;
+      bool first = true;
+      std::vector<SubImage> parts(tree.leaves.size());
+      for (std::size_t l = 0; l < tree.leaves.size(); ++l) {
+        const VolumeBlock block = VolumeBlock::for_region(v.dims, tree.voxel_lo(int(l)), tree.voxel_hi(int(l)));
+        const Volume data = extract_block(v, block);
+        EXPECT_EQ(data.type, v.type);
+        const RayCaster caster(data, tf, settings, block);
+        const PixelRect rect = caster.footprint(camera);
+        parts[l] = {rect, caster.render_rect(camera, rect)};
+      }
+      for (int leaf : leaves_front_to_back(tree, camera, v.spacing)) {
+        result = first ? parts[std::size_t(leaf)] : composite_over(result, parts[std::size_t(leaf)]);
+        first = false;
+      }
+      Image full(camera.width(), camera.height());
+      paste(result, full);
+      // A stretch crossing a leaf's face is two there, each from the scalar sampled
+      // on the face: another approximation of the same integral, as close to the
+      // reference as the single render's.
+      const Image single = whole.render(camera), ref = reference.render(camera);
+      const ImageDifference between = compare_rgb8(full, single);
+      const double leaves_error = compare_rgb8(full, ref).rms, single_error = compare_rgb8(single, ref).rms;
+      EXPECT_LE(between.rms, 1.0 / 255) << "step " << step << " angle " << view.rotation_degrees;
+      EXPECT_LE(leaves_error, single_error * 1.1 + 0.1 / 255) << "step " << step << " angle " << view.rotation_degrees;
+      std::printf("[leaves] step %.1f angle %.0f: leaves vs single rms %.2f max %.0f /255; vs reference %.2f and %.2f\n",
+                  step, view.rotation_degrees, between.rms * 255, between.max_abs * 255, leaves_error * 255,
+                  single_error * 255);
+    }
+  }
+}
+
+TEST(PreintegratedCaster, RefusesTheTaylorModelAndCountsItsTable) {
+  RenderSettings s = preintegrated(1.0);
+  s.exponential = ExponentialModel::Taylor;
+  EXPECT_THROW(s.validate(), InputError);
+  const Volume v = read_volume("gen:blobs:16");
+  const TransferFunction tf = sharp_tf();
+  const RayCaster post(v, tf, RenderSettings{}), pre(v, tf, preintegrated(1.0));
+  EXPECT_GT(pre.bytes(), post.bytes());  // the table is built only when asked for
+}
+
+}  // namespace
+}  // namespace pvr
