@@ -9,6 +9,8 @@
 #             time against image and mesh size, lock-step on a disparate mesh
 #   peers     pvr against VTK 9.7.1's volume mappers, side by side: fixed-point ray casting (neghip,
 #             gen:blobs:512), Bunyk, projected tetrahedra and ZSweep (Blunt Fin, combustor)
+#   scaling   cost per unit of work: the regular caster on gen:blobs 128^3..512x512x1024 (ns a sample),
+#             the sweep on refined tori and the Blunt Fin at strides 4, 2, 1 (ns a stretch)
 #   vtk-xml   reading VTK XML files (.vti .pvti .vtu .pvtu) against VTK 9.7.1's readers, side by side
 #   irregular-mpi  meshes through the MPI pipeline: balance (vertices vs work), stencils, memory per
 #             rank, frames in flight, and ParaView (mpirun pvbatch, installed here) side by side
@@ -102,6 +104,10 @@ case "$suite" in
     /usr/bin/python3 "$root/scripts/bench_peers.py" "$build/bin/pvr" "$build/bin/pvr-bench" "$venv/bin/python" \
       "$root/../shared/data" "$root/docs/bench" "$@"
     ;;
+  scaling)
+    "$root/scripts/build.sh"
+    /usr/bin/python3 "$root/scripts/bench_scaling.py" "$build/bin/pvr" "$root/../shared/data" "$root/docs/bench" "$@"
+    ;;
   vtk-xml)
     "$root/scripts/build.sh"
     # The peer: VTK 9.7.1 from PyPI, in the benchmarks' own virtual environment.
@@ -113,7 +119,7 @@ case "$suite" in
     /usr/bin/python3 "$root/scripts/bench_vtk_xml.py" "$build/bin/pvr-load-bench" "$venv/bin/python" "$root/docs/bench" "$@"
     ;;
   *)
-    echo "usage: scripts/bench.sh regular|pipeline|session|tin|irregular|irregular-mpi|peers|vtk-xml|compare REV [--quick]" >&2
+    echo "usage: scripts/bench.sh regular|pipeline|session|tin|irregular|irregular-mpi|peers|scaling|vtk-xml|compare REV [--quick]" >&2
     exit 2
     ;;
 esac

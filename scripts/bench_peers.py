@@ -127,7 +127,7 @@ def vtk_case(case, mapper):
     w, h = (int(v) for v in case.size.split("x"))
     spec = {"mapper": mapper, "tf": tf_points(case.tf), "size": [w, h], "zoom": case.zoom,
             "axis": [float(v) for v in case.view[0].split(",")], "angles": case.angles,
-            "repeats": 1 if mapper == "zsweep" else 2,
+            "repeats": 2, "budget_seconds": 2.0,
             "png": os.path.join(work, slug(case.name + mapper) + ".png"), "out": os.path.join(work, "vtk.json")}
     if case.kind == "volume":
         spec.update(kind="volume", raw=case.raw, type=case.layout["type"], dims=case.layout["dims"],
@@ -176,8 +176,8 @@ for r in range(rounds):
                 case.errors[label] = compare(png, case.reference)
                 case.pngs[label] = png
         for mapper in case.peers:
-            if mapper == "zsweep" and r > 0:
-                continue  # seconds a frame: one round
+            if r > 0 and statistics.median(case.times["vtk " + mapper]) > 2.0:
+                continue  # seconds a frame: timed in the first round only
             doc, png = vtk_case(case, mapper)
             label = "vtk " + mapper
             case.times.setdefault(label, []).extend(doc["frame_seconds"])

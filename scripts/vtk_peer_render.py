@@ -138,21 +138,22 @@ def main():
         camera.SetParallelScale(radius / zoom)
         renderer.ResetCameraClippingRange()
 
-    first = []
-    for angle in case["angles"]:
+    def timed(angle):
         view(angle)
         t0 = time.perf_counter()
         window.Render()
-        first.append(time.perf_counter() - t0)
-    times = []
-    for _ in range(case.get("repeats", 1)):
-        for angle in case["angles"]:
-            view(angle)
-            t0 = time.perf_counter()
-            window.Render()
-            times.append(time.perf_counter() - t0)
-    view(case["angles"][0])
-    window.Render()
+        return time.perf_counter() - t0
+
+    # Each view's first render builds the mapper's structures: timed apart. A mapper
+    # taking seconds a frame (over budget_seconds) is timed on one more frame only.
+    first = [timed(case["angles"][0])]
+    slow = first[0] > case.get("budget_seconds", 2.0)
+    if not slow:
+        first += [timed(a) for a in case["angles"][1:]]
+    times = [timed(case["angles"][0])] if slow else [timed(a) for _ in range(case.get("repeats", 1)) for a in case["angles"]]
+    if not slow:  # the first view again, for its image
+        view(case["angles"][0])
+        window.Render()
     grab = vtk.vtkWindowToImageFilter()
     grab.SetInput(window)
     grab.SetInputBufferTypeToRGB()

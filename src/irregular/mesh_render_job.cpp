@@ -53,7 +53,8 @@ nlohmann::json frame_record(const MeshFrameStats& s) {
           {"peak_queue", s.peak_queue},
           {"slices_rebuilt", s.slices_rebuilt},
           {"depth_comparisons", s.depth_comparisons},
-          {"working_bytes", s.working_bytes}};
+          {"working_bytes", s.working_bytes},
+          {"working_bytes_per_thread", s.working_bytes_per_thread}};
 }
 
 }  // namespace

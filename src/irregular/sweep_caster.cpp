@@ -259,6 +259,7 @@ void sweep_frame(const TetMesh& mesh, const MeshCamera& camera, const MeshRender
   }
   if (failure) std::rethrow_exception(failure);
   stats.working_bytes = band_bytes * std::size_t(std::min(threads, bands)) + extra_bytes + vertex_y.capacity() * sizeof(double);
+  stats.working_bytes_per_thread = band_bytes;
   for (auto& band : lines) stats.scanlines.insert(stats.scanlines.end(), band.begin(), band.end());
 }
 

@@ -261,10 +261,15 @@ void RayCaster::render_tiles(const Camera& camera, PixelRect rect, const Classif
   std::atomic<int> tiles_done{0};
   std::uint64_t rays = 0, samples = 0, early = 0;
 
+  // Pixels outside the region's projected box cast no ray: their rays miss it.
+  const PixelRect covered = footprint(camera);
+
 #pragma omp parallel for schedule(dynamic, 1) reduction(+ : rays, samples, early)
   for (int tile = 0; tile < tile_count; ++tile) {
-    const int x0 = (tile % tiles_x) * kTile, y0 = (tile / tiles_x) * kTile;
-    const int x1 = std::min(x0 + kTile, image.width()), y1 = std::min(y0 + kTile, image.height());
+    const int tx = (tile % tiles_x) * kTile, ty = (tile / tiles_x) * kTile;
+    const int x0 = std::max(tx, covered.x0 - rect.x0), y0 = std::max(ty, covered.y0 - rect.y0);
+    const int x1 = std::min({tx + kTile, image.width(), covered.x1 - rect.x0});
+    const int y1 = std::min({ty + kTile, image.height(), covered.y1 - rect.y0});
     for (int py = y0; py < y1; ++py) {
       for (int px = x0; px < x1; ++px) {
         const Ray ray = camera.ray(rect.x0 + px + 0.5, rect.y0 + py + 0.5);

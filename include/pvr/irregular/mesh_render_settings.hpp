@@ -64,6 +64,7 @@ struct MeshFrameStats {
   std::uint64_t slices_rebuilt = 0;   // lock-step: transitions the rebuild won
   std::uint64_t box_tree_bytes = 0;   // lock-step: the tree's memory (built once per mesh)
   std::uint64_t working_bytes = 0;    // the sweeps' own memory (all bands together), beyond the mesh
+  std::uint64_t working_bytes_per_thread = 0;  // the largest band's sweep: what one thread holds
   double wall_seconds = 0;
   double cpu_seconds = 0;
   double unit_length = 0;

@@ -1,0 +1,126 @@
+#!/usr/bin/env python3
+"""Cost per unit of work as the work grows (scripts/bench.sh scaling).
+
+usage: bench_scaling.py PVR DATA_DIR OUT_DIR [--quick]
+
+  scaling_regular.csv  the regular caster on gen:blobs at 128^3, 256^3, 512^3 and
+                       512x512x1024, 512x512 images, 4 views of a rotation: time per
+                       frame against the trilinear samples taken (ns a sample)
+  scaling_sweep.csv    the sweep on TetGen-refined tori (256x256) and on the Blunt Fin
+                       at strides 4, 2 and 1 (527x200, the Figure 23 view): time per
+                       frame against the ray segments integrated (ns a segment)
+Each row: the median of 3 rounds, in which every size renders in turn (one
+thread per core, the defaults otherwise); and the plot scaling.png."""
+import csv
+import json
+import math
+import os
+import statistics
+import subprocess
+import sys
+import tempfile
+
+import bench_meshes
+
+pvr, data, out = sys.argv[1:4]
+quick = "--quick" in sys.argv[4:]
+rounds = 1 if quick else 3
+work = tempfile.mkdtemp(prefix="pvr-bench-scaling-")
+root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+
+
+def render(dataset, tf, size, extra, frames_spec):
+    stats = os.path.join(work, "stats.json")
+    r = subprocess.run([pvr, "render"] + dataset + ["--tf", tf, "--size", size, "--quiet", "--stats", stats,
+                                                    "--out", os.path.join(work, "f%d.exr")] + frames_spec + extra,
+                       capture_output=True, text=True)
+    if r.returncode != 0:
+        sys.exit("bench: pvr render " + " ".join(dataset) + " failed:\n" + r.stderr)
+    with open(stats) as f:
+        return json.load(f)
+
+
+def mesh_tf(lo, hi):
+    at = lambda f: lo + (hi - lo) * f
+    return "{%g 0.1 0.2 0.9 0.0} {%g 0.2 0.7 1.0 0.08} {%g 0.9 0.9 0.3 0.3} {%g 1 0.2 0.1 0.6} {%g 1 0.2 0.1 0.6}" % (
+        at(0), at(0.1), at(0.25), at(1.0), at(1))
+
+
+volumes = ["gen:blobs:128", "gen:blobs:256"] + ([] if quick else ["gen:blobs:512", "gen:blobs:512x512x1024"])
+blobs_tf = os.path.join(root, "data/tf/blobs.tf")
+fin = [os.path.join(data, "plot3d/bluntfinxyz.bin"), "--q", os.path.join(data, "plot3d/bluntfinq.bin")]
+pts, facets = bench_meshes.torus_surface()
+smooth = lambda x, y, z: math.sin(2 * x) + 0.5 * y + 0.3 * z * z
+meshes = [("torus, volume bound " + a, [bench_meshes.tetgen(work, "torus" + a.replace(".", "_"), pts, facets, "q1.5a" + a, smooth)],
+           "256x256", [], mesh_tf(-1.2, 1.2)) for a in (["0.01", "0.001"] if quick else ["0.01", "0.003", "0.001", "0.0003", "0.0001"])]
+fin_tf = None
+for stride in (4, 2, 1):
+    probe = render(fin + ["--stride", str(stride)], "{0 1 1 1 0} {1 1 1 1 0}", "16x8", [], ["--rotate", "0,1,0", "0,0:1"])
+    fin_tf = fin_tf or mesh_tf(*probe["mesh"]["scalar_range"])  # the stride-1 range's ends are at every stride
+    meshes.append(("blunt fin, stride %d" % stride, fin + ["--stride", str(stride)], "527x200", ["--zoom", "2.8"], fin_tf))
+
+times = {}
+docs = {}
+print("bench scaling: %d rounds, load %s" % (rounds, open("/proc/loadavg").read().split()[0]), flush=True)
+for r in range(rounds):
+    for v in volumes:
+        doc = render([v], blobs_tf, "512x512", [], ["--rotate", "0.3,1,0.1", "0,360:4"])
+        times.setdefault(v, []).extend(f["wall_seconds"] for f in doc["frames"])
+        docs[v] = doc
+    for name, dataset, size, extra, tf in meshes:
+        doc = render(dataset, tf, size, extra, ["--rotate", "0,1,0", "0,0:3"])
+        times.setdefault(name, []).extend(f["wall_seconds"] for f in doc["frames"])
+        docs[name] = doc
+    print("  round %d done" % (r + 1), flush=True)
+
+regular_rows = []
+for v in volumes:
+    doc, ms = docs[v], statistics.median(times[v]) * 1e3
+    samples = statistics.median(f["samples"] for f in doc["frames"])
+    dims = doc["dims"]
+    regular_rows.append({"dataset": v, "voxels": dims[0] * dims[1] * dims[2], "frame_ms": round(ms, 2),
+                         "samples_per_frame": int(samples), "ns_per_sample": round(ms * 1e6 / samples, 3),
+                         "rays_per_frame": int(statistics.median(f["rays"] for f in doc["frames"])),
+                         "full_supervoxels": doc["frames"][0].get("full_supervoxels", "")})
+sweep_rows = []
+for name, *_ in meshes:
+    doc, ms = docs[name], statistics.median(times[name]) * 1e3
+    f0 = doc["frames"][0]
+    sweep_rows.append({"mesh": name, "tetrahedra": doc["mesh"]["tetrahedra"], "image": "x".join(map(str, doc["image"])),
+                       "frame_ms": round(ms, 2), "segments": f0["segments"], "ns_per_segment": round(ms * 1e6 / f0["segments"], 1),
+                       "events": f0["events"], "ns_per_event_and_segment": round(ms * 1e6 / (f0["segments"] + f0["events"]), 1),
+                       "bytes_per_tet": round(doc["memory_bytes"]["bytes_per_tet"], 1),
+                       "working_bytes": f0.get("working_bytes", ""),
+                       "working_bytes_per_thread": f0.get("working_bytes_per_thread", "")})
+for name, table in (("scaling_regular.csv", regular_rows), ("scaling_sweep.csv", sweep_rows)):
+    with open(os.path.join(out, name), "w", newline="") as f:
+        writer = csv.DictWriter(f, fieldnames=list(table[0].keys()))
+        writer.writeheader()
+        writer.writerows(table)
+    print("writing %s/%s" % (out, name))
+for row in regular_rows + sweep_rows:
+    print("  " + ", ".join("%s %s" % kv for kv in row.items()))
+
+try:
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, (a, b) = plt.subplots(1, 2, figsize=(11, 4.2))
+    a.plot([r["samples_per_frame"] / 1e6 for r in regular_rows], [r["ns_per_sample"] for r in regular_rows], "o-")
+    for r in regular_rows:
+        a.annotate(r["dataset"].replace("gen:blobs:", ""), (r["samples_per_frame"] / 1e6, r["ns_per_sample"]), fontsize=8)
+    a.set_xlabel("samples per frame (millions)")
+    a.set_ylabel("ns per sample (frame time / samples)")
+    a.set_title("regular caster, gen:blobs, 512x512")
+    a.set_ylim(bottom=0)
+    b.plot([r["segments"] / 1e6 for r in sweep_rows], [r["ns_per_segment"] for r in sweep_rows], "s")
+    for r in sweep_rows:
+        b.annotate(r["mesh"].replace("volume bound ", ""), (r["segments"] / 1e6, r["ns_per_segment"]), fontsize=7)
+    b.set_xlabel("ray segments integrated per frame (millions)")
+    b.set_ylabel("ns per segment (frame time / segments)")
+    b.set_title("sweep-plane caster")
+    b.set_ylim(bottom=0)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "scaling.png"), dpi=100)
+except ImportError:
+    print("bench: matplotlib missing, no plot", file=sys.stderr)
