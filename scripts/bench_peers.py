@@ -20,14 +20,14 @@ rounds. Every image of the first view is compared with pvr's reference mode
 OUT_DIR/peers.csv (every renderer) and OUT_DIR/peers_ratios.csv (VTK's time
 over pvr's fastest configuration within the accuracy bound: 2/255 for
 volumes, 1/255 for meshes)."""
-import csv
 import json
 import os
 import statistics
 import subprocess
 import sys
 import tempfile
-import time
+
+from bench_csv import write_csv
 
 pvr, pvr_bench, vtk_python, data, out = sys.argv[1:6]
 quick = "--quick" in sys.argv[6:]
@@ -207,12 +207,8 @@ for case in cases:
                            "pvr_rms_255": round(case.errors[ours][0], 3), "vtk_rms_255": round(case.errors[label][0], 3),
                            "pvr_within_bound": case.errors[ours][0] <= case.bound, "fastest_within_bound": ours == best})
 
-for name, table in (("peers.csv", rows), ("peers_ratios.csv", ratios)):
-    with open(os.path.join(out, name), "w", newline="") as f:
-        writer = csv.DictWriter(f, fieldnames=list(table[0].keys()))
-        writer.writeheader()
-        writer.writerows(table)
-    print("writing %s/%s" % (out, name))
+write_csv(out, "peers.csv", rows)
+write_csv(out, "peers_ratios.csv", ratios)
 for row in ratios:
     if row["fastest_within_bound"]:
         print("%-36s %-22s %-30s vtk %8.1f ms  pvr %7.1f ms  ratio %5.2f  rms pvr %.2f vtk %.2f" % (

@@ -11,7 +11,6 @@ usage: bench_scaling.py PVR DATA_DIR OUT_DIR [--quick]
                        frame against the ray segments integrated (ns a segment)
 Each row: the median of 3 rounds, in which every size renders in turn (one
 thread per core, the defaults otherwise); and the plot scaling.png."""
-import csv
 import json
 import math
 import os
@@ -21,6 +20,7 @@ import sys
 import tempfile
 
 import bench_meshes
+from bench_csv import write_csv
 
 pvr, data, out = sys.argv[1:4]
 quick = "--quick" in sys.argv[4:]
@@ -92,12 +92,8 @@ for name, *_ in meshes:
                        "bytes_per_tet": round(doc["memory_bytes"]["bytes_per_tet"], 1),
                        "working_bytes": f0.get("working_bytes", ""),
                        "working_bytes_per_thread": f0.get("working_bytes_per_thread", "")})
-for name, table in (("scaling_regular.csv", regular_rows), ("scaling_sweep.csv", sweep_rows)):
-    with open(os.path.join(out, name), "w", newline="") as f:
-        writer = csv.DictWriter(f, fieldnames=list(table[0].keys()))
-        writer.writeheader()
-        writer.writerows(table)
-    print("writing %s/%s" % (out, name))
+write_csv(out, "scaling_regular.csv", regular_rows)
+write_csv(out, "scaling_sweep.csv", sweep_rows)
 for row in regular_rows + sweep_rows:
     print("  " + ", ".join("%s %s" % kv for kv in row.items()))
 
@@ -105,21 +101,18 @@ try:
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    fig, (a, b) = plt.subplots(1, 2, figsize=(11, 4.2))
-    a.plot([r["samples_per_frame"] / 1e6 for r in regular_rows], [r["ns_per_sample"] for r in regular_rows], "o-")
-    for r in regular_rows:
-        a.annotate(r["dataset"].replace("gen:blobs:", ""), (r["samples_per_frame"] / 1e6, r["ns_per_sample"]), fontsize=8)
-    a.set_xlabel("samples per frame (millions)")
-    a.set_ylabel("ns per sample (frame time / samples)")
-    a.set_title("regular caster, gen:blobs, 512x512")
-    a.set_ylim(bottom=0)
-    b.plot([r["segments"] / 1e6 for r in sweep_rows], [r["ns_per_segment"] for r in sweep_rows], "s")
-    for r in sweep_rows:
-        b.annotate(r["mesh"].replace("volume bound ", ""), (r["segments"] / 1e6, r["ns_per_segment"]), fontsize=7)
-    b.set_xlabel("ray segments integrated per frame (millions)")
-    b.set_ylabel("ns per segment (frame time / segments)")
-    b.set_title("sweep-plane caster")
-    b.set_ylim(bottom=0)
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4.2))
+    panels = [(regular_rows, "samples_per_frame", "ns_per_sample", lambda r: r["dataset"].replace("gen:blobs:", ""), "o-",
+               "samples per frame (millions)", "ns per sample (frame time / samples)", "regular caster, gen:blobs, 512x512"),
+              (sweep_rows, "segments", "ns_per_segment", lambda r: r["mesh"].replace("volume bound ", ""), "s",
+               "ray segments integrated per frame (millions)", "ns per segment (frame time / segments)",
+               "sweep-plane caster")]
+    for ax, (table, x, y, label, style, xlabel, ylabel, title) in zip(axes, panels):
+        ax.plot([r[x] / 1e6 for r in table], [r[y] for r in table], style)
+        for r in table:
+            ax.annotate(label(r), (r[x] / 1e6, r[y]), fontsize=7)
+        ax.set(xlabel=xlabel, ylabel=ylabel, title=title)
+        ax.set_ylim(bottom=0)
     fig.tight_layout()
     fig.savefig(os.path.join(out, "scaling.png"), dpi=100)
 except ImportError:
