@@ -8,7 +8,8 @@ usage: bench_scaling.py PVR DATA_DIR OUT_DIR [--quick]
                        frame against the trilinear samples taken (ns a sample)
   scaling_sweep.csv    the sweep on TetGen-refined tori (256x256) and on the Blunt Fin
                        at strides 4, 2 and 1 (527x200, the Figure 23 view): time per
-                       frame against the ray segments integrated (ns a segment)
+                       frame against the stretches of rays integrated (ns a stretch;
+                       the face slices and events beside them)
 Each row: the median of 3 rounds, in which every size renders in turn (one
 thread per core, the defaults otherwise); and the plot scaling.png."""
 import json
@@ -87,8 +88,9 @@ for name, *_ in meshes:
     doc, ms = docs[name], statistics.median(times[name]) * 1e3
     f0 = doc["frames"][0]
     sweep_rows.append({"mesh": name, "tetrahedra": doc["mesh"]["tetrahedra"], "image": "x".join(map(str, doc["image"])),
-                       "frame_ms": round(ms, 2), "segments": f0["segments"], "ns_per_segment": round(ms * 1e6 / f0["segments"], 1),
-                       "events": f0["events"], "ns_per_event_and_segment": round(ms * 1e6 / (f0["segments"] + f0["events"]), 1),
+                       "frame_ms": round(ms, 2), "stretches": f0["intervals"], "ns_per_stretch": round(ms * 1e6 / f0["intervals"], 1),
+                       "face_slices": f0["segments"], "events": f0["events"],
+                       "ns_per_stretch_slice_and_event": round(ms * 1e6 / (f0["intervals"] + f0["segments"] + f0["events"]), 1),
                        "bytes_per_tet": round(doc["memory_bytes"]["bytes_per_tet"], 1),
                        "working_bytes": f0.get("working_bytes", ""),
                        "working_bytes_per_thread": f0.get("working_bytes_per_thread", "")})
@@ -104,8 +106,8 @@ try:
     fig, axes = plt.subplots(1, 2, figsize=(11, 4.2))
     panels = [(regular_rows, "samples_per_frame", "ns_per_sample", lambda r: r["dataset"].replace("gen:blobs:", ""), "o-",
                "samples per frame (millions)", "ns per sample (frame time / samples)", "regular caster, gen:blobs, 512x512"),
-              (sweep_rows, "segments", "ns_per_segment", lambda r: r["mesh"].replace("volume bound ", ""), "s",
-               "ray segments integrated per frame (millions)", "ns per segment (frame time / segments)",
+              (sweep_rows, "stretches", "ns_per_stretch", lambda r: r["mesh"].replace("volume bound ", ""), "s",
+               "stretches of rays integrated per frame (millions)", "ns per stretch (frame time / stretches)",
                "sweep-plane caster")]
     for ax, (table, x, y, label, style, xlabel, ylabel, title) in zip(axes, panels):
         ax.plot([r[x] / 1e6 for r in table], [r[y] for r in table], style)

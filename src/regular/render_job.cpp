@@ -39,6 +39,7 @@ int run_render_job(const RenderJob& job) {
     nlohmann::json doc = {
         {"dataset", volume->description},
         {"dims", {volume->dims.x, volume->dims.y, volume->dims.z}},
+        {"voxel_type", voxel_type_name(volume->type)},
         {"image", {job.width, job.height}},
         {"settings",
          {{"step", s.step},
