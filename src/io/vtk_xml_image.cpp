@@ -249,7 +249,7 @@ Volume read_block(const VtkImageIndex& index, glm::ivec3 lo, glm::ivec3 hi, Piec
     typed.spacing = block.spacing;
     typed.description = block.description;
     allocate_volume(typed, block.dims, index.path, type);
-    T* dst = const_cast<T*>(typed_voxels<T>(typed));
+    T* dst = typed_voxels<T>(typed);
     for (std::size_t i = 0; i < block.voxel_count(); ++i) dst[i] = T(block.values[i]);
     block = std::move(typed);
   };

@@ -111,7 +111,7 @@ Volume extract_block(const Volume& whole, const VolumeBlock& block) {
   out.spacing = whole.spacing;
   whole.visit([&](const auto* voxels) {
     using T = std::remove_cv_t<std::remove_pointer_t<decltype(voxels)>>;
-    T* dst = const_cast<T*>(typed_voxels<T>(out));
+    T* dst = typed_voxels<T>(out);
     for (int z = 0; z < n.z; ++z)
       for (int y = 0; y < n.y; ++y) {
         const T* src = voxels + whole.index(block.offset.x, block.offset.y + y, block.offset.z + z);
@@ -286,6 +286,15 @@ void RayCaster::render_tiles(const Camera& camera, PixelRect rect, const Classif
         Real ar = 0, ag = 0, ab = 0, aa = 0;
         bool terminated = false;
 
+        // Phong with the field's gradient at (x, y, z), in physical units.
+        const auto shade = [&](Real& r, Real& g, Real& b, Real x, Real y, Real z) {
+          Real grad[3];
+          if constexpr (kShading == Shading::Phong) sampler.gradient(x, y, z, grad);
+          else sampler.sobel_gradient(x, y, z, grad);
+          for (int a = 0; a < 3; ++a) grad[a] *= Real(inv_spacing[a]);
+          phong(r, g, b, grad, world_dir);
+        };
+
         // Samples k in [ka, kb]; false once the ray is opaque enough to stop.
         const auto march = [&](long ka, long kb) -> bool {
           if constexpr (std::is_same_v<Classifier, PreintegratedClassifier>) return true;  // integrate() instead
@@ -310,12 +319,7 @@ void RayCaster::render_tiles(const Camera& camera, PixelRect rect, const Classif
               Real r = c.r, g = c.g, b = c.b;
               if constexpr (kShading != Shading::None) {
                 const Real t = (Real(k0 + i) + Real(0.5)) * Real(dt);
-                const Real sx = ox + dx * t, sy = oy + dy * t, sz = oz + dz * t;
-                Real grad[3];
-                if constexpr (kShading == Shading::Phong) sampler.gradient(sx, sy, sz, grad);
-                else sampler.sobel_gradient(sx, sy, sz, grad);
-                for (int a = 0; a < 3; ++a) grad[a] *= Real(inv_spacing[a]);
-                phong(r, g, b, grad, world_dir);
+                shade(r, g, b, ox + dx * t, oy + dy * t, oz + dz * t);
               }
               const Real w = alpha * (Real(1) - aa);
               ar += r * w;
@@ -370,13 +374,9 @@ void RayCaster::render_tiles(const Camera& camera, PixelRect rect, const Classif
               if (!(e.alpha > Real(0))) continue;
               Real r = e.r, g = e.g, b = e.b;
               if constexpr (kShading != Shading::None) {  // shaded at the stretch's back end
-                Real grad[3];
-                if constexpr (kShading == Shading::Phong) sampler.gradient(sx, sy, sz, grad);
-                else sampler.sobel_gradient(sx, sy, sz, grad);
-                for (int a = 0; a < 3; ++a) grad[a] *= Real(inv_spacing[a]);
-                const Real inv = Real(1) / e.alpha;
+                const Real inv = Real(1) / e.alpha;  // shade the colour, not its premultiplied form
                 r *= inv, g *= inv, b *= inv;
-                phong(r, g, b, grad, world_dir);
+                shade(r, g, b, sx, sy, sz);
                 r *= e.alpha, g *= e.alpha, b *= e.alpha;
               }
               const Real w = Real(1) - aa;

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <stdexcept>
 #include <type_traits>
+#include <utility>
 #include <string>
 #include <vector>
 
@@ -78,6 +79,10 @@ const T* typed_voxels(const Volume& v) {
   if constexpr (std::is_same_v<T, std::uint8_t>) return check(VoxelType::UInt8), v.values_u8.data();
   else if constexpr (std::is_same_v<T, std::uint16_t>) return check(VoxelType::UInt16), v.values_u16.data();
   else return check(VoxelType::Float32), v.values.data();
+}
+template <class T>
+T* typed_voxels(Volume& v) {
+  return const_cast<T*>(typed_voxels<T>(std::as_const(v)));  // the volume is ours to write
 }
 
 // Refuses spacings the renderer cannot do arithmetic with: each must be a normal
