@@ -14,6 +14,8 @@
 #   vtk-xml   reading VTK XML files (.vti .pvti .vtu .pvtu) against VTK 9.7.1's readers, side by side
 #   irregular-mpi  meshes through the MPI pipeline: balance (vertices vs work), stencils, memory per
 #             rank, frames in flight, and ParaView (mpirun pvbatch, installed here) side by side
+#   all       every suite above but compare, one after another (what docs/performance.md quotes),
+#             each with the load average at its start and its duration
 # CSV files and PNG plots go to docs/bench/; docs/performance.md discusses them.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -22,6 +24,14 @@ suite=${1:-}
 shift || true
 
 case "$suite" in
+  all)
+    for each in regular peers scaling irregular irregular-mpi pipeline session tin vtk-xml; do
+      start=$(date +%s)
+      echo "bench all: $each, $(date -u +%FT%TZ), load $(cut -d' ' -f1-3 /proc/loadavg)"
+      "$0" "$each" "$@"
+      echo "bench all: $each took $(( $(date +%s) - start )) s"
+    done
+    ;;
   regular)
     "$root/scripts/build.sh"
     out=$root/docs/bench
@@ -119,7 +129,7 @@ case "$suite" in
     /usr/bin/python3 "$root/scripts/bench_vtk_xml.py" "$build/bin/pvr-load-bench" "$venv/bin/python" "$root/docs/bench" "$@"
     ;;
   *)
-    echo "usage: scripts/bench.sh regular|pipeline|session|tin|irregular|irregular-mpi|peers|scaling|vtk-xml|compare REV [--quick]" >&2
+    echo "usage: scripts/bench.sh all|regular|pipeline|session|tin|irregular|irregular-mpi|peers|scaling|vtk-xml|compare REV [--quick]" >&2
     exit 2
     ;;
 esac

@@ -42,6 +42,7 @@ set(pvr_data_sources
   io/frame_sequence.cpp
   tin/tin_checker.cpp
   irregular/tet_mesh.cpp
+  irregular/vertex_star.cpp
   irregular/mesh_readers.cpp
   irregular/cell_splitting.cpp
   irregular/vtk_xml_mesh.cpp

@@ -131,7 +131,7 @@ foreach(source core/volume.cpp core/memory_limit.cpp core/error.cpp core/strings
                io/binary_data.cpp io/header_lines.cpp io/scalar_type_names.cpp io/slc_reader.cpp io/nrrd_reader.cpp
                io/metaimage_reader.cpp io/vtk_reader.cpp io/procedural_volume.cpp io/read_volume.cpp io/height_field.cpp
                io/procedural_height_field.cpp io/base64.cpp io/vtk_xml_file.cpp io/vtk_xml_image.cpp
-               irregular/mesh_readers.cpp irregular/cell_splitting.cpp irregular/tet_mesh.cpp irregular/plot3d_reader.cpp
+               irregular/mesh_readers.cpp irregular/cell_splitting.cpp irregular/tet_mesh.cpp irregular/vertex_star.cpp irregular/plot3d_reader.cpp
                irregular/vtk_xml_mesh.cpp tin/tin_features.cpp io/oiio_loader.cpp)
   list(APPEND readers_fuzz_sources ${PROJECT_SOURCE_DIR}/src/${source})
 endforeach()

@@ -298,9 +298,10 @@ TetMesh extract_sub_mesh(const TetMesh& mesh, const std::vector<std::uint32_t>& 
 }
 
 std::uint64_t predicted_mesh_bytes(std::uint64_t tets, std::uint64_t vertices) {
-  // As TetMesh::bytes: per tetrahedron its vertices, neighbours and four
-  // incidences; per vertex position, scalar, flag, offset and (at most) an external entry.
-  return tets * (16 + 16 + 16) + vertices * (24 + 8 + 1 + 4 + 4) + 4;
+  // As TetMesh::bytes: per tetrahedron its vertices and neighbours; per vertex
+  // position, scalar and (at most) an external entry with its tetrahedron. The
+  // fans of pinched vertices (8 bytes each) are rare and left out.
+  return tets * (16 + 16) + vertices * (24 + 8 + 4 + 4);
 }
 
 }  // namespace pvr

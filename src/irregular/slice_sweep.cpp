@@ -30,7 +30,7 @@ void SliceSweep::advance_to(double y, bool race, MeshFrameStats& stats) {
 
 std::size_t SliceSweep::bytes() const {
   return found_set_.bytes() + found_.capacity() * sizeof(std::uint32_t) + slots_.bytes() + queued_.capacity() +
-         heap_.capacity() * sizeof(Event) + active_.capacity() * sizeof(ActiveTet) + neighbours_.capacity() * sizeof(std::uint32_t);
+         heap_.capacity() * sizeof(Event) + active_.capacity() * sizeof(ActiveTet) + neighbours_.capacity() * sizeof(std::uint32_t) + star_.bytes();
 }
 
 ActiveTet SliceSweep::make_active(std::uint32_t t) const {
@@ -50,9 +50,9 @@ ActiveTet SliceSweep::make_active(std::uint32_t t) const {
   return a;
 }
 
-void SliceSweep::push(std::uint32_t v, double y) {
+void SliceSweep::push(std::uint32_t v, double y, std::uint32_t tet) {
   queued_[v] = 1;
-  heap_.push_back({y, v});
+  heap_.push_back({y, v, tet});
   std::push_heap(heap_.begin(), heap_.end(), LaterEvent{});
 }
 
@@ -60,7 +60,9 @@ void SliceSweep::push(std::uint32_t v, double y) {
 // in sweep order lies on the boundary (an interior vertex's star surrounds
 // it), so the external vertices are enough; the rest are fed lazily.
 void SliceSweep::seed_external_vertices() {
-  for (std::uint32_t v : c_.mesh.external_vertices) push(v, screen(v).y);
+  const auto& m = c_.mesh;
+  for (std::size_t i = 0; i < m.external_vertices.size(); ++i)
+    push(m.external_vertices[i], screen(m.external_vertices[i]).y, m.external_vertex_tets[i]);
 }
 
 // A band starting below the top: the state after every event at or above y,
@@ -81,15 +83,17 @@ void SliceSweep::start_at(double y) {
       insert_active(a);
       for (int i = 0; i < 4; ++i) {
         const std::uint32_t v = tets[t][std::size_t(i)];
-        if (!queued_[v] && a.s[i].y > y) push(v, a.s[i].y);
+        if (!queued_[v] && a.s[i].y > y) push(v, a.s[i].y, t);
       }
     }
   }
-  for (std::uint32_t v : c_.mesh.external_vertices)
+  for (std::size_t i = 0; i < c_.mesh.external_vertices.size(); ++i) {
+    const std::uint32_t v = c_.mesh.external_vertices[i];
     if (!queued_[v]) {
       const double vy = vertex_y(v);
-      if (vy > y) push(v, vy);
+      if (vy > y) push(v, vy, c_.mesh.external_vertex_tets[i]);
     }
+  }
   if (c_.settings.scanline_stats) active_edges_ = count_edges_crossing(y);
 }
 
@@ -115,11 +119,11 @@ void SliceSweep::insert_active(const ActiveTet& a) {
   active_.push_back(a);
 }
 
-std::uint32_t SliceSweep::pop() {
-  const std::uint32_t v = heap_.front().vertex;
+Event SliceSweep::pop() {
+  const Event e = heap_.front();
   std::pop_heap(heap_.begin(), heap_.end(), LaterEvent{});
   heap_.pop_back();
-  return v;
+  return e;
 }
 
 // Lock-step (SliceUpdate::LockStep): one event of the sweep, then as many
@@ -181,7 +185,7 @@ void SliceSweep::adopt_rebuilt_slice(double y) {
     insert_active(a);
     for (int i = 0; i < 4; ++i) {
       const std::uint32_t v = c_.mesh.tets[t][std::size_t(i)];
-      if (!queued_[v] && a.s[i].y > y) push(v, a.s[i].y);
+      if (!queued_[v] && a.s[i].y > y) push(v, a.s[i].y, t);
     }
   }
   while (!heap_.empty() && heap_.front().y <= y) pop();
@@ -189,12 +193,13 @@ void SliceSweep::adopt_rebuilt_slice(double y) {
 }
 
 // Returns the tetrahedra it looked at (the lock-step's unit of work).
-std::int64_t SliceSweep::process(std::uint32_t v) {
+std::int64_t SliceSweep::process(const Event& e) {
   ++stats_->events;
   const auto& m = c_.mesh;
-  if (c_.settings.scanline_stats) count_edge_events(v);
-  for (std::uint32_t o = m.vertex_tet_offsets[v]; o < m.vertex_tet_offsets[v + 1]; ++o) {
-    const std::uint32_t t = m.vertex_tets[o];
+  const std::uint32_t v = e.vertex;
+  const std::vector<std::uint32_t>& star = star_.collect(m, v, e.tet);
+  if (c_.settings.scanline_stats) count_edge_events(v, star);
+  for (const std::uint32_t t : star) {
     // Not active: v is its topmost vertex (every vertex is an event once, in
     // sweep order, so a tetrahedron that has ended is never met again).
     const std::uint32_t s = slots_.find(t);
@@ -211,7 +216,7 @@ std::int64_t SliceSweep::process(std::uint32_t v) {
       active_.pop_back();
     }
   }
-  return std::int64_t(m.vertex_tet_offsets[v + 1] - m.vertex_tet_offsets[v]) + 1;
+  return std::int64_t(star.size()) + 1;
 }
 
 void SliceSweep::activate(std::uint32_t t) {
@@ -220,16 +225,15 @@ void SliceSweep::activate(std::uint32_t t) {
   const ActiveTet a = make_active(t);
   insert_active(a);
   for (int i = 0; i < 4; ++i)
-    if (!queued_[tet[std::size_t(i)]]) push(tet[std::size_t(i)], a.s[i].y);
+    if (!queued_[tet[std::size_t(i)]]) push(tet[std::size_t(i)], a.s[i].y, t);
 }
 
 // Exact active-edge counts for --scanline-stats: v's edges to later
 // vertices start here, those to earlier ones end.
-void SliceSweep::count_edge_events(std::uint32_t v) {
-  const auto& m = c_.mesh;
+void SliceSweep::count_edge_events(std::uint32_t v, const std::vector<std::uint32_t>& star) {
   neighbours_.clear();
-  for (std::uint32_t o = m.vertex_tet_offsets[v]; o < m.vertex_tet_offsets[v + 1]; ++o)
-    for (std::uint32_t u : m.tets[m.vertex_tets[o]])
+  for (const std::uint32_t t : star)
+    for (std::uint32_t u : c_.mesh.tets[t])
       if (u != v) neighbours_.push_back(u);
   std::sort(neighbours_.begin(), neighbours_.end());
   neighbours_.erase(std::unique(neighbours_.begin(), neighbours_.end()), neighbours_.end());

@@ -3,7 +3,8 @@
 // plane of each scanline cuts, carried down the image by events. A min-heap of
 // (y, vertex) events is seeded with the external vertices and fed each
 // tetrahedron's lower vertices as it becomes active; a tetrahedron ends at its
-// last vertex. Lock-step (section 4.4) races the events between two scanlines
+// last vertex. An event's tetrahedra are walked around its vertex from the one
+// that queued it (VertexStar), so the mesh stores no incidence lists. Lock-step (section 4.4) races the events between two scanlines
 // against rebuilding the slice from a bounding-box tree, and takes the winner.
 #include <cstdint>
 #include <vector>
@@ -13,6 +14,7 @@
 #include "pvr/irregular/tet_box_tree.hpp"
 #include "pvr/irregular/tet_mesh.hpp"
 #include "pvr/irregular/tet_slot_map.hpp"
+#include "pvr/irregular/vertex_star.hpp"
 #include "sweep_types.hpp"
 
 namespace pvr::sweep_detail {
@@ -47,18 +49,18 @@ class SliceSweep {
   ScreenVertex screen(std::uint32_t v) const { return c_.camera.screen(c_.mesh.positions[v]); }
   double vertex_y(std::uint32_t v) const { return c_.vertex_y ? (*c_.vertex_y)[v] : screen(v).y; }
   ActiveTet make_active(std::uint32_t t) const;
-  void push(std::uint32_t v, double y);
+  void push(std::uint32_t v, double y, std::uint32_t tet);
   void seed_external_vertices();
   void start_at(double y);
   std::int64_t count_edges_crossing(double y) const;
   void insert_active(const ActiveTet& a);
-  std::uint32_t pop();
+  Event pop();
   void advance_in_lock_step(double y);
   void consider(std::int64_t t, double y);
   void adopt_rebuilt_slice(double y);
-  std::int64_t process(std::uint32_t v);  // the tetrahedra it looked at (the lock-step's unit of work)
+  std::int64_t process(const Event& e);  // the tetrahedra it looked at (the lock-step's unit of work)
   void activate(std::uint32_t t);
-  void count_edge_events(std::uint32_t v);
+  void count_edge_events(std::uint32_t v, const std::vector<std::uint32_t>& star);
 
   SliceSource c_;
   TetSlotMap slots_;                  // the active tetrahedra: their places in active_
@@ -66,6 +68,7 @@ class SliceSweep {
   std::vector<Event> heap_;
   std::vector<ActiveTet> active_;
   std::vector<std::uint32_t> neighbours_;
+  VertexStar star_;  // the tetrahedra around the event's vertex
   std::int64_t active_edges_ = 0;
   PlaneSearch search_;
   std::vector<std::uint32_t> found_;  // lock-step: the rebuild's tetrahedra, and as a set

@@ -12,6 +12,7 @@ namespace pvr::sweep_detail {
 struct Event {
   double y;
   std::uint32_t vertex;
+  std::uint32_t tet;  // one incident to it: where the walk around it starts (vertex_star.hpp)
 };
 inline bool before(double ya, std::uint32_t va, double yb, std::uint32_t vb) { return ya < yb || (ya == yb && va < vb); }
 struct LaterEvent {  // makes std::push_heap a min-heap

@@ -6,6 +6,7 @@
 
 #include "pvr/core/error.hpp"
 #include "pvr/core/memory_limit.hpp"
+#include "pvr/irregular/vertex_star.hpp"
 
 namespace pvr {
 namespace {
@@ -92,14 +93,49 @@ void link_faces(TetMesh& m, const std::string& file) {
   }
 }
 
+// The external vertices with a tetrahedron of each, and the fans of pinched
+// vertices: each vertex's incident tetrahedra, counted then listed (compressed
+// rows, dropped afterwards), against what the walk from the first one reaches.
+void find_fans(TetMesh& m, const std::vector<std::uint8_t>& vertex_external) {
+  std::vector<std::uint32_t> offsets(m.positions.size() + 1, 0);
+  for (const auto& tet : m.tets)
+    for (std::uint32_t v : tet) ++offsets[v + 1];
+  for (std::size_t v = 0; v < m.positions.size(); ++v) offsets[v + 1] += offsets[v];
+  std::vector<std::uint32_t> incident(m.tets.size() * 4);
+  {
+    std::vector<std::uint32_t> fill(offsets.begin(), offsets.end() - 1);
+    for (std::uint32_t t = 0; t < m.tets.size(); ++t)
+      for (std::uint32_t v : m.tets[t]) incident[fill[v]++] = t;
+  }
+  m.external_vertices.clear();
+  m.external_vertex_tets.clear();
+  m.extra_fans.clear();
+  VertexStar star;
+  for (std::uint32_t v = 0; v < m.positions.size(); ++v) {
+    if (offsets[v] == offsets[v + 1]) continue;  // in no tetrahedron
+    if (vertex_external[v]) {
+      m.external_vertices.push_back(v);
+      m.external_vertex_tets.push_back(incident[offsets[v]]);
+    }
+    star.clear();
+    star.add_fan(m, v, incident[offsets[v]]);
+    if (star.tets().size() == offsets[v + 1] - offsets[v]) continue;
+    m.extra_fans.emplace_back(v, incident[offsets[v]]);  // every fan: a walk may start in any of them
+    for (std::uint32_t o = offsets[v] + 1; o < offsets[v + 1]; ++o) {
+      if (star.contains(incident[o])) continue;
+      m.extra_fans.emplace_back(v, incident[o]);
+      star.add_fan(m, v, incident[o]);
+    }
+  }
+}
+
 }  // namespace
 
 std::size_t TetMesh::bytes() const {
   return positions.size() * sizeof(glm::dvec3) + scalars.size() * sizeof(double) +
          tets.size() * sizeof(std::array<std::uint32_t, 4>) + neighbours.size() * sizeof(std::array<std::int32_t, 4>) +
-         vertex_external.size() +
-         (external_vertices.size() + vertex_tet_offsets.size() + vertex_tets.size()) *
-             sizeof(std::uint32_t);
+         (external_vertices.size() + external_vertex_tets.size()) * sizeof(std::uint32_t) +
+         extra_fans.size() * sizeof(extra_fans[0]);
 }
 
 void finish_tet_mesh(TetMesh& m, const std::string& file) {
@@ -141,28 +177,15 @@ void finish_tet_mesh(TetMesh& m, const std::string& file) {
     }
   }
   link_faces(m, file);
-  m.vertex_external.assign(m.positions.size(), 0);
+  std::vector<std::uint8_t> vertex_external(m.positions.size(), 0);
   m.external_faces = 0;
   for (std::uint32_t t = 0; t < m.tets.size(); ++t)
     for (int k = 0; k < 4; ++k)
       if (m.neighbours[t][std::size_t(k)] < 0) {
         ++m.external_faces;
-        for (std::uint32_t v : face(m.tets[t], k)) m.vertex_external[v] = 1;
+        for (std::uint32_t v : face(m.tets[t], k)) vertex_external[v] = 1;
       }
-  m.external_vertices.clear();
-  for (std::uint32_t v = 0; v < m.positions.size(); ++v)
-    if (m.vertex_external[v]) m.external_vertices.push_back(v);
-  // Incident tetrahedra, counted then filled (compressed rows).
-  m.vertex_tet_offsets.assign(m.positions.size() + 1, 0);
-  for (const auto& tet : m.tets)
-    for (std::uint32_t v : tet) ++m.vertex_tet_offsets[v + 1];
-  for (std::size_t v = 0; v < m.positions.size(); ++v) m.vertex_tet_offsets[v + 1] += m.vertex_tet_offsets[v];
-  m.vertex_tets.assign(m.tets.size() * 4, 0);
-  {
-    std::vector<std::uint32_t> fill(m.vertex_tet_offsets.begin(), m.vertex_tet_offsets.end() - 1);
-    for (std::uint32_t t = 0; t < m.tets.size(); ++t)
-      for (std::uint32_t v : m.tets[t]) m.vertex_tets[fill[v]++] = t;
-  }
+  find_fans(m, vertex_external);
   // Connected components through shared faces.
   std::vector<std::uint32_t> parent(m.tets.size());
   std::iota(parent.begin(), parent.end(), 0u);

@@ -1,7 +1,9 @@
 #pragma once
 // Rectilinear PLOT3D grids written by the tests and read back as tetrahedral
 // meshes (5 per cell), and the transfer function the degenerate-case tests
-// use over a mesh's scalar range.
+// use over a mesh's scalar range; two cubes touching at a corner or an edge
+// as a .tet text.
+#include <array>
 #include <bit>
 #include <cstdint>
 #include <string>
@@ -34,6 +36,33 @@ inline TetMesh grid_mesh(const TempDir& dir, const std::vector<double>& xs, cons
       for (double y : ys)
         for (double x : xs) q += be_float(a == 0 ? float(1.0 + 0.02 * x + 0.01 * y * y / 16 + 0.015 * z) : a == 4 ? 1.0f : 0.0f);
   return read_plot3d(dir.write("g.xyz", xyz), dir.write("g.q", q), "density");
+}
+
+// Two five-tetrahedron cubes, the second moved by `offset` (its corners that
+// land on the first's are the same vertices): touching at a corner or an edge,
+// they pinch the mesh there.
+inline std::string two_cubes(int ox, int oy, int oz) {
+  std::vector<std::array<int, 3>> positions;
+  auto index = [&](std::array<int, 3> p) {
+    for (std::size_t i = 0; i < positions.size(); ++i)
+      if (positions[i] == p) return int(i);
+    positions.push_back(p);
+    return int(positions.size() - 1);
+  };
+  const int cube[5][4] = {{0, 1, 2, 4}, {1, 3, 2, 7}, {1, 4, 5, 7}, {2, 4, 7, 6}, {1, 2, 4, 7}};
+  std::string tets;
+  for (const std::array<int, 3> o : {std::array<int, 3>{0, 0, 0}, {ox, oy, oz}})
+    for (const auto& tet : cube) {
+      for (int k = 0; k < 4; ++k) {
+        const int i = tet[k];
+        tets += std::to_string(index({o[0] + (i & 1), o[1] + ((i >> 1) & 1), o[2] + (i >> 2)})) + (k < 3 ? " " : "\n");
+      }
+    }
+  std::string text = "TET\n" + std::to_string(positions.size()) + " 10\n";
+  for (const auto& p : positions)  // a linear scalar
+    text += std::to_string(p[0]) + " " + std::to_string(p[1]) + " " + std::to_string(p[2]) + " " +
+            std::to_string(1.0 + 0.5 * p[0] + 0.25 * p[1] + 0.125 * p[2]) + "\n";
+  return text + tets;
 }
 
 inline TransferFunction ramp_tf(double lo, double hi) {

@@ -5,6 +5,7 @@
 // nothing is NaN, and where there is an image it matches the reference.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <bit>
 #include <cmath>
 #include <cstring>
@@ -116,6 +117,26 @@ TEST(SweepDegenerate, DuplicateVertices) {
   const ImageDifference d = compare_rgb8(a, b);
   EXPECT_LE(d.rms, 1.0 / 255);
   EXPECT_LE(d.max_abs, 4.0 / 255 + 1e-9);
+}
+
+// Meshes pinched at a vertex or an edge: the sweep walks around each vertex
+// through shared faces, and must also find the other cube's fan there.
+TEST(SweepDegenerate, PinchedAtACornerOrAnEdge) {
+  test::TempDir dir;
+  CameraSpec oblique;
+  oblique.rotation_axis = {0.3, 1, 0.2};
+  oblique.rotation_degrees = 70;
+  CameraSpec side;
+  side.rotation_axis = {1, 0, 0};
+  side.rotation_degrees = 90;
+  for (const auto& [name, offset] : {std::pair{"corner", std::array{1, 1, 1}}, {"edge", std::array{1, 1, 0}}}) {
+    const TetMesh mesh = read_tet_mesh(dir.write(std::string(name) + ".tet", test::two_cubes(offset[0], offset[1], offset[2])));
+    ASSERT_FALSE(mesh.extra_fans.empty()) << name;
+    for (const CameraSpec& spec : {CameraSpec{}, oblique, side}) {
+      const std::uint64_t covered = expect_matches_reference(mesh, spec, 48, 48, name);
+      EXPECT_GT(covered, 100u) << name;
+    }
+  }
 }
 
 // Four tetrahedra around a sliver of volume ~1e-12 of theirs.

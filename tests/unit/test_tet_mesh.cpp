@@ -2,11 +2,16 @@
 // the topology recovered on load, and bad input.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <bit>
 #include <cstring>
 #include <sstream>
+#include <vector>
 
 #include "pvr/irregular/mesh_readers.hpp"
+#include "pvr/irregular/vertex_star.hpp"
+#include "grid_meshes.hpp"
 #include "test_support.hpp"
 
 namespace pvr {
@@ -50,11 +55,43 @@ TEST(TetMesh, TopologyOfACube) {
   EXPECT_EQ(m.external_faces, 12u);  // six squares, two triangles each
   EXPECT_EQ(m.components, 1u);
   EXPECT_EQ(m.repaired_orientations, 0u);
-  for (std::uint8_t e : m.vertex_external) EXPECT_EQ(e, 1);
+  EXPECT_EQ(m.external_vertices.size(), 8u);
+  EXPECT_TRUE(m.extra_fans.empty());
   int inner = 0;
   for (std::int32_t n : m.neighbours[4]) inner += n >= 0;
   EXPECT_EQ(inner, 4);  // the middle tetrahedron touches the four corners
   expect_consistent_topology(m);
+}
+
+// The walk around each vertex finds exactly the tetrahedra that use it.
+void expect_stars_complete(const TetMesh& m) {
+  std::vector<std::vector<std::uint32_t>> incident(m.positions.size());
+  for (std::uint32_t t = 0; t < m.tets.size(); ++t)
+    for (std::uint32_t v : m.tets[t]) incident[v].push_back(t);
+  VertexStar star;
+  for (std::uint32_t v = 0; v < m.positions.size(); ++v) {
+    if (incident[v].empty()) continue;
+    for (std::uint32_t seed : {incident[v].front(), incident[v].back()}) {
+      std::vector<std::uint32_t> walked = star.collect(m, v, seed);
+      std::sort(walked.begin(), walked.end());
+      EXPECT_EQ(walked, incident[v]) << "vertex " << v << " from tetrahedron " << seed;
+    }
+  }
+}
+
+TEST(TetMesh, WalksAroundVerticesIncludingPinchedOnes) {
+  expect_stars_complete(read_tet_mesh(test::shared_data("tets/tetraMesh.vtk")));
+  test::TempDir dir;
+  const TetMesh corner = read_tet_mesh(dir.write("corner.tet", test::two_cubes(1, 1, 1)));
+  EXPECT_EQ(corner.positions.size(), 15u);
+  EXPECT_EQ(corner.components, 2u);
+  EXPECT_EQ(corner.extra_fans.size(), 2u);  // the shared corner's two fans
+  expect_stars_complete(corner);
+  const TetMesh edge = read_tet_mesh(dir.write("edge.tet", test::two_cubes(1, 1, 0)));
+  EXPECT_EQ(edge.positions.size(), 14u);
+  EXPECT_EQ(edge.extra_fans.size(), 4u);  // both ends of the shared edge, two fans each
+  EXPECT_TRUE(std::is_sorted(edge.extra_fans.begin(), edge.extra_fans.end()));
+  expect_stars_complete(edge);
 }
 
 TEST(TetMesh, DisjointPiecesAreComponentsAndInvertedTetsAreRepaired) {

@@ -8,6 +8,7 @@
 #include <array>
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -22,10 +23,12 @@ struct TetMesh {
 
   // Filled by finish_tet_mesh():
   std::vector<std::array<std::int32_t, 4>> neighbours;  // across face k, -1 on the boundary
-  std::vector<std::uint8_t> vertex_external;            // on an external face
-  std::vector<std::uint32_t> external_vertices;         // their indices: the sweep's seeds
-  // Incident tetrahedra of vertex v: vertex_tets[vertex_tet_offsets[v] .. vertex_tet_offsets[v+1]).
-  std::vector<std::uint32_t> vertex_tet_offsets, vertex_tets;
+  // The vertices on an external face (the sweep's seeds), and a tetrahedron
+  // incident to each: where the walk around it (vertex_star.hpp) starts.
+  std::vector<std::uint32_t> external_vertices, external_vertex_tets;
+  // (vertex, tetrahedron) for every fan of a pinched vertex, sorted: incident
+  // tetrahedra are walked, not stored (16 bytes a tetrahedron).
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> extra_fans;
   std::size_t external_faces = 0, components = 0, repaired_orientations = 0;
   std::size_t dropped_tets = 0;  // set by readers: zero-volume pieces of collapsed cells left out
   glm::dvec3 lo{0}, hi{0};  // bounding box

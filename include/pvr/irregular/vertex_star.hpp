@@ -1,0 +1,37 @@
+#pragma once
+// The tetrahedra around a vertex, walked through the faces they share there
+// instead of stored: a stored incidence list costs 16 bytes a tetrahedron
+// (issue 15), the walk needs one incident tetrahedron to start from. The
+// tetrahedra around a vertex are face-connected unless the mesh is pinched
+// there (two fans meeting only at the vertex); finish_tet_mesh records one
+// tetrahedron of each fan of such a vertex in TetMesh::extra_fans.
+#include <cstdint>
+#include <vector>
+
+#include "pvr/irregular/tet_mesh.hpp"
+
+namespace pvr {
+
+class VertexStar {
+ public:
+  // Every tetrahedron incident to v, each once; `seed` is one of them.
+  const std::vector<std::uint32_t>& collect(const TetMesh& mesh, std::uint32_t v, std::uint32_t seed);
+
+  // The pieces of collect(), for finish_tet_mesh's search for fans.
+  void clear() { star_.clear(); }
+  void add_fan(const TetMesh& mesh, std::uint32_t v, std::uint32_t seed);
+  bool contains(std::uint32_t t) const {
+    bool found = false;  // no early exit: the compiler vectorises the loop
+    for (const std::uint32_t u : star_) found |= u == t;
+    return found;
+  }
+  const std::vector<std::uint32_t>& tets() const { return star_; }
+
+  std::size_t bytes() const { return (star_.capacity() + stack_.capacity()) * sizeof(std::uint32_t); }
+
+ private:
+  // A star holds about 20 tetrahedra: a linear search beats any set.
+  std::vector<std::uint32_t> star_, stack_;
+};
+
+}  // namespace pvr
