@@ -19,7 +19,7 @@ interleaved; medians are quoted. All ranks oversubscribe this machine's cores, s
 CPU times (not wall times) measure the sweep.
 
 usage: bench_irregular_mpi.py PVR DATA_DIR OUT_DIR [--quick] [--only balance|pipelining|paraview]"""
-import csv, json, os, shutil, statistics, subprocess, sys, tempfile
+import csv, json, os, shutil, signal, statistics, subprocess, sys, tempfile
 
 pvr, data, out = sys.argv[1:4]
 quick = "--quick" in sys.argv[4:]
@@ -176,9 +176,20 @@ elif pvbatch and xvfb:
                 xyz, q = (os.path.join(data, f) for f in MESHES[name])
                 cmd = [xvfb, "-a", "-s", "-screen 0 1280x1024x24 +extension GLX"] + mpirun + [
                     "-np", str(ranks), pvbatch, script, xyz, q, "density", size, str(frames), pv_json]
-                r = subprocess.run(cmd, capture_output=True, text=True, env=env, timeout=3600)
-                if r.returncode != 0 or not os.path.exists(pv_json):
-                    print("bench: ParaView failed:\n" + r.stderr[-2000:], file=sys.stderr)
+                if os.path.exists(pv_json):
+                    os.remove(pv_json)
+                # A ParaView run now and then hangs in MPI (its ranks spinning in a receive): its
+                # whole process group is killed after 10 minutes and the round goes on without it.
+                proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env,
+                                        start_new_session=True)
+                try:
+                    _, err = proc.communicate(timeout=600)
+                except subprocess.TimeoutExpired:
+                    os.killpg(proc.pid, signal.SIGKILL)
+                    _, err = proc.communicate()
+                    err = "timed out after 600 s\n" + err
+                if proc.returncode != 0 or not os.path.exists(pv_json):
+                    print("bench: ParaView (%s, %d ranks) failed:\n%s" % (name, ranks, err[-2000:]), file=sys.stderr)
                     continue
                 with open(pv_json) as f:
                     pv = json.load(f)

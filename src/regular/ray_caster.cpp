@@ -91,6 +91,19 @@ inline void phong(Real& r, Real& g, Real& b, const Real grad[3], const Real dir[
   b = std::min(Real(1), b * diffuse + highlight);
 }
 
+// One shading step: Phong with the field's gradient at (x, y, z) scaled to
+// physical units. A function, not a lambda inside the ray loop: as a closure
+// captured by the march's closure it cost PARC with the Sobel gradient 27%.
+template <Shading kShading, class Sampler, class Real>
+inline void shade(const Sampler& sampler, const Real inv_spacing[3], const Real world_dir[3], Real& r, Real& g, Real& b,
+                  Real x, Real y, Real z) {
+  Real grad[3];
+  if constexpr (kShading == Shading::Phong) sampler.gradient(x, y, z, grad);
+  else sampler.sobel_gradient(x, y, z, grad);
+  for (int a = 0; a < 3; ++a) grad[a] *= inv_spacing[a];
+  phong(r, g, b, grad, world_dir);
+}
+
 }  // namespace
 
 VolumeBlock VolumeBlock::for_region(glm::ivec3 global_dims, glm::ivec3 region_lo, glm::ivec3 region_hi) {
@@ -249,6 +262,7 @@ void RayCaster::render_tiles(const Camera& camera, PixelRect rect, const Classif
   const VolumeSampler<Real, Voxel> sampler(volume_, block_.offset, block_.global_dims);
   const glm::dvec3 half_extent = glm::dvec3(block_.global_dims - 1) * 0.5;
   const glm::dvec3 inv_spacing = 1.0 / volume_.spacing;
+  const Real grad_scale[3] = {Real(inv_spacing.x), Real(inv_spacing.y), Real(inv_spacing.z)};  // index to physical units
   const glm::dvec3 region_lo(block_.region_lo), region_hi(block_.region_hi);
   const glm::dvec3 block_offset(block_.offset);
   const glm::bvec3 closed_hi = glm::equal(block_.region_hi, block_.global_dims - 1);
@@ -286,15 +300,6 @@ void RayCaster::render_tiles(const Camera& camera, PixelRect rect, const Classif
         Real ar = 0, ag = 0, ab = 0, aa = 0;
         bool terminated = false;
 
-        // Phong with the field's gradient at (x, y, z), in physical units.
-        const auto shade = [&](Real& r, Real& g, Real& b, Real x, Real y, Real z) {
-          Real grad[3];
-          if constexpr (kShading == Shading::Phong) sampler.gradient(x, y, z, grad);
-          else sampler.sobel_gradient(x, y, z, grad);
-          for (int a = 0; a < 3; ++a) grad[a] *= Real(inv_spacing[a]);
-          phong(r, g, b, grad, world_dir);
-        };
-
         // Samples k in [ka, kb]; false once the ray is opaque enough to stop.
         const auto march = [&](long ka, long kb) -> bool {
           if constexpr (std::is_same_v<Classifier, PreintegratedClassifier>) return true;  // integrate() instead
@@ -319,7 +324,7 @@ void RayCaster::render_tiles(const Camera& camera, PixelRect rect, const Classif
               Real r = c.r, g = c.g, b = c.b;
               if constexpr (kShading != Shading::None) {
                 const Real t = (Real(k0 + i) + Real(0.5)) * Real(dt);
-                shade(r, g, b, ox + dx * t, oy + dy * t, oz + dz * t);
+                shade<kShading>(sampler, grad_scale, world_dir, r, g, b, ox + dx * t, oy + dy * t, oz + dz * t);
               }
               const Real w = alpha * (Real(1) - aa);
               ar += r * w;
@@ -376,7 +381,7 @@ void RayCaster::render_tiles(const Camera& camera, PixelRect rect, const Classif
               if constexpr (kShading != Shading::None) {  // shaded at the stretch's back end
                 const Real inv = Real(1) / e.alpha;  // shade the colour, not its premultiplied form
                 r *= inv, g *= inv, b *= inv;
-                shade(r, g, b, sx, sy, sz);
+                shade<kShading>(sampler, grad_scale, world_dir, r, g, b, sx, sy, sz);
                 r *= e.alpha, g *= e.alpha, b *= e.alpha;
               }
               const Real w = Real(1) - aa;
