@@ -2,9 +2,10 @@
 // Rectilinear PLOT3D grids written by the tests and read back as tetrahedral
 // meshes (5 per cell), and the transfer function the degenerate-case tests
 // use over a mesh's scalar range; two cubes touching at a corner or an edge
-// as a .tet text.
+// as a .tet text; a vertex hundreds of tetrahedra meet at.
 #include <array>
 #include <bit>
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -63,6 +64,23 @@ inline std::string two_cubes(int ox, int oy, int oz) {
     text += std::to_string(p[0]) + " " + std::to_string(p[1]) + " " + std::to_string(p[2]) + " " +
             std::to_string(1.0 + 0.5 * p[0] + 0.25 * p[1] + 0.125 * p[2]) + "\n";
   return text + tets;
+}
+
+// A vertex 2 * ring tetrahedra meet at: a ring of points around the origin in
+// z = 0 and an apex above and below, as a .tet text (scalar 1 at the hub, 2
+// and 3 at the apexes, 4 on the ring).
+inline std::string hub_tets(int ring) {
+  std::string text = "TET\n" + std::to_string(ring + 3) + " " + std::to_string(2 * ring) + "\n0 0 0 1\n0 0 1 2\n0 0 -1 3\n";
+  for (int i = 0; i < ring; ++i) {
+    const double a = 2 * M_PI * i / ring;
+    text += std::to_string(std::cos(a)) + " " + std::to_string(std::sin(a)) + " 0 4\n";
+  }
+  for (int i = 0; i < ring; ++i) {
+    const int r0 = 3 + i, r1 = 3 + (i + 1) % ring;
+    text += "0 1 " + std::to_string(r0) + " " + std::to_string(r1) + "\n";
+    text += "0 2 " + std::to_string(r1) + " " + std::to_string(r0) + "\n";
+  }
+  return text;
 }
 
 inline TransferFunction ramp_tf(double lo, double hi) {

@@ -139,6 +139,20 @@ TEST(SweepDegenerate, PinchedAtACornerOrAnEdge) {
   }
 }
 
+// A vertex 1,200 tetrahedra meet at, seen from the side and obliquely: the
+// sweep's walk around it switches from its linear search to a table.
+TEST(SweepDegenerate, AVertexManyTetrahedraMeetAt) {
+  test::TempDir dir;
+  const TetMesh mesh = read_tet_mesh(dir.write("hub.tet", test::hub_tets(600)));
+  CameraSpec side;
+  side.rotation_axis = {1, 0, 0};
+  side.rotation_degrees = 90;
+  CameraSpec oblique;
+  oblique.rotation_axis = {0.3, 1, 0.2};
+  oblique.rotation_degrees = 70;
+  for (const CameraSpec& spec : {CameraSpec{}, side, oblique}) EXPECT_GT(expect_matches_reference(mesh, spec, 64, 64, "hub"), 500u);
+}
+
 // Four tetrahedra around a sliver of volume ~1e-12 of theirs.
 TEST(SweepDegenerate, SliverTetrahedron) {
   std::string text = "TET\n6 5\n0 0 0 0\n1 0 0 1\n1 1 0 2\n0 1 1e-12 1\n0.5 0.5 1 3\n0.5 0.5 -1 -1\n";

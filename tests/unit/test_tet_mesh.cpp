@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <bit>
+#include <cmath>
 #include <cstring>
 #include <sstream>
 #include <vector>
@@ -92,6 +93,21 @@ TEST(TetMesh, WalksAroundVerticesIncludingPinchedOnes) {
   EXPECT_EQ(edge.extra_fans.size(), 4u);  // both ends of the shared edge, two fans each
   EXPECT_TRUE(std::is_sorted(edge.extra_fans.begin(), edge.extra_fans.end()));
   expect_stars_complete(edge);
+}
+
+// A vertex 1,200 tetrahedra meet at (a ring of 600 points around it, an apex
+// above and below): past the linear search's limit the walk keeps a table, and
+// still finds each tetrahedron once.
+TEST(TetMesh, WalksAroundAVertexManyTetrahedraMeetAt) {
+  const int ring = 600;
+  test::TempDir dir;
+  const TetMesh m = read_tet_mesh(dir.write("hub.tet", test::hub_tets(ring)));
+  EXPECT_EQ(m.components, 1u);
+  EXPECT_TRUE(m.extra_fans.empty());
+  VertexStar star;
+  EXPECT_EQ(star.collect(m, 0, 0).size(), std::size_t(2 * ring));
+  EXPECT_EQ(star.collect(m, 1, 0).size(), std::size_t(ring));
+  expect_stars_complete(m);
 }
 
 TEST(TetMesh, DisjointPiecesAreComponentsAndInvertedTetsAreRepaired) {
