@@ -9,6 +9,7 @@
 #include <bit>
 #include <cmath>
 #include <cstring>
+#include <vector>
 
 #include "pvr/core/error.hpp"
 #include "pvr/io/image_io.hpp"
@@ -119,20 +120,24 @@ TEST(SweepDegenerate, DuplicateVertices) {
   EXPECT_LE(d.max_abs, 4.0 / 255 + 1e-9);
 }
 
+// The front view, a quarter turn about x and an oblique view.
+std::vector<CameraSpec> front_side_and_oblique() {
+  CameraSpec side, oblique;
+  side.rotation_axis = {1, 0, 0};
+  side.rotation_degrees = 90;
+  oblique.rotation_axis = {0.3, 1, 0.2};
+  oblique.rotation_degrees = 70;
+  return {CameraSpec{}, side, oblique};
+}
+
 // Meshes pinched at a vertex or an edge: the sweep walks around each vertex
 // through shared faces, and must also find the other cube's fan there.
 TEST(SweepDegenerate, PinchedAtACornerOrAnEdge) {
   test::TempDir dir;
-  CameraSpec oblique;
-  oblique.rotation_axis = {0.3, 1, 0.2};
-  oblique.rotation_degrees = 70;
-  CameraSpec side;
-  side.rotation_axis = {1, 0, 0};
-  side.rotation_degrees = 90;
   for (const auto& [name, offset] : {std::pair{"corner", std::array{1, 1, 1}}, {"edge", std::array{1, 1, 0}}}) {
     const TetMesh mesh = read_tet_mesh(dir.write(std::string(name) + ".tet", test::two_cubes(offset[0], offset[1], offset[2])));
     ASSERT_FALSE(mesh.extra_fans.empty()) << name;
-    for (const CameraSpec& spec : {CameraSpec{}, oblique, side}) {
+    for (const CameraSpec& spec : front_side_and_oblique()) {
       const std::uint64_t covered = expect_matches_reference(mesh, spec, 48, 48, name);
       EXPECT_GT(covered, 100u) << name;
     }
@@ -144,13 +149,7 @@ TEST(SweepDegenerate, PinchedAtACornerOrAnEdge) {
 TEST(SweepDegenerate, AVertexManyTetrahedraMeetAt) {
   test::TempDir dir;
   const TetMesh mesh = read_tet_mesh(dir.write("hub.tet", test::hub_tets(600)));
-  CameraSpec side;
-  side.rotation_axis = {1, 0, 0};
-  side.rotation_degrees = 90;
-  CameraSpec oblique;
-  oblique.rotation_axis = {0.3, 1, 0.2};
-  oblique.rotation_degrees = 70;
-  for (const CameraSpec& spec : {CameraSpec{}, side, oblique}) EXPECT_GT(expect_matches_reference(mesh, spec, 64, 64, "hub"), 500u);
+  for (const CameraSpec& spec : front_side_and_oblique()) EXPECT_GT(expect_matches_reference(mesh, spec, 64, 64, "hub"), 500u);
 }
 
 // Four tetrahedra around a sliver of volume ~1e-12 of theirs.
