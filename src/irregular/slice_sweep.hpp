@@ -4,8 +4,9 @@
 // (y, vertex) events is seeded with the external vertices and fed each
 // tetrahedron's lower vertices as it becomes active; a tetrahedron ends at its
 // last vertex. An event's tetrahedra are walked around its vertex from the one
-// that queued it (VertexStar), so the mesh stores no incidence lists. Lock-step (section 4.4) races the events between two scanlines
-// against rebuilding the slice from a bounding-box tree, and takes the winner.
+// that queued it (VertexStar), so the mesh stores no incidence lists.
+// Lock-step (section 4.4) races the events between two scanlines against
+// rebuilding the slice from a bounding-box tree, and takes the winner.
 #include <cstdint>
 #include <vector>
 

@@ -109,7 +109,7 @@ void find_fans(TetMesh& m, const std::vector<std::uint8_t>& vertex_external) {
   }
   m.external_vertices.clear();
   m.external_vertex_tets.clear();
-  m.extra_fans.clear();
+  m.pinched_fans.clear();
   VertexStar star;
   for (std::uint32_t v = 0; v < m.positions.size(); ++v) {
     if (offsets[v] == offsets[v + 1]) continue;  // in no tetrahedron
@@ -120,10 +120,10 @@ void find_fans(TetMesh& m, const std::vector<std::uint8_t>& vertex_external) {
     star.clear();
     star.add_fan(m, v, incident[offsets[v]]);
     if (star.tets().size() == offsets[v + 1] - offsets[v]) continue;
-    m.extra_fans.emplace_back(v, incident[offsets[v]]);  // every fan: a walk may start in any of them
+    m.pinched_fans.emplace_back(v, incident[offsets[v]]);  // every fan: a walk may start in any of them
     for (std::uint32_t o = offsets[v] + 1; o < offsets[v + 1]; ++o) {
       if (star.contains(incident[o])) continue;
-      m.extra_fans.emplace_back(v, incident[o]);
+      m.pinched_fans.emplace_back(v, incident[o]);
       star.add_fan(m, v, incident[o]);
     }
   }
@@ -135,7 +135,7 @@ std::size_t TetMesh::bytes() const {
   return positions.size() * sizeof(glm::dvec3) + scalars.size() * sizeof(double) +
          tets.size() * sizeof(std::array<std::uint32_t, 4>) + neighbours.size() * sizeof(std::array<std::int32_t, 4>) +
          (external_vertices.size() + external_vertex_tets.size()) * sizeof(std::uint32_t) +
-         extra_fans.size() * sizeof(extra_fans[0]);
+         pinched_fans.size() * sizeof(pinched_fans[0]);
 }
 
 void finish_tet_mesh(TetMesh& m, const std::string& file) {

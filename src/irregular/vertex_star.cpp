@@ -64,9 +64,9 @@ void VertexStar::add_fan(const TetMesh& mesh, std::uint32_t v, std::uint32_t see
 const std::vector<std::uint32_t>& VertexStar::collect(const TetMesh& mesh, std::uint32_t v, std::uint32_t seed) {
   clear();
   add_fan(mesh, v, seed);
-  if (!mesh.extra_fans.empty()) {
-    const auto first = std::lower_bound(mesh.extra_fans.begin(), mesh.extra_fans.end(), std::pair{v, 0u});
-    for (auto it = first; it != mesh.extra_fans.end() && it->first == v; ++it) add_fan(mesh, v, it->second);
+  if (!mesh.pinched_fans.empty()) {
+    const auto first = std::lower_bound(mesh.pinched_fans.begin(), mesh.pinched_fans.end(), std::pair{v, 0u});
+    for (auto it = first; it != mesh.pinched_fans.end() && it->first == v; ++it) add_fan(mesh, v, it->second);
   }
   return star_;
 }

@@ -136,7 +136,7 @@ TEST(SweepDegenerate, PinchedAtACornerOrAnEdge) {
   test::TempDir dir;
   for (const auto& [name, offset] : {std::pair{"corner", std::array{1, 1, 1}}, {"edge", std::array{1, 1, 0}}}) {
     const TetMesh mesh = read_tet_mesh(dir.write(std::string(name) + ".tet", test::two_cubes(offset[0], offset[1], offset[2])));
-    ASSERT_FALSE(mesh.extra_fans.empty()) << name;
+    ASSERT_FALSE(mesh.pinched_fans.empty()) << name;
     for (const CameraSpec& spec : front_side_and_oblique()) {
       const std::uint64_t covered = expect_matches_reference(mesh, spec, 48, 48, name);
       EXPECT_GT(covered, 100u) << name;

@@ -57,7 +57,7 @@ TEST(TetMesh, TopologyOfACube) {
   EXPECT_EQ(m.components, 1u);
   EXPECT_EQ(m.repaired_orientations, 0u);
   EXPECT_EQ(m.external_vertices.size(), 8u);
-  EXPECT_TRUE(m.extra_fans.empty());
+  EXPECT_TRUE(m.pinched_fans.empty());
   int inner = 0;
   for (std::int32_t n : m.neighbours[4]) inner += n >= 0;
   EXPECT_EQ(inner, 4);  // the middle tetrahedron touches the four corners
@@ -86,12 +86,12 @@ TEST(TetMesh, WalksAroundVerticesIncludingPinchedOnes) {
   const TetMesh corner = read_tet_mesh(dir.write("corner.tet", test::two_cubes(1, 1, 1)));
   EXPECT_EQ(corner.positions.size(), 15u);
   EXPECT_EQ(corner.components, 2u);
-  EXPECT_EQ(corner.extra_fans.size(), 2u);  // the shared corner's two fans
+  EXPECT_EQ(corner.pinched_fans.size(), 2u);  // the shared corner's two fans
   expect_stars_complete(corner);
   const TetMesh edge = read_tet_mesh(dir.write("edge.tet", test::two_cubes(1, 1, 0)));
   EXPECT_EQ(edge.positions.size(), 14u);
-  EXPECT_EQ(edge.extra_fans.size(), 4u);  // both ends of the shared edge, two fans each
-  EXPECT_TRUE(std::is_sorted(edge.extra_fans.begin(), edge.extra_fans.end()));
+  EXPECT_EQ(edge.pinched_fans.size(), 4u);  // both ends of the shared edge, two fans each
+  EXPECT_TRUE(std::is_sorted(edge.pinched_fans.begin(), edge.pinched_fans.end()));
   expect_stars_complete(edge);
 }
 
@@ -103,7 +103,7 @@ TEST(TetMesh, WalksAroundAVertexManyTetrahedraMeetAt) {
   test::TempDir dir;
   const TetMesh m = read_tet_mesh(dir.write("hub.tet", test::hub_tets(ring)));
   EXPECT_EQ(m.components, 1u);
-  EXPECT_TRUE(m.extra_fans.empty());
+  EXPECT_TRUE(m.pinched_fans.empty());
   VertexStar star;
   EXPECT_EQ(star.collect(m, 0, 0).size(), std::size_t(2 * ring));
   EXPECT_EQ(star.collect(m, 1, 0).size(), std::size_t(ring));

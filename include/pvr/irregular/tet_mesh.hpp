@@ -28,7 +28,7 @@ struct TetMesh {
   std::vector<std::uint32_t> external_vertices, external_vertex_tets;
   // (vertex, tetrahedron) for every fan of a pinched vertex, sorted: incident
   // tetrahedra are walked, not stored (16 bytes a tetrahedron).
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> extra_fans;
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> pinched_fans;
   std::size_t external_faces = 0, components = 0, repaired_orientations = 0;
   std::size_t dropped_tets = 0;  // set by readers: zero-volume pieces of collapsed cells left out
   glm::dvec3 lo{0}, hi{0};  // bounding box

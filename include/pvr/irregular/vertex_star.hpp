@@ -4,7 +4,7 @@
 // (issue 15), the walk needs one incident tetrahedron to start from. The
 // tetrahedra around a vertex are face-connected unless the mesh is pinched
 // there (two fans meeting only at the vertex); finish_tet_mesh records one
-// tetrahedron of each fan of such a vertex in TetMesh::extra_fans.
+// tetrahedron of each fan of such a vertex in TetMesh::pinched_fans.
 #include <cstdint>
 #include <vector>
 
