@@ -83,7 +83,9 @@ class Case:
 volume_ours = [("pvr post, step 0.5 (default)", []), ("pvr post, step 1", ["--step", "1"]),
                ("pvr preintegrated, step 0.5", ["--classification", "preintegrated"]),
                ("pvr preintegrated, step 1", ["--classification", "preintegrated", "--step", "1"]),
-               ("pvr preintegrated, step 1.5", ["--classification", "preintegrated", "--step", "1.5"])]
+               ("pvr preintegrated, step 1.5", ["--classification", "preintegrated", "--step", "1.5"]),
+               ("pvr preintegrated, step 1.5, one ray at a time",
+                ["--classification", "preintegrated", "--step", "1.5", "--ray-packets", "off"])]
 mesh_ours = [("pvr sweep, exact (default)", []), ("pvr sweep, midpoint", ["--integration", "midpoint"]),
              ("pvr sweep, preintegrated", ["--integration", "preintegrated"])]
 fin = [os.path.join(data, "plot3d/bluntfinxyz.bin"), "--q", os.path.join(data, "plot3d/bluntfinq.bin")]

@@ -38,6 +38,9 @@ class RenderCommand : public Command {
     regular_only_.push_back(subcommand_->add_option("--classification", classification_,
                                                     "post (classify each sample) or preintegrated (each step from the scalars at its two ends)")
                                 ->check(CLI::IsMember(kClassificationNames.names()))->capture_default_str());
+    regular_only_.push_back(subcommand_->add_option("--ray-packets", ray_packets_,
+                                                    "Pre-integrated unshaded rays eight at a time (AVX2 builds); off: one at a time")
+                                ->check(CLI::IsMember({"on", "off"}))->capture_default_str());
     regular_only_.push_back(subcommand_->add_option("--shading", shading_, "Shading model")->check(CLI::IsMember(kShadingNames.names()))->capture_default_str());
     subcommand_->add_option("--perspective", fov_, "Perspective projection with this vertical field of view (degrees)");
     subcommand_->add_option("--zoom", job_.camera.zoom, "Magnification (1 frames the volume's bounding sphere)")->capture_default_str();
@@ -138,6 +141,7 @@ class RenderCommand : public Command {
     for (CLI::Option* o : mesh_only_)
       if (o->count()) throw InputError(o->get_name() + " applies to tetrahedral meshes only, not to the volume " + job_.dataset);
     job_.settings.presence = presence_ == "on";
+    job_.settings.ray_packets = ray_packets_ == "on";
     job_.settings.exponential = kExponentialModelNames.parse(exp_, "--exp");
     job_.settings.shading = kShadingNames.parse(shading_, "--shading");
     job_.settings.classification = kClassificationNames.parse(classification_, "--classification");
@@ -151,7 +155,7 @@ class RenderCommand : public Command {
   RenderJob job_;
   MeshRenderJob mesh_job_;
   PipelineOptions pipeline_;  // the flags; the clusters come from the command line
-  std::string size_ = "512x512", presence_ = "on", exp_ = "exact", shading_ = "none", classification_ = "post";
+  std::string size_ = "512x512", presence_ = "on", ray_packets_ = "on", exp_ = "exact", shading_ = "none", classification_ = "post";
   std::vector<std::string> rotate_;
   std::string eye_, center_ = "0,0,0", up_ = "0,1,0";
   double fov_ = 0;

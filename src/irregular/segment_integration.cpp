@@ -64,9 +64,7 @@ Rgba integrate_exact(const ExtinctionModel& model, double s0, double s1, double 
     if (!(depth > 0.0)) return;
     double one_minus = 0;
     transmittance_integral(a.extinction, (b.extinction - a.extinction) / (2.0 * l), l, &one_minus);
-    // 1 - e^-d; below 0.02 its series to d^6 (error below d^7/5040 < 3e-16) saves the exponential.
-    const double alpha = depth <= 0.02 ? depth * (1 - depth / 2 * (1 - depth / 3 * (1 - depth / 4 * (1 - depth / 5 * (1 - depth / 6)))))
-                                       : -std::expm1(-depth);
+    const double alpha = opacity_of_depth(depth);
     const double wa = std::clamp(one_minus / l, 0.0, alpha), wb = alpha - wa;
     composite_over(out, rgba(a.colour * wa + b.colour * wb, alpha));
   });
@@ -76,7 +74,7 @@ Rgba integrate_exact(const ExtinctionModel& model, double s0, double s1, double 
 Rgba integrate_midpoint(const ExtinctionModel& model, double s0, double s1, double length) {
   if (!(length > 0.0)) return {};
   const ExtinctionModel::Point p = model.at(0.5 * (s0 + s1));
-  const double alpha = -std::expm1(-p.extinction * length);
+  const double alpha = opacity_of_depth(p.extinction * length);
   return rgba(p.colour * alpha, alpha);
 }
 
@@ -144,7 +142,7 @@ Rgba PreintegrationTable::lookup(double s0, double s1, double length) const {
   coordinate(s1, j, fj);
   const auto at = [&](int a, int b) { return glm::dvec4(table_[std::size_t(a) * size_ + b]); };
   const glm::dvec4 v = (at(i, j) * (1 - fj) + at(i, j + 1) * fj) * (1 - fi) + (at(i + 1, j) * (1 - fj) + at(i + 1, j + 1) * fj) * fi;
-  const double alpha = -std::expm1(-v.a * (length / table_length_));
+  const double alpha = opacity_of_depth(v.a * (length / table_length_));
   return {v.r * alpha, v.g * alpha, v.b * alpha, alpha};
 }
 

@@ -1,50 +1,22 @@
 #include "pvr/irregular/vertex_star.hpp"
 
 #include <algorithm>
-#include <bit>
 
 namespace pvr {
 
-namespace {
-constexpr std::uint32_t kEmptySlot = 0xffffffffu;  // no tetrahedron has this index (TetSlotMap's rule)
-std::size_t slot_of(std::uint32_t t, std::size_t mask) { return (std::size_t(t) * 0x9E3779B1u) & mask; }
-}  // namespace
-
 void VertexStar::clear() {
+  for (const std::uint32_t t : star_) seen_[t >> 6] &= ~(std::uint64_t(1) << (t & 63));
   star_.clear();
-  table_.clear();
-}
-
-bool VertexStar::table_contains(std::uint32_t t) const {
-  const std::size_t mask = table_.size() - 1;
-  for (std::size_t i = slot_of(t, mask);; i = (i + 1) & mask) {
-    if (table_[i] == t) return true;
-    if (table_[i] == kEmptySlot) return false;
-  }
-}
-
-void VertexStar::table_insert(std::uint32_t t) {
-  const std::size_t mask = table_.size() - 1;
-  std::size_t i = slot_of(t, mask);
-  while (table_[i] != kEmptySlot) i = (i + 1) & mask;
-  table_[i] = t;
-}
-
-void VertexStar::insert(std::uint32_t t) {
-  star_.push_back(t);
-  if (star_.size() <= kLinearLimit) return;
-  if (table_.empty() || 2 * star_.size() > table_.size()) {  // (re)build at most half full
-    table_.assign(std::bit_ceil(4 * star_.size()), kEmptySlot);  // a power of two: slots by mask
-    for (const std::uint32_t u : star_) table_insert(u);
-  } else {
-    table_insert(t);
-  }
 }
 
 // Depth first from seed across the three faces of each tetrahedron that
 // contain v (face k is opposite local vertex k).
 void VertexStar::add_fan(const TetMesh& mesh, std::uint32_t v, std::uint32_t seed) {
-  if (!star_.empty() && contains(seed)) return;
+  if (seen_.size() * 64 < mesh.tets.size()) {  // a larger mesh than the last: no bits are set then
+    clear();
+    seen_.assign((mesh.tets.size() + 63) / 64, 0);
+  }
+  if (contains(seed)) return;
   insert(seed);
   stack_.assign(1, seed);
   while (!stack_.empty()) {

@@ -12,6 +12,7 @@
 #include "pvr/core/number_parsing.hpp"
 #include "pvr/regular/supervoxel_traversal.hpp"
 #include "pvr/regular/trilinear.hpp"
+#include "preintegrated_packets.hpp"
 
 namespace pvr {
 namespace {
@@ -48,6 +49,15 @@ struct ExactClassifier {
   }
 };
 
+// A pixel's ray in global voxel-index space, clipped to the caster's region:
+// the parameters [t_enter, t_exit) and the lattice samples k_first..k_last in them.
+struct RegionRay {
+  Ray world;
+  glm::dvec3 o, d;
+  double t_enter, t_exit;
+  long k_first, k_last;
+};
+
 // Parameter interval of the ray inside the box [lo, hi]; false if it misses.
 // closed_hi[a]: hi is the volume's last face, which belongs to the region
 // (otherwise it belongs to the neighbour, for rays lying in the face).
@@ -66,6 +76,14 @@ bool clip_to_box(const glm::dvec3& o, const glm::dvec3& d, const glm::dvec3& lo,
     t1 = std::min(t1, tb);
   }
   return t0 <= t1;
+}
+
+// How far from the volume's centre rays start: farthest at the image's corners (or at the eye).
+double farthest_ray_origin(const Camera& camera) {
+  double farthest = 0.0;
+  for (const auto& [x, y] : {std::pair{0, 0}, {camera.width(), 0}, {0, camera.height()}, {camera.width(), camera.height()}})
+    farthest = std::max(farthest, glm::length(camera.ray(x, y).origin));
+  return farthest;
 }
 
 double process_cpu_seconds() {
@@ -213,18 +231,18 @@ Image RayCaster::render_rect(const Camera& camera, PixelRect rect, FrameStats* s
   return image;
 }
 
+double RayCaster::last_sample_index(const Camera& camera) const {
+  // Sample k of a ray lies at (k + 1/2) dt from the ray's origin.
+  return (farthest_ray_origin(camera) + bounding_radius()) / (settings_.step * volume_.voxel_unit());
+}
+
 void RayCaster::check_sample_indices(const Camera& camera) const {
-  // Sample k of a ray lies at (k + 1/2) dt from the ray's origin, and k is a long:
-  // the farthest a ray can reach inside the volume, over dt, must fit with room to spare.
-  // Ray origins are farthest from the volume at the image's corners (or at the eye).
-  double farthest = 0.0;
-  for (const auto& [x, y] : {std::pair{0, 0}, {camera.width(), 0}, {0, camera.height()}, {camera.width(), camera.height()}})
-    farthest = std::max(farthest, glm::length(camera.ray(x, y).origin));
-  const double dt = settings_.step * volume_.voxel_unit();
-  const double last_index = (farthest + bounding_radius()) / dt;
+  // k is a long: the farthest a ray can reach inside the volume, over dt, must fit with room to spare.
+  const double last_index = last_sample_index(camera);
   if (!(last_index < kMaxSampleIndex)) {
-    throw InputError("the view places the volume " + format_real(farthest) + " units from the rays' origins, " +
-                     format_real(last_index) + " sample steps of " + format_real(dt) +
+    throw InputError("the view places the volume " + format_real(farthest_ray_origin(camera)) +
+                     " units from the rays' origins, " + format_real(last_index) + " sample steps of " +
+                     format_real(settings_.step * volume_.voxel_unit()) +
                      ": too far to sample (move the eye closer or change --zoom)");
   }
 }
@@ -273,27 +291,94 @@ void RayCaster::render_tiles(const Camera& camera, PixelRect rect, const Classif
   const int tiles_x = (image.width() + kTile - 1) / kTile, tiles_y = (image.height() + kTile - 1) / kTile;
   const int tile_count = tiles_x * tiles_y;
   std::atomic<int> tiles_done{0};
-  std::uint64_t rays = 0, samples = 0, early = 0;
+  std::uint64_t rays = 0, samples = 0, early = 0, packed = 0;
 
   // Pixels outside the region's projected box cast no ray: their rays miss it.
   const PixelRect covered = footprint(camera);
 
-#pragma omp parallel for schedule(dynamic, 1) reduction(+ : rays, samples, early)
+  // Pixel (px, py)'s ray in global voxel-index space, clipped to the region; false if it misses.
+  const auto clip_ray = [&](int px, int py, RegionRay& r) {
+    r.world = camera.ray(rect.x0 + px + 0.5, rect.y0 + py + 0.5);
+    r.o = r.world.origin * inv_spacing + half_extent;
+    r.d = r.world.direction * inv_spacing;
+    if (!clip_to_box(r.o, r.d, region_lo, region_hi, closed_hi, r.t_enter, r.t_exit)) return false;
+    // Samples with t in [t_enter, t_exit): a shared face's sample goes to one side only.
+    r.k_first = long(std::ceil(r.t_enter / dt - 0.5));
+    r.k_last = long(std::ceil(r.t_exit / dt - 0.5)) - 1;
+    return true;
+  };
+
+#ifdef PVR_RAY_PACKETS
+  // Pre-integrated unshaded rays go eight at a time (preintegrated_packets.hpp)
+  // where sample indices and the block's voxel indices fit the lanes' 32 bits.
+  constexpr bool kPacketable = std::is_same_v<Classifier, PreintegratedClassifier> && kShading == Shading::None;
+  const bool use_packets = kPacketable && settings_.ray_packets && last_sample_index(camera) < double(1 << 24) &&
+                           std::size_t(volume_.dims.x) * volume_.dims.y * volume_.dims.z < (std::size_t(1) << 31);
+  const packets::Trilinear8<Voxel> sample8(sampler);
+  std::optional<packets::PreintegratedTable8> table8;
+  if constexpr (kPacketable) table8.emplace(classify.table.lattice());
+  // The tile's rays and their runs of stretches (integrate's), then the packets.
+  const auto cast_tile_in_packets = [&](packets::TileRays& tile_rays, int x0, int y0, int x1, int y1,
+                                        std::uint64_t& ray_count, std::uint64_t& sample_count,
+                                        std::uint64_t& early_count) {
+    if constexpr (kPacketable) {
+      tile_rays.clear();
+      RegionRay rr;
+      for (int py = y0; py < y1; ++py) {
+        for (int px = x0; px < x1; ++px) {
+          if (!clip_ray(px, py, rr)) continue;
+          ++ray_count;
+          packets::TileRay r{px, py, float(rr.o.x), float(rr.o.y), float(rr.o.z), float(rr.d.x), float(rr.d.y),
+                             float(rr.d.z), float(rr.t_enter), float(rr.t_exit), int(rr.k_first), int(rr.k_last),
+                             tile_rays.begin_ray(), 0};
+          long next = rr.k_first - 1;
+          if constexpr (kPresence) {
+            for_each_full_interval(grid_, rr.o - block_offset, rr.d, rr.t_enter, rr.t_exit, [&](double ta, double tb) {
+              const long a = long(std::ceil(ta / dt - 0.5)), b = long(std::ceil(tb / dt - 0.5)) - 1;
+              tile_rays.add_run(a - 1, b, rr.k_last, next);
+              return true;
+            });
+          } else {
+            tile_rays.add_run(rr.k_first - 1, rr.k_last, rr.k_last, next);
+          }
+          r.run_end = int(tile_rays.runs.size());
+          tile_rays.rays.push_back(r);
+        }
+      }
+      packets::PacketStats ps;
+      packets::integrate_tile(tile_rays, sample8, classify.table, *table8, float(dt), use_ert, float(ert), image, ps);
+      sample_count += ps.samples;
+      early_count += ps.terminated_early;
+    }
+  };
+#else
+  const bool use_packets = false;
+#endif
+
+#pragma omp parallel reduction(+ : rays, samples, early, packed)
+  {
+#ifdef PVR_RAY_PACKETS
+  packets::TileRays tile_rays;  // the packet path's, reused by this thread's tiles
+#endif
+#pragma omp for schedule(dynamic, 1)
   for (int tile = 0; tile < tile_count; ++tile) {
     const int tx = (tile % tiles_x) * kTile, ty = (tile / tiles_x) * kTile;
     const int x0 = std::max(tx, covered.x0 - rect.x0), y0 = std::max(ty, covered.y0 - rect.y0);
     const int x1 = std::min({tx + kTile, image.width(), covered.x1 - rect.x0});
     const int y1 = std::min({ty + kTile, image.height(), covered.y1 - rect.y0});
+#ifdef PVR_RAY_PACKETS
+    if (use_packets) cast_tile_in_packets(tile_rays, x0, y0, x1, y1, packed, samples, early);
+#endif
+    if (!use_packets)  // one ray at a time
     for (int py = y0; py < y1; ++py) {
+      RegionRay rr;
       for (int px = x0; px < x1; ++px) {
-        const Ray ray = camera.ray(rect.x0 + px + 0.5, rect.y0 + py + 0.5);
-        const glm::dvec3 o = ray.origin * inv_spacing + half_extent;  // global voxel-index space
-        const glm::dvec3 d = ray.direction * inv_spacing;
-        double t_enter, t_exit;
-        if (!clip_to_box(o, d, region_lo, region_hi, closed_hi, t_enter, t_exit)) continue;
+        if (!clip_ray(px, py, rr)) continue;
         ++rays;
-        // Samples with t in [t_enter, t_exit): a shared face's sample goes to one side only.
-        const long k_first = long(std::ceil(t_enter / dt - 0.5)), k_last = long(std::ceil(t_exit / dt - 0.5)) - 1;
+        const Ray& ray = rr.world;
+        const glm::dvec3 &o = rr.o, &d = rr.d;
+        const double t_enter = rr.t_enter, t_exit = rr.t_exit;
+        const long k_first = rr.k_first, k_last = rr.k_last;
         const Real ox = Real(o.x), oy = Real(o.y), oz = Real(o.z);
         const Real dx = Real(d.x), dy = Real(d.y), dz = Real(d.z);
         const Real world_dir[3] = {Real(ray.direction.x), Real(ray.direction.y), Real(ray.direction.z)};
@@ -428,7 +513,9 @@ void RayCaster::render_tiles(const Camera& camera, PixelRect rect, const Classif
     const int done = ++tiles_done;
     if (progress && omp_get_thread_num() == 0) progress(std::size_t(done), std::size_t(tile_count));
   }
-  stats.rays += rays;
+  }
+  stats.rays += rays + packed;
+  stats.rays_in_packets += packed;
   stats.samples += samples;
   stats.rays_terminated_early += early;
   if (progress) progress(std::size_t(tile_count), std::size_t(tile_count));

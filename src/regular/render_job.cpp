@@ -30,7 +30,8 @@ int run_render_job(const RenderJob& job) {
               {"samples", stats.samples},
               {"full_supervoxels", stats.full_supervoxels},
               {"supervoxels", stats.supervoxels},
-              {"rays_terminated_early", stats.rays_terminated_early}};
+              {"rays_terminated_early", stats.rays_terminated_early},
+              {"rays_in_packets", stats.rays_in_packets}};
     return image;
   });
 
@@ -50,6 +51,7 @@ int run_render_job(const RenderJob& job) {
           {"shading", to_string(s.shading)},
           {"classification", to_string(s.classification)},
           {"reference", s.reference},
+          {"ray_packets", s.ray_packets},
           {"projection", job.camera.projection == Projection::Perspective ? "perspective" : "orthographic"}}},
         {"memory_bytes", {{"volume", volume->bytes()}, {"acceleration", caster.bytes()}}},
         {"frames", frames}};

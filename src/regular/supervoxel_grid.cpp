@@ -15,6 +15,8 @@ SupervoxelGrid::SupervoxelGrid(glm::ivec3 dims, int k) : k_(k), dims_(dims) {
   min_.assign(n, std::numeric_limits<float>::max());
   max_.assign(n, std::numeric_limits<float>::lowest());
   full_.assign(n, 0);
+  macro_counts_ = (counts_ + kMacro - 1) / kMacro;
+  macro_full_.assign(std::size_t(macro_counts_.x) * macro_counts_.y * macro_counts_.z, 0);
 }
 
 SupervoxelGrid::SupervoxelGrid(const Volume& volume, int k) : SupervoxelGrid(volume.dims, k) { add_block(volume, glm::ivec3(0)); }
@@ -53,6 +55,12 @@ void SupervoxelGrid::classify(const std::function<bool(float, float)>& opacity_n
     full_[i] = opacity_nonzero(min_[i], max_[i]) ? 1 : 0;
     full_count_ += full_[i];
   }
+  std::fill(macro_full_.begin(), macro_full_.end(), 0);
+  for (int z = 0; z < counts_.z; ++z)
+    for (int y = 0; y < counts_.y; ++y)
+      for (int x = 0; x < counts_.x; ++x)
+        if (full_[index({x, y, z})])
+          macro_full_[(std::size_t(z / kMacro) * macro_counts_.y + y / kMacro) * macro_counts_.x + x / kMacro] = 1;
 }
 
 std::vector<glm::ivec3> SupervoxelGrid::full_positions() const {

@@ -51,7 +51,7 @@ void VolumeScene::encode(ByteWriter& w) const {
   const RenderSettings& s = settings_;
   w.put(s.step).put<std::uint8_t>(s.presence).put<std::int32_t>(s.supervoxel).put<std::int32_t>(int(s.exponential));
   w.put(s.ert).put<std::int32_t>(int(s.shading)).put<std::uint8_t>(s.reference);
-  w.put<std::int32_t>(int(s.classification));
+  w.put<std::int32_t>(int(s.classification)).put<std::uint8_t>(s.ray_packets);
 }
 
 std::unique_ptr<Scene> VolumeScene::decode(ByteReader& r) {
@@ -64,6 +64,7 @@ std::unique_ptr<Scene> VolumeScene::decode(ByteReader& r) {
   s.shading = Shading(r.get<std::int32_t>());
   s.reference = r.get<std::uint8_t>();
   s.classification = Classification(r.get<std::int32_t>());
+  s.ray_packets = r.get<std::uint8_t>();
   return std::make_unique<VolumeScene>(s);
 }
 

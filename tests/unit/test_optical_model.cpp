@@ -1,6 +1,9 @@
 // Section 2.3: the over operator, opacity correction, and the closed forms.
 #include <gtest/gtest.h>
 
+#include <limits>
+#include <vector>
+
 #include <random>
 
 #include "pvr/core/optical_model.hpp"
@@ -68,6 +71,21 @@ TEST(DifferentialOpacity, IsFiniteAtTheExtremes) {
     EXPECT_TRUE(std::isfinite(a));
     EXPECT_NEAR(a, 1.0, 1e-12);
   }
+}
+
+// The sweep's cheaper 1 - e^-d agrees with expm1 to a few ulps everywhere:
+// tiny depths, both sides of the switch at 1/4, opaque depths, the extremes.
+TEST(OpacityOfDepth, AgreesWithExpm1ToAFewUlps) {
+  std::vector<double> depths = {0.0, 1e-300, 1e-17, 1e-9, 0.02, 0.2499999999, 0.25, 0.2500000001, 1, 10, 745, 1e300,
+                                std::numeric_limits<double>::infinity()};
+  for (double d = 1e-12; d < 60; d *= 1.01) depths.push_back(d);
+  for (const double d : depths) {
+    const double want = -std::expm1(-d), got = opacity_of_depth(d);
+    EXPECT_LE(std::abs(got - want), 4e-16 * want) << "depth " << d;
+    EXPECT_LE(got, 1.0) << "depth " << d;
+  }
+  EXPECT_TRUE(std::isnan(opacity_of_depth(std::nan(""))));
+  EXPECT_NEAR(opacity_of_depth(-1e-3), -std::expm1(1e-3), 1e-18);
 }
 
 TEST(SlabFormulas, TaylorApproachesExactForSmallSteps) {

@@ -214,6 +214,56 @@ TEST(PreintegratedCaster, CompositedLeavesEqualTheSingleRender) {
   }
 }
 
+// Eight rays at a time integrate what one ray at a time does: 8-bit, 16-bit
+// and float voxels, PARC and naive, early termination at the default and at
+// a low threshold (rays leave their lanes at every step).
+TEST(PreintegratedCaster, RayPacketsMatchOneRayAtATime) {
+  const Volume bytes = read_volume(test::shared_data("volumes/neghip.slc"));
+  Volume wide, floats;
+  wide.spacing = floats.spacing = bytes.spacing;
+  allocate_volume(wide, bytes.dims, "uint16 neghip", VoxelType::UInt16);
+  allocate_volume(floats, bytes.dims, "float neghip");
+  for (std::size_t i = 0; i < bytes.voxel_count(); ++i) {
+    wide.values_u16[i] = std::uint16_t(bytes.values_u8[i] * 257);
+    floats.values[i] = bytes.values_u8[i] + 0.25f;
+  }
+  wide.update_range();
+  floats.update_range();
+  const TransferFunction tf = TransferFunction::read_file(std::string(PVR_SOURCE_DIR) + "/data/tf/neghip.tf");
+  const TransferFunction wide_tf = TransferFunction::parse_list(
+      "{2570 0.1 0.2 0.9 0} {10280 0.1 0.5 1 0.03} {23130 0.2 0.9 0.4 0.08} {38550 1 0.75 0.2 0.25} {51400 1 0.25 0.1 0.5}");
+  for (const auto& [v, f] : {std::pair{&bytes, &tf}, {&wide, &wide_tf}, {&floats, &tf}}) {
+    for (const bool presence : {true, false}) {
+      for (const double ert : {0.995, 0.3}) {
+        RenderSettings packed = preintegrated(1.5);
+        packed.presence = presence;
+        packed.ert = ert;
+        RenderSettings single = packed;
+        single.ray_packets = false;
+        const RayCaster a(*v, *f, packed), b(*v, *f, single);
+        for (const CameraSpec& view : some_views()) {
+          FrameStats sa, sb;
+          const Image ia = a.render(a.camera(view, 96, 80), &sa), ib = b.render(b.camera(view, 96, 80), &sb);
+          const ImageDifference d = compare_rgb8(ia, ib);
+          const std::string what = voxel_type_name(v->type) + (presence ? " parc" : " naive") + " ert " +
+                                   std::to_string(ert) + " angle " + std::to_string(view.rotation_degrees);
+          EXPECT_LE(d.max_abs, 1.0 / 255 + 1e-9) << what;
+          EXPECT_LE(d.rms, 0.02 / 255) << what;
+          EXPECT_EQ(sa.rays, sb.rays) << what;
+          EXPECT_NEAR(double(sa.samples), double(sb.samples), 1e-3 * double(sb.samples)) << what;
+          EXPECT_EQ(sb.rays_in_packets, 0u) << what;
+#if defined(__AVX2__) && defined(__FMA__)
+          EXPECT_EQ(sa.rays_in_packets, sa.rays) << what;
+          if (ert < 0.5) {
+            EXPECT_GT(sa.rays_terminated_early, sa.rays / 4) << what;
+          }
+#endif
+        }
+      }
+    }
+  }
+}
+
 TEST(PreintegratedCaster, RefusesTheTaylorModelAndCountsItsTable) {
   RenderSettings s = preintegrated(1.0);
   s.exponential = ExponentialModel::Taylor;

@@ -7,6 +7,7 @@
 #include "pvr/core/transfer_table.hpp"
 #include "pvr/io/volume_readers.hpp"
 #include "pvr/regular/supervoxel_grid.hpp"
+#include "pvr/regular/supervoxel_traversal.hpp"
 #include "pvr/regular/trilinear.hpp"
 #include "test_support.hpp"
 
@@ -74,6 +75,86 @@ TEST(SupervoxelGrid, NeghipWithTheDissertationWindow) {
 
 TEST(SupervoxelGrid, RejectsSizeZero) {
   test::expect_input_error([] { SupervoxelGrid(zero_volume({4, 4, 4}), 0); }, {"supervoxel size"});
+}
+
+// The walk's runs are exactly the parts of a ray inside full supervoxels,
+// through both of its levels: blocks of kMacro^3 supervoxels, crossed in one
+// step when empty, and the supervoxels of the others. Rays along the axes and
+// the diagonals (ties between planes) included.
+TEST(SupervoxelWalk, RunsAreThePartsOfTheRayInFullSupervoxels) {
+  std::mt19937 rng(11);
+  const glm::ivec3 dims(75, 61, 53);
+  for (int k : {1, 2, 3}) {
+    Volume v = zero_volume(dims);
+    // A few boxes of nonzero voxels: most blocks stay empty, some are partly full.
+    for (int box = 0; box < 5; ++box) {
+      const glm::ivec3 lo(rng() % 70, rng() % 56, rng() % 48), size(1 + rng() % 5, 1 + rng() % 5, 1 + rng() % 5);
+      for (int z = lo.z; z < std::min(lo.z + size.z, dims.z); ++z)
+        for (int y = lo.y; y < std::min(lo.y + size.y, dims.y); ++y)
+          for (int x = lo.x; x < std::min(lo.x + size.x, dims.x); ++x) v.values[v.index(x, y, z)] = 1;
+    }
+    v.update_range();
+    SupervoxelGrid grid(v, k);
+    grid.classify([](float, float hi) { return hi > 0.5f; });
+    ASSERT_GT(grid.full_count(), 0u);
+    std::size_t empty_blocks = 0;
+    const glm::ivec3 mc = grid.macro_counts();
+    for (int i = 0; i < mc.x * mc.y * mc.z; ++i) empty_blocks += grid.macro_full_flags()[i] == 0;
+    EXPECT_GT(empty_blocks, 0u) << "k " << k;
+
+    const glm::dvec3 hi = glm::dvec3(dims - 1);
+    std::normal_distribution<double> gauss;
+    std::uniform_real_distribution<double> unit(0, 1);
+    std::vector<glm::dvec3> directions = {{1, 0, 0}, {0, -1, 0}, {0, 0, 1}, {1, 1, 1}, {-1, 1, 0}, {1, -1, -1}};
+    for (int i = 0; i < 200; ++i) directions.push_back({gauss(rng), gauss(rng), gauss(rng)});
+    const std::vector<glm::ivec3> full = grid.full_positions();
+    int rays = 0;
+    for (const glm::dvec3& dir : directions) {
+      const glm::dvec3 d = glm::normalize(dir);
+      // Through a random point of the box or of a full supervoxel, from well outside the box.
+      const glm::dvec3 anywhere(unit(rng) * hi.x, unit(rng) * hi.y, unit(rng) * hi.z);
+      const glm::dvec3 in_full = glm::min(glm::dvec3(full[rng() % full.size()] * k) + unit(rng) * k, hi);
+      const glm::dvec3 through = (rng() % 2) ? anywhere : in_full;
+      const glm::dvec3 o = through - d * 200.0;
+      double t0 = 0, t1 = 1e300;
+      for (int a = 0; a < 3; ++a) {
+        if (d[a] == 0) continue;
+        double ta = (0 - o[a]) / d[a], tb = (hi[a] - o[a]) / d[a];
+        if (ta > tb) std::swap(ta, tb);
+        t0 = std::max(t0, ta), t1 = std::min(t1, tb);
+      }
+      ASSERT_LT(t0, t1);
+      std::vector<std::pair<double, double>> runs;
+      for_each_full_interval(grid, o, d, t0, t1, [&](double a, double b) {
+        runs.push_back({a, b});
+        return true;
+      });
+      for (std::size_t r = 0; r < runs.size(); ++r) {
+        EXPECT_LE(runs[r].first, runs[r].second);
+        if (r > 0) {
+          EXPECT_LE(runs[r - 1].second, runs[r].first);
+        }
+      }
+      for (int i = 0; i < 3000; ++i) {
+        const double t = t0 + (t1 - t0) * (i + 0.5) / 3000;
+        const glm::dvec3 p = (o + d * t) / double(k);
+        bool on_plane = false;  // a point on a supervoxel face belongs to either side
+        for (int a = 0; a < 3; ++a) on_plane |= std::abs(p[a] - std::round(p[a])) < 1e-7;
+        const auto near_end = [&](double e) { return std::abs(t - e) < 1e-7; };
+        if (on_plane || std::any_of(runs.begin(), runs.end(), [&](auto& r) { return near_end(r.first) || near_end(r.second); }))
+          continue;
+        const glm::ivec3 c = glm::clamp(glm::ivec3(glm::floor(p)), glm::ivec3(0), grid.counts() - 1);
+        const bool inside = std::any_of(runs.begin(), runs.end(), [&](auto& r) { return t > r.first && t < r.second; });
+        ASSERT_EQ(inside, grid.full(c)) << "k " << k << " direction " << d.x << " " << d.y << " " << d.z << " t " << t;
+      }
+      rays += !runs.empty();
+      // Stopping at the first run reports that run only.
+      int reported = 0;
+      for_each_full_interval(grid, o, d, t0, t1, [&](double, double) { return ++reported, false; });
+      EXPECT_EQ(reported, runs.empty() ? 0 : 1);
+    }
+    EXPECT_GT(rays, 50) << "k " << k;
+  }
 }
 
 }  // namespace

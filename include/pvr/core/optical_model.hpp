@@ -32,6 +32,24 @@ inline double differential_opacity(double unit_opacity) {
   return std::min(kMaxDifferentialOpacity, -std::log1p(-unit_opacity));
 }
 
+// 1 - e^-depth, the opacity of an optical depth, to a few ulps and cheaper
+// than expm1 (the sweep takes one a stretch): below 1/4, where 1 - exp would
+// cancel, its series to depth^12 (the next term is under 1e-16 of the sum);
+// above, 1 - exp(-depth), whose rounding is then under 1e-15 of the sum.
+inline double opacity_of_depth(double depth) {
+  if (!(depth >= 0.25)) {
+    if (!(depth > -0.25)) return -std::expm1(-depth);  // negative (no physical depth) or NaN: as before
+    // Sum over i of (-1)^i d^(i+1) / (i+1)!, i = 0..11, by Estrin's scheme
+    // (a short chain of dependent operations, not Horner's twelve).
+    const double d = depth, d2 = d * d, d4 = d2 * d2, d8 = d4 * d4;
+    const double p0 = 1 - d * (1.0 / 2), p1 = 1.0 / 6 - d * (1.0 / 24), p2 = 1.0 / 120 - d * (1.0 / 720);
+    const double p3 = 1.0 / 5040 - d * (1.0 / 40320), p4 = 1.0 / 362880 - d * (1.0 / 3628800);
+    const double p5 = 1.0 / 39916800 - d * (1.0 / 479001600);
+    return d * ((p0 + p1 * d2) + (p2 + p3 * d2) * d4 + (p4 + p5 * d2) * d8);
+  }
+  return 1.0 - std::exp(-depth);
+}
+
 // Opacity of a segment of `length` (in voxel units) of differential opacity omega.
 template <class Real>
 inline Real segment_alpha(Real omega, Real length, ExponentialModel model) {

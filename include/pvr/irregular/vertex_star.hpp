@@ -20,25 +20,23 @@ class VertexStar {
   // The pieces of collect(), for finish_tet_mesh's search for fans.
   void clear();
   void add_fan(const TetMesh& mesh, std::uint32_t v, std::uint32_t seed);
-  bool contains(std::uint32_t t) const {
-    if (!table_.empty()) return table_contains(t);
-    bool found = false;  // no early exit: the compiler vectorises the loop
-    for (const std::uint32_t u : star_) found |= u == t;
-    return found;
-  }
+  bool contains(std::uint32_t t) const { return (t >> 6) < seen_.size() && ((seen_[t >> 6] >> (t & 63)) & 1); }
   const std::vector<std::uint32_t>& tets() const { return star_; }
 
-  std::size_t bytes() const { return (star_.capacity() + stack_.capacity() + table_.capacity()) * sizeof(std::uint32_t); }
+  std::size_t bytes() const {
+    return (star_.capacity() + stack_.capacity()) * sizeof(std::uint32_t) + seen_.capacity() * sizeof(std::uint64_t);
+  }
 
  private:
-  // A star holds about 20 tetrahedra, where a linear search beats any set;
-  // past kLinearLimit (a vertex many cells meet at) an open-addressing table
-  // keeps the walk linear in the star's size instead of quadratic.
-  static constexpr std::size_t kLinearLimit = 64;
-  void insert(std::uint32_t t);
-  bool table_contains(std::uint32_t t) const;
-  void table_insert(std::uint32_t t);
-  std::vector<std::uint32_t> star_, stack_, table_;  // table_ empty while searching linearly
+  void insert(std::uint32_t t) {
+    star_.push_back(t);
+    seen_[t >> 6] |= std::uint64_t(1) << (t & 63);
+  }
+  std::vector<std::uint32_t> star_, stack_;
+  // A bit a tetrahedron of the mesh, set for those in star_ (and cleared
+  // through star_): membership in constant time however many tetrahedra meet
+  // at the vertex, for an eighth of a byte a tetrahedron per walker (a thread's).
+  std::vector<std::uint64_t> seen_;
 };
 
 }  // namespace pvr

@@ -26,6 +26,7 @@ class PreintegratedTable {
   struct Entry {
     float r, g, b, alpha;  // colour premultiplied by alpha
   };
+  static_assert(sizeof(Entry) == 4 * sizeof(float), "lattice() reads entries as floats");
 
   // step: the stretch length in voxel units. The table spans the transfer
   // function's control points and, on the same lattice of scalars (so blocks
@@ -49,6 +50,14 @@ class PreintegratedTable {
   // `fraction` of a step (the ends of a ray's runs), split at the table's ends:
   // the optical depth scales with the length, the colour per unit opacity is kept.
   Entry stretch(float s_front, float s_back, float fraction) const;
+
+  // The entries' lattice, for lookups eight at a time (step()'s nearest entry).
+  struct Lattice {
+    const float* entries;  // four floats an entry, [front bin][back bin]
+    int bins;
+    float lo, hi, scale;
+  };
+  Lattice lattice() const { return {&entries_.front().r, bins_, lo_, hi_, scale_}; }
 
   std::size_t bytes() const { return entries_.size() * sizeof(Entry) + depth_.size() * sizeof(float); }
 

@@ -76,6 +76,8 @@ class RayCaster {
  private:
   // Throws InputError when the view puts sample indices beyond kMaxSampleIndex.
   void check_sample_indices(const Camera& camera) const;
+  // The largest sample index a ray of this view can reach.
+  double last_sample_index(const Camera& camera) const;
 
   template <class Real, class Voxel, class Classifier, Shading kShading, bool kPresence>
   void render_tiles(const Camera& camera, PixelRect rect, const Classifier& classify, Image& image, FrameStats& stats,

@@ -33,6 +33,9 @@ struct RenderSettings {
   Shading shading = Shading::None;
   Classification classification = Classification::Post;
   bool reference = false;    // see reference(): the yardstick for every fast mode
+  // Pre-integrated unshaded rays eight at a time where the build has AVX2
+  // (preintegrated_packets.hpp); off: one at a time, the same integral.
+  bool ray_packets = true;
 
   // The reference mode: double precision, step <= 1/16 voxel, exact
   // exponentials, exact transfer-function evaluation (no table), no early
@@ -46,6 +49,7 @@ struct FrameStats {
   std::uint64_t rays = 0;                  // rays that met the volume's box
   std::uint64_t samples = 0;               // trilinear samples taken
   std::uint64_t rays_terminated_early = 0;
+  std::uint64_t rays_in_packets = 0;       // of the rays, those cast eight at a time
   std::uint64_t full_supervoxels = 0;
   std::uint64_t supervoxels = 0;
   double wall_seconds = 0;

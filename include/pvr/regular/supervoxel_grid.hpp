@@ -37,6 +37,12 @@ class SupervoxelGrid {
   float min_value(glm::ivec3 c) const { return min_[index(c)]; }
   float max_value(glm::ivec3 c) const { return max_[index(c)]; }
 
+  // Blocks of kMacro^3 supervoxels, full when any of theirs is: the walk
+  // crosses an empty block in one step (supervoxel_traversal.hpp).
+  static constexpr int kMacro = 8;
+  glm::ivec3 macro_counts() const { return macro_counts_; }
+  const std::uint8_t* macro_full_flags() const { return macro_full_.data(); }  // x fastest
+
   std::size_t full_count() const { return full_count_; }
   std::vector<glm::ivec3> full_positions() const;
   // Full supervoxels with index in [lo, hi) (supervoxel coordinates): for load balancing.
@@ -46,13 +52,15 @@ class SupervoxelGrid {
   glm::ivec3 first_voxel(glm::ivec3 c) const { return c * k_; }
   glm::ivec3 last_voxel(glm::ivec3 c) const { return glm::min(c * k_ + k_, dims_ - 1); }
 
-  std::size_t bytes() const { return min_.size() * sizeof(float) * 2 + full_.size(); }
+  std::size_t bytes() const { return min_.size() * sizeof(float) * 2 + full_.size() + macro_full_.size(); }
 
  private:
   int k_;
   glm::ivec3 dims_, counts_;
   std::vector<float> min_, max_;
   std::vector<std::uint8_t> full_;
+  glm::ivec3 macro_counts_;
+  std::vector<std::uint8_t> macro_full_;
   std::size_t full_count_ = 0;
 };
 

@@ -6,6 +6,15 @@
 // first and last hit per pixel: the DDA needs no Z-buffer, costs one step per
 // supervoxel crossed, and skips the empty gaps *between* full runs too (what
 // color-buffer PARC approximated).
+//
+// The walk has two levels: blocks of kMacro^3 supervoxels first, and the
+// supervoxels of a block only where the block holds a full one. Sparse data
+// (a few blobs in a large grid) then costs a step per empty block, not per
+// empty supervoxel. Every crossing's parameter comes from its plane's index
+// alone, so both levels agree on the faces they share to the bit; within a
+// block the supervoxels' crossings advance by addition, as a one-level walk's.
+#include <algorithm>
+#include <climits>
 #include <cmath>
 #include <limits>
 
@@ -13,60 +22,133 @@
 
 namespace pvr {
 
+namespace supervoxel_walk {
+
+// The ray along one axis in supervoxel coordinates q(t) = q0 + dq t.
+struct Axis {
+  double q0, dq, inv_dq;
+  int step;  // +1, -1, or 0 (parallel to the axis's planes)
+
+  // Where the ray crosses plane q = b.
+  double crossing(int b) const { return (double(b) - q0) * inv_dq; }
+  // Where it leaves [lo, hi + 1) on its way (infinity if it never does).
+  double exit_of(int lo, int hi_plus_one) const {
+    return step > 0 ? crossing(hi_plus_one) : step < 0 ? crossing(lo) : std::numeric_limits<double>::infinity();
+  }
+};
+
+// The axis whose plane comes first; ties go to the later axis.
+inline int first_axis(const double t[3]) {
+  return (t[0] < t[1]) ? (t[0] < t[2] ? 0 : 2) : (t[1] < t[2] ? 1 : 2);
+}
+
+}  // namespace supervoxel_walk
+
 // Ray p(t) = origin + t * direction in voxel-index coordinates, restricted to
 // [t_enter, t_exit] (already clipped to the volume's box). visit(t_a, t_b)
 // returns false to stop the walk (early ray termination).
 template <class Visit>
 void for_each_full_interval(const SupervoxelGrid& grid, glm::dvec3 origin, glm::dvec3 direction, double t_enter,
                             double t_exit, Visit&& visit) {
+  using supervoxel_walk::Axis;
+  constexpr int M = SupervoxelGrid::kMacro;
   const double k = grid.k();
-  const glm::ivec3 counts = grid.counts();
-  const glm::dvec3 q0 = origin / k, dq = direction / k;  // supervoxel coordinates
-  // Start in the cell holding the point just inside the entry.
-  const double t_probe = t_enter + 1e-9 * std::max(1.0, std::abs(t_exit - t_enter));
-  glm::ivec3 cell, step;
-  glm::dvec3 t_max, t_delta;
-  constexpr double kInf = std::numeric_limits<double>::infinity();
+  const glm::ivec3 counts = grid.counts(), macro_counts = grid.macro_counts();
+  Axis axis[3];
   for (int a = 0; a < 3; ++a) {
-    const double q = q0[a] + dq[a] * t_probe;
-    cell[a] = std::clamp(int(std::floor(q)), 0, counts[a] - 1);
-    if (dq[a] > 0) {
-      step[a] = 1;
-      t_max[a] = (cell[a] + 1 - q0[a]) / dq[a];
-      t_delta[a] = 1.0 / dq[a];
-    } else if (dq[a] < 0) {
-      step[a] = -1;
-      t_max[a] = (cell[a] - q0[a]) / dq[a];
-      t_delta[a] = -1.0 / dq[a];
-    } else {
-      step[a] = 0;
-      t_max[a] = kInf;
-      t_delta[a] = kInf;
-    }
+    const double dq = direction[a] / k;
+    axis[a] = {origin[a] / k, dq, dq != 0 ? 1.0 / dq : 0.0, dq > 0 ? 1 : dq < 0 ? -1 : 0};
   }
-  // Walk by linear index: one add per step instead of an index computation.
   const std::uint8_t* full = grid.full_flags();
-  std::size_t index = grid.index(cell);
-  const std::ptrdiff_t stride[3] = {step.x, std::ptrdiff_t(step.y) * counts.x,
-                                    std::ptrdiff_t(step.z) * counts.x * counts.y};
-  double t = t_enter, run_start = 0;
+  const std::uint8_t* macro_full = grid.macro_full_flags();
+  const std::ptrdiff_t stride[3] = {1, counts.x, std::ptrdiff_t(counts.x) * counts.y};
+  const std::ptrdiff_t macro_stride[3] = {1, macro_counts.x, std::ptrdiff_t(macro_counts.x) * macro_counts.y};
+
+  double run_start = 0;
   bool in_run = false;
-  while (t < t_exit) {
-    const int a = (t_max.x < t_max.y) ? (t_max.x < t_max.z ? 0 : 2) : (t_max.y < t_max.z ? 1 : 2);
-    if (full[index]) {
-      if (!in_run) {
-        run_start = t;
-        in_run = true;
-      }
-    } else if (in_run) {
-      in_run = false;
-      if (!visit(run_start, t)) return;
+  // The current supervoxel's fullness at parameter t: opens or closes a run.
+  const auto at = [&](bool is_full, double t) {
+    if (is_full) {
+      if (!in_run) run_start = t, in_run = true;
+      return true;
     }
-    t = std::min(t_max[a], t_exit);
-    cell[a] += step[a];
-    if (cell[a] < 0 || cell[a] >= counts[a]) break;
-    index += stride[a];
-    t_max[a] += t_delta[a];
+    if (!in_run) return true;
+    in_run = false;
+    return bool(visit(run_start, t));
+  };
+
+  // The cell holding the ray at t_probe (just inside where it enters), per level.
+  const auto cell_at = [&](double t_probe, int a, int size, int lo, int hi) {
+    return std::clamp(int(std::floor((axis[a].q0 + axis[a].dq * t_probe) / size)), lo, hi);
+  };
+  const double t_probe = t_enter + 1e-9 * std::max(1.0, std::abs(t_exit - t_enter));
+
+  // The supervoxels of block `mb` from t0 to t1; false once visit stops the walk.
+  // `entered`: the axis the ray entered the block through (-1: it starts inside).
+  // Within a block the crossings advance by addition, the axes in registers.
+  const auto walk_block = [&](const int mb[3], double t0, double t1, int entered) {
+    int cell[3], left[3];  // left: crossings before the ray leaves the block
+    double next[3];
+    std::ptrdiff_t index = 0;
+    for (int a = 0; a < 3; ++a) {
+      const int lo = mb[a] * M, hi = std::min(lo + M, counts[a]) - 1;
+      if (a == entered) cell[a] = axis[a].step > 0 ? lo : hi;
+      else cell[a] = cell_at(entered < 0 ? t_probe : t0, a, 1, lo, hi);
+      next[a] = axis[a].exit_of(cell[a], cell[a] + 1);
+      left[a] = axis[a].step > 0 ? hi - cell[a] : axis[a].step < 0 ? cell[a] - lo : INT_MAX;
+      index += cell[a] * stride[a];
+    }
+    double nx = next[0], ny = next[1], nz = next[2];
+    int left_x = left[0], left_y = left[1], left_z = left[2];
+    const double delta_x = std::abs(axis[0].inv_dq), delta_y = std::abs(axis[1].inv_dq), delta_z = std::abs(axis[2].inv_dq);
+    const std::ptrdiff_t step_x = axis[0].step, step_y = axis[1].step * stride[1], step_z = axis[2].step * stride[2];
+    double t = t0;
+    while (t < t1) {
+      if (!at(full[index] != 0, t)) return false;
+      if (nx < ny && nx < nz) {  // the first plane: x's (ties go to the later axis)
+        t = std::min(nx, t1);
+        if (--left_x < 0) break;  // into the next block
+        index += step_x;
+        nx += delta_x;
+      } else if (ny < nz) {
+        t = std::min(ny, t1);
+        if (--left_y < 0) break;
+        index += step_y;
+        ny += delta_y;
+      } else {
+        t = std::min(nz, t1);
+        if (--left_z < 0) break;
+        index += step_z;
+        nz += delta_z;
+      }
+    }
+    return true;
+  };
+
+  int mb[3];
+  double next[3];
+  std::ptrdiff_t macro_index = 0;
+  for (int a = 0; a < 3; ++a) {
+    mb[a] = cell_at(t_probe, a, M, 0, macro_counts[a] - 1);
+    next[a] = axis[a].exit_of(mb[a] * M, mb[a] * M + M);
+    macro_index += mb[a] * macro_stride[a];
+  }
+  double t = t_enter;
+  int entered = -1;
+  while (t < t_exit) {
+    const int a = supervoxel_walk::first_axis(next);
+    const double t_out = std::min(next[a], t_exit);
+    if (macro_full[macro_index]) {
+      if (!walk_block(mb, t, t_out, entered)) return;
+    } else if (!at(false, t)) {
+      return;
+    }
+    t = t_out;
+    mb[a] += axis[a].step;
+    if (mb[a] < 0 || mb[a] >= macro_counts[a]) break;
+    macro_index += axis[a].step * macro_stride[a];
+    next[a] = axis[a].exit_of(mb[a] * M, mb[a] * M + M);
+    entered = a;
   }
   if (in_run) visit(run_start, std::min(t, t_exit));
 }
