@@ -159,6 +159,8 @@ const std::vector<Entry>& entries() {
          }},
         {{"-presence", "PARC presence acceleration: on or off"},
          [](SessionSettings& s, auto& n, auto& v) { s.job.settings.presence = one_of(n, v, {"on", "off"}) == "on"; }},
+        {{"-ray-packets", "pre-integrated unshaded rays eight at a time (AVX2 builds): on or off"},
+         [](SessionSettings& s, auto& n, auto& v) { s.job.settings.ray_packets = one_of(n, v, {"on", "off"}) == "on"; }},
         {{"-reference", "high-accuracy reference mode: on or off"},
          [](SessionSettings& s, auto& n, auto& v) {
            s.job.settings.reference = s.mesh.render.reference = one_of(n, v, {"on", "off"}) == "on";
