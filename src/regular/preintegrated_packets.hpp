@@ -12,11 +12,6 @@
 // exactly what RayCaster's scalar `integrate` does: stretch j from lattice
 // sample j to j + 1, the first and last cut at the region's entry and exit,
 // a run's front sampled unless the previous run ended there.
-#if defined(__AVX2__) && defined(__FMA__)
-#define PVR_RAY_PACKETS 1
-
-#include <immintrin.h>
-
 #include <algorithm>
 #include <cstdint>
 #include <type_traits>
@@ -68,6 +63,15 @@ struct TileRays {
  private:
   int first_run_ = 0;
 };
+
+}  // namespace pvr::packets
+
+#if defined(__AVX2__) && defined(__FMA__)
+#define PVR_RAY_PACKETS 1
+
+#include <immintrin.h>
+
+namespace pvr::packets {
 
 // Trilinear samples at eight points, as VolumeSampler::sample_inside.
 template <class Voxel>
@@ -174,10 +178,10 @@ struct PacketStats {
 // a time. dt: the step in world units; with use_ert, a ray stops once its
 // opacity reaches ert.
 template <class Voxel>
-void integrate_tile(const TileRays& tile, const Trilinear8<Voxel>& sample, const PreintegratedTable& table,
-                    const PreintegratedTable8& table8, float dt, bool use_ert, float ert, Image& image,
-                    PacketStats& stats) {
+void integrate_tile(const TileRays& tile, const Trilinear8<Voxel>& sample, const PreintegratedTable& table, float dt,
+                    bool use_ert, float ert, Image& image, PacketStats& stats) {
   constexpr int kLanes = 8;
+  const PreintegratedTable8 table8(table.lattice());
   // The lanes' state lives in memory: lanes change rays and runs one at a time.
   alignas(32) float ox[kLanes], oy[kLanes], oz[kLanes], dx[kLanes], dy[kLanes], dz[kLanes];
   alignas(32) float t_enter[kLanes], t_exit[kLanes], t_prev[kLanes], s_prev[kLanes];

@@ -315,8 +315,6 @@ void RayCaster::render_tiles(const Camera& camera, PixelRect rect, const Classif
   const bool use_packets = kPacketable && settings_.ray_packets && last_sample_index(camera) < double(1 << 24) &&
                            std::size_t(volume_.dims.x) * volume_.dims.y * volume_.dims.z < (std::size_t(1) << 31);
   const packets::Trilinear8<Voxel> sample8(sampler);
-  std::optional<packets::PreintegratedTable8> table8;
-  if constexpr (kPacketable) table8.emplace(classify.table.lattice());
   // The tile's rays and their runs of stretches (integrate's), then the packets.
   const auto cast_tile_in_packets = [&](packets::TileRays& tile_rays, int x0, int y0, int x1, int y1,
                                         std::uint64_t& ray_count, std::uint64_t& sample_count,
@@ -346,173 +344,173 @@ void RayCaster::render_tiles(const Camera& camera, PixelRect rect, const Classif
         }
       }
       packets::PacketStats ps;
-      packets::integrate_tile(tile_rays, sample8, classify.table, *table8, float(dt), use_ert, float(ert), image, ps);
+      packets::integrate_tile(tile_rays, sample8, classify.table, float(dt), use_ert, float(ert), image, ps);
       sample_count += ps.samples;
       early_count += ps.terminated_early;
     }
   };
 #else
   const bool use_packets = false;
+  const auto cast_tile_in_packets = [](packets::TileRays&, int, int, int, int, std::uint64_t&, std::uint64_t&,
+                                       std::uint64_t&) {};
 #endif
 
 #pragma omp parallel reduction(+ : rays, samples, early, packed)
   {
-#ifdef PVR_RAY_PACKETS
-  packets::TileRays tile_rays;  // the packet path's, reused by this thread's tiles
-#endif
+    packets::TileRays tile_rays;  // the packet path's, reused by this thread's tiles
 #pragma omp for schedule(dynamic, 1)
-  for (int tile = 0; tile < tile_count; ++tile) {
-    const int tx = (tile % tiles_x) * kTile, ty = (tile / tiles_x) * kTile;
-    const int x0 = std::max(tx, covered.x0 - rect.x0), y0 = std::max(ty, covered.y0 - rect.y0);
-    const int x1 = std::min({tx + kTile, image.width(), covered.x1 - rect.x0});
-    const int y1 = std::min({ty + kTile, image.height(), covered.y1 - rect.y0});
-#ifdef PVR_RAY_PACKETS
-    if (use_packets) cast_tile_in_packets(tile_rays, x0, y0, x1, y1, packed, samples, early);
-#endif
-    if (!use_packets)  // one ray at a time
-    for (int py = y0; py < y1; ++py) {
-      RegionRay rr;
-      for (int px = x0; px < x1; ++px) {
-        if (!clip_ray(px, py, rr)) continue;
-        ++rays;
-        const Ray& ray = rr.world;
-        const glm::dvec3 &o = rr.o, &d = rr.d;
-        const double t_enter = rr.t_enter, t_exit = rr.t_exit;
-        const long k_first = rr.k_first, k_last = rr.k_last;
-        const Real ox = Real(o.x), oy = Real(o.y), oz = Real(o.z);
-        const Real dx = Real(d.x), dy = Real(d.y), dz = Real(d.z);
-        const Real world_dir[3] = {Real(ray.direction.x), Real(ray.direction.y), Real(ray.direction.z)};
-        Real ar = 0, ag = 0, ab = 0, aa = 0;
-        bool terminated = false;
+    for (int tile = 0; tile < tile_count; ++tile) {
+      const int tx = (tile % tiles_x) * kTile, ty = (tile / tiles_x) * kTile;
+      const int x0 = std::max(tx, covered.x0 - rect.x0), y0 = std::max(ty, covered.y0 - rect.y0);
+      const int x1 = std::min({tx + kTile, image.width(), covered.x1 - rect.x0});
+      const int y1 = std::min({ty + kTile, image.height(), covered.y1 - rect.y0});
+      if (use_packets) {
+        cast_tile_in_packets(tile_rays, x0, y0, x1, y1, packed, samples, early);
+      } else {  // one ray at a time
+        for (int py = y0; py < y1; ++py) {
+          RegionRay rr;
+          for (int px = x0; px < x1; ++px) {
+            if (!clip_ray(px, py, rr)) continue;
+            ++rays;
+            const Ray& ray = rr.world;
+            const glm::dvec3 &o = rr.o, &d = rr.d;
+            const double t_enter = rr.t_enter, t_exit = rr.t_exit;
+            const long k_first = rr.k_first, k_last = rr.k_last;
+            const Real ox = Real(o.x), oy = Real(o.y), oz = Real(o.z);
+            const Real dx = Real(d.x), dy = Real(d.y), dz = Real(d.z);
+            const Real world_dir[3] = {Real(ray.direction.x), Real(ray.direction.y), Real(ray.direction.z)};
+            Real ar = 0, ag = 0, ab = 0, aa = 0;
+            bool terminated = false;
 
-        // Samples k in [ka, kb]; false once the ray is opaque enough to stop.
-        const auto march = [&](long ka, long kb) -> bool {
-          if constexpr (std::is_same_v<Classifier, PreintegratedClassifier>) return true;  // integrate() instead
-          else {
-          samples += std::uint64_t(kb - ka + 1);
-          // In batches: the batch's trilinear samples are independent of one another
-          // and of the compositing chain, so their loads overlap.
-          constexpr int kBatch = 8;
-          for (long k0 = ka; k0 <= kb; k0 += kBatch) {
-            const int n = int(std::min<long>(kBatch, kb - k0 + 1));
-            Real scalar[kBatch];
-            for (int i = 0; i < n; ++i) {
-              // Each position from k alone (no running sum): every traversal that
-              // takes sample k takes it at bit-identical coordinates.
-              const Real t = (Real(k0 + i) + Real(0.5)) * Real(dt);
-              scalar[i] = sampler.sample_inside(ox + dx * t, oy + dy * t, oz + dz * t);
-            }
-            for (int i = 0; i < n; ++i) {
-              const ClassifiedSample<Real> c = classify(scalar[i]);
-              if (!(c.alpha > Real(0))) continue;
-              const Real alpha = c.alpha;
-              Real r = c.r, g = c.g, b = c.b;
-              if constexpr (kShading != Shading::None) {
-                const Real t = (Real(k0 + i) + Real(0.5)) * Real(dt);
-                shade<kShading>(sampler, grad_scale, world_dir, r, g, b, ox + dx * t, oy + dy * t, oz + dz * t);
+            // Samples k in [ka, kb]; false once the ray is opaque enough to stop.
+            const auto march = [&](long ka, long kb) -> bool {
+              if constexpr (std::is_same_v<Classifier, PreintegratedClassifier>) return true;  // integrate() instead
+              else {
+              samples += std::uint64_t(kb - ka + 1);
+              // In batches: the batch's trilinear samples are independent of one another
+              // and of the compositing chain, so their loads overlap.
+              constexpr int kBatch = 8;
+              for (long k0 = ka; k0 <= kb; k0 += kBatch) {
+                const int n = int(std::min<long>(kBatch, kb - k0 + 1));
+                Real scalar[kBatch];
+                for (int i = 0; i < n; ++i) {
+                  // Each position from k alone (no running sum): every traversal that
+                  // takes sample k takes it at bit-identical coordinates.
+                  const Real t = (Real(k0 + i) + Real(0.5)) * Real(dt);
+                  scalar[i] = sampler.sample_inside(ox + dx * t, oy + dy * t, oz + dz * t);
+                }
+                for (int i = 0; i < n; ++i) {
+                  const ClassifiedSample<Real> c = classify(scalar[i]);
+                  if (!(c.alpha > Real(0))) continue;
+                  const Real alpha = c.alpha;
+                  Real r = c.r, g = c.g, b = c.b;
+                  if constexpr (kShading != Shading::None) {
+                    const Real t = (Real(k0 + i) + Real(0.5)) * Real(dt);
+                    shade<kShading>(sampler, grad_scale, world_dir, r, g, b, ox + dx * t, oy + dy * t, oz + dz * t);
+                  }
+                  const Real w = alpha * (Real(1) - aa);
+                  ar += r * w;
+                  ag += g * w;
+                  ab += b * w;
+                  aa += w;
+                  if (use_ert && aa >= ert) {
+                    samples -= std::uint64_t(kb - (k0 + n - 1));  // the batches not taken
+                    terminated = true;
+                    return false;
+                  }
+                }
               }
-              const Real w = alpha * (Real(1) - aa);
-              ar += r * w;
-              ag += g * w;
-              ab += b * w;
-              aa += w;
-              if (use_ert && aa >= ert) {
-                samples -= std::uint64_t(kb - (k0 + n - 1));  // the batches not taken
-                terminated = true;
-                return false;
+              return true;
               }
-            }
-          }
-          return true;
-          }
-        };
-
-        // Pre-integrated: the ray in stretches between consecutive lattice samples.
-        // Stretch j runs from sample j to sample j + 1; the first (j = k_first - 1)
-        // starts where the ray enters the region and the last (j = k_last) ends where
-        // it leaves, so neighbouring regions tile the ray without gap or overlap.
-        // integrate(j0, j1) takes stretches j0..j1 not taken yet; PARC asks for those
-        // touching each run of full supervoxels, empty ones contributing nothing.
-        long next_stretch = k_first - 1;
-        Real t_prev = 0, s_prev = 0;
-        long prev_at = k_first - 2;  // the lattice index whose scalar s_prev holds (k_first - 1: the entry)
-        const auto integrate = [&](long j0, long j1) -> bool {
-          if constexpr (std::is_same_v<Classifier, PreintegratedClassifier>) {
-            j0 = std::max(j0, next_stretch);
-            j1 = std::min(j1, k_last);
-            if (j0 > j1) return true;
-            next_stretch = j1 + 1;
-            const auto point = [&](long k) -> Real {  // the ray parameter of stretch k's front
-              return k < k_first ? Real(t_enter) : k > k_last ? Real(t_exit) : (Real(k) + Real(0.5)) * Real(dt);
             };
-            if (prev_at != j0) {
-              t_prev = point(j0);
-              s_prev = sampler.sample_inside(ox + dx * t_prev, oy + dy * t_prev, oz + dz * t_prev);
-              ++samples;
-            }
-            for (long j = j0; j <= j1; ++j) {
-              const Real t = point(j + 1);
-              const Real sx = ox + dx * t, sy = oy + dy * t, sz = oz + dz * t;
-              const Real s_here = sampler.sample_inside(sx, sy, sz);
-              ++samples;
-              const PreintegratedTable::Entry e = (j < k_first || j >= k_last)
-                                                      ? classify.table.stretch(s_prev, s_here, (t - t_prev) / Real(dt))
-                                                      : classify.table.step(s_prev, s_here);
-              t_prev = t;
-              s_prev = s_here;
-              prev_at = j + 1;
-              if (!(e.alpha > Real(0))) continue;
-              Real r = e.r, g = e.g, b = e.b;
-              if constexpr (kShading != Shading::None) {  // shaded at the stretch's back end
-                const Real inv = Real(1) / e.alpha;  // shade the colour, not its premultiplied form
-                r *= inv, g *= inv, b *= inv;
-                shade<kShading>(sampler, grad_scale, world_dir, r, g, b, sx, sy, sz);
-                r *= e.alpha, g *= e.alpha, b *= e.alpha;
-              }
-              const Real w = Real(1) - aa;
-              ar += r * w;
-              ag += g * w;
-              ab += b * w;
-              aa += e.alpha * w;
-              if (use_ert && aa >= ert) {
-                terminated = true;
-                return false;
-              }
-            }
-          }
-          return true;
-        };
 
-        if constexpr (std::is_same_v<Classifier, PreintegratedClassifier>) {
-          if constexpr (kPresence) {
-            for_each_full_interval(grid_, o - block_offset, d, t_enter, t_exit, [&](double ta, double tb) {
-              // The run's lattice samples a..b (samples in [ta, tb)), and the stretches touching it.
-              const long a = long(std::ceil(ta / dt - 0.5)), b = long(std::ceil(tb / dt - 0.5)) - 1;
-              return integrate(a - 1, b);
-            });
-          } else {
-            integrate(k_first - 1, k_last);
+            // Pre-integrated: the ray in stretches between consecutive lattice samples.
+            // Stretch j runs from sample j to sample j + 1; the first (j = k_first - 1)
+            // starts where the ray enters the region and the last (j = k_last) ends where
+            // it leaves, so neighbouring regions tile the ray without gap or overlap.
+            // integrate(j0, j1) takes stretches j0..j1 not taken yet; PARC asks for those
+            // touching each run of full supervoxels, empty ones contributing nothing.
+            long next_stretch = k_first - 1;
+            Real t_prev = 0, s_prev = 0;
+            long prev_at = k_first - 2;  // the lattice index whose scalar s_prev holds (k_first - 1: the entry)
+            const auto integrate = [&](long j0, long j1) -> bool {
+              if constexpr (std::is_same_v<Classifier, PreintegratedClassifier>) {
+                j0 = std::max(j0, next_stretch);
+                j1 = std::min(j1, k_last);
+                if (j0 > j1) return true;
+                next_stretch = j1 + 1;
+                const auto point = [&](long k) -> Real {  // the ray parameter of stretch k's front
+                  return k < k_first ? Real(t_enter) : k > k_last ? Real(t_exit) : (Real(k) + Real(0.5)) * Real(dt);
+                };
+                if (prev_at != j0) {
+                  t_prev = point(j0);
+                  s_prev = sampler.sample_inside(ox + dx * t_prev, oy + dy * t_prev, oz + dz * t_prev);
+                  ++samples;
+                }
+                for (long j = j0; j <= j1; ++j) {
+                  const Real t = point(j + 1);
+                  const Real sx = ox + dx * t, sy = oy + dy * t, sz = oz + dz * t;
+                  const Real s_here = sampler.sample_inside(sx, sy, sz);
+                  ++samples;
+                  const PreintegratedTable::Entry e =
+                      (j < k_first || j >= k_last) ? classify.table.stretch(s_prev, s_here, (t - t_prev) / Real(dt))
+                                                   : classify.table.step(s_prev, s_here);
+                  t_prev = t;
+                  s_prev = s_here;
+                  prev_at = j + 1;
+                  if (!(e.alpha > Real(0))) continue;
+                  Real r = e.r, g = e.g, b = e.b;
+                  if constexpr (kShading != Shading::None) {  // shaded at the stretch's back end
+                    const Real inv = Real(1) / e.alpha;  // shade the colour, not its premultiplied form
+                    r *= inv, g *= inv, b *= inv;
+                    shade<kShading>(sampler, grad_scale, world_dir, r, g, b, sx, sy, sz);
+                    r *= e.alpha, g *= e.alpha, b *= e.alpha;
+                  }
+                  const Real w = Real(1) - aa;
+                  ar += r * w;
+                  ag += g * w;
+                  ab += b * w;
+                  aa += e.alpha * w;
+                  if (use_ert && aa >= ert) {
+                    terminated = true;
+                    return false;
+                  }
+                }
+              }
+              return true;
+            };
+
+            if constexpr (std::is_same_v<Classifier, PreintegratedClassifier>) {
+              if constexpr (kPresence) {
+                for_each_full_interval(grid_, o - block_offset, d, t_enter, t_exit, [&](double ta, double tb) {
+                  // The run's lattice samples a..b (samples in [ta, tb)), and the stretches touching it.
+                  const long a = long(std::ceil(ta / dt - 0.5)), b = long(std::ceil(tb / dt - 0.5)) - 1;
+                  return integrate(a - 1, b);
+                });
+              } else {
+                integrate(k_first - 1, k_last);
+              }
+            } else if constexpr (kPresence) {
+              long next_k = k_first;
+              for_each_full_interval(grid_, o - block_offset, d, t_enter, t_exit, [&](double ta, double tb) {
+                // Widen by a hair so a sample on a shared face is never lost to rounding.
+                const long ka = std::max(next_k, long(std::ceil(ta / dt - 0.5 - 1e-6)));
+                const long kb = std::min(k_last, long(std::floor(tb / dt - 0.5 + 1e-6)));
+                if (ka > kb) return true;
+                next_k = kb + 1;
+                return march(ka, kb);
+              });
+            } else {
+              march(k_first, k_last);
+            }
+            if (terminated) ++early;
+            image.at(px, py) = {float(ar), float(ag), float(ab), float(aa)};
           }
-        } else if constexpr (kPresence) {
-          long next_k = k_first;
-          for_each_full_interval(grid_, o - block_offset, d, t_enter, t_exit, [&](double ta, double tb) {
-            // Widen by a hair so a sample on a shared face is never lost to rounding.
-            const long ka = std::max(next_k, long(std::ceil(ta / dt - 0.5 - 1e-6)));
-            const long kb = std::min(k_last, long(std::floor(tb / dt - 0.5 + 1e-6)));
-            if (ka > kb) return true;
-            next_k = kb + 1;
-            return march(ka, kb);
-          });
-        } else {
-          march(k_first, k_last);
         }
-        if (terminated) ++early;
-        image.at(px, py) = {float(ar), float(ag), float(ab), float(aa)};
       }
+      const int done = ++tiles_done;
+      if (progress && omp_get_thread_num() == 0) progress(std::size_t(done), std::size_t(tile_count));
     }
-    const int done = ++tiles_done;
-    if (progress && omp_get_thread_num() == 0) progress(std::size_t(done), std::size_t(tile_count));
-  }
   }
   stats.rays += rays + packed;
   stats.rays_in_packets += packed;
