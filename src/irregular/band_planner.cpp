@@ -31,16 +31,16 @@ std::pair<int, int> covered_rows(const TetMesh& mesh, const MeshCamera& camera, 
   return {lo, hi};
 }
 
-std::vector<int> balanced_bands(const TetMesh& mesh, const MeshCamera& camera, int row_lo, int row_hi, int bands, int threads,
-                                std::vector<double>& vertex_y) {
+void project_vertices(const TetMesh& mesh, const MeshCamera& camera, int threads, std::vector<ScreenVertex>& screen) {
   const std::size_t nv = mesh.positions.size();
-  vertex_y.resize(nv);
-  std::vector<double> vertex_x(nv);
+  screen.resize(nv);
 #pragma omp parallel for schedule(static) num_threads(threads)
-  for (std::size_t v = 0; v < nv; ++v) {
-    const ScreenVertex s = camera.screen(mesh.positions[v]);
-    vertex_x[v] = s.x, vertex_y[v] = s.y;
-  }
+  for (std::size_t v = 0; v < nv; ++v) screen[v] = camera.screen(mesh.positions[v]);
+}
+
+std::vector<int> balanced_bands(const TetMesh& mesh, const MeshCamera& camera, int row_lo, int row_hi, int bands, int threads,
+                                const std::vector<ScreenVertex>& screen) {
+  const std::size_t nv = mesh.positions.size();
   const double width = camera.camera().width();
   const int rows = row_hi - row_lo;
   // Row r's scanline is sample_y(r); a y range [lo, hi) holds rows ceil(lo - sample_y(0)) .. ceil(hi - sample_y(0)) - 1.
@@ -56,8 +56,8 @@ std::vector<int> balanced_bands(const TetMesh& mesh, const MeshCamera& camera, i
     for (std::size_t t = 0; t < mesh.tets.size(); ++t) {
       double lo = INFINITY, hi = -INFINITY, left = INFINITY, right = -INFINITY;
       for (std::uint32_t v : mesh.tets[t]) {
-        lo = std::min(lo, vertex_y[v]), hi = std::max(hi, vertex_y[v]);
-        left = std::min(left, vertex_x[v]), right = std::max(right, vertex_x[v]);
+        lo = std::min(lo, screen[v].y), hi = std::max(hi, screen[v].y);
+        left = std::min(left, screen[v].x), right = std::max(right, screen[v].x);
       }
       const double pixels = std::clamp(std::min(right, width) - std::max(left, 0.0), 0.0, width);
       const double work = kMicrosecondsPerTetRow + kMicrosecondsPerTetPixel * pixels;
@@ -66,7 +66,7 @@ std::vector<int> balanced_bands(const TetMesh& mesh, const MeshCamera& camera, i
     }
 #pragma omp for schedule(static)
     for (std::size_t v = 0; v < nv; ++v) {
-      const std::size_t r = std::size_t(row_at(vertex_y[v]));
+      const std::size_t r = std::size_t(row_at(screen[v].y));
       d[r] += kMicrosecondsPerEvent;  // an event: counted in its row, undone in the next
       d[std::min(r + 1, std::size_t(rows))] -= kMicrosecondsPerEvent;
     }

@@ -14,10 +14,13 @@ std::pair<int, int> covered_rows(const TetMesh& mesh, const MeshCamera& camera, 
 
 // Bands' first rows (and row_hi last) of about equal work for `threads`. A row's
 // work is estimated from the vertices whose events fall in it and the
-// tetrahedra crossing it, each by its width in pixels; one parallel pass over
-// the vertices' screen positions, whose y (left in vertex_y) the bands' starts
-// then read instead of projecting again.
+// tetrahedra crossing it, each by its width in pixels, from the vertices'
+// screen positions (project_vertices).
 std::vector<int> balanced_bands(const TetMesh& mesh, const MeshCamera& camera, int row_lo, int row_hi, int bands, int threads,
-                                std::vector<double>& vertex_y);
+                                const std::vector<ScreenVertex>& screen);
+
+// Every vertex's screen position, projected once a frame on `threads`: the
+// sweeps read it instead of projecting a vertex for each tetrahedron around it.
+void project_vertices(const TetMesh& mesh, const MeshCamera& camera, int threads, std::vector<ScreenVertex>& screen);
 
 }  // namespace pvr::sweep_detail

@@ -25,8 +25,8 @@ struct SliceSource {
   const MeshCamera& camera;
   const MeshRenderSettings& settings;  // scanline_stats: keep the exact active-edge count
   int width;
-  const std::vector<double>* vertex_y;  // with several bands: every vertex's screen y (their starts read it)
-  const TetBoxTree* tree;               // lock-step only
+  const std::vector<ScreenVertex>& screen;  // every vertex's screen position, this frame's
+  const TetBoxTree* tree;                   // lock-step only
 };
 
 class SliceSweep {
@@ -47,8 +47,8 @@ class SliceSweep {
 
  private:
   static const TetBoxTree& empty_tree();
-  ScreenVertex screen(std::uint32_t v) const { return c_.camera.screen(c_.mesh.positions[v]); }
-  double vertex_y(std::uint32_t v) const { return c_.vertex_y ? (*c_.vertex_y)[v] : screen(v).y; }
+  const ScreenVertex& screen(std::uint32_t v) const { return c_.screen[v]; }
+  double vertex_y(std::uint32_t v) const { return c_.screen[v].y; }
   ActiveTet make_active(std::uint32_t t) const;
   void push(std::uint32_t v, double y, std::uint32_t tet);
   void seed_external_vertices();

@@ -37,8 +37,8 @@ struct Context {
   const MeshCamera& camera;
   const MeshRenderSettings& settings;
   int width, height;
-  const std::vector<double>* vertex_y;  // with several bands: every vertex's screen y (their starts read it)
-  const TetBoxTree* tree;               // lock-step only
+  const std::vector<ScreenVertex>& screen;  // every vertex's screen position, this frame's
+  const TetBoxTree* tree;                   // lock-step only
 };
 
 // render_mesh_sweep's sink: the stretches composited front to back into the pixel.
@@ -87,7 +87,7 @@ class BandSweep {
       : c_(c),
         row_begin_(row_begin),
         row_end_(row_end),
-        slices_({c.mesh, c.camera, c.settings, c.width, c.vertex_y, c.tree}, row_begin, first_band),
+        slices_({c.mesh, c.camera, c.settings, c.width, c.screen, c.tree}, row_begin, first_band),
         segment_builder_(c.mesh, c.width),
         depth_order_(std::in_place_type<IncrementalDepthOrder>, c.settings.order == DepthOrder::Coherent) {
     if (c.settings.order == DepthOrder::Tree) depth_order_.emplace<TreeDepthOrder>();
@@ -210,9 +210,10 @@ void sweep_frame(const TetMesh& mesh, const MeshCamera& camera, const MeshRender
   std::size_t rows_done = 0;
   const int threads = settings.threads > 0 ? settings.threads : omp_get_max_threads();
   const int rows = row_hi - row_lo;
-  std::vector<double> vertex_y;
+  std::vector<ScreenVertex> screen;
+  project_vertices(mesh, camera, threads, screen);
   const std::vector<int> bounds = threads == 1 ? std::vector<int>{row_lo, row_hi}
-                                               : balanced_bands(mesh, camera, row_lo, row_hi, std::min(rows, 3 * threads), threads, vertex_y);
+                                               : balanced_bands(mesh, camera, row_lo, row_hi, std::min(rows, 3 * threads), threads, screen);
   const int bands = int(bounds.size()) - 1;
   std::unique_ptr<TetBoxTree> own_tree;
   const TetBoxTree* tree = nullptr;
@@ -220,14 +221,9 @@ void sweep_frame(const TetMesh& mesh, const MeshCamera& camera, const MeshRender
     if (!given_tree) own_tree = std::make_unique<TetBoxTree>(mesh);
     tree = given_tree ? given_tree : own_tree.get();
     stats.box_tree_bytes = tree->bytes();
-    // The rebuild classifies tetrahedra by their vertices' screen y: one array for all bands.
-    if (vertex_y.empty()) {
-      vertex_y.resize(mesh.positions.size());
-      for (std::size_t v = 0; v < vertex_y.size(); ++v) vertex_y[v] = camera.screen(mesh.positions[v]).y;
-    }
   }
   const Context context{mesh, progress, progress_mutex, rows_done, std::size_t(rows), camera, settings, cam.width(), cam.height(),
-                        vertex_y.empty() ? nullptr : &vertex_y, tree};
+                        screen, tree};
   std::vector<std::vector<ScanlineStats>> lines(std::size_t(bands), std::vector<ScanlineStats>{});
   std::mutex merge;
   std::size_t band_bytes = 0;
@@ -258,7 +254,7 @@ void sweep_frame(const TetMesh& mesh, const MeshCamera& camera, const MeshRender
     }
   }
   if (failure) std::rethrow_exception(failure);
-  stats.working_bytes = band_bytes * std::size_t(std::min(threads, bands)) + extra_bytes + vertex_y.capacity() * sizeof(double);
+  stats.working_bytes = band_bytes * std::size_t(std::min(threads, bands)) + extra_bytes + screen.capacity() * sizeof(ScreenVertex);
   stats.working_bytes_per_thread = band_bytes;
   for (auto& band : lines) stats.scanlines.insert(stats.scanlines.end(), band.begin(), band.end());
 }

@@ -155,12 +155,22 @@ class PreintegratedTable8 {
     const __m256i i = _mm256_cvttps_epi32(_mm256_fmadd_ps(_mm256_sub_ps(front, lo_), scale_, half));
     const __m256i j = _mm256_cvttps_epi32(_mm256_fmadd_ps(_mm256_sub_ps(back, lo_), scale_, half));
     // Four floats an entry; lanes not answered read entry 0.
-    const __m256i at = _mm256_and_si256(_mm256_slli_epi32(_mm256_add_epi32(_mm256_mullo_epi32(i, bins_), j), 2),
-                                        _mm256_castps_si256(inside));
-    r = _mm256_i32gather_ps(entries_, at, 4);
-    g = _mm256_i32gather_ps(entries_ + 1, at, 4);
-    b = _mm256_i32gather_ps(entries_ + 2, at, 4);
-    a = _mm256_i32gather_ps(entries_ + 3, at, 4);
+    alignas(32) int at[8];
+    _mm256_store_si256(reinterpret_cast<__m256i*>(at),
+                       _mm256_and_si256(_mm256_slli_epi32(_mm256_add_epi32(_mm256_mullo_epi32(i, bins_), j), 2),
+                                        _mm256_castps_si256(inside)));
+    // Each entry by one 16-byte load and the eight transposed, not four gathers
+    // (a gather of eight floats costs about as much as eight loads).
+    const auto pair = [&](int l) {  // entries l and l + 4, one in each 128-bit half
+      return _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_loadu_ps(entries_ + at[l])), _mm_loadu_ps(entries_ + at[l + 4]), 1);
+    };
+    const __m256 e0 = pair(0), e1 = pair(1), e2 = pair(2), e3 = pair(3);
+    const __m256 rg01 = _mm256_unpacklo_ps(e0, e1), ba01 = _mm256_unpackhi_ps(e0, e1);
+    const __m256 rg23 = _mm256_unpacklo_ps(e2, e3), ba23 = _mm256_unpackhi_ps(e2, e3);
+    r = _mm256_shuffle_ps(rg01, rg23, 0x44);
+    g = _mm256_shuffle_ps(rg01, rg23, 0xEE);
+    b = _mm256_shuffle_ps(ba01, ba23, 0x44);
+    a = _mm256_shuffle_ps(ba01, ba23, 0xEE);
     return inside;
   }
 
