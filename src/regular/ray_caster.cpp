@@ -70,10 +70,10 @@ bool clip_to_box(const glm::dvec3& o, const glm::dvec3& d, const glm::dvec3& lo,
       if (o[a] < lo[a] || o[a] > hi[a] || (o[a] == hi[a] && !closed_hi[a])) return false;
       continue;
     }
-    double ta = (lo[a] - o[a]) / d[a], tb = (hi[a] - o[a]) / d[a];
-    if (ta > tb) std::swap(ta, tb);
-    t0 = std::max(t0, ta);
-    t1 = std::min(t1, tb);
+    const double inv = 1.0 / d[a];  // one division, not two: the divider is a ray's costliest unit
+    const double ta = (lo[a] - o[a]) * inv, tb = (hi[a] - o[a]) * inv;
+    t0 = std::max(t0, std::min(ta, tb));
+    t1 = std::min(t1, std::max(ta, tb));
   }
   return t0 <= t1;
 }
@@ -285,6 +285,7 @@ void RayCaster::render_tiles(const Camera& camera, PixelRect rect, const Classif
   const glm::dvec3 block_offset(block_.offset);
   const glm::bvec3 closed_hi = glm::equal(block_.region_hi, block_.global_dims - 1);
   const double dt = settings_.step * volume_.voxel_unit();  // world units between samples
+  const double inv_dt = 1.0 / dt;  // parameters to sample indices by multiplying: divisions cost a ray dearly
   const bool use_ert = settings_.ert < 1.0;
   const Real ert = Real(settings_.ert);
 
@@ -303,8 +304,8 @@ void RayCaster::render_tiles(const Camera& camera, PixelRect rect, const Classif
     r.d = r.world.direction * inv_spacing;
     if (!clip_to_box(r.o, r.d, region_lo, region_hi, closed_hi, r.t_enter, r.t_exit)) return false;
     // Samples with t in [t_enter, t_exit): a shared face's sample goes to one side only.
-    r.k_first = long(std::ceil(r.t_enter / dt - 0.5));
-    r.k_last = long(std::ceil(r.t_exit / dt - 0.5)) - 1;
+    r.k_first = long(std::ceil(r.t_enter * inv_dt - 0.5));
+    r.k_last = long(std::ceil(r.t_exit * inv_dt - 0.5)) - 1;
     return true;
   };
 
@@ -332,7 +333,7 @@ void RayCaster::render_tiles(const Camera& camera, PixelRect rect, const Classif
           long next = rr.k_first - 1;
           if constexpr (kPresence) {
             for_each_full_interval(grid_, rr.o - block_offset, rr.d, rr.t_enter, rr.t_exit, [&](double ta, double tb) {
-              const long a = long(std::ceil(ta / dt - 0.5)), b = long(std::ceil(tb / dt - 0.5)) - 1;
+              const long a = long(std::ceil(ta * inv_dt - 0.5)), b = long(std::ceil(tb * inv_dt - 0.5)) - 1;
               tile_rays.add_run(a - 1, b, rr.k_last, next);
               return true;
             });
@@ -484,7 +485,7 @@ void RayCaster::render_tiles(const Camera& camera, PixelRect rect, const Classif
               if constexpr (kPresence) {
                 for_each_full_interval(grid_, o - block_offset, d, t_enter, t_exit, [&](double ta, double tb) {
                   // The run's lattice samples a..b (samples in [ta, tb)), and the stretches touching it.
-                  const long a = long(std::ceil(ta / dt - 0.5)), b = long(std::ceil(tb / dt - 0.5)) - 1;
+                  const long a = long(std::ceil(ta * inv_dt - 0.5)), b = long(std::ceil(tb * inv_dt - 0.5)) - 1;
                   return integrate(a - 1, b);
                 });
               } else {
@@ -494,8 +495,8 @@ void RayCaster::render_tiles(const Camera& camera, PixelRect rect, const Classif
               long next_k = k_first;
               for_each_full_interval(grid_, o - block_offset, d, t_enter, t_exit, [&](double ta, double tb) {
                 // Widen by a hair so a sample on a shared face is never lost to rounding.
-                const long ka = std::max(next_k, long(std::ceil(ta / dt - 0.5 - 1e-6)));
-                const long kb = std::min(k_last, long(std::floor(tb / dt - 0.5 + 1e-6)));
+                const long ka = std::max(next_k, long(std::ceil(ta * inv_dt - 0.5 - 1e-6)));
+                const long kb = std::min(k_last, long(std::floor(tb * inv_dt - 0.5 + 1e-6)));
                 if (ka > kb) return true;
                 next_k = kb + 1;
                 return march(ka, kb);

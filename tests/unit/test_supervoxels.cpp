@@ -48,7 +48,9 @@ TEST(SupervoxelGrid, ClassificationIsConservativeForEverySample) {
     SupervoxelGrid grid(v, k);
     grid.classify([&](float lo, float hi) { return table.opacity_nonzero_in(lo, hi); });
     EXPECT_GT(grid.full_count(), 0u);
-    if (k <= 4) EXPECT_LT(grid.full_count(), grid.size());
+    if (k <= 4) {
+      EXPECT_LT(grid.full_count(), grid.size());
+    }
     EXPECT_EQ(grid.full_positions().size(), grid.full_count());
     EXPECT_EQ(grid.full_count_in({0, 0, 0}, grid.counts()), grid.full_count());
     const VolumeSampler<float> sampler(v);

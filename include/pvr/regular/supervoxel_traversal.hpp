@@ -52,12 +52,12 @@ void for_each_full_interval(const SupervoxelGrid& grid, glm::dvec3 origin, glm::
                             double t_exit, Visit&& visit) {
   using supervoxel_walk::Axis;
   constexpr int M = SupervoxelGrid::kMacro;
-  const double k = grid.k();
+  const double k = grid.k(), inv_k = 1.0 / k;  // exact for the usual powers of two
   const glm::ivec3 counts = grid.counts(), macro_counts = grid.macro_counts();
   Axis axis[3];
-  for (int a = 0; a < 3; ++a) {
-    const double dq = direction[a] / k;
-    axis[a] = {origin[a] / k, dq, dq != 0 ? 1.0 / dq : 0.0, dq > 0 ? 1 : dq < 0 ? -1 : 0};
+  for (int a = 0; a < 3; ++a) {  // one division an axis: they are the walk's costliest setup
+    const double dq = direction[a] * inv_k;
+    axis[a] = {origin[a] * inv_k, dq, dq != 0 ? k / direction[a] : 0.0, dq > 0 ? 1 : dq < 0 ? -1 : 0};
   }
   const std::uint8_t* full = grid.full_flags();
   const std::uint8_t* macro_full = grid.macro_full_flags();
