@@ -16,7 +16,8 @@
 #             rank, frames in flight, and ParaView (mpirun pvbatch, installed here) side by side
 #   all       every suite above but compare, one after another (what docs/performance.md quotes),
 #             each with the load average at its start and its duration
-# CSV files and PNG plots go to docs/bench/; docs/performance.md discusses them.
+# CSV files and PNG plots go to docs/bench/; docs/performance.md discusses them, and
+# scripts/report_tables.py prints its tables from the CSV files.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${BUILD_DIR:-$root/build}
