@@ -48,7 +48,7 @@ class SliceSweep {
  private:
   static const TetBoxTree& empty_tree();
   const ScreenVertex& screen(std::uint32_t v) const { return c_.screen[v]; }
-  double vertex_y(std::uint32_t v) const { return c_.screen[v].y; }
+  double vertex_y(std::uint32_t v) const { return screen(v).y; }
   ActiveTet make_active(std::uint32_t t) const;
   void push(std::uint32_t v, double y, std::uint32_t tet);
   void seed_external_vertices();

@@ -286,6 +286,9 @@ void RayCaster::render_tiles(const Camera& camera, PixelRect rect, const Classif
   const glm::bvec3 closed_hi = glm::equal(block_.region_hi, block_.global_dims - 1);
   const double dt = settings_.step * volume_.voxel_unit();  // world units between samples
   const double inv_dt = 1.0 / dt;  // parameters to sample indices by multiplying: divisions cost a ray dearly
+  // The first lattice sample at or after parameter t (sample k lies at (k + 1/2) dt): every
+  // region and traversal rounds a parameter to a sample the same way.
+  const auto first_sample_at = [inv_dt](double t) { return long(std::ceil(t * inv_dt - 0.5)); };
   const bool use_ert = settings_.ert < 1.0;
   const Real ert = Real(settings_.ert);
 
@@ -304,8 +307,8 @@ void RayCaster::render_tiles(const Camera& camera, PixelRect rect, const Classif
     r.d = r.world.direction * inv_spacing;
     if (!clip_to_box(r.o, r.d, region_lo, region_hi, closed_hi, r.t_enter, r.t_exit)) return false;
     // Samples with t in [t_enter, t_exit): a shared face's sample goes to one side only.
-    r.k_first = long(std::ceil(r.t_enter * inv_dt - 0.5));
-    r.k_last = long(std::ceil(r.t_exit * inv_dt - 0.5)) - 1;
+    r.k_first = first_sample_at(r.t_enter);
+    r.k_last = first_sample_at(r.t_exit) - 1;
     return true;
   };
 
@@ -333,7 +336,7 @@ void RayCaster::render_tiles(const Camera& camera, PixelRect rect, const Classif
           long next = rr.k_first - 1;
           if constexpr (kPresence) {
             for_each_full_interval(grid_, rr.o - block_offset, rr.d, rr.t_enter, rr.t_exit, [&](double ta, double tb) {
-              const long a = long(std::ceil(ta * inv_dt - 0.5)), b = long(std::ceil(tb * inv_dt - 0.5)) - 1;
+              const long a = first_sample_at(ta), b = first_sample_at(tb) - 1;
               tile_rays.add_run(a - 1, b, rr.k_last, next);
               return true;
             });
@@ -485,7 +488,7 @@ void RayCaster::render_tiles(const Camera& camera, PixelRect rect, const Classif
               if constexpr (kPresence) {
                 for_each_full_interval(grid_, o - block_offset, d, t_enter, t_exit, [&](double ta, double tb) {
                   // The run's lattice samples a..b (samples in [ta, tb)), and the stretches touching it.
-                  const long a = long(std::ceil(ta * inv_dt - 0.5)), b = long(std::ceil(tb * inv_dt - 0.5)) - 1;
+                  const long a = first_sample_at(ta), b = first_sample_at(tb) - 1;
                   return integrate(a - 1, b);
                 });
               } else {
