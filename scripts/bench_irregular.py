@@ -9,8 +9,8 @@
   irregular_scanlines.csv  active tetrahedra and edges, events and time per scanline
                            (the dissertation's Figures 19 and 20)
   irregular_image_size.csv time against image size N (Blunt Fin)
-  irregular_mesh_size.csv  time against mesh size n (TetGen-refined meshes)
-  irregular_lockstep.csv   lock-step against the plain sweep on a disparate mesh
+  irregular_mesh_size.csv  time against mesh size n (TetGen-refined meshes), each slice update
+  irregular_lockstep.csv   lock-step and the buckets against the events' sweep on a disparate mesh
 and the plots irregular_knobs.png, irregular_scanlines.png, irregular_scaling.png.
 
 usage: bench_irregular.py PVR DATA_DIR OUT_DIR [--quick]"""
@@ -67,19 +67,22 @@ def median_ms(doc):
 fin = [os.path.join(data, "plot3d/bluntfinxyz.bin"), "--q", os.path.join(data, "plot3d/bluntfinq.bin")]
 comb = [os.path.join(data, "plot3d/combxyz.bin"), "--q", os.path.join(data, "plot3d/combq.bin")]
 
-# Configurations: the dissertation's plain sweep (balanced tree, one thread) first.
+# Configurations: the dissertation's plain sweep (events, balanced tree, one thread) first.
 configs = [
-    ("plain sweep (tree, exact, 1 thread)", ["--order", "tree", "--threads", "1"]),
-    ("incremental order, exact, 1 thread", ["--order", "incremental", "--threads", "1"]),
-    ("coherent order, exact, 1 thread", ["--order", "coherent", "--threads", "1"]),
+    ("plain sweep (events, tree, exact, 1 thread)", ["--slices", "sweep", "--order", "tree", "--threads", "1"]),
+    ("events, incremental order, exact, 1 thread", ["--slices", "sweep", "--order", "incremental", "--threads", "1"]),
+    ("events, coherent order, exact, 1 thread", ["--slices", "sweep", "--order", "coherent", "--threads", "1"]),
     ("lock-step slices, exact, 1 thread", ["--slices", "lockstep", "--threads", "1"]),
-    ("incremental, exact, 2 threads", ["--threads", "2"]),
-    ("incremental, exact, 2 threads, no ERT", ["--threads", "2", "--ert", "1"]),
-    ("incremental, midpoint, 2 threads", ["--threads", "2", "--integration", "midpoint"]),
-    ("incremental, preintegrated, 2 threads", ["--threads", "2", "--integration", "preintegrated"]),
-    ("incremental, midpoint, 1 thread", ["--threads", "1", "--integration", "midpoint"]),
+    ("buckets, incremental, exact, 1 thread", ["--threads", "1"]),
+    ("buckets, incremental, exact, 2 threads", ["--threads", "2"]),
+    ("buckets, exact, 2 threads, no ERT", ["--threads", "2", "--ert", "1"]),
+    ("events, incremental, midpoint, 2 threads", ["--slices", "sweep", "--threads", "2", "--integration", "midpoint"]),
+    ("buckets, incremental, midpoint, 2 threads", ["--threads", "2", "--integration", "midpoint"]),
+    ("buckets, incremental, preintegrated, 2 threads", ["--threads", "2", "--integration", "preintegrated"]),
+    ("buckets, incremental, midpoint, 1 thread", ["--threads", "1", "--integration", "midpoint"]),
 ]
-few = configs[:1] + configs[4:5] + configs[6:8]
+few = [c for c in configs if c[0].startswith(("plain sweep", "buckets, incremental, exact, 2", "events, incremental, midpoint, 2",
+                                              "buckets, incremental, midpoint, 2", "buckets, incremental, preintegrated"))]
 if quick:
     configs = few
 
@@ -129,7 +132,7 @@ with open(os.path.join(out, "irregular.csv"), "w", newline="") as f:
 probe, _ = render(fin, "{0 0 0 0 0} {1 0 0 0 0}", "8x8", [], "probe", 1)
 fin_tf = tf_for(*probe["mesh"]["scalar_range"], True)
 lines_csv = os.path.join(out, "irregular_scanlines.csv")
-run(["render"] + fin + ["--tf", fin_tf, "--size", "527x200", "--zoom", "2.8", "--threads", "1", "--quiet",
+run(["render"] + fin + ["--tf", fin_tf, "--size", "527x200", "--zoom", "2.8", "--threads", "1", "--slices", "sweep", "--quiet",
                         "--scanline-stats", lines_csv, "--out", os.path.join(work, "lines.png")])
 
 # Time against image size N (Blunt Fin, the same view).
@@ -159,7 +162,7 @@ bounds = ["0.01", "0.003", "0.001", "0.0003"] + ([] if quick else ["0.0001"])
 pts, facets = torus_surface()
 for a in bounds:
     node = tetgen("torus_a" + a.replace(".", "_"), pts, facets, "q1.5a" + a, smooth)
-    for slices in ("sweep", "lockstep"):
+    for slices in ("sweep", "lockstep", "buckets"):
         doc, _ = render([node], tf_for(-1.2, 1.2), "256x256", ["--threads", "1", "--slices", slices], "mesh")
         f0 = doc["frames"][0]
         mesh_rows.append({"mesh": "torus, volume bound " + a, "tetrahedra": doc["mesh"]["tetrahedra"], "slices": slices,
@@ -184,7 +187,7 @@ for k in range(40):
 node = tetgen("disparate", pts, facets, "q1.5", lambda x, y, z: math.sin(3 * x) + y + z * z)
 lock_rows = []
 for side in (32, 64, 128, 256, 512):
-    for slices in ("sweep", "lockstep"):
+    for slices in ("sweep", "lockstep", "buckets"):
         doc, _ = render([node], "{-1 0 0 1 0.05} {3 1 0 0 0.3}", "%dx%d" % (side, side), ["--threads", "1", "--slices", slices], "lock")
         f0 = doc["frames"][0]
         lock_rows.append({"image": "%dx%d" % (side, side), "slices": slices, "ms_median": round(median_ms(doc), 2),
@@ -237,13 +240,13 @@ b1.set_xlabel("image pixels N")
 b1.set_ylabel("ms per frame")
 b1.set_title("Blunt Fin: time against N")
 b1.legend(fontsize=7)
-for slices in ("sweep", "lockstep"):
+for slices in ("sweep", "lockstep", "buckets"):
     sel = [r for r in mesh_rows if r["slices"] == slices]
     b2.loglog([r["tetrahedra"] for r in sel], [r["ms_median"] for r in sel], "o-", label=slices)
 b2.set_xlabel("tetrahedra n")
 b2.set_title("Refined tori, 256x256: time against n")
 b2.legend(fontsize=7)
-for slices in ("sweep", "lockstep"):
+for slices in ("sweep", "lockstep", "buckets"):
     sel = [r for r in lock_rows if r["slices"] == slices]
     b3.loglog([int(r["image"].split("x")[0]) for r in sel], [r["ms_median"] for r in sel], "o-", label=slices)
 b3.set_xlabel("image side")

@@ -248,9 +248,11 @@ for threads in dict.fromkeys(r["threads"] for r in image):
     body.append(["ms per 1,000 stretches, %s thread%s" % (threads, "" if threads == "1" else "s")] +
                 [f(1e3 * float(r["ms_median"]) / float(r["intervals"]), 2) for r in got])
 table(["Blunt Fin, Figure 23 view"] + [r["image"] for r in one], body)
-mesh = [r for r in rows("irregular_mesh_size.csv") if r["slices"] == "sweep"]
+sizes = rows("irregular_mesh_size.csv")
+mesh = [r for r in sizes if r["slices"] == "sweep"]
 table(["refined tori, 256x256, 1 thread"] + [thousands(r["tetrahedra"]) for r in mesh],
-      [["sweep ms"] + [f(r["ms_median"]) for r in mesh], ["events"] + [thousands(r["events"]) for r in mesh]])
+      [[kind + " ms"] + [f(r["ms_median"]) for r in sizes if r["slices"] == kind] for kind in dict.fromkeys(r["slices"] for r in sizes)] +
+      [["events (sweep)"] + [thousands(r["events"]) for r in mesh]])
 
 section("Tetrahedral meshes: lock-step")
 lock = rows("irregular_lockstep.csv")

@@ -53,7 +53,9 @@ set(pvr_data_sources
   irregular/tet_box_tree.cpp
   irregular/segment_builder.cpp
   irregular/band_planner.cpp
+  irregular/active_tets.cpp
   irregular/slice_sweep.cpp
+  irregular/row_buckets.cpp
   irregular/sweep_caster.cpp
   irregular/naive_caster.cpp
   irregular/mesh_render_job.cpp

@@ -62,7 +62,7 @@ class RenderCommand : public Command {
     mesh_only_.push_back(subcommand_->add_option("--order", order_, "Depth order along a scanline: incremental (reused pixel to pixel), coherent (and scanline to scanline) or tree (balanced tree)")
         ->check(CLI::IsMember(kDepthOrderNames.names()))->capture_default_str()->group(mesh_options));
     mesh_only_.push_back(subcommand_->add_option("--slices", slices_,
-                                           "Scanline to scanline: sweep (events), or lockstep (events vs. rebuilding the slice, whichever is first)")
+                                           "Scanline to scanline: buckets (each tetrahedron filed under its first scanline), sweep (events), or lockstep (events vs. rebuilding the slice, whichever is first)")
         ->check(CLI::IsMember(kSliceUpdateNames.names()))->capture_default_str()->group(mesh_options));
     mesh_only_.push_back(subcommand_->add_option("--threads", mesh_job_.settings.threads, "Threads (bands of scanlines); 0: all cores")
         ->capture_default_str()->group(mesh_options));
@@ -159,7 +159,7 @@ class RenderCommand : public Command {
   std::vector<std::string> rotate_;
   std::string eye_, center_ = "0,0,0", up_ = "0,1,0";
   double fov_ = 0;
-  std::string integration_ = "exact", order_ = "incremental", slices_ = "sweep";
+  std::string integration_ = "exact", order_ = "incremental", slices_ = "buckets";
   std::string balance_, compositing_ = "tree";
   double memory_cap_mib_ = 0;
   std::string cluster_help_, group_help_;  // --cluster and --group are taken out before parsing; listed for --help

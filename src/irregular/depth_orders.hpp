@@ -82,14 +82,19 @@ class IncrementalDepthOrder {
         merged_.clear();
         auto from = live_.begin();
         for (const Live& f : fresh_) {
-          const Segment& fs = segments[f.segment];
-          std::uint32_t& place = active[fs.slot].place[fs.k];
-          // The place last scanline, in this scanline's list: merged_ holds what precedes `from`.
-          const std::ptrdiff_t guess =
-              place == kNoPlace ? -1 : std::max<std::ptrdiff_t>(0, std::ptrdiff_t(place) - std::ptrdiff_t(merged_.size()));
-          const auto at = coherent_ ? gallop(from, live_.end(), f, guess, less) : std::lower_bound(from, live_.end(), f, less);
+          std::vector<Live>::iterator at;
+          if (coherent_) {  // only then is the active record read: it is far from the segments in memory
+            const Segment& fs = segments[f.segment];
+            std::uint32_t& place = active[fs.slot].place[fs.k];
+            // The place last scanline, in this scanline's list: merged_ holds what precedes `from`.
+            const std::ptrdiff_t guess =
+                place == kNoPlace ? -1 : std::max<std::ptrdiff_t>(0, std::ptrdiff_t(place) - std::ptrdiff_t(merged_.size()));
+            at = gallop(from, live_.end(), f, guess, less);
+            place = std::uint32_t(merged_.size() + std::size_t(at - from));
+          } else {
+            at = std::lower_bound(from, live_.end(), f, less);
+          }
           merged_.insert(merged_.end(), from, at);
-          if (coherent_) place = std::uint32_t(merged_.size());
           merged_.push_back(f);
           from = at;
         }

@@ -39,19 +39,11 @@ void SegmentBuilder::build(const std::vector<ActiveTet>& active, double y, std::
       // Pixels i with p.x <= sample_x(i) < r.x, clipped to the image.
       const int i0 = first_sample_at_or_after(p.x), i1 = first_sample_at_or_after(r.x) - 1;
       if (i0 > i1) continue;
-      const double dx = r.x - p.x;
-      segments.push_back({p.x, p.w, p.q, r.x, (r.w - p.w) / dx, (r.q - p.q) / dx, std::int32_t(a.tet), n,
-                           a.tet * 4 + std::uint32_t(k), i0, i1, slot, std::uint8_t(k)});
+      const double per_x = 1.0 / (r.x - p.x);  // one division for both slopes
+      segments.push_back({p.x, p.w, p.q, r.x, (r.w - p.w) * per_x, (r.q - p.q) * per_x, std::int32_t(a.tet), n,
+                          a.tet * 4 + std::uint32_t(k), i0, i1, slot, std::uint8_t(k)});
     }
   }
-}
-
-int SegmentBuilder::first_sample_at_or_after(double x) const {
-  const double guess = std::ceil(std::clamp(x - MeshCamera::sample_x(0), -1.0, double(width_)));
-  int i = std::max(0, int(guess));
-  while (i > 0 && MeshCamera::sample_x(i - 1) >= x) --i;  // the same expression as the pixels use
-  while (i < width_ && MeshCamera::sample_x(i) < x) ++i;
-  return i;
 }
 
 }  // namespace pvr::sweep_detail

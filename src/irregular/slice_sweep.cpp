@@ -1,5 +1,7 @@
 #include "slice_sweep.hpp"
 
+#include "active_tets.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -33,22 +35,7 @@ std::size_t SliceSweep::bytes() const {
          heap_.capacity() * sizeof(Event) + active_.capacity() * sizeof(ActiveTet) + neighbours_.capacity() * sizeof(std::uint32_t) + star_.bytes();
 }
 
-ActiveTet SliceSweep::make_active(std::uint32_t t) const {
-  const auto& tet = c_.mesh.tets[t];
-  ActiveTet a{t, {0, 1, 2, 3}, {}, {}};
-  for (int i = 0; i < 4; ++i) {
-    a.s[i] = screen(tet[std::size_t(i)]);
-    a.q[i] = c_.camera.attribute(c_.mesh.scalars[tet[std::size_t(i)]], a.s[i].w);
-  }
-  // Insertion sort of four by (y, vertex index).
-  for (int i = 1; i < 4; ++i)
-    for (int j = i; j > 0; --j) {
-      const int u = a.order[j - 1], v = a.order[j];
-      if (!before(a.s[v].y, tet[std::size_t(v)], a.s[u].y, tet[std::size_t(u)])) break;
-      std::swap(a.order[j - 1], a.order[j]);
-    }
-  return a;
-}
+ActiveTet SliceSweep::make_active(std::uint32_t t) const { return sweep_detail::make_active(c_.mesh, c_.camera, c_.screen, t); }
 
 void SliceSweep::push(std::uint32_t v, double y, std::uint32_t tet) {
   queued_[v] = 1;
@@ -94,24 +81,7 @@ void SliceSweep::start_at(double y) {
       if (vy > y) push(v, vy, c_.mesh.external_vertex_tets[i]);
     }
   }
-  if (c_.settings.scanline_stats) active_edges_ = count_edges_crossing(y);
-}
-
-std::int64_t SliceSweep::count_edges_crossing(double y) const {
-  std::vector<std::uint64_t> edges;
-  for (const ActiveTet& a : active_) {
-    const auto& t = c_.mesh.tets[a.tet];
-    for (int i = 0; i < 4; ++i)
-      for (int j = i + 1; j < 4; ++j) {
-        const double lo = std::min(a.s[i].y, a.s[j].y), hi = std::max(a.s[i].y, a.s[j].y);
-        if (lo <= y && y < hi) {
-          const std::uint32_t u = std::min(t[std::size_t(i)], t[std::size_t(j)]), v = std::max(t[std::size_t(i)], t[std::size_t(j)]);
-          edges.push_back(std::uint64_t(u) << 32 | v);
-        }
-      }
-  }
-  std::sort(edges.begin(), edges.end());
-  return std::int64_t(std::unique(edges.begin(), edges.end()) - edges.begin());
+  if (c_.settings.scanline_stats) active_edges_ = count_edges_crossing(c_.mesh, active_, y);
 }
 
 void SliceSweep::insert_active(const ActiveTet& a) {
@@ -189,7 +159,7 @@ void SliceSweep::adopt_rebuilt_slice(double y) {
     }
   }
   while (!heap_.empty() && heap_.front().y <= y) pop();
-  if (c_.settings.scanline_stats) active_edges_ = count_edges_crossing(y);  // the dropped events were not counted
+  if (c_.settings.scanline_stats) active_edges_ = count_edges_crossing(c_.mesh, active_, y);  // the dropped events were not counted
 }
 
 // Returns the tetrahedra it looked at (the lock-step's unit of work).

@@ -53,7 +53,6 @@ class SliceSweep {
   void push(std::uint32_t v, double y, std::uint32_t tet);
   void seed_external_vertices();
   void start_at(double y);
-  std::int64_t count_edges_crossing(double y) const;
   void insert_active(const ActiveTet& a);
   Event pop();
   void advance_in_lock_step(double y);

@@ -6,6 +6,8 @@
 #include <ctime>
 #include <memory>
 #include <mutex>
+#include <optional>
+#include <type_traits>
 #include <variant>
 
 #include <omp.h>
@@ -13,6 +15,7 @@
 #include "pvr/core/error.hpp"
 #include "band_planner.hpp"
 #include "depth_orders.hpp"
+#include "row_buckets.hpp"
 #include "segment_builder.hpp"
 #include "slice_sweep.hpp"
 #include "sweep_types.hpp"
@@ -39,6 +42,7 @@ struct Context {
   int width, height;
   const std::vector<ScreenVertex>& screen;  // every vertex's screen position, this frame's
   const TetBoxTree* tree;                   // lock-step only
+  const TetRowBuckets* buckets;             // SliceUpdate::Buckets only
 };
 
 // render_mesh_sweep's sink: the stretches composited front to back into the pixel.
@@ -87,7 +91,7 @@ class BandSweep {
       : c_(c),
         row_begin_(row_begin),
         row_end_(row_end),
-        slices_({c.mesh, c.camera, c.settings, c.width, c.screen, c.tree}, row_begin, first_band),
+        slices_(make_slices(c, row_begin, first_band)),
         segment_builder_(c.mesh, c.width),
         depth_order_(std::in_place_type<IncrementalDepthOrder>, c.settings.order == DepthOrder::Coherent) {
     if (c.settings.order == DepthOrder::Tree) depth_order_.emplace<TreeDepthOrder>();
@@ -101,17 +105,25 @@ class BandSweep {
       const auto t0 = std::chrono::steady_clock::now();
       const std::uint64_t events_before = stats.events;
       const double y = MeshCamera::sample_y(row);
-      slices_.advance_to(y, row > row_begin_, stats);  // the band's first slice is built, not raced for
-      std::vector<ActiveTet>& active = slices_.active();
+      std::vector<ActiveTet>& active = std::visit(
+          [&](auto& slices) -> std::vector<ActiveTet>& {
+            if constexpr (std::is_same_v<std::decay_t<decltype(slices)>, SliceSweep>)
+              slices.advance_to(y, row > row_begin_, stats);  // the band's first slice is built, not raced for
+            else
+              slices.advance_to(row, stats);
+            return slices.active();
+          },
+          slices_);
       segment_builder_.build(active, y, segments_);
       std::visit([&](auto& order) {
         order.sweep_row(segments_, active, c_.width, [&](int pixel, auto&& next) { shade(pixel, row, next); });
       }, depth_order_);
       stats.segments += segments_.size();
       stats.peak_active_tets = std::max<std::uint64_t>(stats.peak_active_tets, active.size());
-      stats.peak_queue = std::max<std::uint64_t>(stats.peak_queue, slices_.queued());
+      if (const auto* sweep = std::get_if<SliceSweep>(&slices_)) stats.peak_queue = std::max<std::uint64_t>(stats.peak_queue, sweep->queued());
       if (lines) {
-        lines->push_back({row, active.size(), std::uint64_t(std::max<std::int64_t>(0, slices_.active_edges())), segments_.size(),
+        const std::int64_t edges = std::visit([](const auto& slices) { return slices.active_edges(); }, slices_);
+        lines->push_back({row, active.size(), std::uint64_t(std::max<std::int64_t>(0, edges)), segments_.size(),
                           stats.events - events_before,
                           std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()});
       }
@@ -127,11 +139,18 @@ class BandSweep {
   }
 
   std::size_t bytes() const {
-    return slices_.bytes() + segments_.capacity() * sizeof(Segment) +
+    return std::visit([](const auto& slices) { return slices.bytes(); }, slices_) + segments_.capacity() * sizeof(Segment) +
            std::visit([](const auto& order) { return order.bytes(); }, depth_order_);
   }
 
  private:
+  using Slices = std::variant<SliceSweep, BucketSlices>;
+  static Slices make_slices(const Context& c, int row_begin, bool first_band) {
+    const SliceSource source{c.mesh, c.camera, c.settings, c.width, c.screen, c.tree};
+    if (c.buckets) return Slices(std::in_place_type<BucketSlices>, source, *c.buckets);
+    return Slices(std::in_place_type<SliceSweep>, source, row_begin, first_band);
+  }
+
   // Integrates one pixel's depth-ordered segments, front to back. A ray
   // crosses a (convex) tetrahedron's faces twice, entering and leaving: its
   // first segment opens the tetrahedron and its second closes it, and the
@@ -179,7 +198,7 @@ class BandSweep {
 
   const Context& c_;
   int row_begin_, row_end_;
-  SliceSweep slices_;
+  Slices slices_;
   SegmentBuilder segment_builder_;
   std::vector<Segment> segments_;
   struct OpenTet {
@@ -222,8 +241,10 @@ void sweep_frame(const TetMesh& mesh, const MeshCamera& camera, const MeshRender
     tree = given_tree ? given_tree : own_tree.get();
     stats.box_tree_bytes = tree->bytes();
   }
-  const Context context{mesh, progress, progress_mutex, rows_done, std::size_t(rows), camera, settings, cam.width(), cam.height(),
-                        screen, tree};
+  std::optional<TetRowBuckets> buckets;
+  if (settings.slices == SliceUpdate::Buckets) buckets.emplace(mesh, screen, row_lo, row_hi, threads);
+  const Context context{mesh,        progress,     progress_mutex, rows_done, std::size_t(rows), camera, settings, cam.width(),
+                        cam.height(), screen,      tree,           buckets ? &*buckets : nullptr};
   std::vector<std::vector<ScanlineStats>> lines(std::size_t(bands), std::vector<ScanlineStats>{});
   std::mutex merge;
   std::size_t band_bytes = 0;
@@ -254,7 +275,8 @@ void sweep_frame(const TetMesh& mesh, const MeshCamera& camera, const MeshRender
     }
   }
   if (failure) std::rethrow_exception(failure);
-  stats.working_bytes = band_bytes * std::size_t(std::min(threads, bands)) + extra_bytes + screen.capacity() * sizeof(ScreenVertex);
+  stats.working_bytes = band_bytes * std::size_t(std::min(threads, bands)) + extra_bytes + screen.capacity() * sizeof(ScreenVertex) +
+                       (buckets ? buckets->bytes() : 0);
   stats.working_bytes_per_thread = band_bytes;
   for (auto& band : lines) stats.scanlines.insert(stats.scanlines.end(), band.begin(), band.end());
 }

@@ -194,7 +194,7 @@ const std::vector<Entry>& entries() {
          [](SessionSettings& s, auto& n, auto& v) { s.mesh.render.order = named(n, v, kDepthOrderNames); }},
         {{"-q", "PLOT3D Q file on the renderer's machine: -dataset is its XYZ grid (empty: not PLOT3D)"},
          [](SessionSettings& s, auto&, auto& v) { s.mesh.q_file = trim(v); }},
-        {{"-slices", "meshes: scanline to scanline by sweep or lockstep"},
+        {{"-slices", "meshes: scanline to scanline by buckets, sweep or lockstep"},
          [](SessionSettings& s, auto& n, auto& v) { s.mesh.render.slices = named(n, v, kSliceUpdateNames); }},
         {{"-stride", "PLOT3D: keep every Nth grid line"},
          [](SessionSettings& s, auto& n, auto& v) { s.mesh.stride = integer_in(n, v, 1, 1 << 20); }},

@@ -124,23 +124,39 @@ TEST(SweepCaster, CellsSpanningOneToHundredThousandMatchTheReference) {
   MeshRenderSettings lock_step;
   lock_step.slices = SliceUpdate::LockStep;
   expect_matches_reference(mesh, ramp_tf(mesh.scalar_min, mesh.scalar_max), 96, 80, lock_step);
-  // Scanline by scanline it holds the sweep's active set (and edges), also after rebuilds.
+  // The events' sweep, likewise.
   MeshRenderSettings sweep;
-  sweep.scanline_stats = lock_step.scanline_stats = true;
-  sweep.threads = lock_step.threads = 1;
+  sweep.slices = SliceUpdate::Sweep;
+  expect_matches_reference(mesh, ramp_tf(mesh.scalar_min, mesh.scalar_max), 96, 80, sweep);
+  // Scanline by scanline lock-step and the buckets hold the sweep's active set
+  // (and edges), also after rebuilds.
+  MeshRenderSettings buckets;
+  buckets.slices = SliceUpdate::Buckets;
+  sweep.scanline_stats = lock_step.scanline_stats = buckets.scanline_stats = true;
+  sweep.threads = lock_step.threads = buckets.threads = 1;
   const MeshCamera camera(mesh, CameraSpec{}, 24, 20);  // few scanlines: the rebuild wins some
-  MeshFrameStats a, b;
-  render_mesh_sweep(mesh, ramp_tf(mesh.scalar_min, mesh.scalar_max), camera, sweep, &a);
+  MeshFrameStats a, b, c;
+  const Image swept = render_mesh_sweep(mesh, ramp_tf(mesh.scalar_min, mesh.scalar_max), camera, sweep, &a);
   render_mesh_sweep(mesh, ramp_tf(mesh.scalar_min, mesh.scalar_max), camera, lock_step, &b);
+  const Image bucketed = render_mesh_sweep(mesh, ramp_tf(mesh.scalar_min, mesh.scalar_max), camera, buckets, &c);
   std::printf("lock-step: %llu of %zu slices rebuilt, %llu events against %llu\n", (unsigned long long)b.slices_rebuilt,
               b.scanlines.size(), (unsigned long long)b.events, (unsigned long long)a.events);
+  std::printf("buckets: %llu tetrahedra activated against the sweep's %llu, of %zu\n", (unsigned long long)c.activations,
+              (unsigned long long)a.activations, mesh.tets.size());
   EXPECT_GT(b.slices_rebuilt, 0u);
   EXPECT_LT(b.events, a.events);
+  // Most of this mesh lies between two of the 20 scanlines: the buckets never touch it.
+  EXPECT_EQ(c.events, 0u);
+  EXPECT_LT(c.activations * 2, a.activations);
+  EXPECT_EQ(compare_float(swept, bucketed).max_abs, 0.0);
   ASSERT_EQ(a.scanlines.size(), b.scanlines.size());
+  ASSERT_EQ(a.scanlines.size(), c.scanlines.size());
   for (std::size_t i = 0; i < a.scanlines.size(); ++i) {
-    EXPECT_EQ(a.scanlines[i].active_tets, b.scanlines[i].active_tets) << "row " << a.scanlines[i].row;
-    EXPECT_EQ(a.scanlines[i].active_edges, b.scanlines[i].active_edges) << "row " << a.scanlines[i].row;
-    EXPECT_EQ(a.scanlines[i].segments, b.scanlines[i].segments) << "row " << a.scanlines[i].row;
+    for (const MeshFrameStats* other : {&b, &c}) {
+      EXPECT_EQ(a.scanlines[i].active_tets, other->scanlines[i].active_tets) << "row " << a.scanlines[i].row;
+      EXPECT_EQ(a.scanlines[i].active_edges, other->scanlines[i].active_edges) << "row " << a.scanlines[i].row;
+      EXPECT_EQ(a.scanlines[i].segments, other->scanlines[i].segments) << "row " << a.scanlines[i].row;
+    }
   }
 }
 
@@ -196,9 +212,25 @@ TEST(SweepCaster, KnobsAgree) {
   for (int threads : {1, 2}) {
     s.threads = threads;
     MeshFrameStats stats;
-    differ(render_mesh_sweep(fin, tf, camera, s, &stats), incremental, 1e-6, 1e-6, "lock-step vs sweep");
+    differ(render_mesh_sweep(fin, tf, camera, s, &stats), incremental, 1e-6, 1e-6, "lock-step vs buckets");
     EXPECT_EQ(stats.intervals, base_stats.intervals);
     EXPECT_GT(stats.box_tree_bytes, 0u);
+  }
+  // The events' sweep and the buckets (the default) find the same slices: the same image, bit for bit.
+  EXPECT_EQ(base.slices, SliceUpdate::Buckets);
+  s = base;
+  s.slices = SliceUpdate::Sweep;
+  for (int threads : {1, 2}) {
+    s.threads = threads;
+    MeshFrameStats stats;
+    const Image swept = render_mesh_sweep(fin, tf, camera, s, &stats);
+    differ(swept, incremental, 1e-6, 1e-6, "sweep vs buckets");
+    if (threads == 1) EXPECT_EQ(compare_float(swept, incremental).max_abs, 0.0);
+    EXPECT_EQ(stats.intervals, base_stats.intervals);
+    EXPECT_EQ(stats.segments, base_stats.segments);
+    EXPECT_GT(stats.events, 0u);
+    EXPECT_EQ(base_stats.events, 0u);
+    EXPECT_LE(base_stats.activations, stats.activations);
   }
   for (int threads : {2, 3, 5}) {
     s = base;
@@ -221,16 +253,19 @@ TEST(SweepCaster, KnobsAgree) {
   differ(early, incremental, 1.0, 0.1 + 1e-6, "ert 0.9 vs none");
   EXPECT_LE(ert_stats.intervals, base_stats.intervals);
 
-  // Scanline statistics add up to the frame's.
-  s = base;
-  s.scanline_stats = true;
-  MeshFrameStats lines;
-  render_mesh_sweep(fin, tf, camera, s, &lines);
-  std::uint64_t events = 0, segments = 0, edges = 0;
-  for (const ScanlineStats& l : lines.scanlines) events += l.events, segments += l.segments, edges += l.active_edges;
-  EXPECT_EQ(events, lines.events);
-  EXPECT_EQ(segments, lines.segments);
-  EXPECT_GT(edges, 0u);
+  // Scanline statistics add up to the frame's, for either slice update.
+  for (SliceUpdate slices : {SliceUpdate::Buckets, SliceUpdate::Sweep}) {
+    s = base;
+    s.slices = slices;
+    s.scanline_stats = true;
+    MeshFrameStats lines;
+    render_mesh_sweep(fin, tf, camera, s, &lines);
+    std::uint64_t events = 0, segments = 0, edges = 0;
+    for (const ScanlineStats& l : lines.scanlines) events += l.events, segments += l.segments, edges += l.active_edges;
+    EXPECT_EQ(events, lines.events) << to_string(slices);
+    EXPECT_EQ(segments, lines.segments) << to_string(slices);
+    EXPECT_GT(edges, 0u) << to_string(slices);
+  }
 }
 
 }  // namespace

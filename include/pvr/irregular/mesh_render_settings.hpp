@@ -29,14 +29,18 @@ inline constexpr EnumNames<DepthOrder, 3> kDepthOrderNames{
 // (the tetrahedra its plane cuts, found in a TetBoxTree), and take whichever
 // finishes first — the cost of a slice is then the smaller of the two, which
 // pays when much of the mesh lies between scanlines (meshes of disparate cell
-// sizes, small images of large meshes).
-enum class SliceUpdate { Sweep, LockStep };
-inline constexpr EnumNames<SliceUpdate, 2> kSliceUpdateNames{{{{SliceUpdate::Sweep, "sweep"}, {SliceUpdate::LockStep, "lockstep"}}}};
+// sizes, small images of large meshes). Buckets: no events — once a frame
+// each tetrahedron is filed under the first scanline that cuts it (a counting
+// sort of its projected vertices' y), and a scanline adds its bucket and drops
+// the tetrahedra past their last; one cut by no scanline is never touched again.
+enum class SliceUpdate { Sweep, LockStep, Buckets };
+inline constexpr EnumNames<SliceUpdate, 3> kSliceUpdateNames{
+    {{{SliceUpdate::Sweep, "sweep"}, {SliceUpdate::LockStep, "lockstep"}, {SliceUpdate::Buckets, "buckets"}}}};
 
 struct MeshRenderSettings {
   SegmentIntegration integration = SegmentIntegration::Exact;
   DepthOrder order = DepthOrder::Incremental;
-  SliceUpdate slices = SliceUpdate::Sweep;
+  SliceUpdate slices = SliceUpdate::Buckets;
   int threads = 0;           // 0: all the cores OpenMP sees; bands of scanlines, each with its own sweep
   double unit_length = 0;    // world length of one opacity unit; 0: the bounding-box diagonal / 100
   double ert = 0.995;        // stop a ray once its opacity reaches this (as for regular grids); >= 1 never

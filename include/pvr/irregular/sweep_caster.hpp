@@ -32,7 +32,10 @@
 // by one pass over the tetrahedra crossing its first scanline (reading one
 // array of the vertices' screen y, 8 bytes a vertex, made once per frame). With
 // SliceUpdate::LockStep each step to the next scanline races the events
-// against rebuilding the slice from a TetBoxTree (architecture.md).
+// against rebuilding the slice from a TetBoxTree (architecture.md). The
+// default, SliceUpdate::Buckets, finds the same slices without events: every
+// tetrahedron is filed once a frame under the first scanline with
+// y_top <= y (a counting sort) and dropped after the last with y < y_bottom.
 #include <functional>
 #include <memory>
 
