@@ -51,9 +51,9 @@ class SegmentBuckets {
 
 // DepthOrder::Incremental and ::Coherent: the previous pixel's depth order is
 // kept; segments that end are dropped, those that start are sorted and placed
-// by binary search (segments do not cross, so the survivors keep their order).
-// Coherent starts each face's search where it was placed on the previous
-// scanline (a galloping search). Depths and attributes are evaluated only for
+// by a galloping search from where the previous one went — a merge when many
+// start at once (segments do not cross, so the survivors keep their order).
+// Coherent starts each face's search where it was placed on the previous scanline. Depths and attributes are evaluated only for
 // the segments a ray reaches before it is terminated.
 class IncrementalDepthOrder {
  public:
@@ -78,7 +78,7 @@ class IncrementalDepthOrder {
       if (b1 > b0) {
         fresh_.clear();
         for (std::uint32_t k = b0; k < b1; ++k) fresh_.push_back({first_.order[k], segments[first_.order[k]].last});
-        std::sort(fresh_.begin(), fresh_.end(), less);
+        sort_fresh(segments, px, less);
         merged_.clear();
         auto from = live_.begin();
         for (const Live& f : fresh_) {
@@ -86,13 +86,14 @@ class IncrementalDepthOrder {
           if (coherent_) {  // only then is the active record read: it is far from the segments in memory
             const Segment& fs = segments[f.segment];
             std::uint32_t& place = active[fs.slot].place[fs.k];
-            // The place last scanline, in this scanline's list: merged_ holds what precedes `from`.
+            // The place last scanline, in this scanline's list (merged_ holds what
+            // precedes `from`); a face new to the list starts where the previous fresh one went.
             const std::ptrdiff_t guess =
-                place == kNoPlace ? -1 : std::max<std::ptrdiff_t>(0, std::ptrdiff_t(place) - std::ptrdiff_t(merged_.size()));
+                place == kNoPlace ? 0 : std::max<std::ptrdiff_t>(0, std::ptrdiff_t(place) - std::ptrdiff_t(merged_.size()));
             at = gallop(from, live_.end(), f, guess, less);
             place = std::uint32_t(merged_.size() + std::size_t(at - from));
-          } else {
-            at = std::lower_bound(from, live_.end(), f, less);
+          } else {  // searched outwards from where the previous fresh segment went: O(log distance), a merge when many start
+            at = gallop(from, live_.end(), f, 0, less);
           }
           merged_.insert(merged_.end(), from, at);
           merged_.push_back(f);
@@ -114,7 +115,9 @@ class IncrementalDepthOrder {
   }
 
   std::uint64_t comparisons() const { return comparisons_; }
-  std::size_t bytes() const { return first_.bytes() + (live_.capacity() + merged_.capacity() + fresh_.capacity()) * sizeof(Live); }
+  std::size_t bytes() const {
+    return first_.bytes() + (live_.capacity() + merged_.capacity() + fresh_.capacity()) * sizeof(Live) + keyed_.capacity() * sizeof(Keyed);
+  }
 
  private:
   struct Live {
@@ -122,12 +125,29 @@ class IncrementalDepthOrder {
     int last;  // its last pixel, kept here so dropping ended segments reads no Segment
   };
 
+  // The segments starting at a pixel in depth order: first by their depth at
+  // its sample (cheap keys, no segment read per comparison), then an insertion
+  // sort by the comparator itself, which only moves the near-ties the keys may
+  // have rounded the wrong way (segments sharing a starting point).
+  template <class Less>
+  void sort_fresh(const std::vector<Segment>& segments, double px, Less&& less) {
+    if (fresh_.size() < 2) return;
+    keyed_.clear();
+    for (const Live& f : fresh_) keyed_.push_back({segments[f.segment].w(px), f});
+    std::sort(keyed_.begin(), keyed_.end(), [](const Keyed& a, const Keyed& b) { return a.w < b.w; });
+    for (std::size_t j = 0; j < keyed_.size(); ++j) {
+      const Live f = keyed_[j].live;
+      std::size_t at = j;
+      for (; at > 0 && less(f, fresh_[at - 1]); --at) fresh_[at] = fresh_[at - 1];
+      fresh_[at] = f;
+    }
+  }
+
   // lower_bound in [from, end) searched outwards from a guess (an offset from
-  // `from`; negative: none), in O(log distance) comparisons.
+  // `from`), in O(log distance) comparisons.
   template <class Less>
   static std::vector<Live>::iterator gallop(std::vector<Live>::iterator from, std::vector<Live>::iterator end, const Live& f,
                                             std::ptrdiff_t guess, Less&& less) {
-    if (guess < 0) return std::lower_bound(from, end, f, less);
     const std::ptrdiff_t size = end - from;
     const std::ptrdiff_t at = std::min(guess, size);
     std::ptrdiff_t lo, hi, step = 1;
@@ -143,9 +163,15 @@ class IncrementalDepthOrder {
     return std::lower_bound(from + lo, from + hi, f, less);
   }
 
+  struct Keyed {
+    double w;
+    Live live;
+  };
+
   bool coherent_;
   SegmentBuckets first_;
   std::vector<Live> live_, fresh_, merged_;
+  std::vector<Keyed> keyed_;
   std::uint64_t comparisons_ = 0;
 };
 

@@ -75,14 +75,16 @@ std::size_t TetRowBuckets::bytes() const {
 }
 
 void BucketSlices::advance_to(int row, MeshFrameStats& stats) {
-  std::size_t kept = 0;  // drop what ended above this row, keeping the order
-  for (std::size_t i = 0; i < active_.size(); ++i)
+  // Drop what ended above this row, each by the last record (a record is
+  // about 170 bytes: compacting would move every one after the first dropped).
+  for (std::size_t i = 0; i < active_.size();) {
     if (last_rows_[i] >= row) {
-      if (kept != i) active_[kept] = active_[i], last_rows_[kept] = last_rows_[i];
-      ++kept;
+      ++i;
+      continue;
     }
-  active_.resize(kept);
-  last_rows_.resize(kept);
+    active_[i] = active_.back(), last_rows_[i] = last_rows_.back();
+    active_.pop_back(), last_rows_.pop_back();
+  }
   for (; next_row_ <= row && next_row_ < buckets_.row_hi(); ++next_row_)
     for (std::uint32_t e = buckets_.first(next_row_); e < buckets_.first(next_row_ + 1); ++e) {
       if (buckets_.last_row(e) < row) continue;  // a band below its rows

@@ -14,11 +14,11 @@ namespace pvr {
 // How the 2-D sweep keeps the segments crossing the current ray in depth order.
 // Tree: a balanced tree (the dissertation's sweep status). Incremental: the
 // previous pixel's order is kept in an array and only the segments starting
-// at this pixel are placed into it by binary search (the incremental 1-D sort
-// of section 4.6) — no tree nodes, contiguous walks. Coherent: as
-// Incremental, and each face's place is searched for starting from where it
-// was placed on the previous scanline (a galloping search), reusing the order
-// between scanlines too.
+// at this pixel are sorted (by their depth there, then the comparison itself)
+// and placed into it by a galloping search from where the previous one went
+// (the incremental 1-D sort of section 4.6) — no tree nodes, contiguous walks.
+// Coherent: as Incremental, and each face's search starts from where it was
+// placed on the previous scanline, reusing the order between scanlines too.
 enum class DepthOrder { Tree, Incremental, Coherent };
 inline constexpr EnumNames<DepthOrder, 3> kDepthOrderNames{
     {{{DepthOrder::Incremental, "incremental"}, {DepthOrder::Coherent, "coherent"}, {DepthOrder::Tree, "tree"}}}};
