@@ -20,6 +20,15 @@ namespace {
 // integration, 3.3 us a covered pixel); scripts/bench.sh irregular-mpi
 // measures the balance it gives.
 constexpr double kActivationCost = 11.0, kPixelCost = 1.0, kCoveredPixelCost = 38.0;
+// SliceUpdate::Buckets: a tetrahedron between two scanlines is only filed (its
+// vertices' y read once a frame), about 1/40 of an activation.
+constexpr double kFilingCost = 0.3;
+
+// Whether some scanline (MeshCamera::sample_y) lies in [top, bottom): the buckets' rule.
+bool cut_by_a_scanline(double top, double bottom) {
+  const double first = std::ceil(top - MeshCamera::sample_y(0));
+  return MeshCamera::sample_y(int(std::clamp(first, -1e9, 1e9))) < bottom;
+}
 
 double projected_area(const glm::dvec2* s) {
   double twice = 0;
@@ -143,7 +152,7 @@ void RegionTree::along_ray(const MeshCamera& camera, double px, double py, std::
   spans.back().w_end = kInf;
 }
 
-std::vector<double> sweep_work_weights(const TetMesh& mesh, const std::vector<MeshCamera>& views) {
+std::vector<double> sweep_work_weights(const TetMesh& mesh, const std::vector<MeshCamera>& views, SliceUpdate slices) {
   std::vector<double> weights(mesh.tets.size(), 0.0);
   std::vector<ScreenVertex> screen(mesh.positions.size());
   const double share = 1.0 / double(std::max<std::size_t>(1, views.size()));
@@ -165,7 +174,10 @@ std::vector<double> sweep_work_weights(const TetMesh& mesh, const std::vector<Me
       const double area = projected_area(px), area_world = projected_area(world);
       // Its share of covered pixels: its extent along the ray (volume / world area) over the mesh's depth, times its pixels.
       const double covered = area_world > 0 && depth > 0 ? area * (volume / area_world) / depth : 0.0;
-      double cost = kActivationCost + kPixelCost * area + kCoveredPixelCost * covered;
+      double top = px[0].y, bottom = px[0].y;
+      for (int k = 1; k < 4; ++k) top = std::min(top, px[k].y), bottom = std::max(bottom, px[k].y);
+      const bool activated = slices != SliceUpdate::Buckets || cut_by_a_scanline(top, bottom);
+      double cost = (activated ? kActivationCost : kFilingCost) + kPixelCost * area + kCoveredPixelCost * covered;
       if (!std::isfinite(cost)) cost = kActivationCost;  // behind a perspective eye: not drawn
       weights[i] += share * cost;
     }

@@ -196,7 +196,7 @@ ScenePartition MeshScene::partition(const FrameJob& job, const TransferFunction&
   table_length_ = typical_stretch_length(mesh);
   std::vector<double> weights;
   if (settings_.balance == MeshBalance::Work) {
-    weights = sweep_work_weights(mesh, balance_views(mesh, job));
+    weights = sweep_work_weights(mesh, balance_views(mesh, job), settings_.render.slices);
   }
   partitions_.clear();
   ScenePartition p;

@@ -21,6 +21,7 @@
 #include "pvr/core/bsp_tree.hpp"
 #include "pvr/core/enum_names.hpp"
 #include "pvr/irregular/mesh_camera.hpp"
+#include "pvr/irregular/mesh_render_settings.hpp"
 #include "pvr/irregular/tet_mesh.hpp"
 
 namespace pvr {
@@ -85,8 +86,10 @@ struct MeshPartition {
 // Tetrahedron weights for Balance "work": each one's estimated sweep cost (a
 // fixed cost for its events and activation, plus its projected area in
 // pixels: the rays it integrates), averaged over `views` (the frames of the
-// animation the partition serves).
-std::vector<double> sweep_work_weights(const TetMesh& mesh, const std::vector<MeshCamera>& views);
+// animation the partition serves). With SliceUpdate::Buckets a tetrahedron
+// that no scanline cuts is never activated: it costs only its filing.
+std::vector<double> sweep_work_weights(const TetMesh& mesh, const std::vector<MeshCamera>& views,
+                                       SliceUpdate slices = SliceUpdate::Buckets);
 
 // `tet_weights`: per tetrahedron (balancing them), or empty (balancing the
 // vertex count). Throws InputError for fewer than one leaf.
