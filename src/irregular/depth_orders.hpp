@@ -53,8 +53,9 @@ class SegmentBuckets {
 // kept; segments that end are dropped, those that start are sorted and placed
 // by a galloping search from where the previous one went — a merge when many
 // start at once (segments do not cross, so the survivors keep their order).
-// Coherent starts each face's search where it was placed on the previous scanline. Depths and attributes are evaluated only for
-// the segments a ray reaches before it is terminated.
+// Coherent starts each face's search where it was placed on the previous
+// scanline. Depths and attributes are evaluated only for the segments a ray
+// reaches before it is terminated.
 class IncrementalDepthOrder {
  public:
   explicit IncrementalDepthOrder(bool coherent = false) : coherent_(coherent) {}

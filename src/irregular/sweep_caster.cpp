@@ -243,8 +243,8 @@ void sweep_frame(const TetMesh& mesh, const MeshCamera& camera, const MeshRender
   }
   std::optional<TetRowBuckets> buckets;
   if (settings.slices == SliceUpdate::Buckets) buckets.emplace(mesh, screen, row_lo, row_hi, threads);
-  const Context context{mesh,        progress,     progress_mutex, rows_done, std::size_t(rows), camera, settings, cam.width(),
-                        cam.height(), screen,      tree,           buckets ? &*buckets : nullptr};
+  const Context context{mesh,   progress, progress_mutex, rows_done, std::size_t(rows), camera, settings, cam.width(), cam.height(),
+                        screen, tree,     buckets ? &*buckets : nullptr};
   std::vector<std::vector<ScanlineStats>> lines(std::size_t(bands), std::vector<ScanlineStats>{});
   std::mutex merge;
   std::size_t band_bytes = 0;
