@@ -27,8 +27,8 @@ constexpr double kFilingCost = 0.3;
 // Whether some scanline (MeshCamera::sample_y) lies in [top, bottom): the buckets' rule.
 bool cut_by_a_scanline(double top, double bottom) {
   if (!std::isfinite(top) || !std::isfinite(bottom)) return true;  // behind a perspective eye: costed as activated
-  const double first = std::ceil(top - MeshCamera::sample_y(0));
-  return MeshCamera::sample_y(int(std::clamp(first, -1e9, 1e9))) < bottom;
+  constexpr int kFar = 1 << 30;
+  return MeshCamera::first_row_at_or_below(top, -kFar, kFar) < MeshCamera::first_row_at_or_below(bottom, -kFar, kFar);
 }
 
 double projected_area(const glm::dvec2* s) {

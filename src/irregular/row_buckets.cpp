@@ -18,7 +18,7 @@ TetRowBuckets::TetRowBuckets(const TetMesh& mesh, const std::vector<ScreenVertex
     const auto& v = mesh.tets[t];
     const double top = std::min(std::min(screen[v[0]].y, screen[v[1]].y), std::min(screen[v[2]].y, screen[v[3]].y));
     const double bottom = std::max(std::max(screen[v[0]].y, screen[v[1]].y), std::max(screen[v[2]].y, screen[v[3]].y));
-    return std::pair{first_row_at_or_below(top), first_row_at_or_below(bottom) - 1};
+    return std::pair{MeshCamera::first_row_at_or_below(top, row_lo, row_hi), MeshCamera::first_row_at_or_below(bottom, row_lo, row_hi) - 1};
   };
   // A counting sort on the threads: each counts, then files, one contiguous
   // range of tetrahedra, so a bucket holds its tetrahedra in index order.
@@ -57,16 +57,6 @@ TetRowBuckets::TetRowBuckets(const TetMesh& mesh, const std::vector<ScreenVertex
       last_rows_[entry] = last;
     }
   }
-}
-
-int TetRowBuckets::first_row_at_or_below(double y) const {
-  if (std::isnan(y)) return row_hi_;
-  // A guess from y, then the exact comparison the sweep makes (vertex y <= scanline y).
-  const double guess = std::ceil(std::clamp(y - MeshCamera::sample_y(0), double(row_lo_), double(row_hi_)));
-  int r = int(guess);
-  while (r > row_lo_ && MeshCamera::sample_y(r - 1) >= y) --r;
-  while (r < row_hi_ && MeshCamera::sample_y(r) < y) ++r;
-  return r;
 }
 
 std::size_t TetRowBuckets::bytes() const {

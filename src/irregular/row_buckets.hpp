@@ -31,9 +31,6 @@ class TetRowBuckets {
   std::size_t bytes() const;
 
  private:
-  // The first row in row_lo..row_hi whose scanline is at or below y (row_hi: none).
-  int first_row_at_or_below(double y) const;
-
   int row_lo_, row_hi_;
   std::vector<std::uint32_t> start_;     // row_hi - row_lo + 1 offsets
   std::vector<std::uint32_t> tets_;      // by first row, then index

@@ -10,6 +10,9 @@
 // the eye's rays into parallel lines). A quantity linear in world space is
 // interpolated in screen space as q = s (orthographic) or q = s w (perspective,
 // perspective-correct), and recovered as s = q or q / w.
+#include <algorithm>
+#include <cmath>
+
 #include <glm/glm.hpp>
 
 #include "pvr/core/camera.hpp"
@@ -34,6 +37,15 @@ class MeshCamera {
   static constexpr double kSampleDx = 0.7548776662466927 / 1048576.0, kSampleDy = 0.5698402909980532 / 1048576.0;
   static double sample_x(int i) { return i + 0.5 + kSampleDx; }
   static double sample_y(int row) { return row + 0.5 + kSampleDy; }
+  // The first row in lo..hi whose scanline is at or below y (hi: none, or y NaN), by the
+  // sweep's own comparison (a vertex at or above the scanline has been passed).
+  static int first_row_at_or_below(double y, int lo, int hi) {
+    if (std::isnan(y)) return hi;
+    int r = int(std::ceil(std::clamp(y - sample_y(0), double(lo), double(hi))));
+    while (r > lo && sample_y(r - 1) >= y) --r;
+    while (r < hi && sample_y(r) < y) ++r;
+    return r;
+  }
 
   MeshCamera(const TetMesh& mesh, const CameraSpec& spec, int width, int height);
   // A camera made for the box centred on `centre` (the MPI pipeline's, for the
