@@ -45,6 +45,7 @@ pvr_test(test_height_field unit/test_height_field.cpp)
 target_link_libraries(test_height_field PRIVATE OpenImageIO::OpenImageIO)  # writes the TIFFs it reads
 pvr_test(test_tin_checker unit/test_tin_checker.cpp)
 pvr_test(test_frame unit/test_frame.cpp)
+pvr_test(test_pipeline_messages unit/test_pipeline_messages.cpp)
 pvr_test(test_tin_writer unit/test_tin_writer.cpp)
 pvr_test(test_greedy_cuts unit/test_greedy_cuts.cpp)
 pvr_test(test_tin_decimation unit/test_tin_decimation.cpp)

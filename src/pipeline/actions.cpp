@@ -87,7 +87,7 @@ std::unique_ptr<Scene> decode_configure(ByteReader& r, const SceneDecoder& decod
   job.rotation.end_degrees = r.get<double>();
   job.rotation.frames = r.get<std::int32_t>();
   CameraSpec& c = job.camera;
-  c.projection = Projection(r.get<std::int32_t>());
+  c.projection = r.get_enum(Projection::Perspective, "projection");
   c.fov_degrees = r.get<double>();
   c.zoom = r.get<double>();
   if (r.get<std::uint8_t>()) {
@@ -101,13 +101,13 @@ std::unique_ptr<Scene> decode_configure(ByteReader& r, const SceneDecoder& decod
   }
   o.clusters.resize(r.get<std::uint32_t>());
   for (ClusterSpec& cs : o.clusters) {
-    cs.kind = ClusterKind(r.get<std::int32_t>());
+    cs.kind = r.get_enum(ClusterKind::Cache, "cluster kind");
     cs.size = r.get<std::int32_t>();
     cs.group = r.get<std::int32_t>();
   }
-  o.balance = Balance(r.get<std::int32_t>());
+  o.balance = r.get_enum(Balance::Naive, "balance");
   o.balance_supervoxel = r.get<std::int32_t>();
-  o.compositing = Compositing(r.get<std::int32_t>());
+  o.compositing = r.get_enum(Compositing::Scanlines, "compositing");
   o.tokens = r.get<std::int32_t>();
   o.frames_in_flight = r.get<std::int32_t>();
   o.memory_cap_bytes = r.get<std::uint64_t>();

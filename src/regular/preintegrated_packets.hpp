@@ -107,6 +107,30 @@ class Trilinear8 {
     return lerp(c0, c1, fz);
   }
 
+  // Asks the caches for the four voxel rows a later sample at (x, y, z) reads,
+  // in the lanes of `live`: a volume larger than the caches makes every gather
+  // wait for memory, and a ray's next samples are known steps ahead.
+  void prefetch(__m256 x, __m256 y, __m256 z, __m256i live) const {
+    // Clamped as floats, so a position far outside (or NaN) stays in the volume.
+    const auto clamp_index = [](__m256 v, __m256 origin, __m256i max_i) {
+      const __m256 inside = _mm256_min_ps(_mm256_max_ps(_mm256_sub_ps(v, origin), _mm256_setzero_ps()),
+                                          _mm256_cvtepi32_ps(max_i));
+      return _mm256_cvttps_epi32(inside);
+    };
+    const __m256i ix = clamp_index(x, ox_, max_ix_), iy = clamp_index(y, oy_, max_iy_), iz = clamp_index(z, oz_, max_iz_);
+    const __m256i base = _mm256_add_epi32(_mm256_add_epi32(_mm256_mullo_epi32(iz, sz_), _mm256_mullo_epi32(iy, sy_)), ix);
+    alignas(32) int at[8];
+    _mm256_store_si256(reinterpret_cast<__m256i*>(at), base);
+    const std::ptrdiff_t sy = _mm256_cvtsi256_si32(sy_), sz = _mm256_cvtsi256_si32(sz_);
+    for (int bits = _mm256_movemask_ps(_mm256_castsi256_ps(live)); bits; bits &= bits - 1) {
+      const Voxel* p = values_ + at[__builtin_ctz(unsigned(bits))];
+      _mm_prefetch(reinterpret_cast<const char*>(p), _MM_HINT_T0);
+      _mm_prefetch(reinterpret_cast<const char*>(p + sy), _MM_HINT_T0);
+      _mm_prefetch(reinterpret_cast<const char*>(p + sz), _MM_HINT_T0);
+      _mm_prefetch(reinterpret_cast<const char*>(p + sy + sz), _MM_HINT_T0);
+    }
+  }
+
  private:
   static __m256 lerp(__m256 a, __m256 b, __m256 f) { return _mm256_fmadd_ps(_mm256_sub_ps(b, a), f, a); }
 
@@ -186,11 +210,15 @@ struct PacketStats {
 
 // Integrates a tile's rays into `image` (at each ray's px, py), eight lanes at
 // a time. dt: the step in world units; with use_ert, a ray stops once its
-// opacity reaches ert.
+// opacity reaches ert; with prefetch, each lane's voxels a few steps ahead are
+// asked for (worth it only for a volume the caches cannot hold).
 template <class Voxel>
 void integrate_tile(const TileRays& tile, const Trilinear8<Voxel>& sample, const PreintegratedTable& table, float dt,
-                    bool use_ert, float ert, Image& image, PacketStats& stats) {
+                    bool use_ert, float ert, bool prefetch, Image& image, PacketStats& stats) {
   constexpr int kLanes = 8;
+  // How far ahead a lane's voxels are asked for: on gen:blobs:512 (float32,
+  // 512 MB) 3 steps gained 1.15x, 6 steps 1.2x, 10 and 16 less.
+  constexpr float kPrefetchSteps = 6;
   const PreintegratedTable8 table8(table.lattice());
   // The lanes' state lives in memory: lanes change rays and runs one at a time.
   alignas(32) float ox[kLanes], oy[kLanes], oz[kLanes], dx[kLanes], dy[kLanes], dz[kLanes];
@@ -230,6 +258,7 @@ void integrate_tile(const TileRays& tile, const Trilinear8<Voxel>& sample, const
   const auto store_i = [](int* p, __m256i v) { _mm256_store_si256(reinterpret_cast<__m256i*>(p), v); };
   const __m256 step = _mm256_set1_ps(dt), half = _mm256_set1_ps(0.5f), one = _mm256_set1_ps(1.0f),
                opaque = _mm256_set1_ps(ert), zero = _mm256_setzero_ps();
+  const __m256 lookahead = _mm256_set1_ps(kPrefetchSteps * dt);
   const __m256i one_i = _mm256_set1_epi32(1);
   for (;;) {
     const __m256i lanes = load_i(live);
@@ -245,6 +274,11 @@ void integrate_tile(const TileRays& tile, const Trilinear8<Voxel>& sample, const
     t = _mm256_blendv_ps(t, load(t_enter), _mm256_castsi256_ps(_mm256_cmpgt_epi32(kf, k)));
     const __m256 s = sample(_mm256_fmadd_ps(load(dx), t, load(ox)), _mm256_fmadd_ps(load(dy), t, load(oy)),
                             _mm256_fmadd_ps(load(dz), t, load(oz)), lanes);
+    if (prefetch) {
+      const __m256 ahead = _mm256_add_ps(t, lookahead);
+      sample.prefetch(_mm256_fmadd_ps(load(dx), ahead, load(ox)), _mm256_fmadd_ps(load(dy), ahead, load(oy)),
+                      _mm256_fmadd_ps(load(dz), ahead, load(oz)), lanes);
+    }
 
     // Stretch j, from s_prev at t_prev to s at t, in the lanes not at a run's front:
     // full steps from the table eight at a time, the region's cut ends and

@@ -18,6 +18,8 @@ namespace pvr {
 namespace {
 
 constexpr int kTile = 16;
+// Volumes larger than this (half this machine's L3) are sampled with prefetches.
+constexpr double kPrefetchAboveBytes = 16.0 * (1 << 20);
 
 template <class Real>
 struct ClassifiedSample {
@@ -184,11 +186,17 @@ double RayCaster::bounding_radius() const {
 PixelRect RayCaster::footprint(const Camera& camera) const {
   const PixelRect image{0, 0, camera.width(), camera.height()};
   const glm::dvec3 half = glm::dvec3(block_.global_dims - 1) * 0.5;
+  // With presence acceleration only the box of full supervoxels can colour a
+  // pixel (outside it every sample's opacity is zero); without, the region.
+  glm::ivec3 lo = block_.region_lo, hi = block_.region_hi;
+  if (settings_.presence && !settings_.reference) {
+    if (grid_.full_count() == 0) return PixelRect{0, 0, 0, 0};
+    lo = glm::max(lo, block_.offset + grid_.full_box_lo() * grid_.k());
+    hi = glm::min(hi, block_.offset + (grid_.full_box_hi() + 1) * grid_.k());
+  }
   double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
   for (int corner = 0; corner < 8; ++corner) {
-    const glm::dvec3 index((corner & 1) ? block_.region_hi.x : block_.region_lo.x,
-                           (corner & 2) ? block_.region_hi.y : block_.region_lo.y,
-                           (corner & 4) ? block_.region_hi.z : block_.region_lo.z);
+    const glm::dvec3 index((corner & 1) ? hi.x : lo.x, (corner & 2) ? hi.y : lo.y, (corner & 4) ? hi.z : lo.z);
     const auto p = camera.project((index - half) * volume_.spacing);
     if (!p) return image;  // part of the region is behind the eye: take the whole image
     x0 = std::min(x0, p->x);
@@ -319,6 +327,9 @@ void RayCaster::render_tiles(const Camera& camera, PixelRect rect, const Classif
   const bool use_packets = kPacketable && settings_.ray_packets && last_sample_index(camera) < double(1 << 24) &&
                            std::size_t(volume_.dims.x) * volume_.dims.y * volume_.dims.z < (std::size_t(1) << 31);
   const packets::Trilinear8<Voxel> sample8(sampler);
+  // Prefetching the voxels pays only where the gathers would wait for memory:
+  // on neghip (256 KB) it cost 5-10%, on gen:blobs:512 (512 MB) it gained 1.2x.
+  const bool prefetch = double(volume_.voxel_count()) * double(volume_.bytes_per_voxel()) > kPrefetchAboveBytes;
   // The tile's rays and their runs of stretches (integrate's), then the packets.
   const auto cast_tile_in_packets = [&](packets::TileRays& tile_rays, int x0, int y0, int x1, int y1,
                                         std::uint64_t& ray_count, std::uint64_t& sample_count,
@@ -348,7 +359,7 @@ void RayCaster::render_tiles(const Camera& camera, PixelRect rect, const Classif
         }
       }
       packets::PacketStats ps;
-      packets::integrate_tile(tile_rays, sample8, classify.table, float(dt), use_ert, float(ert), image, ps);
+      packets::integrate_tile(tile_rays, sample8, classify.table, float(dt), use_ert, float(ert), prefetch, image, ps);
       sample_count += ps.samples;
       early_count += ps.terminated_early;
     }

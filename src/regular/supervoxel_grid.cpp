@@ -56,11 +56,17 @@ void SupervoxelGrid::classify(const std::function<bool(float, float)>& opacity_n
     full_count_ += full_[i];
   }
   std::fill(macro_full_.begin(), macro_full_.end(), 0);
+  full_lo_ = counts_;
+  full_hi_ = glm::ivec3(-1);
   for (int z = 0; z < counts_.z; ++z)
     for (int y = 0; y < counts_.y; ++y)
       for (int x = 0; x < counts_.x; ++x)
-        if (full_[index({x, y, z})])
+        if (full_[index({x, y, z})]) {
           macro_full_[(std::size_t(z / kMacro) * macro_counts_.y + y / kMacro) * macro_counts_.x + x / kMacro] = 1;
+          full_lo_ = glm::min(full_lo_, glm::ivec3(x, y, z));
+          full_hi_ = glm::max(full_hi_, glm::ivec3(x, y, z));
+        }
+  if (full_count_ == 0) full_lo_ = glm::ivec3(0), full_hi_ = glm::ivec3(-1);
 }
 
 std::vector<glm::ivec3> SupervoxelGrid::full_positions() const {

@@ -20,9 +20,9 @@ void put_settings(ByteWriter& w, const MeshRenderSettings& s) {
 
 MeshRenderSettings get_settings(ByteReader& r) {
   MeshRenderSettings s;
-  s.integration = SegmentIntegration(r.get<std::int32_t>());
-  s.order = DepthOrder(r.get<std::int32_t>());
-  s.slices = SliceUpdate(r.get<std::int32_t>());
+  s.integration = r.get_enum(SegmentIntegration::Preintegrated, "integration");
+  s.order = r.get_enum(DepthOrder::Coherent, "depth order");
+  s.slices = r.get_enum(SliceUpdate::Buckets, "slice update");
   s.threads = r.get<std::int32_t>();
   s.unit_length = r.get<double>();
   s.ert = r.get<double>();
@@ -134,7 +134,7 @@ std::unique_ptr<Scene> MeshScene::decode(ByteReader& r) {
   s.field = r.get_string();
   s.stride = r.get<std::int32_t>();
   s.render = get_settings(r);
-  s.balance = MeshBalance(r.get<std::int32_t>());
+  s.balance = r.get_enum(MeshBalance::Work, "balance");
   return std::make_unique<MeshScene>(s);
 }
 

@@ -59,11 +59,11 @@ std::unique_ptr<Scene> VolumeScene::decode(ByteReader& r) {
   s.step = r.get<double>();
   s.presence = r.get<std::uint8_t>();
   s.supervoxel = r.get<std::int32_t>();
-  s.exponential = ExponentialModel(r.get<std::int32_t>());
+  s.exponential = r.get_enum(ExponentialModel::Taylor, "exponential model");
   s.ert = r.get<double>();
-  s.shading = Shading(r.get<std::int32_t>());
+  s.shading = r.get_enum(Shading::PhongSobel, "shading");
   s.reference = r.get<std::uint8_t>();
-  s.classification = Classification(r.get<std::int32_t>());
+  s.classification = r.get_enum(Classification::Preintegrated, "classification");
   s.ray_packets = r.get<std::uint8_t>();
   return std::make_unique<VolumeScene>(s);
 }

@@ -264,6 +264,29 @@ TEST(PreintegratedCaster, RayPacketsMatchOneRayAtATime) {
   }
 }
 
+// A volume larger than the caches (here 21.8 MB of float voxels) is sampled
+// with prefetches a few steps ahead of each lane: the same integral still.
+TEST(PreintegratedCaster, RayPacketsOverALargeVolumeMatchOneRayAtATime) {
+  const Volume v = read_volume("gen:blobs:176");
+  ASSERT_GT(v.voxel_count() * v.bytes_per_voxel(), std::size_t(16) << 20);
+  const TransferFunction tf = TransferFunction::read_file(std::string(PVR_SOURCE_DIR) + "/data/tf/blobs.tf");
+  RenderSettings packed = preintegrated(1.5);
+  RenderSettings single = packed;
+  single.ray_packets = false;
+  const RayCaster a(v, tf, packed), b(v, tf, single);
+  for (const CameraSpec& view : some_views()) {
+    FrameStats sa, sb;
+    const Image ia = a.render(a.camera(view, 64, 56), &sa), ib = b.render(b.camera(view, 64, 56), &sb);
+    const ImageDifference d = compare_rgb8(ia, ib);
+    EXPECT_LE(d.max_abs, 1.0 / 255 + 1e-9) << "angle " << view.rotation_degrees;
+    EXPECT_LE(d.rms, 0.02 / 255) << "angle " << view.rotation_degrees;
+    EXPECT_GT(sa.samples, 0u);
+#if defined(__AVX2__) && defined(__FMA__)
+    EXPECT_EQ(sa.rays_in_packets, sa.rays);
+#endif
+  }
+}
+
 TEST(PreintegratedCaster, RefusesTheTaylorModelAndCountsItsTable) {
   RenderSettings s = preintegrated(1.0);
   s.exponential = ExponentialModel::Taylor;

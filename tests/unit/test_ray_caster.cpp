@@ -105,7 +105,7 @@ TEST(Parc, MatchesNaiveOnNeghipWithFewerSamples) {
       EXPECT_LE(d.max_abs, 1.0 / 255 + 1e-9) << "axis " << view.rotation_axis.x << view.rotation_axis.y
                                              << view.rotation_axis.z << " angle " << view.rotation_degrees;
       EXPECT_LT(ps.samples, ns.samples);
-      EXPECT_EQ(ps.rays, ns.rays);
+      EXPECT_LE(ps.rays, ns.rays);  // PARC casts none where the box of full supervoxels projects not
     }
   }
 }
@@ -118,8 +118,41 @@ TEST(Parc, EmptyTransferFunctionCostsNoSamples) {
   const Image image = caster.render(caster.camera(CameraSpec{}, 64, 64), &stats);
   EXPECT_EQ(stats.full_supervoxels, 0u);
   EXPECT_EQ(stats.samples, 0u);
-  EXPECT_GT(stats.rays, 0u);
+  EXPECT_EQ(stats.rays, 0u);  // nothing is full: no pixel's ray is cast
+  EXPECT_EQ(image.width(), 64);
   for (const Pixel& p : image.pixels()) ASSERT_EQ(p.a, 0.0f);
+}
+
+// PARC casts rays only where the box of full supervoxels projects, and walks
+// them only through that box; the image is the one without PARC, as its
+// footprint and its rays are, there and under the other four blocks' boxes.
+TEST(Parc, OnlyTheBoxOfFullSupervoxelsCastsRays) {
+  Volume v;
+  allocate_volume(v, {48, 40, 36}, "one corner");
+  for (int z = 4; z < 12; ++z)
+    for (int y = 26; y < 37; ++y)
+      for (int x = 30; x < 41; ++x) v.values[v.index(x, y, z)] = 100.0f + float(x + y + z);
+  v.update_range();
+  const TransferFunction tf = TransferFunction::parse_list("{50 1 0.5 0.2 0} {150 1 0.5 0.2 0.4} {200 0.2 0.5 1 0.9}");
+  for (const Classification classification : {Classification::Post, Classification::Preintegrated}) {
+    RenderSettings parc_settings, naive_settings;
+    parc_settings.classification = naive_settings.classification = classification;
+    naive_settings.presence = false;
+    const RayCaster parc(v, tf, parc_settings), naive(v, tf, naive_settings);
+    for (CameraSpec view : eight_views()) {
+      const Camera camera = parc.camera(view, 96, 96);
+      const PixelRect box = parc.footprint(camera), region = naive.footprint(camera);
+      EXPECT_LT(box.width() * box.height(), region.width() * region.height() / 2);
+      FrameStats ps, ns;
+      const Image a = parc.render(camera, &ps), b = naive.render(camera, &ns);
+      EXPECT_LT(ps.rays, ns.rays);
+      const ImageDifference d = compare_rgb8(a, b);
+      EXPECT_LE(d.max_abs, 1.0 / 255 + 1e-9) << "angle " << view.rotation_degrees;
+      for (int y = 0; y < a.height(); ++y)
+        for (int x = 0; x < a.width(); ++x)
+          if (x < box.x0 || x >= box.x1 || y < box.y0 || y >= box.y1) ASSERT_EQ(b.at(x, y).a, 0.0f);
+    }
+  }
 }
 
 TEST(EarlyRayTermination, OpaqueRegionsStopRays) {

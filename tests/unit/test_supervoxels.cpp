@@ -75,6 +75,31 @@ TEST(SupervoxelGrid, NeghipWithTheDissertationWindow) {
   EXPECT_LT(grid.full_count(), grid.size() / 2);
 }
 
+TEST(SupervoxelGrid, FullBoxIsTheTightBoxOfTheFullSupervoxels) {
+  Volume v = zero_volume({40, 33, 29});
+  SupervoxelGrid empty(v, 4);
+  empty.classify([](float, float hi) { return hi > 0.5f; });
+  EXPECT_EQ(empty.full_count(), 0u);
+  EXPECT_GT(empty.full_box_lo().x, empty.full_box_hi().x);
+  int runs = 0;
+  for_each_full_interval(empty, {-5, 3, 4}, glm::normalize(glm::dvec3(1, 0.2, 0.1)), 5, 60, [&](double, double) {
+    return ++runs, true;
+  });
+  EXPECT_EQ(runs, 0);
+
+  v.values[v.index(8, 30, 6)] = 1;    // supervoxels 1..2 along x (on their shared face), 7 along y, 1 along z
+  v.values[v.index(21, 13, 27)] = 1;  // 5, 3, 6
+  v.update_range();
+  SupervoxelGrid grid(v, 4);
+  grid.classify([](float, float hi) { return hi > 0.5f; });
+  glm::ivec3 lo = grid.counts(), hi(-1);
+  for (const glm::ivec3& c : grid.full_positions()) lo = glm::min(lo, c), hi = glm::max(hi, c);
+  EXPECT_EQ(grid.full_box_lo(), lo);
+  EXPECT_EQ(grid.full_box_hi(), hi);
+  EXPECT_EQ(lo, glm::ivec3(1, 3, 1));
+  EXPECT_EQ(hi, glm::ivec3(5, 7, 6));
+}
+
 TEST(SupervoxelGrid, RejectsSizeZero) {
   test::expect_input_error([] { SupervoxelGrid(zero_volume({4, 4, 4}), 0); }, {"supervoxel size"});
 }

@@ -68,6 +68,19 @@ class ByteReader {
     pos_ += sizeof(T);
     return v;
   }
+  // An enumerator sent as its int32 value; enumerators run from 0 to `last`.
+  // A value outside them (a corrupt or mismatched message) is an error, not
+  // an enumerator no switch handles.
+  template <class E>
+  E get_enum(E last, const char* what) {
+    const std::size_t at = pos_;
+    const auto v = get<std::int32_t>();
+    if (v < 0 || v > std::int32_t(last)) {
+      throw Error("malformed pipeline message: " + std::string(what) + " at byte " + std::to_string(at) + " is " +
+                  std::to_string(v) + ", expected 0 to " + std::to_string(int(last)));
+    }
+    return E(v);
+  }
   std::string get_string() {
     const auto n = get<std::uint64_t>();
     need(n);

@@ -44,6 +44,10 @@ class SupervoxelGrid {
   const std::uint8_t* macro_full_flags() const { return macro_full_.data(); }  // x fastest
 
   std::size_t full_count() const { return full_count_; }
+  // The smallest box of supervoxels holding every full one, inclusive (lo > hi
+  // when none is full): rays and pixels outside it need no walk.
+  glm::ivec3 full_box_lo() const { return full_lo_; }
+  glm::ivec3 full_box_hi() const { return full_hi_; }
   std::vector<glm::ivec3> full_positions() const;
   // Full supervoxels with index in [lo, hi) (supervoxel coordinates): for load balancing.
   std::size_t full_count_in(glm::ivec3 lo, glm::ivec3 hi) const;
@@ -62,6 +66,7 @@ class SupervoxelGrid {
   glm::ivec3 macro_counts_;
   std::vector<std::uint8_t> macro_full_;
   std::size_t full_count_ = 0;
+  glm::ivec3 full_lo_{0}, full_hi_{-1};
 };
 
 }  // namespace pvr

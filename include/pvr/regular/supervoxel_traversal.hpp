@@ -42,6 +42,32 @@ inline int first_axis(const double t[3]) {
   return (t[0] < t[1]) ? (t[0] < t[2] ? 0 : 2) : (t[1] < t[2] ? 1 : 2);
 }
 
+// Only the box of full supervoxels is walked: a ray that misses it has no
+// runs, and one that crosses it skips the empty cells before and after. A run
+// that starts or ends on the box's face takes that plane's crossing directly,
+// not by the walk's additions, so its end may differ in the last bits; the
+// stretches it selects then differ at most by one lying in an empty
+// supervoxel, which adds nothing. Returns false when the ray misses the box.
+// Not inlined: inlined, it changed which multiply-adds GCC fused in the 16-bit
+// caster and not in the float one, and their images, equal bit for bit
+// (test_voxel_types), differed in the last bit.
+[[gnu::noinline]] inline bool clip_to_full_box(const SupervoxelGrid& grid, const Axis axis[3], double& t_enter,
+                                                double& t_exit) {
+  const glm::ivec3 box_lo = grid.full_box_lo(), box_hi = grid.full_box_hi(), counts = grid.counts();
+  for (int a = 0; a < 3; ++a) {
+    if (box_lo[a] > box_hi[a]) return false;  // nothing is full
+    if (axis[a].step == 0) {  // parallel to the axis's planes: in the box's slab or not, as the walk finds its cell
+      const int cell = std::clamp(int(std::floor(axis[a].q0)), 0, counts[a] - 1);
+      if (cell < box_lo[a] || cell > box_hi[a]) return false;
+      continue;
+    }
+    const int in = axis[a].step > 0 ? box_lo[a] : box_hi[a] + 1, out = axis[a].step > 0 ? box_hi[a] + 1 : box_lo[a];
+    if (axis[a].step > 0 ? box_lo[a] > 0 : box_hi[a] + 1 < counts[a]) t_enter = std::max(t_enter, axis[a].crossing(in));
+    if (axis[a].step > 0 ? box_hi[a] + 1 < counts[a] : box_lo[a] > 0) t_exit = std::min(t_exit, axis[a].crossing(out));
+  }
+  return t_enter < t_exit;
+}
+
 }  // namespace supervoxel_walk
 
 // Ray p(t) = origin + t * direction in voxel-index coordinates, restricted to
@@ -59,6 +85,7 @@ void for_each_full_interval(const SupervoxelGrid& grid, glm::dvec3 origin, glm::
     const double dq = direction[a] * inv_k;
     axis[a] = {origin[a] * inv_k, dq, dq != 0 ? k / direction[a] : 0.0, dq > 0 ? 1 : dq < 0 ? -1 : 0};
   }
+  if (!supervoxel_walk::clip_to_full_box(grid, axis, t_enter, t_exit)) return;
   const std::uint8_t* full = grid.full_flags();
   const std::uint8_t* macro_full = grid.macro_full_flags();
   const std::ptrdiff_t stride[3] = {1, counts.x, std::ptrdiff_t(counts.x) * counts.y};
