@@ -9,7 +9,9 @@ usage: bench_scaling.py PVR DATA_DIR OUT_DIR [--quick]
   scaling_sweep.csv    the sweep on TetGen-refined tori (256x256) and on the Blunt Fin
                        at strides 4, 2 and 1 (527x200, the Figure 23 view): time per
                        frame against the stretches of rays integrated (ns a stretch;
-                       the face slices and events beside them)
+                       the face slices, events and activations beside them:
+                       the default slice update, the buckets, has no events,
+                       and its activations count the work that replaces them)
 Each row: the median of 3 rounds, in which every size renders in turn (one
 thread per core, the defaults otherwise); and the plot scaling.png."""
 import json
@@ -89,7 +91,7 @@ for name, *_ in meshes:
     f0 = doc["frames"][0]
     sweep_rows.append({"mesh": name, "tetrahedra": doc["mesh"]["tetrahedra"], "image": "x".join(map(str, doc["image"])),
                        "frame_ms": round(ms, 2), "stretches": f0["intervals"], "ns_per_stretch": round(ms * 1e6 / f0["intervals"], 1),
-                       "face_slices": f0["segments"], "events": f0["events"],
+                       "face_slices": f0["segments"], "events": f0["events"], "activations": f0.get("activations", ""),
                        "ns_per_stretch_slice_and_event": round(ms * 1e6 / (f0["intervals"] + f0["segments"] + f0["events"]), 1),
                        "bytes_per_tet": round(doc["memory_bytes"]["bytes_per_tet"], 1),
                        "working_bytes": f0.get("working_bytes", ""),

@@ -186,8 +186,10 @@ table(["volume", "voxels", "ms a frame", "samples a frame", "ns a sample"], body
 section("Cost per unit of work: sweep")
 body = [[r["mesh"], thousands(r["tetrahedra"]), f(r["frame_ms"]), "%s k" % thousands(float(r["stretches"]) / 1e3),
          f(r["ns_per_stretch"], 0), "%s k" % thousands(float(r["face_slices"]) / 1e3), thousands(r["events"]),
+         thousands(r.get("activations") or 0),
          f(r["bytes_per_tet"]), "%.2f MB" % (float(r["working_bytes_per_thread"]) / 1e6)] for r in rows("scaling_sweep.csv")]
-table(["mesh", "tetrahedra", "ms a frame", "stretches", "ns a stretch", "face slices", "events", "bytes a tet", "working set a thread"], body)
+table(["mesh", "tetrahedra", "ms a frame", "stretches", "ns a stretch", "face slices", "events", "activations", "bytes a tet",
+       "working set a thread"], body)
 
 section("Sessions")
 body = []
