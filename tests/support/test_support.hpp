@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "pvr/core/error.hpp"
@@ -70,19 +71,25 @@ class TempDir {
   std::filesystem::path path_;
 };
 
-// Runs f, expecting an InputError whose message contains every fragment.
-template <class F>
-void expect_input_error(F&& f, const std::vector<std::string>& fragments) {
+// Runs f, expecting an ErrorType whose one-line message contains every fragment.
+template <class ErrorType, class F>
+void expect_error_of(F&& f, const std::vector<std::string>& fragments) {
   try {
     f();
-    ADD_FAILURE() << "expected an InputError containing '" << fragments.front() << "'";
-  } catch (const InputError& e) {
+    ADD_FAILURE() << "expected an error containing '" << fragments.front() << "'";
+  } catch (const ErrorType& e) {
     const std::string what = e.what();
     for (const auto& fragment : fragments) {
       EXPECT_NE(what.find(fragment), std::string::npos) << "message: " << what << "\nmissing: " << fragment;
     }
     EXPECT_EQ(what.find('\n'), std::string::npos) << "message is not one line: " << what;
   }
+}
+
+// Runs f, expecting an InputError whose message contains every fragment.
+template <class F>
+void expect_input_error(F&& f, const std::vector<std::string>& fragments) {
+  expect_error_of<InputError>(std::forward<F>(f), fragments);
 }
 
 }  // namespace pvr::test

@@ -3,26 +3,16 @@
 // cast into a value no switch handles.
 #include <gtest/gtest.h>
 
+#include <cstring>
+
 #include "pvr/pipeline/message.hpp"
 #include "pvr/scenes/mesh_scene.hpp"
 #include "pvr/scenes/scene_decoder.hpp"
 #include "pvr/scenes/volume_scene.hpp"
-#include <cstring>
+#include "test_support.hpp"
 
 namespace pvr {
 namespace {
-
-// Runs f, expecting a pvr::Error whose message contains every fragment.
-template <class F>
-void expect_error_with(F&& f, const std::vector<std::string>& fragments) {
-  try {
-    f();
-    ADD_FAILURE() << "expected an error containing '" << fragments.front() << "'";
-  } catch (const Error& e) {
-    const std::string what = e.what();
-    for (const auto& fragment : fragments) EXPECT_NE(what.find(fragment), std::string::npos) << what << " lacks " << fragment;
-  }
-}
 
 void put_int32_at(std::vector<std::uint8_t>& bytes, std::size_t at, std::int32_t v) {
   ASSERT_LE(at + sizeof v, bytes.size());
@@ -41,7 +31,7 @@ TEST(PipelineMessages, EnumeratorsAreCheckedAgainstTheirRange) {
     w.put<double>(1.5).put<std::int32_t>(v);
     ByteReader r(w.bytes());
     r.get<double>();
-    expect_error_with([&] { r.get_enum(Shading::PhongSobel, "shading"); },
+    test::expect_error_of<Error>([&] { r.get_enum(Shading::PhongSobel, "shading"); },
                               {"malformed pipeline message", "shading at byte 8", "is " + std::to_string(v),
                                "expected 0 to 2"});
   }
@@ -54,7 +44,7 @@ TEST(PipelineMessages, ScenesRefuseAnOutOfRangeSetting) {
     // step (8 bytes), presence (1), supervoxel (4), exponential model (4), ert (8), then the shading.
     put_int32_at(w.bytes(), 25, 7);
     ByteReader r(w.bytes());
-    expect_error_with([&] { decode_scene(VolumeScene::kKind, r); }, {"shading at byte 25 is 7", "expected 0 to 2"});
+    test::expect_error_of<Error>([&] { decode_scene(VolumeScene::kKind, r); }, {"shading at byte 25 is 7", "expected 0 to 2"});
   }
   {
     const MeshSceneSettings settings;
@@ -65,7 +55,7 @@ TEST(PipelineMessages, ScenesRefuseAnOutOfRangeSetting) {
     const std::size_t at = 8 + settings.q_file.size() + 8 + settings.field.size() + 4 + 4 + 4;
     put_int32_at(w.bytes(), at, 3);
     ByteReader r(w.bytes());
-    expect_error_with([&] { decode_scene(MeshScene::kKind, r); },
+    test::expect_error_of<Error>([&] { decode_scene(MeshScene::kKind, r); },
                       {"slice update at byte " + std::to_string(at) + " is 3", "expected 0 to 2"});
   }
   {
