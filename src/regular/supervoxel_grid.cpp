@@ -56,7 +56,7 @@ void SupervoxelGrid::classify(const std::function<bool(float, float)>& opacity_n
     full_count_ += full_[i];
   }
   std::fill(macro_full_.begin(), macro_full_.end(), 0);
-  full_lo_ = counts_;
+  full_lo_ = counts_;  // stays above full_hi_ when nothing is full
   full_hi_ = glm::ivec3(-1);
   for (int z = 0; z < counts_.z; ++z)
     for (int y = 0; y < counts_.y; ++y)
@@ -66,7 +66,6 @@ void SupervoxelGrid::classify(const std::function<bool(float, float)>& opacity_n
           full_lo_ = glm::min(full_lo_, glm::ivec3(x, y, z));
           full_hi_ = glm::max(full_hi_, glm::ivec3(x, y, z));
         }
-  if (full_count_ == 0) full_lo_ = glm::ivec3(0), full_hi_ = glm::ivec3(-1);
 }
 
 std::vector<glm::ivec3> SupervoxelGrid::full_positions() const {

@@ -150,7 +150,9 @@ TEST(Parc, OnlyTheBoxOfFullSupervoxelsCastsRays) {
       EXPECT_LE(d.max_abs, 1.0 / 255 + 1e-9) << "angle " << view.rotation_degrees;
       for (int y = 0; y < a.height(); ++y)
         for (int x = 0; x < a.width(); ++x)
-          if (x < box.x0 || x >= box.x1 || y < box.y0 || y >= box.y1) ASSERT_EQ(b.at(x, y).a, 0.0f);
+          if (x < box.x0 || x >= box.x1 || y < box.y0 || y >= box.y1) {
+            ASSERT_EQ(b.at(x, y).a, 0.0f);
+          }
     }
   }
 }

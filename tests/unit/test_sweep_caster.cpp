@@ -225,7 +225,9 @@ TEST(SweepCaster, KnobsAgree) {
     MeshFrameStats stats;
     const Image swept = render_mesh_sweep(fin, tf, camera, s, &stats);
     differ(swept, incremental, 1e-6, 1e-6, "sweep vs buckets");
-    if (threads == 1) EXPECT_EQ(compare_float(swept, incremental).max_abs, 0.0);
+    if (threads == 1) {
+      EXPECT_EQ(compare_float(swept, incremental).max_abs, 0.0);
+    }
     EXPECT_EQ(stats.intervals, base_stats.intervals);
     EXPECT_EQ(stats.segments, base_stats.segments);
     EXPECT_GT(stats.events, 0u);
