@@ -28,13 +28,14 @@ void SegmentBuilder::build(const std::vector<ActiveTet>& active, double y, std::
       const int* f = kFaceVertices[k];
       const int face_above = ((above >> f[0]) & 1) + ((above >> f[1]) & 1) + ((above >> f[2]) & 1);
       if (face_above == 0 || face_above == 3) continue;
-      Crossing ends[2];
+      // Pointers, not copies: a copy's wide loads could not be forwarded from the crossings' just-made stores.
+      const Crossing* ends[2];
       int found = 0;
       for (const auto& [i, j] : {std::pair{f[0], f[1]}, {f[0], f[2]}, {f[1], f[2]}})
-        if (((above >> i) & 1) != ((above >> j) & 1)) ends[found++] = edge[kEdgeIndex[i][j]];
-      if (ends[1].x < ends[0].x) std::swap(ends[0], ends[1]);
-      const Crossing& p = ends[0];
-      const Crossing& r = ends[1];
+        if (((above >> i) & 1) != ((above >> j) & 1)) ends[found++] = &edge[kEdgeIndex[i][j]];
+      if (ends[1]->x < ends[0]->x) std::swap(ends[0], ends[1]);
+      const Crossing& p = *ends[0];
+      const Crossing& r = *ends[1];
       if (!(p.x < r.x)) continue;  // parallel to the rays: covers no pixel centre
       // Pixels i with p.x <= sample_x(i) < r.x, clipped to the image.
       const int i0 = first_sample_at_or_after(p.x), i1 = first_sample_at_or_after(r.x) - 1;

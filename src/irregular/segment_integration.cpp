@@ -13,17 +13,9 @@ ExtinctionModel::ExtinctionModel(const TransferFunction& tf, double unit_length)
   if (!(unit_length > 0.0) || !std::isfinite(unit_length)) throw InputError("--unit-length must be a positive number");
   for (const ControlPoint& p : tf.points())
     points_.push_back({p.scalar, p.colour, differential_opacity(p.opacity) / unit_length});
+  for (std::size_t i = 0; i + 1 < points_.size(); ++i) per_scalar_.push_back(1.0 / (points_[i + 1].scalar - points_[i].scalar));
 }
 
-ExtinctionModel::Point ExtinctionModel::at(double s) const {
-  if (!(s > points_.front().scalar)) return points_.front();  // NaN included
-  if (s >= points_.back().scalar) return points_.back();
-  const auto hi = std::upper_bound(points_.begin(), points_.end(), s, [](double v, const Point& p) { return v < p.scalar; });
-  const Point& b = *hi;
-  const Point& a = *(hi - 1);
-  const double t = (s - a.scalar) / (b.scalar - a.scalar);
-  return {s, a.colour + (b.colour - a.colour) * t, a.extinction + (b.extinction - a.extinction) * t};
-}
 
 namespace {
 
@@ -71,12 +63,6 @@ Rgba integrate_exact(const ExtinctionModel& model, double s0, double s1, double 
   return out;
 }
 
-Rgba integrate_midpoint(const ExtinctionModel& model, double s0, double s1, double length) {
-  if (!(length > 0.0)) return {};
-  const ExtinctionModel::Point p = model.at(0.5 * (s0 + s1));
-  const double alpha = opacity_of_depth(p.extinction * length);
-  return rgba(p.colour * alpha, alpha);
-}
 
 Rgba reference_integral(const ExtinctionModel& model, double s0, double s1, double length) {
   static constexpr std::array<double, 4> kNodes = {0.069431844202973712, 0.33000947820757187, 0.66999052179242813,
@@ -129,22 +115,6 @@ PreintegrationTable::PreintegrationTable(const ExtinctionModel& model, double ta
     }
 }
 
-Rgba PreintegrationTable::lookup(double s0, double s1, double length) const {
-  if (!(length > 0.0)) return {};
-  const auto coordinate = [&](double s, int& i, double& f) {
-    const double x = std::clamp((s - lo_) * scale_, 0.0, double(size_ - 1));
-    i = std::min(int(x), size_ - 2);
-    f = x - i;
-  };
-  int i, j;
-  double fi, fj;
-  coordinate(s0, i, fi);
-  coordinate(s1, j, fj);
-  const auto at = [&](int a, int b) { return glm::dvec4(table_[std::size_t(a) * size_ + b]); };
-  const glm::dvec4 v = (at(i, j) * (1 - fj) + at(i, j + 1) * fj) * (1 - fi) + (at(i + 1, j) * (1 - fj) + at(i + 1, j + 1) * fj) * fi;
-  const double alpha = opacity_of_depth(v.a * (length / table_length_));
-  return {v.r * alpha, v.g * alpha, v.b * alpha, alpha};
-}
 
 SegmentIntegrator::SegmentIntegrator(const TransferFunction& tf, double unit_length, SegmentIntegration mode,
                                      double table_length)

@@ -170,25 +170,49 @@ class BandSweep {
     open_.clear();
     const Segment* s;
     double w, q;
-    const auto cross_into = [&](std::int32_t tet) {
-      for (std::size_t k = 0; k < open_.size(); ++k) {
-        if (open_[k].tet != tet) continue;
-        const OpenTet entry = open_[k];
-        open_[k] = open_.back();
-        open_.pop_back();
-        const double length = c_.camera.length(entry.w, w, secant);
-        if (length > 0.0) {
-          ++intervals;
-          sink.stretch(entry.w, entry.q, w, q, length);
-        }
-        return;
+    // The stretch inside open_[k]'s tetrahedron, from where the ray entered it to here.
+    const auto close = [&](std::size_t k) {
+      const double entry_w = open_[k].w, entry_q = open_[k].q;
+      const double length = c_.camera.length(entry_w, w, secant);
+      if (length > 0.0) {
+        ++intervals;
+        sink.stretch(entry_w, entry_q, w, q, length);
       }
-      open_.push_back({tet, w, q});
+    };
+    const auto remove = [&](std::size_t k) {
+      if (k + 1 != open_.size()) open_[k] = open_.back();
+      open_.pop_back();
+    };
+    // The ray crosses face f: each of its tetrahedra is left if open, entered if not.
+    const auto cross = [&](const Segment& f) {
+      const std::size_t none = open_.size();
+      std::size_t ka = none, kb = none;
+      for (std::size_t k = 0; k < open_.size(); ++k) {
+        if (open_[k].tet == f.tet_a) ka = k;
+        else if (open_[k].tet == f.tet_b) kb = k;
+      }
+      if (f.tet_b < 0) {
+        if (ka == none) open_.push_back({f.tet_a, w, q});
+        else close(ka), remove(ka);
+      } else if ((ka == none) != (kb == none)) {
+        // Through an interior face, the common case: the left tetrahedron's
+        // record becomes the entered one's, in place. (Removing it and pushing
+        // the other copied a record just written by stores of other sizes,
+        // which the CPU cannot forward to the copy's wide load: a stall a crossing.)
+        const std::size_t k = ka == none ? kb : ka;
+        close(k);
+        open_[k] = {ka == none ? f.tet_a : f.tet_b, w, q};
+      } else if (ka == none) {  // both entered (ties)
+        open_.push_back({f.tet_a, w, q});
+        open_.push_back({f.tet_b, w, q});
+      } else {  // both left (ties), tet_a's stretch first
+        close(ka), close(kb);
+        remove(std::max(ka, kb)), remove(std::min(ka, kb));
+      }
     };
     while (next(s, w, q)) {
       any = true;
-      cross_into(s->tet_a);
-      if (s->tet_b >= 0) cross_into(s->tet_b);
+      cross(*s);
       if (sink.ray_done()) break;
     }
     stats_->intervals += intervals;

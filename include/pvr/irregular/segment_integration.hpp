@@ -44,18 +44,19 @@ class ExtinctionModel {
     double extinction;
   };
   const std::vector<Point>& points() const { return points_; }
-  Point at(double scalar) const;  // linear between control points, ends held
+  Point at(double scalar) const;  // linear between control points, ends held (inline below)
   double unit_length() const { return unit_length_; }
 
  private:
   std::vector<Point> points_;
+  std::vector<double> per_scalar_;  // 1 / the scalar span from each point to the next: no division a lookup
   double unit_length_;
 };
 
 // Exact closed form, split at the control points between s_front and s_back.
 Rgba integrate_exact(const ExtinctionModel& model, double s_front, double s_back, double length);
-// One evaluation at (s_front + s_back) / 2, the segment taken as homogeneous.
-Rgba integrate_midpoint(const ExtinctionModel& model, double s_front, double s_back, double length);
+// One evaluation at (s_front + s_back) / 2, the segment taken as homogeneous (inline below).
+inline Rgba integrate_midpoint(const ExtinctionModel& model, double s_front, double s_back, double length);
 // High-accuracy numerical quadrature of the same model (sub-segments of optical
 // depth <= 1/64, 4-point Gauss-Legendre each, composited): the reference.
 Rgba reference_integral(const ExtinctionModel& model, double s_front, double s_back, double length);
@@ -104,5 +105,42 @@ class SegmentIntegrator {
   SegmentIntegration mode_;
   std::shared_ptr<const PreintegrationTable> table_;
 };
+
+// Inline, the three a sweep calls once per stretch (its innermost work): out
+// of line, their records came back through memory, and the caller's wider
+// loads of them could not be forwarded from the callee's stores.
+inline ExtinctionModel::Point ExtinctionModel::at(double s) const {
+  if (!(s > points_.front().scalar)) return points_.front();  // NaN included
+  if (s >= points_.back().scalar) return points_.back();
+  const auto hi = std::upper_bound(points_.begin(), points_.end(), s, [](double v, const Point& p) { return v < p.scalar; });
+  const Point& b = *hi;
+  const Point& a = *(hi - 1);
+  const double t = (s - a.scalar) * per_scalar_[std::size_t(hi - points_.begin()) - 1];
+  return {s, a.colour + (b.colour - a.colour) * t, a.extinction + (b.extinction - a.extinction) * t};
+}
+
+inline Rgba integrate_midpoint(const ExtinctionModel& model, double s0, double s1, double length) {
+  if (!(length > 0.0)) return {};
+  const ExtinctionModel::Point p = model.at(0.5 * (s0 + s1));
+  const double alpha = opacity_of_depth(p.extinction * length);
+  return {p.colour.r * alpha, p.colour.g * alpha, p.colour.b * alpha, alpha};
+}
+
+inline Rgba PreintegrationTable::lookup(double s0, double s1, double length) const {
+  if (!(length > 0.0)) return {};
+  const auto coordinate = [&](double s, int& i, double& f) {
+    const double x = std::clamp((s - lo_) * scale_, 0.0, double(size_ - 1));
+    i = std::min(int(x), size_ - 2);
+    f = x - i;
+  };
+  int i, j;
+  double fi, fj;
+  coordinate(s0, i, fi);
+  coordinate(s1, j, fj);
+  const auto at = [&](int a, int b) { return glm::dvec4(table_[std::size_t(a) * size_ + b]); };
+  const glm::dvec4 v = (at(i, j) * (1 - fj) + at(i, j + 1) * fj) * (1 - fi) + (at(i + 1, j) * (1 - fj) + at(i + 1, j + 1) * fj) * fi;
+  const double alpha = opacity_of_depth(v.a * (length / table_length_));
+  return {v.r * alpha, v.g * alpha, v.b * alpha, alpha};
+}
 
 }  // namespace pvr
