@@ -36,13 +36,15 @@ constexpr int kEdgeIndex[4][4] = {{-1, 0, 1, 2}, {0, -1, 3, 4}, {1, 3, -1, 5}, {
 constexpr int kEdgeEnds[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
 
 // A face's slice on the current scanline: (x, w, q) at both ends, x0 < x1.
+// What a pixel reads comes first (48 bytes of the 72), so it mostly lies in one cache line.
 struct Segment {
-  double x0, w0, q0, x1, slope_w, slope_q;  // the far end is x1 along the slopes
-  std::int32_t tet_a, tet_b;  // the face's tetrahedra (tet_b -1 on the boundary)
-  std::uint32_t face;         // 4 tet + k: the last tie-break
+  double x0, w0, q0, slope_w, slope_q;  // the far end is x1 along the slopes
+  std::int32_t tet_a, tet_b;  // the face's tetrahedra (tet_a its owner, tet_b -1 on the boundary)
+  double x1;
   int first, last;            // pixels covered, first..last
   std::uint32_t slot;         // its tetrahedron's place in the active list (fixed during a scanline), and face
   std::uint8_t k;
+  std::uint32_t face() const { return std::uint32_t(tet_a) * 4 + k; }  // the last tie-break
   double w(double px) const { return px == x0 ? w0 : w0 + (px - x0) * slope_w; }
   double q(double px) const { return px == x0 ? q0 : q0 + (px - x0) * slope_q; }
 };
@@ -57,7 +59,7 @@ inline bool in_front(const Segment& a, const Segment& b) {
   const double middle = 0.5 * (std::max(a.x0, b.x0) + std::min(a.x1, b.x1));
   const double wa = a.w0 + (middle - a.x0) * a.slope_w, wb = b.w0 + (middle - b.x0) * b.slope_w;
   if (wa != wb) return wa < wb;
-  return a.face < b.face;
+  return a.face() < b.face();
 }
 
 struct Crossing {

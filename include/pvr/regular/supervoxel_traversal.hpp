@@ -152,19 +152,28 @@ void for_each_full_interval(const SupervoxelGrid& grid, glm::dvec3 origin, glm::
     return true;
   };
 
+  // The blocks. The next crossings are three variables, not an array: indexed
+  // by the axis just crossed, every step's three loads of them waited on a
+  // store to an address known late.
   int mb[3];
-  double next[3];
+  double next_a[3];
   std::ptrdiff_t macro_index = 0;
   for (int a = 0; a < 3; ++a) {
     mb[a] = cell_at(t_probe, a, M, 0, macro_counts[a] - 1);
-    next[a] = axis[a].exit_of(mb[a] * M, mb[a] * M + M);
+    next_a[a] = axis[a].exit_of(mb[a] * M, mb[a] * M + M);
     macro_index += mb[a] * macro_stride[a];
   }
+  double next_x = next_a[0], next_y = next_a[1], next_z = next_a[2];
   double t = t_enter;
   int entered = -1;
   while (t < t_exit) {
-    const int a = supervoxel_walk::first_axis(next);
-    const double t_out = std::min(next[a], t_exit);
+    // supervoxel_walk::first_axis: ties go to the later axis.
+    int a;
+    double t_next;
+    if (next_x < next_y && next_x < next_z) a = 0, t_next = next_x;
+    else if (next_y < next_z) a = 1, t_next = next_y;
+    else a = 2, t_next = next_z;
+    const double t_out = std::min(t_next, t_exit);
     if (macro_full[macro_index]) {
       if (!walk_block(mb, t, t_out, entered)) return;
     } else if (!at(false, t)) {
@@ -174,7 +183,10 @@ void for_each_full_interval(const SupervoxelGrid& grid, glm::dvec3 origin, glm::
     mb[a] += axis[a].step;
     if (mb[a] < 0 || mb[a] >= macro_counts[a]) break;
     macro_index += axis[a].step * macro_stride[a];
-    next[a] = axis[a].exit_of(mb[a] * M, mb[a] * M + M);
+    const double crossing = axis[a].exit_of(mb[a] * M, mb[a] * M + M);
+    if (a == 0) next_x = crossing;
+    else if (a == 1) next_y = crossing;
+    else next_z = crossing;
     entered = a;
   }
   if (in_run) visit(run_start, std::min(t, t_exit));
