@@ -16,7 +16,6 @@ ExtinctionModel::ExtinctionModel(const TransferFunction& tf, double unit_length)
   for (std::size_t i = 0; i + 1 < points_.size(); ++i) per_scalar_.push_back(1.0 / (points_[i + 1].scalar - points_[i].scalar));
 }
 
-
 namespace {
 
 // Calls piece(front, back, length) for each stretch between control points,
@@ -62,7 +61,6 @@ Rgba integrate_exact(const ExtinctionModel& model, double s0, double s1, double 
   });
   return out;
 }
-
 
 Rgba reference_integral(const ExtinctionModel& model, double s0, double s1, double length) {
   static constexpr std::array<double, 4> kNodes = {0.069431844202973712, 0.33000947820757187, 0.66999052179242813,
@@ -114,7 +112,6 @@ PreintegrationTable::PreintegrationTable(const ExtinctionModel& model, double ta
                                                      : glm::vec4(model.at(lo_ + i / scale_).colour, 0.0f);
     }
 }
-
 
 SegmentIntegrator::SegmentIntegrator(const TransferFunction& tf, double unit_length, SegmentIntegration mode,
                                      double table_length)
