@@ -298,16 +298,22 @@ HeightField read_raw_dem(const std::string& path, const RawDemLayout& layout) {
     const bool swap = (layout.order == ByteOrder::Big) != (std::endian::native == std::endian::big);
     const std::size_t size = scalar_size(layout.type);
     for (std::size_t i = 0; i < hf.heights.size(); ++i) {
-      std::uint8_t b[8];
-      std::copy_n(bytes.begin() + std::ptrdiff_t(i * size), size, b);
-      if (swap) std::reverse(b, b + size);
+      // Swapped as whole words (a reversal of a byte buffer of variable length made GCC 12 warn,
+      // falsely, of a 32-byte write: -Wstringop-overflow).
+      const auto* at = bytes.data() + i * size;
       double v;
       if (size == 4) {
+        std::uint32_t word;
+        std::memcpy(&word, at, 4);
+        if (swap) word = __builtin_bswap32(word);
         float f;
-        std::memcpy(&f, b, 4);
+        std::memcpy(&f, &word, 4);
         v = f;
       } else {
-        std::memcpy(&v, b, 8);
+        std::uint64_t word;
+        std::memcpy(&word, at, 8);
+        if (swap) word = __builtin_bswap64(word);
+        std::memcpy(&v, &word, 8);
       }
       set_height(hf, i, v, layout.nodata);
     }

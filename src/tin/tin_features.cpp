@@ -23,7 +23,16 @@ bool strictly_inside_segment(glm::ivec2 a, glm::ivec2 b, glm::ivec2 q) {
          std::min(a.y, b.y) <= q.y && q.y <= std::max(a.y, b.y);
 }
 
-std::string point_text(glm::ivec2 p) { return "(" + std::to_string(p.x) + ", " + std::to_string(p.y) + ")"; }
+// Appended, not a chain of operator+ from a literal: on that chain GCC 12 warns, falsely, of an
+// overlapping memcpy (-Wrestrict).
+std::string point_text(glm::ivec2 p) {
+  std::string text = "(";
+  text += std::to_string(p.x);
+  text += ", ";
+  text += std::to_string(p.y);
+  text += ")";
+  return text;
+}
 
 // A point of the plane lies in some grid triangle whose three samples are valid
 // (squares split by their (x, y)-(x+1, y+1) diagonal), closed, with a hair of slack.
@@ -89,8 +98,14 @@ TinFeatures read_tin_features(const std::string& path) {
 void validate_tin_features(const TinFeatures& f, const HeightField& dem) {
   // "FILE:LINE: " of a feature read from a file.
   const auto where = [&](const std::vector<int>& lines, std::size_t i) {
-    if (f.source.empty()) return std::string();
-    return f.source + (i < lines.size() ? ":" + std::to_string(lines[i]) : std::string()) + ": ";
+    std::string text = f.source;  // appended: see point_text
+    if (text.empty()) return text;
+    if (i < lines.size()) {
+      text += ':';
+      text += std::to_string(lines[i]);
+    }
+    text += ": ";
+    return text;
   };
   const auto check_point = [&](glm::ivec2 p, const std::string& what, const std::string& at) {
     if (p.x < 0 || p.y < 0 || p.x >= dem.width || p.y >= dem.height) {
