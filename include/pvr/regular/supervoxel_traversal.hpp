@@ -37,11 +37,6 @@ struct Axis {
   }
 };
 
-// The axis whose plane comes first; ties go to the later axis.
-inline int first_axis(const double t[3]) {
-  return (t[0] < t[1]) ? (t[0] < t[2] ? 0 : 2) : (t[1] < t[2] ? 1 : 2);
-}
-
 // Only the box of full supervoxels is walked: a ray that misses it has no
 // runs, and one that crosses it skips the empty cells before and after. A run
 // that starts or ends on the box's face takes that plane's crossing directly,
@@ -156,18 +151,17 @@ void for_each_full_interval(const SupervoxelGrid& grid, glm::dvec3 origin, glm::
   // by the axis just crossed, every step's three loads of them waited on a
   // store to an address known late.
   int mb[3];
-  double next_a[3];
   std::ptrdiff_t macro_index = 0;
   for (int a = 0; a < 3; ++a) {
     mb[a] = cell_at(t_probe, a, M, 0, macro_counts[a] - 1);
-    next_a[a] = axis[a].exit_of(mb[a] * M, mb[a] * M + M);
     macro_index += mb[a] * macro_stride[a];
   }
-  double next_x = next_a[0], next_y = next_a[1], next_z = next_a[2];
+  const auto block_exit = [&](int a) { return axis[a].exit_of(mb[a] * M, mb[a] * M + M); };
+  double next_x = block_exit(0), next_y = block_exit(1), next_z = block_exit(2);
   double t = t_enter;
   int entered = -1;
   while (t < t_exit) {
-    // supervoxel_walk::first_axis: ties go to the later axis.
+    // The first plane, ties to the later axis (as in walk_block).
     int a;
     double t_next;
     if (next_x < next_y && next_x < next_z) a = 0, t_next = next_x;
@@ -183,7 +177,7 @@ void for_each_full_interval(const SupervoxelGrid& grid, glm::dvec3 origin, glm::
     mb[a] += axis[a].step;
     if (mb[a] < 0 || mb[a] >= macro_counts[a]) break;
     macro_index += axis[a].step * macro_stride[a];
-    const double crossing = axis[a].exit_of(mb[a] * M, mb[a] * M + M);
+    const double crossing = block_exit(a);
     if (a == 0) next_x = crossing;
     else if (a == 1) next_y = crossing;
     else next_z = crossing;
