@@ -5,7 +5,10 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <bit>
 #include <cstdint>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -13,6 +16,7 @@
 #include <vector>
 
 #include "pvr/core/error.hpp"
+#include "pvr/io/binary_data.hpp"
 
 namespace pvr::test {
 
@@ -90,6 +94,15 @@ void expect_error_of(F&& f, const std::vector<std::string>& fragments) {
 template <class F>
 void expect_input_error(F&& f, const std::vector<std::string>& fragments) {
   expect_error_of<InputError>(std::forward<F>(f), fragments);
+}
+
+// v's bytes appended to out in the given byte order (a binary file's contents).
+template <class T>
+void append_bytes(std::string& out, T v, ByteOrder order) {
+  char b[sizeof(T)];
+  std::memcpy(b, &v, sizeof(T));
+  if ((order == ByteOrder::Big) != (std::endian::native == std::endian::big)) std::reverse(b, b + sizeof(T));
+  out.append(b, sizeof(T));
 }
 
 }  // namespace pvr::test

@@ -3,8 +3,6 @@
 
 #include <OpenImageIO/imageio.h>
 
-#include <algorithm>
-#include <bit>
 #include <cmath>
 #include <limits>
 
@@ -152,24 +150,15 @@ TEST(HeightField, RawWithLayout) {
 TEST(HeightField, RawFloatsInEitherByteOrder) {
   test::TempDir dir;
   const double heights[4] = {1.5, -2.25, 1e6 + 0.125, 3.0e-3};
-  const auto bytes_of = [](const void* data, std::size_t size, bool reversed_words, std::size_t word) {
-    std::string text(static_cast<const char*>(data), size);
-    if (reversed_words)
-      for (std::size_t at = 0; at < size; at += word) std::reverse(text.begin() + std::ptrdiff_t(at), text.begin() + std::ptrdiff_t(at + word));
-    return text;
-  };
-  const bool little_host = std::endian::native == std::endian::little;
-  for (const char* order : {"little", "big"}) {
-    const bool reversed = (std::string(order) == "little") != little_host;
-    SCOPED_TRACE(order);
-    float as_float[4];
-    for (int i = 0; i < 4; ++i) as_float[i] = float(heights[i]);
-    const HeightField f = read_raw_dem(dir.write(std::string("f32_") + order + ".raw", bytes_of(as_float, sizeof as_float, reversed, 4)),
-                                       parse_raw_dem_layout(std::string("2x2:float32:") + order));
-    const HeightField d = read_raw_dem(dir.write(std::string("f64_") + order + ".raw", bytes_of(heights, sizeof heights, reversed, 8)),
-                                       parse_raw_dem_layout(std::string("2x2:float64:") + order));
+  for (const ByteOrder order : {ByteOrder::Little, ByteOrder::Big}) {
+    const std::string name = order == ByteOrder::Little ? "little" : "big";
+    SCOPED_TRACE(name);
+    std::string f32, f64;
+    for (const double h : heights) test::append_bytes(f32, float(h), order), test::append_bytes(f64, h, order);
+    const HeightField f = read_raw_dem(dir.write("f32_" + name + ".raw", f32), parse_raw_dem_layout("2x2:float32:" + name));
+    const HeightField d = read_raw_dem(dir.write("f64_" + name + ".raw", f64), parse_raw_dem_layout("2x2:float64:" + name));
     for (std::size_t i = 0; i < 4; ++i) {
-      EXPECT_EQ(f.heights[i], double(as_float[i]));
+      EXPECT_EQ(f.heights[i], double(float(heights[i])));
       EXPECT_EQ(d.heights[i], heights[i]);
     }
   }

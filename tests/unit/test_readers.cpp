@@ -26,27 +26,19 @@ double voxel_value(std::size_t i, ScalarType t) {
   return signed_part + double(i) * (t == ScalarType::F32 ? 1.25 : 3.0);
 }
 
-template <class T>
-void append(std::string& out, T v, ByteOrder order) {
-  char b[sizeof(T)];
-  std::memcpy(b, &v, sizeof(T));
-  if ((order == ByteOrder::Big) != (std::endian::native == std::endian::big)) std::reverse(b, b + sizeof(T));
-  out.append(b, sizeof(T));
-}
-
 std::string payload(ScalarType t, ByteOrder order, std::size_t count) {
   std::string out;
   for (std::size_t i = 0; i < count; ++i) {
     const double v = voxel_value(i, t);
     switch (t) {
-      case ScalarType::U8: append<std::uint8_t>(out, std::uint8_t(v), order); break;
-      case ScalarType::I8: append<std::int8_t>(out, std::int8_t(v), order); break;
-      case ScalarType::U16: append<std::uint16_t>(out, std::uint16_t(v * 300), order); break;
-      case ScalarType::I16: append<std::int16_t>(out, std::int16_t(v * 300), order); break;
-      case ScalarType::U32: append<std::uint32_t>(out, std::uint32_t(v), order); break;
-      case ScalarType::I32: append<std::int32_t>(out, std::int32_t(v), order); break;
-      case ScalarType::F32: append<float>(out, float(v), order); break;
-      case ScalarType::F64: append<double>(out, v, order); break;
+      case ScalarType::U8: test::append_bytes<std::uint8_t>(out, std::uint8_t(v), order); break;
+      case ScalarType::I8: test::append_bytes<std::int8_t>(out, std::int8_t(v), order); break;
+      case ScalarType::U16: test::append_bytes<std::uint16_t>(out, std::uint16_t(v * 300), order); break;
+      case ScalarType::I16: test::append_bytes<std::int16_t>(out, std::int16_t(v * 300), order); break;
+      case ScalarType::U32: test::append_bytes<std::uint32_t>(out, std::uint32_t(v), order); break;
+      case ScalarType::I32: test::append_bytes<std::int32_t>(out, std::int32_t(v), order); break;
+      case ScalarType::F32: test::append_bytes<float>(out, float(v), order); break;
+      case ScalarType::F64: test::append_bytes<double>(out, v, order); break;
     }
   }
   return out;
