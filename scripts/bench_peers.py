@@ -85,7 +85,11 @@ volume_ours = [("pvr post, step 0.5 (default)", []), ("pvr post, step 1", ["--st
                ("pvr preintegrated, step 1", ["--classification", "preintegrated", "--step", "1"]),
                ("pvr preintegrated, step 1.5", ["--classification", "preintegrated", "--step", "1.5"]),
                ("pvr preintegrated, step 1.5, one ray at a time",
-                ["--classification", "preintegrated", "--step", "1.5", "--ray-packets", "off"])]
+                ["--classification", "preintegrated", "--step", "1.5", "--ray-packets", "off"]),
+               # Coarser steps: pre-integration's point is that a smooth volume needs no fine one;
+               # the fastest within the case's bound is the one compared.
+               ("pvr preintegrated, step 2", ["--classification", "preintegrated", "--step", "2"]),
+               ("pvr preintegrated, step 3", ["--classification", "preintegrated", "--step", "3"])]
 mesh_ours = [("pvr sweep, exact (default)", []), ("pvr sweep, midpoint", ["--integration", "midpoint"]),
              ("pvr sweep, preintegrated", ["--integration", "preintegrated"])]
 fin = [os.path.join(data, "plot3d/bluntfinxyz.bin"), "--q", os.path.join(data, "plot3d/bluntfinq.bin")]
