@@ -162,6 +162,8 @@ write_csv("irregular_mpi_pipelining.csv", pipe_rows)
 
 # 3. ParaView at equal ranks, image and view, in the same rounds as pvr.
 pv_rows = []
+PV_HANG_SECONDS = 180
+PV_TRIES = 3
 pvbatch = shutil.which("pvbatch")
 xvfb = shutil.which("xvfb-run")
 script = os.path.join(os.path.dirname(os.path.abspath(__file__)), "paraview_mesh_frames.py")
@@ -176,18 +178,25 @@ elif pvbatch and xvfb:
                 xyz, q = (os.path.join(data, f) for f in MESHES[name])
                 cmd = [xvfb, "-a", "-s", "-screen 0 1280x1024x24 +extension GLX"] + mpirun + [
                     "-np", str(ranks), pvbatch, script, xyz, q, "density", size, str(frames), pv_json]
-                if os.path.exists(pv_json):
-                    os.remove(pv_json)
-                # A ParaView run now and then hangs in MPI (its ranks spinning in a receive): its
-                # whole process group is killed after 10 minutes and the round goes on without it.
-                proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env,
-                                        start_new_session=True)
-                try:
-                    _, err = proc.communicate(timeout=600)
-                except subprocess.TimeoutExpired:
-                    os.killpg(proc.pid, signal.SIGKILL)
-                    _, err = proc.communicate()
-                    err = "timed out after 600 s\n" + err
+                # A ParaView run now and then hangs in MPI, after it warns that remote rendering is
+                # not available: rank 0 in an Allreduce of Render()'s redistribution for ordered
+                # compositing, the others waiting for its next RMI. A run takes about 30 s here, so
+                # after PV_HANG_SECONDS its whole process group is killed and the run tried again;
+                # after PV_TRIES hangs the round goes on without it.
+                for attempt in range(1, PV_TRIES + 1):
+                    if os.path.exists(pv_json):
+                        os.remove(pv_json)
+                    proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env,
+                                            start_new_session=True)
+                    try:
+                        _, err = proc.communicate(timeout=PV_HANG_SECONDS)
+                        break
+                    except subprocess.TimeoutExpired:
+                        os.killpg(proc.pid, signal.SIGKILL)
+                        _, err = proc.communicate()
+                        err = "timed out after %d s (try %d of %d)\n" % (PV_HANG_SECONDS, attempt, PV_TRIES) + err
+                        print("bench: ParaView (%s, %d ranks) hung; killed after %d s" % (name, ranks, PV_HANG_SECONDS),
+                              file=sys.stderr)
                 if proc.returncode != 0 or not os.path.exists(pv_json):
                     print("bench: ParaView (%s, %d ranks) failed:\n%s" % (name, ranks, err[-2000:]), file=sys.stderr)
                     continue
@@ -211,6 +220,10 @@ else:
 write_csv("irregular_mpi_paraview.csv", pv_rows)
 
 # The balance plot (from the CSV, so a run of another section keeps it).
+if not os.path.exists(os.path.join(out, "irregular_mpi_balance.csv")):
+    print("bench: no irregular_mpi_balance.csv in %s yet; the balance plot is left out" % out, file=sys.stderr)
+    shutil.rmtree(work, ignore_errors=True)
+    sys.exit(0)
 with open(os.path.join(out, "irregular_mpi_balance.csv")) as f:
     plotted = list(csv.DictReader(f))
 for r in plotted:
