@@ -220,11 +220,12 @@ else:
 write_csv("irregular_mpi_paraview.csv", pv_rows)
 
 # The balance plot (from the CSV, so a run of another section keeps it).
-if not os.path.exists(os.path.join(out, "irregular_mpi_balance.csv")):
-    print("bench: no irregular_mpi_balance.csv in %s yet; the balance plot is left out" % out, file=sys.stderr)
+balance_csv = os.path.join(out, "irregular_mpi_balance.csv")
+if not os.path.exists(balance_csv):
+    print("bench: no %s yet; the balance plot is left out" % balance_csv, file=sys.stderr)
     shutil.rmtree(work, ignore_errors=True)
     sys.exit(0)
-with open(os.path.join(out, "irregular_mpi_balance.csv")) as f:
+with open(balance_csv) as f:
     plotted = list(csv.DictReader(f))
 for r in plotted:
     r["renderers"] = int(r["renderers"])
