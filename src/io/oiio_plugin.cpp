@@ -6,7 +6,9 @@
 #include <cctype>
 #include <cstring>
 #include <filesystem>
+#include <exception>
 #include <memory>
+#include <new>
 
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
@@ -30,6 +32,43 @@ std::string write(const std::string& path, int width, int height, int channels, 
   return "";
 }
 
+// The reader of the file's extension, opened; nullptr and `why` otherwise.
+// OpenImageIO's own open() tries every format it knows when that reader
+// refuses the file, and some of them abort the process on bytes they do not
+// expect (2.4's RLA reader in seek_subimage, on a damaged TIFF): a file is read
+// as what its name says, or refused.
+std::unique_ptr<OIIO::ImageInput> open_input(const std::string& path, std::string& why) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+  auto in = ext.size() > 1 ? OIIO::ImageInput::create(ext.substr(1)) : nullptr;  // "tif": that format's reader, unopened
+  if (!in) {
+    why = "no image reader for '" + ext + "' (" + OIIO::geterror() + ")";
+    return nullptr;
+  }
+  OIIO::ImageSpec spec;
+  if (!in->open(path, spec)) {
+    const std::string reason = in->geterror();
+    why = "cannot read image as " + std::string(in->format_name()) + ": " + (reason.empty() ? OIIO::geterror() : reason);
+    return nullptr;
+  }
+  return in;
+}
+
+// Nothing throws across the plugin's table: an exception (OpenImageIO's, or
+// an allocation a damaged header asks for) becomes the reason returned.
+template <class F>
+std::string guarded(const char* failing, F&& f) {
+  try {
+    return f();
+  } catch (const std::bad_alloc&) {
+    return std::string(failing) + ": out of memory";
+  } catch (const std::exception& e) {
+    return std::string(failing) + ": " + e.what();
+  } catch (...) {
+    return std::string(failing) + ": an unknown exception in OpenImageIO";
+  }
+}
+
 bool exact_type(TypeDesc t) {
   for (TypeDesc k : {TypeDesc::UINT8, TypeDesc::INT8, TypeDesc::UINT16, TypeDesc::INT16, TypeDesc::UINT32, TypeDesc::INT32,
                      TypeDesc::HALF, TypeDesc::FLOAT, TypeDesc::DOUBLE})
@@ -38,8 +77,9 @@ bool exact_type(TypeDesc t) {
 }
 
 std::string info(const std::string& path, pvr::RasterInfo& r) {
-  auto in = OIIO::ImageInput::open(path);
-  if (!in) return "cannot read image: " + OIIO::geterror();
+  std::string why;
+  const auto in = open_input(path, why);
+  if (!in) return why;
   const OIIO::ImageSpec& spec = in->spec();
   r.width = spec.width, r.height = spec.height, r.depth = spec.depth, r.channels = spec.nchannels;
   r.sample_bytes = int(spec.format.size());
@@ -54,8 +94,9 @@ std::string info(const std::string& path, pvr::RasterInfo& r) {
 }
 
 std::string read_float(const std::string& path, int channels, std::vector<float>& pixels) {
-  auto in = OIIO::ImageInput::open(path);
-  if (!in) return "cannot read image: " + OIIO::geterror();
+  std::string why;
+  const auto in = open_input(path, why);
+  if (!in) return why;
   const OIIO::ImageSpec& spec = in->spec();
   pixels.resize(std::size_t(spec.width) * spec.height * channels);
   if (!in->read_image(0, 0, 0, channels, TypeDesc::FLOAT, pixels.data())) return "cannot read image: " + in->geterror();
@@ -72,8 +113,9 @@ void widen(const std::vector<std::uint8_t>& raw, std::vector<double>& out) {
 }
 
 std::string read_heights(const std::string& path, std::vector<double>& heights) {
-  auto in = OIIO::ImageInput::open(path);
-  if (!in) return "cannot read image: " + OIIO::geterror();
+  std::string why;
+  const auto in = open_input(path, why);
+  if (!in) return why;
   const OIIO::ImageSpec& spec = in->spec();
   const TypeDesc type = spec.format;
   if (!exact_type(type)) return std::string("samples of type ") + type.c_str() + ", expected integers or floats";
@@ -106,7 +148,19 @@ std::string compare(int width, int height, const float* a, const float* b, doubl
   return "";
 }
 
-const pvr::OiioPlugin kPlugin{pvr::kOiioPluginAbi, write, info, read_float, read_heights, compare};
+const pvr::OiioPlugin kPlugin{
+    pvr::kOiioPluginAbi,
+    [](const std::string& path, int width, int height, int channels, bool is_float, const void* pixels) {
+      return guarded("cannot write image", [&] { return write(path, width, height, channels, is_float, pixels); });
+    },
+    [](const std::string& path, pvr::RasterInfo& r) { return guarded("cannot read image", [&] { return info(path, r); }); },
+    [](const std::string& path, int channels, std::vector<float>& pixels) {
+      return guarded("cannot read image", [&] { return read_float(path, channels, pixels); });
+    },
+    [](const std::string& path, std::vector<double>& heights) { return guarded("cannot read image", [&] { return read_heights(path, heights); }); },
+    [](int width, int height, const float* a, const float* b, double& max_error, double& rms_error) {
+      return guarded("image comparison failed", [&] { return compare(width, height, a, b, max_error, rms_error); });
+    }};
 
 }  // namespace
 

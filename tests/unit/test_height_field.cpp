@@ -200,5 +200,21 @@ TEST(HeightField, IntegerGeoTiffKeepsItsHeights) {
   EXPECT_DOUBLE_EQ(hu.at(1, 1), 3000);
 }
 
+// A TIFF whose magic number is damaged ("M\x03" for "MM") is refused as a TIFF. It
+// is not handed to OpenImageIO's other readers: its RLA reader (2.4) aborted the
+// process on these bytes, found by the readers' fuzzer.
+TEST(HeightField, DamagedTiffIsRefusedAsATiff) {
+  test::TempDir dir;
+  std::string bytes(
+      "\x4d\x03\x00\x00\x00\x01\x00\x05\x00\x00\x01\x01\x00\x03\x00\x00"
+      "\x00\x01\x00\x03\x00\x00\x01\x02\x00\x03\x00\x00\x00\x01\x00\x01"
+      "\x00\x00\x01\x11\x00\x04\x00\x00\x00\x01\x00\x00\x00\x92\x00\x01"
+      "\x08\x00\x01\x16\x00\x03\x00\x0a\x00\x00\x00\x00\x00\x00\x00\x00",
+      56);
+  bytes.resize(756, '\0');
+  const std::string p = dir.write("damaged.tif", bytes);
+  expect_input_error([&] { read_height_field(p); }, {"damaged.tif", "cannot read image as tiff"});
+}
+
 }  // namespace
 }  // namespace pvr
