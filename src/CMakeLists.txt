@@ -183,8 +183,10 @@ if(PVR_SANITIZED_UNIT_TESTS AND NOT PVR_SANITIZE)
   target_compile_definitions(pvr_sanitized PRIVATE PVR_OIIO_PLUGIN_PATH="$<TARGET_FILE:pvr_oiio>")
   # What links it links the sanitizers' runtimes; its own code need not be
   # instrumented (the tests' is not: the library is what is under test).
-  target_compile_options(pvr_cgal_sanitized PRIVATE -O1 -g ${pvr_sanitizer_flags})
-  target_compile_options(pvr_sanitized PRIVATE -O1 -g ${pvr_sanitizer_flags})
+  # -g1: line tables, which is all a sanitizer's report needs; full -g made
+  # this half of a clean build 15% slower.
+  target_compile_options(pvr_cgal_sanitized PRIVATE -O1 -g1 ${pvr_sanitizer_flags})
+  target_compile_options(pvr_sanitized PRIVATE -O1 -g1 ${pvr_sanitizer_flags})
   target_link_options(pvr_sanitized PUBLIC ${pvr_sanitizer_flags})
   add_dependencies(pvr_sanitized pvr_oiio)
   set_target_properties(pvr_sanitized PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)  # as pvr

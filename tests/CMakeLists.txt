@@ -89,7 +89,7 @@ endif()
 # linked with libFuzzer; ASan + UBSan throughout.
 function(pvr_clang_fuzzer target output)
   cmake_parse_arguments(F "" "" "SOURCES;LIBS" ${ARGN})
-  set(flags -std=c++20 -O1 -g -fsanitize=address,undefined -fno-sanitize-recover=undefined -I${PROJECT_SOURCE_DIR}/include
+  set(flags -std=c++20 -O1 -gline-tables-only -fsanitize=address,undefined -fno-sanitize-recover=undefined -I${PROJECT_SOURCE_DIR}/include
             ${OIIO_CFLAGS})
   set(objects)
   foreach(source ${F_SOURCES})
@@ -181,8 +181,9 @@ if(TARGET pvr_sanitized)
   add_executable(test_sanitized_units ${sanitized_unit_tests})
   target_link_libraries(test_sanitized_units PRIVATE pvr_sanitized GTest::gtest_main OpenImageIO::OpenImageIO ZLIB::ZLIB)
   target_include_directories(test_sanitized_units PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
-  target_compile_options(test_sanitized_units PRIVATE -O1 -g)
+  target_compile_options(test_sanitized_units PRIVATE -O1 -g1)
   target_compile_definitions(test_sanitized_units PRIVATE
+    PVR_SANITIZED_UNIT_TESTS
     PVR_TEST_DATA_DIR="${PVR_TEST_DATA_DIR}"
     PVR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     PVR_EXECUTABLE="$<TARGET_FILE:pvr_cli>")

@@ -4,6 +4,10 @@
 // feasibility; features kept; working memory that follows the boundary.
 #include <gtest/gtest.h>
 
+#include <cctype>
+#include <filesystem>
+#include <string>
+
 #include "pvr/io/procedural_height_field.hpp"
 #include "pvr/tin/greedy_cuts.hpp"
 #include "pvr/tin/tin_checker.hpp"
@@ -105,23 +109,40 @@ TEST(GreedyCuts, ProfilesAndEmptyDomainsGiveNoTriangle) {
   EXPECT_TRUE(greedy_cuts_tin(none, options(1.0, Feasibility::Strong)).triangles.empty());
 }
 
-TEST(GreedyCuts, OnSharedDems) {
-  for (const char* f : {"terrain/landlab_west_bijou_escarpment_129x67.asc", "terrain/landlab_SRTMGL3_boulder_240x144.asc",
-                        "terrain/landlab_pre_runout_DEM_80x122.asc", "terrain/SainteHelens.dem"}) {
-    const HeightField d = read_height_field(test::shared_data(f));
-    for (double eps : {0.0, 1.0, 10.0, 100.0}) {
-      GreedyCutsStats weak, strong;
-      expect_valid_tin(d, options(eps, Feasibility::Weak), &weak);
-      const TinCheck c = expect_valid_tin(d, options(eps, Feasibility::Strong), &strong);
-      EXPECT_GE(strong.triangles, weak.triangles) << f << " eps " << eps;  // strong is the stricter bound
-      if (eps == 0.0) {
-        // Exactly the DEM's surface: the safe-edge look-ahead leaves no dead end.
-        EXPECT_EQ(strong.fallbacks, 0u) << f;
-        EXPECT_LE(c.max_error_continuous, 1e-9) << f;
-      }
+// One test a DEM, so that ctest spreads them over its slots.
+class SharedDem : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(SharedDem, GreedyCutsAtEveryEpsilonIsAValidTin) {
+  const char* f = GetParam();
+#ifdef PVR_SANITIZED_UNIT_TESTS
+  // Under ASan + UBSan this DEM alone took 96 s of the test run's 15 minutes; the
+  // smaller three take the same paths there, and the plain build checks it whole.
+  if (std::string(f) == "terrain/SainteHelens.dem") GTEST_SKIP() << "checked by the unsanitized copy of this test";
+#endif
+  const HeightField d = read_height_field(test::shared_data(f));
+  for (double eps : {0.0, 1.0, 10.0, 100.0}) {
+    GreedyCutsStats weak, strong;
+    expect_valid_tin(d, options(eps, Feasibility::Weak), &weak);
+    const TinCheck c = expect_valid_tin(d, options(eps, Feasibility::Strong), &strong);
+    EXPECT_GE(strong.triangles, weak.triangles) << f << " eps " << eps;  // strong is the stricter bound
+    if (eps == 0.0) {
+      // Exactly the DEM's surface: the safe-edge look-ahead leaves no dead end.
+      EXPECT_EQ(strong.fallbacks, 0u) << f;
+      EXPECT_LE(c.max_error_continuous, 1e-9) << f;
     }
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(GreedyCuts, SharedDem,
+                         ::testing::Values("terrain/landlab_west_bijou_escarpment_129x67.asc",
+                                           "terrain/landlab_SRTMGL3_boulder_240x144.asc",
+                                           "terrain/landlab_pre_runout_DEM_80x122.asc", "terrain/SainteHelens.dem"),
+                         [](const ::testing::TestParamInfo<const char*>& info) {
+                           std::string name = std::filesystem::path(info.param).stem().string();
+                           for (char& c : name)
+                             if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+                           return name;
+                         });
 
 TEST(GreedyCuts, OnePassStrongReportsItsFallbacks) {
   const HeightField d = read_height_field(test::shared_data("terrain/SainteHelens.dem"));
