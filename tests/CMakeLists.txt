@@ -4,16 +4,21 @@ include(GoogleTest)
 
 set(PVR_TEST_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH "Directory of the shared real datasets")
 
+# pvr_test(NAME SOURCES...): a GoogleTest executable linking libpvr. Its code
+# is compiled once, as NAME_objects (where compile settings go): the sanitized
+# copy of the unit tests below links the same objects against libpvr_sanitized.
 function(pvr_test name)
-  add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE pvr GTest::gtest_main)
-  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+  add_library(${name}_objects OBJECT ${ARGN})
+  target_link_libraries(${name}_objects PRIVATE pvr GTest::gtest)  # their headers and flags
+  target_include_directories(${name}_objects PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
   # The test code at -O1: a third less to compile, and the time is spent in libpvr (-O3).
-  target_compile_options(${name} PRIVATE -O1)
-  target_compile_definitions(${name} PRIVATE
+  target_compile_options(${name}_objects PRIVATE -O1)
+  target_compile_definitions(${name}_objects PRIVATE
     PVR_TEST_DATA_DIR="${PVR_TEST_DATA_DIR}"
     PVR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     PVR_EXECUTABLE="$<TARGET_FILE:pvr_cli>")
+  add_executable(${name} $<TARGET_OBJECTS:${name}_objects>)
+  target_link_libraries(${name} PRIVATE pvr GTest::gtest_main)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 ${PVR_TEST_PROPERTIES})
 endfunction()
 
@@ -61,23 +66,23 @@ add_dependencies(test_cli pvr_cli)
 # The MPI pipeline, run through mpirun with oversubscribed ranks.
 pvr_mpi_test(test_pipeline pipeline/test_pipeline.cpp)
 add_dependencies(test_pipeline pvr_cli)
-target_include_directories(test_pipeline PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/pipeline)
+target_include_directories(test_pipeline_objects PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/pipeline)
 add_executable(reconfigure_session pipeline/reconfigure_session.cpp)
 target_link_libraries(reconfigure_session PRIVATE pvr)
 add_dependencies(test_pipeline reconfigure_session)
-target_compile_definitions(test_pipeline PRIVATE RECONFIGURE_SESSION="$<TARGET_FILE:reconfigure_session>")
+target_compile_definitions(test_pipeline_objects PRIVATE RECONFIGURE_SESSION="$<TARGET_FILE:reconfigure_session>")
 pvr_mpi_test(test_mesh_pipeline pipeline/test_mesh_pipeline.cpp)
 add_dependencies(test_mesh_pipeline pvr_cli)
-target_include_directories(test_mesh_pipeline PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/pipeline)
+target_include_directories(test_mesh_pipeline_objects PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/pipeline)
 pvr_mpi_test(test_vtk_xml_pipeline pipeline/test_vtk_xml_pipeline.cpp)
 add_dependencies(test_vtk_xml_pipeline pvr_cli)
-target_include_directories(test_vtk_xml_pipeline PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/pipeline)
+target_include_directories(test_vtk_xml_pipeline_objects PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/pipeline)
 target_link_libraries(test_vtk_xml_pipeline PRIVATE ZLIB::ZLIB)
 
 # pvrd against broken and hostile clients.
 pvr_test(test_pvrd net/test_pvrd.cpp)
 add_dependencies(test_pvrd pvrd)
-target_compile_definitions(test_pvrd PRIVATE PVRD_EXECUTABLE="$<TARGET_FILE:pvrd>")
+target_compile_definitions(test_pvrd_objects PRIVATE PVRD_EXECUTABLE="$<TARGET_FILE:pvrd>")
 
 # The frame parser under libFuzzer (clang), for a bounded time from a seed corpus.
 find_program(PVR_CLANGXX NAMES clang++ clang++-14)
@@ -121,9 +126,13 @@ set(fuzz_dir ${PROJECT_BINARY_DIR}/fuzz)
 add_test(NAME fuzz_seeds COMMAND ${CMAKE_COMMAND} -E env sh -c
   "rm -rf ${fuzz_dir} && $<TARGET_FILE:make_fuzz_seeds> ${fuzz_dir}/seeds && mkdir -p ${fuzz_dir}/found")
 set_tests_properties(fuzz_seeds PROPERTIES FIXTURES_SETUP fuzz_corpus)
-add_test(NAME fuzz_frame_parser COMMAND ${fuzzer} -max_total_time=30 -timeout=10 -rss_limit_mb=2048
+# The fuzzers in ctest start from one seed and run a fixed number of inputs
+# (about 20 s each on the 2-core machine), so CI's run is close to this one's;
+# not the same, as threads and allocations vary. Fresh seeds, longer runs:
+# scripts/fuzz.sh.
+add_test(NAME fuzz_frame_parser COMMAND ${fuzzer} -seed=1 -runs=300000 -timeout=10 -rss_limit_mb=2048
   -print_final_stats=1 ${fuzz_dir}/found ${fuzz_dir}/seeds)
-set_tests_properties(fuzz_frame_parser PROPERTIES FIXTURES_REQUIRED fuzz_corpus TIMEOUT 120)
+set_tests_properties(fuzz_frame_parser PROPERTIES FIXTURES_REQUIRED fuzz_corpus TIMEOUT 300)
 
 # Every reader family under libFuzzer (tests/fuzz/readers_fuzzer.cpp: the first
 # byte picks the family), seeded with small files of each (make_reader_seeds.sh).
@@ -144,9 +153,10 @@ set(readers_fuzz_dir ${PROJECT_BINARY_DIR}/fuzz-readers)
 add_test(NAME fuzz_reader_seeds COMMAND ${CMAKE_COMMAND} -E env sh -c
   "rm -rf ${readers_fuzz_dir} && mkdir -p ${readers_fuzz_dir}/found && ${PROJECT_SOURCE_DIR}/tests/fuzz/make_reader_seeds.sh ${PROJECT_SOURCE_DIR} ${PVR_TEST_DATA_DIR} ${readers_fuzz_dir}/seeds")
 set_tests_properties(fuzz_reader_seeds PROPERTIES FIXTURES_SETUP readers_corpus)
-add_test(NAME fuzz_readers COMMAND ${readers_fuzzer} -max_total_time=40 -timeout=10 -rss_limit_mb=2048 -max_len=65536
-  -print_final_stats=1 ${readers_fuzz_dir}/found ${readers_fuzz_dir}/seeds)
-set_tests_properties(fuzz_readers PROPERTIES FIXTURES_REQUIRED readers_corpus TIMEOUT 120)
+# It works in a directory of its own: what it finds is written beside the corpus.
+add_test(NAME fuzz_readers COMMAND ${readers_fuzzer} -seed=1 -runs=30000 -timeout=10 -rss_limit_mb=2048 -max_len=65536
+  -print_final_stats=1 -artifact_prefix=${readers_fuzz_dir}/ ${readers_fuzz_dir}/found ${readers_fuzz_dir}/seeds)
+set_tests_properties(fuzz_readers PROPERTIES FIXTURES_REQUIRED readers_corpus TIMEOUT 300)
 
 # pvrsh: tcltest files, each its own ctest; a private pvrd per file.
 set(pvrsh_test_env PVRSH_LIBDIR=${PROJECT_BINARY_DIR}/lib PVR_BIN_DIR=${PROJECT_BINARY_DIR}/bin
@@ -170,23 +180,16 @@ pvr_test(test_binary_swap unit/test_binary_swap.cpp)
 
 # The data modules' unit tests once more, against libpvr_sanitized (ASan + UBSan,
 # src/CMakeLists.txt), as one executable; each test is a ctest named asan.SUITE.NAME.
-# The test code itself is not instrumented (it is not what is under test, and
-# instrumenting GoogleTest's macros doubled this build). Leaks are reported too:
+# The test code itself is not instrumented (it is not what is under test): the
+# objects are the plain tests' own, compiled once. Leaks are reported too:
 # these tests start no MPI and no Tcl.
 if(TARGET pvr_sanitized)
   set(sanitized_unit_tests accuracy camera crash_regressions gaussian_integrals greedy_cuts height_field
       leaf_rendering mesh_analytic optical_model partition preintegrated ray_caster readers rle supervoxels sweep_caster
       sweep_degenerate tet_mesh tet_slot_map tin_checker tin_decimation tin_writer transfer_function voxel_types vtk_xml)
-  list(TRANSFORM sanitized_unit_tests REPLACE "(.+)" "unit/test_\\1.cpp")
+  list(TRANSFORM sanitized_unit_tests REPLACE "(.+)" "$<TARGET_OBJECTS:test_\\1_objects>")
   add_executable(test_sanitized_units ${sanitized_unit_tests})
   target_link_libraries(test_sanitized_units PRIVATE pvr_sanitized GTest::gtest_main OpenImageIO::OpenImageIO ZLIB::ZLIB)
-  target_include_directories(test_sanitized_units PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
-  target_compile_options(test_sanitized_units PRIVATE -O1 -g1)
-  target_compile_definitions(test_sanitized_units PRIVATE
-    PVR_SANITIZED_UNIT_TESTS
-    PVR_TEST_DATA_DIR="${PVR_TEST_DATA_DIR}"
-    PVR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    PVR_EXECUTABLE="$<TARGET_FILE:pvr_cli>")
   add_dependencies(test_sanitized_units pvr_cli)
   gtest_discover_tests(test_sanitized_units TEST_PREFIX "asan." DISCOVERY_TIMEOUT 120
     PROPERTIES TIMEOUT 600 ENVIRONMENT "ASAN_OPTIONS=abort_on_error=1;UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")

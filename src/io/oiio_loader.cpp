@@ -24,7 +24,12 @@ std::vector<std::string> candidates() {
   }
   Dl_info self{};
   if (dladdr(reinterpret_cast<void*>(&oiio_plugin), &self) && self.dli_fname) {
-    const std::filesystem::path dir = std::filesystem::absolute(self.dli_fname).parent_path();
+    // A relative name is the program's own, as it was started: relative to the
+    // directory it started in, which need not be the current one.
+    std::error_code ec;
+    std::filesystem::path file = self.dli_fname;
+    if (file.is_relative()) file = std::filesystem::read_symlink("/proc/self/exe", ec);
+    const std::filesystem::path dir = std::filesystem::absolute(file).parent_path();
     out.push_back((dir.parent_path() / "lib" / kPluginName).string());
     out.push_back((dir / kPluginName).string());
     out.push_back((dir.parent_path() / kPluginName).string());

@@ -9,7 +9,7 @@ seed() {  # seed FAMILY NAME: the family byte, then stdin
   { printf "\\$(printf %03o "$1")"; cat; } > "$out/$2"
 }
 # 0 SLC: an 4x3x2 raw volume with an empty icon.
-printf '11111\n4 3 2 8\n1.0 1.0 1.0\n1 6 0 0\n0 0 X\n24 X\n' | { cat; head -c 24 /dev/urandom; } | seed 0 slc
+printf '11111\n4 3 2 8\n1.0 1.0 1.0\n1 6 0 0\n0 0 X\n24 X\n' | { cat; printf 'ABCDEFGHIJKLMNOPQRSTUVWX'; } | seed 0 slc
 # 1 NRRD, 2 MetaImage: 3x3x2 bytes.
 { printf 'NRRD0004\ntype: uint8\ndimension: 3\nsizes: 3 3 2\nspacings: 1 1 2\nencoding: raw\n\n'; printf 'ABCDEFGHIJKLMNOPQR'; } | seed 1 nrrd
 { printf 'NDims = 3\nDimSize = 3 3 2\nElementSpacing = 1 1 1\nElementType = MET_UCHAR\nElementDataFile = LOCAL\n'; printf 'ABCDEFGHIJKLMNOPQR'; } | seed 2 mha

@@ -13,6 +13,8 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
+#include <filesystem>
 #include <string>
 
 #include "pvr/core/error.hpp"
@@ -25,10 +27,13 @@
 
 namespace {
 
-std::string temp_path(const std::string& ext) {
-  const char* dir = std::getenv("TMPDIR");
-  return std::string(dir ? dir : "/tmp") + "/pvr-readers-fuzz-" + std::to_string(::getpid()) + ext;
-}
+// The files are written in a directory of this process's own (removed at exit),
+// under names that do not change from run to run ("input.vti"), so that the
+// strings a run meets (paths, error messages) do not depend on its pid.
+std::string g_directory;
+
+constexpr const char* kStem = "input.";
+std::string temp_path(const std::string& ext) { return "input" + ext; }
 
 void write(const std::string& path, const std::uint8_t* data, std::size_t size) {
   if (FILE* f = std::fopen(path.c_str(), "wb")) {
@@ -41,6 +46,14 @@ void write(const std::string& path, const std::uint8_t* data, std::size_t size) 
 
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
   pvr::set_memory_limit(512u << 20);
+  const char* tmp = std::getenv("TMPDIR");
+  std::string pattern = std::string(tmp ? tmp : "/tmp") + "/pvr-readers-fuzz-XXXXXX";
+  if (!::mkdtemp(pattern.data()) || ::chdir(pattern.c_str()) != 0) {
+    std::perror("pvr-readers-fuzzer: a directory for the inputs");
+    std::exit(1);
+  }
+  g_directory = pattern;
+  std::atexit([] { std::filesystem::remove_all(g_directory); });
   return 0;
 }
 
@@ -88,7 +101,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     // The expected answer to a malformed file: one line naming the file (or a file it names).
     const std::string what = e.what();
     if (what.find('\n') != std::string::npos) __builtin_trap();
-    if (family != 12 && what.find("pvr-readers-fuzz-") == std::string::npos && what.find(": cannot open") == std::string::npos &&
+    if (family != 12 && what.find(kStem) == std::string::npos && what.find(": cannot open") == std::string::npos &&
         what.find(": is a directory") == std::string::npos) {
       __builtin_trap();
     }

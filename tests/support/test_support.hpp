@@ -18,7 +18,14 @@
 #include "pvr/core/error.hpp"
 #include "pvr/io/binary_data.hpp"
 
+// Defined by the AddressSanitizer runtime, which only the asan.* copy of the
+// unit tests links (the test objects are the same in both).
+extern "C" void __asan_init() __attribute__((weak));
+
 namespace pvr::test {
+
+// Whether this test runs against libpvr_sanitized (ASan + UBSan).
+inline bool under_sanitizers() { return &__asan_init != nullptr; }
 
 inline std::string data_dir() {
   if (const char* env = std::getenv("PVR_DATA_DIR")) return env;

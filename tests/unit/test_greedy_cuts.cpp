@@ -114,11 +114,11 @@ class SharedDem : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(SharedDem, GreedyCutsAtEveryEpsilonIsAValidTin) {
   const char* f = GetParam();
-#ifdef PVR_SANITIZED_UNIT_TESTS
   // Under ASan + UBSan this DEM alone took 96 s of the test run's 15 minutes; the
   // smaller three take the same paths there, and the plain build checks it whole.
-  if (std::string(f) == "terrain/SainteHelens.dem") GTEST_SKIP() << "checked by the unsanitized copy of this test";
-#endif
+  if (test::under_sanitizers() && std::string(f) == "terrain/SainteHelens.dem") {
+    GTEST_SKIP() << "checked by the unsanitized copy of this test";
+  }
   const HeightField d = read_height_field(test::shared_data(f));
   for (double eps : {0.0, 1.0, 10.0, 100.0}) {
     GreedyCutsStats weak, strong;
