@@ -153,9 +153,8 @@ set(readers_fuzz_dir ${PROJECT_BINARY_DIR}/fuzz-readers)
 add_test(NAME fuzz_reader_seeds COMMAND ${CMAKE_COMMAND} -E env sh -c
   "rm -rf ${readers_fuzz_dir} && mkdir -p ${readers_fuzz_dir}/found && ${PROJECT_SOURCE_DIR}/tests/fuzz/make_reader_seeds.sh ${PROJECT_SOURCE_DIR} ${PVR_TEST_DATA_DIR} ${readers_fuzz_dir}/seeds")
 set_tests_properties(fuzz_reader_seeds PROPERTIES FIXTURES_SETUP readers_corpus)
-# It works in a directory of its own: what it finds is written beside the corpus.
 add_test(NAME fuzz_readers COMMAND ${readers_fuzzer} -seed=1 -runs=30000 -timeout=10 -rss_limit_mb=2048 -max_len=65536
-  -print_final_stats=1 -artifact_prefix=${readers_fuzz_dir}/ ${readers_fuzz_dir}/found ${readers_fuzz_dir}/seeds)
+  -print_final_stats=1 ${readers_fuzz_dir}/found ${readers_fuzz_dir}/seeds)
 set_tests_properties(fuzz_readers PROPERTIES FIXTURES_REQUIRED readers_corpus TIMEOUT 300)
 
 # pvrsh: tcltest files, each its own ctest; a private pvrd per file.

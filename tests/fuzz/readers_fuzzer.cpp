@@ -28,12 +28,11 @@
 namespace {
 
 // The files are written in a directory of this process's own (removed at exit),
-// under names that do not change from run to run ("input.vti"), so that the
-// strings a run meets (paths, error messages) do not depend on its pid.
+// under fixed names ("input.vti" and the files beside it).
 std::string g_directory;
 
-constexpr const char* kStem = "input.";
-std::string temp_path(const std::string& ext) { return "input" + ext; }
+constexpr const char* kStem = "/input.";
+std::string temp_path(const std::string& ext) { return g_directory + "/input" + ext; }
 
 void write(const std::string& path, const std::uint8_t* data, std::size_t size) {
   if (FILE* f = std::fopen(path.c_str(), "wb")) {
@@ -48,7 +47,7 @@ extern "C" int LLVMFuzzerInitialize(int*, char***) {
   pvr::set_memory_limit(512u << 20);
   const char* tmp = std::getenv("TMPDIR");
   std::string pattern = std::string(tmp ? tmp : "/tmp") + "/pvr-readers-fuzz-XXXXXX";
-  if (!::mkdtemp(pattern.data()) || ::chdir(pattern.c_str()) != 0) {
+  if (!::mkdtemp(pattern.data())) {
     std::perror("pvr-readers-fuzzer: a directory for the inputs");
     std::exit(1);
   }
