@@ -35,6 +35,7 @@ pvr_test(test_transfer_function unit/test_transfer_function.cpp)
 pvr_test(test_camera unit/test_camera.cpp)
 pvr_test(test_readers unit/test_readers.cpp)
 pvr_test(test_vtk_xml unit/test_vtk_xml.cpp)
+target_link_libraries(test_vtk_xml_objects PRIVATE ZLIB::ZLIB)  # writes the zlib blocks it reads
 target_link_libraries(test_vtk_xml PRIVATE ZLIB::ZLIB)
 add_dependencies(test_vtk_xml pvr_cli)
 pvr_test(test_supervoxels unit/test_supervoxels.cpp)
@@ -48,6 +49,7 @@ pvr_test(test_cluster_layout unit/test_cluster_layout.cpp)
 pvr_test(test_rle unit/test_rle.cpp)
 pvr_test(test_height_field unit/test_height_field.cpp)
 target_link_libraries(test_height_field PRIVATE OpenImageIO::OpenImageIO)  # writes the TIFFs it reads
+target_link_libraries(test_height_field_objects PRIVATE OpenImageIO::OpenImageIO)
 pvr_test(test_tin_checker unit/test_tin_checker.cpp)
 pvr_test(test_frame unit/test_frame.cpp)
 pvr_test(test_pipeline_messages unit/test_pipeline_messages.cpp)
@@ -77,6 +79,7 @@ target_include_directories(test_mesh_pipeline_objects PRIVATE ${CMAKE_CURRENT_SO
 pvr_mpi_test(test_vtk_xml_pipeline pipeline/test_vtk_xml_pipeline.cpp)
 add_dependencies(test_vtk_xml_pipeline pvr_cli)
 target_include_directories(test_vtk_xml_pipeline_objects PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/pipeline)
+target_link_libraries(test_vtk_xml_pipeline_objects PRIVATE ZLIB::ZLIB)
 target_link_libraries(test_vtk_xml_pipeline PRIVATE ZLIB::ZLIB)
 
 # pvrd against broken and hostile clients.

@@ -5,8 +5,8 @@
 
 #include <cctype>
 #include <cstring>
-#include <filesystem>
 #include <exception>
+#include <filesystem>
 #include <memory>
 #include <new>
 
@@ -157,7 +157,9 @@ const pvr::OiioPlugin kPlugin{
     [](const std::string& path, int channels, std::vector<float>& pixels) {
       return guarded("cannot read image", [&] { return read_float(path, channels, pixels); });
     },
-    [](const std::string& path, std::vector<double>& heights) { return guarded("cannot read image", [&] { return read_heights(path, heights); }); },
+    [](const std::string& path, std::vector<double>& heights) {
+      return guarded("cannot read image", [&] { return read_heights(path, heights); });
+    },
     [](int width, int height, const float* a, const float* b, double& max_error, double& rms_error) {
       return guarded("image comparison failed", [&] { return compare(width, height, a, b, max_error, rms_error); });
     }};
