@@ -8,8 +8,6 @@
 // the files VTK wrote, tests/data/vtk_xml), GeoTIFF DEMs (through OpenImageIO).
 // Anything but a clean result or a one-line InputError is a bug; allocations a
 // file cannot justify trip -rss_limit_mb (and the 512 MiB --max-memory set here).
-#include <unistd.h>
-
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
@@ -31,7 +29,6 @@ namespace {
 // under fixed names ("input.vti" and the files beside it).
 std::string g_directory;
 
-constexpr const char* kStem = "/input.";
 std::string temp_path(const std::string& ext) { return g_directory + "/input" + ext; }
 
 void write(const std::string& path, const std::uint8_t* data, std::size_t size) {
@@ -100,7 +97,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     // The expected answer to a malformed file: one line naming the file (or a file it names).
     const std::string what = e.what();
     if (what.find('\n') != std::string::npos) __builtin_trap();
-    if (family != 12 && what.find(kStem) == std::string::npos && what.find(": cannot open") == std::string::npos &&
+    if (family != 12 && what.find(g_directory) == std::string::npos && what.find(": cannot open") == std::string::npos &&
         what.find(": is a directory") == std::string::npos) {
       __builtin_trap();
     }
