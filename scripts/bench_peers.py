@@ -90,6 +90,10 @@ volume_ours = [("pvr post, step 0.5 (default)", []), ("pvr post, step 1", ["--st
                # the fastest within the case's bound is the one compared.
                ("pvr preintegrated, step 2", ["--classification", "preintegrated", "--step", "2"]),
                ("pvr preintegrated, step 3", ["--classification", "preintegrated", "--step", "3"])]
+# Float volumes only: sampled from a 16-bit copy (--voxels u16), as VTK's fixed-point mapper samples.
+float_ours = [("pvr preintegrated, step 1.5, 16-bit copy",
+               ["--classification", "preintegrated", "--step", "1.5", "--voxels", "u16"]),
+              ("pvr preintegrated, step 3, 16-bit copy", ["--classification", "preintegrated", "--step", "3", "--voxels", "u16"])]
 mesh_ours = [("pvr sweep, exact (default)", []), ("pvr sweep, midpoint", ["--integration", "midpoint"]),
              ("pvr sweep, preintegrated", ["--integration", "preintegrated"])]
 fin = [os.path.join(data, "plot3d/bluntfinxyz.bin"), "--q", os.path.join(data, "plot3d/bluntfinq.bin")]
@@ -99,7 +103,7 @@ cases = [
     Case("neghip", "volume", [os.path.join(data, "volumes/neghip.slc")], "512x512", os.path.join(root, "data/tf/neghip.tf"),
          ["0.3,1,0.1", "0,360:4"], ["fixed-point"], volume_ours, 2.0, views=4),
     Case(blobs, "volume", [blobs], "512x512", os.path.join(root, "data/tf/blobs.tf"), ["0.3,1,0.1", "0,360:2"],
-         ["fixed-point"], volume_ours[:1] + volume_ours[3:], 2.0, views=2),
+         ["fixed-point"], volume_ours[:1] + volume_ours[3:] + float_ours, 2.0, views=2),
     Case("blunt fin, zoom 1 (VTK's framing)", "mesh", fin, "527x200", None, ["0,1,0", "0,0:3"],
          ["bunyk", "projected-tetrahedra", "zsweep"], mesh_ours, 1.0),
     Case("blunt fin, zoom 2.8 (Figure 23)", "mesh", fin, "527x200", None, ["0,1,0", "0,0:3"],

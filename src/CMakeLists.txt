@@ -76,6 +76,7 @@ set(pvr_data_sources
   regular/render_settings.cpp
   regular/partition.cpp
   regular/preintegrated_table.cpp
+  regular/voxel_quantization.cpp
   regular/ray_caster.cpp
   regular/render_job.cpp
 )

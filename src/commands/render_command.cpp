@@ -41,6 +41,9 @@ class RenderCommand : public Command {
     regular_only_.push_back(subcommand_->add_option("--ray-packets", ray_packets_,
                                                     "Pre-integrated unshaded rays eight at a time (AVX2 builds); off: one at a time")
                                 ->check(CLI::IsMember({"on", "off"}))->capture_default_str());
+    regular_only_.push_back(subcommand_->add_option("--voxels", voxels_,
+                                                    "stored, or u16: a float volume sampled from a 16-bit copy quantized over its range")
+                                ->check(CLI::IsMember(kVoxelPrecisionNames.names()))->capture_default_str());
     regular_only_.push_back(subcommand_->add_option("--shading", shading_, "Shading model")->check(CLI::IsMember(kShadingNames.names()))->capture_default_str());
     subcommand_->add_option("--perspective", fov_, "Perspective projection with this vertical field of view (degrees)");
     subcommand_->add_option("--zoom", job_.camera.zoom, "Magnification (1 frames the volume's bounding sphere)")->capture_default_str();
@@ -145,6 +148,7 @@ class RenderCommand : public Command {
     job_.settings.exponential = kExponentialModelNames.parse(exp_, "--exp");
     job_.settings.shading = kShadingNames.parse(shading_, "--shading");
     job_.settings.classification = kClassificationNames.parse(classification_, "--classification");
+    job_.settings.voxels = kVoxelPrecisionNames.parse(voxels_, "--voxels");
     PipelineOptions pipeline = pipeline_options(line);
     pipeline.balance = kBalanceNames.parse(balance_.empty() ? "content" : balance_, "--balance");
     if (line.world > 1) return run_pipeline_job(job_, pipeline);
@@ -155,7 +159,8 @@ class RenderCommand : public Command {
   RenderJob job_;
   MeshRenderJob mesh_job_;
   PipelineOptions pipeline_;  // the flags; the clusters come from the command line
-  std::string size_ = "512x512", presence_ = "on", ray_packets_ = "on", exp_ = "exact", shading_ = "none", classification_ = "post";
+  std::string size_ = "512x512", presence_ = "on", ray_packets_ = "on", exp_ = "exact", shading_ = "none", classification_ = "post",
+              voxels_ = "stored";
   std::vector<std::string> rotate_;
   std::string eye_, center_ = "0,0,0", up_ = "0,1,0";
   double fov_ = 0;

@@ -158,14 +158,17 @@ Volume extract_block(const Volume& whole, const VolumeBlock& block) {
 
 RayCaster::RayCaster(const Volume& volume, const TransferFunction& tf, const RenderSettings& settings,
                      std::optional<VolumeBlock> block)
-    : volume_(volume),
+    : quantized_(settings.voxels == VoxelPrecision::UInt16 && !settings.reference ? quantize_to_u16(volume, tf)
+                                                                                   : std::nullopt),
+      quantized_tf_(quantized_ ? std::optional<TransferFunction>(quantized_->map(tf)) : std::nullopt),
+      volume_(quantized_ ? quantized_->volume : volume),
       block_(block.value_or(VolumeBlock::whole(volume.dims))),
-      tf_(tf),
+      tf_(quantized_tf_ ? *quantized_tf_ : tf),
       settings_(settings.reference ? settings.reference_version() : settings),
-      table_(tf, settings_.step, settings_.exponential),
-      grid_(volume, settings.supervoxel) {
+      table_(tf_, settings_.step, settings_.exponential),
+      grid_(volume_, settings.supervoxel) {
   if (settings_.classification == Classification::Preintegrated && !settings_.reference)
-    preintegrated_.emplace(tf, settings_.step, volume.min_value, volume.max_value);
+    preintegrated_.emplace(tf_, settings_.step, volume_.min_value, volume_.max_value);
   settings_.validate();
   // Bounded work per ray: a step far below the voxel (or spacings far apart, as the
   // step is in units of the smallest) would take longer than anyone waits.
@@ -215,7 +218,8 @@ Camera RayCaster::camera(const CameraSpec& spec, int width, int height) const {
 }
 
 std::size_t RayCaster::bytes() const {
-  return table_.bytes() + grid_.bytes() + (preintegrated_ ? preintegrated_->bytes() : 0);
+  return table_.bytes() + grid_.bytes() + (preintegrated_ ? preintegrated_->bytes() : 0) +
+         (quantized_ ? quantized_->volume.bytes() : 0);
 }
 
 Image RayCaster::render(const Camera& camera, FrameStats* stats, const ProgressCallback& progress) const {

@@ -52,6 +52,7 @@ int run_render_job(const RenderJob& job) {
           {"classification", to_string(s.classification)},
           {"reference", s.reference},
           {"ray_packets", s.ray_packets},
+          {"voxels", to_string(s.voxels)},
           {"projection", job.camera.projection == Projection::Perspective ? "perspective" : "orthographic"}}},
         {"memory_bytes", {{"volume", volume->bytes()}, {"acceleration", caster.bytes()}}},
         {"frames", frames}};

@@ -15,6 +15,7 @@ RenderSettings RenderSettings::reference_version() const {
   r.ert = 1.0;
   r.presence = false;
   r.classification = Classification::Post;  // per-sample and exact at the reference's step
+  r.voxels = VoxelPrecision::Stored;
   return r;
 }
 
@@ -37,5 +38,6 @@ void RenderSettings::validate() const {
 std::string to_string(Shading s) { return kShadingNames.name(s); }
 std::string to_string(ExponentialModel m) { return kExponentialModelNames.name(m); }
 std::string to_string(Classification c) { return kClassificationNames.name(c); }
+std::string to_string(VoxelPrecision v) { return kVoxelPrecisionNames.name(v); }
 
 }  // namespace pvr

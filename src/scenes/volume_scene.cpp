@@ -51,7 +51,7 @@ void VolumeScene::encode(ByteWriter& w) const {
   const RenderSettings& s = settings_;
   w.put(s.step).put<std::uint8_t>(s.presence).put<std::int32_t>(s.supervoxel).put<std::int32_t>(int(s.exponential));
   w.put(s.ert).put<std::int32_t>(int(s.shading)).put<std::uint8_t>(s.reference);
-  w.put<std::int32_t>(int(s.classification)).put<std::uint8_t>(s.ray_packets);
+  w.put<std::int32_t>(int(s.classification)).put<std::uint8_t>(s.ray_packets).put<std::int32_t>(int(s.voxels));
 }
 
 std::unique_ptr<Scene> VolumeScene::decode(ByteReader& r) {
@@ -65,6 +65,7 @@ std::unique_ptr<Scene> VolumeScene::decode(ByteReader& r) {
   s.reference = r.get<std::uint8_t>();
   s.classification = r.get_enum(Classification::Preintegrated, "classification");
   s.ray_packets = r.get<std::uint8_t>();
+  s.voxels = r.get_enum(VoxelPrecision::UInt16, "voxel precision");
   return std::make_unique<VolumeScene>(s);
 }
 
@@ -106,6 +107,8 @@ ScenePartition VolumeScene::partition(const FrameJob& job, const TransferFunctio
   }
   grid->classify([&](float lo, float hi) { return table.opacity_nonzero_in(lo, hi); });
   bytes_per_voxel_ = volume_ ? volume_->bytes_per_voxel() : sizeof(float);  // pieces: read as floats
+  // --voxels u16: a rank holds its float block and the block's 16-bit copy.
+  if (settings_.voxels == VoxelPrecision::UInt16 && bytes_per_voxel_ == sizeof(float)) bytes_per_voxel_ += 2;
   for (int n : leaves) p.trees.push_back(feasible_partition(*grid, n, options, bytes_per_voxel_));
   return p;
 }

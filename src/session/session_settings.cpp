@@ -182,6 +182,8 @@ const std::vector<Entry>& entries() {
          [](SessionSettings& s, auto& n, auto& v) { s.pipeline.tokens = integer_in(n, v, 1, 1024); }},
         {{"-up", "look-at view: the up direction X,Y,Z"},
          look_at_field(&LookAt::up)},
+        {{"-voxels", "stored, or u16: float volumes sampled from a 16-bit copy"},
+         [](SessionSettings& s, auto& n, auto& v) { s.job.settings.voxels = named(n, v, kVoxelPrecisionNames); }},
         {{"-zoom", "magnification (1 frames the volume's bounding sphere)"},
          [](SessionSettings& s, auto& n, auto& v) { s.job.camera.zoom = positive_real(n, v); }},
         {{"-field", "PLOT3D quantity of the -q file: density, pressure, velocity, x-momentum, y-momentum, z-momentum or energy"},

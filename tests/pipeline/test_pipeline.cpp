@@ -156,6 +156,23 @@ void seventy_two_frames(int tokens) {
 TEST(Pipeline, SeventyTwoFramesWithOneToken) { seventy_two_frames(1); }
 TEST(Pipeline, SeventyTwoFramesWithManyTokens) { seventy_two_frames(16); }
 
+// --voxels u16 through the pipeline: each rendering rank samples its block's
+// own 16-bit copy (over the block's range), and the frames are the single
+// process's, with the copy or with the floats. (Post-classified: pre-integrated
+// stretches cut at the leaves' faces differ by themselves, copy or not.)
+TEST(Pipeline, SixteenBitCopiesOfAFloatVolumeGiveTheSingleProcessImage) {
+  test::TempDir dir;
+  const std::string args = "render gen:blobs:48 --tf " + std::string(PVR_SOURCE_DIR) +
+                           "/data/tf/blobs.tf --size 96x80 --quiet --rotate 1,2,3 30,390:3 ";
+  render_single(args + "--voxels u16", dir.file("copy/f%03d.png"));
+  render_single(args, dir.file("floats/f%03d.png"));
+  const test::CommandResult r =
+      run_mpi_pvr(7, args + "--voxels u16 --cluster r,4 --cluster c,1 --out " + dir.file("mpi/f%03d.png"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  expect_same_frames(dir.file("mpi"), dir.file("copy"), 3, "4 renderers, 16-bit copies");
+  expect_same_frames(dir.file("mpi"), dir.file("floats"), 3, "4 renderers, 16-bit copies, against the floats");
+}
+
 TEST(Pipeline, StatsReportRanksAndTheModel) {
   test::TempDir dir;
   const test::CommandResult r = run_mpi_pvr(

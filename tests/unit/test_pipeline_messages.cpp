@@ -47,6 +47,15 @@ TEST(PipelineMessages, ScenesRefuseAnOutOfRangeSetting) {
     test::expect_error_of<Error>([&] { decode_scene(VolumeScene::kKind, r); }, {"shading at byte 25 is 7", "expected 0 to 2"});
   }
   {
+    ByteWriter w;
+    VolumeScene(RenderSettings{}).encode(w);
+    // ... the shading (4), reference (1), classification (4), ray packets (1), then the voxels.
+    put_int32_at(w.bytes(), 35, 2);
+    ByteReader r(w.bytes());
+    test::expect_error_of<Error>([&] { decode_scene(VolumeScene::kKind, r); },
+                                 {"voxel precision at byte 35 is 2", "expected 0 to 1"});
+  }
+  {
     const MeshSceneSettings settings;
     ByteWriter w;
     MeshScene(settings).encode(w);

@@ -2,6 +2,7 @@
 // their float copies, in a quarter or half of the memory.
 #include <gtest/gtest.h>
 
+#include "pvr/core/error.hpp"
 #include "pvr/io/image_io.hpp"
 #include "pvr/io/volume_readers.hpp"
 #include "pvr/regular/ray_caster.hpp"
@@ -81,6 +82,70 @@ TEST(VoxelTypes, BlocksKeepTheirType) {
     for (int y = 0; y < b.dims.y; ++y)
       for (int x = 0; x < b.dims.x; ++x)
         ASSERT_EQ(b.at(x, y, z), v.at(x + block.offset.x, y + block.offset.y, z + block.offset.z));
+}
+
+// --voxels u16: a float volume sampled from its 16-bit copy renders as the
+// floats do, far inside the fast modes' bounds, in every mode the copy is for;
+// the reference ignores the knob, and the copy's bytes are counted.
+TEST(VoxelTypes, SixteenBitCopyOfFloatsRendersAsTheFloats) {
+  const Volume v = read_volume("gen:blobs:64");
+  ASSERT_EQ(v.type, VoxelType::Float32);
+  const TransferFunction tf = TransferFunction::read_file(std::string(PVR_SOURCE_DIR) + "/data/tf/blobs.tf");
+  CameraSpec oblique;
+  oblique.rotation_axis = {1, 2, 3};
+  oblique.rotation_degrees = 130;
+  for (const RenderSettings& s : every_mode()) {
+    RenderSettings q = s;
+    q.voxels = VoxelPrecision::UInt16;
+    const RayCaster floats(v, tf, s), copy(v, tf, q);
+    const std::string what = std::string(s.reference ? "reference" : "") + (s.presence ? "" : " naive") +
+                             (s.classification == Classification::Preintegrated ? " preintegrated" : "") +
+                             (s.shading == Shading::Phong ? " phong" : "");
+    EXPECT_EQ(copy.bytes(), floats.bytes() + (s.reference ? 0 : 2 * v.voxel_count())) << what;
+    for (const CameraSpec& view : {CameraSpec{}, oblique}) {
+      const Image a = floats.render(floats.camera(view, 64, 56)), b = copy.render(copy.camera(view, 64, 56));
+      const ImageDifference d = compare_rgb8(a, b);
+      if (s.reference) {
+        EXPECT_EQ(compare_float(a, b).max_abs, 0.0) << what;
+      } else {
+        EXPECT_LE(d.max_abs, 1.0 / 255 + 1e-9) << what;
+        EXPECT_LE(d.rms, 0.05 / 255) << what;
+      }
+      EXPECT_GT(compare_rgb8(a, Image(64, 56)).rms, 10.0 / 255) << what << ": the view shows the blobs";
+    }
+  }
+}
+
+TEST(VoxelTypes, SixteenBitCopyLeavesByteVolumesAsTheyAre) {
+  const Volume v = read_volume(test::shared_data("volumes/neghip.slc"));
+  const TransferFunction tf = TransferFunction::read_file(std::string(PVR_SOURCE_DIR) + "/data/tf/neghip.tf");
+  RenderSettings q;
+  q.voxels = VoxelPrecision::UInt16;
+  const RayCaster stored(v, tf, RenderSettings{}), copy(v, tf, q);
+  EXPECT_EQ(copy.bytes(), stored.bytes());
+  EXPECT_EQ(compare_float(stored.render(stored.camera({}, 48, 40)), copy.render(copy.camera({}, 48, 40))).max_abs, 0.0);
+}
+
+// A range a million wide leaves a quantum of 15: a transfer function with
+// features a unit apart is refused, not rendered in steps.
+TEST(VoxelTypes, SixteenBitCopyRefusesFeaturesFinerThanItsSteps) {
+  Volume v;
+  allocate_volume(v, {8, 8, 8}, "wide range");
+  for (std::size_t i = 0; i < v.voxel_count(); ++i) v.values[i] = float(i % 2) * 1e6f;
+  v.update_range();
+  const TransferFunction fine = TransferFunction::parse_list("{10 1 1 1 0} {11 1 1 1 1}");
+  RenderSettings q;
+  q.voxels = VoxelPrecision::UInt16;
+  try {
+    const RayCaster caster(v, fine, q);
+    ADD_FAILURE() << "a 16-bit copy with a quantum of 15 was made for points 1 apart";
+  } catch (const InputError& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find("--voxels u16"), std::string::npos) << message;
+    EXPECT_NE(message.find("use --voxels stored"), std::string::npos) << message;
+  }
+  const TransferFunction coarse = TransferFunction::parse_list("{0 1 1 1 0} {1e6 1 1 1 1}");
+  EXPECT_NO_THROW({ const RayCaster caster(v, coarse, q); });
 }
 
 }  // namespace

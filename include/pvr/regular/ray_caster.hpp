@@ -19,6 +19,7 @@
 #include "pvr/regular/preintegrated_table.hpp"
 #include "pvr/regular/render_settings.hpp"
 #include "pvr/regular/supervoxel_grid.hpp"
+#include "pvr/regular/voxel_quantization.hpp"
 
 namespace pvr {
 
@@ -57,6 +58,8 @@ class RayCaster {
   // `volume` is the whole volume, or the block's voxels when `block` is given.
   RayCaster(const Volume& volume, const TransferFunction& tf, const RenderSettings& settings,
             std::optional<VolumeBlock> block = std::nullopt);
+  RayCaster(const RayCaster&) = delete;  // it may refer to its own 16-bit copy
+  RayCaster& operator=(const RayCaster&) = delete;
 
   // A camera framing the whole volume.
   Camera camera(const CameraSpec& spec, int width, int height) const;
@@ -71,7 +74,7 @@ class RayCaster {
   const RenderSettings& settings() const { return settings_; }  // effective settings
   const SupervoxelGrid& supervoxels() const { return grid_; }
   double bounding_radius() const;
-  std::size_t bytes() const;  // what the caster holds beyond the volume
+  std::size_t bytes() const;  // what the caster holds beyond the volume (a 16-bit copy included)
 
  private:
   // Throws InputError when the view puts sample indices beyond kMaxSampleIndex.
@@ -85,6 +88,10 @@ class RayCaster {
   void dispatch_render(const Camera& camera, PixelRect rect, Image& image, FrameStats& stats,
                        const ProgressCallback& progress) const;
 
+  // --voxels u16: the copy sampled and the transfer function in its units
+  // (first: the references below point at them where they are there).
+  std::optional<QuantizedVolume> quantized_;
+  std::optional<TransferFunction> quantized_tf_;
   const Volume& volume_;
   VolumeBlock block_;
   const TransferFunction& tf_;

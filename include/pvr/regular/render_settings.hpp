@@ -24,6 +24,14 @@ enum class Classification { Post, Preintegrated };
 inline constexpr EnumNames<Classification, 2> kClassificationNames{
     {{{Classification::Post, "post"}, {Classification::Preintegrated, "preintegrated"}}}};
 
+// Stored: voxels as the volume holds them. UInt16: a float volume sampled
+// from a 16-bit copy quantized over its range (VTK's fixed-point mapper does
+// the same): half the bytes a sample gathers and two voxels a load, for a
+// quantum of (max - min) / 65535; 8- and 16-bit volumes stay as they are.
+enum class VoxelPrecision { Stored, UInt16 };
+inline constexpr EnumNames<VoxelPrecision, 2> kVoxelPrecisionNames{
+    {{{VoxelPrecision::Stored, "stored"}, {VoxelPrecision::UInt16, "u16"}}}};
+
 struct RenderSettings {
   double step = 0.5;         // sample spacing, voxel units (the smallest voxel spacing)
   bool presence = true;      // PARC: sample only inside full supervoxels
@@ -36,6 +44,7 @@ struct RenderSettings {
   // Pre-integrated unshaded rays eight at a time where the build has AVX2
   // (preintegrated_packets.hpp); off: one at a time, the same integral.
   bool ray_packets = true;
+  VoxelPrecision voxels = VoxelPrecision::Stored;
 
   // The reference mode: double precision, step <= 1/16 voxel, exact
   // exponentials, exact transfer-function evaluation (no table), no early
@@ -59,5 +68,6 @@ struct FrameStats {
 std::string to_string(Shading s);
 std::string to_string(ExponentialModel m);
 std::string to_string(Classification c);
+std::string to_string(VoxelPrecision v);
 
 }  // namespace pvr
