@@ -90,7 +90,7 @@ volume_ours = [("pvr post, step 0.5 (default)", []), ("pvr post, step 1", ["--st
                # the fastest within the case's bound is the one compared.
                ("pvr preintegrated, step 2", ["--classification", "preintegrated", "--step", "2"]),
                ("pvr preintegrated, step 3", ["--classification", "preintegrated", "--step", "3"])]
-# Float volumes only: sampled from a 16-bit copy (--voxels u16), as VTK's fixed-point mapper samples.
+# Float volumes only: sampled from a 16-bit copy of the voxels (--voxels u16).
 float_ours = [("pvr preintegrated, step 1.5, 16-bit copy",
                ["--classification", "preintegrated", "--step", "1.5", "--voxels", "u16"]),
               ("pvr preintegrated, step 3, 16-bit copy", ["--classification", "preintegrated", "--step", "3", "--voxels", "u16"])]

@@ -25,9 +25,9 @@ inline constexpr EnumNames<Classification, 2> kClassificationNames{
     {{{Classification::Post, "post"}, {Classification::Preintegrated, "preintegrated"}}}};
 
 // Stored: voxels as the volume holds them. UInt16: a float volume sampled
-// from a 16-bit copy quantized over its range (VTK's fixed-point mapper does
-// the same): half the bytes a sample gathers and two voxels a load, for a
-// quantum of (max - min) / 65535; 8- and 16-bit volumes stay as they are.
+// from a 16-bit copy quantized over its range (voxel_quantization.hpp): half
+// the bytes a sample gathers and two voxels a load, for a quantum of
+// (max - min) / 65535; 8- and 16-bit volumes stay as they are.
 enum class VoxelPrecision { Stored, UInt16 };
 inline constexpr EnumNames<VoxelPrecision, 2> kVoxelPrecisionNames{
     {{{VoxelPrecision::Stored, "stored"}, {VoxelPrecision::UInt16, "u16"}}}};
