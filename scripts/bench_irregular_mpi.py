@@ -182,7 +182,8 @@ elif pvbatch and xvfb:
                 # not available: rank 0 in an Allreduce of Render()'s redistribution for ordered
                 # compositing, the others waiting for its next RMI. A run takes about 30 s here, so
                 # after PV_HANG_SECONDS its whole process group is killed and the run tried again;
-                # after PV_TRIES hangs the round goes on without it.
+                # after PV_TRIES hangs the round goes on without it. A run that fails at once is
+                # tried again too: one aborted in XOpenDisplay as it started (2026-12-23).
                 for attempt in range(1, PV_TRIES + 1):
                     if os.path.exists(pv_json):
                         os.remove(pv_json)
@@ -190,7 +191,10 @@ elif pvbatch and xvfb:
                                             start_new_session=True)
                     try:
                         _, err = proc.communicate(timeout=PV_HANG_SECONDS)
-                        break
+                        if proc.returncode == 0 and os.path.exists(pv_json):
+                            break
+                        print("bench: ParaView (%s, %d ranks) failed (try %d of %d):\n%s" %
+                              (name, ranks, attempt, PV_TRIES, err[-2000:]), file=sys.stderr)
                     except subprocess.TimeoutExpired:
                         os.killpg(proc.pid, signal.SIGKILL)
                         _, err = proc.communicate()
@@ -198,7 +202,8 @@ elif pvbatch and xvfb:
                         print("bench: ParaView (%s, %d ranks) hung; killed after %d s" % (name, ranks, PV_HANG_SECONDS),
                               file=sys.stderr)
                 if proc.returncode != 0 or not os.path.exists(pv_json):
-                    print("bench: ParaView (%s, %d ranks) failed:\n%s" % (name, ranks, err[-2000:]), file=sys.stderr)
+                    print("bench: ParaView (%s, %d ranks): no run in %d tries; the round goes on without it" %
+                          (name, ranks, PV_TRIES), file=sys.stderr)
                     continue
                 with open(pv_json) as f:
                     pv = json.load(f)
