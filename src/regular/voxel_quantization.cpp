@@ -50,7 +50,9 @@ std::optional<QuantizedVolume> quantize_to_u16(const Volume& volume, const Trans
     const double v = std::round((double(in[i]) - offset) * scale);
     out[i] = std::uint16_t(std::clamp(v, 0.0, kLevels));
   }
-  q.volume.update_range();
+  // The range is known without another pass: min maps to 0 and max to 65535.
+  q.volume.min_value = 0.0f;
+  q.volume.max_value = float(kLevels);
   q.volume.description = volume.description;
   return q;
 }
