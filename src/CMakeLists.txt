@@ -49,6 +49,7 @@ set(pvr_data_sources
   irregular/plot3d_reader.cpp
   irregular/mesh_camera.cpp
   irregular/segment_integration.cpp
+  irregular/stretch_lanes.cpp
   irregular/mesh_render_settings.cpp
   irregular/tet_box_tree.cpp
   irregular/segment_builder.cpp

@@ -59,6 +59,7 @@ pvr_test(test_tin_decimation unit/test_tin_decimation.cpp)
 pvr_test(test_tet_mesh unit/test_tet_mesh.cpp)
 pvr_test(test_sweep_degenerate unit/test_sweep_degenerate.cpp)
 pvr_test(test_gaussian_integrals unit/test_gaussian_integrals.cpp)
+pvr_test(test_stretch_batches unit/test_stretch_batches.cpp)
 pvr_test(test_mesh_analytic unit/test_mesh_analytic.cpp)
 pvr_test(test_tet_slot_map unit/test_tet_slot_map.cpp)
 pvr_test(test_mesh_stencils unit/test_mesh_stencils.cpp)
@@ -187,7 +188,7 @@ pvr_test(test_binary_swap unit/test_binary_swap.cpp)
 # these tests start no MPI and no Tcl.
 if(TARGET pvr_sanitized)
   set(sanitized_unit_tests accuracy camera crash_regressions gaussian_integrals greedy_cuts height_field
-      leaf_rendering mesh_analytic optical_model partition preintegrated ray_caster readers rle supervoxels sweep_caster
+      leaf_rendering mesh_analytic optical_model partition preintegrated ray_caster readers rle stretch_batches supervoxels sweep_caster
       sweep_degenerate tet_mesh tet_slot_map tin_checker tin_decimation tin_writer transfer_function voxel_types vtk_xml)
   list(TRANSFORM sanitized_unit_tests REPLACE "(.+)" "$<TARGET_OBJECTS:test_\\1_objects>")
   add_executable(test_sanitized_units ${sanitized_unit_tests})

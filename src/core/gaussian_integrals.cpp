@@ -31,7 +31,7 @@ double dawson(double x) {
       sum = c - x2 * sum;
     return x * sum;
   }
-  if (ax > 50.0) {
+  if (!(ax <= 50.0)) {  // NaN too: it goes through as NaN, not into the grid's integer index
     // D(x) ~ 1/(2x) sum (2n-1)!! / (2x^2)^n; the first omitted term is below 1e-18 at 50.
     const double r = 1.0 / (x * x);
     return (1.0 + r * (0.5 + r * (0.75 + r * (1.875 + r * (6.5625 + r * 29.53125))))) / (2.0 * x);

@@ -45,29 +45,65 @@ struct Context {
   const TetRowBuckets* buckets;             // SliceUpdate::Buckets only
 };
 
-// render_mesh_sweep's sink: the stretches composited front to back into the pixel.
+// render_mesh_sweep's sink: the stretches composited front to back into the
+// pixel. They are integrated a batch at a time (SegmentIntegrator's lanes) and
+// composited in order; the sweep asks after each crossing whether the ray is
+// done, and the batch keeps where each crossing ended, so the ray ends after
+// the same crossing as when every stretch was composited at once.
 class ImageSink {
  public:
   ImageSink(const SegmentIntegrator& integrate, const MeshCamera& camera, double ert, Image& image)
       : integrate_(integrate), camera_(camera), ert_(ert), image_(image) {}
   void begin_ray(int x, int row, double) {
     x_ = x, row_ = row;
-    acc_ = {};
+    acc_ = {}, transmission_ = 1.0;
+    batch_.size = 0, crossing_ends_ = 0, done_ = false;
   }
   void stretch(double w0, double q0, double w1, double q1, double length) {
-    composite_over(acc_, integrate_(camera_.scalar(q0, w0), camera_.scalar(q1, w1), length));
+    const int k = batch_.size++;
+    batch_.s_front[k] = camera_.scalar(q0, w0), batch_.s_back[k] = camera_.scalar(q1, w1), batch_.length[k] = length;
   }
-  bool ray_done() const { return acc_.a >= ert_; }
+  // After each crossing (it closes at most two stretches): whether the ray is done.
+  bool crossing_done() {
+    if (batch_.size > 0) crossing_ends_ |= 1u << (batch_.size - 1);
+    if (batch_.size >= kCompositeAt) composite();
+    return done_;
+  }
   void end_ray() {
+    composite();
+    acc_.a = 1.0 - transmission_;
     if (acc_.a > 0.0) image_.at(x_, row_) = Pixel{float(acc_.r), float(acc_.g), float(acc_.b), float(acc_.a)};
   }
 
  private:
+  void composite() {
+    if (!done_ && batch_.size > 0) {
+      integrate_(batch_, colours_);
+      // Kept as the transmission T (alpha is 1 - T): one product a stretch on the chain, not a sum and a product.
+      for (int k = 0; k < batch_.size; ++k) {
+        acc_.r += colours_.r[k] * transmission_, acc_.g += colours_.g[k] * transmission_, acc_.b += colours_.b[k] * transmission_;
+        transmission_ *= 1.0 - colours_.a[k];
+        if (((crossing_ends_ >> k) & 1) && 1.0 - transmission_ >= ert_) {
+          done_ = true;
+          break;
+        }
+      }
+    }
+    batch_.size = 0, crossing_ends_ = 0;
+  }
   const SegmentIntegrator& integrate_;
   const MeshCamera& camera_;
   double ert_;
   Image& image_;
   Rgba acc_;
+  double transmission_ = 1.0;
+  // Composited from 8 stretches on (two registers' worth; a crossing adds at most two).
+  static constexpr int kCompositeAt = 8;
+  static_assert(kCompositeAt + 1 <= StretchBatch::kSize);
+  StretchBatch batch_;
+  StretchColours colours_;
+  std::uint32_t crossing_ends_ = 0;  // bit k: stretch k of the batch is its crossing's last
+  bool done_ = false;
   int x_ = 0, row_ = 0;
 };
 
@@ -77,7 +113,7 @@ class ForwardingSink {
   explicit ForwardingSink(StretchSink& sink) : sink_(sink) {}
   void begin_ray(int x, int row, double secant) { sink_.begin_ray(x, row, secant); }
   void stretch(double w0, double q0, double w1, double q1, double length) { sink_.stretch(w0, q0, w1, q1, length); }
-  bool ray_done() const { return sink_.ray_done(); }
+  bool crossing_done() { return sink_.ray_done(); }
   void end_ray() { sink_.end_ray(); }
 
  private:
@@ -213,7 +249,7 @@ class BandSweep {
     while (next(s, w, q)) {
       any = true;
       cross(*s);
-      if (sink.ray_done()) break;
+      if (sink.crossing_done()) break;
     }
     stats_->intervals += intervals;
     if (any) ++stats_->pixels_covered;

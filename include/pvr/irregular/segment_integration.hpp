@@ -17,6 +17,7 @@
 // against something independent of them.
 #include <algorithm>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -44,6 +45,7 @@ class ExtinctionModel {
     double extinction;
   };
   const std::vector<Point>& points() const { return points_; }
+  const std::vector<double>& per_scalar() const { return per_scalar_; }  // 1 / each piece's scalar span
   Point at(double scalar) const;  // linear between control points, ends held (inline below)
   double unit_length() const { return unit_length_; }
 
@@ -77,6 +79,18 @@ class PreintegrationTable {
   double lo_, scale_, table_length_;
 };
 
+// Several stretches of one ray, integrated together: they are independent
+// until composited, so their work need not wait on the compositing chain, and
+// the midpoint's runs in AVX2 lanes (stretch_lanes.cpp).
+struct StretchBatch {
+  static constexpr int kSize = 12;  // a whole number of AVX2 registers
+  double s_front[kSize], s_back[kSize], length[kSize];
+  int size = 0;
+};
+struct StretchColours {  // premultiplied, one per stretch of a batch
+  double r[StretchBatch::kSize], g[StretchBatch::kSize], b[StretchBatch::kSize], a[StretchBatch::kSize];
+};
+
 // The integration a caster uses, chosen once: skips stretches whose scalar
 // range the transfer function leaves fully transparent (no work for empty space).
 class SegmentIntegrator {
@@ -91,10 +105,19 @@ class SegmentIntegrator {
       default: return integrate_exact(model_, s_front, s_back, length);
     }
   }
+  // The same as operator() on each stretch of `batch`, to within rounding.
+  void operator()(const StretchBatch& batch, StretchColours& out) const;
   const ExtinctionModel& model() const { return model_; }
   std::size_t bytes() const { return table_ ? table_->bytes() : 0; }
 
  private:
+  void integrate_one_by_one(const StretchBatch& batch, int from, StretchColours& out) const;
+  // At most four pieces between control points, for the lanes to pick a piece's
+  // values by a permutation of one register: its first point and the differences to the next.
+  struct FourPieces {
+    alignas(32) double scalar[4], per_scalar[4], r[4], g[4], b[4], extinction[4], dr[4], dg[4], db[4], dextinction[4];
+  };
+  std::optional<FourPieces> four_pieces_;
   bool is_clear(double lo, double hi) const {
     for (const auto& [a, b] : clear_)
       if (a <= lo && hi <= b) return true;
