@@ -49,7 +49,8 @@ struct Context {
 // pixel. They are integrated a batch at a time (SegmentIntegrator's lanes) and
 // composited in order; the sweep asks after each crossing whether the ray is
 // done, and the batch keeps where each crossing ended, so the ray ends after
-// the same crossing as when every stretch was composited at once.
+// the same crossing as when every stretch was composited at once (a batch's
+// stretches past that crossing were built for nothing: at most 8 a ray).
 class ImageSink {
  public:
   ImageSink(const SegmentIntegrator& integrate, const MeshCamera& camera, double ert, Image& image)
@@ -57,7 +58,7 @@ class ImageSink {
   void begin_ray(int x, int row, double) {
     x_ = x, row_ = row;
     acc_ = {}, transmission_ = 1.0;
-    batch_.size = 0, crossing_ends_ = 0, done_ = false;
+    batch_.size = 0, crossing_ends_ = 0, done_ = false, unused_ = 0;
   }
   void stretch(double w0, double q0, double w1, double q1, double length) {
     const int k = batch_.size++;
@@ -69,10 +70,12 @@ class ImageSink {
     if (batch_.size >= kCompositeAt) composite();
     return done_;
   }
-  void end_ray() {
+  // Returns how many stretches came after the crossing that ended the ray (left out).
+  std::uint64_t end_ray() {
     composite();
     acc_.a = 1.0 - transmission_;
     if (acc_.a > 0.0) image_.at(x_, row_) = Pixel{float(acc_.r), float(acc_.g), float(acc_.b), float(acc_.a)};
+    return unused_;
   }
 
  private:
@@ -85,6 +88,7 @@ class ImageSink {
         transmission_ *= 1.0 - colours_.a[k];
         if (((crossing_ends_ >> k) & 1) && 1.0 - transmission_ >= ert_) {
           done_ = true;
+          unused_ = std::uint64_t(batch_.size - 1 - k);
           break;
         }
       }
@@ -104,6 +108,7 @@ class ImageSink {
   StretchColours colours_;
   std::uint32_t crossing_ends_ = 0;  // bit k: stretch k of the batch is its crossing's last
   bool done_ = false;
+  std::uint64_t unused_ = 0;  // this ray's stretches after the crossing that ended it
   int x_ = 0, row_ = 0;
 };
 
@@ -114,7 +119,10 @@ class ForwardingSink {
   void begin_ray(int x, int row, double secant) { sink_.begin_ray(x, row, secant); }
   void stretch(double w0, double q0, double w1, double q1, double length) { sink_.stretch(w0, q0, w1, q1, length); }
   bool crossing_done() { return sink_.ray_done(); }
-  void end_ray() { sink_.end_ray(); }
+  std::uint64_t end_ray() {
+    sink_.end_ray();
+    return 0;
+  }
 
  private:
   StretchSink& sink_;
@@ -251,9 +259,9 @@ class BandSweep {
       cross(*s);
       if (sink.crossing_done()) break;
     }
-    stats_->intervals += intervals;
+    // Stretches a batch held past the crossing that ended the ray were built but not composited: not counted.
+    stats_->intervals += intervals - sink.end_ray();
     if (any) ++stats_->pixels_covered;
-    sink.end_ray();
   }
 
   const Context& c_;

@@ -167,6 +167,51 @@ TEST(SweepCaster, CoarseBluntFinMatchesTheReference) {
   expect_matches_reference(fin, ramp_tf(fin.scalar_min, fin.scalar_max), 120, 64);
 }
 
+// With early termination the stretches counted are the composited ones, in
+// every integration: the image sink integrates several at once and drops
+// those past the crossing that ended the ray. Counted against a sink that
+// composites one stretch at a time and ends the ray by the same rule.
+TEST(SweepCaster, EarlyTerminationCountsOnlyTheStretchesComposited) {
+  const TetMesh fin = read_plot3d(test::shared_data("plot3d/bluntfinxyz.bin"), test::shared_data("plot3d/bluntfinq.bin"), "density",
+                                  nullptr, 2);
+  const TransferFunction tf = ramp_tf(fin.scalar_min, fin.scalar_max);
+  CameraSpec spec;
+  spec.zoom = 2.5;
+  const MeshCamera camera(fin, spec, 160, 64);
+  struct OneAtATime : StretchSink {
+    const SegmentIntegrator& integrate;
+    const MeshCamera& camera;
+    double ert;
+    std::uint64_t& count;
+    Rgba acc;
+    OneAtATime(const SegmentIntegrator& i, const MeshCamera& c, double e, std::uint64_t& n) : integrate(i), camera(c), ert(e), count(n) {}
+    void begin_ray(int, int, double) override { acc = {}; }
+    void stretch(double w0, double q0, double w1, double q1, double length) override {
+      ++count;
+      composite_over(acc, integrate(camera.scalar(q0, w0), camera.scalar(q1, w1), length));
+    }
+    bool ray_done() const override { return acc.a >= ert; }
+    void end_ray() override {}
+  };
+  for (const SegmentIntegration mode : {SegmentIntegration::Exact, SegmentIntegration::Midpoint, SegmentIntegration::Preintegrated}) {
+    MeshRenderSettings s;
+    s.integration = mode;
+    s.threads = 1;
+    s.ert = 0.9;
+    MeshFrameStats stats, all_stats;
+    render_mesh_sweep(fin, tf, camera, s, &stats);
+    const SegmentIntegrator integrate(tf, default_unit_length(fin), mode, 0.1);
+    std::uint64_t one_at_a_time = 0;
+    sweep_mesh_stretches(fin, camera, s, 0, 64, [&](int) { return std::make_unique<OneAtATime>(integrate, camera, s.ert, one_at_a_time); });
+    s.ert = 1.0;
+    render_mesh_sweep(fin, tf, camera, s, &all_stats);
+    std::printf("%s: %llu stretches to ert 0.9, %llu without\n", kSegmentIntegrationNames.name(mode).c_str(),
+                (unsigned long long)stats.intervals, (unsigned long long)all_stats.intervals);
+    EXPECT_EQ(stats.intervals, one_at_a_time) << kSegmentIntegrationNames.name(mode);
+    EXPECT_LT(stats.intervals, all_stats.intervals * 9 / 10) << kSegmentIntegrationNames.name(mode);  // the rays did end early
+  }
+}
+
 // The knobs against each other on the coarse Blunt Fin: the two depth orders
 // and any thread count give the same image (up to rounding: bands differ);
 // midpoint and pre-integrated integration stay within 1/255 RMS of the
