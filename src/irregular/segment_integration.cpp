@@ -129,18 +129,19 @@ SegmentIntegrator::SegmentIntegrator(const TransferFunction& tf, double unit_len
     i = j + 1;
   }
   if (mode == SegmentIntegration::Preintegrated) table_ = std::make_shared<PreintegrationTable>(model_, table_length);
-  if (p.size() >= 2 && p.size() <= 5) {
-    FourPieces f{};
-    for (std::size_t i = 0; i < 4; ++i) {
-      const std::size_t k = std::min(i, p.size() - 2);  // unused pieces repeat the last
+  if (p.size() >= 2 && p.size() - 1 <= kMostPieces) {
+    PieceTable t{};
+    t.pieces = p.size() - 1;
+    for (std::size_t i = 0; i <= kMostPieces; ++i) {
+      const std::size_t k = std::min(i, t.pieces - 1);  // unused entries repeat the last piece
       const auto& a = p[k];
       const auto& b = p[k + 1];
-      f.scalar[i] = a.scalar, f.per_scalar[i] = model_.per_scalar()[k];
-      f.r[i] = a.colour.r, f.g[i] = a.colour.g, f.b[i] = a.colour.b, f.extinction[i] = a.extinction;
-      f.dr[i] = b.colour.r - a.colour.r, f.dg[i] = b.colour.g - a.colour.g, f.db[i] = b.colour.b - a.colour.b;
-      f.dextinction[i] = b.extinction - a.extinction;
+      t.scalar[i] = a.scalar, t.per_scalar[i] = model_.per_scalar()[k];
+      t.r[i] = a.colour.r, t.g[i] = a.colour.g, t.b[i] = a.colour.b, t.extinction[i] = a.extinction;
+      t.dr[i] = b.colour.r - a.colour.r, t.dg[i] = b.colour.g - a.colour.g, t.db[i] = b.colour.b - a.colour.b;
+      t.dextinction[i] = b.extinction - a.extinction;
     }
-    four_pieces_ = f;
+    pieces_ = t;
   }
 }
 

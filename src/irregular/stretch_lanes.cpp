@@ -3,7 +3,7 @@
 // integrate_midpoint does one: the control points' piece found by comparisons,
 // not a search, its values permuted out of one register a quantity (blended,
 // for more than four pieces), and opacity_of_depth's series in lanes. The
-// other modes go one by one.
+// other modes, and transfer functions of more than 16 points, go one by one.
 #include "pvr/irregular/segment_integration.hpp"
 
 #include <cmath>
@@ -58,10 +58,8 @@ void SegmentIntegrator::operator()(const StretchBatch& batch, StretchColours& ou
   int done = 0;
 #ifdef PVR_STRETCH_LANES
   const auto& points = model_.points();
-  const auto& per_scalar = model_.per_scalar();
-  // Many control points: the comparisons would cost more than the search.
-  constexpr std::size_t kMostPoints = 16;
-  if (mode_ == SegmentIntegration::Midpoint && points.size() >= 2 && points.size() <= kMostPoints) {
+  if (mode_ == SegmentIntegration::Midpoint && pieces_) {
+    const PieceTable& table = *pieces_;
     const ExtinctionModel::Point& front = points.front();
     const ExtinctionModel::Point& back = points.back();
     for (; done < batch.size; done += 4) {
@@ -77,40 +75,36 @@ void SegmentIntegrator::operator()(const StretchBatch& batch, StretchColours& ou
       }
       const __m256d s = _mm256_mul_pd(broadcast(0.5), _mm256_add_pd(s0, s1));
       // ExtinctionModel::at: the piece from the last control point at or below s to the next.
-      __m256d r, g, b, e;
-      if (four_pieces_) {
+      __m256d scalar, per, r, g, b, e, dr, dg, db, de;
+      if (table.pieces <= 4) {
         // Its index by counting, its values by permuting each table (pairs of 32-bit words a double).
         __m256i piece = _mm256_setzero_si256();
-        for (std::size_t p = 1; p + 1 < points.size(); ++p)
-          piece = _mm256_sub_epi64(piece, _mm256_castpd_si256(_mm256_cmp_pd(s, broadcast(points[p].scalar), _CMP_GE_OQ)));
+        for (std::size_t p = 1; p < table.pieces; ++p)
+          piece = _mm256_sub_epi64(piece, _mm256_castpd_si256(_mm256_cmp_pd(s, broadcast(table.scalar[p]), _CMP_GE_OQ)));
         const __m256i twice = _mm256_slli_epi64(piece, 1);
         const __m256i words = _mm256_add_epi64(_mm256_or_si256(twice, _mm256_slli_epi64(twice, 32)), _mm256_set1_epi64x(1ll << 32));
-        const auto pick = [&](const double* table) {
-          return _mm256_castps_pd(_mm256_permutevar8x32_ps(_mm256_castpd_ps(_mm256_load_pd(table)), words));
+        const auto pick = [&](const double* column) {
+          return _mm256_castps_pd(_mm256_permutevar8x32_ps(_mm256_castpd_ps(_mm256_load_pd(column)), words));
         };
-        const FourPieces& f = *four_pieces_;
-        const __m256d t = _mm256_mul_pd(_mm256_sub_pd(s, pick(f.scalar)), pick(f.per_scalar));
-        r = _mm256_fmadd_pd(pick(f.dr), t, pick(f.r)), g = _mm256_fmadd_pd(pick(f.dg), t, pick(f.g));
-        b = _mm256_fmadd_pd(pick(f.db), t, pick(f.b)), e = _mm256_fmadd_pd(pick(f.dextinction), t, pick(f.extinction));
-      } else {
-        __m256d a_scalar = broadcast(front.scalar), per = broadcast(per_scalar[0]);
-        __m256d a_r = broadcast(front.colour.r), a_g = broadcast(front.colour.g), a_b = broadcast(front.colour.b);
-        __m256d a_e = broadcast(front.extinction);
-        __m256d b_r = broadcast(points[1].colour.r), b_g = broadcast(points[1].colour.g), b_b = broadcast(points[1].colour.b);
-        __m256d b_e = broadcast(points[1].extinction);
-        for (std::size_t p = 1; p + 1 < points.size(); ++p) {
-          const ExtinctionModel::Point& pa = points[p];
-          const ExtinctionModel::Point& pb = points[p + 1];
-          const __m256d at_or_above = _mm256_cmp_pd(s, broadcast(pa.scalar), _CMP_GE_OQ);
-          const auto take = [&](__m256d& lane, double value) { lane = _mm256_blendv_pd(lane, broadcast(value), at_or_above); };
-          take(a_scalar, pa.scalar), take(per, per_scalar[p]);
-          take(a_r, pa.colour.r), take(a_g, pa.colour.g), take(a_b, pa.colour.b), take(a_e, pa.extinction);
-          take(b_r, pb.colour.r), take(b_g, pb.colour.g), take(b_b, pb.colour.b), take(b_e, pb.extinction);
+        scalar = pick(table.scalar), per = pick(table.per_scalar);
+        r = pick(table.r), g = pick(table.g), b = pick(table.b), e = pick(table.extinction);
+        dr = pick(table.dr), dg = pick(table.dg), db = pick(table.db), de = pick(table.dextinction);
+      } else {  // each piece's values blended in where s is at or above its first point
+        scalar = broadcast(table.scalar[0]), per = broadcast(table.per_scalar[0]);
+        r = broadcast(table.r[0]), g = broadcast(table.g[0]), b = broadcast(table.b[0]), e = broadcast(table.extinction[0]);
+        dr = broadcast(table.dr[0]), dg = broadcast(table.dg[0]), db = broadcast(table.db[0]), de = broadcast(table.dextinction[0]);
+        for (std::size_t p = 1; p < table.pieces; ++p) {
+          const __m256d at_or_above = _mm256_cmp_pd(s, broadcast(table.scalar[p]), _CMP_GE_OQ);
+          const auto take = [&](__m256d& lane, const double* column) {
+            lane = _mm256_blendv_pd(lane, broadcast(column[p]), at_or_above);
+          };
+          take(scalar, table.scalar), take(per, table.per_scalar);
+          take(r, table.r), take(g, table.g), take(b, table.b), take(e, table.extinction);
+          take(dr, table.dr), take(dg, table.dg), take(db, table.db), take(de, table.dextinction);
         }
-        const __m256d t = _mm256_mul_pd(_mm256_sub_pd(s, a_scalar), per);
-        r = _mm256_fmadd_pd(_mm256_sub_pd(b_r, a_r), t, a_r), g = _mm256_fmadd_pd(_mm256_sub_pd(b_g, a_g), t, a_g);
-        b = _mm256_fmadd_pd(_mm256_sub_pd(b_b, a_b), t, a_b), e = _mm256_fmadd_pd(_mm256_sub_pd(b_e, a_e), t, a_e);
       }
+      const __m256d t = _mm256_mul_pd(_mm256_sub_pd(s, scalar), per);
+      r = _mm256_fmadd_pd(dr, t, r), g = _mm256_fmadd_pd(dg, t, g), b = _mm256_fmadd_pd(db, t, b), e = _mm256_fmadd_pd(de, t, e);
       // The ends held: the last point from it on, the first up to it (and for NaN), as at() does.
       const auto hold = [&](const ExtinctionModel::Point& end, __m256d where) {
         r = _mm256_blendv_pd(r, broadcast(end.colour.r), where), g = _mm256_blendv_pd(g, broadcast(end.colour.g), where);

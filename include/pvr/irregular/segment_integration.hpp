@@ -112,12 +112,17 @@ class SegmentIntegrator {
 
  private:
   void integrate_one_by_one(const StretchBatch& batch, int from, StretchColours& out) const;
-  // At most four pieces between control points, for the lanes to pick a piece's
-  // values by a permutation of one register: its first point and the differences to the next.
-  struct FourPieces {
-    alignas(32) double scalar[4], per_scalar[4], r[4], g[4], b[4], extinction[4], dr[4], dg[4], db[4], dextinction[4];
+  // The pieces between control points for the midpoint's lanes: each piece's
+  // first point and the differences to the next. Up to four pieces a lane picks
+  // its piece's values by permuting one register; up to kMostPieces by blends.
+  static constexpr std::size_t kMostPieces = 15;
+  struct PieceTable {
+    alignas(32) double scalar[kMostPieces + 1], per_scalar[kMostPieces + 1], r[kMostPieces + 1], g[kMostPieces + 1],
+        b[kMostPieces + 1], extinction[kMostPieces + 1], dr[kMostPieces + 1], dg[kMostPieces + 1], db[kMostPieces + 1],
+        dextinction[kMostPieces + 1];
+    std::size_t pieces = 0;
   };
-  std::optional<FourPieces> four_pieces_;
+  std::optional<PieceTable> pieces_;  // none: more pieces, or one point
   bool is_clear(double lo, double hi) const {
     for (const auto& [a, b] : clear_)
       if (a <= lo && hi <= b) return true;
