@@ -13,6 +13,7 @@
 #include "pvr/regular/supervoxel_traversal.hpp"
 #include "pvr/regular/trilinear.hpp"
 #include "preintegrated_packets.hpp"
+#include "ray_beams.hpp"
 
 namespace pvr {
 namespace {
@@ -180,6 +181,19 @@ RayCaster::RayCaster(const Volume& volume, const TransferFunction& tf, const Ren
                      std::to_string(kMaxSamplesPerRay) + ": use a larger --step");
   }
   grid_.classify([this](float lo, float hi) { return table_.opacity_nonzero_in(lo, hi); });
+#ifdef PVR_RAY_PACKETS
+  if (preintegrated_ && settings_.presence && settings_.ray_packets && settings_.shading == Shading::None) {
+    const int half = std::max(1, grid_.k() / 2);
+    const glm::dvec3 fine_counts = glm::ceil(glm::dvec3(volume_.dims - 1) / double(half));
+    if (half < grid_.k() && fine_counts.x * fine_counts.y * fine_counts.z * 2 * sizeof(float) <= beams::kFineBeamGridBytes) {
+      SupervoxelGrid fine(volume_, half);
+      fine.classify([this](float lo, float hi) { return table_.opacity_nonzero_in(lo, hi); });
+      beam_k_ = half, beam_grid_ = fine.dilated(1);
+    } else {
+      beam_k_ = grid_.k(), beam_grid_ = grid_.dilated(1);
+    }
+  }
+#endif
 }
 
 double RayCaster::bounding_radius() const {
@@ -218,7 +232,8 @@ Camera RayCaster::camera(const CameraSpec& spec, int width, int height) const {
 }
 
 std::size_t RayCaster::bytes() const {
-  return table_.bytes() + grid_.bytes() + (preintegrated_ ? preintegrated_->bytes() : 0) +
+  return table_.bytes() + grid_.bytes() + (beam_grid_ ? beam_grid_->bytes() : 0) +
+         (preintegrated_ ? preintegrated_->bytes() : 0) +
          (quantized_ ? quantized_->volume.bytes() : 0);
 }
 
@@ -335,32 +350,92 @@ void RayCaster::render_tiles(const Camera& camera, PixelRect rect, const Classif
   // on neghip (256 KB) it cost 5-10%, on gen:blobs:512 (512 MB) it gained 1.2x.
   const bool prefetch = double(volume_.voxel_count()) * double(volume_.bytes_per_voxel()) > kPrefetchAboveBytes;
   // The tile's rays and their runs of stretches (integrate's), then the packets.
-  const auto cast_tile_in_packets = [&](packets::TileRays& tile_rays, int x0, int y0, int x1, int y1,
+  const auto cast_tile_in_packets = [&](packets::TileRays& tile_rays, std::vector<std::pair<double, double>>& beam_runs,
+                                        int x0, int y0, int x1, int y1,
                                         std::uint64_t& ray_count, std::uint64_t& sample_count,
                                         std::uint64_t& early_count) {
     if constexpr (kPacketable) {
       tile_rays.clear();
-      RegionRay rr;
-      for (int py = y0; py < y1; ++py) {
-        for (int px = x0; px < x1; ++px) {
-          if (!clip_ray(px, py, rr)) continue;
-          ++ray_count;
-          packets::TileRay r{px, py, float(rr.o.x), float(rr.o.y), float(rr.o.z), float(rr.d.x), float(rr.d.y),
-                             float(rr.d.z), float(rr.t_enter), float(rr.t_exit), int(rr.k_first), int(rr.k_last),
-                             tile_rays.begin_ray(), 0};
-          long next = rr.k_first - 1;
-          if constexpr (kPresence) {
-            for_each_full_interval(grid_, rr.o - block_offset, rr.d, rr.t_enter, rr.t_exit, [&](double ta, double tb) {
-              const long a = first_sample_at(ta), b = first_sample_at(tb) - 1;
-              tile_rays.add_run(a - 1, b, rr.k_last, next);
-              return true;
-            });
-          } else {
-            tile_rays.add_run(rr.k_first - 1, rr.k_last, rr.k_last, next);
+      // The stretches of full-supervoxel runs [ta, tb] of a ray: from the one holding ta.
+      const auto add_runs = [&](const RegionRay& rr, long& next, auto&& for_each_run) {
+        for_each_run([&](double ta, double tb) {
+          const long a = first_sample_at(ta), b = first_sample_at(tb) - 1;
+          tile_rays.add_run(a - 1, b, rr.k_last, next);
+          return true;
+        });
+      };
+      const auto add_ray = [&](const RegionRay& rr, int px, int py, auto&& for_each_run) {
+        ++ray_count;
+        packets::TileRay r{px, py, float(rr.o.x), float(rr.o.y), float(rr.o.z), float(rr.d.x), float(rr.d.y),
+                           float(rr.d.z), float(rr.t_enter), float(rr.t_exit), int(rr.k_first), int(rr.k_last),
+                           tile_rays.begin_ray(), 0};
+        long next = rr.k_first - 1;
+        if constexpr (kPresence) add_runs(rr, next, for_each_run);
+        else tile_rays.add_run(rr.k_first - 1, rr.k_last, rr.k_last, next);
+        r.run_end = int(tile_rays.runs.size());
+        tile_rays.rays.push_back(r);
+      };
+      const auto own_walk = [&](const RegionRay& rr) {
+        return [&](auto&& visit) { for_each_full_interval(grid_, rr.o - block_offset, rr.d, rr.t_enter, rr.t_exit, visit); };
+      };
+      if (!kPresence || !beam_grid_) {
+        RegionRay rr;
+        for (int py = y0; py < y1; ++py)
+          for (int px = x0; px < x1; ++px)
+            if (clip_ray(px, py, rr)) add_ray(rr, px, py, own_walk(rr));
+      } else {
+        // The tile's rays first; then beams, from the whole tile down to squares
+        // narrow enough for the dilated grid (ray_beams.hpp).
+        RegionRay tile_ray[kTile * kTile];
+        bool hit[kTile * kTile];
+        for (int py = y0; py < y1; ++py)
+          for (int px = x0; px < x1; ++px) {
+            const int i = (py - y0) * kTile + px - x0;
+            hit[i] = clip_ray(px, py, tile_ray[i]);
           }
-          r.run_end = int(tile_rays.runs.size());
-          tile_rays.rays.push_back(r);
-        }
+        const auto cast_beam = [&](int bx, int by, int side, auto&& self) -> void {
+          const int bx1 = std::min(bx + side, x1), by1 = std::min(by + side, y1);
+          double t0 = INFINITY, t1 = -INFINITY, spread = 0.0;
+          // The axis: the ray through the beam's centre (which may miss the region).
+          const Ray axis_world = camera.ray(rect.x0 + 0.5 * (bx + bx1), rect.y0 + 0.5 * (by + by1));
+          const glm::dvec3 axis_o = axis_world.origin * inv_spacing + half_extent, axis_d = axis_world.direction * inv_spacing;
+          for (int py = by; py < by1; ++py)
+            for (int px = bx; px < bx1; ++px)
+              if (const int i = (py - y0) * kTile + px - x0; hit[i]) {
+                const RegionRay& rr = tile_ray[i];
+                t0 = std::min(t0, rr.t_enter), t1 = std::max(t1, rr.t_exit);
+                spread = std::max(spread, beams::spread(axis_o, axis_d, rr.o, rr.d, rr.t_enter, rr.t_exit));
+              }
+          if (!(t0 < t1)) return;  // no ray of the square meets the region
+          const bool fits = beams::within_one_supervoxel(spread, beam_k_);
+          if (!fits && side > beams::kSmallest) {
+            const int half = side / 2;
+            for (int q = 0; q < 4; ++q) {
+              const int qx = bx + (q & 1) * half, qy = by + (q >> 1) * half;
+              if (qx < x1 && qy < y1) self(qx, qy, half, self);
+            }
+            return;
+          }
+          beam_runs.clear();
+          if (fits) {
+            const glm::dvec3 o = axis_o - block_offset + glm::dvec3(beam_k_);  // in the dilated grid's coordinates
+            if (beams::clip_to_grid(o, axis_d, glm::dvec3(beam_grid_->counts() * beam_k_), t0, t1)) {
+              // Widened by a hair: the runs' ends round as the axis's positions do, not as each ray's.
+              const double hair = 1e-9 * std::max(1.0, std::abs(t1));
+              for_each_full_interval(*beam_grid_, o, axis_d, t0, t1, [&](double ta, double tb) {
+                beam_runs.push_back({ta - hair, tb + hair});
+                return true;
+              });
+            }
+          }
+          for (int py = by; py < by1; ++py)
+            for (int px = bx; px < bx1; ++px)
+              if (const int i = (py - y0) * kTile + px - x0; hit[i]) {
+                if (!fits) add_ray(tile_ray[i], px, py, own_walk(tile_ray[i]));  // too wide: each ray walks
+                else add_ray(tile_ray[i], px, py, [&](auto&& visit) { for (const auto& [ta, tb] : beam_runs) visit(ta, tb); });
+              }
+        };
+        cast_beam(x0, y0, kTile, cast_beam);
       }
       packets::PacketStats ps;
       packets::integrate_tile(tile_rays, sample8, classify.table, float(dt), use_ert, float(ert), prefetch, image, ps);
@@ -370,13 +445,14 @@ void RayCaster::render_tiles(const Camera& camera, PixelRect rect, const Classif
   };
 #else
   const bool use_packets = false;
-  const auto cast_tile_in_packets = [](packets::TileRays&, int, int, int, int, std::uint64_t&, std::uint64_t&,
-                                       std::uint64_t&) {};
+  const auto cast_tile_in_packets = [](packets::TileRays&, std::vector<std::pair<double, double>>&, int, int, int, int,
+                                       std::uint64_t&, std::uint64_t&, std::uint64_t&) {};
 #endif
 
 #pragma omp parallel reduction(+ : rays, samples, early, packed)
   {
     packets::TileRays tile_rays;  // the packet path's, reused by this thread's tiles
+    std::vector<std::pair<double, double>> beam_runs;  // the packet path's: the runs a beam's axis found
 #pragma omp for schedule(dynamic, 1)
     for (int tile = 0; tile < tile_count; ++tile) {
       const int tx = (tile % tiles_x) * kTile, ty = (tile / tiles_x) * kTile;
@@ -384,7 +460,7 @@ void RayCaster::render_tiles(const Camera& camera, PixelRect rect, const Classif
       const int x1 = std::min({tx + kTile, image.width(), covered.x1 - rect.x0});
       const int y1 = std::min({ty + kTile, image.height(), covered.y1 - rect.y0});
       if (use_packets) {
-        cast_tile_in_packets(tile_rays, x0, y0, x1, y1, packed, samples, early);
+        cast_tile_in_packets(tile_rays, beam_runs, x0, y0, x1, y1, packed, samples, early);
       } else {  // one ray at a time
         for (int py = y0; py < y1; ++py) {
           RegionRay rr;

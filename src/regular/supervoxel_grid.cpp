@@ -50,11 +50,14 @@ void SupervoxelGrid::add_block(const Volume& block, glm::ivec3 offset) {
 }
 
 void SupervoxelGrid::classify(const std::function<bool(float, float)>& opacity_nonzero) {
-  full_count_ = 0;
   for (std::size_t i = 0; i < full_.size(); ++i) {
     full_[i] = opacity_nonzero(min_[i], max_[i]) ? 1 : 0;
-    full_count_ += full_[i];
   }
+  summarize();
+}
+
+void SupervoxelGrid::summarize() {
+  full_count_ = std::size_t(std::count(full_.begin(), full_.end(), std::uint8_t(1)));
   std::fill(macro_full_.begin(), macro_full_.end(), 0);
   full_lo_ = counts_;  // stays above full_hi_ when nothing is full
   full_hi_ = glm::ivec3(-1);
@@ -66,6 +69,35 @@ void SupervoxelGrid::classify(const std::function<bool(float, float)>& opacity_n
           full_lo_ = glm::min(full_lo_, glm::ivec3(x, y, z));
           full_hi_ = glm::max(full_hi_, glm::ivec3(x, y, z));
         }
+}
+
+SupervoxelGrid SupervoxelGrid::dilated(int r) const {
+  if (r < 0) throw InputError("a supervoxel grid grows by r >= 0 supervoxels, not " + std::to_string(r));
+  SupervoxelGrid g(dims_ + 2 * r * k_, k_);  // counts_ + 2r supervoxels an axis
+  g.min_ = {}, g.max_ = {};
+  for (int z = 0; z < counts_.z; ++z)
+    for (int y = 0; y < counts_.y; ++y)
+      for (int x = 0; x < counts_.x; ++x) g.full_[g.index({x + r, y + r, z + r})] = full_[index({x, y, z})];
+  // The cube of side 2r + 1 as three passes of a window along one axis each.
+  std::vector<std::uint8_t> grown(g.full_.size());
+  const glm::ivec3 n = g.counts_;
+  for (int axis = 0; axis < 3; ++axis) {
+    for (int z = 0; z < n.z; ++z)
+      for (int y = 0; y < n.y; ++y)
+        for (int x = 0; x < n.x; ++x) {
+          glm::ivec3 c(x, y, z);
+          const int at = c[axis];
+          std::uint8_t any = 0;
+          for (int d = std::max(0, at - r); d <= std::min(n[axis] - 1, at + r); ++d) {
+            c[axis] = d;
+            any |= g.full_[g.index(c)];
+          }
+          grown[g.index({x, y, z})] = any;
+        }
+    g.full_.swap(grown);
+  }
+  g.summarize();
+  return g;
 }
 
 std::vector<glm::ivec3> SupervoxelGrid::full_positions() const {

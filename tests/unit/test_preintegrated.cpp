@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
 #include "pvr/core/optical_model.hpp"
 #include "pvr/core/sub_image.hpp"
@@ -238,19 +239,25 @@ TEST(PreintegratedCaster, RayPacketsMatchOneRayAtATime) {
         RenderSettings packed = preintegrated(1.5);
         packed.presence = presence;
         packed.ert = ert;
-        RenderSettings single = packed;
+        RenderSettings single = packed, naive = packed;
         single.ray_packets = false;
-        const RayCaster a(*v, *f, packed), b(*v, *f, single);
+        naive.presence = false;
+        const RayCaster a(*v, *f, packed), b(*v, *f, single), c(*v, *f, naive);
         for (const CameraSpec& view : some_views()) {
-          FrameStats sa, sb;
+          FrameStats sa, sb, sc;
           const Image ia = a.render(a.camera(view, 96, 80), &sa), ib = b.render(b.camera(view, 96, 80), &sb);
+          c.render(c.camera(view, 96, 80), &sc);
           const ImageDifference d = compare_rgb8(ia, ib);
           const std::string what = voxel_type_name(v->type) + (presence ? " parc" : " naive") + " ert " +
                                    std::to_string(ert) + " angle " + std::to_string(view.rotation_degrees);
           EXPECT_LE(d.max_abs, 1.0 / 255 + 1e-9) << what;
           EXPECT_LE(d.rms, 0.02 / 255) << what;
           EXPECT_EQ(sa.rays, sb.rays) << what;
-          EXPECT_NEAR(double(sa.samples), double(sb.samples), 1e-3 * double(sb.samples)) << what;
+          if (presence && ert > 0.5) {  // beams (ray_beams.hpp) take other stretches, never more than all
+            EXPECT_LE(sa.samples, sc.samples) << what;
+          } else if (!presence) {
+            EXPECT_NEAR(double(sa.samples), double(sb.samples), 1e-3 * double(sb.samples)) << what;
+          }
           EXPECT_EQ(sb.rays_in_packets, 0u) << what;
 #if defined(__AVX2__) && defined(__FMA__)
           EXPECT_EQ(sa.rays_in_packets, sa.rays) << what;
@@ -261,6 +268,56 @@ TEST(PreintegratedCaster, RayPacketsMatchOneRayAtATime) {
         }
       }
     }
+  }
+}
+
+// Isolated voxels a few pixels across or less than one, each a full
+// supervoxel among empty ones: where a beam's axis passes beside them, only
+// the dilated grid it walks lets the beam's other rays find them. Magnified,
+// minified (squares split down to 4 pixels, or rays walking one by one) and
+// in perspective, with beams through supervoxels of half the caster's (k = 4,
+// 3) and of the caster's own (k = 1), the packets' image is one ray at a time's.
+TEST(PreintegratedCaster, BeamsFindEveryFullSupervoxelTheirRaysMeet) {
+  std::mt19937 rng(3);
+  Volume v;
+  allocate_volume(v, {48, 40, 44}, "sparse");
+  for (int n = 0; n < 40; ++n) v.values[std::uniform_int_distribution<std::size_t>(0, v.voxel_count() - 1)(rng)] = 1;
+  v.update_range();
+  const TransferFunction tf = TransferFunction::parse_list("{0 1 1 1 0} {0.1 1 1 1 0} {0.2 1 0.8 0.6 0.6} {1 1 0.5 0.2 1}");
+  for (int k : {4, 3, 1}) {
+    RenderSettings packed = preintegrated(0.5);
+    packed.supervoxel = k;
+    RenderSettings single = packed, naive = packed;
+    single.ray_packets = false;
+    naive.presence = false;
+    const RayCaster a(v, tf, packed), b(v, tf, single), c(v, tf, naive);
+    std::uint64_t packed_samples = 0, single_samples = 0;
+    for (CameraSpec view : some_views()) {
+      for (double zoom : {0.4, 1.0, 3.0, 9.0}) {
+        view.zoom = zoom;
+        FrameStats sa, sb, sc;
+        const Image ia = a.render(a.camera(view, 120, 100), &sa), ib = b.render(b.camera(view, 120, 100), &sb);
+        c.render(c.camera(view, 120, 100), &sc);
+        const ImageDifference d = compare_rgb8(ia, ib);
+        const std::string what =
+            "k " + std::to_string(k) + " angle " + std::to_string(view.rotation_degrees) + " zoom " + std::to_string(zoom);
+        EXPECT_LE(d.max_abs, 1.0 / 255 + 1e-9) << what;
+        int lit = 0;
+        for (int y = 0; y < ib.height(); ++y)
+          for (int x = 0; x < ib.width(); ++x) lit += ib.at(x, y).a > 0.0f;
+        EXPECT_GT(lit, 0) << what;  // some voxel is in view
+        // Beams through the caster's own supervoxels take the rays' own stretches and some empty ones;
+        // through finer ones, they may take fewer. Never more than the rays without PARC.
+        if (k == 1) {
+          EXPECT_GE(double(sa.samples), double(sb.samples) * (1 - 1e-3)) << what;
+        }
+        EXPECT_LE(sa.samples, sc.samples) << what;
+        packed_samples += sa.samples, single_samples += sb.samples;
+      }
+    }
+  #if defined(__AVX2__) && defined(__FMA__)
+    EXPECT_NE(packed_samples, single_samples) << "k " << k;  // the beams were taken (not the rays' own walks)
+  #endif
   }
 }
 

@@ -100,6 +100,44 @@ TEST(SupervoxelGrid, FullBoxIsTheTightBoxOfTheFullSupervoxels) {
   EXPECT_EQ(hi, glm::ivec3(5, 7, 6));
 }
 
+// Dilated by r (what a beam's axis walks, ray_beams.hpp): grown by r on every
+// side, a supervoxel full exactly when a full one lies within r on every axis.
+TEST(SupervoxelGrid, DilatedIsFullWhereAFullOneIsWithinR) {
+  std::mt19937 rng(5);
+  Volume v = zero_volume({37, 30, 26});
+  for (int n = 0; n < 12; ++n) v.values[std::uniform_int_distribution<std::size_t>(0, v.voxel_count() - 1)(rng)] = 1;
+  v.update_range();
+  SupervoxelGrid grid(v, 4);
+  grid.classify([](float, float hi) { return hi > 0.5f; });
+  ASSERT_GT(grid.full_count(), 0u);
+  for (int r : {0, 1, 2}) {
+    const SupervoxelGrid g = grid.dilated(r);
+    ASSERT_EQ(g.counts(), grid.counts() + 2 * r);
+    std::size_t full = 0;
+    glm::ivec3 lo = g.counts(), hi(-1);
+    for (int z = 0; z < g.counts().z; ++z)
+      for (int y = 0; y < g.counts().y; ++y)
+        for (int x = 0; x < g.counts().x; ++x) {
+          bool want = false;
+          for (const glm::ivec3& c : grid.full_positions())
+            want |= glm::all(glm::lessThanEqual(glm::abs(c + r - glm::ivec3(x, y, z)), glm::ivec3(r)));
+          ASSERT_EQ(g.full({x, y, z}), want) << "r " << r << " at " << x << " " << y << " " << z;
+          if (want) ++full, lo = glm::min(lo, glm::ivec3(x, y, z)), hi = glm::max(hi, glm::ivec3(x, y, z));
+        }
+    EXPECT_EQ(g.full_count(), full);
+    EXPECT_EQ(g.full_box_lo(), lo);
+    EXPECT_EQ(g.full_box_hi(), hi);
+    for (int z = 0; z < g.macro_counts().z; ++z)  // a block is full when one of its supervoxels is
+      for (int y = 0; y < g.macro_counts().y; ++y)
+        for (int x = 0; x < g.macro_counts().x; ++x) {
+          const glm::ivec3 b(x, y, z), first = b * SupervoxelGrid::kMacro;
+          const bool any = g.full_count_in(first, first + SupervoxelGrid::kMacro) > 0;
+          EXPECT_EQ(g.macro_full_flags()[(std::size_t(z) * g.macro_counts().y + y) * g.macro_counts().x + x] != 0, any);
+        }
+  }
+  test::expect_input_error([&] { (void)grid.dilated(-1); }, {"r >= 0"});
+}
+
 TEST(SupervoxelGrid, RejectsSizeZero) {
   test::expect_input_error([] { SupervoxelGrid(zero_volume({4, 4, 4}), 0); }, {"supervoxel size"});
 }

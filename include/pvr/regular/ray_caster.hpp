@@ -99,6 +99,10 @@ class RayCaster {
   TransferTable table_;  // classifies supervoxels in every mode, samples in post-classification
   std::optional<PreintegratedTable> preintegrated_;  // built only for pre-integrated classification
   SupervoxelGrid grid_;
+  // What the packets' beams walk (ray_beams.hpp): supervoxels of beam_k_ voxels
+  // (grid_'s or half theirs), dilated by one.
+  int beam_k_ = 0;
+  std::optional<SupervoxelGrid> beam_grid_;
 };
 
 }  // namespace pvr

@@ -27,6 +27,14 @@ class SupervoxelGrid {
   // Marks each supervoxel full when opacity_nonzero(min, max).
   void classify(const std::function<bool(float lo, float hi)>& opacity_nonzero);
 
+  // This grid grown by r supervoxels on every side (its supervoxel c is this
+  // one's c - r), a supervoxel full when a full one lies within r of it on
+  // every axis. A point within r*k voxels on every axis of a point in a full
+  // supervoxel lies in a full supervoxel of it: one ray's walk through it finds
+  // every full supervoxel of the rays around it (ray_beams.hpp). It holds the
+  // flags only, no ranges to classify again.
+  SupervoxelGrid dilated(int r) const;
+
   int k() const { return k_; }
   glm::ivec3 counts() const { return counts_; }
   glm::ivec3 volume_dims() const { return dims_; }
@@ -59,6 +67,8 @@ class SupervoxelGrid {
   std::size_t bytes() const { return min_.size() * sizeof(float) * 2 + full_.size() + macro_full_.size(); }
 
  private:
+  void summarize();  // the count, blocks and box of the full supervoxels, from full_
+
   int k_;
   glm::ivec3 dims_, counts_;
   std::vector<float> min_, max_;
