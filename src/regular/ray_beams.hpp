@@ -6,8 +6,8 @@
 // takes the runs found. A ray that stays within k voxels of the axis on every
 // axis at each parameter meets a full supervoxel only where the axis is in a
 // full supervoxel of the dilated grid (SupervoxelGrid::dilated), so the runs
-// hold every stretch the ray's own walk would find; the few more lie in empty
-// supervoxels, where the opacity is zero.
+// hold every stretch of the ray inside a full supervoxel; the others they hold
+// lie in empty supervoxels, where the opacity is zero.
 #include <algorithm>
 #include <cmath>
 
