@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <ctime>
+#include <tuple>
 #include <type_traits>
 
 #include <omp.h>
@@ -180,14 +181,15 @@ RayCaster::RayCaster(const Volume& volume, const TransferFunction& tf, const Ren
                      format_real(std::round(samples_per_ray)) + " samples per ray, more than the limit of " +
                      std::to_string(kMaxSamplesPerRay) + ": use a larger --step");
   }
-  grid_.classify([this](float lo, float hi) { return table_.opacity_nonzero_in(lo, hi); });
+  const auto opacity_nonzero = [this](float lo, float hi) { return table_.opacity_nonzero_in(lo, hi); };
+  grid_.classify(opacity_nonzero);
 #ifdef PVR_RAY_PACKETS
   if (preintegrated_ && settings_.presence && settings_.ray_packets && settings_.shading == Shading::None) {
     const int half = std::max(1, grid_.k() / 2);
     const glm::dvec3 fine_counts = glm::ceil(glm::dvec3(volume_.dims - 1) / double(half));
     if (half < grid_.k() && fine_counts.x * fine_counts.y * fine_counts.z * 2 * sizeof(float) <= beams::kFineBeamGridBytes) {
       SupervoxelGrid fine(volume_, half);
-      fine.classify([this](float lo, float hi) { return table_.opacity_nonzero_in(lo, hi); });
+      fine.classify(opacity_nonzero);
       beam_k_ = half, beam_grid_ = fine.dilated(1);
     } else {
       beam_k_ = grid_.k(), beam_grid_ = grid_.dilated(1);
@@ -328,10 +330,13 @@ void RayCaster::render_tiles(const Camera& camera, PixelRect rect, const Classif
   const PixelRect covered = footprint(camera);
 
   // Pixel (px, py)'s ray in global voxel-index space, clipped to the region; false if it misses.
+  // A world ray's origin and direction in global voxel-index space.
+  const auto to_index_space = [&](const Ray& ray) {
+    return std::pair{ray.origin * inv_spacing + half_extent, ray.direction * inv_spacing};
+  };
   const auto clip_ray = [&](int px, int py, RegionRay& r) {
     r.world = camera.ray(rect.x0 + px + 0.5, rect.y0 + py + 0.5);
-    r.o = r.world.origin * inv_spacing + half_extent;
-    r.d = r.world.direction * inv_spacing;
+    std::tie(r.o, r.d) = to_index_space(r.world);
     if (!clip_to_box(r.o, r.d, region_lo, region_hi, closed_hi, r.t_enter, r.t_exit)) return false;
     // Samples with t in [t_enter, t_exit): a shared face's sample goes to one side only.
     r.k_first = first_sample_at(r.t_enter);
@@ -356,22 +361,22 @@ void RayCaster::render_tiles(const Camera& camera, PixelRect rect, const Classif
                                         std::uint64_t& early_count) {
     if constexpr (kPacketable) {
       tile_rays.clear();
-      // The stretches of full-supervoxel runs [ta, tb] of a ray: from the one holding ta.
-      const auto add_runs = [&](const RegionRay& rr, long& next, auto&& for_each_run) {
-        for_each_run([&](double ta, double tb) {
-          const long a = first_sample_at(ta), b = first_sample_at(tb) - 1;
-          tile_rays.add_run(a - 1, b, rr.k_last, next);
-          return true;
-        });
-      };
+      // A ray and, with PARC, the stretches of the full-supervoxel runs [ta, tb]
+      // for_each_run yields (from the stretch holding ta).
       const auto add_ray = [&](const RegionRay& rr, int px, int py, auto&& for_each_run) {
         ++ray_count;
         packets::TileRay r{px, py, float(rr.o.x), float(rr.o.y), float(rr.o.z), float(rr.d.x), float(rr.d.y),
                            float(rr.d.z), float(rr.t_enter), float(rr.t_exit), int(rr.k_first), int(rr.k_last),
                            tile_rays.begin_ray(), 0};
         long next = rr.k_first - 1;
-        if constexpr (kPresence) add_runs(rr, next, for_each_run);
-        else tile_rays.add_run(rr.k_first - 1, rr.k_last, rr.k_last, next);
+        if constexpr (kPresence) {
+          for_each_run([&](double ta, double tb) {
+            tile_rays.add_run(first_sample_at(ta) - 1, first_sample_at(tb) - 1, rr.k_last, next);
+            return true;
+          });
+        } else {
+          tile_rays.add_run(rr.k_first - 1, rr.k_last, rr.k_last, next);
+        }
         r.run_end = int(tile_rays.runs.size());
         tile_rays.rays.push_back(r);
       };
@@ -397,8 +402,7 @@ void RayCaster::render_tiles(const Camera& camera, PixelRect rect, const Classif
           const int bx1 = std::min(bx + side, x1), by1 = std::min(by + side, y1);
           double t0 = INFINITY, t1 = -INFINITY, spread = 0.0;
           // The axis: the ray through the beam's centre (which may miss the region).
-          const Ray axis_world = camera.ray(rect.x0 + 0.5 * (bx + bx1), rect.y0 + 0.5 * (by + by1));
-          const glm::dvec3 axis_o = axis_world.origin * inv_spacing + half_extent, axis_d = axis_world.direction * inv_spacing;
+          const auto [axis_o, axis_d] = to_index_space(camera.ray(rect.x0 + 0.5 * (bx + bx1), rect.y0 + 0.5 * (by + by1)));
           for (int py = by; py < by1; ++py)
             for (int px = bx; px < bx1; ++px)
               if (const int i = (py - y0) * kTile + px - x0; hit[i]) {

@@ -7,13 +7,17 @@
 
 namespace pvr {
 
-SupervoxelGrid::SupervoxelGrid(glm::ivec3 dims, int k) : k_(k), dims_(dims) {
+SupervoxelGrid::SupervoxelGrid(glm::ivec3 dims, int k) : SupervoxelGrid(dims, k, true) {}
+
+SupervoxelGrid::SupervoxelGrid(glm::ivec3 dims, int k, bool with_ranges) : k_(k), dims_(dims) {
   if (k < 1) throw InputError("supervoxel size must be at least 1, found " + std::to_string(k));
   // Cells span [0, n-1]: ceil((n-1)/k) supervoxels per axis.
   counts_ = (dims_ - 1 + k - 1) / k;
   const std::size_t n = std::size_t(counts_.x) * counts_.y * counts_.z;
-  min_.assign(n, std::numeric_limits<float>::max());
-  max_.assign(n, std::numeric_limits<float>::lowest());
+  if (with_ranges) {
+    min_.assign(n, std::numeric_limits<float>::max());
+    max_.assign(n, std::numeric_limits<float>::lowest());
+  }
   full_.assign(n, 0);
   macro_counts_ = (counts_ + kMacro - 1) / kMacro;
   macro_full_.assign(std::size_t(macro_counts_.x) * macro_counts_.y * macro_counts_.z, 0);
@@ -73,8 +77,7 @@ void SupervoxelGrid::summarize() {
 
 SupervoxelGrid SupervoxelGrid::dilated(int r) const {
   if (r < 0) throw InputError("a supervoxel grid grows by r >= 0 supervoxels, not " + std::to_string(r));
-  SupervoxelGrid g(dims_ + 2 * r * k_, k_);  // counts_ + 2r supervoxels an axis
-  g.min_ = {}, g.max_ = {};
+  SupervoxelGrid g(dims_ + 2 * r * k_, k_, false);  // counts_ + 2r supervoxels an axis, flags only
   for (int z = 0; z < counts_.z; ++z)
     for (int y = 0; y < counts_.y; ++y)
       for (int x = 0; x < counts_.x; ++x) g.full_[g.index({x + r, y + r, z + r})] = full_[index({x, y, z})];

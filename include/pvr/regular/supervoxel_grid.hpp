@@ -67,6 +67,7 @@ class SupervoxelGrid {
   std::size_t bytes() const { return min_.size() * sizeof(float) * 2 + full_.size() + macro_full_.size(); }
 
  private:
+  SupervoxelGrid(glm::ivec3 dims, int k, bool with_ranges);  // without ranges: flags only (dilated)
   void summarize();  // the count, blocks and box of the full supervoxels, from full_
 
   int k_;
