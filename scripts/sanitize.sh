@@ -11,7 +11,7 @@ which=${1:-CrashRegressions}
 "$root/scripts/install-deps.sh"
 [ -f "$build/CMakeCache.txt" ] || cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DPVR_SANITIZE=ON
 if [ "$which" = CrashRegressions ]; then
-  cmake --build "$build" --parallel "$(nproc)" --target test_crash_regressions
+  cmake --build "$build" --parallel "$(nproc)" --target test_io test_regular test_irregular test_tin  # where the regressions are
 else
   cmake --build "$build" --parallel "$(nproc)"
 fi

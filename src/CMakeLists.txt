@@ -41,27 +41,27 @@ set(pvr_data_sources
   io/vtk_xml_image.cpp
   io/frame_sequence.cpp
   tin/tin_checker.cpp
-  irregular/tet_mesh.cpp
-  irregular/vertex_star.cpp
-  irregular/mesh_readers.cpp
-  irregular/cell_splitting.cpp
-  irregular/vtk_xml_mesh.cpp
-  irregular/plot3d_reader.cpp
-  irregular/mesh_camera.cpp
-  irregular/segment_integration.cpp
-  irregular/stretch_lanes.cpp
-  irregular/mesh_render_settings.cpp
-  irregular/tet_box_tree.cpp
-  irregular/segment_builder.cpp
-  irregular/band_planner.cpp
-  irregular/active_tets.cpp
-  irregular/slice_sweep.cpp
-  irregular/row_buckets.cpp
-  irregular/sweep_caster.cpp
-  irregular/naive_caster.cpp
+  irregular/mesh/tet_mesh.cpp
+  irregular/mesh/vertex_star.cpp
+  irregular/mesh/mesh_readers.cpp
+  irregular/mesh/cell_splitting.cpp
+  irregular/mesh/vtk_xml_mesh.cpp
+  irregular/mesh/plot3d_reader.cpp
+  irregular/sweep/mesh_camera.cpp
+  irregular/integration/segment_integration.cpp
+  irregular/integration/stretch_lanes.cpp
+  irregular/sweep/mesh_render_settings.cpp
+  irregular/mesh/tet_box_tree.cpp
+  irregular/sweep/segment_builder.cpp
+  irregular/sweep/band_planner.cpp
+  irregular/sweep/active_tets.cpp
+  irregular/sweep/slice_sweep.cpp
+  irregular/sweep/row_buckets.cpp
+  irregular/sweep/sweep_caster.cpp
+  irregular/sweep/naive_caster.cpp
   irregular/mesh_render_job.cpp
-  irregular/mesh_partition.cpp
-  irregular/stencils.cpp
+  irregular/parallel/mesh_partition.cpp
+  irregular/parallel/stencils.cpp
   tin/tin_features.cpp
   tin/tin_preview.cpp
   tin/polygon_set.cpp
@@ -74,14 +74,19 @@ set(pvr_data_sources
   tin/greedy_cuts.cpp
   tin/tin_job.cpp
   regular/supervoxel_grid.cpp
-  regular/render_settings.cpp
+  regular/volume_render_settings.cpp
   regular/partition.cpp
   regular/preintegrated_table.cpp
   regular/voxel_quantization.cpp
   regular/ray_caster.cpp
-  regular/render_job.cpp
+  regular/volume_render_job.cpp
+  core/knob_table.cpp
+  core/frame_job.cpp
+  irregular/mesh/mesh_source.cpp
+  tin/tin_knobs.cpp
+  tin/tin_simplifiers.cpp
 )
-# The running system on top of them: the wire, the MPI pipeline, sessions, commands.
+# The running system on top of them: the wire, the MPI pipeline, sessions.
 set(pvr_service_sources
   net/frame.cpp
   net/payload.cpp
@@ -117,10 +122,7 @@ set(pvr_service_sources
   session/tin_process.cpp
   session/client_session.cpp
   session/daemon.cpp
-  commands/render_command.cpp
-  commands/tin_command.cpp
-  commands/compare_command.cpp
-  commands/serve_command.cpp
+  pipeline/pipeline_options.cpp
 )
 add_library(pvr ${pvr_data_sources} ${pvr_service_sources})
 # Batches of 8 sources a translation unit: the heavy headers (glm, JSON, CLI11,
@@ -128,7 +130,7 @@ add_library(pvr ${pvr_data_sources} ${pvr_service_sources})
 set_target_properties(pvr PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
 target_include_directories(pvr PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(pvr
-  PUBLIC glm::glm OpenMP::OpenMP_CXX MPI::MPI_CXX nlohmann_json::nlohmann_json CLI11::CLI11 pugixml::pugixml
+  PUBLIC glm::glm OpenMP::OpenMP_CXX MPI::MPI_CXX nlohmann_json::nlohmann_json pugixml::pugixml
   PRIVATE ZLIB::ZLIB ${CMAKE_DL_LIBS} ${PVR_CGAL_LINK_LIBRARIES})
 
 # OpenImageIO in a plugin loaded on first use (include/pvr/io/oiio_plugin.hpp):
@@ -151,9 +153,21 @@ target_compile_options(pvr_cgal PRIVATE -O3)
 target_sources(pvr PRIVATE $<TARGET_OBJECTS:pvr_cgal>)
 target_compile_options(pvr PRIVATE -O3)
 
+# pvr's subcommands: their command lines (CLI11) over the library's jobs. A
+# library of their own, so CLI11 is no dependency of libpvr.
+add_library(pvr_commands STATIC
+  commands/knob_options.cpp
+  commands/render_command.cpp
+  commands/tin_command.cpp
+  commands/compare_command.cpp
+  commands/serve_command.cpp
+)
+target_link_libraries(pvr_commands PUBLIC pvr CLI11::CLI11)
+target_compile_options(pvr_commands PRIVATE -O3)
+
 add_executable(pvr_cli apps/pvr.cpp)
 set_target_properties(pvr_cli PROPERTIES OUTPUT_NAME pvr RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
-target_link_libraries(pvr_cli PRIVATE pvr CLI11::CLI11)
+target_link_libraries(pvr_cli PRIVATE pvr_commands)
 
 add_executable(pvrd apps/pvrd.cpp)
 set_target_properties(pvrd PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

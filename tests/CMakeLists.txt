@@ -1,4 +1,4 @@
-# GoogleTest suites, one executable per module, registered with ctest.
+# GoogleTest suites, one executable per module of src/, registered with ctest.
 # Real datasets are read from ../shared/data (PVR_DATA_DIR overrides it).
 include(GoogleTest)
 
@@ -30,63 +30,50 @@ function(pvr_mpi_test name)
   pvr_test(${name} ${ARGN})
 endfunction()
 
-pvr_test(test_optical_model unit/test_optical_model.cpp)
-pvr_test(test_transfer_function unit/test_transfer_function.cpp)
-pvr_test(test_camera unit/test_camera.cpp)
-pvr_test(test_readers unit/test_readers.cpp)
-pvr_test(test_vtk_xml unit/test_vtk_xml.cpp)
-target_link_libraries(test_vtk_xml_objects PRIVATE ZLIB::ZLIB)  # writes the zlib blocks it reads
-target_link_libraries(test_vtk_xml PRIVATE ZLIB::ZLIB)
-add_dependencies(test_vtk_xml pvr_cli)
-pvr_test(test_supervoxels unit/test_supervoxels.cpp)
-pvr_test(test_ray_caster unit/test_ray_caster.cpp)
-pvr_test(test_accuracy unit/test_accuracy.cpp)
-pvr_test(test_preintegrated unit/test_preintegrated.cpp)
-pvr_test(test_voxel_types unit/test_voxel_types.cpp)
-pvr_test(test_partition unit/test_partition.cpp)
-pvr_test(test_leaf_rendering unit/test_leaf_rendering.cpp)
-pvr_test(test_cluster_layout unit/test_cluster_layout.cpp)
-pvr_test(test_rle unit/test_rle.cpp)
-pvr_test(test_height_field unit/test_height_field.cpp)
-target_link_libraries(test_height_field PRIVATE OpenImageIO::OpenImageIO)  # writes the TIFFs it reads
-target_link_libraries(test_height_field_objects PRIVATE OpenImageIO::OpenImageIO)
-pvr_test(test_tin_checker unit/test_tin_checker.cpp)
-pvr_test(test_frame unit/test_frame.cpp)
-pvr_test(test_pipeline_messages unit/test_pipeline_messages.cpp)
-pvr_test(test_tin_writer unit/test_tin_writer.cpp)
-pvr_test(test_greedy_cuts unit/test_greedy_cuts.cpp)
-pvr_test(test_tin_decimation unit/test_tin_decimation.cpp)
-pvr_test(test_tet_mesh unit/test_tet_mesh.cpp)
-pvr_test(test_sweep_degenerate unit/test_sweep_degenerate.cpp)
-pvr_test(test_gaussian_integrals unit/test_gaussian_integrals.cpp)
-pvr_test(test_stretch_batches unit/test_stretch_batches.cpp)
-pvr_test(test_mesh_analytic unit/test_mesh_analytic.cpp)
-pvr_test(test_tet_slot_map unit/test_tet_slot_map.cpp)
-pvr_test(test_mesh_stencils unit/test_mesh_stencils.cpp)
-pvr_test(test_cli cli/test_cli.cpp)
-add_dependencies(test_cli pvr_cli)
+# The unit tests mirror src/: tests/MODULE/ holds the tests of src/MODULE/, built
+# into one executable test_MODULE (each case a ctest of its own: Suite.Case).
+function(pvr_module_test module)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/test_*.cpp)
+  pvr_test(test_${module} ${sources})
+endfunction()
 
-# The MPI pipeline, run through mpirun with oversubscribed ranks.
-pvr_mpi_test(test_pipeline pipeline/test_pipeline.cpp)
-add_dependencies(test_pipeline pvr_cli)
-target_include_directories(test_pipeline_objects PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/pipeline)
-add_executable(reconfigure_session pipeline/reconfigure_session.cpp)
+pvr_module_test(core)
+pvr_module_test(io)
+target_link_libraries(test_io_objects PRIVATE ZLIB::ZLIB OpenImageIO::OpenImageIO)  # writes the zlib blocks and TIFFs it reads
+target_link_libraries(test_io PRIVATE ZLIB::ZLIB OpenImageIO::OpenImageIO)
+add_dependencies(test_io pvr_cli)
+pvr_module_test(regular)
+pvr_module_test(irregular)
+pvr_module_test(tin)
+pvr_module_test(net)
+pvr_module_test(scenes)
+pvr_test(test_module_order test_module_order.cpp)  # src/modules.txt: the order of all of them
+pvr_module_test(commands)
+add_dependencies(test_commands pvr_cli)
+
+# The pipeline's units; then the MPI pipeline itself, run through mpirun with
+# oversubscribed ranks (tests/pipeline/mpi/: one executable each, one at a time).
+pvr_module_test(pipeline)
+pvr_mpi_test(test_pipeline_mpi pipeline/mpi/test_pipeline.cpp)
+add_dependencies(test_pipeline_mpi pvr_cli)
+add_executable(reconfigure_session pipeline/mpi/reconfigure_session.cpp)
 target_link_libraries(reconfigure_session PRIVATE pvr)
-add_dependencies(test_pipeline reconfigure_session)
-target_compile_definitions(test_pipeline_objects PRIVATE RECONFIGURE_SESSION="$<TARGET_FILE:reconfigure_session>")
-pvr_mpi_test(test_mesh_pipeline pipeline/test_mesh_pipeline.cpp)
-add_dependencies(test_mesh_pipeline pvr_cli)
-target_include_directories(test_mesh_pipeline_objects PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/pipeline)
-pvr_mpi_test(test_vtk_xml_pipeline pipeline/test_vtk_xml_pipeline.cpp)
-add_dependencies(test_vtk_xml_pipeline pvr_cli)
-target_include_directories(test_vtk_xml_pipeline_objects PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/pipeline)
-target_link_libraries(test_vtk_xml_pipeline_objects PRIVATE ZLIB::ZLIB)
-target_link_libraries(test_vtk_xml_pipeline PRIVATE ZLIB::ZLIB)
+add_dependencies(test_pipeline_mpi reconfigure_session)
+target_compile_definitions(test_pipeline_mpi_objects PRIVATE RECONFIGURE_SESSION="$<TARGET_FILE:reconfigure_session>")
+pvr_mpi_test(test_mesh_pipeline_mpi pipeline/mpi/test_mesh_pipeline.cpp)
+add_dependencies(test_mesh_pipeline_mpi pvr_cli)
+pvr_mpi_test(test_vtk_xml_pipeline_mpi pipeline/mpi/test_vtk_xml_pipeline.cpp)
+add_dependencies(test_vtk_xml_pipeline_mpi pvr_cli)
+target_link_libraries(test_vtk_xml_pipeline_mpi_objects PRIVATE ZLIB::ZLIB)
+target_link_libraries(test_vtk_xml_pipeline_mpi PRIVATE ZLIB::ZLIB)
+foreach(t test_pipeline_mpi test_mesh_pipeline_mpi test_vtk_xml_pipeline_mpi)
+  target_include_directories(${t}_objects PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/mpi)
+endforeach()
 
-# pvrd against broken and hostile clients.
-pvr_test(test_pvrd net/test_pvrd.cpp)
-add_dependencies(test_pvrd pvrd)
-target_compile_definitions(test_pvrd_objects PRIVATE PVRD_EXECUTABLE="$<TARGET_FILE:pvrd>")
+# The sessions: their settings, and pvrd against broken and hostile clients.
+pvr_module_test(session)
+add_dependencies(test_session pvrd)
+target_compile_definitions(test_session_objects PRIVATE PVRD_EXECUTABLE="$<TARGET_FILE:pvrd>")
 
 # The frame parser under libFuzzer (clang), for a bounded time from a seed corpus.
 find_program(PVR_CLANGXX NAMES clang++ clang++-14)
@@ -142,11 +129,12 @@ set_tests_properties(fuzz_frame_parser PROPERTIES FIXTURES_REQUIRED fuzz_corpus 
 # byte picks the family), seeded with small files of each (make_reader_seeds.sh).
 set(readers_fuzz_sources ${PROJECT_SOURCE_DIR}/tests/fuzz/readers_fuzzer.cpp)
 foreach(source core/volume.cpp core/memory_limit.cpp core/error.cpp core/strings.cpp core/number_parsing.cpp core/transfer_function.cpp
+               core/knob_table.cpp
                io/binary_data.cpp io/header_lines.cpp io/scalar_type_names.cpp io/slc_reader.cpp io/nrrd_reader.cpp
                io/metaimage_reader.cpp io/vtk_reader.cpp io/procedural_volume.cpp io/read_volume.cpp io/height_field.cpp
                io/procedural_height_field.cpp io/base64.cpp io/vtk_xml_file.cpp io/vtk_xml_image.cpp
-               irregular/mesh_readers.cpp irregular/cell_splitting.cpp irregular/tet_mesh.cpp irregular/vertex_star.cpp irregular/plot3d_reader.cpp
-               irregular/vtk_xml_mesh.cpp tin/tin_features.cpp io/oiio_loader.cpp)
+               irregular/mesh/mesh_readers.cpp irregular/mesh/cell_splitting.cpp irregular/mesh/tet_mesh.cpp irregular/mesh/vertex_star.cpp irregular/mesh/plot3d_reader.cpp
+               irregular/mesh/vtk_xml_mesh.cpp tin/tin_features.cpp io/oiio_loader.cpp)
   list(APPEND readers_fuzz_sources ${PROJECT_SOURCE_DIR}/src/${source})
 endforeach()
 set(readers_fuzzer ${PROJECT_BINARY_DIR}/bin/pvr-readers-fuzzer)
@@ -176,10 +164,6 @@ endforeach()
 set_tests_properties(pvrsh.faults PROPERTIES COST 10000)
 add_test(NAME pvrsh.gui COMMAND xvfb-run -a -s "-screen 0 1280x1024x24" wish8.6 ${PROJECT_SOURCE_DIR}/pvrsh/tests/gui.test)
 set_tests_properties(pvrsh.gui PROPERTIES ENVIRONMENT "${pvrsh_test_env}" TIMEOUT 600)
-pvr_test(test_sweep_caster unit/test_sweep_caster.cpp)
-pvr_test(test_crash_regressions unit/test_crash_regressions.cpp)
-pvr_test(test_module_order unit/test_module_order.cpp)
-pvr_test(test_binary_swap unit/test_binary_swap.cpp)
 
 # The data modules' unit tests once more, against libpvr_sanitized (ASan + UBSan,
 # src/CMakeLists.txt), as one executable; each test is a ctest named asan.SUITE.NAME.
@@ -187,9 +171,7 @@ pvr_test(test_binary_swap unit/test_binary_swap.cpp)
 # objects are the plain tests' own, compiled once. Leaks are reported too:
 # these tests start no MPI and no Tcl.
 if(TARGET pvr_sanitized)
-  set(sanitized_unit_tests accuracy camera crash_regressions gaussian_integrals greedy_cuts height_field
-      leaf_rendering mesh_analytic optical_model partition preintegrated ray_caster readers rle stretch_batches supervoxels sweep_caster
-      sweep_degenerate tet_mesh tet_slot_map tin_checker tin_decimation tin_writer transfer_function voxel_types vtk_xml)
+  set(sanitized_unit_tests core io regular irregular tin)
   list(TRANSFORM sanitized_unit_tests REPLACE "(.+)" "$<TARGET_OBJECTS:test_\\1_objects>")
   add_executable(test_sanitized_units ${sanitized_unit_tests})
   target_link_libraries(test_sanitized_units PRIVATE pvr_sanitized GTest::gtest_main OpenImageIO::OpenImageIO ZLIB::ZLIB)

@@ -12,6 +12,7 @@
 #include "pvr/io/tin_writer.hpp"
 #include "pvr/net/messages.hpp"
 #include "pvr/session/session_settings.hpp"
+#include "pvr/session/tin_request.hpp"
 #include "pvr/tin/tin_job.hpp"
 
 // Last: tk.h brings Xlib's macros (Status, None, ...), which PVR's names must not meet.
@@ -394,6 +395,40 @@ int set_options_command(ClientData, Tcl_Interp* interp, int objc, Tcl_Obj* const
   return TCL_OK;
 }
 
+const char* kind_name(pvr::KnobKind kind) {
+  switch (kind) {
+    case pvr::KnobKind::Real: return "real";
+    case pvr::KnobKind::Integer: return "integer";
+    case pvr::KnobKind::Choice: return "choice";
+    case pvr::KnobKind::Boolean: return "boolean";
+    case pvr::KnobKind::Text: return "text";
+    case pvr::KnobKind::Other: break;
+  }
+  return "other";
+}
+
+template <class S>
+void append_knob(Tcl_Interp* interp, Tcl_Obj* list, const pvr::Knob<S>& k, bool to_pvrd) {
+  Tcl_Obj* choices = Tcl_NewListObj(0, nullptr);
+  for (const std::string& c : k.choices) Tcl_ListObjAppendElement(interp, choices, Tcl_NewStringObj(c.c_str(), -1));
+  Tcl_Obj* spec[] = {Tcl_NewStringObj(kind_name(k.kind), -1), choices, Tcl_NewBooleanObj(to_pvrd),
+                     Tcl_NewStringObj(k.expected.c_str(), -1), Tcl_NewStringObj(k.help.c_str(), -1)};
+  Tcl_ListObjAppendElement(interp, list, Tcl_NewStringObj(k.option(true).c_str(), -1));
+  Tcl_ListObjAppendElement(interp, list, Tcl_NewListObj(5, spec));
+}
+
+// ::pvr::wire::tin_options -> {name {kind choices to_pvrd expected help} ...}:
+// what `tin` takes, in its table's order, from the table pvrd's TIN requests
+// are read with (-out and -georef, which pvrsh takes itself, marked as not sent).
+int tin_options_command(ClientData, Tcl_Interp* interp, int objc, Tcl_Obj* const objv[]) {
+  if (objc != 1) return wrong_args(interp, objc, objv, 1, "");
+  Tcl_Obj* list = Tcl_NewListObj(0, nullptr);
+  for (const auto& k : pvr::tin_knobs().knobs())
+    if (k.in(pvr::kSession)) append_knob(interp, list, k, !pvr::tin_knob_is_pvrsh_side(k.name));
+  Tcl_SetObjResult(interp, list);
+  return TCL_OK;
+}
+
 }  // namespace
 
 extern "C" int Pvrtcl_Init(Tcl_Interp* interp) {
@@ -406,6 +441,7 @@ extern "C" int Pvrtcl_Init(Tcl_Interp* interp) {
   Tcl_CreateObjCommand(interp, "::pvr::wire::image", image_command, nullptr, nullptr);
   Tcl_CreateObjCommand(interp, "::pvr::wire::json", json_command, nullptr, nullptr);
   Tcl_CreateObjCommand(interp, "::pvr::wire::set_options", set_options_command, nullptr, nullptr);
+  Tcl_CreateObjCommand(interp, "::pvr::wire::tin_options", tin_options_command, nullptr, nullptr);
   Tcl_CreateObjCommand(interp, "::pvr::wire::tin_writer", new_tin_writer, nullptr, nullptr);
   // The protocol version the HELLO offers, from the one constant (net/frame.hpp).
   Tcl_SetVar2Ex(interp, "::pvr::wire::protocol_version", nullptr, Tcl_NewIntObj(pvr::kProtocolVersion), 0);

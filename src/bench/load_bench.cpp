@@ -10,7 +10,7 @@
 
 #include "pvr/core/error.hpp"
 #include "pvr/io/volume_readers.hpp"
-#include "pvr/irregular/mesh_readers.hpp"
+#include "pvr/irregular/mesh/mesh_readers.hpp"
 #include "pvr/irregular/mesh_render_job.hpp"
 
 int main(int argc, char** argv) {

@@ -41,7 +41,7 @@ std::vector<CameraSpec> rotation_views(int count) {
 struct Measured {
   std::vector<double> ms;
   std::uint64_t samples = 0, rays = 0, full = 0, supervoxels = 0, frames = 0;
-  void add(const FrameStats& s) {
+  void add(const VolumeFrameStats& s) {
     ms.push_back(s.wall_seconds * 1e3);
     samples += s.samples;
     rays += s.rays;
@@ -58,7 +58,7 @@ std::vector<Measured> side_by_side(const std::vector<const RayCaster*>& casters,
   for (int r = 0; r < repeats; ++r) {
     for (std::size_t v = 0; v < views.size(); ++v) {
       for (std::size_t c = 0; c < casters.size(); ++c) {
-        FrameStats s;
+        VolumeFrameStats s;
         const Image image = casters[c]->render(casters[c]->camera(views[v], size, size), &s);
         out[c].add(s);
         if (each && r == 0) each(c, v, image);
@@ -96,7 +96,7 @@ void parc_vs_naive(const std::string& dir, const std::vector<BenchDataset>& data
     const std::string dims = std::to_string(volume.dims.x) + "x" + std::to_string(volume.dims.y) + "x" +
                              std::to_string(volume.dims.z);
     for (Shading shading : {Shading::None, Shading::Phong, Shading::PhongSobel}) {
-      RenderSettings parc, naive;
+      VolumeRenderSettings parc, naive;
       parc.shading = naive.shading = shading;
       naive.presence = false;
       const RayCaster a(volume, tf, parc), b(volume, tf, naive);
@@ -123,13 +123,13 @@ void tradeoff(const std::string& dir, const std::string& spec, const std::string
   const Volume volume = read_volume(spec);
   const TransferFunction tf = TransferFunction::read_file(tf_path);
   const std::vector<CameraSpec> views = rotation_views(views_count);
-  RenderSettings ref_settings;
+  VolumeRenderSettings ref_settings;
   ref_settings.reference = true;
   const RayCaster reference(volume, tf, ref_settings);
   std::vector<Image> refs;
   std::vector<double> ref_ms;
   for (const CameraSpec& v : views) {
-    FrameStats s;
+    VolumeFrameStats s;
     refs.push_back(reference.render(reference.camera(v, image_size, image_size), &s));
     ref_ms.push_back(s.wall_seconds * 1e3);
   }
@@ -143,11 +143,11 @@ void tradeoff(const std::string& dir, const std::string& spec, const std::string
   const std::vector<int> ks = quick ? std::vector<int>{4} : std::vector<int>{2, 4, 8};
   for (double step : steps) {
     // One row of casters per step, measured side by side.
-    std::vector<RenderSettings> settings;
+    std::vector<VolumeRenderSettings> settings;
     for (ExponentialModel e : {ExponentialModel::Exact, ExponentialModel::Taylor})
       for (double ert : erts)
         for (int k : ks) {
-          RenderSettings s;
+          VolumeRenderSettings s;
           s.step = step;
           s.exponential = e;
           s.ert = ert;
@@ -156,7 +156,7 @@ void tradeoff(const std::string& dir, const std::string& spec, const std::string
         }
     // Pre-integrated: exact by construction; the ERT and supervoxel knobs act as above.
     for (double ert : erts) {
-      RenderSettings s;
+      VolumeRenderSettings s;
       s.step = step;
       s.classification = Classification::Preintegrated;
       s.ert = ert;
@@ -164,7 +164,7 @@ void tradeoff(const std::string& dir, const std::string& spec, const std::string
     }
     std::vector<std::unique_ptr<RayCaster>> casters;
     std::vector<const RayCaster*> pointers;
-    for (const RenderSettings& s : settings) {
+    for (const VolumeRenderSettings& s : settings) {
       casters.push_back(std::make_unique<RayCaster>(volume, tf, s));
       pointers.push_back(casters.back().get());
     }
@@ -177,7 +177,7 @@ void tradeoff(const std::string& dir, const std::string& spec, const std::string
                                                    max_abs[c].push_back(d.max_abs * 255);
                                                  });
     for (std::size_t c = 0; c < settings.size(); ++c) {
-      const RenderSettings& s = settings[c];
+      const VolumeRenderSettings& s = settings[c];
       csv << s.step << ',' << to_string(s.classification) << ',' << to_string(s.exponential) << ',' << s.ert << ',' << s.supervoxel << ','
           << median(m[c].ms) << ',' << median(rms[c]) << ',' << median(psnr[c]) << ','
           << *std::max_element(max_abs[c].begin(), max_abs[c].end()) << ','
@@ -197,7 +197,7 @@ void memory(const std::string& dir, const std::vector<BenchDataset>& datasets) {
     const Volume volume = read_volume(spec);
     const TransferFunction tf = TransferFunction::read_file(tf_path);
     for (int k : {2, 4, 8, 16}) {
-      RenderSettings s;
+      VolumeRenderSettings s;
       s.supervoxel = k;
       const RayCaster caster(volume, tf, s);
       csv << display_name(spec) << ',' << voxel_type_name(volume.type) << ',' << volume.voxel_count() << ',' << k << ',' << volume.bytes() << ',' << caster.bytes() << ','

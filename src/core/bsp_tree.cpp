@@ -6,7 +6,6 @@
 
 namespace pvr {
 
-std::string to_string(Balance b) { return kBalanceNames.name(b); }
 
 glm::ivec3 BspTree::voxel_lo(int leaf) const { return nodes[std::size_t(leaves[std::size_t(leaf)])].lo * supervoxel; }
 

@@ -4,6 +4,7 @@
 #include "pvr/core/image_size.hpp"
 #include "pvr/core/progress.hpp"
 #include "pvr/io/image_io.hpp"
+#include "pvr/io/json_file.hpp"
 
 namespace pvr {
 
@@ -44,6 +45,19 @@ nlohmann::json FrameSequence::run(const RenderFrame& render) const {
 std::string FrameSequence::files() const {
   const std::string first = format_frame_path(job_.out_pattern, 0);
   return angles_.size() <= 1 ? first : first + " .. " + format_frame_path(job_.out_pattern, int(angles_.size()) - 1);
+}
+
+void FrameSequence::write_stats(const std::string& dataset, nlohmann::json settings, nlohmann::json memory_bytes,
+                                nlohmann::json frames, nlohmann::json extra) const {
+  if (job_.stats_path.empty()) return;
+  settings.update(frame_knobs().stats(job_));
+  nlohmann::json doc = {{"dataset", dataset},
+                        {"image", {job_.width, job_.height}},
+                        {"settings", std::move(settings)},
+                        {"memory_bytes", std::move(memory_bytes)},
+                        {"frames", std::move(frames)}};
+  doc.update(extra);
+  write_json_file(job_.stats_path, doc);
 }
 
 }  // namespace pvr

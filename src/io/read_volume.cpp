@@ -1,36 +1,51 @@
+// The volume formats' registry: one row a format.
 #include "pvr/core/error.hpp"
-#include "pvr/io/header_lines.hpp"
 #include "pvr/io/procedural_volume.hpp"
 #include "pvr/io/volume_readers.hpp"
 #include "pvr/io/vtk_xml_image.hpp"
 
 namespace pvr {
-
 namespace {
 
-Volume read_by_extension(const std::string& spec, const std::string& array) {
-  const auto dot = spec.find_last_of('.');
-  const std::string ext = dot == std::string::npos ? "" : to_lower(spec.substr(dot));
-  if (ext == ".vti" || ext == ".pvti") return read_vtk_image(spec, array);
-  if (!array.empty()) throw input_error(spec, "--array names a point-data array of a VTK XML file (.vti, .pvti); this is a " + ext + " file");
-  if (ext == ".slc") return read_slc(spec);
-  if (ext == ".nrrd" || ext == ".nhdr") return read_nrrd(spec);
-  if (ext == ".mhd" || ext == ".mha") return read_metaimage(spec);
-  if (ext == ".vtk") return read_vtk_structured_points(spec);
-  throw input_error(spec, "unknown volume format '" + ext +
-                              "', expected .slc, .nrrd, .nhdr, .mhd, .mha, .vtk, .vti, .pvti or gen:blobs:SIZE");
+// A reader of one field: the array is the registry's to refuse.
+template <Volume (*Read)(const std::string&)>
+Volume one_field(const std::string& path, const std::string&) {
+  Volume v = Read(path);
+  check_volume_geometry(v, path);
+  return v;
+}
+
+Volume vtk_image(const std::string& path, const std::string& array) {
+  Volume v = read_vtk_image(path, array);
+  check_volume_geometry(v, path);
+  return v;
 }
 
 }  // namespace
 
-Volume read_volume(const std::string& spec, const std::string& array) {
-  if (spec.rfind("gen:", 0) == 0) {
-    if (!array.empty()) throw InputError("--array names a point-data array of a VTK XML file, not of " + spec);
-    return make_procedural_volume(spec);
-  }
-  Volume volume = read_by_extension(spec, array);
-  check_volume_geometry(volume, spec);
-  return volume;
+const FormatRegistry<Volume>& volume_formats() {
+  static const FormatRegistry<Volume> registry(
+      "volume",
+      {
+          {"procedural volume", {}, "gen:blobs:SIZE (e.g. gen:blobs:512, gen:blobs:512x512x1024): the project's own blobs", 0,
+           [](const std::string& spec, const std::string&) { return make_procedural_volume(spec); },
+           [](const std::string& spec) { return spec.rfind("gen:", 0) == 0; }},
+          {"VolVis SLC", {".slc"}, "8-bit slices, run-length encoded or raw", 0, one_field<read_slc>, {}},
+          {"NRRD", {".nrrd", ".nhdr"}, "attached (.nrrd) or detached (.nhdr + data) raw, gzip or ASCII data", 0,
+           one_field<read_nrrd>, {}},
+          {"MetaImage", {".mhd", ".mha"}, "detached (.mhd + .raw) or local (.mha) data", 0, one_field<read_metaimage>, {}},
+          {"legacy VTK", {".vtk"}, "STRUCTURED_POINTS, ASCII or BINARY, its first scalars", 0,
+           one_field<read_vtk_structured_points>, {}},
+          {"VTK XML image", {".vti"}, "ImageData: any point-data array (--array), ascii, base64, raw or zlib", kHoldsArrays,
+           vtk_image, {}},
+          {"VTK XML parallel image", {".pvti"},
+           "PImageData: pieces in .vti files, read in place by the ranks that need them", kHoldsArrays | kHoldsPieces,
+           vtk_image, {}},
+      },
+      "gen:blobs:SIZE");
+  return registry;
 }
+
+Volume read_volume(const std::string& spec, const std::string& array) { return volume_formats().read(spec, array); }
 
 }  // namespace pvr

@@ -10,11 +10,10 @@
 #include "pvr/core/error.hpp"
 #include "pvr/core/file_names.hpp"
 #include "pvr/io/frame_sequence.hpp"
-#include "pvr/io/json_file.hpp"
-#include "pvr/irregular/mesh_camera.hpp"
-#include "pvr/irregular/mesh_readers.hpp"
-#include "pvr/irregular/naive_caster.hpp"
-#include "pvr/irregular/sweep_caster.hpp"
+#include "pvr/irregular/sweep/mesh_camera.hpp"
+#include "pvr/irregular/mesh/mesh_readers.hpp"
+#include "pvr/irregular/sweep/naive_caster.hpp"
+#include "pvr/irregular/sweep/sweep_caster.hpp"
 
 namespace pvr {
 
@@ -28,15 +27,6 @@ bool is_mesh_dataset(const std::string& path) {
   for (int i = 0; i < 16 && std::getline(in, line); ++i)
     if (line.rfind("DATASET", 0) == 0) return line.find("UNSTRUCTURED_GRID") != std::string::npos;
   return false;
-}
-
-TetMesh load_mesh(const MeshRenderJob& job) {
-  if (!job.q_file.empty()) {
-    if (!job.array.empty()) throw InputError("--array applies to VTK XML files; a PLOT3D grid's quantity is chosen with --field");
-    return read_plot3d(job.dataset, job.q_file, job.field, nullptr, job.stride);
-  }
-  if (job.stride != 1) throw InputError("--stride applies to PLOT3D grids (with --q) only");
-  return read_tet_mesh(job.dataset, job.array);
 }
 
 namespace {
@@ -64,7 +54,7 @@ int run_mesh_render_job(const MeshRenderJob& job) {
   const FrameSequence sequence(job, job.on_frame);
   const TransferFunction tf = load_transfer_function(job.tf);
   const auto load_start = std::chrono::steady_clock::now();
-  const std::shared_ptr<const TetMesh> loaded = job.mesh ? job.mesh : std::make_shared<const TetMesh>(load_mesh(job));
+  const std::shared_ptr<const TetMesh> loaded = job.mesh ? job.mesh : std::make_shared<const TetMesh>(load_mesh(job.dataset, job.array, job.source));
   // Reading and the topology (finish_tet_mesh); 0 for a mesh handed in.
   const double load_seconds =
       job.mesh ? 0.0 : std::chrono::duration<double>(std::chrono::steady_clock::now() - load_start).count();
@@ -81,13 +71,13 @@ int run_mesh_render_job(const MeshRenderJob& job) {
   }
 
   std::ofstream scanlines;
-  if (!job.scanline_path.empty()) {
-    scanlines.open(job.scanline_path);
-    if (!scanlines) throw Error(job.scanline_path + ": cannot write the scanline statistics");
+  if (!job.settings.scanline_path.empty()) {
+    scanlines.open(job.settings.scanline_path);
+    if (!scanlines) throw Error(job.settings.scanline_path + ": cannot write the scanline statistics");
     scanlines << "frame,row,active_tets,active_edges,segments,events,seconds\n";
   }
   MeshRenderSettings settings = job.settings;
-  settings.scanline_stats = settings.scanline_stats || !job.scanline_path.empty();
+  settings.scanline_stats = settings.scanline_stats || !job.settings.scanline_path.empty();
 
   // Lock-step: the box tree is built once for all frames.
   const std::unique_ptr<const TetBoxTree> tree =
@@ -107,36 +97,23 @@ int run_mesh_render_job(const MeshRenderJob& job) {
     }
     return image;
   });
-  if (scanlines.is_open() && !scanlines.flush()) throw Error(job.scanline_path + ": write failed");
+  if (scanlines.is_open() && !scanlines.flush()) throw Error(job.settings.scanline_path + ": write failed");
 
-  if (!job.stats_path.empty()) {
-    nlohmann::json doc = {
-        {"dataset", mesh.description},
-        {"mesh",
-         {{"vertices", mesh.positions.size()},
-          {"tetrahedra", mesh.tets.size()},
-          {"external_faces", mesh.external_faces},
-          {"external_vertices", mesh.external_vertices.size()},
-          {"components", mesh.components},
-          {"repaired_orientations", mesh.repaired_orientations},
-          {"dropped_tets", mesh.dropped_tets},
-          {"scalar_range", {mesh.scalar_min, mesh.scalar_max}},
-          {"load_seconds", load_seconds}}},
-        {"image", {job.width, job.height}},
-        {"settings",
-         {{"integration", to_string(settings.integration)},
-          {"order", to_string(settings.order)},
-          {"slices", to_string(settings.slices)},
-          {"threads", settings.threads},
-          {"unit_length", settings.unit_length > 0 ? settings.unit_length : default_unit_length(mesh)},
-          {"ert", settings.ert},
-          {"reference", settings.reference},
-          {"projection", job.camera.projection == Projection::Perspective ? "perspective" : "orthographic"}}},
-        {"memory_bytes",
-         {{"mesh", mesh.bytes()}, {"bytes_per_tet", mesh.bytes_per_tet()}, {"box_tree", tree ? tree->bytes() : 0}}},
-        {"frames", frames}};
-    write_json_file(job.stats_path, doc);
-  }
+  MeshRenderSettings reported = settings;  // the unit length the frames used
+  reported.unit_length = settings.unit_length > 0 ? settings.unit_length : default_unit_length(mesh);
+  sequence.write_stats(mesh.description, mesh_knobs().stats(reported),
+                       {{"mesh", mesh.bytes()}, {"bytes_per_tet", mesh.bytes_per_tet()}, {"box_tree", tree ? tree->bytes() : 0}},
+                       frames,
+                       {{"mesh",
+                         {{"vertices", mesh.positions.size()},
+                          {"tetrahedra", mesh.tets.size()},
+                          {"external_faces", mesh.external_faces},
+                          {"external_vertices", mesh.external_vertices.size()},
+                          {"components", mesh.components},
+                          {"repaired_orientations", mesh.repaired_orientations},
+                          {"dropped_tets", mesh.dropped_tets},
+                          {"scalar_range", {mesh.scalar_min, mesh.scalar_max}},
+                          {"load_seconds", load_seconds}}}});
   if (!job.quiet) {
     std::fprintf(stderr, "pvr: %zu tetrahedra (%.0f bytes each), %zu frame%s in %.0f ms, %s\n", mesh.tets.size(),
                  mesh.bytes_per_tet(), sequence.size(), sequence.size() == 1 ? "" : "s", seconds * 1e3,

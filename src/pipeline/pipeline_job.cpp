@@ -12,16 +12,6 @@
 
 namespace pvr {
 
-void PipelineOptions::validate() const {
-  if (tokens < 1 || tokens > 1024) throw InputError("--tokens must be in 1..1024, found " + std::to_string(tokens));
-  if (frames_in_flight < 1 || frames_in_flight > 1024) {
-    throw InputError("--frames-in-flight must be in 1..1024, found " + std::to_string(frames_in_flight));
-  }
-  if (balance_supervoxel < 1 || balance_supervoxel > 1024) {
-    throw InputError("--balance-supervoxel must be in 1..1024, found " + std::to_string(balance_supervoxel));
-  }
-}
-
 namespace {
 
 void write_stats(const FrameJob& job, const Master& master, const nlohmann::json& timing, const nlohmann::json& ranks) {
@@ -29,12 +19,14 @@ void write_stats(const FrameJob& job, const Master& master, const nlohmann::json
   nlohmann::json doc = {{"dataset", job.dataset},
                         {"image", {job.width, job.height}},
                         {"layout", ctx.layout.describe()},
-                        {"balance", to_string(ctx.options.balance)},
-                        {"tokens", ctx.options.tokens},
-                        {"frames_in_flight", ctx.options.frames_in_flight},
                         {"timing", timing},
                         {"model", performance_model(ctx, ranks, timing)},
                         {"ranks", ranks}};
+  // The pipeline's knobs (tokens, frames in flight, compositing), and the scene's
+  // as one process's --stats gives them, its balance also beside the pipeline's.
+  doc.update(pipeline_knobs().stats(ctx.options));
+  doc["settings"] = ctx.scene->settings_stats();
+  if (doc["settings"].contains("balance")) doc["balance"] = doc["settings"]["balance"];
   // Data read in place: what the data-reading rank read to cut it (the master, without a caching rank).
   if (ctx.layout.cache < 0) {
     if (const nlohmann::json reads = ctx.scene->data_reads(); !reads.is_null()) doc["data_reads"] = reads;

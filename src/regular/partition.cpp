@@ -9,74 +9,17 @@
 
 namespace pvr {
 
-std::vector<std::uint64_t> slab_counts(const SupervoxelGrid& grid, int axis) {
-  const glm::ivec3 n = grid.counts();
-  std::vector<std::uint64_t> counts(std::size_t(n[axis]), 0);
-  for (int z = 0; z < n.z; ++z)
-    for (int y = 0; y < n.y; ++y)
-      for (int x = 0; x < n.x; ++x) {
-        const glm::ivec3 c(x, y, z);
-        if (grid.full(c)) ++counts[std::size_t(c[axis])];
-      }
-  return counts;
-}
-
-std::vector<std::size_t> content_slab_partition(const std::vector<std::uint64_t>& counts, int parts) {
-  const std::size_t n = counts.size();
-  if (parts < 1) throw InputError("a partition needs at least one part");
-  if (std::size_t(parts) > n) {
-    throw InputError("cannot split " + std::to_string(n) + " slabs into " + std::to_string(parts) + " parts");
-  }
-  std::vector<double> prefix(n + 1, 0.0);
-  for (std::size_t i = 0; i < n; ++i) prefix[i + 1] = prefix[i] + double(counts[i]);
-  const double mean = prefix[n] / parts;
-  const auto cost = [&](std::size_t a, std::size_t b) {  // squared deviation of range [a, b)
-    const double d = prefix[b] - prefix[a] - mean;
-    return d * d;
-  };
-  // best[p][i]: least cost of splitting the first i slabs into p non-empty ranges.
-  constexpr double kInf = std::numeric_limits<double>::infinity();
-  std::vector<std::vector<double>> best(std::size_t(parts) + 1, std::vector<double>(n + 1, kInf));
-  std::vector<std::vector<std::size_t>> from(std::size_t(parts) + 1, std::vector<std::size_t>(n + 1, 0));
-  best[0][0] = 0.0;
-  for (std::size_t p = 1; p <= std::size_t(parts); ++p) {
-    for (std::size_t i = p; i <= n; ++i) {
-      for (std::size_t j = p - 1; j < i; ++j) {
-        if (best[p - 1][j] == kInf) continue;
-        const double c = best[p - 1][j] + cost(j, i);
-        if (c < best[p][i]) {
-          best[p][i] = c;
-          from[p][i] = j;
-        }
-      }
-    }
-  }
-  std::vector<std::size_t> bounds(std::size_t(parts) + 1);
-  bounds[std::size_t(parts)] = n;
-  for (std::size_t p = std::size_t(parts); p > 0; --p) bounds[p - 1] = from[p][bounds[p]];
-  return bounds;
-}
-
-std::vector<std::size_t> naive_slab_partition(std::size_t slabs, int parts) {
-  if (parts < 1 || std::size_t(parts) > slabs) {
-    throw InputError("cannot split " + std::to_string(slabs) + " slabs into " + std::to_string(parts) + " parts");
-  }
-  std::vector<std::size_t> bounds(std::size_t(parts) + 1, 0);
-  for (int p = 0; p < parts; ++p) {
-    const std::size_t size = slabs / std::size_t(parts) + (std::size_t(p) < slabs % std::size_t(parts) ? 1 : 0);
-    bounds[std::size_t(p) + 1] = bounds[std::size_t(p)] + size;
-  }
-  return bounds;
-}
-
-std::vector<std::uint64_t> range_sums(const std::vector<std::uint64_t>& counts, const std::vector<std::size_t>& bounds) {
-  std::vector<std::uint64_t> sums;
-  for (std::size_t i = 0; i + 1 < bounds.size(); ++i) {
-    std::uint64_t s = 0;
-    for (std::size_t j = bounds[i]; j < bounds[i + 1]; ++j) s += counts[j];
-    sums.push_back(s);
-  }
-  return sums;
+const KnobTable<VolumePartitioning>& volume_partitioning_knobs() {
+  using S = VolumePartitioning;
+  static const KnobTable<S> table({
+      choice_knob<S>({.name = "balance",
+                      .help = "Partition: content (full supervoxels, the default) or naive (equal volume)",
+                      .stats = "balance"},
+                     &S::balance, kVolumeBalanceNames),
+      integer_knob<S>({.name = "balance-supervoxel", .help = "Supervoxel edge the partition balances"}, &S::supervoxel, 1,
+                      1024),
+  });
+  return table;
 }
 
 namespace {
@@ -93,7 +36,7 @@ std::vector<std::uint64_t> layer_counts(const SupervoxelGrid& grid, glm::ivec3 l
   return counts;
 }
 
-void split(const SupervoxelGrid& grid, BspTree& tree, int node, int leaves, Balance balance) {
+void split(const SupervoxelGrid& grid, BspTree& tree, int node, int leaves, VolumeBalance balance) {
   if (leaves == 1) {
     tree.nodes[std::size_t(node)].leaf = int(tree.leaves.size());
     tree.leaves.push_back(node);
@@ -123,7 +66,7 @@ void split(const SupervoxelGrid& grid, BspTree& tree, int node, int leaves, Bala
   // Candidate cut after layer i (1 <= i < extent): measure of the lower side.
   int best_cut = lo[axis] + std::max(1, int(std::lround(fraction * extent[axis])));
   best_cut = std::min(best_cut, hi[axis] - 1);
-  if (balance == Balance::Content && total > 0) {
+  if (balance == VolumeBalance::Content && total > 0) {
     double best = std::numeric_limits<double>::infinity();
     std::uint64_t below = 0;
     for (int i = 1; i < extent[axis]; ++i) {
@@ -146,7 +89,7 @@ void split(const SupervoxelGrid& grid, BspTree& tree, int node, int leaves, Bala
 
 }  // namespace
 
-BspTree build_bsp(const SupervoxelGrid& grid, int leaves, Balance balance) {
+BspTree build_bsp(const SupervoxelGrid& grid, int leaves, VolumeBalance balance) {
   if (leaves < 1) throw InputError("a partition needs at least one leaf");
   BspTree tree;
   tree.supervoxel = grid.k();

@@ -158,7 +158,7 @@ Volume extract_block(const Volume& whole, const VolumeBlock& block) {
   return out;
 }
 
-RayCaster::RayCaster(const Volume& volume, const TransferFunction& tf, const RenderSettings& settings,
+RayCaster::RayCaster(const Volume& volume, const TransferFunction& tf, const VolumeRenderSettings& settings,
                      std::optional<VolumeBlock> block)
     : quantized_(settings.voxels == VoxelPrecision::UInt16 && !settings.reference ? quantize_to_u16(volume, tf)
                                                                                    : std::nullopt),
@@ -239,18 +239,18 @@ std::size_t RayCaster::bytes() const {
          (quantized_ ? quantized_->volume.bytes() : 0);
 }
 
-Image RayCaster::render(const Camera& camera, FrameStats* stats, const ProgressCallback& progress) const {
+Image RayCaster::render(const Camera& camera, VolumeFrameStats* stats, const ProgressCallback& progress) const {
   return render_rect(camera, PixelRect{0, 0, camera.width(), camera.height()}, stats, progress);
 }
 
-Image RayCaster::render_rect(const Camera& camera, PixelRect rect, FrameStats* stats,
+Image RayCaster::render_rect(const Camera& camera, PixelRect rect, VolumeFrameStats* stats,
                              const ProgressCallback& progress) const {
   const auto wall_start = std::chrono::steady_clock::now();
   const double cpu_start = process_cpu_seconds();
   rect = rect.intersect(PixelRect{0, 0, camera.width(), camera.height()});
   check_sample_indices(camera);
   Image image(rect.width(), rect.height());
-  FrameStats s;
+  VolumeFrameStats s;
   if (!rect.empty()) dispatch_render(camera, rect, image, s, progress);
   s.full_supervoxels = grid_.full_count();
   s.supervoxels = grid_.size();
@@ -276,7 +276,7 @@ void RayCaster::check_sample_indices(const Camera& camera) const {
   }
 }
 
-void RayCaster::dispatch_render(const Camera& camera, PixelRect rect, Image& image, FrameStats& s,
+void RayCaster::dispatch_render(const Camera& camera, PixelRect rect, Image& image, VolumeFrameStats& s,
                                 const ProgressCallback& progress) const {
   // One instantiation per mode and voxel type, so the per-sample loop carries no mode tests.
   volume_.visit([&](const auto* voxels) {
@@ -303,7 +303,7 @@ void RayCaster::dispatch_render(const Camera& camera, PixelRect rect, Image& ima
 
 template <class Real, class Voxel, class Classifier, Shading kShading, bool kPresence>
 void RayCaster::render_tiles(const Camera& camera, PixelRect rect, const Classifier& classify, Image& image,
-                             FrameStats& stats, const ProgressCallback& progress) const {
+                             VolumeFrameStats& stats, const ProgressCallback& progress) const {
   // All ray geometry is in *global* voxel-index coordinates, so every block of
   // a partitioned volume computes the same parameters and sample positions.
   const VolumeSampler<Real, Voxel> sampler(volume_, block_.offset, block_.global_dims);

@@ -6,7 +6,7 @@
 namespace pvr {
 
 int run_mesh_pipeline_job(const MeshRenderJob& job, MeshBalance balance, const PipelineOptions& options) {
-  MeshSceneSettings settings{job.q_file, job.field, job.stride, job.settings, balance};
+  const MeshSceneSettings settings{job.source, job.settings, balance};
   return run_pipeline({{job, std::make_shared<MeshScene>(settings), options}}, decode_scene);
 }
 

@@ -4,40 +4,16 @@
 #include <cstdio>
 
 #include "pvr/core/error.hpp"
-#include "pvr/irregular/mesh_camera.hpp"
+#include "pvr/irregular/sweep/mesh_camera.hpp"
 #include "pvr/irregular/mesh_render_job.hpp"
-#include "pvr/irregular/stencils.hpp"
-#include "pvr/irregular/sweep_caster.hpp"
+#include "pvr/irregular/parallel/stencils.hpp"
+#include "pvr/irregular/sweep/sweep_caster.hpp"
 #include "pvr/pipeline/compositing_strategy.hpp"
 
 namespace pvr {
 namespace {
 
-void put_settings(ByteWriter& w, const MeshRenderSettings& s) {
-  w.put<std::int32_t>(int(s.integration)).put<std::int32_t>(int(s.order)).put<std::int32_t>(int(s.slices));
-  w.put<std::int32_t>(s.threads).put(s.unit_length).put(s.ert);
-}
-
-MeshRenderSettings get_settings(ByteReader& r) {
-  MeshRenderSettings s;
-  s.integration = r.get_enum(SegmentIntegration::Preintegrated, "integration");
-  s.order = r.get_enum(DepthOrder::Coherent, "depth order");
-  s.slices = r.get_enum(SliceUpdate::Buckets, "slice update");
-  s.threads = r.get<std::int32_t>();
-  s.unit_length = r.get<double>();
-  s.ert = r.get<double>();
-  return s;
-}
-
-TetMesh read_mesh(const FrameJob& frame_job, const MeshSceneSettings& s) {
-  MeshRenderJob job;  // what load_mesh reads: the dataset, its array and the PLOT3D options
-  job.dataset = frame_job.dataset;
-  job.array = frame_job.array;
-  job.q_file = s.q_file;
-  job.field = s.field;
-  job.stride = s.stride;
-  return load_mesh(job);
-}
+TetMesh read_mesh(const FrameJob& job, const MeshSceneSettings& s) { return load_mesh(job.dataset, job.array, s.source); }
 
 // The views Balance "work" weighs the vertices in: up to 8 of the animation's frames, evenly spread.
 std::vector<MeshCamera> balance_views(const TetMesh& mesh, const FrameJob& job) {
@@ -111,30 +87,34 @@ StencilBand decode_stencils(const std::vector<std::uint8_t>& bytes, PixelRect ba
 
 }  // namespace
 
+const KnobTable<MeshSceneSettings>& mesh_scene_knobs() {
+  using S = MeshSceneSettings;
+  static const KnobTable<S> table = [] {
+    KnobTable<S> t;
+    t.lift(mesh_source_knobs(), &S::source);
+    t.lift(mesh_knobs(), &S::render);
+    t.add(choice_knob<S>({.name = "balance",
+                          .help = "Partition: vertices (the default) or work (estimated sweep work)",
+                          .stats = "balance"},
+                         &S::balance, kMeshBalanceNames));
+    return t;
+  }();
+  return table;
+}
+
 MeshScene::MeshScene(const MeshSceneSettings& settings, std::shared_ptr<const TetMesh> mesh)
     : settings_(settings), mesh_(std::move(mesh)) {}
 
 void MeshScene::validate() const {
-  settings_.render.validate();
+  mesh_scene_knobs().check(settings_);
   if (settings_.render.reference) {
     throw InputError("--reference (the naive caster) renders in one process only; run it without mpirun");
   }
-  if (settings_.stride < 1) throw InputError("--stride must be at least 1");
-}
-
-void MeshScene::encode(ByteWriter& w) const {
-  w.put_string(settings_.q_file).put_string(settings_.field).put<std::int32_t>(settings_.stride);
-  put_settings(w, settings_.render);
-  w.put<std::int32_t>(int(settings_.balance));
 }
 
 std::unique_ptr<Scene> MeshScene::decode(ByteReader& r) {
   MeshSceneSettings s;
-  s.q_file = r.get_string();
-  s.field = r.get_string();
-  s.stride = r.get<std::int32_t>();
-  s.render = get_settings(r);
-  s.balance = r.get_enum(MeshBalance::Work, "balance");
+  mesh_scene_knobs().decode(r, s);
   return std::make_unique<MeshScene>(s);
 }
 
@@ -182,7 +162,7 @@ ScenePartition MeshScene::partition_pieces(const FrameJob& job, const std::vecto
 
 ScenePartition MeshScene::partition(const FrameJob& job, const TransferFunction&, const std::vector<int>& leaves,
                                     const PipelineOptions& options) {
-  if (!mesh_ && settings_.q_file.empty() && is_vtk_piece_index(job.dataset)) return partition_pieces(job, leaves);
+  if (!mesh_ && settings_.source.q_file.empty() && is_vtk_piece_index(job.dataset)) return partition_pieces(job, leaves);
   pieces_.reset();
   if (!mesh_) {
     mesh_ = std::make_shared<const TetMesh>(read_mesh(job, settings_));

@@ -5,16 +5,19 @@
 
 namespace pvr {
 
-int run_pipeline_session(const std::vector<RenderJob>& jobs, const std::vector<PipelineOptions>& options) {
+int run_volume_pipeline_session(const std::vector<VolumeRenderJob>& jobs, const std::vector<PipelineOptions>& options,
+                                const VolumePartitioning& partitioning) {
   std::vector<PipelineRun> runs;
   for (std::size_t i = 0; i < jobs.size(); ++i) {
-    runs.push_back({jobs[i], std::make_shared<VolumeScene>(jobs[i].settings, jobs[i].volume), options[i]});
+    const VolumeSceneSettings settings{jobs[i].settings, partitioning};
+    runs.push_back({jobs[i], std::make_shared<VolumeScene>(settings, jobs[i].volume), options[i]});
   }
   return run_pipeline(runs, decode_scene);
 }
 
-int run_pipeline_job(const RenderJob& job, const PipelineOptions& options) {
-  return run_pipeline_session({job}, {options});
+int run_volume_pipeline_job(const VolumeRenderJob& job, const VolumePartitioning& partitioning,
+                            const PipelineOptions& options) {
+  return run_volume_pipeline_session({job}, {options}, partitioning);
 }
 
 }  // namespace pvr

@@ -21,14 +21,14 @@ std::uint64_t largest_leaf(const BspTree& tree, std::size_t bytes_per_voxel) {
 
 // The requested partition, or the equal-volume one when the requested one puts
 // more on a rank than the memory cap allows; refuses when neither fits.
-BspTree feasible_partition(const SupervoxelGrid& grid, int leaves, const PipelineOptions& options,
+BspTree feasible_partition(const SupervoxelGrid& grid, int leaves, VolumeBalance balance, const PipelineOptions& options,
                            std::size_t bytes_per_voxel) {
-  BspTree tree = build_bsp(grid, leaves, options.balance);
+  BspTree tree = build_bsp(grid, leaves, balance);
   const std::uint64_t cap = options.memory_cap_bytes;
   if (cap == 0 || largest_leaf(tree, bytes_per_voxel) <= cap) return tree;
   const std::uint64_t wanted = largest_leaf(tree, bytes_per_voxel);
-  if (options.balance == Balance::Content) {
-    BspTree naive = build_bsp(grid, leaves, Balance::Naive);
+  if (balance == VolumeBalance::Content) {
+    BspTree naive = build_bsp(grid, leaves, VolumeBalance::Naive);
     if (largest_leaf(naive, bytes_per_voxel) <= cap) {
       std::fprintf(stderr,
                    "pvr: the content-based partition needs %.1f MiB on one rendering rank, over the %.1f MiB cap; "
@@ -44,28 +44,23 @@ BspTree feasible_partition(const SupervoxelGrid& grid, int leaves, const Pipelin
 
 }  // namespace
 
-VolumeScene::VolumeScene(const RenderSettings& settings, std::shared_ptr<const Volume> volume)
-    : settings_(settings), volume_(std::move(volume)) {}
-
-void VolumeScene::encode(ByteWriter& w) const {
-  const RenderSettings& s = settings_;
-  w.put(s.step).put<std::uint8_t>(s.presence).put<std::int32_t>(s.supervoxel).put<std::int32_t>(int(s.exponential));
-  w.put(s.ert).put<std::int32_t>(int(s.shading)).put<std::uint8_t>(s.reference);
-  w.put<std::int32_t>(int(s.classification)).put<std::uint8_t>(s.ray_packets).put<std::int32_t>(int(s.voxels));
+const KnobTable<VolumeSceneSettings>& volume_scene_knobs() {
+  using S = VolumeSceneSettings;
+  static const KnobTable<S> table = [] {
+    KnobTable<S> t;
+    t.lift(volume_knobs(), &S::render);
+    t.lift(volume_partitioning_knobs(), &S::partitioning);
+    return t;
+  }();
+  return table;
 }
 
+VolumeScene::VolumeScene(const VolumeSceneSettings& settings, std::shared_ptr<const Volume> volume)
+    : settings_(settings), volume_(std::move(volume)) {}
+
 std::unique_ptr<Scene> VolumeScene::decode(ByteReader& r) {
-  RenderSettings s;
-  s.step = r.get<double>();
-  s.presence = r.get<std::uint8_t>();
-  s.supervoxel = r.get<std::int32_t>();
-  s.exponential = r.get_enum(ExponentialModel::Taylor, "exponential model");
-  s.ert = r.get<double>();
-  s.shading = r.get_enum(Shading::PhongSobel, "shading");
-  s.reference = r.get<std::uint8_t>();
-  s.classification = r.get_enum(Classification::Preintegrated, "classification");
-  s.ray_packets = r.get<std::uint8_t>();
-  s.voxels = r.get_enum(VoxelPrecision::UInt16, "voxel precision");
+  VolumeSceneSettings s;
+  volume_scene_knobs().decode(r, s);
   return std::make_unique<VolumeScene>(s);
 }
 
@@ -89,27 +84,27 @@ SupervoxelGrid VolumeScene::pieces_grid(const VtkImageIndex& index, int k, bool 
 ScenePartition VolumeScene::partition(const FrameJob& job, const TransferFunction& tf, const std::vector<int>& leaves,
                                       const PipelineOptions& options) {
   // Balanced on what the casters will find full: the same table they classify with.
-  const RenderSettings& s = settings_;
-  const TransferTable table(tf, s.reference ? std::min(s.step, 1.0 / 16) : s.step, s.exponential);
+  const VolumeRenderSettings& s = settings_.render;
+  const TransferTable table(tf, s.reference ? reference_step(s.step) : s.step, s.exponential);
   std::optional<SupervoxelGrid> grid;
   ScenePartition p;
   if (!volume_ && is_vtk_piece_index(job.dataset)) {
     pieces_ = std::make_shared<const VtkImageIndex>(read_vtk_image_index(job.dataset, job.array));
-    grid.emplace(pieces_grid(*pieces_, options.balance_supervoxel, options.balance == Balance::Content));
+    grid.emplace(pieces_grid(*pieces_, settings_.partitioning.supervoxel, settings_.partitioning.balance == VolumeBalance::Content));
     p = {pieces_->dims(), pieces_->world_spacing(), glm::dvec3(0.0), {}};
     Volume geometry;  // the checks a whole read makes, on the index's numbers
     geometry.dims = p.dims, geometry.spacing = p.spacing;
     check_volume_geometry(geometry, job.dataset);
   } else {
     if (!volume_) volume_ = std::make_shared<const Volume>(read_volume(job.dataset, job.array));
-    grid.emplace(*volume_, options.balance_supervoxel);
+    grid.emplace(*volume_, settings_.partitioning.supervoxel);
     p = {volume_->dims, volume_->spacing, glm::dvec3(0.0), {}};
   }
   grid->classify([&](float lo, float hi) { return table.opacity_nonzero_in(lo, hi); });
   bytes_per_voxel_ = volume_ ? volume_->bytes_per_voxel() : sizeof(float);  // pieces: read as floats
   // --voxels u16: a rank holds its float block and the block's 16-bit copy.
-  if (settings_.voxels == VoxelPrecision::UInt16 && bytes_per_voxel_ == sizeof(float)) bytes_per_voxel_ += 2;
-  for (int n : leaves) p.trees.push_back(feasible_partition(*grid, n, options, bytes_per_voxel_));
+  if (settings_.render.voxels == VoxelPrecision::UInt16 && bytes_per_voxel_ == sizeof(float)) bytes_per_voxel_ += 2;
+  for (int n : leaves) p.trees.push_back(feasible_partition(*grid, n, settings_.partitioning.balance, options, bytes_per_voxel_));
   return p;
 }
 
@@ -140,7 +135,7 @@ std::unique_ptr<LeafRenderer> VolumeScene::make_leaf(const std::vector<std::uint
     if (index.dims() != block.global_dims) throw InputError(path + ": the index changed while the job ran");
     PieceReads reads;
     Volume data = read_vtk_image_block(index, block.offset, block.offset + block.block_dims() - 1, &reads);
-    return std::make_unique<VolumeLeaf>(std::move(data), block, tf, settings_, std::move(reads));
+    return std::make_unique<VolumeLeaf>(std::move(data), block, tf, settings_.render, std::move(reads));
   }
   Volume data;
   data.spacing = r.get<glm::dvec3>();
@@ -151,7 +146,7 @@ std::unique_ptr<LeafRenderer> VolumeScene::make_leaf(const std::vector<std::uint
   if (r.remaining() != data.bytes()) throw Error("block message has the wrong size");
   data.visit([&](auto* voxels) { r.get_bytes(voxels, data.bytes()); });
   data.update_range();
-  return std::make_unique<VolumeLeaf>(std::move(data), block, tf, settings_);
+  return std::make_unique<VolumeLeaf>(std::move(data), block, tf, settings_.render);
 }
 
 std::uint64_t VolumeScene::leaf_bytes(const BspTree& tree, int leaf) const {
@@ -159,7 +154,7 @@ std::uint64_t VolumeScene::leaf_bytes(const BspTree& tree, int leaf) const {
 }
 
 VolumeLeaf::VolumeLeaf(Volume block_data, const VolumeBlock& block, const TransferFunction& tf,
-                       const RenderSettings& settings, PieceReads reads)
+                       const VolumeRenderSettings& settings, PieceReads reads)
     : reads_(std::move(reads)), block_(block), data_(std::move(block_data)), tf_(tf),
       caster_(std::make_unique<RayCaster>(data_, tf_, settings, block)) {}
 
@@ -170,7 +165,7 @@ nlohmann::json VolumeLeaf::describe() const {
 }
 
 Image VolumeLeaf::render(const Camera& camera, PixelRect rect, LeafFrameStats& stats) const {
-  FrameStats s;
+  VolumeFrameStats s;
   Image image = caster_->render_rect(camera, rect, &s);
   stats = {s.wall_seconds, s.cpu_seconds, s.samples};
   return image;

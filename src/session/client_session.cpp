@@ -199,9 +199,9 @@ class ClientSession {
           return;
         case MessageType::Tin: {
           // Run where the DEM lives, in a child: the session keeps relaying meanwhile.
-          const TinRequest request = parse_tin_request(decode_set(f));
+          const TinJob request = parse_tin_request(decode_set(f));
           tins_.push_back(std::make_unique<TinProcess>(request, f.request_id, config_.payload_limit));
-          log_.line("tin " + request.job.dem + " (request " + std::to_string(f.request_id) + ")");
+          log_.line("tin " + request.dem + " (request " + std::to_string(f.request_id) + ")");
           return;
         }
         case MessageType::Status:

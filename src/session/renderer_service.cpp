@@ -114,10 +114,11 @@ class RendererService {
 
   // The mesh of the current settings, kept between renders while they name the same one.
   std::shared_ptr<const TetMesh> mesh_for(const MeshRenderJob& job) {
-    const std::string name = job.dataset + "\n" + job.array + "\n" + job.q_file + "\n" + job.field + "\n" + std::to_string(job.stride);
+    const std::string name = job.dataset + "\n" + job.array + "\n" + job.source.q_file + "\n" + job.source.field + "\n" +
+                             std::to_string(job.source.stride);
     if (mesh_name_ != name || !mesh_) {
       mesh_.reset();
-      mesh_ = std::make_shared<const TetMesh>(load_mesh(job));
+      mesh_ = std::make_shared<const TetMesh>(load_mesh(job.dataset, job.array, job.source));
       mesh_name_ = name;
     }
     return mesh_;
@@ -133,7 +134,7 @@ class RendererService {
   void render(std::uint32_t id, const RenderMessage& m) {
     check_ready_to_render(settings_);
     const bool mesh = renders_mesh(settings_);
-    RenderJob job = settings_.job;
+    VolumeRenderJob job = settings_.job;
     job.quiet = true;
     job.rotation.axis = {m.axis[0], m.axis[1], m.axis[2]};
     job.rotation.start_degrees = m.start_degrees;
@@ -152,7 +153,7 @@ class RendererService {
       } else {
         job.volume = volume_for(job.dataset, job.array);
         job.on_frame = [&](int frame, const Image& image) { send_image(id, frame, image); };
-        run_render_job(job);
+        run_volume_render_job(job);
       }
       result["timing"] = {{"total_seconds", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()}};
       last_model_ = nullptr;
@@ -170,7 +171,7 @@ class RendererService {
       if (mesh) {
         std::shared_ptr<const TetMesh> data;
         if (master_reads) data = mesh_for(meshes);
-        else if (!is_vtk_piece_index(job.dataset)) check_file(meshes.dataset), check_file(meshes.q_file);
+        else if (!is_vtk_piece_index(job.dataset)) check_file(meshes.dataset), check_file(meshes.source.q_file);
         else check_file(meshes.dataset);
         scene = std::make_shared<MeshScene>(settings_.mesh, std::move(data));
       } else {
@@ -178,7 +179,7 @@ class RendererService {
         std::shared_ptr<const Volume> volume;
         if (master_reads) volume = volume_for(job.dataset, job.array);
         else if (!job.dataset.starts_with("gen:")) check_file(job.dataset);
-        scene = std::make_shared<VolumeScene>(job.settings, std::move(volume));
+        scene = std::make_shared<VolumeScene>(volume_scene_settings(settings_), std::move(volume));
       }
       // Only the view changed since the last render: the ranks keep their data,
       // partition and roles (Reframe), and the render costs the frames alone.

@@ -14,7 +14,7 @@
 
 namespace pvr {
 
-TinProcess::TinProcess(const TinRequest& request, std::uint32_t request_id, std::uint64_t payload_limit)
+TinProcess::TinProcess(const TinJob& request, std::uint32_t request_id, std::uint64_t payload_limit)
     : request_id_(request_id) {
   int ends[2];
   if (socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, ends) != 0) throw Error(std::string("socketpair: ") + std::strerror(errno));

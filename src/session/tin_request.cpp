@@ -5,20 +5,11 @@
 #include <nlohmann/json.hpp>
 
 #include "pvr/core/error.hpp"
-#include "pvr/core/number_parsing.hpp"
 #include "pvr/session/session_settings.hpp"
 
 namespace pvr {
 namespace {
 
-const std::vector<std::string> kTinOptions = {"-check", "-dem", "-epsilon", "-features", "-feasibility", "-hierarchy",
-                                              "-method", "-preview", "-raw", "-start", "-time-budget", "-window"};
-
-double real_option(const std::string& option, const std::string& value, double lowest) {
-  const auto v = parse_finite_real(value);
-  if (!v || *v < lowest) throw InputError("expected a non-negative number for " + option + " but got \"" + value + "\"");
-  return *v;
-}
 
 // The Greedy-Cuts / decimation stream: each new grid point gets the next
 // number (first use, as TinWriter numbers them), and parts go out as they fill.
@@ -90,48 +81,25 @@ class TinPartSender : public TinStream {
 
 }  // namespace
 
-TinRequest parse_tin_request(const OptionList& options) {
-  TinRequest request;
-  TinJob& job = request.job;
+TinJob parse_tin_request(const OptionList& options) {
+  TinJob job;
   job.quiet = true;
-  bool have_epsilon = false;
+  std::vector<std::string> names;
+  for (const Knob<TinJob>& k : tin_knobs().knobs())
+    if (k.in(kSession) && !tin_knob_is_pvrsh_side(k.name)) names.push_back(k.option(true));
   for (const auto& [option, value] : options) {
-    if (option == "-dem") {
-      job.dem = value;
-    } else if (option == "-epsilon") {
-      job.options.epsilon = real_option(option, value, 0);
-      have_epsilon = true;
-    } else if (option == "-hierarchy") {
-      job.hierarchy = parse_hierarchy(value);
-    } else if (option == "-feasibility") {
-      job.options.feasibility = kFeasibilityNames.parse(value, "-feasibility");
-    } else if (option == "-method") {
-      job.method = kTinMethodNames.parse(value, "-method");
-    } else if (option == "-start") {
-      job.start = kTinMethodNames.parse(value, "-start");
-    } else if (option == "-features") {
-      job.features_path = value;
-    } else if (option == "-window") {
-      job.window = value;
-    } else if (option == "-raw") {
-      job.raw_layout = value;
-    } else if (option == "-time-budget") {
-      job.time_budget_seconds = real_option(option, value, 0);
-    } else if (option == "-check" || option == "-preview") {
-      if (value != "0" && value != "1") throw InputError("expected 0 or 1 for " + option + " but got \"" + value + "\"");
-      (option == "-check" ? job.check : request.preview) = value == "1";
-    } else {
-      throw InputError("bad option \"" + option + "\": must be " + tcl_choice_list(kTinOptions));
-    }
+    if (std::find(names.begin(), names.end(), option) == names.end())
+      throw InputError("bad option \"" + option + "\": must be " + tcl_choice_list(names));
+    tin_knobs().find(option.substr(1))->set(job, value, Spelling{option, true});
   }
   if (job.dem.empty()) throw InputError("tin needs -dem FILE");
-  if (have_epsilon == !job.hierarchy.empty()) throw InputError("tin needs one of -epsilon E or -hierarchy E1,E2,...");
-  return request;
+  check_tin_levels(job, true);
+  return job;
 }
 
-void stream_tin_job(const TinRequest& request, Connection& out, std::uint32_t request_id) {
-  TinPartSender sender(out, request_id, request.preview);
-  run_tin_job(request.job, &sender);
+void stream_tin_job(const TinJob& job, Connection& out, std::uint32_t request_id) {
+  TinPartSender sender(out, request_id, job.previews);
+  run_tin_job(job, &sender);
   sender.finish();
 }
 

@@ -20,7 +20,7 @@
 #include "pvr/core/transfer_function.hpp"
 #include "pvr/io/height_field.hpp"
 #include "pvr/io/volume_readers.hpp"
-#include "pvr/irregular/mesh_readers.hpp"
+#include "pvr/irregular/mesh/mesh_readers.hpp"
 #include "pvr/tin/tin_features.hpp"
 
 namespace {

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "pvr/core/transfer_function.hpp"
-#include "pvr/irregular/mesh_readers.hpp"
+#include "pvr/irregular/mesh/mesh_readers.hpp"
 #include "test_support.hpp"
 
 namespace pvr::test {

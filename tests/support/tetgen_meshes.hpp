@@ -14,7 +14,7 @@
 
 #include <glm/glm.hpp>
 
-#include "pvr/irregular/mesh_readers.hpp"
+#include "pvr/irregular/mesh/mesh_readers.hpp"
 #include "test_support.hpp"
 
 namespace pvr::test {

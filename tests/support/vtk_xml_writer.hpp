@@ -17,7 +17,7 @@
 #include <vector>
 
 #include "pvr/core/volume.hpp"
-#include "pvr/irregular/tet_mesh.hpp"
+#include "pvr/irregular/mesh/tet_mesh.hpp"
 
 namespace pvr::test {
 

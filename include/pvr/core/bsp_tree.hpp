@@ -9,14 +9,8 @@
 
 #include <glm/glm.hpp>
 
-#include "pvr/core/enum_names.hpp"
 
 namespace pvr {
-
-// What the cuts balance: the leaves' content (full supervoxels) or their volume.
-enum class Balance { Content, Naive };
-inline constexpr EnumNames<Balance, 2> kBalanceNames{{{{Balance::Content, "content"}, {Balance::Naive, "naive"}}}};
-std::string to_string(Balance b);
 
 // A binary space partition of the supervoxel grid into axis-aligned boxes.
 struct BspNode {

@@ -10,9 +10,13 @@
 
 #include <glm/glm.hpp>
 
+#include "pvr/core/enum_names.hpp"
+
 namespace pvr {
 
 enum class Projection { Orthographic, Perspective };
+inline constexpr EnumNames<Projection, 2> kProjectionNames{
+    "projection", {{{Projection::Orthographic, "orthographic"}, {Projection::Perspective, "perspective"}}}};
 
 struct LookAt {
   glm::dvec3 eye{0, 0, 1};

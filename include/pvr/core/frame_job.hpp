@@ -6,6 +6,7 @@
 #include <string>
 
 #include "pvr/core/camera.hpp"
+#include "pvr/core/knob_table.hpp"
 #include "pvr/core/rotation.hpp"
 
 namespace pvr {
@@ -21,5 +22,11 @@ struct FrameJob {
   CameraSpec camera;       // projection, fov and look-at; the rotation fills axis/angle per frame
   bool quiet = false;      // no progress line, no summary
 };
+
+// The knobs every job has, in their wire order: dataset (the command line's
+// positional argument), array, tf, out, size (-imagesz in sessions), rotate,
+// perspective, zoom, eye, center, up; stats and quiet on the command line only.
+// A look-at view travels with eye (center and up with it).
+const KnobTable<FrameJob>& frame_knobs();
 
 }  // namespace pvr

@@ -19,7 +19,7 @@ namespace pvr {
 
 enum class ExponentialModel { Exact, Taylor };
 inline constexpr EnumNames<ExponentialModel, 2> kExponentialModelNames{
-    {{{ExponentialModel::Exact, "exact"}, {ExponentialModel::Taylor, "taylor"}}}};
+    "exponential model", {{{ExponentialModel::Exact, "exact"}, {ExponentialModel::Taylor, "taylor"}}}};
 
 // O -> 1 would make Omega infinite; we cap it. A segment of 1/1000 voxel at the
 // cap still absorbs all but e^-10 of the light, and no Inf or NaN can arise.

@@ -30,6 +30,12 @@ class FrameSequence {
   nlohmann::json run(const RenderFrame& render) const;
   // "out/f000.png", or "out/f000.png .. out/f071.png".
   std::string files() const;
+  // Writes the job's --stats document (when it asks for one), alike for every
+  // kind of data: {"dataset", "image", "settings" (the frame knobs' and the
+  // caster's, as their tables give them), "memory_bytes", "frames"} and the
+  // kind's own keys in `extra`.
+  void write_stats(const std::string& dataset, nlohmann::json settings, nlohmann::json memory_bytes, nlohmann::json frames,
+                   nlohmann::json extra = nlohmann::json::object()) const;
 
  private:
   const FrameJob& job_;

@@ -4,6 +4,7 @@
 // offset, and what was expected there.
 #include <string>
 
+#include "pvr/core/format_registry.hpp"
 #include "pvr/core/volume.hpp"
 
 namespace pvr {
@@ -13,9 +14,12 @@ Volume read_nrrd(const std::string& path);                    // .nrrd (attached
 Volume read_metaimage(const std::string& path);               // .mhd (detached) or .mha (local data)
 Volume read_vtk_structured_points(const std::string& path);   // legacy VTK, ASCII or BINARY
 
-// Picks the reader by extension (.vti and .pvti: vtk_xml_image.hpp, where
-// `array` names the point-data array; empty: the active scalars); "gen:NAME:SIZE"
-// makes a procedural volume (see procedural_volume.hpp).
+// Every volume format, one row each (docs/formats.md): the procedural
+// gen:blobs:SIZE, SLC, NRRD, MetaImage, legacy VTK, VTK XML .vti and .pvti.
+const FormatRegistry<Volume>& volume_formats();
+
+// Reads `spec` with its format (`array`: the point-data array of a format that
+// holds several; empty: its active scalars) and checks the geometry.
 Volume read_volume(const std::string& spec, const std::string& array = "");
 
 }  // namespace pvr

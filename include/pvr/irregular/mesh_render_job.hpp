@@ -9,18 +9,16 @@
 #include "pvr/core/frame_job.hpp"
 #include "pvr/core/image.hpp"
 #include "pvr/core/transfer_function.hpp"
-#include "pvr/irregular/mesh_render_settings.hpp"
-#include "pvr/irregular/tet_mesh.hpp"
+#include "pvr/irregular/sweep/mesh_render_settings.hpp"
+#include "pvr/irregular/mesh/mesh_source.hpp"
+#include "pvr/irregular/mesh/tet_mesh.hpp"
 
 namespace pvr {
 
 // A mesh's job: the shared part (its dataset: .tet, .node/.ele, .vtk unstructured,
-// or a PLOT3D XYZ file with q_file) plus the mesh casters' knobs.
+// or a PLOT3D XYZ file with source.q_file) plus the mesh casters' knobs.
 struct MeshRenderJob : FrameJob {
-  std::string q_file;          // PLOT3D Q file
-  std::string field = "density";
-  int stride = 1;              // PLOT3D: every stride-th grid line
-  std::string scanline_path;   // CSV: frame,row,active_tets,active_edges,segments,events,seconds
+  MeshSource source;           // a PLOT3D grid's Q file, quantity and stride
   MeshRenderSettings settings;
   // pvr serve: each finished frame goes here instead of its file; the mesh already read (or null).
   std::function<void(int frame, const Image& image)> on_frame;
@@ -30,8 +28,6 @@ struct MeshRenderJob : FrameJob {
 // True for files the mesh job reads: .tet, .node, .ele, and .vtk files whose
 // header says DATASET UNSTRUCTURED_GRID (other .vtk files are volumes).
 bool is_mesh_dataset(const std::string& path);
-
-TetMesh load_mesh(const MeshRenderJob& job);
 
 // Renders every frame, writes the images, the stats and the scanline CSV.
 // Returns the number of frames. Throws InputError for bad input.

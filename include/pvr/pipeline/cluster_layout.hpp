@@ -23,6 +23,8 @@
 namespace pvr {
 
 enum class ClusterKind { Render, Composite, Cache };
+inline constexpr EnumNames<ClusterKind, 3> kClusterKindNames{
+    "cluster kind", {{{ClusterKind::Render, "r"}, {ClusterKind::Composite, "c"}, {ClusterKind::Cache, "cache"}}}};
 
 struct ClusterSpec {
   ClusterKind kind = ClusterKind::Render;

@@ -26,7 +26,7 @@ namespace pvr {
 
 enum class Compositing { Tree, BinarySwap, Scanlines };
 inline constexpr EnumNames<Compositing, 3> kCompositingNames{
-    {{{Compositing::Tree, "tree"}, {Compositing::BinarySwap, "binary-swap"}, {Compositing::Scanlines, "scanlines"}}}};
+    "compositing", {{{Compositing::Tree, "tree"}, {Compositing::BinarySwap, "binary-swap"}, {Compositing::Scanlines, "scanlines"}}}};
 std::string to_string(Compositing c);
 // "tree", "binary-swap" or "scanlines"; throws InputError naming --compositing otherwise.
 Compositing parse_compositing(const std::string& text);

@@ -1,11 +1,11 @@
 #pragma once
-// How the MPI pipeline is laid out and paced (the --cluster, --balance,
+// How the MPI pipeline is laid out and paced (the --cluster, --compositing,
 // --tokens, ... flags and pvrsh's `set -cluster ...`), whatever it renders.
 #include <cstdint>
 #include <string>
 #include <vector>
 
-#include "pvr/core/bsp_tree.hpp"
+#include "pvr/core/knob_table.hpp"
 #include "pvr/pipeline/cluster_layout.hpp"
 #include "pvr/pipeline/compositing_strategy.hpp"
 
@@ -13,8 +13,6 @@ namespace pvr {
 
 struct PipelineOptions {
   std::vector<ClusterSpec> clusters;  // empty: the default layout for the ranks mpirun gave
-  Balance balance = Balance::Content;
-  int balance_supervoxel = 2;         // supervoxel edge of the grid the partition balances
   Compositing compositing = Compositing::Tree;
   int tokens = 2;                     // sub-images a child may send ahead of its parent (tree)
   int frames_in_flight = 4;           // the master's window limit (slow start from 1)
@@ -25,7 +23,15 @@ struct PipelineOptions {
   std::string image_uplink;
   std::uint32_t image_request_id = 0; // the RENDER request the images answer
   bool image_rle = true;              // RLE-coded IMAGE payloads, or raw RGB8
+  // Throws InputError when a knob is out of its table's range.
   void validate() const;
 };
+
+// The knobs, in their wire order: the clusters (the command line's --cluster
+// and --group pairs, pvrsh's -cluster and -group: parsed where they are given,
+// here on the wire only), compositing, tokens, frames-in-flight, memory-cap,
+// discard, and the image uplink of pvr serve (wire only). How a scene is cut
+// is the scene's (scenes/).
+const KnobTable<PipelineOptions>& pipeline_knobs();
 
 }  // namespace pvr

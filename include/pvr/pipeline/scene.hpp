@@ -39,6 +39,8 @@ class Scene {
   // Its kind and knobs, for Configure.
   virtual std::string kind() const = 0;
   virtual void encode(ByteWriter& w) const = 0;
+  // Its knobs' --stats settings ({"balance": ..., ...}).
+  virtual nlohmann::json settings_stats() const = 0;
 
   // On the data-reading rank: reads the data (if not held already) and cuts it
   // into leaves[c] leaves for rendering cluster c. Throws InputError for bad data

@@ -17,7 +17,7 @@
 #include "pvr/core/transfer_table.hpp"
 #include "pvr/core/volume.hpp"
 #include "pvr/regular/preintegrated_table.hpp"
-#include "pvr/regular/render_settings.hpp"
+#include "pvr/regular/volume_render_settings.hpp"
 #include "pvr/regular/supervoxel_grid.hpp"
 #include "pvr/regular/voxel_quantization.hpp"
 
@@ -56,7 +56,7 @@ class RayCaster {
 
   // Keeps references to volume and transfer function: they must outlive the caster.
   // `volume` is the whole volume, or the block's voxels when `block` is given.
-  RayCaster(const Volume& volume, const TransferFunction& tf, const RenderSettings& settings,
+  RayCaster(const Volume& volume, const TransferFunction& tf, const VolumeRenderSettings& settings,
             std::optional<VolumeBlock> block = std::nullopt);
   RayCaster(const RayCaster&) = delete;  // it may refer to its own 16-bit copy
   RayCaster& operator=(const RayCaster&) = delete;
@@ -64,14 +64,14 @@ class RayCaster {
   // A camera framing the whole volume.
   Camera camera(const CameraSpec& spec, int width, int height) const;
   // The whole image.
-  Image render(const Camera& camera, FrameStats* stats = nullptr, const ProgressCallback& progress = {}) const;
+  Image render(const Camera& camera, VolumeFrameStats* stats = nullptr, const ProgressCallback& progress = {}) const;
   // Only the pixels of `rect`: an image of rect's size.
-  Image render_rect(const Camera& camera, PixelRect rect, FrameStats* stats = nullptr,
+  Image render_rect(const Camera& camera, PixelRect rect, VolumeFrameStats* stats = nullptr,
                     const ProgressCallback& progress = {}) const;
   // The pixels the sampled region can cover (its projected box, a pixel of margin).
   PixelRect footprint(const Camera& camera) const;
 
-  const RenderSettings& settings() const { return settings_; }  // effective settings
+  const VolumeRenderSettings& settings() const { return settings_; }  // effective settings
   const SupervoxelGrid& supervoxels() const { return grid_; }
   double bounding_radius() const;
   std::size_t bytes() const;  // what the caster holds beyond the volume (a 16-bit copy included)
@@ -83,9 +83,9 @@ class RayCaster {
   double last_sample_index(const Camera& camera) const;
 
   template <class Real, class Voxel, class Classifier, Shading kShading, bool kPresence>
-  void render_tiles(const Camera& camera, PixelRect rect, const Classifier& classify, Image& image, FrameStats& stats,
+  void render_tiles(const Camera& camera, PixelRect rect, const Classifier& classify, Image& image, VolumeFrameStats& stats,
                     const ProgressCallback& progress) const;
-  void dispatch_render(const Camera& camera, PixelRect rect, Image& image, FrameStats& stats,
+  void dispatch_render(const Camera& camera, PixelRect rect, Image& image, VolumeFrameStats& stats,
                        const ProgressCallback& progress) const;
 
   // --voxels u16: the copy sampled and the transfer function in its units
@@ -95,7 +95,7 @@ class RayCaster {
   const Volume& volume_;
   VolumeBlock block_;
   const TransferFunction& tf_;
-  RenderSettings settings_;
+  VolumeRenderSettings settings_;
   TransferTable table_;  // classifies supervoxels in every mode, samples in post-classification
   std::optional<PreintegratedTable> preintegrated_;  // built only for pre-integrated classification
   SupervoxelGrid grid_;

@@ -13,24 +13,27 @@
 #include <string>
 #include <vector>
 
-#include "pvr/irregular/mesh_partition.hpp"
-#include "pvr/irregular/mesh_render_settings.hpp"
-#include "pvr/irregular/segment_integration.hpp"
-#include "pvr/irregular/tet_box_tree.hpp"
-#include "pvr/irregular/tet_mesh.hpp"
-#include "pvr/irregular/vtk_xml_mesh.hpp"
+#include "pvr/irregular/parallel/mesh_partition.hpp"
+#include "pvr/irregular/sweep/mesh_render_settings.hpp"
+#include "pvr/irregular/integration/segment_integration.hpp"
+#include "pvr/irregular/mesh/mesh_source.hpp"
+#include "pvr/irregular/mesh/tet_box_tree.hpp"
+#include "pvr/irregular/mesh/tet_mesh.hpp"
+#include "pvr/irregular/mesh/vtk_xml_mesh.hpp"
 #include "pvr/pipeline/scene.hpp"
 
 namespace pvr {
 
 // What a mesh scene reads and how it renders and cuts it.
 struct MeshSceneSettings {
-  std::string q_file;  // PLOT3D Q file: the dataset is a PLOT3D XYZ grid
-  std::string field = "density";
-  int stride = 1;
+  MeshSource source;  // a PLOT3D grid's Q file, quantity and stride
   MeshRenderSettings render;
   MeshBalance balance = MeshBalance::Vertices;
 };
+
+// The knobs, in their wire order: the source's (q, field, stride), the
+// casters' (mesh_knobs), then balance.
+const KnobTable<MeshSceneSettings>& mesh_scene_knobs();
 
 class MeshScene : public Scene {
  public:
@@ -42,7 +45,8 @@ class MeshScene : public Scene {
 
   void validate() const override;
   std::string kind() const override { return kKind; }
-  void encode(ByteWriter& w) const override;
+  void encode(ByteWriter& w) const override { mesh_scene_knobs().encode(w, settings_); }
+  nlohmann::json settings_stats() const override { return mesh_scene_knobs().stats(settings_); }
   ScenePartition partition(const FrameJob& job, const TransferFunction& tf, const std::vector<int>& leaves,
                            const PipelineOptions& options) override;
   std::vector<std::uint8_t> leaf_payload(const ScenePartition& p, int cluster, int leaf) const override;

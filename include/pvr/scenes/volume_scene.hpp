@@ -10,23 +10,35 @@
 #include "pvr/core/volume.hpp"
 #include "pvr/io/vtk_xml_image.hpp"
 #include "pvr/pipeline/scene.hpp"
+#include "pvr/regular/partition.hpp"
 #include "pvr/regular/ray_caster.hpp"
-#include "pvr/regular/render_settings.hpp"
 #include "pvr/regular/supervoxel_grid.hpp"
+#include "pvr/regular/volume_render_settings.hpp"
 
 namespace pvr {
+
+// How a volume scene renders, and how it is cut into leaves (section 3.2).
+struct VolumeSceneSettings {
+  VolumeRenderSettings render;
+  VolumePartitioning partitioning;
+};
+
+// The knobs, in their wire order: the caster's (volume_knobs), then the
+// partitioning's (balance, balance-supervoxel).
+const KnobTable<VolumeSceneSettings>& volume_scene_knobs();
 
 class VolumeScene : public Scene {
  public:
   static constexpr const char* kKind = "volume";
 
   // `volume`: the dataset already read, or null to read the job's on partition().
-  explicit VolumeScene(const RenderSettings& settings, std::shared_ptr<const Volume> volume = nullptr);
+  explicit VolumeScene(const VolumeSceneSettings& settings, std::shared_ptr<const Volume> volume = nullptr);
   static std::unique_ptr<Scene> decode(ByteReader& r);
 
-  void validate() const override { settings_.validate(); }
+  void validate() const override { volume_scene_knobs().check(settings_), settings_.render.validate(); }
   std::string kind() const override { return kKind; }
-  void encode(ByteWriter& w) const override;
+  void encode(ByteWriter& w) const override { volume_scene_knobs().encode(w, settings_); }
+  nlohmann::json settings_stats() const override { return volume_scene_knobs().stats(settings_); }
   ScenePartition partition(const FrameJob& job, const TransferFunction& tf, const std::vector<int>& leaves,
                            const PipelineOptions& options) override;
   std::vector<std::uint8_t> leaf_payload(const ScenePartition& p, int cluster, int leaf) const override;
@@ -39,7 +51,7 @@ class VolumeScene : public Scene {
  private:
   SupervoxelGrid pieces_grid(const VtkImageIndex& index, int k, bool content);
 
-  RenderSettings settings_;
+  VolumeSceneSettings settings_;
   std::shared_ptr<const Volume> volume_;
   std::size_t bytes_per_voxel_ = sizeof(float);  // of the data partitioned: leaf_bytes after release_data()
   std::shared_ptr<const VtkImageIndex> pieces_;  // a .pvti read in place
@@ -50,7 +62,7 @@ class VolumeScene : public Scene {
 // voxels) and the caster over it, sampling in the whole volume's coordinates.
 class VolumeLeaf : public LeafRenderer {
  public:
-  VolumeLeaf(Volume block_data, const VolumeBlock& block, const TransferFunction& tf, const RenderSettings& settings,
+  VolumeLeaf(Volume block_data, const VolumeBlock& block, const TransferFunction& tf, const VolumeRenderSettings& settings,
              PieceReads reads = {});
   PixelRect footprint(const Camera& camera) const override { return caster_->footprint(camera); }
   Image render(const Camera& camera, PixelRect rect, LeafFrameStats& stats) const override;

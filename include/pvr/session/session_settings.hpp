@@ -1,16 +1,18 @@
 #pragma once
 // What a pvrsh session's `set` options mean (Figure 42, Table 2): each option
-// updates the RenderJob and PipelineOptions a RENDER will use. pvrd checks
-// them as they arrive (so `set` fails at once with a clear message) and the
-// renderer applies the same options again.
+// is a knob of the jobs' tables (frame_knobs, volume_knobs, mesh_scene_knobs,
+// pipeline_knobs, ...) or one of the session's own, and updates the jobs and
+// options a RENDER will use. pvrd checks them as they arrive (so `set` fails at
+// once with a clear message) and the renderer applies the same options again.
 #include <string>
 #include <vector>
 
 #include "pvr/net/messages.hpp"
 #include "pvr/pipeline/pipeline_options.hpp"
 #include "pvr/irregular/mesh_render_job.hpp"
-#include "pvr/regular/render_job.hpp"
+#include "pvr/regular/volume_render_job.hpp"
 #include "pvr/scenes/mesh_scene.hpp"
+#include "pvr/scenes/volume_scene.hpp"
 
 namespace pvr {
 
@@ -21,12 +23,10 @@ struct SessionOption {
 // Every option `set` takes, sorted by name.
 const std::vector<SessionOption>& session_options();
 
-// Tcl's phrasing of a choice: "a", "a or b", "a, b, or c" (every refusal of a value or option).
-std::string tcl_choice_list(const std::vector<std::string>& items);
-
 struct SessionSettings {
-  RenderJob job;            // the frames, the view and (for volumes) the ray caster's knobs
-  MeshSceneSettings mesh;   // for meshes: -q, -field, -stride, the sweep's knobs and -balance vertices|work
+  VolumeRenderJob job;               // the frames, the view and (for volumes) the ray caster's knobs
+  VolumePartitioning partitioning;   // for volumes: -balance content|naive, -balance-supervoxel
+  MeshSceneSettings mesh;            // for meshes: -q, -field, -stride, the sweep's knobs and -balance vertices|work
   PipelineOptions pipeline;
   int nodes = 0;  // ranks for the renderer; 0: what the clusters need, or pvrd's default
   bool rle = true;
@@ -53,5 +53,7 @@ void check_ready_to_render(const SessionSettings& s);
 bool renders_mesh(const SessionSettings& s);
 // The mesh job these settings make (the frames and view of s.job, the mesh knobs of s.mesh).
 MeshRenderJob mesh_job(const SessionSettings& s);
+// The volume scene's settings (the caster's knobs of s.job, the partitioning).
+VolumeSceneSettings volume_scene_settings(const SessionSettings& s);
 
 }  // namespace pvr

@@ -15,7 +15,7 @@ namespace pvr {
 
 class TinProcess {
  public:
-  TinProcess(const TinRequest& request, std::uint32_t request_id, std::uint64_t payload_limit);
+  TinProcess(const TinJob& request, std::uint32_t request_id, std::uint64_t payload_limit);
   ~TinProcess();  // kills a child still running
   TinProcess(const TinProcess&) = delete;
   TinProcess& operator=(const TinProcess&) = delete;

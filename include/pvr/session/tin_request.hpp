@@ -13,15 +13,11 @@
 
 namespace pvr {
 
-struct TinRequest {
-  TinJob job;
-  bool preview = false;  // each level's preview (tin_preview) as an IMAGE frame, before its STATUS
-};
-
-// -dem FILE (required), -epsilon E or -hierarchy E1,E2,..., -feasibility,
-// -method, -start, -features FILE, -window C0,R0,W,H, -raw LAYOUT,
-// -time-budget S, -check 0|1, -preview 0|1. Throws InputError for an unknown option or a bad value.
-TinRequest parse_tin_request(const OptionList& options);
+// -dem FILE (required), -epsilon E or -hierarchy E1,E2,..., and the rest of
+// tin_knobs()' session knobs but those pvrsh takes itself (-out, -georef; the
+// TIN is written where pvrsh runs). Throws InputError for an unknown option or
+// a bad value.
+TinJob parse_tin_request(const OptionList& options);
 
 // Triangles go out in parts of this many (and each part's new vertices).
 inline constexpr std::size_t kTrianglesPerTinPart = 8192;
@@ -29,6 +25,6 @@ inline constexpr std::size_t kTrianglesPerTinPart = 8192;
 // Runs the job, sending TIN_PART frames for `request_id` on `out` as its
 // triangles are made (and each level's preview as an IMAGE) and, at the end,
 // STATUS {"levels": [stats, ...]}. Throws what the job throws (the caller answers with ERROR).
-void stream_tin_job(const TinRequest& request, Connection& out, std::uint32_t request_id);
+void stream_tin_job(const TinJob& job, Connection& out, std::uint32_t request_id);
 
 }  // namespace pvr

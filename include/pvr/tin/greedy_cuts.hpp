@@ -11,20 +11,14 @@
 #include <vector>
 #include <string>
 
-#include "pvr/core/enum_names.hpp"
 #include "pvr/io/height_field.hpp"
 #include "pvr/tin/tin.hpp"
-#include "pvr/tin/tin_features.hpp"
+#include "pvr/tin/tin_options.hpp"
 
 namespace pvr {
 
-enum class Feasibility { Weak, Strong };
-inline constexpr EnumNames<Feasibility, 2> kFeasibilityNames{{{{Feasibility::Weak, "weak"}, {Feasibility::Strong, "strong"}}}};
-
-struct GreedyCutsOptions {
-  double epsilon = 1.0;
-  Feasibility feasibility = Feasibility::Weak;
-  TinFeatures features;  // kept as TIN vertices and edges (section 6.3.2)
+// Greedy-Cuts' own knobs (pvr tin's --bite-reach, --one-pass, --allow-fallbacks).
+struct GreedyCutsTuning {
   // Greedy biting looks for an apex from bite_reach * |e| inwards, halving. The
   // dissertation starts at 1; 4 gives 10-15% fewer triangles on our DEMs (docs/performance.md).
   double bite_reach = 4.0;
@@ -35,6 +29,9 @@ struct GreedyCutsOptions {
   // the whole surface), at the price of more triangles where dead ends were;
   // false: one pass, the dissertation's relaxation (ears counted and reported).
   bool strict_strong = true;
+};
+
+struct GreedyCutsOptions : TinOptions, GreedyCutsTuning {
   // Strong: boxes (x0, y0, x1, y1) where new edges must hold no grid point
   // inside them. Filled by greedy_cuts() itself around the dead ends of an
   // earlier pass (see there); empty for a first pass.

@@ -22,10 +22,7 @@
 
 namespace pvr {
 
-struct TinDecimationOptions {
-  double epsilon = 1.0;
-  Feasibility feasibility = Feasibility::Weak;
-  TinFeatures features;
+struct TinDecimationOptions : TinOptions {
   bool flips = true;     // data-dependent edge flips between rounds
   int max_rounds = 6;    // rounds of (removals, flips); each stops when nothing more goes
   // Anytime: the TIN is valid after every removal, so the pass may stop at a

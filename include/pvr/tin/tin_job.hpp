@@ -8,8 +8,10 @@
 #include <vector>
 
 #include "pvr/core/image.hpp"
+#include "pvr/core/knob_table.hpp"
+#include "pvr/io/height_field.hpp"
 #include "pvr/tin/greedy_cuts.hpp"
-#include "pvr/tin/tin_decimation.hpp"
+#include "pvr/tin/tin_options.hpp"
 
 namespace pvr {
 
@@ -17,7 +19,10 @@ namespace pvr {
 // (tin_decimation.hpp); the default, for it makes the smallest TINs.
 enum class TinMethod { GreedyCuts, Insertion, Decimation };
 inline constexpr EnumNames<TinMethod, 3> kTinMethodNames{
-    {{{TinMethod::GreedyCuts, "greedy-cuts"}, {TinMethod::Insertion, "insertion"}, {TinMethod::Decimation, "decimation"}}}};
+    "method", {{{TinMethod::GreedyCuts, "greedy-cuts"}, {TinMethod::Insertion, "insertion"}, {TinMethod::Decimation, "decimation"}}}};
+// What decimation may start from.
+inline constexpr EnumNames<TinMethod, 2> kTinStartNames{
+    "start", {{{TinMethod::GreedyCuts, "greedy-cuts"}, {TinMethod::Insertion, "insertion"}}}};
 
 struct TinJob {
   std::string dem;            // .asc, .dem, .hgt, .tif, gen:..., or raw with raw_layout
@@ -28,7 +33,9 @@ struct TinJob {
   std::string stats_path;     // JSON
   std::string png_path;       // preview: the shaded DEM with the TIN's edges
   std::string features_path;  // point and edge features (docs/formats.md)
-  std::vector<double> hierarchy;  // decreasing epsilons; empty: options.epsilon alone
+  // One TIN each, decreasing: --epsilon E (one), or --hierarchy E1,E2,...
+  std::vector<double> epsilons;
+  Feasibility feasibility = Feasibility::Weak;
   TinMethod method = TinMethod::Decimation;
   // Decimation's start; by default insertion for weak feasibility, Greedy-Cuts
   // for strong or with features (insertion keeps neither).
@@ -36,14 +43,29 @@ struct TinJob {
   // Decimation stops once the level has taken this long (its TIN is valid at
   // every step): the smallest TIN within a time budget.
   double time_budget_seconds = std::numeric_limits<double>::infinity();
-  GreedyCutsOptions options;
+  GreedyCutsTuning greedy_cuts;
   bool check = true;          // with --stats: run the checker (keeps the triangles)
   bool georef = false;
   bool quiet = false;
+  bool previews = false;      // sessions: each level's preview streamed as an image (TinStream::preview)
 };
 
-// "E1,E2,..." strictly decreasing, each >= 0; throws InputError.
-std::vector<double> parse_hierarchy(const std::string& list);
+// The knobs, in the order pvrsh lists them: check (sessions: 0|1; the command
+// line's --no-check), dem (the command line's positional argument), epsilon,
+// features, feasibility, georef and out (in sessions pvrsh's own: it writes the
+// file), hierarchy, method, preview (sessions only), raw, start, time-budget,
+// window, and the command line's stats, png, write-dem, bite-reach,
+// allow-fallbacks, one-pass and quiet.
+const KnobTable<TinJob>& tin_knobs();
+// Knobs of tin_knobs() that pvrsh takes itself: the TIN is written where pvrsh runs.
+bool tin_knob_is_pvrsh_side(const std::string& name);
+
+// Throws InputError unless the job has its epsilons (one of epsilon or
+// hierarchy), in the spelling of the command line or of sessions.
+void check_tin_levels(const TinJob& job, bool session);
+
+// "E1,E2,..." strictly decreasing, each >= 0; throws InputError naming `option`.
+std::vector<double> parse_hierarchy(const std::string& list, const std::string& option = "--hierarchy");
 
 // For level `eps` of a hierarchy: "out.obj" -> "out_e<eps>.obj".
 std::string hierarchy_path(const std::string& path, double eps);

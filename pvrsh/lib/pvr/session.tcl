@@ -18,8 +18,10 @@ namespace eval ::pvr {
     # The options naming files on the renderer's host, and this host's name (a
     # relative path is sent absolute when pvrd runs here, refused otherwise).
     variable pathOptions {-dataset -tf -q -dem -features}
-    # tin's options: all but -out and -georef go to pvrd (session/tin_request.cpp).
-    variable tinOptions {-check -dem -epsilon -features -feasibility -georef -hierarchy -method -out -preview -raw -start -time-budget -window}
+    # tin's options, from the table pvrd reads them with (session/tin_request.cpp):
+    # name -> {kind choices to_pvrd expected help}; -out and -georef are pvrsh's own.
+    variable tinSpecs [::pvr::wire::tin_options]
+    variable tinOptions [dict keys $tinSpecs]
     variable clientHost [info hostname]
 }
 
@@ -316,6 +318,7 @@ proc ::pvr::M_render {ns args} {
 # at once, like render; `wait` waits for it, ::pvr::result holds its statistics.
 proc ::pvr::M_tin {ns args} {
     variable tinOptions
+    variable tinSpecs
     upvar #0 ${ns}::name name ${ns}::sock sock ${ns}::renders renders
     set usage "$name tin -dem file (-epsilon e | -hierarchy e1,e2,...) ?-option value ...?"
     if {[llength $args] < 2 || [llength $args] % 2} { WrongArgs $usage }
@@ -325,13 +328,21 @@ proc ::pvr::M_tin {ns args} {
     set levels 0
     foreach {o v} $args {
         if {$o ni $tinOptions} { BadOption option $o $tinOptions }
-        switch -- $o {
-            -epsilon - -time-budget {
+        lassign [dict get $tinSpecs $o] kind choices to_pvrd expected
+        switch -- $kind {
+            real {
                 if {![string is double -strict $v] || $v < 0} {
                     ::pvr::Fail VALUE "expected a non-negative number for $o but got \"$v\""
                 }
-                if {$o eq "-epsilon"} { set levels 1 }
             }
+            choice { if {$v ni $choices} { BadOption [string range $o 1 end] $v [lsort $choices] } }
+            boolean {
+                if {![string is boolean -strict $v]} { ::pvr::Fail VALUE "expected a boolean for $o but got \"$v\"" }
+                set v [expr {$v ? 1 : 0}]
+            }
+        }
+        switch -- $o {
+            -epsilon { set levels 1 }
             -hierarchy {
                 set levels [llength [split $v ,]]
                 foreach e [split $v ,] {
@@ -340,24 +351,15 @@ proc ::pvr::M_tin {ns args} {
                     }
                 }
             }
-            -feasibility { if {$v ni {weak strong}} { BadOption feasibility $v {strong weak} } }
-            -method { if {$v ni {decimation greedy-cuts insertion}} { BadOption method $v {decimation greedy-cuts insertion} } }
-            -start { if {$v ni {greedy-cuts insertion}} { BadOption start $v {greedy-cuts insertion} } }
-            -check - -georef - -preview {
-                if {![string is boolean -strict $v]} { ::pvr::Fail VALUE "expected a boolean for $o but got \"$v\"" }
-                set v [expr {$v ? 1 : 0}]
-            }
             -out {
                 if {$v ne "" && [string tolower [file extension $v]] ni {.obj .ply .off}} {
                     ::pvr::Fail VALUE "bad -out \"$v\": a TIN file is .obj, .ply or .off"
                 }
+                set out $v
             }
+            -georef { set georef $v }
         }
-        switch -- $o {
-            -out { set out $v }
-            -georef { set georef [expr {$v ? 1 : 0}] }
-            default { lappend send $o $v }
-        }
+        if {$to_pvrd} { lappend send $o $v }
     }
     if {![dict exists $send -dem] || $levels == 0} { WrongArgs $usage }
     if {$sock eq ""} { ::pvr::Fail STATE "$name is not open: $name open host:port first" }
