@@ -142,16 +142,24 @@ proc ::pvrgui::build {args} {
 
 # ---- the dataset chooser -------------------------------------------------------
 
-# What a dataset is, by its name: a DEM (simplified into a TIN), a mesh, or a volume.
+# What a dataset is, by its name (the renderer's format registries decide): a
+# DEM (simplified into a TIN), a mesh (or a PLOT3D grid with its Q file), or a volume.
 proc ::pvrgui::dataset_kind {path} {
     variable v
-    if {[regexp {^gen:(fractal|flat|spike|ridge|step|noise|islands):} $path]} { return DEM }
-    if {[string match gen:* $path]} { return volume }
-    set ext [string tolower [file extension $path]]
-    if {$ext in {.asc .dem .hgt .tif .tiff}} { return DEM }
-    if {$ext in {.vtu .pvtu .ele .node} || $v(q) ne ""} { return mesh }
-    if {$ext eq ".vtk"} { return "volume or mesh" }
-    return volume
+    set kind [::pvr::wire::dataset_kind $path]
+    if {$kind ne "DEM" && $v(q) ne ""} { return mesh }
+    return $kind
+}
+
+# The file chooser's types: each kind's extensions, from the same registries.
+proc ::pvrgui::file_types {} {
+    set types {}
+    foreach {label kind extra} {Volumes volume {} {Tetrahedral meshes} mesh {.bin .xyz} DEMs dem {}} {
+        set extensions $extra
+        foreach format [::pvr::wire::formats $kind] { lappend extensions {*}[lindex $format 1] }
+        if {[llength $extensions]} { lappend types [list $label [lsort -unique $extensions]] }
+    }
+    lappend types {{All files} *}
 }
 
 proc ::pvrgui::dataset_changed {args} {
@@ -162,13 +170,7 @@ proc ::pvrgui::dataset_changed {args} {
 
 proc ::pvrgui::choose_dataset {} {
     variable v
-    set types {
-        {{Volumes} {.slc .vtk .vti .pvti .mhd .nhdr .nrrd .raw}}
-        {{Tetrahedral meshes} {.vtk .vtu .pvtu .ele .bin .xyz}}
-        {{DEMs} {.asc .dem .hgt .tif .tiff}}
-        {{All files} *}
-    }
-    set path [tk_getOpenFile -title "Dataset" -filetypes $types]
+    set path [tk_getOpenFile -title "Dataset" -filetypes [file_types]]
     if {$path eq ""} return
     set v(dataset) $path
     # A PLOT3D grid needs its Q file: ask for it.

@@ -85,6 +85,15 @@ set(pvr_data_sources
   irregular/mesh/mesh_source.cpp
   tin/tin_knobs.cpp
   tin/tin_simplifiers.cpp
+  io/text_tokens.cpp
+  irregular/mesh/tet_file_reader.cpp
+  irregular/mesh/tetgen_reader.cpp
+  irregular/mesh/vtk_unstructured_reader.cpp
+  io/esri_ascii_reader.cpp
+  io/usgs_dem_reader.cpp
+  io/raw_dem_reader.cpp
+  io/srtm_hgt_reader.cpp
+  io/geotiff_reader.cpp
 )
 # The running system on top of them: the wire, the MPI pipeline, sessions.
 set(pvr_service_sources

@@ -132,7 +132,10 @@ foreach(source core/volume.cpp core/memory_limit.cpp core/error.cpp core/strings
                core/knob_table.cpp
                io/binary_data.cpp io/header_lines.cpp io/scalar_type_names.cpp io/slc_reader.cpp io/nrrd_reader.cpp
                io/metaimage_reader.cpp io/vtk_reader.cpp io/procedural_volume.cpp io/read_volume.cpp io/height_field.cpp
+               io/esri_ascii_reader.cpp io/usgs_dem_reader.cpp io/raw_dem_reader.cpp io/srtm_hgt_reader.cpp io/geotiff_reader.cpp
                io/procedural_height_field.cpp io/base64.cpp io/vtk_xml_file.cpp io/vtk_xml_image.cpp
+               io/text_tokens.cpp irregular/mesh/tet_file_reader.cpp irregular/mesh/tetgen_reader.cpp
+               irregular/mesh/vtk_unstructured_reader.cpp
                irregular/mesh/mesh_readers.cpp irregular/mesh/cell_splitting.cpp irregular/mesh/tet_mesh.cpp irregular/mesh/vertex_star.cpp irregular/mesh/plot3d_reader.cpp
                irregular/mesh/vtk_xml_mesh.cpp tin/tin_features.cpp io/oiio_loader.cpp)
   list(APPEND readers_fuzz_sources ${PROJECT_SOURCE_DIR}/src/${source})

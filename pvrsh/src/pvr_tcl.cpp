@@ -2,6 +2,7 @@
 // well (framing and decoding the wire protocol, RLE straight into a Tk photo,
 // PNG files, JSON into Tcl values, TIN files). Commands live in ::pvr::wire; the session
 // logic is Tcl (pvrsh/lib/pvr/session.tcl).
+#include <filesystem>
 #include <map>
 #include <memory>
 #include <string>
@@ -9,7 +10,10 @@
 #include <nlohmann/json.hpp>
 
 #include "pvr/io/image_io.hpp"
+#include "pvr/io/height_field.hpp"
 #include "pvr/io/tin_writer.hpp"
+#include "pvr/io/volume_readers.hpp"
+#include "pvr/irregular/mesh/mesh_readers.hpp"
 #include "pvr/net/messages.hpp"
 #include "pvr/session/session_settings.hpp"
 #include "pvr/session/tin_request.hpp"
@@ -429,6 +433,51 @@ int tin_options_command(ClientData, Tcl_Interp* interp, int objc, Tcl_Obj* const
   return TCL_OK;
 }
 
+template <class Data>
+Tcl_Obj* format_list(Tcl_Interp* interp, const pvr::FormatRegistry<Data>& registry) {
+  Tcl_Obj* list = Tcl_NewListObj(0, nullptr);
+  for (const pvr::Format<Data>& f : registry.formats()) {
+    Tcl_Obj* extensions = Tcl_NewListObj(0, nullptr);
+    for (const std::string& e : f.extensions) Tcl_ListObjAppendElement(interp, extensions, Tcl_NewStringObj(e.c_str(), -1));
+    Tcl_Obj* row[] = {Tcl_NewStringObj(f.name.c_str(), -1), extensions, Tcl_NewStringObj(f.help.c_str(), -1)};
+    Tcl_ListObjAppendElement(interp, list, Tcl_NewListObj(3, row));
+  }
+  return list;
+}
+
+// ::pvr::wire::formats volume|mesh|dem|tf -> {{name extensions help} ...}: the
+// rows of the registry the renderer reads that kind of data with.
+int formats_command(ClientData, Tcl_Interp* interp, int objc, Tcl_Obj* const objv[]) {
+  if (objc != 2) return wrong_args(interp, objc, objv, 1, "kind");
+  static const char* kinds[] = {"volume", "mesh", "dem", "tf", nullptr};
+  int which = 0;
+  if (Tcl_GetIndexFromObj(interp, objv[1], kinds, "kind", 0, &which) != TCL_OK) return TCL_ERROR;
+  Tcl_Obj* list = which == 0   ? format_list(interp, pvr::volume_formats())
+                  : which == 1 ? format_list(interp, pvr::mesh_formats())
+                  : which == 2 ? format_list(interp, pvr::dem_formats())
+                               : format_list(interp, pvr::transfer_function_formats());
+  Tcl_SetObjResult(interp, list);
+  return TCL_OK;
+}
+
+// ::pvr::wire::dataset_kind PATH -> DEM, mesh, volume, or "volume or mesh" (a
+// legacy .vtk this machine cannot read: its header decides, where the renderer is).
+int dataset_kind_command(ClientData, Tcl_Interp* interp, int objc, Tcl_Obj* const objv[]) {
+  if (objc != 2) return wrong_args(interp, objc, objv, 1, "path");
+  const std::string path = Tcl_GetString(objv[1]);
+  std::string kind = "volume";
+  if (pvr::dem_formats().owns(path)) {
+    kind = "DEM";
+  } else if (const auto* mesh = pvr::mesh_formats().find(path)) {
+    std::error_code ec;
+    if (!mesh->owns) kind = "mesh";
+    else if (!std::filesystem::is_regular_file(path, ec)) kind = "volume or mesh";
+    else kind = mesh->owns(path) ? "mesh" : "volume";
+  }
+  Tcl_SetObjResult(interp, Tcl_NewStringObj(kind.c_str(), -1));
+  return TCL_OK;
+}
+
 }  // namespace
 
 extern "C" int Pvrtcl_Init(Tcl_Interp* interp) {
@@ -442,6 +491,8 @@ extern "C" int Pvrtcl_Init(Tcl_Interp* interp) {
   Tcl_CreateObjCommand(interp, "::pvr::wire::json", json_command, nullptr, nullptr);
   Tcl_CreateObjCommand(interp, "::pvr::wire::set_options", set_options_command, nullptr, nullptr);
   Tcl_CreateObjCommand(interp, "::pvr::wire::tin_options", tin_options_command, nullptr, nullptr);
+  Tcl_CreateObjCommand(interp, "::pvr::wire::formats", formats_command, nullptr, nullptr);
+  Tcl_CreateObjCommand(interp, "::pvr::wire::dataset_kind", dataset_kind_command, nullptr, nullptr);
   Tcl_CreateObjCommand(interp, "::pvr::wire::tin_writer", new_tin_writer, nullptr, nullptr);
   // The protocol version the HELLO offers, from the one constant (net/frame.hpp).
   Tcl_SetVar2Ex(interp, "::pvr::wire::protocol_version", nullptr, Tcl_NewIntObj(pvr::kProtocolVersion), 0);

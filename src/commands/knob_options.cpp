@@ -14,8 +14,8 @@ std::string choice_list(const std::vector<std::string>& choices) {
 
 }  // namespace
 
-void KnobOptions::add_entry(const std::string& name, const std::string& help, const std::string& cli_flag, int values,
-                            bool required, bool positional, const std::vector<std::string>& choices,
+void KnobOptions::add_entry(const std::string& name, const std::string& help, KnobKind kind, const std::string& cli_flag,
+                            int values, bool required, bool positional, const std::vector<std::string>& choices,
                             const std::string& default_text, const std::string& group) {
   if (auto it = entries_.find(name); it != entries_.end()) {
     // Two kinds of data share the name (--ert, --balance): one option, both helps.
@@ -38,7 +38,9 @@ void KnobOptions::add_entry(const std::string& name, const std::string& help, co
     e.option = values == 1 ? command_->add_option(spelled, e.value, help)
                            : command_->add_option(spelled, e.values, help)->expected(values);
     if (!choices.empty()) e.option->type_name(choice_list(choices));  // the knob's parser refuses the others
-    if (!default_text.empty() && !required && !positional) e.option->default_str(default_text);
+    else if (kind == KnobKind::Real) e.option->type_name("FLOAT");
+    else if (kind == KnobKind::Integer) e.option->type_name("INT");
+    if (!default_text.empty() && !required && !positional && values == 1) e.option->default_str(default_text);
   }
   if (required) e.option->required();
   if (!group.empty()) e.option->group(group);

@@ -4,6 +4,7 @@
 #include "pvr/commands/command.hpp"
 #include "pvr/commands/knob_options.hpp"
 #include "pvr/core/error.hpp"
+#include "pvr/io/volume_readers.hpp"
 #include "pvr/irregular/mesh_render_job.hpp"
 #include "pvr/regular/volume_render_job.hpp"
 #include "pvr/scenes/mesh_pipeline_job.hpp"
@@ -24,9 +25,10 @@ class RenderCommand : public Command {
     options_.add(mesh_scene_knobs(), "Tetrahedral meshes (sweep-plane ray caster)");
     const std::string mpi = "MPI pipeline (under mpirun)";
     options_.add(pipeline_knobs(), mpi);
-    subcommand_->get_option("dataset")->description(
-        "Volume file (.slc .nrrd .nhdr .mhd .mha .vtk .vti .pvti) or gen:blobs:SIZE; or a tetrahedral mesh "
-        "(.tet .node/.ele, .vtk UNSTRUCTURED_GRID, .vtu .pvtu) or a PLOT3D XYZ file with --q");
+    subcommand_->get_option("dataset")->description("Volume file (" + volume_formats().extension_list() +
+                                                    ") or gen:blobs:SIZE; or a tetrahedral mesh (" +
+                                                    mesh_formats().extension_list() +
+                                                    "; .vtk: UNSTRUCTURED_GRID) or a PLOT3D XYZ file with --q");
     // --cluster and --group are read before CLI11 (take_cluster_arguments): their order matters. Listed for --help.
     subcommand_->add_option("--cluster", cluster_help_, "r,N | c[,N] | cache,1: a rendering, compositing or caching cluster")
         ->group(mpi);

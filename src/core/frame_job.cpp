@@ -21,6 +21,7 @@ glm::dvec3 vector_of(const std::string& text, const Spelling& sp) {
 Knob<S> size_knob() {
   Knob<S> k = other_knob<S>({.name = "size", .help = "Image size WxH (in sessions -imagesz X,Y)", .places = kEverywhere,
                              .session_name = "imagesz"});
+  k.kind = KnobKind::Other;
   k.set = [](S& s, const std::string& text, const Spelling& sp) {
     const ImageSize size = parse_image_size(text, sp.option);
     s.width = size.width, s.height = size.height;
@@ -32,8 +33,8 @@ Knob<S> size_knob() {
 }
 
 Knob<S> rotate_knob() {
-  Knob<S> k = other_knob<S>({.name = "rotate", .help = "Rotation axis and frames: X,Y,Z S,E:N", .places = kCli | kWire,
-                             .cli_values = 2});
+  Knob<S> k = other_knob<S>({.name = "rotate", .help = "Rotation axis and frames: X,Y,Z S,E:N (one frame at 0 by default)",
+                             .places = kCli | kWire, .cli_values = 2});
   k.set = [](S& s, const std::string& text, const Spelling&) {
     const auto space = text.find(' ');
     s.rotation = parse_rotation(text.substr(0, space), space == std::string::npos ? "" : text.substr(space + 1));

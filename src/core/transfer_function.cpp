@@ -100,10 +100,20 @@ TransferFunction TransferFunction::read_file(const std::string& path) {
   return parse_text(text.str(), path);
 }
 
-TransferFunction load_transfer_function(const std::string& spec) {
-  if (spec.find('{') != std::string::npos) return TransferFunction::parse_list(spec, "--tf list");
-  return TransferFunction::read_file(spec);
+const FormatRegistry<TransferFunction>& transfer_function_formats() {
+  static const FormatRegistry<TransferFunction> registry(
+      "transfer function",
+      {
+          {"inline list", {}, "\"{s r g b o} ...\": groups of five numbers, scalar, colour, opacity", 0,
+           [](const std::string& spec, const std::string&) { return TransferFunction::parse_list(spec, "--tf list"); },
+           [](const std::string& spec) { return spec.find('{') != std::string::npos; }, {}},
+          {"transfer function file", {}, "lines 'scalar r g b opacity', '#' comments (e.g. data/tf/neghip.tf)", 0,
+           [](const std::string& path, const std::string&) { return TransferFunction::read_file(path); }, {}, {}},
+      });
+  return registry;
 }
+
+TransferFunction load_transfer_function(const std::string& spec) { return transfer_function_formats().read(spec); }
 
 TransferFunction TransferFunction::parse_list(std::string_view list, const std::string& source) {
   // Braces only group; a flat run of numbers, five per point, is what matters.

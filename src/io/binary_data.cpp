@@ -58,19 +58,6 @@ std::size_t scalar_size(ScalarType type) {
   return 1;
 }
 
-std::string scalar_type_name(ScalarType type) {
-  switch (type) {
-    case ScalarType::U8: return "uint8";
-    case ScalarType::I8: return "int8";
-    case ScalarType::U16: return "uint16";
-    case ScalarType::I16: return "int16";
-    case ScalarType::U32: return "uint32";
-    case ScalarType::I32: return "int32";
-    case ScalarType::F32: return "float32";
-    case ScalarType::F64: return "float64";
-  }
-  return "?";
-}
 
 std::vector<std::uint8_t> read_file_bytes(const std::string& path) {
   // A directory opens as a stream whose size reads as 2^63 - 1: refuse it first.

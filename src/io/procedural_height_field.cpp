@@ -47,6 +47,14 @@ double fractal(double x, double y, int size, std::uint64_t seed) {
 
 bool is_procedural_height_field(const std::string& spec) { return spec.rfind("gen:", 0) == 0; }
 
+bool names_procedural_height_field(const std::string& spec) {
+  if (!is_procedural_height_field(spec)) return false;
+  const std::string kind = spec.substr(4, spec.find(':', 4) == std::string::npos ? std::string::npos : spec.find(':', 4) - 4);
+  for (const char* k : {"fractal", "flat", "spike", "ridge", "step", "noise", "islands"})
+    if (kind == k) return true;
+  return false;
+}
+
 HeightField make_procedural_height_field(const std::string& spec) {
   const auto parts = split(spec, ':');
   const auto bad = [&](const std::string& why) {

@@ -3,80 +3,21 @@
 // then per slice "<nbytes> X" and that many bytes, run-length encoded when
 // COMPRESSION is 1: a control byte with the high bit clear repeats the next
 // byte N times, with it set copies N literal bytes (N = low 7 bits); 0 ends.
-#include <cctype>
-#include <cstring>
 #include <string>
 
 #include "pvr/core/error.hpp"
 #include "pvr/core/number_parsing.hpp"
 #include "pvr/io/binary_data.hpp"
 #include "pvr/io/header_lines.hpp"
+#include "pvr/io/text_tokens.hpp"
 #include "pvr/io/volume_readers.hpp"
 
 namespace pvr {
-namespace {
-
-// Whitespace-separated tokens of a mixed text/binary stream.
-class TokenScanner {
- public:
-  TokenScanner(const std::vector<std::uint8_t>& bytes, const std::string& file) : bytes_(bytes), file_(file) {}
-
-  std::string token(const std::string& expected) {
-    while (pos_ < bytes_.size() && std::isspace(bytes_[pos_])) ++pos_;
-    if (pos_ >= bytes_.size()) throw input_error_at_offset(file_, pos_, "truncated: expected " + expected);
-    token_start_ = pos_;
-    std::string t;
-    while (pos_ < bytes_.size() && !std::isspace(bytes_[pos_])) {
-      if (t.size() > 32) throw input_error_at_offset(file_, token_start_, "expected " + expected + ", found garbage");
-      t.push_back(char(bytes_[pos_++]));
-    }
-    return t;
-  }
-  long long integer(const std::string& expected) {
-    const std::string t = token(expected);
-    const auto v = parse_integer(t);
-    if (!v) throw error("expected " + expected + ", found '" + t + "'");
-    return *v;
-  }
-  double real(const std::string& expected) {
-    const std::string t = token(expected);
-    const auto v = parse_finite_real(t);
-    if (!v) throw error("expected " + expected + ", found '" + t + "'");
-    return *v;
-  }
-  // A marker that binary data follows immediately, so it is matched byte for byte.
-  void expect(const std::string& literal) {
-    while (pos_ < bytes_.size() && std::isspace(bytes_[pos_])) ++pos_;
-    token_start_ = pos_;
-    if (bytes_.size() - pos_ < literal.size() || std::memcmp(&bytes_[pos_], literal.data(), literal.size()) != 0) {
-      throw error("expected '" + literal + "'");
-    }
-    pos_ += literal.size();
-  }
-  // Binary bytes follow the marker directly.
-  std::uint64_t position() const { return pos_; }
-  void skip(std::uint64_t n, const std::string& what) {
-    if (bytes_.size() - pos_ < n) {
-      throw input_error_at_offset(file_, pos_,
-                                  "truncated: expected " + std::to_string(n) + " bytes of " + what + ", found " +
-                                      std::to_string(bytes_.size() - pos_));
-    }
-    pos_ += n;
-  }
-  InputError error(const std::string& what) const { return input_error_at_offset(file_, token_start_, what); }
-
- private:
-  const std::vector<std::uint8_t>& bytes_;
-  const std::string& file_;
-  std::uint64_t pos_ = 0, token_start_ = 0;
-};
-
-}  // namespace
-
 Volume read_slc(const std::string& path) {
   const std::vector<std::uint8_t> bytes = read_file_bytes(path);
-  TokenScanner in(bytes, path);
-  if (in.token("the SLC magic number 11111") != "11111") throw in.error("not an SLC file: expected magic 11111");
+  TextTokens in(bytes, path, TextTokens::Places::Offsets, false);
+  in.limit_token_length(32);
+  if (in.expect("the SLC magic number 11111") != "11111") throw in.error("not an SLC file: expected magic 11111");
   glm::ivec3 dims;
   for (int a = 0; a < 3; ++a) {
     const long long d = in.integer("a dimension");
@@ -99,21 +40,21 @@ Volume read_slc(const std::string& path) {
   }
   const long long icon_w = in.integer("icon width"), icon_h = in.integer("icon height");
   if (icon_w < 0 || icon_h < 0 || icon_w > 4096 || icon_h > 4096) throw in.error("icon size out of range");
-  in.expect("X");
+  in.expect_literal("X");
   in.skip(std::uint64_t(icon_w * icon_h * 3), "icon");
 
   // Each slice takes at least its "N X" line and, run-length coded, 2 bytes a 127 voxels.
   set_volume_dims(volume, dims, path);
-  check_room(volume.voxel_count(), compression ? 2.0 / 127 : 1.0, bytes.size() - in.position(), path, "the slices' voxels");
-  check_room(std::uint64_t(dims.z), 4.0, bytes.size() - in.position(), path, "the slices' byte counts");
+  check_room(volume.voxel_count(), compression ? 2.0 / 127 : 1.0, bytes.size() - in.offset(), path, "the slices' voxels");
+  check_room(std::uint64_t(dims.z), 4.0, bytes.size() - in.offset(), path, "the slices' byte counts");
   allocate_voxels(volume, path, VoxelType::UInt8);  // SLC voxels are bytes: kept as bytes
   const std::size_t slice_size = std::size_t(dims.x) * dims.y;
   for (int z = 0; z < dims.z; ++z) {
     const std::string slice = "slice " + std::to_string(z);
     const long long nbytes = in.integer("the byte count of " + slice);
     if (nbytes < 0) throw in.error(slice + ": negative byte count");
-    in.expect("X");
-    const std::uint64_t start = in.position();
+    in.expect_literal("X");
+    const std::uint64_t start = in.offset();
     in.skip(std::uint64_t(nbytes), slice);
     std::uint8_t* out = volume.values_u8.data() + z * slice_size;
     if (compression == 0) {

@@ -17,18 +17,6 @@
 
 namespace pvr {
 
-bool is_mesh_dataset(const std::string& path) {
-  const std::string ext = file_extension(path);
-  if (ext == ".tet" || ext == ".node" || ext == ".ele" || ext == ".vtu" || ext == ".pvtu") return true;
-  if (ext != ".vtk") return false;
-  // The DATASET line follows the three header lines (and perhaps blank ones).
-  std::ifstream in(path, std::ios::binary);
-  std::string line;
-  for (int i = 0; i < 16 && std::getline(in, line); ++i)
-    if (line.rfind("DATASET", 0) == 0) return line.find("UNSTRUCTURED_GRID") != std::string::npos;
-  return false;
-}
-
 namespace {
 
 nlohmann::json frame_record(const MeshFrameStats& s) {

@@ -13,7 +13,7 @@ const KnobTable<VolumePartitioning>& volume_partitioning_knobs() {
   using S = VolumePartitioning;
   static const KnobTable<S> table({
       choice_knob<S>({.name = "balance",
-                      .help = "Partition: content (full supervoxels, the default) or naive (equal volume)",
+                      .help = "Partition: volumes content (full supervoxels, the default) or naive (equal volume)",
                       .stats = "balance"},
                      &S::balance, kVolumeBalanceNames),
       integer_knob<S>({.name = "balance-supervoxel", .help = "Supervoxel edge the partition balances"}, &S::supervoxel, 1,

@@ -94,7 +94,7 @@ const KnobTable<MeshSceneSettings>& mesh_scene_knobs() {
     t.lift(mesh_source_knobs(), &S::source);
     t.lift(mesh_knobs(), &S::render);
     t.add(choice_knob<S>({.name = "balance",
-                          .help = "Partition: vertices (the default) or work (estimated sweep work)",
+                          .help = "meshes vertices (the default) or work (estimated sweep work)",
                           .stats = "balance"},
                          &S::balance, kMeshBalanceNames));
     return t;

@@ -75,6 +75,7 @@ Knob<S> off_flag(const KnobSpec& spec, M member) {
 }  // namespace
 
 const KnobTable<TinJob>& tin_knobs() {
+  static const std::string dem_help = "DEM file (" + dem_formats().extension_list() + "), gen:KIND:WxH, or raw with --raw";
   static const KnobTable<S> table({
       boolean_knob<S>({.name = "check", .help = "Run the brute-force checker on each level (0 or 1)", .places = kSession},
                       &S::check, {"1", "0"}),
@@ -82,7 +83,7 @@ const KnobTable<TinJob>& tin_knobs() {
                 .places = kCli, .cli_flag = "on"},
                &S::check),
       text_knob<S>({.name = "dem",
-                    .help = "DEM file: .asc (ESRI), .dem (USGS), .hgt (SRTM), .tif, or raw with --raw",
+                    .help = dem_help.c_str(),
                     .places = kCli | kSession,
                     .required = true,
                     .positional = true},

@@ -30,9 +30,12 @@ struct Format {
   unsigned holds = 0;                   // FormatHolds
   // Reads the file (`array`: the one to render, for formats that hold several).
   std::function<Data(const std::string& path, const std::string& array)> read;
-  // When set, the file is this format's only if this says so (a shared
-  // extension told apart by the header, a "gen:" spec, an inline list).
+  // When set, the file is this format's only if this says so (a "gen:" spec,
+  // an inline list, a file without an extension of its own).
   std::function<bool(const std::string& spec)> claims;
+  // When set, whether a file of this format is this kind of data at all, where
+  // another kind shares the extension (legacy .vtk: meshes and volumes); the header decides.
+  std::function<bool(const std::string& spec)> owns;
 
   bool matches(const std::string& spec) const {
     if (!extensions.empty() &&
@@ -67,6 +70,11 @@ class FormatRegistry {
       if (f.matches(spec)) return &f;
     return nullptr;
   }
+  // Whether the spec is data of this kind: a format matches and owns it.
+  bool owns(const std::string& spec) const {
+    const Format<Data>* f = find(spec);
+    return f && (!f->owns || f->owns(spec));
+  }
   // Throws InputError "SPEC: unknown volume format '.x', expected .slc, ... or gen:blobs:SIZE".
   const Format<Data>& require(const std::string& spec) const {
     if (const Format<Data>* f = find(spec)) return *f;
@@ -89,6 +97,15 @@ class FormatRegistry {
       for (const std::string& e : f.extensions)
         if (std::find(out.begin(), out.end(), e) == out.end()) out.push_back(e);
     return out;
+  }
+  // ".slc .nrrd .nhdr ...", for help texts.
+  std::string extension_list() const {
+    std::string text;
+    for (const std::string& e : extensions()) {
+      if (!text.empty()) text += ' ';
+      text += e;
+    }
+    return text;
   }
   // ".slc, .nrrd, .nhdr, ... or gen:blobs:SIZE".
   std::string choices() const {

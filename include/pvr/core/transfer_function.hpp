@@ -12,6 +12,8 @@
 
 #include <glm/glm.hpp>
 
+#include "pvr/core/format_registry.hpp"
+
 namespace pvr {
 
 struct ControlPoint {
@@ -51,7 +53,10 @@ class TransferFunction {
   std::vector<ControlPoint> points_;
 };
 
-// A transfer-function file, or an inline list "{s r g b o} ..." (any '{' makes it a list).
+// The transfer-function formats, one row each: an inline list "{s r g b o} ..."
+// (any '{' makes it a list) and the text file (any other name) of docs/formats.md.
+const FormatRegistry<TransferFunction>& transfer_function_formats();
+// The spec in its format.
 TransferFunction load_transfer_function(const std::string& spec);
 
 }  // namespace pvr

@@ -12,7 +12,7 @@ enum class ScalarType { U8, I8, U16, I16, U32, I32, F32, F64 };
 enum class ByteOrder { Little, Big };
 
 std::size_t scalar_size(ScalarType type);
-std::string scalar_type_name(ScalarType type);
+std::string scalar_type_name(ScalarType type);  // "int16" (scalar_type_names.cpp, with every format's spelling)
 
 // Whole file as bytes; throws InputError if it cannot be read.
 std::vector<std::uint8_t> read_file_bytes(const std::string& path);

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "pvr/core/format_registry.hpp"
 #include "pvr/io/binary_data.hpp"
 
 namespace pvr {
@@ -40,6 +41,7 @@ constexpr double kMaxAbsHeight = 1e280;
 // Throws InputError naming `source` when a valid height lies beyond kMaxAbsHeight.
 void check_height_range(const HeightField& dem, const std::string& source);
 
+// The readers, each in a file of its own (src/io/*_reader.cpp).
 HeightField read_esri_ascii(const std::string& path);  // .asc: ncols, nrows, ..., NODATA_value
 HeightField read_usgs_dem(const std::string& path);    // .dem: USGS ASCII, A/B(/C) records of 1024 bytes
 HeightField read_srtm_hgt(const std::string& path);    // .hgt: 1201² or 3601² big-endian int16, -32768 void
@@ -62,7 +64,9 @@ HeightField crop_height_field(const HeightField& dem, int column0, int row0, int
 // "C0,R0,W,H" (the --window option).
 HeightField crop_height_field(const HeightField& dem, const std::string& window);
 
-// By extension.
+// Every DEM format read by name, one row each (raw files come with their layout: read_raw_dem).
+const FormatRegistry<HeightField>& dem_formats();
+// By its format; the heights checked against kMaxAbsHeight.
 HeightField read_height_field(const std::string& path);
 
 }  // namespace pvr

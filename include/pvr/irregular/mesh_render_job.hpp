@@ -10,6 +10,7 @@
 #include "pvr/core/image.hpp"
 #include "pvr/core/transfer_function.hpp"
 #include "pvr/irregular/sweep/mesh_render_settings.hpp"
+#include "pvr/irregular/mesh/mesh_readers.hpp"
 #include "pvr/irregular/mesh/mesh_source.hpp"
 #include "pvr/irregular/mesh/tet_mesh.hpp"
 
@@ -24,10 +25,6 @@ struct MeshRenderJob : FrameJob {
   std::function<void(int frame, const Image& image)> on_frame;
   std::shared_ptr<const TetMesh> mesh;
 };
-
-// True for files the mesh job reads: .tet, .node, .ele, and .vtk files whose
-// header says DATASET UNSTRUCTURED_GRID (other .vtk files are volumes).
-bool is_mesh_dataset(const std::string& path);
 
 // Renders every frame, writes the images, the stats and the scanline CSV.
 // Returns the number of frames. Throws InputError for bad input.

@@ -30,7 +30,7 @@ const KnobTable<MeshRenderSettings>& mesh_knobs() {
                     .stats = "unit_length", .expected = "a non-negative world length (0: bounding-box diagonal / 100)"},
                    &S::unit_length, kNonNegative),
       early_termination_knob<S>(&S::ert),
-      reference_knob<S>(&S::reference, "High-accuracy reference: the naive caster (one process only)", kCli | kSession),
+      reference_knob<S>(&S::reference, "meshes: the naive caster (one process only)", kCli | kSession),
       text_knob<S>({.name = "scanline-stats",
                     .help = "CSV per scanline: active tetrahedra and edges, segments, events, seconds",
                     .places = kCli},

@@ -10,17 +10,29 @@
 #include <array>
 #include <string>
 
+#include "pvr/core/format_registry.hpp"
 #include "pvr/irregular/mesh/tet_mesh.hpp"
 
 namespace pvr {
+
+// The most vertices, tetrahedra or cells a mesh file may claim.
+inline constexpr long long kMaxMeshElements = 1ll << 31;
 
 TetMesh read_tet_file(const std::string& path);
 TetMesh read_tetgen(const std::string& path);
 TetMesh read_vtk_unstructured(const std::string& path);
 
-// By extension (.vtu and .pvtu: vtk_xml_mesh.hpp, where `array` names the
+// Every mesh format read by name, one row each (PLOT3D grids come with their Q
+// file: read_plot3d, mesh_source.hpp).
+const FormatRegistry<TetMesh>& mesh_formats();
+
+// By its format (.vtu and .pvtu: vtk_xml_mesh.hpp, where `array` names the
 // point-data array; empty: the active scalars).
 TetMesh read_tet_mesh(const std::string& path, const std::string& array = "");
+
+// Whether the dataset is a mesh by its name (and, for .vtk, its DATASET line:
+// other .vtk files are volumes).
+bool is_mesh_dataset(const std::string& path);
 
 }  // namespace pvr
 
