@@ -117,7 +117,7 @@ int band_row_begin(int band, int bands, int height) { return int((long long)band
 
 RankLayout make_layout(const std::vector<ClusterSpec>& given, int world, Compositing compositing) {
   std::vector<ClusterSpec> specs = given;
-  const bool swap = compositing != Compositing::Tree;  // the renderers composite
+  const bool swap = !compositing_traits(compositing).uses_compositing_ranks;  // the renderers composite
   for (const ClusterSpec& s : specs) {
     if (swap && s.kind == ClusterKind::Composite) {
       throw InputError("--compositing " + to_string(compositing) +

@@ -33,9 +33,9 @@ void Master::send_action(ActionId id, const std::vector<std::uint8_t>& args) {
 void Master::configure(const FrameJob& job, std::shared_ptr<Scene> scene, const PipelineOptions& options) {
   options.validate();
   scene->validate();
-  if (options.compositing == Compositing::Scanlines && !scene->exchanges_fragments()) {
-    throw InputError("--compositing scanlines (Ma's scheme) depth-sorts fragments: meshes only; this is a " + scene->kind() +
-                     " (use tree or binary-swap)");
+  if (compositing_traits(options.compositing).needs_fragments && !scene->exchanges_fragments()) {
+    throw InputError("--compositing " + to_string(options.compositing) +
+                     " depth-sorts fragments: meshes only; this is a " + scene->kind() + " (use tree or binary-swap)");
   }
   if (options.image_uplink.empty()) validate_frame_pattern(job.out_pattern, job.rotation.frames);
   ctx_.job = job;

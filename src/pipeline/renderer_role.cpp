@@ -55,7 +55,8 @@ void RendererRole::on_render(std::uint32_t frame) {
 bool RendererRole::step(CompositingStrategy& compositing) {
   if (!leaf_renderer_) return false;
   if (leaf_renderer_->exchanges_fragments()) return step_exchange(compositing);
-  PVR_CHECK(ctx_.options.compositing != Compositing::Scanlines, "--compositing scanlines with a leaf that has no fragments");
+  PVR_CHECK(!compositing_traits(ctx_.options.compositing).needs_fragments,
+            "--compositing " + to_string(ctx_.options.compositing) + " with a leaf that has no fragments");
   // Render ahead only as far as the strategy takes images: further frames would only wait in memory.
   if (pending_.empty() || !compositing.accepts_leaf_image()) return false;
   const std::uint32_t frame = pending_.front();
@@ -113,7 +114,7 @@ PixelRect RendererRole::piece_rows(int piece) const {
 }
 
 FragmentRouting RendererRole::routing() const {
-  return ctx_.options.compositing == Compositing::Scanlines ? FragmentRouting::ByScanline : FragmentRouting::ByRegion;
+  return compositing_traits(ctx_.options.compositing).routing;
 }
 
 void RendererRole::on_fragment(const std::vector<std::uint8_t>& bytes) {

@@ -49,6 +49,27 @@ class CompositingStrategy {
   virtual nlohmann::json report() const = 0;
 };
 
+// What a strategy decides beyond its own file, one row a strategy
+// (compositing_strategy.cpp): the layout, the master, the renderers and the
+// collector ask it, so a new strategy is its file plus its row.
+struct CompositingTraits {
+  Compositing strategy;
+  // Compositing clusters (or the collector) composite the renderers' images;
+  // false: the rendering ranks composite among themselves (no --cluster c).
+  bool uses_compositing_ranks;
+  // Only scenes whose leaves exchange fragments can be composited so (meshes).
+  bool needs_fragments;
+  // Where fragment-exchanging leaves send their fragments.
+  FragmentRouting routing;
+  // The collector owes the band's sender a token for each piece it takes (the tree's flow control).
+  bool collector_returns_tokens;
+  // This rank's part, once the trees are known; null for none.
+  std::unique_ptr<CompositingStrategy> (*make)(PipelineContext& ctx);
+  // What the collector gets of cluster c per frame: pieces of its band.
+  int (*band_pieces)(const PipelineContext& ctx, int cluster);
+};
+const CompositingTraits& compositing_traits(Compositing c);
+
 // This rank's part under ctx.options.compositing, once the trees are known; null for none.
 std::unique_ptr<CompositingStrategy> make_compositing_strategy(PipelineContext& ctx);
 // What the collector gets of cluster c per frame: pieces of its band, and whether it
