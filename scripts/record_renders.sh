@@ -4,7 +4,8 @@
 # file by file: a change that must not move a pixel is checked by
 #   scripts/record_renders.sh OLD_BUILD before/ && scripts/record_renders.sh build after/
 #   scripts/record_renders.sh --compare before/ after/
-# Images and TINs must be equal byte for byte (EXR: pixel for pixel); the stats' keys must match
+# Images and TINs must be equal byte for byte (EXR: pixel for pixel, its float
+# RGBA: the last bit counts); the stats' keys must match
 # (their timings differ from run to run).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -67,49 +68,54 @@ run() {  # NAME ARGS...: one pvr run, its output under NAME (a failure stops the
 v0=(render "$data/volumes/neghip.slc" --tf "$tf" --quiet)
 v=("${v0[@]}" --size 128x128)
 run vol_post "$pvr" "${v[@]}" --rotate 0.3,1,0.1 0,360:3 --out vol_post/f%d.png --stats vol_post.json
-run vol_pre "$pvr" "${v[@]}" --classification preintegrated --step 1.5 --rotate 0.3,1,0.1 0,360:3 --out vol_pre/f%d.png
-run vol_pre_single "$pvr" "${v[@]}" --classification preintegrated --ray-packets off --out vol_pre_single.png
-run vol_naive "$pvr" "${v[@]}" --presence off --exp taylor --supervoxel 2 --out vol_naive.png
-run vol_phong "$pvr" "${v[@]}" --shading phong --perspective 40 --out vol_phong.png
+run vol_pre "$pvr" "${v[@]}" --classification preintegrated --step 1.5 --rotate 0.3,1,0.1 0,360:3 --out vol_pre/f%d.exr
+run vol_pre_single "$pvr" "${v[@]}" --classification preintegrated --ray-packets off --out vol_pre_single.exr
+run vol_naive "$pvr" "${v[@]}" --presence off --exp taylor --supervoxel 2 --out vol_naive.exr
+run vol_phong "$pvr" "${v[@]}" --shading phong --perspective 40 --out vol_phong.exr
 run vol_sobel "$pvr" "${v[@]}" --shading phong-sobel --classification preintegrated --eye 80,40,60 --out vol_sobel.exr
-run vol_reference "$pvr" "${v0[@]}" --reference --size 48x48 --out vol_reference.png
+run vol_reference "$pvr" "${v0[@]}" --reference --size 48x48 --out vol_reference.exr
+run vol_pre_phong_naive "$pvr" "${v[@]}" --classification preintegrated --shading phong --presence off --out vol_pre_phong_naive.exr
+run vol_blobs_float "$pvr" render gen:blobs:48 --tf "$root/data/tf/blobs.tf" --size 64x64 --shading phong --presence off \
+  --quiet --out vol_blobs_float.exr
+run vol_blobs_u16_post "$pvr" render gen:blobs:48 --tf "$root/data/tf/blobs.tf" --size 64x64 --voxels u16 --quiet \
+  --out vol_blobs_u16_post.exr
 run vol_mhd "$pvr" render "$data/volumes/HeadMRVolume.mhd" --tf "{0 0 0 0 0} {40 1 0.8 0.6 0.05} {255 1 1 1 1}" \
-  --size 96x96 --quiet --out vol_mhd.png
-run vol_vtk "$pvr" render "$data/volumes/ironProt.vtk" --tf "$tf" --size 96x96 --ert 0.9 --quiet --out vol_vtk.png
+  --size 96x96 --quiet --out vol_mhd.exr
+run vol_vtk "$pvr" render "$data/volumes/ironProt.vtk" --tf "$tf" --size 96x96 --ert 0.9 --quiet --out vol_vtk.exr
 run vol_blobs_u16 "$pvr" render gen:blobs:64 --tf "$root/data/tf/blobs.tf" --size 96x96 --voxels u16 \
-  --classification preintegrated --step 3 --quiet --out vol_blobs_u16.png
+  --classification preintegrated --step 3 --quiet --out vol_blobs_u16.exr
 run vol_vti "$pvr" render "$root/tests/data/vtk_xml/blob_binary_zlib.vti" --array density \
-  --tf "{0 0 0 0 0} {60 1 0.5 0.2 0.2} {108 1 1 1 1}" --size 64x64 --quiet --out vol_vti.png
+  --tf "{0 0 0 0 0} {60 1 0.5 0.2 0.2} {108 1 1 1 1}" --size 64x64 --quiet --out vol_vti.exr
 
 # Meshes, one process: every integration, order and slice update, threads, the naive reference.
 m0=(render "$data/plot3d/bluntfinxyz.bin" --q "$data/plot3d/bluntfinq.bin" --tf "$blunt_tf" --zoom 2.8 --quiet)
 m=("${m0[@]}" --size 160x64)
 run mesh_exact "$pvr" "${m[@]}" --out mesh_exact.png --stats mesh_exact.json
-run mesh_midpoint "$pvr" "${m[@]}" --integration midpoint --order coherent --threads 2 --out mesh_midpoint.png
-run mesh_pre "$pvr" "${m[@]}" --integration preintegrated --slices lockstep --order tree --out mesh_pre.png
-run mesh_sweep "$pvr" "${m[@]}" --slices sweep --rotate 0,1,0 0,90:2 --perspective 30 --out mesh_sweep/f%d.png
-run mesh_reference "$pvr" "${m0[@]}" --reference --size 40x16 --out mesh_reference.png
+run mesh_midpoint "$pvr" "${m[@]}" --integration midpoint --order coherent --threads 2 --out mesh_midpoint.exr
+run mesh_pre "$pvr" "${m[@]}" --integration preintegrated --slices lockstep --order tree --out mesh_pre.exr
+run mesh_sweep "$pvr" "${m[@]}" --slices sweep --rotate 0,1,0 0,90:2 --perspective 30 --out mesh_sweep/f%d.exr
+run mesh_reference "$pvr" "${m0[@]}" --reference --size 40x16 --out mesh_reference.exr
 run mesh_comb "$pvr" render "$data/plot3d/combxyz.bin" --q "$data/plot3d/combq.bin" --field density --stride 2 \
-  --tf "{0.2 0 0 0 0} {0.45 0.2 0.4 1 0.3} {0.72 1 1 0.2 1}" --size 96x64 --quiet --out mesh_comb.png
+  --tf "{0.2 0 0 0 0} {0.45 0.2 0.4 1 0.3} {0.72 1 1 0.2 1}" --size 96x64 --quiet --out mesh_comb.exr
 run mesh_vtk "$pvr" render "$data/tets/tetraMesh.vtk" --tf "{0 0 0 1 0.1} {4 1 0.3 0.1 0.8}" --size 64x64 --quiet \
-  --out mesh_vtk.png
+  --out mesh_vtk.exr
 cells_tf="{0 0 0 1 0.2} {60 1 0.3 0.1 0.8}"
-run mesh_cells_vtk "$pvr" render "$root/tests/data/vtk_xml/cells.vtk" --tf "$cells_tf" --size 64x64 --quiet --out mesh_cells_vtk.png
+run mesh_cells_vtk "$pvr" render "$root/tests/data/vtk_xml/cells.vtk" --tf "$cells_tf" --size 64x64 --quiet --out mesh_cells_vtk.exr
 run mesh_vtu "$pvr" render "$root/tests/data/vtk_xml/cells_appended.vtu" --tf "$cells_tf" --size 64x64 --quiet \
-  --out mesh_vtu.png
+  --out mesh_vtu.exr
 
 # The MPI pipeline: volumes and meshes, every compositing strategy and balance.
 run mpi_vol_tree "${mpi[@]}" 7 "$pvr" "${v[@]}" --cluster r,4 --cluster c,1 --rotate 0,1,0 0,360:4 --out mpi_vol_tree/f%d.png
 run mpi_vol_swap "${mpi[@]}" 5 "$pvr" "${v[@]}" --cluster r,3 --compositing binary-swap --balance naive \
-  --classification preintegrated --out mpi_vol_swap.png
-run mpi_mesh_tree "${mpi[@]}" 6 "$pvr" "${m[@]}" --cluster r,3 --cluster c,1 --integration midpoint --out mpi_mesh_tree.png
-run mpi_mesh_lines "${mpi[@]}" 5 "$pvr" "${m[@]}" --cluster r,3 --compositing scanlines --balance work --out mpi_mesh_lines.png
-run mpi_mesh_swap "${mpi[@]}" 5 "$pvr" "${m[@]}" --cluster r,3 --compositing binary-swap --out mpi_mesh_swap.png
+  --classification preintegrated --out mpi_vol_swap.exr
+run mpi_mesh_tree "${mpi[@]}" 6 "$pvr" "${m[@]}" --cluster r,3 --cluster c,1 --integration midpoint --out mpi_mesh_tree.exr
+run mpi_mesh_lines "${mpi[@]}" 5 "$pvr" "${m[@]}" --cluster r,3 --compositing scanlines --balance work --out mpi_mesh_lines.exr
+run mpi_mesh_swap "${mpi[@]}" 5 "$pvr" "${m[@]}" --cluster r,3 --compositing binary-swap --out mpi_mesh_swap.exr
 wavelet_tf="{37 0 0 0 0} {150 0.2 0.5 1 0.05} {277 1 0.9 0.5 0.6}"
 run mpi_pvti "${mpi[@]}" 5 "$pvr" render "$root/tests/data/vtk_xml/wavelet4.pvti" --tf "$wavelet_tf" --size 64x64 --quiet \
-  --cluster r,2 --cluster c,1 --out mpi_pvti.png
+  --cluster r,2 --cluster c,1 --out mpi_pvti.exr
 run mpi_pvtu "${mpi[@]}" 5 "$pvr" render "$root/tests/data/vtk_xml/wavelet3.pvtu" --tf "$wavelet_tf" --size 64x64 --quiet \
-  --cluster r,2 --cluster c,1 --out mpi_pvtu.png
+  --cluster r,2 --cluster c,1 --out mpi_pvtu.exr
 
 # TINs: every method, both feasibilities, a hierarchy.
 d=$data/terrain/landlab_SRTMGL3_boulder_240x144.asc

@@ -13,13 +13,15 @@
 #include "pvr/core/number_parsing.hpp"
 #include "pvr/regular/supervoxel_traversal.hpp"
 #include "pvr/regular/trilinear.hpp"
+#include "beam_tiles.hpp"
 #include "preintegrated_packets.hpp"
-#include "ray_beams.hpp"
+#include "region_ray.hpp"
 
 namespace pvr {
 namespace {
 
-constexpr int kTile = 16;
+using beams::kTile;
+
 // Volumes larger than this (half this machine's L3) are sampled with prefetches.
 constexpr double kPrefetchAboveBytes = 16.0 * (1 << 20);
 
@@ -51,15 +53,6 @@ struct ExactClassifier {
     return {co.colour.r, co.colour.g, co.colour.b,
             segment_alpha(differential_opacity(co.opacity), step, ExponentialModel::Exact)};
   }
-};
-
-// A pixel's ray in global voxel-index space, clipped to the caster's region:
-// the parameters [t_enter, t_exit) and the lattice samples k_first..k_last in them.
-struct RegionRay {
-  Ray world;
-  glm::dvec3 o, d;
-  double t_enter, t_exit;
-  long k_first, k_last;
 };
 
 // Parameter interval of the ray inside the box [lo, hi]; false if it misses.
@@ -354,97 +347,19 @@ void RayCaster::render_tiles(const Camera& camera, PixelRect rect, const Classif
   // Prefetching the voxels pays only where the gathers would wait for memory:
   // on neghip (256 KB) it cost 5-10%, on gen:blobs:512 (512 MB) it gained 1.2x.
   const bool prefetch = double(volume_.voxel_count()) * double(volume_.bytes_per_voxel()) > kPrefetchAboveBytes;
-  // The tile's rays and their runs of stretches (integrate's), then the packets.
+  // The tile's rays and their runs of stretches, then the packets (beam_tiles.hpp).
+  const auto axis_ray = [&](double x, double y) { return camera.ray(rect.x0 + x, rect.y0 + y); };
+  const beams::RayGeometry geometry{clip_ray, to_index_space, first_sample_at, axis_ray};
   const auto cast_tile_in_packets = [&](packets::TileRays& tile_rays, std::vector<std::pair<double, double>>& beam_runs,
                                         int x0, int y0, int x1, int y1,
                                         std::uint64_t& ray_count, std::uint64_t& sample_count,
                                         std::uint64_t& early_count) {
     if constexpr (kPacketable) {
-      tile_rays.clear();
-      // A ray and, with PARC, the stretches of the full-supervoxel runs [ta, tb]
-      // for_each_run yields (from the stretch holding ta).
-      const auto add_ray = [&](const RegionRay& rr, int px, int py, auto&& for_each_run) {
-        ++ray_count;
-        packets::TileRay r{px, py, float(rr.o.x), float(rr.o.y), float(rr.o.z), float(rr.d.x), float(rr.d.y),
-                           float(rr.d.z), float(rr.t_enter), float(rr.t_exit), int(rr.k_first), int(rr.k_last),
-                           tile_rays.begin_ray(), 0};
-        long next = rr.k_first - 1;
-        if constexpr (kPresence) {
-          for_each_run([&](double ta, double tb) {
-            tile_rays.add_run(first_sample_at(ta) - 1, first_sample_at(tb) - 1, rr.k_last, next);
-            return true;
-          });
-        } else {
-          tile_rays.add_run(rr.k_first - 1, rr.k_last, rr.k_last, next);
-        }
-        r.run_end = int(tile_rays.runs.size());
-        tile_rays.rays.push_back(r);
-      };
-      const auto own_walk = [&](const RegionRay& rr) {
-        return [&](auto&& visit) { for_each_full_interval(grid_, rr.o - block_offset, rr.d, rr.t_enter, rr.t_exit, visit); };
-      };
-      if (!kPresence || !beam_grid_) {
-        RegionRay rr;
-        for (int py = y0; py < y1; ++py)
-          for (int px = x0; px < x1; ++px)
-            if (clip_ray(px, py, rr)) add_ray(rr, px, py, own_walk(rr));
-      } else {
-        // The tile's rays first; then beams, from the whole tile down to squares
-        // narrow enough for the dilated grid (ray_beams.hpp).
-        RegionRay tile_ray[kTile * kTile];
-        bool hit[kTile * kTile];
-        for (int py = y0; py < y1; ++py)
-          for (int px = x0; px < x1; ++px) {
-            const int i = (py - y0) * kTile + px - x0;
-            hit[i] = clip_ray(px, py, tile_ray[i]);
-          }
-        const auto cast_beam = [&](int bx, int by, int side, auto&& self) -> void {
-          const int bx1 = std::min(bx + side, x1), by1 = std::min(by + side, y1);
-          double t0 = INFINITY, t1 = -INFINITY, spread = 0.0;
-          // The axis: the ray through the beam's centre (which may miss the region).
-          const auto [axis_o, axis_d] = to_index_space(camera.ray(rect.x0 + 0.5 * (bx + bx1), rect.y0 + 0.5 * (by + by1)));
-          for (int py = by; py < by1; ++py)
-            for (int px = bx; px < bx1; ++px)
-              if (const int i = (py - y0) * kTile + px - x0; hit[i]) {
-                const RegionRay& rr = tile_ray[i];
-                t0 = std::min(t0, rr.t_enter), t1 = std::max(t1, rr.t_exit);
-                spread = std::max(spread, beams::spread(axis_o, axis_d, rr.o, rr.d, rr.t_enter, rr.t_exit));
-              }
-          if (!(t0 < t1)) return;  // no ray of the square meets the region
-          const bool fits = beams::within_one_supervoxel(spread, beam_k_);
-          if (!fits && side > beams::kSmallest) {
-            const int half = side / 2;
-            for (int q = 0; q < 4; ++q) {
-              const int qx = bx + (q & 1) * half, qy = by + (q >> 1) * half;
-              if (qx < x1 && qy < y1) self(qx, qy, half, self);
-            }
-            return;
-          }
-          beam_runs.clear();
-          if (fits) {
-            const glm::dvec3 o = axis_o - block_offset + glm::dvec3(beam_k_);  // in the dilated grid's coordinates
-            if (beams::clip_to_grid(o, axis_d, glm::dvec3(beam_grid_->counts() * beam_k_), t0, t1)) {
-              // Widened by a hair: the runs' ends round as the axis's positions do, not as each ray's.
-              const double hair = 1e-9 * std::max(1.0, std::abs(t1));
-              for_each_full_interval(*beam_grid_, o, axis_d, t0, t1, [&](double ta, double tb) {
-                beam_runs.push_back({ta - hair, tb + hair});
-                return true;
-              });
-            }
-          }
-          for (int py = by; py < by1; ++py)
-            for (int px = bx; px < bx1; ++px)
-              if (const int i = (py - y0) * kTile + px - x0; hit[i]) {
-                if (!fits) add_ray(tile_ray[i], px, py, own_walk(tile_ray[i]));  // too wide: each ray walks
-                else add_ray(tile_ray[i], px, py, [&](auto&& visit) { for (const auto& [ta, tb] : beam_runs) visit(ta, tb); });
-              }
-        };
-        cast_beam(x0, y0, kTile, cast_beam);
-      }
-      packets::PacketStats ps;
-      packets::integrate_tile(tile_rays, sample8, classify.table, float(dt), use_ert, float(ert), prefetch, image, ps);
-      sample_count += ps.samples;
-      early_count += ps.terminated_early;
+      const beams::FrameBeams<Voxel, std::remove_const_t<decltype(geometry)>> frame{geometry, grid_, beam_grid_ ? &*beam_grid_ : nullptr, beam_k_,
+                                                               block_offset, sample8, classify.table, dt, use_ert,
+                                                               float(ert), prefetch};
+      beams::cast_tile_in_packets<kPresence>(frame, tile_rays, beam_runs, x0, y0, x1, y1, image, ray_count, sample_count,
+                                             early_count);
     }
   };
 #else
