@@ -63,13 +63,6 @@ std::string KnobOptions::text(const std::string& name) const {
   return joined;
 }
 
-std::vector<std::string> KnobOptions::given_names() const {
-  std::vector<std::string> names;
-  for (const auto& [name, e] : entries_)
-    if (e.option->count() > 0) names.push_back(name);
-  return names;
-}
-
 void KnobOptions::refuse_others(const std::set<std::string>& names, const std::string& why) const {
   for (const auto& [name, e] : entries_)
     if (e.option->count() > 0 && !names.count(name)) throw InputError(e.option->get_name() + " " + why);

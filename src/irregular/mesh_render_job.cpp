@@ -9,6 +9,7 @@
 
 #include "pvr/core/error.hpp"
 #include "pvr/core/file_names.hpp"
+#include "pvr/core/stopwatch.hpp"
 #include "pvr/io/frame_sequence.hpp"
 #include "pvr/irregular/sweep/mesh_camera.hpp"
 #include "pvr/irregular/mesh/mesh_readers.hpp"
@@ -45,7 +46,7 @@ int run_mesh_render_job(const MeshRenderJob& job) {
   const std::shared_ptr<const TetMesh> loaded = job.mesh ? job.mesh : std::make_shared<const TetMesh>(load_mesh(job.dataset, job.array, job.source));
   // Reading and the topology (finish_tet_mesh); 0 for a mesh handed in.
   const double load_seconds =
-      job.mesh ? 0.0 : std::chrono::duration<double>(std::chrono::steady_clock::now() - load_start).count();
+      job.mesh ? 0.0 : seconds_since(load_start);
   const TetMesh& mesh = *loaded;
   if (!job.quiet) {
     if (mesh.repaired_orientations) {

@@ -3,6 +3,7 @@
 #include <chrono>
 
 #include "pvr/core/error.hpp"
+#include "pvr/core/stopwatch.hpp"
 #include "pvr/core/view_order.hpp"
 #include "pvr/pipeline/roles.hpp"
 
@@ -151,7 +152,7 @@ bool BinarySwap::advance(FrameState& f) {
   records_.push_back({{"frame", f.frame},
                       {"cluster", cluster_},
                       {"node", s.node},
-                      {"composite_seconds", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()}});
+                      {"composite_seconds", seconds_since(start)}});
   ++f.step;
   f.sent = false;
   return true;

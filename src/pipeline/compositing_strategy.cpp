@@ -13,7 +13,6 @@ namespace pvr {
 
 std::string to_string(Compositing c) { return kCompositingNames.name(c); }
 
-Compositing parse_compositing(const std::string& text) { return kCompositingNames.parse(text, "--compositing"); }
 
 namespace {
 

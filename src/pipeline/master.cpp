@@ -7,6 +7,7 @@
 
 #include "pvr/core/frame_path.hpp"
 #include "pvr/core/progress.hpp"
+#include "pvr/core/stopwatch.hpp"
 #include "pvr/pipeline/actions.hpp"
 #include "pvr/pipeline/roles.hpp"
 
@@ -17,9 +18,6 @@ namespace {
 // against a frame (tens of milliseconds).
 constexpr auto kPacingPoll = std::chrono::microseconds(200);
 
-double seconds_since(std::chrono::steady_clock::time_point t) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
-}
 
 }  // namespace
 

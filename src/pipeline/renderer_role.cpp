@@ -1,5 +1,6 @@
 #include <chrono>
 
+#include "pvr/core/stopwatch.hpp"
 #include "pvr/pipeline/roles.hpp"
 
 namespace pvr {
@@ -99,9 +100,6 @@ constexpr std::size_t kFragmentFramesAhead = 2;
 // piece restarts the sweep (one pass over the tetrahedra at its first row).
 constexpr int kFragmentPieces = 4;
 
-double seconds_since(std::chrono::steady_clock::time_point t) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
-}
 
 }  // namespace
 

@@ -2,6 +2,7 @@
 
 #include <chrono>
 
+#include "pvr/core/stopwatch.hpp"
 #include "pvr/core/view_order.hpp"
 #include "pvr/pipeline/roles.hpp"
 
@@ -118,7 +119,7 @@ bool TreeCompositing::try_composite(Node& n) {
   frames_.push_back({{"frame", frame},
                      {"cluster", n.cluster},
                      {"node", n.node},
-                     {"composite_seconds", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()},
+                     {"composite_seconds", seconds_since(start)},
                      {"bytes_sent", sent}});
   return true;
 }

@@ -103,16 +103,6 @@ SupervoxelGrid SupervoxelGrid::dilated(int r) const {
   return g;
 }
 
-std::vector<glm::ivec3> SupervoxelGrid::full_positions() const {
-  std::vector<glm::ivec3> out;
-  out.reserve(full_count_);
-  for (int z = 0; z < counts_.z; ++z)
-    for (int y = 0; y < counts_.y; ++y)
-      for (int x = 0; x < counts_.x; ++x)
-        if (full({x, y, z})) out.emplace_back(x, y, z);
-  return out;
-}
-
 std::size_t SupervoxelGrid::full_count_in(glm::ivec3 lo, glm::ivec3 hi) const {
   lo = glm::clamp(lo, glm::ivec3(0), counts_);
   hi = glm::clamp(hi, glm::ivec3(0), counts_);

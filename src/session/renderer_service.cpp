@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "pvr/core/error.hpp"
+#include "pvr/core/stopwatch.hpp"
 #include "pvr/io/volume_readers.hpp"
 #include "pvr/io/vtk_xml_image.hpp"
 #include "pvr/net/messages.hpp"
@@ -155,7 +156,7 @@ class RendererService {
         job.on_frame = [&](int frame, const Image& image) { send_image(id, frame, image); };
         run_volume_render_job(job);
       }
-      result["timing"] = {{"total_seconds", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()}};
+      result["timing"] = {{"total_seconds", seconds_since(start)}};
       last_model_ = nullptr;
     } else {
       PipelineOptions options = settings_.pipeline;

@@ -97,13 +97,16 @@ void set_entry(S& s, const Entry& e, const std::string& value) {
   const bool choices = std::all_of(e.knobs.begin(), e.knobs.end(), [](const Knob<S>* k) {
     return k->kind == KnobKind::Choice || k->kind == KnobKind::Boolean;
   });
-  if (e.knobs.size() > 1 && choices) {  // the knob whose spelling it is
+  if (e.knobs.size() > 1 && choices) {  // the knobs whose spelling it is (-balance: one; -reference: both)
     std::vector<std::string> all;
+    bool taken = false;
     for (const Knob<S>* k : e.knobs) {
-      if (std::find(k->choices.begin(), k->choices.end(), value) != k->choices.end()) return k->set(s, value, spelling);
-      all.insert(all.end(), k->choices.begin(), k->choices.end());
+      if (std::find(k->choices.begin(), k->choices.end(), value) != k->choices.end()) k->set(s, value, spelling), taken = true;
+      for (const std::string& c : k->choices)
+        if (std::find(all.begin(), all.end(), c) == all.end()) all.push_back(c);
     }
-    throw spelling.refuse_choice(all, value);
+    if (!taken) throw spelling.refuse_choice(all, value);
+    return;
   }
   for (const Knob<S>* k : e.knobs) k->set(s, value, spelling);
 }

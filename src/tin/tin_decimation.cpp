@@ -9,6 +9,7 @@
 #include "grid_predicates.hpp"
 #include "polygon_triangulation.hpp"
 #include "pvr/core/error.hpp"
+#include "pvr/core/stopwatch.hpp"
 #include "tin_mesh.hpp"
 #include "vertical_error.hpp"
 
@@ -217,7 +218,7 @@ struct TinDecimator::Impl {
     for (std::size_t t = 0; t < mesh.slot_count(); ++t)
       if (mesh.alive(int(t)))
         emit(mesh.position(mesh.corner(int(t), 0)), mesh.position(mesh.corner(int(t), 1)), mesh.position(mesh.corner(int(t), 2)));
-    stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    stats.seconds = seconds_since(start);
     return stats;
   }
 };

@@ -14,6 +14,7 @@
 #include "pvr/core/error.hpp"
 #include "pvr/core/file_names.hpp"
 #include "pvr/core/number_parsing.hpp"
+#include "pvr/core/stopwatch.hpp"
 #include "pvr/io/height_field_writer.hpp"
 #include "pvr/io/image_io.hpp"
 #include "pvr/io/json_file.hpp"
@@ -105,7 +106,7 @@ std::size_t run_tin_job(const TinJob& job, TinStream* stream) {
     const auto start = std::chrono::steady_clock::now();
     const TinMade made = simplifier->make(dem, options, job.time_budget_seconds, sink);
     triangles = made.triangles;
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double seconds = seconds_since(start);
     if (writer) writer->close();
     if (!png.empty()) write_image(png, tin_preview(dem, kept));
     if (stream_preview) stream->preview(tin_preview(dem, kept));

@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "pvr/core/error.hpp"
+#include "pvr/core/stopwatch.hpp"
 #include "pvr/tin/greedy_insertion.hpp"
 #include "pvr/tin/tin_decimation.hpp"
 #include "pvr/tin/tin_simplifier.hpp"
@@ -80,7 +81,7 @@ class DecimationSimplifier : public TinSimplifier {
     static_cast<TinOptions&>(d) = level;
     TinDecimator decimator(dem, d);
     TinMade made = start_->make(dem, level, deadline_seconds, decimator.sink());
-    const double spent = std::chrono::duration<double>(std::chrono::steady_clock::now() - begun).count();
+    const double spent = seconds_since(begun);
     decimator.set_seconds_budget(std::max(0.0, deadline_seconds - spent));
     const TinDecimationStats ds = decimator.run(emit);
     made.triangles = ds.triangles;

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "pvr/pipeline/cluster_layout.hpp"
+#include "pvr/pipeline/pipeline_options.hpp"
 #include "test_support.hpp"
 
 namespace pvr {
@@ -53,8 +54,15 @@ TEST(ClusterLayout, BinarySwapRendersOnEveryRankAndTakesNoCompositingCluster) {
   }
   test::expect_input_error([] { make_layout(specs({"--cluster", "r,4", "--cluster", "c,1"}), 7, Compositing::BinarySwap); },
                            {"binary-swap", "drop the compositing clusters"});
+  // The command line's --compositing: its knob's parser.
+  const auto parse_compositing = [](const std::string& text) {
+    PipelineOptions o;
+    for (const Knob<PipelineOptions>& k : pipeline_knobs().knobs())
+      if (k.name == "compositing") k.set(o, text, Spelling{"--compositing", false});
+    return o.compositing;
+  };
   EXPECT_EQ(parse_compositing("binary-swap"), Compositing::BinarySwap);
-  test::expect_input_error([] { parse_compositing("radix-k"); }, {"--compositing", "tree, binary-swap or scanlines", "radix-k"});
+  test::expect_input_error([&] { parse_compositing("radix-k"); }, {"--compositing", "tree, binary-swap or scanlines", "radix-k"});
 }
 
 TEST(ClusterLayout, ClearErrors) {

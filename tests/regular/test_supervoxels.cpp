@@ -14,6 +14,16 @@
 namespace pvr {
 namespace {
 
+// The full supervoxels' coordinates, in x-fastest order.
+std::vector<glm::ivec3> full_positions(const SupervoxelGrid& grid) {
+  std::vector<glm::ivec3> out;
+  for (int z = 0; z < grid.counts().z; ++z)
+    for (int y = 0; y < grid.counts().y; ++y)
+      for (int x = 0; x < grid.counts().x; ++x)
+        if (grid.full({x, y, z})) out.emplace_back(x, y, z);
+  return out;
+}
+
 Volume zero_volume(glm::ivec3 dims) {
   Volume v;
   allocate_volume(v, dims, "test");
@@ -51,7 +61,7 @@ TEST(SupervoxelGrid, ClassificationIsConservativeForEverySample) {
     if (k <= 4) {
       EXPECT_LT(grid.full_count(), grid.size());
     }
-    EXPECT_EQ(grid.full_positions().size(), grid.full_count());
+    EXPECT_EQ(full_positions(grid).size(), grid.full_count());
     EXPECT_EQ(grid.full_count_in({0, 0, 0}, grid.counts()), grid.full_count());
     const VolumeSampler<float> sampler(v);
     std::uniform_real_distribution<float> ux(0, 20), uy(0, 16), uz(0, 12);
@@ -93,7 +103,7 @@ TEST(SupervoxelGrid, FullBoxIsTheTightBoxOfTheFullSupervoxels) {
   SupervoxelGrid grid(v, 4);
   grid.classify([](float, float hi) { return hi > 0.5f; });
   glm::ivec3 lo = grid.counts(), hi(-1);
-  for (const glm::ivec3& c : grid.full_positions()) lo = glm::min(lo, c), hi = glm::max(hi, c);
+  for (const glm::ivec3& c : full_positions(grid)) lo = glm::min(lo, c), hi = glm::max(hi, c);
   EXPECT_EQ(grid.full_box_lo(), lo);
   EXPECT_EQ(grid.full_box_hi(), hi);
   EXPECT_EQ(lo, glm::ivec3(1, 3, 1));
@@ -119,7 +129,7 @@ TEST(SupervoxelGrid, DilatedIsFullWhereAFullOneIsWithinR) {
       for (int y = 0; y < g.counts().y; ++y)
         for (int x = 0; x < g.counts().x; ++x) {
           bool want = false;
-          for (const glm::ivec3& c : grid.full_positions())
+          for (const glm::ivec3& c : full_positions(grid))
             want |= glm::all(glm::lessThanEqual(glm::abs(c + r - glm::ivec3(x, y, z)), glm::ivec3(r)));
           ASSERT_EQ(g.full({x, y, z}), want) << "r " << r << " at " << x << " " << y << " " << z;
           if (want) ++full, lo = glm::min(lo, glm::ivec3(x, y, z)), hi = glm::max(hi, glm::ivec3(x, y, z));
@@ -172,7 +182,7 @@ TEST(SupervoxelWalk, RunsAreThePartsOfTheRayInFullSupervoxels) {
     std::uniform_real_distribution<double> unit(0, 1);
     std::vector<glm::dvec3> directions = {{1, 0, 0}, {0, -1, 0}, {0, 0, 1}, {1, 1, 1}, {-1, 1, 0}, {1, -1, -1}};
     for (int i = 0; i < 200; ++i) directions.push_back({gauss(rng), gauss(rng), gauss(rng)});
-    const std::vector<glm::ivec3> full = grid.full_positions();
+    const std::vector<glm::ivec3> full = full_positions(grid);
     int rays = 0;
     for (const glm::dvec3& dir : directions) {
       const glm::dvec3 d = glm::normalize(dir);

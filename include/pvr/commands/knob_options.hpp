@@ -32,8 +32,6 @@ class KnobOptions {
   // Whether the option NAME ("step") was given, and its text (a flag's: what it stands for).
   bool given(const std::string& name) const;
   std::string text(const std::string& name) const;
-  // The options given, by name.
-  std::vector<std::string> given_names() const;
 
   // Sets every given option of the table on s, in the table's order.
   template <class S>

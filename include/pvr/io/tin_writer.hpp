@@ -40,12 +40,11 @@ class TinWriter {
 
   // A triangle of grid points, counter-clockwise in (column, row); needs the DEM.
   void add_triangle(glm::ivec2 a, glm::ivec2 b, glm::ivec2 c);
-  // By position: the next vertex (number vertices_given()), then triangles of
+  // By position: the next vertex (numbered from 0 in the order given), then triangles of
   // given vertices; each vertex is written when a triangle first uses it.
   // Throws InputError for an index not given yet.
   void add_vertex(glm::ivec2 grid_point, double height);
   void add_indexed_triangle(std::uint32_t a, std::uint32_t b, std::uint32_t c);
-  std::size_t vertices_given() const { return given_.size(); }
 
   void close();  // completes the file; throws Error on an I/O failure
 

@@ -28,8 +28,6 @@ enum class Compositing { Tree, BinarySwap, Scanlines };
 inline constexpr EnumNames<Compositing, 3> kCompositingNames{
     "compositing", {{{Compositing::Tree, "tree"}, {Compositing::BinarySwap, "binary-swap"}, {Compositing::Scanlines, "scanlines"}}}};
 std::string to_string(Compositing c);
-// "tree", "binary-swap" or "scanlines"; throws InputError naming --compositing otherwise.
-Compositing parse_compositing(const std::string& text);
 
 struct PipelineContext;
 

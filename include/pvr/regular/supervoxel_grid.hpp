@@ -56,7 +56,6 @@ class SupervoxelGrid {
   // when none is full): rays and pixels outside it need no walk.
   glm::ivec3 full_box_lo() const { return full_lo_; }
   glm::ivec3 full_box_hi() const { return full_hi_; }
-  std::vector<glm::ivec3> full_positions() const;
   // Full supervoxels with index in [lo, hi) (supervoxel coordinates): for load balancing.
   std::size_t full_count_in(glm::ivec3 lo, glm::ivec3 hi) const;
 
