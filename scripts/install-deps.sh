@@ -16,6 +16,7 @@ packages=(
   libpugixml-dev zlib1g-dev                      # VTK XML files: the XML, zlib-compressed arrays
   xvfb imagemagick                               # headless Tk tests, GUI screenshots
   clang libclang-rt-14-dev                       # the libFuzzer target of the frame parser
+  clang-format-14                                # the house style (scripts/format.sh, the clang_format ctest)
   python3-matplotlib                             # benchmark plots
 )
 

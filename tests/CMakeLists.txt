@@ -48,6 +48,8 @@ pvr_module_test(tin)
 pvr_module_test(net)
 pvr_module_test(scenes)
 pvr_test(test_module_order test_module_order.cpp)  # src/modules.txt: the order of all of them
+# Every C++ source as .clang-format has it.
+add_test(NAME clang_format COMMAND ${PROJECT_SOURCE_DIR}/scripts/format.sh --check)
 pvr_module_test(commands)
 add_dependencies(test_commands pvr_cli)
 

@@ -62,9 +62,9 @@ std::vector<std::string> violations(const fs::path& root, const ModuleTable& tab
         std::smatch m;
         if (!std::regex_search(line, m, include)) continue;
         const std::string target = m[1];
-        const bool allowed = within(target, module) ||
-                             std::any_of(row->second.begin(), row->second.end(),
-                                         [&](const std::string& a) { return within(target, a); });
+        const bool allowed =
+            within(target, module) || std::any_of(row->second.begin(), row->second.end(),
+                                                  [&](const std::string& a) { return within(target, a); });
         if (allowed) continue;
         found.push_back(where + ":" + std::to_string(number) + ": includes pvr/" + target + "/, above " + module);
       }
@@ -88,8 +88,10 @@ TEST(ModuleOrder, TheCheckFindsAnUpwardInclude) {
   fs::create_directories(root / "src" / "core");
   fs::create_directories(root / "src" / "pipeline");
   fs::create_directories(root / "include" / "pvr" / "core");
-  std::ofstream(root / "src" / "core" / "a.cpp") << "#include \"pvr/core/a.hpp\"\n#include \"pvr/regular/ray_caster.hpp\"\n";
-  std::ofstream(root / "src" / "pipeline" / "b.cpp") << "#include \"pvr/core/a.hpp\"\n  #  include \"pvr/regular/x.hpp\"\n";
+  std::ofstream(root / "src" / "core" / "a.cpp")
+      << "#include \"pvr/core/a.hpp\"\n#include \"pvr/regular/ray_caster.hpp\"\n";
+  std::ofstream(root / "src" / "pipeline" / "b.cpp")
+      << "#include \"pvr/core/a.hpp\"\n  #  include \"pvr/regular/x.hpp\"\n";
   std::ofstream(root / "include" / "pvr" / "core" / "a.hpp") << "#include <vector>\n";
   fs::create_directories(root / "src" / "stray");
   std::ofstream(root / "src" / "stray" / "c.cpp") << "\n";
@@ -118,8 +120,8 @@ TEST(ModuleOrder, FoldersOfAModuleFollowTheirRows) {
   const auto found = violations(root, table);
   const std::set<std::string> sorted(found.begin(), found.end());
   EXPECT_EQ(sorted, (std::set<std::string>{"src/m/low/l.cpp:1: includes pvr/m/high/, above m/low",
-                                            "src/m/low/l.cpp:2: includes pvr/m/, above m/low",
-                                            "src/m/stray/s.cpp: module 'm/stray' is not in the table"}));
+                                           "src/m/low/l.cpp:2: includes pvr/m/, above m/low",
+                                           "src/m/stray/s.cpp: module 'm/stray' is not in the table"}));
 }
 
 }  // namespace

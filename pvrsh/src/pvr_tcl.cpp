@@ -9,8 +9,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "pvr/io/image_io.hpp"
 #include "pvr/io/height_field.hpp"
+#include "pvr/io/image_io.hpp"
 #include "pvr/io/tin_writer.hpp"
 #include "pvr/io/volume_readers.hpp"
 #include "pvr/irregular/mesh/mesh_readers.hpp"
@@ -79,7 +79,10 @@ int type_from(Tcl_Interp* interp, Tcl_Obj* obj, MessageType& out) {
       return TCL_OK;
     }
   }
-  return error(interp, "bad message type \"" + name + "\": must be HELLO, AUTH, OPEN, SET, RENDER, IMAGE, STATUS, PERF, ERROR, CLOSE, BYE, TIN, or TIN_PART");
+  return error(
+      interp,
+      "bad message type \"" + name +
+          "\": must be HELLO, AUTH, OPEN, SET, RENDER, IMAGE, STATUS, PERF, ERROR, CLOSE, BYE, TIN, or TIN_PART");
 }
 
 // ---- decoders: ::pvr::wire::decoder ?limit? -> a command with feed / finish
@@ -118,7 +121,8 @@ int new_decoder(ClientData, Tcl_Interp* interp, int objc, Tcl_Obj* const objv[])
   Tcl_WideInt limit = Tcl_WideInt(pvr::kDefaultPayloadLimit);
   if (objc > 2) return wrong_args(interp, objc, objv, 1, "?limit?");
   if (objc == 2 && (Tcl_GetWideIntFromObj(interp, objv[1], &limit) != TCL_OK || limit < 0)) {
-    return error(interp, "decoder: expected a non-negative byte limit but got \"" + std::string(Tcl_GetString(objv[1])) + "\"");
+    return error(interp,
+                 "decoder: expected a non-negative byte limit but got \"" + std::string(Tcl_GetString(objv[1])) + "\"");
   }
   static int counter = 0;
   const std::string name = "::pvr::wire::decoder" + std::to_string(++counter);
@@ -153,7 +157,8 @@ int encode_command(ClientData, Tcl_Interp* interp, int objc, Tcl_Obj* const objv
   if (which == 0) {  // hello lowest highest name
     int lo, hi;
     if (objc != 5) return wrong_args(interp, objc, objv, 2, "lowest highest name");
-    if (Tcl_GetIntFromObj(interp, objv[2], &lo) != TCL_OK || Tcl_GetIntFromObj(interp, objv[3], &hi) != TCL_OK) return TCL_ERROR;
+    if (Tcl_GetIntFromObj(interp, objv[2], &lo) != TCL_OK || Tcl_GetIntFromObj(interp, objv[3], &hi) != TCL_OK)
+      return TCL_ERROR;
     out = pvr::encode_hello({std::uint16_t(lo), std::uint16_t(hi), utf8_of(objv[4])});
   } else if (which == 1) {
     if (objc != 3) return wrong_args(interp, objc, objv, 2, "string");
@@ -168,7 +173,9 @@ int encode_command(ClientData, Tcl_Interp* interp, int objc, Tcl_Obj* const objv
     Tcl_Obj** items = nullptr;
     if (objc != 3) return wrong_args(interp, objc, objv, 2, "optionValueList");
     if (Tcl_ListObjGetElements(interp, objv[2], &n, &items) != TCL_OK) return TCL_ERROR;
-    if (n % 2) return error(interp, "encode " + std::string(kinds[which]) + ": the option list must have an even number of elements");
+    if (n % 2)
+      return error(interp,
+                   "encode " + std::string(kinds[which]) + ": the option list must have an even number of elements");
     pvr::OptionList options;
     for (int i = 0; i < n; i += 2) options.emplace_back(utf8_of(items[i]), utf8_of(items[i + 1]));
     out = pvr::encode_set(options);
@@ -242,12 +249,14 @@ int image_command(ClientData, Tcl_Interp* interp, int objc, Tcl_Obj* const objv[
       Tcl_SetObjResult(interp, bytes_obj(rgb));
     } else if (which == 2) {
       if (!g_tk_ready) {
-        if (!Tcl_PkgPresent(interp, "Tk", "8.6", 0)) return error(interp, "image photo: Tk is not loaded (run pvrsh with a display)");
+        if (!Tcl_PkgPresent(interp, "Tk", "8.6", 0))
+          return error(interp, "image photo: Tk is not loaded (run pvrsh with a display)");
         if (!Tk_InitStubs(interp, "8.6", 0)) return TCL_ERROR;
         g_tk_ready = true;
       }
       Tk_PhotoHandle photo = Tk_FindPhoto(interp, Tcl_GetString(objv[3]));
-      if (!photo) return error(interp, "image photo: \"" + std::string(Tcl_GetString(objv[3])) + "\" is not a photo image");
+      if (!photo)
+        return error(interp, "image photo: \"" + std::string(Tcl_GetString(objv[3])) + "\" is not a photo image");
       Tk_PhotoImageBlock block;
       block.pixelPtr = const_cast<unsigned char*>(rgb.data());
       block.width = int(m.width);
@@ -303,8 +312,9 @@ int tin_writer_command(ClientData data, Tcl_Interp* interp, int objc, Tcl_Obj* c
     const pvr::TinPartMessage m = pvr::decode_tin_part(frame_of(MessageType::TinPart, objv[2]));
     if (std::int64_t(m.level) != state->level) {
       if (std::int64_t(m.level) != state->level + 1 || m.first_vertex != 0) {
-        throw pvr::ProtocolFailure(pvr::ProtocolError::MalformedPayload,
-                                   "TIN_PART payload: level " + std::to_string(m.level) + " after level " + std::to_string(state->level));
+        throw pvr::ProtocolFailure(
+            pvr::ProtocolError::MalformedPayload,
+            "TIN_PART payload: level " + std::to_string(m.level) + " after level " + std::to_string(state->level));
       }
       if (state->writer) state->writer->close();
       state->writer.reset();
@@ -312,12 +322,14 @@ int tin_writer_command(ClientData data, Tcl_Interp* interp, int objc, Tcl_Obj* c
       state->vertices = state->triangles = 0;
       if (!state->path.empty()) {
         const std::string out = state->hierarchy ? pvr::hierarchy_path(state->path, m.epsilon) : state->path;
-        state->writer = std::make_unique<pvr::TinWriter>(out, pvr::TinGrid{m.description, m.x0, m.y0, m.dx, m.dy}, state->georef);
+        state->writer =
+            std::make_unique<pvr::TinWriter>(out, pvr::TinGrid{m.description, m.x0, m.y0, m.dx, m.dy}, state->georef);
       }
     }
     if (m.first_vertex != state->vertices) {
       throw pvr::ProtocolFailure(pvr::ProtocolError::MalformedPayload, "TIN_PART payload: its vertices start at " +
-                                     std::to_string(m.first_vertex) + ", after " + std::to_string(state->vertices));
+                                                                           std::to_string(m.first_vertex) + ", after " +
+                                                                           std::to_string(state->vertices));
     }
     for (const auto& v : m.vertices) {
       if (state->writer) state->writer->add_vertex({v.column, v.row}, v.height);
@@ -327,7 +339,8 @@ int tin_writer_command(ClientData data, Tcl_Interp* interp, int objc, Tcl_Obj* c
       if (state->writer) state->writer->add_indexed_triangle(t[0], t[1], t[2]);
     }
     state->triangles += m.triangles.size();
-    Tcl_Obj* items[3] = {Tcl_NewWideIntObj(m.level), Tcl_NewDoubleObj(m.epsilon), Tcl_NewWideIntObj(Tcl_WideInt(state->triangles))};
+    Tcl_Obj* items[3] = {Tcl_NewWideIntObj(m.level), Tcl_NewDoubleObj(m.epsilon),
+                         Tcl_NewWideIntObj(Tcl_WideInt(state->triangles))};
     Tcl_SetObjResult(interp, Tcl_NewListObj(3, items));
     return TCL_OK;
   } catch (const pvr::ProtocolFailure& e) {
@@ -342,7 +355,8 @@ void delete_tin_writer(ClientData data) { delete static_cast<TinWriterState*>(da
 int new_tin_writer(ClientData, Tcl_Interp* interp, int objc, Tcl_Obj* const objv[]) {
   int georef = 0, levels = 1;
   if (objc != 4) return wrong_args(interp, objc, objv, 1, "path georef levels");
-  if (Tcl_GetBooleanFromObj(interp, objv[2], &georef) != TCL_OK || Tcl_GetIntFromObj(interp, objv[3], &levels) != TCL_OK) {
+  if (Tcl_GetBooleanFromObj(interp, objv[2], &georef) != TCL_OK ||
+      Tcl_GetIntFromObj(interp, objv[3], &levels) != TCL_OK) {
     return TCL_ERROR;
   }
   auto state = std::make_unique<TinWriterState>();
@@ -361,7 +375,8 @@ int new_tin_writer(ClientData, Tcl_Interp* interp, int objc, Tcl_Obj* const objv
 Tcl_Obj* json_obj(const nlohmann::json& j) {
   if (j.is_object()) {
     Tcl_Obj* d = Tcl_NewDictObj();
-    for (auto it = j.begin(); it != j.end(); ++it) Tcl_DictObjPut(nullptr, d, string_obj(it.key()), json_obj(it.value()));
+    for (auto it = j.begin(); it != j.end(); ++it)
+      Tcl_DictObjPut(nullptr, d, string_obj(it.key()), json_obj(it.value()));
     return d;
   }
   if (j.is_array()) {
@@ -438,7 +453,8 @@ Tcl_Obj* format_list(Tcl_Interp* interp, const pvr::FormatRegistry<Data>& regist
   Tcl_Obj* list = Tcl_NewListObj(0, nullptr);
   for (const pvr::Format<Data>& f : registry.formats()) {
     Tcl_Obj* extensions = Tcl_NewListObj(0, nullptr);
-    for (const std::string& e : f.extensions) Tcl_ListObjAppendElement(interp, extensions, Tcl_NewStringObj(e.c_str(), -1));
+    for (const std::string& e : f.extensions)
+      Tcl_ListObjAppendElement(interp, extensions, Tcl_NewStringObj(e.c_str(), -1));
     Tcl_Obj* row[] = {Tcl_NewStringObj(f.name.c_str(), -1), extensions, Tcl_NewStringObj(f.help.c_str(), -1)};
     Tcl_ListObjAppendElement(interp, list, Tcl_NewListObj(3, row));
   }

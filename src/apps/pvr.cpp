@@ -22,7 +22,8 @@ int main(int argc, char** argv) {
     MPI_Comm_rank(MPI_COMM_WORLD, &rank);
     // Ranks sharing a node share its cores, unless OMP_NUM_THREADS says otherwise.
     const char* local = std::getenv("OMPI_COMM_WORLD_LOCAL_SIZE");
-    if (!std::getenv("OMP_NUM_THREADS") && local) omp_set_num_threads(std::max(1, omp_get_num_procs() / std::max(1, std::atoi(local))));
+    if (!std::getenv("OMP_NUM_THREADS") && local)
+      omp_set_num_threads(std::max(1, omp_get_num_procs() / std::max(1, std::atoi(local))));
   }
   const auto finish = [&](int code) {
     if (mpi) MPI_Finalize();
@@ -67,7 +68,8 @@ int main(int argc, char** argv) {
     return fail(e.what(), 2);
   } catch (const std::bad_alloc&) {
     return fail("out of memory: the data or the images do not fit in this machine's memory (" +
-                    pvr::format_bytes(double(pvr::memory_limit())) + "); --max-memory refuses them before they are read",
+                    pvr::format_bytes(double(pvr::memory_limit())) +
+                    "); --max-memory refuses them before they are read",
                 1);
   } catch (const std::exception& e) {
     return fail(std::string("error: ") + e.what(), 1);

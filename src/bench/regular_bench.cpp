@@ -53,7 +53,8 @@ struct Measured {
 
 // Renders each view with each caster in turn, `repeats` times.
 std::vector<Measured> side_by_side(const std::vector<const RayCaster*>& casters, const std::vector<CameraSpec>& views,
-                                   int size, int repeats, const std::function<void(std::size_t, std::size_t, const Image&)>& each = {}) {
+                                   int size, int repeats,
+                                   const std::function<void(std::size_t, std::size_t, const Image&)>& each = {}) {
   std::vector<Measured> out(casters.size());
   for (int r = 0; r < repeats; ++r) {
     for (std::size_t v = 0; v < views.size(); ++v) {
@@ -88,13 +89,14 @@ struct BenchDataset {
 
 // Figure 12: PARC against naive under light, medium and heavy shading.
 void parc_vs_naive(const std::string& dir, const std::vector<BenchDataset>& datasets, int image_size) {
-  auto csv = open_csv(dir, "regular_parc_vs_naive.csv",
-                      "dataset,dims,image,shading,mode,median_ms,samples_per_frame,samples_per_s,full_fraction,speedup");
+  auto csv =
+      open_csv(dir, "regular_parc_vs_naive.csv",
+               "dataset,dims,image,shading,mode,median_ms,samples_per_frame,samples_per_s,full_fraction,speedup");
   for (const auto& [spec, tf_path, views_count, repeats] : datasets) {
     const Volume volume = read_volume(spec);
     const TransferFunction tf = TransferFunction::read_file(tf_path);
-    const std::string dims = std::to_string(volume.dims.x) + "x" + std::to_string(volume.dims.y) + "x" +
-                             std::to_string(volume.dims.z);
+    const std::string dims =
+        std::to_string(volume.dims.x) + "x" + std::to_string(volume.dims.y) + "x" + std::to_string(volume.dims.z);
     for (Shading shading : {Shading::None, Shading::Phong, Shading::PhongSobel}) {
       VolumeRenderSettings parc, naive;
       parc.shading = naive.shading = shading;
@@ -105,12 +107,12 @@ void parc_vs_naive(const std::string& dir, const std::vector<BenchDataset>& data
       for (int i = 0; i < 2; ++i) {
         const double ms = median(m[i].ms);
         const double spf = double(m[i].samples) / m[i].frames;
-        csv << display_name(spec) << ',' << dims << ',' << image_size << ',' << to_string(shading) << ',' << (i ? "naive" : "parc")
-            << ',' << ms << ',' << spf << ',' << spf / (ms * 1e-3) << ',' << double(m[i].full) / m[i].supervoxels << ','
-            << (i ? 1.0 : speedup) << '\n';
+        csv << display_name(spec) << ',' << dims << ',' << image_size << ',' << to_string(shading) << ','
+            << (i ? "naive" : "parc") << ',' << ms << ',' << spf << ',' << spf / (ms * 1e-3) << ','
+            << double(m[i].full) / m[i].supervoxels << ',' << (i ? 1.0 : speedup) << '\n';
       }
-      std::printf("%-16s %-12s parc %8.1f ms  naive %8.1f ms  speedup %.2f  samples %.2fx\n", display_name(spec).c_str(),
-                  to_string(shading).c_str(), median(m[0].ms), median(m[1].ms), speedup,
+      std::printf("%-16s %-12s parc %8.1f ms  naive %8.1f ms  speedup %.2f  samples %.2fx\n",
+                  display_name(spec).c_str(), to_string(shading).c_str(), median(m[0].ms), median(m[1].ms), speedup,
                   double(m[1].samples) / double(std::max<std::uint64_t>(1, m[0].samples)));
       std::fflush(stdout);
     }
@@ -135,10 +137,12 @@ void tradeoff(const std::string& dir, const std::string& spec, const std::string
   }
   std::printf("reference (step %.4f, double, exact, no ert, no presence): %.0f ms/frame\n", reference.settings().step,
               median(ref_ms));
-  auto csv = open_csv(dir, "regular_tradeoff.csv",
-                      "step,classification,exponential,ert,supervoxel,median_ms,rms_255,psnr_db,max_abs_255,samples_per_frame");
+  auto csv = open_csv(
+      dir, "regular_tradeoff.csv",
+      "step,classification,exponential,ert,supervoxel,median_ms,rms_255,psnr_db,max_abs_255,samples_per_frame");
   csv << reference.settings().step << ",reference,reference,1,0," << median(ref_ms) << ",0,inf,0,0\n";
-  const std::vector<double> steps = quick ? std::vector<double>{0.5, 1.0} : std::vector<double>{0.25, 0.5, 1.0, 1.5, 2.0};
+  const std::vector<double> steps =
+      quick ? std::vector<double>{0.5, 1.0} : std::vector<double>{0.25, 0.5, 1.0, 1.5, 2.0};
   const std::vector<double> erts = quick ? std::vector<double>{0.995} : std::vector<double>{0.9, 0.98, 0.995, 1.0};
   const std::vector<int> ks = quick ? std::vector<int>{4} : std::vector<int>{2, 4, 8};
   for (double step : steps) {
@@ -169,21 +173,22 @@ void tradeoff(const std::string& dir, const std::string& spec, const std::string
       pointers.push_back(casters.back().get());
     }
     std::vector<std::vector<double>> rms(settings.size()), psnr(settings.size()), max_abs(settings.size());
-    const std::vector<Measured> m = side_by_side(pointers, views, image_size, repeats,
-                                                 [&](std::size_t c, std::size_t v, const Image& image) {
-                                                   const ImageDifference d = compare_rgb8(image, refs[v]);
-                                                   rms[c].push_back(d.rms * 255);
-                                                   psnr[c].push_back(d.psnr);
-                                                   max_abs[c].push_back(d.max_abs * 255);
-                                                 });
+    const std::vector<Measured> m =
+        side_by_side(pointers, views, image_size, repeats, [&](std::size_t c, std::size_t v, const Image& image) {
+          const ImageDifference d = compare_rgb8(image, refs[v]);
+          rms[c].push_back(d.rms * 255);
+          psnr[c].push_back(d.psnr);
+          max_abs[c].push_back(d.max_abs * 255);
+        });
     for (std::size_t c = 0; c < settings.size(); ++c) {
       const VolumeRenderSettings& s = settings[c];
-      csv << s.step << ',' << to_string(s.classification) << ',' << to_string(s.exponential) << ',' << s.ert << ',' << s.supervoxel << ','
-          << median(m[c].ms) << ',' << median(rms[c]) << ',' << median(psnr[c]) << ','
-          << *std::max_element(max_abs[c].begin(), max_abs[c].end()) << ','
-          << double(m[c].samples) / m[c].frames << '\n';
+      csv << s.step << ',' << to_string(s.classification) << ',' << to_string(s.exponential) << ',' << s.ert << ','
+          << s.supervoxel << ',' << median(m[c].ms) << ',' << median(rms[c]) << ',' << median(psnr[c]) << ','
+          << *std::max_element(max_abs[c].begin(), max_abs[c].end()) << ',' << double(m[c].samples) / m[c].frames
+          << '\n';
       std::printf("step %-5g %-13s %-6s ert %-5g k %-2d %7.1f ms  rms %5.2f/255\n", s.step,
-                  to_string(s.classification).c_str(), to_string(s.exponential).c_str(), s.ert, s.supervoxel, median(m[c].ms), median(rms[c]));
+                  to_string(s.classification).c_str(), to_string(s.exponential).c_str(), s.ert, s.supervoxel,
+                  median(m[c].ms), median(rms[c]));
     }
     std::fflush(stdout);
   }
@@ -200,7 +205,8 @@ void memory(const std::string& dir, const std::vector<BenchDataset>& datasets) {
       VolumeRenderSettings s;
       s.supervoxel = k;
       const RayCaster caster(volume, tf, s);
-      csv << display_name(spec) << ',' << voxel_type_name(volume.type) << ',' << volume.voxel_count() << ',' << k << ',' << volume.bytes() << ',' << caster.bytes() << ','
+      csv << display_name(spec) << ',' << voxel_type_name(volume.type) << ',' << volume.voxel_count() << ',' << k << ','
+          << volume.bytes() << ',' << caster.bytes() << ','
           << double(volume.bytes() + caster.bytes()) / volume.voxel_count() << '\n';
     }
   }
@@ -213,9 +219,10 @@ void export_raw(const std::string& spec, const std::string& path) {
   std::ofstream out(path, std::ios::binary);
   v.visit([&](const auto* voxels) { out.write(reinterpret_cast<const char*>(voxels), std::streamsize(v.bytes())); });
   if (!out) throw Error("cannot write " + path);
-  std::printf("{\"dims\": [%d, %d, %d], \"spacing\": [%.17g, %.17g, %.17g], \"type\": \"%s\", \"range\": [%.9g, %.9g]}\n",
-              v.dims.x, v.dims.y, v.dims.z, v.spacing.x, v.spacing.y, v.spacing.z, voxel_type_name(v.type).c_str(),
-              double(v.min_value), double(v.max_value));
+  std::printf(
+      "{\"dims\": [%d, %d, %d], \"spacing\": [%.17g, %.17g, %.17g], \"type\": \"%s\", \"range\": [%.9g, %.9g]}\n",
+      v.dims.x, v.dims.y, v.dims.z, v.spacing.x, v.spacing.y, v.spacing.z, voxel_type_name(v.type).c_str(),
+      double(v.min_value), double(v.max_value));
 }
 
 }  // namespace
@@ -231,8 +238,9 @@ int main(int argc, char** argv) {
   app.add_option("--large", large, "Edge of the generated large volume")->capture_default_str();
   app.add_flag("--quick", quick, "A small, fast subset (for a smoke run)");
   std::string export_spec, export_to;
-  app.add_option("--export", export_spec, "Write this volume's voxels (as stored, little-endian raw) to --to, "
-                                         "its layout as JSON on stdout (for the peers' benchmarks), and exit");
+  app.add_option("--export", export_spec,
+                 "Write this volume's voxels (as stored, little-endian raw) to --to, "
+                 "its layout as JSON on stdout (for the peers' benchmarks), and exit");
   app.add_option("--to", export_to, "Where --export writes");
   CLI11_PARSE(app, argc, argv);
   try {
@@ -242,7 +250,8 @@ int main(int argc, char** argv) {
     }
     std::filesystem::create_directories(out_dir);
     const std::string neghip = data_dir + "/volumes/neghip.slc", neghip_tf = source_dir + "/data/tf/neghip.tf";
-    const std::string blobs = "gen:blobs:" + std::to_string(quick ? 128 : large), blobs_tf = source_dir + "/data/tf/blobs.tf";
+    const std::string blobs = "gen:blobs:" + std::to_string(quick ? 128 : large),
+                      blobs_tf = source_dir + "/data/tf/blobs.tf";
     // The large volume gets fewer views: its naive render is slow.
     const std::vector<BenchDataset> datasets = {{neghip, neghip_tf, quick ? 2 : 8, quick ? 1 : 3},
                                                 {blobs, blobs_tf, quick ? 1 : 3, 1}};

@@ -14,9 +14,10 @@ std::string choice_list(const std::vector<std::string>& choices) {
 
 }  // namespace
 
-void KnobOptions::add_entry(const std::string& name, const std::string& help, KnobKind kind, const std::string& cli_flag,
-                            int values, bool required, bool positional, const std::vector<std::string>& choices,
-                            const std::string& default_text, const std::string& group) {
+void KnobOptions::add_entry(const std::string& name, const std::string& help, KnobKind kind,
+                            const std::string& cli_flag, int values, bool required, bool positional,
+                            const std::vector<std::string>& choices, const std::string& default_text,
+                            const std::string& group) {
   if (auto it = entries_.find(name); it != entries_.end()) {
     // Two kinds of data share the name (--ert, --balance): one option, both helps.
     Entry& e = it->second;

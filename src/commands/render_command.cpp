@@ -25,14 +25,15 @@ class RenderCommand : public Command {
     options_.add(mesh_scene_knobs(), "Tetrahedral meshes (sweep-plane ray caster)");
     const std::string mpi = "MPI pipeline (under mpirun)";
     options_.add(pipeline_knobs(), mpi);
-    subcommand_->get_option("dataset")->description("Volume file (" + volume_formats().extension_list() +
-                                                    ") or gen:blobs:SIZE; or a tetrahedral mesh (" +
-                                                    mesh_formats().extension_list() +
-                                                    "; .vtk: UNSTRUCTURED_GRID) or a PLOT3D XYZ file with --q");
+    subcommand_->get_option("dataset")->description(
+        "Volume file (" + volume_formats().extension_list() + ") or gen:blobs:SIZE; or a tetrahedral mesh (" +
+        mesh_formats().extension_list() + "; .vtk: UNSTRUCTURED_GRID) or a PLOT3D XYZ file with --q");
     // --cluster and --group are read before CLI11 (take_cluster_arguments): their order matters. Listed for --help.
-    subcommand_->add_option("--cluster", cluster_help_, "r,N | c[,N] | cache,1: a rendering, compositing or caching cluster")
+    subcommand_
+        ->add_option("--cluster", cluster_help_, "r,N | c[,N] | cache,1: a rendering, compositing or caching cluster")
         ->group(mpi);
-    subcommand_->add_option("--group", group_help_, "After --cluster: its clusters' group numbers, e.g. 0,0,1,1")->group(mpi);
+    subcommand_->add_option("--group", group_help_, "After --cluster: its clusters' group numbers, e.g. 0,0,1,1")
+        ->group(mpi);
   }
 
   int run(const CommandLine& line) override {
@@ -52,7 +53,8 @@ class RenderCommand : public Command {
     job.settings = scene.render;
     const PipelineOptions pipeline = pipeline_options(line);
     if (line.world > 1) return run_mesh_pipeline_job(job, scene.balance, pipeline);
-    if (!line.clusters.empty()) throw InputError("--cluster needs mpirun: one process renders the mesh " + dataset + " alone");
+    if (!line.clusters.empty())
+      throw InputError("--cluster needs mpirun: one process renders the mesh " + dataset + " alone");
     run_mesh_render_job(job);
     return 0;
   }

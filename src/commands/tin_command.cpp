@@ -10,7 +10,8 @@ namespace {
 class TinCommand : public Command {
  public:
   explicit TinCommand(CLI::App& app)
-      : Command(app.add_subcommand("tin", "Simplify a DEM into a TIN within a vertical error (decimation, Greedy-Cuts, insertion)")),
+      : Command(app.add_subcommand(
+            "tin", "Simplify a DEM into a TIN within a vertical error (decimation, Greedy-Cuts, insertion)")),
         options_(subcommand_) {
     options_.add(tin_knobs());
   }

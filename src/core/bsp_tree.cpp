@@ -6,7 +6,6 @@
 
 namespace pvr {
 
-
 glm::ivec3 BspTree::voxel_lo(int leaf) const { return nodes[std::size_t(leaves[std::size_t(leaf)])].lo * supervoxel; }
 
 glm::ivec3 BspTree::voxel_hi(int leaf) const {

@@ -50,7 +50,8 @@ Camera::Camera(const CameraSpec& spec, double radius, int width, int height)
   }
   const glm::dvec3 view = center - eye_;
   if (!(glm::length(view) > 0.0)) {
-    throw InputError("--eye and --center are the same point: the look-at view needs the eye away from the point it looks at");
+    throw InputError(
+        "--eye and --center are the same point: the look-at view needs the eye away from the point it looks at");
   }
   // Scaled first: the squared length of a far eye's view vector (1e300) overflows.
   forward_ = glm::normalize(view / std::max({std::abs(view.x), std::abs(view.y), std::abs(view.z)}));
@@ -68,7 +69,8 @@ Camera::Camera(const CameraSpec& spec, double radius, int width, int height)
   // Extremes of zoom (1e-308, 1e308) leave no finite, nonzero image plane to cast through.
   if (!std::isnormal(half_short) || !std::isnormal(half_short * std::max(aspect, 1.0 / aspect))) {
     throw InputError("zoom " + format_real(spec.zoom) + " is out of range for this view: the image would span " +
-                     format_real(2.0 * half_short) + (spec.projection == Projection::Perspective ? " (tangent)" : " units"));
+                     format_real(2.0 * half_short) +
+                     (spec.projection == Projection::Perspective ? " (tangent)" : " units"));
   }
   if (aspect >= 1.0) {
     half_height_ = half_short;

@@ -17,7 +17,8 @@ std::string one_line(const std::string& s) {
   for (const char c : s) {
     if (c == '\n') out += "\\n";
     else if (c == '\r') out += "\\r";
-    else if (static_cast<unsigned char>(c) < 0x20) out += "\\x" + std::string(1, "0123456789abcdef"[(c >> 4) & 15]) + "0123456789abcdef"[c & 15];
+    else if (static_cast<unsigned char>(c) < 0x20)
+      out += "\\x" + std::string(1, "0123456789abcdef"[(c >> 4) & 15]) + "0123456789abcdef"[c & 15];
     else out += c;
   }
   return out;

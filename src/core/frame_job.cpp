@@ -10,7 +10,9 @@ namespace {
 
 using S = FrameJob;
 
-std::string vector_text(const glm::dvec3& v) { return format_real(v.x) + "," + format_real(v.y) + "," + format_real(v.z); }
+std::string vector_text(const glm::dvec3& v) {
+  return format_real(v.x) + "," + format_real(v.y) + "," + format_real(v.z);
+}
 
 glm::dvec3 vector_of(const std::string& text, const Spelling& sp) {
   const auto v = parse_vector3(text);
@@ -19,7 +21,9 @@ glm::dvec3 vector_of(const std::string& text, const Spelling& sp) {
 }
 
 Knob<S> size_knob() {
-  Knob<S> k = other_knob<S>({.name = "size", .help = "Image size WxH (in sessions -imagesz X,Y)", .places = kEverywhere,
+  Knob<S> k = other_knob<S>({.name = "size",
+                             .help = "Image size WxH (in sessions -imagesz X,Y)",
+                             .places = kEverywhere,
                              .session_name = "imagesz"});
   k.kind = KnobKind::Other;
   k.set = [](S& s, const std::string& text, const Spelling& sp) {
@@ -33,8 +37,10 @@ Knob<S> size_knob() {
 }
 
 Knob<S> rotate_knob() {
-  Knob<S> k = other_knob<S>({.name = "rotate", .help = "Rotation axis and frames: X,Y,Z S,E:N (one frame at 0 by default)",
-                             .places = kCli | kWire, .cli_values = 2});
+  Knob<S> k = other_knob<S>({.name = "rotate",
+                             .help = "Rotation axis and frames: X,Y,Z S,E:N (one frame at 0 by default)",
+                             .places = kCli | kWire,
+                             .cli_values = 2});
   k.set = [](S& s, const std::string& text, const Spelling&) {
     const auto space = text.find(' ');
     s.rotation = parse_rotation(text.substr(0, space), space == std::string::npos ? "" : text.substr(space + 1));
@@ -44,7 +50,10 @@ Knob<S> rotate_knob() {
            format_real(s.rotation.end_degrees) + ":" + std::to_string(s.rotation.frames);
   };
   k.put = [](ByteWriter& w, const S& s) {
-    w.put(s.rotation.axis).put(s.rotation.start_degrees).put(s.rotation.end_degrees).put<std::int32_t>(s.rotation.frames);
+    w.put(s.rotation.axis)
+        .put(s.rotation.start_degrees)
+        .put(s.rotation.end_degrees)
+        .put<std::int32_t>(s.rotation.frames);
   };
   k.get = [](ByteReader& r, S& s) {
     s.rotation.axis = r.get<glm::dvec3>();
@@ -57,10 +66,11 @@ Knob<S> rotate_knob() {
 
 // The field of view in degrees; 0 is orthographic.
 Knob<S> perspective_knob() {
-  Knob<S> k = other_knob<S>({.name = "perspective",
-                             .help = "Perspective projection with this vertical field of view (degrees); 0: orthographic",
-                             .stats = "projection",
-                             .expected = "a field of view in degrees below 180 (0: orthographic)"});
+  Knob<S> k =
+      other_knob<S>({.name = "perspective",
+                     .help = "Perspective projection with this vertical field of view (degrees); 0: orthographic",
+                     .stats = "projection",
+                     .expected = "a field of view in degrees below 180 (0: orthographic)"});
   k.kind = KnobKind::Real;
   k.set = [expected = k.expected](S& s, const std::string& text, const Spelling& sp) {
     const auto fov = parse_finite_real(text);
@@ -82,7 +92,8 @@ Knob<S> perspective_knob() {
 
 // The look-at view: eye turns it on (empty: off) and carries center and up on the wire.
 Knob<S> eye_knob() {
-  Knob<S> k = other_knob<S>({.name = "eye", .help = "Look-at view: eye position X,Y,Z (replaces the rotation's view; empty: off)"});
+  Knob<S> k = other_knob<S>(
+      {.name = "eye", .help = "Look-at view: eye position X,Y,Z (replaces the rotation's view; empty: off)"});
   k.set = [](S& s, const std::string& text, const Spelling& sp) {
     if (text.empty()) {
       s.camera.look_at.reset();
@@ -141,14 +152,15 @@ const KnobTable<FrameJob>& frame_knobs() {
                     .help = "VTK XML files: the point-data array to render (\"\": the active scalars, else the first "
                             "one-component array)"},
                    &S::array, [](const std::string& v, const Spelling&) { return trim(v); }),
-      text_knob<S>({.name = "tf",
-                    .help = "Transfer function: a file (on the renderer's machine), or an inline list \"{s r g b o} ...\"",
-                    .required = true},
-                   &S::tf,
-                   [](const std::string& v, const Spelling&) {
-                     (void)load_transfer_function(v);  // refused now, with its file and line, not at the render
-                     return v;
-                   }),
+      text_knob<S>(
+          {.name = "tf",
+           .help = "Transfer function: a file (on the renderer's machine), or an inline list \"{s r g b o} ...\"",
+           .required = true},
+          &S::tf,
+          [](const std::string& v, const Spelling&) {
+            (void)load_transfer_function(v);  // refused now, with its file and line, not at the render
+            return v;
+          }),
       text_knob<S>({.name = "out",
                     .help = "Output path, printf-style frame number (out/f%03d.png); .png or .exr",
                     .places = kCli | kWire,
@@ -157,12 +169,15 @@ const KnobTable<FrameJob>& frame_knobs() {
       size_knob(),
       rotate_knob(),
       perspective_knob(),
-      real_knob<S>({.name = "zoom", .help = "Magnification (1 frames the data's bounding sphere)",
-                    .expected = "a magnification from 1e-09 to 1e+09"},
-                   [](auto& s) -> auto& { return s.camera.zoom; }, RealRange{kMinZoom, kMaxZoom}),
+      real_knob<S>(
+          {.name = "zoom",
+           .help = "Magnification (1 frames the data's bounding sphere)",
+           .expected = "a magnification from 1e-09 to 1e+09"},
+          [](auto& s) -> auto& { return s.camera.zoom; }, RealRange{kMinZoom, kMaxZoom}),
       eye_knob(),
-      look_at_field_knob({.name = "center", .help = "Look-at view: the point looked at, X,Y,Z", .places = kCli | kSession},
-                         &LookAt::center),
+      look_at_field_knob(
+          {.name = "center", .help = "Look-at view: the point looked at, X,Y,Z", .places = kCli | kSession},
+          &LookAt::center),
       look_at_field_knob({.name = "up", .help = "Look-at view: the up direction X,Y,Z", .places = kCli | kSession},
                          &LookAt::up),
       text_knob<S>({.name = "stats", .help = "Write per-frame statistics as JSON", .places = kCli}, &S::stats_path),

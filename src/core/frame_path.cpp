@@ -17,7 +17,8 @@ void validate_frame_pattern(const std::string& pattern, int frames) {
       continue;
     }
     std::size_t j = i + 1;
-    while (j < pattern.size() && (pattern[j] == '0' || pattern[j] == '-' || pattern[j] == '+' || pattern[j] == ' ')) ++j;
+    while (j < pattern.size() && (pattern[j] == '0' || pattern[j] == '-' || pattern[j] == '+' || pattern[j] == ' '))
+      ++j;
     while (j < pattern.size() && std::isdigit(static_cast<unsigned char>(pattern[j]))) ++j;
     if (j >= pattern.size() || (pattern[j] != 'd' && pattern[j] != 'i') || j - i > 6) {
       throw InputError("--out '" + pattern + "': only one integer conversion such as %d or %03d is allowed");

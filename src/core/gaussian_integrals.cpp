@@ -16,7 +16,8 @@ double erfcx(double y) {
   // Asymptotic series sum (-1)^n (2n-1)!! / (2y^2)^n; the first omitted term is
   // below 1e-16 of the sum at y = 25.
   const double r = 1.0 / (y * y);
-  return (1.0 - r * (0.5 - r * (0.75 - r * (1.875 - r * (6.5625 - r * (29.53125 - r * 162.421875)))))) / (y * std::sqrt(std::numbers::pi));
+  return (1.0 - r * (0.5 - r * (0.75 - r * (1.875 - r * (6.5625 - r * (29.53125 - r * 162.421875)))))) /
+         (y * std::sqrt(std::numbers::pi));
 }
 
 double dawson(double x) {
@@ -27,7 +28,8 @@ double dawson(double x) {
     // below 1e-19 of the sum at 0.2); Rybicki's sum below would cancel.
     const double x2 = x * x;
     double sum = 256.0 / 34459425.0;
-    for (const double c : {128.0 / 2027025.0, 64.0 / 135135.0, 32.0 / 10395.0, 16.0 / 945.0, 8.0 / 105.0, 4.0 / 15.0, 2.0 / 3.0, 1.0})
+    for (const double c :
+         {128.0 / 2027025.0, 64.0 / 135135.0, 32.0 / 10395.0, 16.0 / 945.0, 8.0 / 105.0, 4.0 / 15.0, 2.0 / 3.0, 1.0})
       sum = c - x2 * sum;
     return x * sum;
   }
@@ -50,7 +52,8 @@ double dawson(double x) {
   double e1 = std::exp(2.0 * xp * h);
   const double e2 = e1 * e1;
   double d1 = n0 + 1, d2 = d1 - 2.0, sum = 0.0;
-  for (int i = 1; i <= kTerms; ++i, d1 += 2.0, d2 -= 2.0, e1 *= e2) sum += c[std::size_t(i)] * (e1 / d1 + 1.0 / (d2 * e1));
+  for (int i = 1; i <= kTerms; ++i, d1 += 2.0, d2 -= 2.0, e1 *= e2)
+    sum += c[std::size_t(i)] * (e1 / d1 + 1.0 / (d2 * e1));
   value = std::exp(-xp * xp) * sum / std::sqrt(std::numbers::pi);
   return x < 0 ? -value : value;
 }
@@ -59,9 +62,9 @@ namespace {
 
 // Six-point Gauss-Legendre nodes and weights on [0, 1].
 constexpr std::array<double, 6> kNodes = {0.033765242898423975, 0.16939530676686776, 0.38069040695840156,
-                                          0.61930959304159844, 0.83060469323313224, 0.96623475710157603};
+                                          0.61930959304159844,  0.83060469323313224, 0.96623475710157603};
 constexpr std::array<double, 6> kWeights = {0.085662246189585178, 0.18038078652406930, 0.23395696728634552,
-                                            0.23395696728634552, 0.18038078652406930, 0.085662246189585178};
+                                            0.23395696728634552,  0.18038078652406930, 0.085662246189585178};
 
 }  // namespace
 
@@ -79,7 +82,8 @@ double transmittance_integral(double a, double b, double length, double* one_min
     const double m1 = A / 2 + B / 3;
     const double m2 = A * A / 3 + A * B / 2 + B * B / 5;
     const double m3 = A * A * A / 4 + 3 * A * A * B / 5 + A * B * B / 2 + B * B * B / 7;
-    const double m4 = A * A * A * A / 5 + 2 * A * A * A * B / 3 + 6 * A * A * B * B / 7 + A * B * B * B / 2 + B * B * B * B / 9;
+    const double m4 =
+        A * A * A * A / 5 + 2 * A * A * A * B / 3 + 6 * A * A * B * B / 7 + A * B * B * B / 2 + B * B * B * B / 9;
     const double k = length * (m1 - m2 / 2 + m3 / 6 - m4 / 24);
     if (one_minus) *one_minus = k;
     return length - k;

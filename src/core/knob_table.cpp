@@ -35,7 +35,8 @@ std::string RealRange::phrase() const {
   constexpr double inf = std::numeric_limits<double>::infinity();
   if (hi == inf && lo == 0.0) return lo_open ? "a positive number" : "a non-negative number";
   if (hi == inf) return std::string("a number ") + (lo_open ? "above " : "of at least ") + format_real(lo);
-  return "a number in " + std::string(lo_open ? "(" : "[") + format_real(lo) + ", " + format_real(hi) + (hi_open ? ")" : "]");
+  return "a number in " + std::string(lo_open ? "(" : "[") + format_real(lo) + ", " + format_real(hi) +
+         (hi_open ? ")" : "]");
 }
 
 namespace knob_detail {

@@ -42,8 +42,8 @@ void set_memory_limit(std::uint64_t bytes) { g_limit.store(bytes, std::memory_or
 void require_memory(double bytes, const std::string& what) {
   const double limit = double(memory_limit());
   if (!(bytes <= limit)) {
-    throw InputError(what + ": needs " + format_bytes(bytes) + ", more than the memory limit of " + format_bytes(limit) +
-                     " (--max-memory)");
+    throw InputError(what + ": needs " + format_bytes(bytes) + ", more than the memory limit of " +
+                     format_bytes(limit) + " (--max-memory)");
   }
 }
 

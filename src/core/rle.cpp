@@ -29,7 +29,8 @@ std::vector<std::uint8_t> rle_encode_rgb8(const std::vector<std::uint8_t>& rgb) 
     }
     // Literals until a run of two starts (or 128 literals).
     std::size_t lit = 1;
-    while (i + lit < n && lit < 128 && !(i + lit + 1 < n && same_pixel(p + 3 * (i + lit), p + 3 * (i + lit + 1)))) ++lit;
+    while (i + lit < n && lit < 128 && !(i + lit + 1 < n && same_pixel(p + 3 * (i + lit), p + 3 * (i + lit + 1))))
+      ++lit;
     out.push_back(std::uint8_t(lit - 1));
     out.insert(out.end(), p + 3 * i, p + 3 * (i + lit));
     i += lit;
@@ -46,16 +47,19 @@ std::vector<std::uint8_t> rle_decode_rgb8(const std::vector<std::uint8_t>& code,
     const std::size_t count = c < 128 ? std::size_t(c) + 1 : std::size_t(c) - 126;
     const std::size_t need = c < 128 ? 3 * count : 3;
     if (code.size() - i < need) throw Error("rle: code ends inside a run at byte " + std::to_string(i - 1));
-    if (out.size() / 3 + count > pixels) throw Error("rle: code decodes to more than " + std::to_string(pixels) + " pixels");
+    if (out.size() / 3 + count > pixels)
+      throw Error("rle: code decodes to more than " + std::to_string(pixels) + " pixels");
     if (c < 128) {
       out.insert(out.end(), code.begin() + std::ptrdiff_t(i), code.begin() + std::ptrdiff_t(i + need));
     } else {
-      for (std::size_t k = 0; k < count; ++k) out.insert(out.end(), code.begin() + std::ptrdiff_t(i), code.begin() + std::ptrdiff_t(i + 3));
+      for (std::size_t k = 0; k < count; ++k)
+        out.insert(out.end(), code.begin() + std::ptrdiff_t(i), code.begin() + std::ptrdiff_t(i + 3));
     }
     i += need;
   }
   if (out.size() != pixels * 3) {
-    throw Error("rle: code decodes to " + std::to_string(out.size() / 3) + " pixels, expected " + std::to_string(pixels));
+    throw Error("rle: code decodes to " + std::to_string(out.size() / 3) + " pixels, expected " +
+                std::to_string(pixels));
   }
   return out;
 }

@@ -44,8 +44,6 @@ SubImage crop(const SubImage& part, const PixelRect& rect) {
   return out;
 }
 
-void paste(const SubImage& part, Image& full) {
-  blend(part, PixelRect{0, 0, full.width(), full.height()}, full, true);
-}
+void paste(const SubImage& part, Image& full) { blend(part, PixelRect{0, 0, full.width(), full.height()}, full, true); }
 
 }  // namespace pvr

@@ -21,9 +21,7 @@ bool parse_number(const std::string& token, double& out) {
   return v.has_value();
 }
 
-ControlPoint point_from_numbers(const double* v) {
-  return ControlPoint{v[0], glm::dvec3(v[1], v[2], v[3]), v[4]};
-}
+ControlPoint point_from_numbers(const double* v) { return ControlPoint{v[0], glm::dvec3(v[1], v[2], v[3]), v[4]}; }
 
 }  // namespace
 
@@ -35,8 +33,8 @@ TransferFunction::TransferFunction(std::vector<ControlPoint> points, const std::
     const double components[] = {p.colour.r, p.colour.g, p.colour.b, p.opacity};
     for (double c : components) {
       if (!std::isfinite(c) || c < 0.0 || c > 1.0) {
-        throw input_error(source, describe_point(i) + ": colour and opacity must be in [0,1], found " +
-                                      std::to_string(c));
+        throw input_error(source,
+                          describe_point(i) + ": colour and opacity must be in [0,1], found " + std::to_string(c));
       }
     }
     if (!std::isfinite(p.scalar)) throw input_error(source, describe_point(i) + ": scalar is not finite");
@@ -66,9 +64,9 @@ TransferFunction TransferFunction::parse_text(std::string_view text, const std::
     for (std::string t; fields >> t;) tokens.push_back(t);
     if (tokens.empty()) continue;
     if (tokens.size() != 5) {
-      throw input_error_at_line(source, line_number,
-                                "expected 5 numbers 'scalar r g b opacity', found " + std::to_string(tokens.size()) +
-                                    " fields");
+      throw input_error_at_line(
+          source, line_number,
+          "expected 5 numbers 'scalar r g b opacity', found " + std::to_string(tokens.size()) + " fields");
     }
     double v[5];
     for (int k = 0; k < 5; ++k) {
@@ -92,7 +90,8 @@ TransferFunction TransferFunction::parse_text(std::string_view text, const std::
 
 TransferFunction TransferFunction::read_file(const std::string& path) {
   std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw input_error(path, "is a directory, expected a transfer function file");
+  if (std::filesystem::is_directory(path, ec))
+    throw input_error(path, "is a directory, expected a transfer function file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw input_error(path, "cannot open transfer function file");
   std::ostringstream text;
@@ -104,11 +103,20 @@ const FormatRegistry<TransferFunction>& transfer_function_formats() {
   static const FormatRegistry<TransferFunction> registry(
       "transfer function",
       {
-          {"inline list", {}, "\"{s r g b o} ...\": groups of five numbers, scalar, colour, opacity", 0,
+          {"inline list",
+           {},
+           "\"{s r g b o} ...\": groups of five numbers, scalar, colour, opacity",
+           0,
            [](const std::string& spec, const std::string&) { return TransferFunction::parse_list(spec, "--tf list"); },
-           [](const std::string& spec) { return spec.find('{') != std::string::npos; }, {}},
-          {"transfer function file", {}, "lines 'scalar r g b opacity', '#' comments (e.g. data/tf/neghip.tf)", 0,
-           [](const std::string& path, const std::string&) { return TransferFunction::read_file(path); }, {}, {}},
+           [](const std::string& spec) { return spec.find('{') != std::string::npos; },
+           {}},
+          {"transfer function file",
+           {},
+           "lines 'scalar r g b opacity', '#' comments (e.g. data/tf/neghip.tf)",
+           0,
+           [](const std::string& path, const std::string&) { return TransferFunction::read_file(path); },
+           {},
+           {}},
       });
   return registry;
 }
@@ -142,8 +150,7 @@ ColourOpacity TransferFunction::evaluate(double scalar) const {
   if (!(scalar > p.front().scalar)) return {p.front().colour, p.front().opacity};
   if (scalar >= p.back().scalar) return {p.back().colour, p.back().opacity};
   // First point strictly greater than scalar; its predecessor is <= scalar.
-  auto hi = std::upper_bound(p.begin(), p.end(), scalar,
-                             [](double s, const ControlPoint& c) { return s < c.scalar; });
+  auto hi = std::upper_bound(p.begin(), p.end(), scalar, [](double s, const ControlPoint& c) { return s < c.scalar; });
   auto lo = hi - 1;
   const double w = (scalar - lo->scalar) / (hi->scalar - lo->scalar);
   return {glm::mix(lo->colour, hi->colour, w), lo->opacity + (hi->opacity - lo->opacity) * w};

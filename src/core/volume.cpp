@@ -12,9 +12,7 @@
 
 namespace pvr {
 
-double Volume::voxel_unit() const {
-  return std::min({spacing.x, spacing.y, spacing.z});
-}
+double Volume::voxel_unit() const { return std::min({spacing.x, spacing.y, spacing.z}); }
 
 void Volume::update_range() {
   const std::size_t n = values.size() + values_u8.size() + values_u16.size();
@@ -44,7 +42,8 @@ void check_volume_geometry(const Volume& volume, const std::string& source) {
     }
   }
   const double extent = glm::length(volume.physical_extent());
-  if (!std::isfinite(extent)) throw input_error(source, "spacing " + spacings + ": the volume's extent overflows a double");
+  if (!std::isfinite(extent))
+    throw input_error(source, "spacing " + spacings + ": the volume's extent overflows a double");
   // The camera frames the extent's length, whose square must not underflow (below about 1e-154).
   if (!std::isnormal(extent * extent)) {
     throw input_error(source, "spacing " + spacings + ": the volume's extent " + format_real(extent) +
@@ -74,9 +73,9 @@ void allocate_voxels(Volume& volume, const std::string& source, VoxelType type) 
   if (volume.type == type && volume.values.size() + volume.values_u8.size() + volume.values_u16.size() == n) return;
   volume.type = type;
   const glm::ivec3 d = volume.dims;
-  require_memory(double(n) * double(volume.bytes_per_voxel()),
-                 source + ": " + std::to_string(d.x) + "x" + std::to_string(d.y) + "x" + std::to_string(d.z) + " " +
-                     voxel_type_name(type) + " voxels");
+  require_memory(double(n) * double(volume.bytes_per_voxel()), source + ": " + std::to_string(d.x) + "x" +
+                                                                   std::to_string(d.y) + "x" + std::to_string(d.z) +
+                                                                   " " + voxel_type_name(type) + " voxels");
   volume.values.clear();
   volume.values_u8.clear();
   volume.values_u16.clear();

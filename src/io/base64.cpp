@@ -15,7 +15,8 @@ constexpr std::array<int, 256> kValues = [] {
 
 }  // namespace
 
-std::vector<std::uint8_t> decode_base64(std::string_view text, std::size_t max_bytes, std::optional<Base64Failure>& failure) {
+std::vector<std::uint8_t> decode_base64(std::string_view text, std::size_t max_bytes,
+                                        std::optional<Base64Failure>& failure) {
   std::vector<std::uint8_t> out;
   out.reserve(std::min(max_bytes, text.size() / 4 * 3 + 3));
   int quartet[4];
@@ -25,11 +26,14 @@ std::vector<std::uint8_t> decode_base64(std::string_view text, std::size_t max_b
     const unsigned char c = static_cast<unsigned char>(text[i]);
     if (kValues[c] >= 0 && n == 0 && padding == 0 && i + 4 <= text.size() && out.size() + 3 <= max_bytes) {
       // The common case: a whole quartet of alphabet characters.
-      const int b = kValues[static_cast<unsigned char>(text[i + 1])], cc = kValues[static_cast<unsigned char>(text[i + 2])],
+      const int b = kValues[static_cast<unsigned char>(text[i + 1])],
+                cc = kValues[static_cast<unsigned char>(text[i + 2])],
                 d = kValues[static_cast<unsigned char>(text[i + 3])];
       if ((b | cc | d) >= 0) {
-        const std::uint32_t bits = std::uint32_t(kValues[c]) << 18 | std::uint32_t(b) << 12 | std::uint32_t(cc) << 6 | std::uint32_t(d);
-        out.push_back(std::uint8_t(bits >> 16)), out.push_back(std::uint8_t(bits >> 8)), out.push_back(std::uint8_t(bits));
+        const std::uint32_t bits =
+            std::uint32_t(kValues[c]) << 18 | std::uint32_t(b) << 12 | std::uint32_t(cc) << 6 | std::uint32_t(d);
+        out.push_back(std::uint8_t(bits >> 16)), out.push_back(std::uint8_t(bits >> 8)),
+            out.push_back(std::uint8_t(bits));
         i += 3;
         continue;
       }

@@ -58,7 +58,6 @@ std::size_t scalar_size(ScalarType type) {
   return 1;
 }
 
-
 std::vector<std::uint8_t> read_file_bytes(const std::string& path) {
   // A directory opens as a stream whose size reads as 2^63 - 1: refuse it first.
   std::error_code ec;
@@ -73,8 +72,8 @@ std::vector<std::uint8_t> read_file_bytes(const std::string& path) {
   return bytes;
 }
 
-std::vector<std::uint8_t> read_detached_data(const std::string& header, const std::string& field, const std::string& name,
-                                             const std::string& path) {
+std::vector<std::uint8_t> read_detached_data(const std::string& header, const std::string& field,
+                                             const std::string& name, const std::string& path) {
   try {
     return read_file_bytes(path);
   } catch (const InputError& e) {
@@ -90,8 +89,8 @@ void check_room(std::uint64_t values, double min_bytes_each, std::uint64_t avail
   const double need = double(values) * min_bytes_each;
   if (need > double(available)) {
     throw input_error(file, "truncated: " + what + ": " + std::to_string(values) + " values need at least " +
-                                std::to_string(std::uint64_t(std::ceil(need))) + " bytes, the file has " + std::to_string(available) +
-                                " left");
+                                std::to_string(std::uint64_t(std::ceil(need))) + " bytes, the file has " +
+                                std::to_string(available) + " left");
   }
 }
 
@@ -112,9 +111,9 @@ void decode_voxels(const std::vector<std::uint8_t>& bytes, std::uint64_t offset,
   const std::string layout = std::to_string(volume.dims.x) + "x" + std::to_string(volume.dims.y) + "x" +
                              std::to_string(volume.dims.z) + " " + scalar_type_name(type);
   if (have < need) {
-    throw input_error_at_offset(file, offset,
-                                "truncated: expected " + std::to_string(need) + " bytes of " + layout +
-                                    " data, found " + std::to_string(have));
+    throw input_error_at_offset(
+        file, offset,
+        "truncated: expected " + std::to_string(need) + " bytes of " + layout + " data, found " + std::to_string(have));
   }
   if (exact_size && have > need) {
     throw input_error_at_offset(file, offset,

@@ -2,13 +2,13 @@
 #include <cmath>
 #include <map>
 
-#include "pvr/core/strings.hpp"
-#include "pvr/io/header_lines.hpp"
+#include "dem_reading.hpp"
 #include "pvr/core/error.hpp"
 #include "pvr/core/number_parsing.hpp"
+#include "pvr/core/strings.hpp"
 #include "pvr/io/binary_data.hpp"
+#include "pvr/io/header_lines.hpp"
 #include "pvr/io/height_field.hpp"
-#include "dem_reading.hpp"
 
 namespace pvr {
 
@@ -25,7 +25,8 @@ HeightField read_esri_ascii(const std::string& path) {
     if (!header.next(line)) throw header.error("truncated: expected the grid values after the header");
     const auto f = HeaderLines::fields(line);
     if (f.empty()) continue;
-    if (parse_finite_real(f[0]) || f[0] == "nan" || f[0][0] == '-' || std::isdigit(static_cast<unsigned char>(f[0][0]))) {
+    if (parse_finite_real(f[0]) || f[0] == "nan" || f[0][0] == '-' ||
+        std::isdigit(static_cast<unsigned char>(f[0][0]))) {
       data_start = line_start;
       data_line = header.line_number();
       break;
@@ -40,8 +41,8 @@ HeightField read_esri_ascii(const std::string& path) {
   };
   const auto ncols = parse_integer(need("ncols")), nrows = parse_integer(need("nrows"));
   if (!ncols || !nrows || *ncols < 1 || *nrows < 1 || *ncols > kMaxGridSide || *nrows > kMaxGridSide) {
-    throw input_error(path, "ncols and nrows must be positive integers up to " + std::to_string(kMaxGridSide) + ", found '" +
-                                need("ncols") + "' and '" + need("nrows") + "'");
+    throw input_error(path, "ncols and nrows must be positive integers up to " + std::to_string(kMaxGridSide) +
+                                ", found '" + need("ncols") + "' and '" + need("nrows") + "'");
   }
   // Each height takes a digit and a separator: a header the data cannot fill is refused before allocating.
   check_room(std::uint64_t(*ncols) * std::uint64_t(*nrows), 2.0, bytes.size() - data_start + 1, path,
@@ -85,9 +86,10 @@ HeightField read_esri_ascii(const std::string& path) {
   for (std::size_t i = 0; i < count; ++i) {
     while (p < end && std::isspace(static_cast<unsigned char>(*p))) line_no += (*p++ == '\n');
     if (p >= end) {
-      throw input_error_at_line(path, last_line, "truncated: expected " + std::to_string(count) + " heights (" +
-                                                   std::to_string(hf.width) + "x" + std::to_string(hf.height) +
-                                                   "), found " + std::to_string(i));
+      throw input_error_at_line(path, last_line,
+                                "truncated: expected " + std::to_string(count) + " heights (" +
+                                    std::to_string(hf.width) + "x" + std::to_string(hf.height) + "), found " +
+                                    std::to_string(i));
     }
     const char* start = p;
     while (p < end && !std::isspace(static_cast<unsigned char>(*p))) ++p;
@@ -99,8 +101,9 @@ HeightField read_esri_ascii(const std::string& path) {
   }
   while (p < end && std::isspace(static_cast<unsigned char>(*p))) line_no += (*p++ == '\n');
   if (p < end) {
-    throw input_error_at_line(path, line_no, "more values than the header's " + std::to_string(hf.width) + "x" +
-                                                 std::to_string(hf.height) + " grid");
+    throw input_error_at_line(
+        path, line_no,
+        "more values than the header's " + std::to_string(hf.width) + "x" + std::to_string(hf.height) + " grid");
   }
   hf.description = path;
   return hf;

@@ -23,7 +23,9 @@ nlohmann::json FrameSequence::run(const RenderFrame& render) const {
     view.rotation_axis = job_.rotation.axis;
     view.rotation_degrees = angles_[f];
     const std::string detail = "frame " + std::to_string(f + 1) + "/" + std::to_string(n);
-    const Progress on_progress = [&](std::size_t done, std::size_t total) { progress.update(f * total + done, n * total, detail); };
+    const Progress on_progress = [&](std::size_t done, std::size_t total) {
+      progress.update(f * total + done, n * total, detail);
+    };
     nlohmann::json record = nlohmann::json::object();
     const Image image = render(int(f), view, on_progress, record);
     std::string path;

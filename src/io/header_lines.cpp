@@ -48,7 +48,8 @@ glm::ivec3 HeaderLines::to_dims(const std::vector<std::string>& f, std::size_t f
   return d;
 }
 
-glm::dvec3 HeaderLines::to_spacing(const std::vector<std::string>& f, std::size_t first, const std::string& what) const {
+glm::dvec3 HeaderLines::to_spacing(const std::vector<std::string>& f, std::size_t first,
+                                   const std::string& what) const {
   glm::dvec3 s;
   for (int a = 0; a < 3; ++a) {
     s[a] = to_real(f.at(first + a), what);

@@ -57,12 +57,13 @@ void set_dem_height(HeightField& hf, std::size_t i, double v, const std::optiona
 HeightField crop_height_field(const HeightField& dem, int c0, int r0, int w, int h) {
   if (c0 < 0 || r0 < 0 || w < 1 || h < 1 || c0 + w > dem.width || r0 + h > dem.height) {
     throw InputError(dem.description + ": the window " + std::to_string(w) + "x" + std::to_string(h) + " at (" +
-                     std::to_string(c0) + ", " + std::to_string(r0) + ") leaves the " + std::to_string(dem.width) + "x" +
-                     std::to_string(dem.height) + " grid");
+                     std::to_string(c0) + ", " + std::to_string(r0) + ") leaves the " + std::to_string(dem.width) +
+                     "x" + std::to_string(dem.height) + " grid");
   }
   HeightField out;
-  out.allocate(w, h, dem.description + " [" + std::to_string(w) + "x" + std::to_string(h) + " at " + std::to_string(c0) +
-                         "," + std::to_string(r0) + "]");
+  out.allocate(w, h,
+               dem.description + " [" + std::to_string(w) + "x" + std::to_string(h) + " at " + std::to_string(c0) +
+                   "," + std::to_string(r0) + "]");
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) {
       out.heights[out.index(x, y)] = dem.at(c0 + x, r0 + y);
@@ -91,14 +92,40 @@ const FormatRegistry<HeightField>& dem_formats() {
   static const FormatRegistry<HeightField> registry(
       "DEM",
       {
-          {"procedural DEM", {}, "gen:KIND:WxH[:SEED], KIND fractal, flat, spike, ridge, step, noise or islands", 0, procedural,
-           is_procedural_height_field, names_procedural_height_field},
-          {"ESRI ASCII grid", {".asc"}, "ncols, nrows, corner, cellsize, NODATA_value, then the rows", 0,
-           from_file<read_esri_ascii>, {}, {}},
-          {"USGS DEM", {".dem"}, "ASCII A, B (profiles) and C records of 1024 bytes", 0, from_file<read_usgs_dem>, {}, {}},
-          {"SRTM tile", {".hgt"}, "1201x1201 or 3601x3601 big-endian int16, -32768 a void", 0, from_file<read_srtm_hgt>, {},
+          {"procedural DEM",
+           {},
+           "gen:KIND:WxH[:SEED], KIND fractal, flat, spike, ridge, step, noise or islands",
+           0,
+           procedural,
+           is_procedural_height_field,
+           names_procedural_height_field},
+          {"ESRI ASCII grid",
+           {".asc"},
+           "ncols, nrows, corner, cellsize, NODATA_value, then the rows",
+           0,
+           from_file<read_esri_ascii>,
+           {},
            {}},
-          {"GeoTIFF", {".tif", ".tiff"}, "the first channel, GDAL's NODATA (through OpenImageIO)", 0, from_file<read_geotiff>, {},
+          {"USGS DEM",
+           {".dem"},
+           "ASCII A, B (profiles) and C records of 1024 bytes",
+           0,
+           from_file<read_usgs_dem>,
+           {},
+           {}},
+          {"SRTM tile",
+           {".hgt"},
+           "1201x1201 or 3601x3601 big-endian int16, -32768 a void",
+           0,
+           from_file<read_srtm_hgt>,
+           {},
+           {}},
+          {"GeoTIFF",
+           {".tif", ".tiff"},
+           "the first channel, GDAL's NODATA (through OpenImageIO)",
+           0,
+           from_file<read_geotiff>,
+           {},
            {}},
       },
       "gen:KIND:WxH (or a raw file with a layout)");

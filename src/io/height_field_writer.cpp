@@ -25,7 +25,8 @@ void write_esri_ascii(const std::string& path, const HeightField& dem) {
     for (int x = 0; x < dem.width; ++x)
       std::fprintf(f.get(), x + 1 < dem.width ? "%.17g " : "%.17g\n", dem.is_valid(x, y) ? dem.at(x, y) : nodata);
   }
-  if (std::ferror(f.get()) || std::fclose(f.release()) != 0) throw InputError(path + ": cannot write the DEM (disk full?)");
+  if (std::ferror(f.get()) || std::fclose(f.release()) != 0)
+    throw InputError(path + ": cannot write the DEM (disk full?)");
 }
 
 }  // namespace pvr

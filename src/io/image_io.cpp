@@ -67,7 +67,8 @@ Image read_image(const std::string& path) {
   std::string failed = oiio_plugin().info(path, info);
   if (!failed.empty()) throw input_error(path, failed);
   const int channels = info.channels;
-  if (channels < 3) throw input_error(path, "expected an RGB or RGBA image, found " + std::to_string(channels) + " channels");
+  if (channels < 3)
+    throw input_error(path, "expected an RGB or RGBA image, found " + std::to_string(channels) + " channels");
   require_image_memory(info.width, info.height, path);
   std::vector<float> data;
   failed = oiio_plugin().read_float(path, channels, data);

@@ -43,7 +43,8 @@ Volume read_metaimage(const std::string& path) {
     if (key == "ObjectType") {
       if (value != "Image") throw header.error("ObjectType '" + value + "' is not supported, expected Image");
     } else if (key == "NDims") {
-      if (header.to_integer(value, "NDims") != 3) throw header.error("NDims " + value + " is not supported, expected 3");
+      if (header.to_integer(value, "NDims") != 3)
+        throw header.error("NDims " + value + " is not supported, expected 3");
     } else if (key == "DimSize") {
       if (f.size() != 3) throw header.error("expected 3 values for DimSize, found " + std::to_string(f.size()));
       dims = header.to_dims(f, 0, "DimSize");
@@ -52,7 +53,9 @@ Volume read_metaimage(const std::string& path) {
       spacing = header.to_spacing(f, 0, key);
     } else if (key == "ElementType") {
       type = metaimage_scalar_type(value);
-      if (!type) throw header.error("unknown ElementType '" + value + "', expected MET_UCHAR, MET_SHORT, MET_USHORT, MET_FLOAT, ...");
+      if (!type)
+        throw header.error("unknown ElementType '" + value +
+                           "', expected MET_UCHAR, MET_SHORT, MET_USHORT, MET_FLOAT, ...");
     } else if (key == "ElementByteOrderMSB" || key == "BinaryDataByteOrderMSB") {
       order = parse_bool(header, value) ? ByteOrder::Big : ByteOrder::Little;
     } else if (key == "CompressedData") {
@@ -79,7 +82,8 @@ Volume read_metaimage(const std::string& path) {
   }
   const bool local = data_file == "LOCAL";
   const std::string data_path = local ? path : join_path(directory_of(path), data_file);
-  const std::vector<std::uint8_t> detached = local ? std::vector<std::uint8_t>{} : read_detached_data(path, "ElementDataFile", data_file, data_path);
+  const std::vector<std::uint8_t> detached =
+      local ? std::vector<std::uint8_t>{} : read_detached_data(path, "ElementDataFile", data_file, data_path);
   const std::vector<std::uint8_t>& data = local ? bytes : detached;
   const std::uint64_t offset = payload_offset(data, local ? header.offset() : 0, header_size,
                                               std::uint64_t(volume.voxel_count()) * scalar_size(*type), data_path);

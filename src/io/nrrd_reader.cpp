@@ -41,7 +41,9 @@ Volume read_nrrd(const std::string& path) {
     const auto f = HeaderLines::fields(value);
     if (field == "type") {
       type = nrrd_scalar_type(value);
-      if (!type) throw header.error("unknown type '" + value + "', expected an integer or float type such as uchar, short, ushort, float");
+      if (!type)
+        throw header.error("unknown type '" + value +
+                           "', expected an integer or float type such as uchar, short, ushort, float");
     } else if (field == "dimension") {
       dimension = int(header.to_integer(value, "dimension"));
       if (dimension != 3) throw header.error("dimension " + value + " is not supported, expected 3");
@@ -56,14 +58,15 @@ Volume read_nrrd(const std::string& path) {
       if (f.size() != 3) throw header.error("expected 3 space direction vectors");
       for (int a = 0; a < 3; ++a) {
         std::string v = f[a];
-        if (v.size() < 2 || v.front() != '(' || v.back() != ')') throw header.error("expected '(x,y,z)', found '" + v + "'");
+        if (v.size() < 2 || v.front() != '(' || v.back() != ')')
+          throw header.error("expected '(x,y,z)', found '" + v + "'");
         v = v.substr(1, v.size() - 2);
         double len2 = 0;
         int parts = 0;
         for (std::size_t start = 0; start <= v.size(); ++parts) {
           const auto comma = v.find(',', start);
-          const double c = header.to_real(v.substr(start, comma == std::string::npos ? std::string::npos : comma - start),
-                                          "space direction");
+          const double c = header.to_real(
+              v.substr(start, comma == std::string::npos ? std::string::npos : comma - start), "space direction");
           len2 += c * c;
           if (comma == std::string::npos) break;
           start = comma + 1;
@@ -81,7 +84,8 @@ Volume read_nrrd(const std::string& path) {
       else if (e == "big") order = ByteOrder::Big;
       else throw header.error("endian '" + value + "', expected little or big");
     } else if (field == "data file" || field == "datafile") {
-      if (f.empty() || value == "LIST" || f.size() > 1) throw header.error("data file '" + value + "': only a single file name is supported");
+      if (f.empty() || value == "LIST" || f.size() > 1)
+        throw header.error("data file '" + value + "': only a single file name is supported");
       data_file = value;
     } else if (field == "byte skip" || field == "byteskip") {
       byte_skip = header.to_integer(value, "byte skip");
@@ -94,7 +98,8 @@ Volume read_nrrd(const std::string& path) {
   if (!type) throw input_error(path, "header has no 'type:' field");
   if (dimension == 0) throw input_error(path, "header has no 'dimension:' field");
   if (!sizes) throw input_error(path, "header has no 'sizes:' field");
-  if (scalar_size(*type) > 1 && !order) throw input_error(path, "header has no 'endian:' field, needed for " + scalar_type_name(*type));
+  if (scalar_size(*type) > 1 && !order)
+    throw input_error(path, "header has no 'endian:' field, needed for " + scalar_type_name(*type));
 
   Volume volume;
   set_volume_dims(volume, *sizes, path);
@@ -108,15 +113,16 @@ Volume read_nrrd(const std::string& path) {
     detached = read_detached_data(path, "data file", data_file, data_path);
     offset = 0;
   } else if (!blank_seen) {
-    throw input_error_at_line(path, header.line_number(), "header ends without the blank line that precedes attached data");
+    throw input_error_at_line(path, header.line_number(),
+                              "header ends without the blank line that precedes attached data");
   }
   const std::vector<std::uint8_t>& data = data_file.empty() ? bytes : detached;
   HeaderLines skipper(data, data_path, offset);
   for (long long i = 0; i < line_skip; ++i) {
     if (!skipper.next(line)) throw input_error(data_path, "truncated: fewer lines than 'line skip' asks to skip");
   }
-  offset = payload_offset(data, skipper.offset(), byte_skip,
-                          std::uint64_t(volume.voxel_count()) * scalar_size(*type), data_path);
+  offset = payload_offset(data, skipper.offset(), byte_skip, std::uint64_t(volume.voxel_count()) * scalar_size(*type),
+                          data_path);
   decode_voxels(data, offset, *type, order.value_or(ByteOrder::Little), volume, data_path, /*exact_size=*/true);
   volume.description = path;
   return volume;

@@ -40,7 +40,8 @@ std::string write(const std::string& path, int width, int height, int channels, 
 std::unique_ptr<OIIO::ImageInput> open_input(const std::string& path, std::string& why) {
   std::string ext = std::filesystem::path(path).extension().string();
   for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
-  auto in = ext.size() > 1 ? OIIO::ImageInput::create(ext.substr(1)) : nullptr;  // "tif": that format's reader, unopened
+  auto in =
+      ext.size() > 1 ? OIIO::ImageInput::create(ext.substr(1)) : nullptr;  // "tif": that format's reader, unopened
   if (!in) {
     why = "no image reader for '" + ext + "' (" + OIIO::geterror() + ")";
     return nullptr;
@@ -48,7 +49,8 @@ std::unique_ptr<OIIO::ImageInput> open_input(const std::string& path, std::strin
   OIIO::ImageSpec spec;
   if (!in->open(path, spec)) {
     const std::string reason = in->geterror();
-    why = "cannot read image as " + std::string(in->format_name()) + ": " + (reason.empty() ? OIIO::geterror() : reason);
+    why =
+        "cannot read image as " + std::string(in->format_name()) + ": " + (reason.empty() ? OIIO::geterror() : reason);
     return nullptr;
   }
   return in;
@@ -70,8 +72,8 @@ std::string guarded(const char* failing, F&& f) {
 }
 
 bool exact_type(TypeDesc t) {
-  for (TypeDesc k : {TypeDesc::UINT8, TypeDesc::INT8, TypeDesc::UINT16, TypeDesc::INT16, TypeDesc::UINT32, TypeDesc::INT32,
-                     TypeDesc::HALF, TypeDesc::FLOAT, TypeDesc::DOUBLE})
+  for (TypeDesc k : {TypeDesc::UINT8, TypeDesc::INT8, TypeDesc::UINT16, TypeDesc::INT16, TypeDesc::UINT32,
+                     TypeDesc::INT32, TypeDesc::HALF, TypeDesc::FLOAT, TypeDesc::DOUBLE})
     if (t == k) return true;
   return false;
 }
@@ -124,7 +126,8 @@ std::string read_heights(const std::string& path, std::vector<double>& heights) 
   // Floats are converted as usual; integers read in their own type, as
   // OpenImageIO's conversion to float would normalise them (int16 32767 -> 1.0).
   std::vector<std::uint8_t> raw(heights.size() * (floating ? sizeof(double) : type.size()));
-  if (!in->read_image(0, 0, 0, 1, floating ? TypeDesc::DOUBLE : type, raw.data())) return "cannot read image: " + in->geterror();
+  if (!in->read_image(0, 0, 0, 1, floating ? TypeDesc::DOUBLE : type, raw.data()))
+    return "cannot read image: " + in->geterror();
   if (floating) widen<double>(raw, heights);
   else if (type == TypeDesc::UINT8) widen<std::uint8_t>(raw, heights);
   else if (type == TypeDesc::INT8) widen<std::int8_t>(raw, heights);
@@ -153,7 +156,9 @@ const pvr::OiioPlugin kPlugin{
     [](const std::string& path, int width, int height, int channels, bool is_float, const void* pixels) {
       return guarded("cannot write image", [&] { return write(path, width, height, channels, is_float, pixels); });
     },
-    [](const std::string& path, pvr::RasterInfo& r) { return guarded("cannot read image", [&] { return info(path, r); }); },
+    [](const std::string& path, pvr::RasterInfo& r) {
+      return guarded("cannot read image", [&] { return info(path, r); });
+    },
     [](const std::string& path, int channels, std::vector<float>& pixels) {
       return guarded("cannot read image", [&] { return read_float(path, channels, pixels); });
     },

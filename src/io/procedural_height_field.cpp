@@ -5,8 +5,8 @@
 #include <vector>
 
 #include "pvr/core/error.hpp"
-#include "pvr/core/strings.hpp"
 #include "pvr/core/number_parsing.hpp"
+#include "pvr/core/strings.hpp"
 
 namespace pvr {
 namespace {
@@ -49,7 +49,8 @@ bool is_procedural_height_field(const std::string& spec) { return spec.rfind("ge
 
 bool names_procedural_height_field(const std::string& spec) {
   if (!is_procedural_height_field(spec)) return false;
-  const std::string kind = spec.substr(4, spec.find(':', 4) == std::string::npos ? std::string::npos : spec.find(':', 4) - 4);
+  const std::string kind =
+      spec.substr(4, spec.find(':', 4) == std::string::npos ? std::string::npos : spec.find(':', 4) - 4);
   for (const char* k : {"fractal", "flat", "spike", "ridge", "step", "noise", "islands"})
     if (kind == k) return true;
   return false;
@@ -58,7 +59,8 @@ bool names_procedural_height_field(const std::string& spec) {
 HeightField make_procedural_height_field(const std::string& spec) {
   const auto parts = split(spec, ':');
   const auto bad = [&](const std::string& why) {
-    return InputError(spec + ": " + why + " (expected gen:KIND:WxH[:SEED], KIND fractal|flat|spike|ridge|step|noise|islands)");
+    return InputError(spec + ": " + why +
+                      " (expected gen:KIND:WxH[:SEED], KIND fractal|flat|spike|ridge|step|noise|islands)");
   };
   if (parts.size() < 3 || parts.size() > 4) throw bad("wrong number of fields");
   const auto dims = split(parts[2], 'x');

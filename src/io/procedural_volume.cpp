@@ -72,8 +72,8 @@ Volume make_blobs_volume(glm::ivec3 dims) {
     }
   }
   volume.update_range();
-  volume.description = "gen:blobs:" + std::to_string(dims.x) + "x" + std::to_string(dims.y) + "x" +
-                       std::to_string(dims.z);
+  volume.description =
+      "gen:blobs:" + std::to_string(dims.x) + "x" + std::to_string(dims.y) + "x" + std::to_string(dims.z);
   return volume;
 }
 

@@ -3,13 +3,13 @@
 #include <cmath>
 #include <cstring>
 
-#include "pvr/core/strings.hpp"
-#include "pvr/io/scalar_type_names.hpp"
+#include "dem_reading.hpp"
 #include "pvr/core/error.hpp"
 #include "pvr/core/number_parsing.hpp"
+#include "pvr/core/strings.hpp"
 #include "pvr/io/binary_data.hpp"
 #include "pvr/io/height_field.hpp"
-#include "dem_reading.hpp"
+#include "pvr/io/scalar_type_names.hpp"
 
 namespace pvr {
 

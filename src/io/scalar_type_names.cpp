@@ -14,16 +14,22 @@ struct ScalarTypeSpellings {
   const char* pvr;                // scalar_type_name's
   std::vector<const char*> nrrd;  // lower case
   const char* metaimage;
-  std::vector<const char*> vtk;   // lower case
+  std::vector<const char*> vtk;  // lower case
 };
 
 const std::array<ScalarTypeSpellings, 8>& spellings() {
   static const std::array<ScalarTypeSpellings, 8> table = {{
       {ScalarType::U8, "uint8", {"uchar", "unsigned char", "uint8", "uint8_t"}, "MET_UCHAR", {"unsigned_char"}},
       {ScalarType::I8, "int8", {"signed char", "int8", "int8_t"}, "MET_CHAR", {"char", "signed_char"}},
-      {ScalarType::U16, "uint16", {"ushort", "unsigned short", "unsigned short int", "uint16", "uint16_t"}, "MET_USHORT",
+      {ScalarType::U16,
+       "uint16",
+       {"ushort", "unsigned short", "unsigned short int", "uint16", "uint16_t"},
+       "MET_USHORT",
        {"unsigned_short"}},
-      {ScalarType::I16, "int16", {"short", "short int", "signed short", "signed short int", "int16", "int16_t"}, "MET_SHORT",
+      {ScalarType::I16,
+       "int16",
+       {"short", "short int", "signed short", "signed short int", "int16", "int16_t"},
+       "MET_SHORT",
        {"short"}},
       {ScalarType::U32, "uint32", {"uint", "unsigned int", "uint32", "uint32_t"}, "MET_UINT", {"unsigned_int"}},
       {ScalarType::I32, "int32", {"int", "signed int", "int32", "int32_t"}, "MET_INT", {"int"}},

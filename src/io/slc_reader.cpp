@@ -21,7 +21,8 @@ Volume read_slc(const std::string& path) {
   glm::ivec3 dims;
   for (int a = 0; a < 3; ++a) {
     const long long d = in.integer("a dimension");
-    if (d <= 0 || d > (1 << 20)) throw in.error("dimension " + std::to_string(d) + " is out of range, expected 1..1048576");
+    if (d <= 0 || d > (1 << 20))
+      throw in.error("dimension " + std::to_string(d) + " is out of range, expected 1..1048576");
     dims[a] = int(d);
   }
   const long long bits = in.integer("bits per voxel");
@@ -45,7 +46,8 @@ Volume read_slc(const std::string& path) {
 
   // Each slice takes at least its "N X" line and, run-length coded, 2 bytes a 127 voxels.
   set_volume_dims(volume, dims, path);
-  check_room(volume.voxel_count(), compression ? 2.0 / 127 : 1.0, bytes.size() - in.offset(), path, "the slices' voxels");
+  check_room(volume.voxel_count(), compression ? 2.0 / 127 : 1.0, bytes.size() - in.offset(), path,
+             "the slices' voxels");
   check_room(std::uint64_t(dims.z), 4.0, bytes.size() - in.offset(), path, "the slices' byte counts");
   allocate_voxels(volume, path, VoxelType::UInt8);  // SLC voxels are bytes: kept as bytes
   const std::size_t slice_size = std::size_t(dims.x) * dims.y;
@@ -59,8 +61,8 @@ Volume read_slc(const std::string& path) {
     std::uint8_t* out = volume.values_u8.data() + z * slice_size;
     if (compression == 0) {
       if (std::size_t(nbytes) != slice_size) {
-        throw input_error_at_offset(path, start, slice + " has " + std::to_string(nbytes) + " bytes, expected " +
-                                                     std::to_string(slice_size));
+        throw input_error_at_offset(
+            path, start, slice + " has " + std::to_string(nbytes) + " bytes, expected " + std::to_string(slice_size));
       }
       for (std::size_t i = 0; i < slice_size; ++i) out[i] = bytes[start + i];
       continue;
@@ -69,9 +71,9 @@ Volume read_slc(const std::string& path) {
     std::uint64_t p = start;
     const std::uint64_t end = start + std::uint64_t(nbytes);
     const auto overflow = [&](std::uint64_t at) {
-      return input_error_at_offset(path, at, slice + " decodes to more than the " + std::to_string(slice_size) +
-                                                 " voxels of a " + std::to_string(dims.x) + "x" +
-                                                 std::to_string(dims.y) + " slice");
+      return input_error_at_offset(path, at,
+                                   slice + " decodes to more than the " + std::to_string(slice_size) + " voxels of a " +
+                                       std::to_string(dims.x) + "x" + std::to_string(dims.y) + " slice");
     };
     while (p < end) {
       const std::uint8_t control = bytes[p++];
@@ -79,8 +81,9 @@ Volume read_slc(const std::string& path) {
       if (n == 0) break;  // end of slice
       if (produced + n > slice_size) throw overflow(p - 1);
       if (control & 0x80) {
-        if (end - p < n) throw input_error_at_offset(path, p, slice + ": run of " + std::to_string(n) +
-                                                                  " literal bytes runs past the slice's data");
+        if (end - p < n)
+          throw input_error_at_offset(
+              path, p, slice + ": run of " + std::to_string(n) + " literal bytes runs past the slice's data");
         for (std::size_t i = 0; i < n; ++i) out[produced++] = bytes[p++];
       } else {
         if (p >= end) throw input_error_at_offset(path, p, slice + ": repeat run lacks its value byte");
@@ -89,8 +92,9 @@ Volume read_slc(const std::string& path) {
       }
     }
     if (produced != slice_size) {
-      throw input_error_at_offset(path, start, slice + " decodes to " + std::to_string(produced) +
-                                                   " voxels, expected " + std::to_string(slice_size));
+      throw input_error_at_offset(
+          path, start,
+          slice + " decodes to " + std::to_string(produced) + " voxels, expected " + std::to_string(slice_size));
     }
   }
   volume.update_range();

@@ -1,9 +1,9 @@
 // SRTM .hgt tiles: 1201x1201 or 3601x3601 big-endian int16, -32768 a void, the corner in the file name.
+#include "dem_reading.hpp"
 #include "pvr/core/error.hpp"
 #include "pvr/core/number_parsing.hpp"
 #include "pvr/io/binary_data.hpp"
 #include "pvr/io/height_field.hpp"
-#include "dem_reading.hpp"
 
 namespace pvr {
 
@@ -14,8 +14,9 @@ HeightField read_srtm_hgt(const std::string& path) {
     if (bytes.size() == std::size_t(side) * side * 2) n = side;
   }
   if (n == 0) {
-    throw input_error(path, "an SRTM .hgt file holds 1201x1201 or 3601x3601 int16 samples (2884802 or 25934402 bytes), found " +
-                                std::to_string(bytes.size()) + " bytes");
+    throw input_error(
+        path, "an SRTM .hgt file holds 1201x1201 or 3601x3601 int16 samples (2884802 or 25934402 bytes), found " +
+                  std::to_string(bytes.size()) + " bytes");
   }
   RawDemLayout layout{n, n, ScalarType::I16, ByteOrder::Big, -32768.0};
   HeightField hf = read_raw_dem(path, layout);

@@ -39,7 +39,8 @@ bool TextTokens::next(std::string& token) {
 
 std::string TextTokens::expect(const std::string& what) {
   std::string t;
-  if (!next(t)) throw error(places_ == Places::Lines ? "the file ends; expected " + what : "truncated: expected " + what);
+  if (!next(t))
+    throw error(places_ == Places::Lines ? "the file ends; expected " + what : "truncated: expected " + what);
   if (t.size() > most_) throw error("expected " + what + ", found garbage");
   return t;
 }
@@ -74,8 +75,9 @@ void TextTokens::skip_line() {
 
 void TextTokens::skip(std::uint64_t n, const std::string& what) {
   if (bytes_.size() - at_ < n) {
-    throw input_error_at_offset(file_, at_, "truncated: expected " + std::to_string(n) + " bytes of " + what + ", found " +
-                                                std::to_string(bytes_.size() - at_));
+    throw input_error_at_offset(file_, at_,
+                                "truncated: expected " + std::to_string(n) + " bytes of " + what + ", found " +
+                                    std::to_string(bytes_.size() - at_));
   }
   at_ += std::size_t(n);
 }

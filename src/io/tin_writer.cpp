@@ -66,9 +66,7 @@ void TinWriter::add_triangle(glm::ivec2 a, glm::ivec2 b, glm::ivec2 c) {
   write_face(i, j, k);
 }
 
-void TinWriter::add_vertex(glm::ivec2 grid_point, double height) {
-  given_.push_back({grid_point, height, kUnwritten});
-}
+void TinWriter::add_vertex(glm::ivec2 grid_point, double height) { given_.push_back({grid_point, height, kUnwritten}); }
 
 void TinWriter::add_indexed_triangle(std::uint32_t a, std::uint32_t b, std::uint32_t c) {
   const std::uint32_t corners[3] = {a, b, c};
@@ -101,9 +99,11 @@ void TinWriter::close() {
   std::FILE* out = std::fopen(path_.c_str(), "w");
   if (!out || !ok) throw Error(path_ + ": writing the TIN failed");
   if (format_ == Format::Ply) {
-    std::fprintf(out, "ply\nformat ascii 1.0\ncomment PVR TIN of %s\nelement vertex %zu\nproperty double x\n"
-                      "property double y\nproperty double z\nelement face %zu\nproperty list uchar int vertex_indices\n"
-                      "end_header\n", grid_.description.c_str(), vertex_count(), triangles_);
+    std::fprintf(out,
+                 "ply\nformat ascii 1.0\ncomment PVR TIN of %s\nelement vertex %zu\nproperty double x\n"
+                 "property double y\nproperty double z\nelement face %zu\nproperty list uchar int vertex_indices\n"
+                 "end_header\n",
+                 grid_.description.c_str(), vertex_count(), triangles_);
   } else {
     std::fprintf(out, "OFF\n%zu %zu 0\n", vertex_count(), triangles_);
   }

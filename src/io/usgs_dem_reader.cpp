@@ -3,12 +3,12 @@
 #include <cmath>
 #include <map>
 
-#include "pvr/core/strings.hpp"
+#include "dem_reading.hpp"
 #include "pvr/core/error.hpp"
 #include "pvr/core/number_parsing.hpp"
+#include "pvr/core/strings.hpp"
 #include "pvr/io/binary_data.hpp"
 #include "pvr/io/height_field.hpp"
-#include "dem_reading.hpp"
 
 namespace pvr {
 
@@ -30,13 +30,17 @@ class DemRecord {
     std::replace(f.begin(), f.end(), 'D', 'E');
     std::replace(f.begin(), f.end(), 'd', 'e');
     const auto v = parse_finite_real(f);
-    if (!v) throw input_error_at_offset(path_, start_ + std::uint64_t(first - 1), "expected a number for " + what + ", found '" + f + "'");
+    if (!v)
+      throw input_error_at_offset(path_, start_ + std::uint64_t(first - 1),
+                                  "expected a number for " + what + ", found '" + f + "'");
     return *v;
   }
   long long integer(int first, int last, const std::string& what) const {
     const std::string f = field(first, last);
     const auto v = parse_integer(f);
-    if (!v) throw input_error_at_offset(path_, start_ + std::uint64_t(first - 1), "expected an integer for " + what + ", found '" + f + "'");
+    if (!v)
+      throw input_error_at_offset(path_, start_ + std::uint64_t(first - 1),
+                                  "expected an integer for " + what + ", found '" + f + "'");
     return *v;
   }
 
@@ -57,7 +61,8 @@ HeightField read_usgs_dem(const std::string& path) {
   const double dx = a.real(817, 828, "x resolution"), dy = a.real(829, 840, "y resolution"),
                dz = a.real(841, 852, "z resolution");
   const long long profiles = a.integer(859, 864, "number of profiles");
-  if (!(dx > 0) || !(dy > 0) || !(dz > 0)) throw input_error_at_offset(path, 816, "spatial resolution must be positive");
+  if (!(dx > 0) || !(dy > 0) || !(dz > 0))
+    throw input_error_at_offset(path, 816, "spatial resolution must be positive");
   if (profiles < 1 || profiles > 100000) throw input_error_at_offset(path, 858, "number of profiles out of range");
   const double unit = elevation_units == 1 ? 0.3048 : 1.0;  // feet or metres, heights in metres
   struct Profile {
@@ -69,7 +74,8 @@ HeightField read_usgs_dem(const std::string& path) {
   for (long long p = 0; p < profiles; ++p) {
     const DemRecord b(bytes, pos, path);
     const long long m = b.integer(13, 18, "profile length");
-    if (m < 0 || m > 1000000) throw input_error_at_offset(path, pos + 12, "profile " + std::to_string(p + 1) + " length out of range");
+    if (m < 0 || m > 1000000)
+      throw input_error_at_offset(path, pos + 12, "profile " + std::to_string(p + 1) + " length out of range");
     Profile prof{b.real(25, 48, "profile x"), b.real(49, 72, "profile y"), {}};
     const double datum = b.real(73, 96, "local datum");
     // 146 elevations in the profile's first record, 170 in each following one.

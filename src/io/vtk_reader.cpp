@@ -26,16 +26,17 @@ void read_ascii_values(const std::vector<std::uint8_t>& bytes, std::uint64_t off
       ++p;
     }
     if (p >= end) {
-      throw input_error_at_line(path, line, "truncated: expected " + std::to_string(count) + " scalar values, found " +
-                                                std::to_string(i));
+      throw input_error_at_line(
+          path, line, "truncated: expected " + std::to_string(count) + " scalar values, found " + std::to_string(i));
     }
     double v = 0;
     auto [next, ec] = std::from_chars(p, end, v);
     if (ec != std::errc() || (next < end && !std::isspace(static_cast<unsigned char>(*next)))) {
       const char* stop = p;
       while (stop < end && !std::isspace(static_cast<unsigned char>(*stop)) && stop - p < 20) ++stop;
-      throw input_error_at_line(path, line, "expected a number for scalar value " + std::to_string(i) + ", found '" +
-                                                std::string(p, stop) + "'");
+      throw input_error_at_line(
+          path, line,
+          "expected a number for scalar value " + std::to_string(i) + ", found '" + std::string(p, stop) + "'");
     }
     if (!std::isfinite(v) || std::abs(v) > 3.0e38) {
       throw input_error_at_line(path, line, "scalar value " + std::to_string(i) + " is not a finite float");
@@ -75,7 +76,8 @@ Volume read_vtk_structured_points(const std::string& path) {
     const std::string key = to_lower(f[0]);
     if (key == "dataset") {
       if (f.size() < 2 || to_lower(f[1]) != "structured_points") {
-        throw header.error("dataset '" + (f.size() > 1 ? f[1] : std::string()) + "' is not supported here, expected STRUCTURED_POINTS");
+        throw header.error("dataset '" + (f.size() > 1 ? f[1] : std::string()) +
+                           "' is not supported here, expected STRUCTURED_POINTS");
       }
       dataset_seen = true;
     } else if (key == "dimensions") {
@@ -93,15 +95,17 @@ Volume read_vtk_structured_points(const std::string& path) {
       if (!point_count) throw header.error("SCALARS before POINT_DATA: only point data is supported");
       if (f.size() < 3) throw header.error("expected SCALARS name type [components]");
       type = vtk_scalar_type(f[2]);
-      if (!type) throw header.error("unknown scalar type '" + f[2] + "', expected unsigned_char, short, unsigned_short, float, ...");
+      if (!type)
+        throw header.error("unknown scalar type '" + f[2] +
+                           "', expected unsigned_char, short, unsigned_short, float, ...");
       if (f.size() > 3 && header.to_integer(f[3], "component count") != 1) {
         throw header.error("only single-component SCALARS are supported");
       }
     } else if (key == "lookup_table") {
       if (!type) throw header.error("LOOKUP_TABLE before SCALARS");
       lookup_seen = true;
-    } else if (key == "cell_data" || key == "field" || key == "vectors" || key == "normals" ||
-               key == "color_scalars" || key == "tensors" || key == "texture_coordinates") {
+    } else if (key == "cell_data" || key == "field" || key == "vectors" || key == "normals" || key == "color_scalars" ||
+               key == "tensors" || key == "texture_coordinates") {
       throw header.error("'" + f[0] + "' is not supported: expected POINT_DATA with SCALARS");
     } else {
       throw header.error("unexpected keyword '" + f[0] + "'");

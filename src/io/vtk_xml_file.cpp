@@ -20,7 +20,7 @@ struct VtkXmlFile::Payload {
   std::vector<std::uint8_t> decoded;   // base64 text, decoded
   const std::uint8_t* data = nullptr;  // raw appended bytes in the file, or decoded.data()
   std::uint64_t size = 0;
-  std::uint64_t file_offset = 0;       // for messages: where the encoded bytes start in the file
+  std::uint64_t file_offset = 0;  // for messages: where the encoded bytes start in the file
 };
 
 namespace {
@@ -29,10 +29,9 @@ enum class Number { Int8, UInt8, Int16, UInt16, Int32, UInt32, Int64, UInt64, Fl
 
 std::optional<Number> number_type(std::string_view name) {
   static const std::pair<const char*, Number> kNames[] = {
-      {"Int8", Number::Int8},     {"UInt8", Number::UInt8},     {"Int16", Number::Int16},
-      {"UInt16", Number::UInt16}, {"Int32", Number::Int32},     {"UInt32", Number::UInt32},
-      {"Int64", Number::Int64},   {"UInt64", Number::UInt64},   {"Float32", Number::Float32},
-      {"Float64", Number::Float64}, {"Char", Number::Int8},     {"UChar", Number::UInt8}};
+      {"Int8", Number::Int8},       {"UInt8", Number::UInt8},     {"Int16", Number::Int16}, {"UInt16", Number::UInt16},
+      {"Int32", Number::Int32},     {"UInt32", Number::UInt32},   {"Int64", Number::Int64}, {"UInt64", Number::UInt64},
+      {"Float32", Number::Float32}, {"Float64", Number::Float64}, {"Char", Number::Int8},   {"UChar", Number::UInt8}};
   for (const auto& [n, t] : kNames) {
     if (name == n) return t;
   }
@@ -129,7 +128,8 @@ VtkXmlFile::VtkXmlFile(const std::string& path, const std::vector<std::string>& 
     xml.assign(text);
   } else {
     const std::size_t tag_end = text.find('>', appended);
-    if (tag_end == std::string_view::npos) throw input_error_at_offset(path_, appended, "<AppendedData>: the file ends inside the tag");
+    if (tag_end == std::string_view::npos)
+      throw input_error_at_offset(path_, appended, "<AppendedData>: the file ends inside the tag");
     const bool empty = text[tag_end - 1] == '/';
     xml.assign(text.substr(0, tag_end + 1));
     if (!empty) {
@@ -144,8 +144,11 @@ VtkXmlFile::VtkXmlFile(const std::string& path, const std::vector<std::string>& 
     }
     xml += "</VTKFile>";
   }
-  const pugi::xml_parse_result parsed = doc_.load_buffer(xml.data(), xml.size(), pugi::parse_default, pugi::encoding_utf8);
-  if (!parsed) throw input_error_at_offset(path_, std::uint64_t(parsed.offset), std::string("not well-formed XML: ") + parsed.description());
+  const pugi::xml_parse_result parsed =
+      doc_.load_buffer(xml.data(), xml.size(), pugi::parse_default, pugi::encoding_utf8);
+  if (!parsed)
+    throw input_error_at_offset(path_, std::uint64_t(parsed.offset),
+                                std::string("not well-formed XML: ") + parsed.description());
 
   const pugi::xml_node root = doc_.child("VTKFile");
   if (!root) throw input_error(path_, "not a VTK XML file: expected a <VTKFile> root element");
@@ -171,7 +174,8 @@ VtkXmlFile::VtkXmlFile(const std::string& path, const std::vector<std::string>& 
   if (compressor == "vtkZLibDataCompressor") {
     zlib_ = true;
   } else if (!compressor.empty()) {
-    throw error(root, "compressor \"" + compressor + "\" is not read: save with vtkZLibDataCompressor or without compression");
+    throw error(
+        root, "compressor \"" + compressor + "\" is not read: save with vtkZLibDataCompressor or without compression");
   }
   if (appended_start_) {
     const pugi::xml_node block = root.child("AppendedData");
@@ -214,7 +218,8 @@ std::vector<double> VtkXmlFile::reals(pugi::xml_node node, const char* name, std
     v.push_back(x);
     p = next;
   }
-  if (v.size() != n) throw error(node, std::string(name) + "=\"" + text + "\": expected " + std::to_string(n) + " numbers");
+  if (v.size() != n)
+    throw error(node, std::string(name) + "=\"" + text + "\": expected " + std::to_string(n) + " numbers");
   return v;
 }
 
@@ -243,7 +248,8 @@ void VtkXmlFile::check_number_type(pugi::xml_node array) const {
   }
 }
 
-pugi::xml_node VtkXmlFile::scalar_array(pugi::xml_node point_data, const char* element, const std::string& wanted) const {
+pugi::xml_node VtkXmlFile::scalar_array(pugi::xml_node point_data, const char* element,
+                                        const std::string& wanted) const {
   const std::string active = point_data.attribute("Scalars").value();
   std::string names;
   pugi::xml_node chosen;
@@ -251,17 +257,20 @@ pugi::xml_node VtkXmlFile::scalar_array(pugi::xml_node point_data, const char* e
     const std::string name = a.attribute("Name").value();
     const int c = components(a);
     names += (names.empty() ? "" : ", ") + name + (c > 1 ? "(" + std::to_string(c) + ")" : "");
-    const bool match = !wanted.empty() ? name == wanted : !active.empty() ? name == active : c == 1 && name != "vtkGhostType";
+    const bool match = !wanted.empty()   ? name == wanted
+                       : !active.empty() ? name == active
+                                         : c == 1 && name != "vtkGhostType";
     if (match && !chosen) chosen = a;
   }
   if (!chosen) {
-    const std::string what = !wanted.empty() ? "no point-data array \"" + wanted + "\"" :
-                             !active.empty() ? "the active scalars \"" + active + "\" are not among the arrays" :
-                                               std::string("no one-component point-data array to render");
+    const std::string what = !wanted.empty()   ? "no point-data array \"" + wanted + "\""
+                             : !active.empty() ? "the active scalars \"" + active + "\" are not among the arrays"
+                                               : std::string("no one-component point-data array to render");
     throw error(point_data, what + "; the arrays are: " + (names.empty() ? "none" : names));
   }
   if (components(chosen) != 1) {
-    throw error(chosen, "has " + std::to_string(components(chosen)) + " components: PVR renders one-component scalars (pick another with --array)");
+    throw error(chosen, "has " + std::to_string(components(chosen)) +
+                            " components: PVR renders one-component scalars (pick another with --array)");
   }
   check_number_type(chosen);
   return chosen;
@@ -288,7 +297,8 @@ VtkXmlFile::Payload VtkXmlFile::payload(pugi::xml_node array, std::uint64_t data
       p.size = appended_end_ - p.file_offset;
       return p;
     }
-    text = std::string_view(reinterpret_cast<const char*>(bytes_.data()) + p.file_offset, appended_end_ - p.file_offset);
+    text =
+        std::string_view(reinterpret_cast<const char*>(bytes_.data()) + p.file_offset, appended_end_ - p.file_offset);
     text_offset = p.file_offset;
   } else {
     throw error(array, "format \"" + format + "\", expected ascii, binary or appended");
@@ -298,7 +308,8 @@ VtkXmlFile::Payload VtkXmlFile::payload(pugi::xml_node array, std::uint64_t data
     std::optional<Base64Failure> failure;
     auto out = decode_base64(text, std::size_t(std::min<std::uint64_t>(most, text.size())), failure);
     if (failure) {
-      const std::string where = text_offset ? "at offset " + std::to_string(text_offset + failure->at) : "at character " + std::to_string(failure->at);
+      const std::string where = text_offset ? "at offset " + std::to_string(text_offset + failure->at)
+                                            : "at character " + std::to_string(failure->at);
       throw error(array, "bad base64 " + where + " of the data");
     }
     return out;
@@ -306,14 +317,19 @@ VtkXmlFile::Payload VtkXmlFile::payload(pugi::xml_node array, std::uint64_t data
   std::uint64_t want = header_word_;
   if (zlib_) {
     auto head = decode(3 * std::uint64_t(header_word_));
-    if (head.size() < 3 * std::size_t(header_word_)) throw error(array, "truncated: the compression header is incomplete");
-    const std::uint64_t blocks = load_word(head.data(), header_word_, big_endian_ != (std::endian::native == std::endian::big));
-    if (blocks > text.size()) throw error(array, "the compression header claims " + std::to_string(blocks) + " blocks, more than the data could hold");
+    if (head.size() < 3 * std::size_t(header_word_))
+      throw error(array, "truncated: the compression header is incomplete");
+    const std::uint64_t blocks =
+        load_word(head.data(), header_word_, big_endian_ != (std::endian::native == std::endian::big));
+    if (blocks > text.size())
+      throw error(array,
+                  "the compression header claims " + std::to_string(blocks) + " blocks, more than the data could hold");
     want = (3 + blocks) * header_word_;
     head = decode(want);
     std::uint64_t compressed = 0;
     const bool swap = big_endian_ != (std::endian::native == std::endian::big);
-    for (std::uint64_t b = 0; b < blocks && head.size() >= want; ++b) compressed += load_word(head.data() + (3 + b) * header_word_, header_word_, swap);
+    for (std::uint64_t b = 0; b < blocks && head.size() >= want; ++b)
+      compressed += load_word(head.data() + (3 + b) * header_word_, header_word_, swap);
     want += compressed;
   } else {
     want += data_bytes;
@@ -337,7 +353,8 @@ std::vector<std::uint8_t> VtkXmlFile::inflate_blocks(pugi::xml_node array, const
   const std::uint64_t block_size = load_word(p.data + w, header_word_, swap);
   const std::uint64_t last_size = load_word(p.data + 2 * w, header_word_, swap);
   if (blocks > (p.size - 3 * w) / w) {
-    throw error(array, "truncated: the compression header lists " + std::to_string(blocks) + " blocks, more than the file holds");
+    throw error(array, "truncated: the compression header lists " + std::to_string(blocks) +
+                           " blocks, more than the file holds");
   }
   header_bytes = (3 + blocks) * w;
   const std::uint64_t last = blocks == 0 ? 0 : (last_size == 0 ? block_size : last_size);
@@ -347,8 +364,10 @@ std::vector<std::uint8_t> VtkXmlFile::inflate_blocks(pugi::xml_node array, const
   }
   const unsigned __int128 stated = blocks == 0 ? 0 : (unsigned __int128)(blocks - 1) * block_size + last;
   if (stated != data_bytes) {
-    const std::string said = stated > std::numeric_limits<std::uint64_t>::max() ? "more than 2^64" : std::to_string(std::uint64_t(stated));
-    throw error(array, "the compression header states " + said + " bytes, but the array needs " + std::to_string(data_bytes));
+    const std::string said =
+        stated > std::numeric_limits<std::uint64_t>::max() ? "more than 2^64" : std::to_string(std::uint64_t(stated));
+    throw error(array,
+                "the compression header states " + said + " bytes, but the array needs " + std::to_string(data_bytes));
   }
   std::uint64_t compressed_total = 0;
   std::vector<std::uint64_t> compressed(blocks);
@@ -361,8 +380,8 @@ std::vector<std::uint8_t> VtkXmlFile::inflate_blocks(pugi::xml_node array, const
   }
   // zlib cannot inflate more than about 1032:1: refuse a header that claims more before allocating.
   if (data_bytes > compressed_total * 1100 + 64 * blocks) {
-    throw error(array, "the compressed blocks (" + std::to_string(compressed_total) + " bytes) cannot inflate to the stated " +
-                           std::to_string(data_bytes) + " bytes");
+    throw error(array, "the compressed blocks (" + std::to_string(compressed_total) +
+                           " bytes) cannot inflate to the stated " + std::to_string(data_bytes) + " bytes");
   }
   std::vector<std::uint8_t> out(data_bytes);
   // The blocks are independent: inflated in parallel, each at its own offsets.
@@ -385,9 +404,11 @@ std::vector<std::uint8_t> VtkXmlFile::inflate_blocks(pugi::xml_node array, const
   }
   if (failure) {
     const std::uint64_t b = failure->block, expect = b + 1 == blocks ? last : block_size;
-    throw input_error_at_offset(path_, p.file_offset, describe_element(array) + ": compressed block " + std::to_string(b) +
-                                                          " does not inflate to its stated " + std::to_string(expect) + " bytes (" +
-                                                          (failure->rc == Z_OK ? std::to_string(failure->got) + " bytes" : std::string(zError(failure->rc))) + ")");
+    throw input_error_at_offset(
+        path_, p.file_offset,
+        describe_element(array) + ": compressed block " + std::to_string(b) + " does not inflate to its stated " +
+            std::to_string(expect) + " bytes (" +
+            (failure->rc == Z_OK ? std::to_string(failure->got) + " bytes" : std::string(zError(failure->rc))) + ")");
   }
   return out;
 }
@@ -396,9 +417,12 @@ template <class T>
 void VtkXmlFile::read_array(pugi::xml_node array, std::uint64_t values, std::vector<T>& out) const {
   const std::string type_name = attribute(array, "type");
   const auto type = number_type(type_name);
-  if (!type) throw error(array, "type \"" + type_name + "\" is not read: expected Int8..Int64, UInt8..UInt64, Float32 or Float64");
+  if (!type)
+    throw error(array,
+                "type \"" + type_name + "\" is not read: expected Int8..Int64, UInt8..UInt64, Float32 or Float64");
   const std::uint64_t size = number_size(*type);
-  if (values > (std::uint64_t(1) << 56) / size) throw error(array, std::to_string(values) + " values are more than can be held");
+  if (values > (std::uint64_t(1) << 56) / size)
+    throw error(array, std::to_string(values) + " values are more than can be held");
   const std::uint64_t data_bytes = values * size;
   const std::string format = attribute(array, "format");
   const std::string what = std::to_string(values) + " " + type_name + " values";
@@ -406,7 +430,8 @@ void VtkXmlFile::read_array(pugi::xml_node array, std::uint64_t values, std::vec
   if (format == "ascii") {
     const std::string_view text = trim_view(array.child_value());
     // Each number takes at least one character and a separator: check before allocating.
-    if (values > (text.size() + 1) / 2) throw error(array, "truncated: expected " + what + ", the text is too short to hold them");
+    if (values > (text.size() + 1) / 2)
+      throw error(array, "truncated: expected " + what + ", the text is too short to hold them");
     out.resize(values);
     const char* p = text.data();
     const char* end = p + text.size();
@@ -421,7 +446,9 @@ void VtkXmlFile::read_array(pugi::xml_node array, std::uint64_t values, std::vec
         throw error(array, "value " + std::to_string(i) + " is not a number: '" + std::string(p, stop) + "'");
       }
       if (*type == Number::Float32 && std::abs(v) <= 3.4e38) v = double(float(v));  // as a binary Float32 would hold it
-      if (!store_value(v, out[i])) throw error(array, "value " + std::to_string(i) + " (" + std::string(p, next) + ") is not finite or out of range");
+      if (!store_value(v, out[i]))
+        throw error(array,
+                    "value " + std::to_string(i) + " (" + std::string(p, next) + ") is not finite or out of range");
       p = next;
     }
     while (p < end && std::isspace(static_cast<unsigned char>(*p))) ++p;
@@ -442,11 +469,13 @@ void VtkXmlFile::read_array(pugi::xml_node array, std::uint64_t values, std::vec
     const bool swap = big_endian_ != (std::endian::native == std::endian::big);
     const std::uint64_t stated = load_word(p.data, header_word_, swap);
     if (stated != data_bytes) {
-      throw error(array, "the array states " + std::to_string(stated) + " bytes, but " + what + " need " + std::to_string(data_bytes));
+      throw error(array, "the array states " + std::to_string(stated) + " bytes, but " + what + " need " +
+                             std::to_string(data_bytes));
     }
     if (p.size - std::uint64_t(header_word_) < data_bytes) {
-      throw input_error_at_offset(path_, p.file_offset, describe_element(array) + ": truncated: expected " + std::to_string(data_bytes) +
-                                                            " bytes of data, found " + std::to_string(p.size - header_word_));
+      throw input_error_at_offset(path_, p.file_offset,
+                                  describe_element(array) + ": truncated: expected " + std::to_string(data_bytes) +
+                                      " bytes of data, found " + std::to_string(p.size - header_word_));
     }
     data = p.data + header_word_;
     if (!p.decoded.empty()) data_offset = p.file_offset;  // base64: offsets in the decoded bytes mean little
@@ -455,8 +484,9 @@ void VtkXmlFile::read_array(pugi::xml_node array, std::uint64_t values, std::vec
   out.resize(values);
   const bool swap = big_endian_ != (std::endian::native == std::endian::big);
   const auto fail = [&](std::uint64_t i) {
-    throw input_error_at_offset(path_, data_offset, describe_element(array) + ": value " + std::to_string(i) +
-                                                        " is not finite or does not fit the type it is read as");
+    throw input_error_at_offset(path_, data_offset,
+                                describe_element(array) + ": value " + std::to_string(i) +
+                                    " is not finite or does not fit the type it is read as");
   };
   switch (*type) {
     case Number::Int8: convert_numbers<T, std::int8_t>(data, values, swap, out, fail); break;

@@ -17,9 +17,11 @@ VtkExtent read_extent(const VtkXmlFile& f, pugi::xml_node node, const char* name
   VtkExtent e{};
   for (int i = 0; i < 6; ++i) e[std::size_t(i)] = v[std::size_t(i)];
   for (int a = 0; a < 3; ++a) {
-    if (e[2 * a] > e[2 * a + 1]) throw f.error(node, std::string(name) + ": axis " + std::to_string(a) + " runs from " +
-                                                       std::to_string(e[2 * a]) + " down to " + std::to_string(e[2 * a + 1]));
-    if (e[2 * a + 1] - e[2 * a] >= (1ll << 30)) throw f.error(node, std::string(name) + ": more than 2^30 points along an axis");
+    if (e[2 * a] > e[2 * a + 1])
+      throw f.error(node, std::string(name) + ": axis " + std::to_string(a) + " runs from " + std::to_string(e[2 * a]) +
+                              " down to " + std::to_string(e[2 * a + 1]));
+    if (e[2 * a + 1] - e[2 * a] >= (1ll << 30))
+      throw f.error(node, std::string(name) + ": more than 2^30 points along an axis");
   }
   return e;
 }
@@ -55,7 +57,8 @@ void read_direction(const VtkXmlFile& f, pugi::xml_node node, VtkImageIndex& ind
     }
     if (found < 0 || found > 2 || used[std::size_t(found)]) {
       throw f.error(node, "Direction=\"" + f.attribute(node, "Direction") +
-                              "\" is not a permutation of the axes: PVR renders axis-aligned grids (reorient with ParaView's Transform first)");
+                              "\" is not a permutation of the axes: PVR renders axis-aligned grids (reorient with "
+                              "ParaView's Transform first)");
     }
     used[std::size_t(found)] = true;
     index.axis[std::size_t(a)] = found;
@@ -74,15 +77,14 @@ glm::ivec3 VtkImageIndex::dims() const {
   return d;
 }
 
-glm::dvec3 VtkImageIndex::world_spacing() const {
-  return {spacing[axis[0]], spacing[axis[1]], spacing[axis[2]]};
-}
+glm::dvec3 VtkImageIndex::world_spacing() const { return {spacing[axis[0]], spacing[axis[1]], spacing[axis[2]]}; }
 
 void VtkImageIndex::piece_box(const VtkImagePiece& piece, glm::ivec3& lo, glm::ivec3& hi) const {
   const glm::ivec3 d = dims();
   for (int a = 0; a < 3; ++a) {
     const std::size_t j = std::size_t(axis[std::size_t(a)]);
-    const int p0 = int(piece.extent[2 * j] - whole_extent[2 * j]), p1 = int(piece.extent[2 * j + 1] - whole_extent[2 * j]);
+    const int p0 = int(piece.extent[2 * j] - whole_extent[2 * j]),
+              p1 = int(piece.extent[2 * j + 1] - whole_extent[2 * j]);
     lo[a] = flip[std::size_t(a)] ? d[a] - 1 - p1 : p0;
     hi[a] = flip[std::size_t(a)] ? d[a] - 1 - p0 : p1;
   }
@@ -112,7 +114,8 @@ VtkImageIndex index_of(const VtkXmlFile& f, const std::string& array) {
     VtkImagePiece p;
     p.extent = read_extent(f, piece, "Extent");
     if (!inside(p.extent, index.whole_extent)) {
-      throw f.error(piece, "Extent " + extent_text(p.extent) + " lies outside WholeExtent " + extent_text(index.whole_extent));
+      throw f.error(piece,
+                    "Extent " + extent_text(p.extent) + " lies outside WholeExtent " + extent_text(index.whole_extent));
     }
     if (parallel) {
       const std::string source = f.attribute(piece, "Source");
@@ -120,7 +123,8 @@ VtkImageIndex index_of(const VtkXmlFile& f, const std::string& array) {
     } else {
       p.file = path;
       p.piece_in_file = in_file++;
-      if (index.array.empty()) index.array = f.scalar_array(f.child(piece, "PointData"), "DataArray", array).attribute("Name").value();
+      if (index.array.empty())
+        index.array = f.scalar_array(f.child(piece, "PointData"), "DataArray", array).attribute("Name").value();
     }
     index.pieces.push_back(std::move(p));
   }
@@ -151,8 +155,9 @@ Volume read_block(const VtkImageIndex& index, glm::ivec3 lo, glm::ivec3 hi, Piec
   }
   const glm::dvec3 n = glm::dvec3(hi - lo + 1);
   if (n.x * n.y * n.z > double(file_bytes) * 1100.0) {
-    throw input_error(index.path, "an extent of " + std::to_string(std::uint64_t(n.x * n.y * n.z)) + " points cannot be held in " +
-                                      std::to_string(file_bytes) + " bytes of files: the extents are wrong or the files truncated");
+    throw input_error(index.path, "an extent of " + std::to_string(std::uint64_t(n.x * n.y * n.z)) +
+                                      " points cannot be held in " + std::to_string(file_bytes) +
+                                      " bytes of files: the extents are wrong or the files truncated");
   }
   Volume block;
   allocate_volume(block, hi - lo + 1, index.path);
@@ -172,8 +177,8 @@ Volume read_block(const VtkImageIndex& index, glm::ivec3 lo, glm::ivec3 hi, Piec
     if (from_index) {
       const VtkExtent whole = read_extent(f, f.dataset(), "WholeExtent");
       if (!inside(whole, index.whole_extent)) {
-        throw f.error(f.dataset(), "WholeExtent " + extent_text(whole) + " lies outside the index's " + extent_text(index.whole_extent) +
-                                       " (" + index.path + ")");
+        throw f.error(f.dataset(), "WholeExtent " + extent_text(whole) + " lies outside the index's " +
+                                       extent_text(index.whole_extent) + " (" + index.path + ")");
       }
     }
     std::vector<pugi::xml_node> nodes;
@@ -185,7 +190,9 @@ Volume read_block(const VtkImageIndex& index, glm::ivec3 lo, glm::ivec3 hi, Piec
         for (pugi::xml_node n : nodes) {
           if (read_extent(f, n, "Extent") == piece->extent) node = n;
         }
-        if (!node) throw f.error(f.dataset(), "no <Piece Extent=\"" + extent_text(piece->extent) + "\">, which " + index.path + " lists");
+        if (!node)
+          throw f.error(f.dataset(),
+                        "no <Piece Extent=\"" + extent_text(piece->extent) + "\">, which " + index.path + " lists");
       } else {
         node = nodes.at(std::size_t(piece->piece_in_file));
       }
@@ -211,7 +218,8 @@ Volume read_block(const VtkImageIndex& index, glm::ivec3 lo, glm::ivec3 hi, Piec
         return (std::size_t(q.z) * std::size_t(n.y) + std::size_t(q.y)) * std::size_t(n.x) + std::size_t(q.x);
       };
       // Without a Direction the file's rows are the block's: copy them whole.
-      const bool same_axes = index.axis == std::array<int, 3>{0, 1, 2} && index.flip == std::array<bool, 3>{false, false, false};
+      const bool same_axes =
+          index.axis == std::array<int, 3>{0, 1, 2} && index.flip == std::array<bool, 3>{false, false, false};
       for (int z = from.z; z <= to.z; ++z) {
         for (int y = from.y; y <= to.y; ++y) {
           const std::size_t row = block.index(from.x - lo.x, y - lo.y, z - lo.z);
@@ -219,7 +227,8 @@ Volume read_block(const VtkImageIndex& index, glm::ivec3 lo, glm::ivec3 hi, Piec
             const float* src = &values[file_index({from.x, y, z})];
             std::copy(src, src + (to.x - from.x + 1), &block.values[row]);
           } else {
-            for (int x = from.x; x <= to.x; ++x) block.values[row + std::size_t(x - from.x)] = values[file_index({x, y, z})];
+            for (int x = from.x; x <= to.x; ++x)
+              block.values[row + std::size_t(x - from.x)] = values[file_index({x, y, z})];
           }
           if (several) {
             for (std::size_t at = row; at <= row + std::size_t(to.x - from.x); ++at) {
@@ -239,7 +248,8 @@ Volume read_block(const VtkImageIndex& index, glm::ivec3 lo, glm::ivec3 hi, Piec
     glm::ivec3 plo, phi;
     index.piece_box(piece, plo, phi);
     if (glm::any(glm::greaterThan(plo, lo)) || glm::any(glm::lessThan(phi, hi))) {
-      throw input_error(index.path, "its piece, Extent " + extent_text(piece.extent) + ", does not cover the points asked for (WholeExtent " +
+      throw input_error(index.path, "its piece, Extent " + extent_text(piece.extent) +
+                                        ", does not cover the points asked for (WholeExtent " +
                                         extent_text(index.whole_extent) + ")");
     }
   }
@@ -272,7 +282,8 @@ VtkImageIndex read_vtk_image_index(const std::string& path, const std::string& a
   return index_of(f, array);
 }
 
-Volume read_vtk_image_block(const VtkImageIndex& index, glm::ivec3 lo, glm::ivec3 hi, PieceReads* reads, int only_piece) {
+Volume read_vtk_image_block(const VtkImageIndex& index, glm::ivec3 lo, glm::ivec3 hi, PieceReads* reads,
+                            int only_piece) {
   return read_block(index, lo, hi, reads, only_piece, nullptr);
 }
 

@@ -11,8 +11,8 @@
 #include "pvr/core/file_names.hpp"
 #include "pvr/core/stopwatch.hpp"
 #include "pvr/io/frame_sequence.hpp"
-#include "pvr/irregular/sweep/mesh_camera.hpp"
 #include "pvr/irregular/mesh/mesh_readers.hpp"
+#include "pvr/irregular/sweep/mesh_camera.hpp"
 #include "pvr/irregular/sweep/naive_caster.hpp"
 #include "pvr/irregular/sweep/sweep_caster.hpp"
 
@@ -43,20 +43,22 @@ int run_mesh_render_job(const MeshRenderJob& job) {
   const FrameSequence sequence(job, job.on_frame);
   const TransferFunction tf = load_transfer_function(job.tf);
   const auto load_start = std::chrono::steady_clock::now();
-  const std::shared_ptr<const TetMesh> loaded = job.mesh ? job.mesh : std::make_shared<const TetMesh>(load_mesh(job.dataset, job.array, job.source));
+  const std::shared_ptr<const TetMesh> loaded =
+      job.mesh ? job.mesh : std::make_shared<const TetMesh>(load_mesh(job.dataset, job.array, job.source));
   // Reading and the topology (finish_tet_mesh); 0 for a mesh handed in.
-  const double load_seconds =
-      job.mesh ? 0.0 : seconds_since(load_start);
+  const double load_seconds = job.mesh ? 0.0 : seconds_since(load_start);
   const TetMesh& mesh = *loaded;
   if (!job.quiet) {
     if (mesh.repaired_orientations) {
-      std::fprintf(stderr, "pvr: warning: %s: %zu inverted tetrahedra were reoriented\n", job.dataset.c_str(), mesh.repaired_orientations);
+      std::fprintf(stderr, "pvr: warning: %s: %zu inverted tetrahedra were reoriented\n", job.dataset.c_str(),
+                   mesh.repaired_orientations);
     }
     if (mesh.dropped_tets) {
-      std::fprintf(stderr, "pvr: warning: %s: %zu zero-volume tetrahedra of collapsed cells were left out\n", job.dataset.c_str(),
-                   mesh.dropped_tets);
+      std::fprintf(stderr, "pvr: warning: %s: %zu zero-volume tetrahedra of collapsed cells were left out\n",
+                   job.dataset.c_str(), mesh.dropped_tets);
     }
-    if (mesh.tets.empty()) std::fprintf(stderr, "pvr: warning: %s: the mesh has no tetrahedra; the images are empty\n", job.dataset.c_str());
+    if (mesh.tets.empty())
+      std::fprintf(stderr, "pvr: warning: %s: the mesh has no tetrahedra; the images are empty\n", job.dataset.c_str());
   }
 
   std::ofstream scanlines;
@@ -69,40 +71,42 @@ int run_mesh_render_job(const MeshRenderJob& job) {
   settings.scanline_stats = settings.scanline_stats || !job.settings.scanline_path.empty();
 
   // Lock-step: the box tree is built once for all frames.
-  const std::unique_ptr<const TetBoxTree> tree =
-      settings.slices == SliceUpdate::LockStep && !settings.reference ? std::make_unique<const TetBoxTree>(mesh) : nullptr;
+  const std::unique_ptr<const TetBoxTree> tree = settings.slices == SliceUpdate::LockStep && !settings.reference
+                                                     ? std::make_unique<const TetBoxTree>(mesh)
+                                                     : nullptr;
   double seconds = 0;
-  const nlohmann::json frames = sequence.run([&](int f, const CameraSpec& view, const FrameSequence::Progress& on_rows,
-                                                 nlohmann::json& record) {
-    const MeshCamera camera(mesh, view, job.width, job.height);
-    MeshFrameStats stats;
-    const Image image = settings.reference ? render_mesh_reference(mesh, tf, camera, settings, &stats, on_rows)
-                                           : render_mesh_sweep(mesh, tf, camera, settings, &stats, on_rows, tree.get());
-    seconds += stats.wall_seconds;
-    record = frame_record(stats);
-    for (const ScanlineStats& l : stats.scanlines) {
-      scanlines << f << ',' << l.row << ',' << l.active_tets << ',' << l.active_edges << ',' << l.segments << ',' << l.events << ','
-                << l.seconds << '\n';
-    }
-    return image;
-  });
+  const nlohmann::json frames =
+      sequence.run([&](int f, const CameraSpec& view, const FrameSequence::Progress& on_rows, nlohmann::json& record) {
+        const MeshCamera camera(mesh, view, job.width, job.height);
+        MeshFrameStats stats;
+        const Image image = settings.reference
+                                ? render_mesh_reference(mesh, tf, camera, settings, &stats, on_rows)
+                                : render_mesh_sweep(mesh, tf, camera, settings, &stats, on_rows, tree.get());
+        seconds += stats.wall_seconds;
+        record = frame_record(stats);
+        for (const ScanlineStats& l : stats.scanlines) {
+          scanlines << f << ',' << l.row << ',' << l.active_tets << ',' << l.active_edges << ',' << l.segments << ','
+                    << l.events << ',' << l.seconds << '\n';
+        }
+        return image;
+      });
   if (scanlines.is_open() && !scanlines.flush()) throw Error(job.settings.scanline_path + ": write failed");
 
   MeshRenderSettings reported = settings;  // the unit length the frames used
   reported.unit_length = settings.unit_length > 0 ? settings.unit_length : default_unit_length(mesh);
-  sequence.write_stats(mesh.description, mesh_knobs().stats(reported),
-                       {{"mesh", mesh.bytes()}, {"bytes_per_tet", mesh.bytes_per_tet()}, {"box_tree", tree ? tree->bytes() : 0}},
-                       frames,
-                       {{"mesh",
-                         {{"vertices", mesh.positions.size()},
-                          {"tetrahedra", mesh.tets.size()},
-                          {"external_faces", mesh.external_faces},
-                          {"external_vertices", mesh.external_vertices.size()},
-                          {"components", mesh.components},
-                          {"repaired_orientations", mesh.repaired_orientations},
-                          {"dropped_tets", mesh.dropped_tets},
-                          {"scalar_range", {mesh.scalar_min, mesh.scalar_max}},
-                          {"load_seconds", load_seconds}}}});
+  sequence.write_stats(
+      mesh.description, mesh_knobs().stats(reported),
+      {{"mesh", mesh.bytes()}, {"bytes_per_tet", mesh.bytes_per_tet()}, {"box_tree", tree ? tree->bytes() : 0}}, frames,
+      {{"mesh",
+        {{"vertices", mesh.positions.size()},
+         {"tetrahedra", mesh.tets.size()},
+         {"external_faces", mesh.external_faces},
+         {"external_vertices", mesh.external_vertices.size()},
+         {"components", mesh.components},
+         {"repaired_orientations", mesh.repaired_orientations},
+         {"dropped_tets", mesh.dropped_tets},
+         {"scalar_range", {mesh.scalar_min, mesh.scalar_max}},
+         {"load_seconds", load_seconds}}}});
   if (!job.quiet) {
     std::fprintf(stderr, "pvr: %zu tetrahedra (%.0f bytes each), %zu frame%s in %.0f ms, %s\n", mesh.tets.size(),
                  mesh.bytes_per_tet(), sequence.size(), sequence.size() == 1 ? "" : "s", seconds * 1e3,

@@ -27,8 +27,8 @@ std::optional<MessageType> message_type_from(std::uint16_t value) {
 }
 
 std::string to_string(MessageType type) {
-  static const char* names[] = {"?", "HELLO", "AUTH", "OPEN", "SET", "RENDER", "IMAGE",
-                                "STATUS", "PERF", "ERROR", "CLOSE", "BYE", "TIN", "TIN_PART"};
+  static const char* names[] = {"?",      "HELLO", "AUTH",  "OPEN",  "SET", "RENDER", "IMAGE",
+                                "STATUS", "PERF",  "ERROR", "CLOSE", "BYE", "TIN",    "TIN_PART"};
   const auto v = std::uint16_t(type);
   return v <= 13 ? names[v] : "?";
 }
@@ -69,8 +69,8 @@ bool FrameDecoder::check_header() {
   }
   const auto version = load_le<std::uint16_t>(h + 4);
   if (version != kProtocolVersion) {
-    fail(ProtocolError::VersionMismatch, "protocol version " + std::to_string(version) + ", expected " +
-                                             std::to_string(kProtocolVersion));
+    fail(ProtocolError::VersionMismatch,
+         "protocol version " + std::to_string(version) + ", expected " + std::to_string(kProtocolVersion));
     return false;
   }
   const auto type = load_le<std::uint16_t>(h + 6);
@@ -80,8 +80,8 @@ bool FrameDecoder::check_header() {
   }
   const auto length = load_le<std::uint64_t>(h + 16);
   if (length > limit_) {
-    fail(ProtocolError::TooLong, "payload of " + std::to_string(length) + " bytes is over the limit of " +
-                                     std::to_string(limit_));
+    fail(ProtocolError::TooLong,
+         "payload of " + std::to_string(length) + " bytes is over the limit of " + std::to_string(limit_));
     return false;
   }
   return true;
@@ -104,8 +104,8 @@ std::optional<Frame> FrameDecoder::next() {
 
 void FrameDecoder::finish() {
   if (failed() || buffer_.empty()) return;
-  fail(ProtocolError::Truncated, "the stream ended inside a frame (" + std::to_string(buffer_.size()) +
-                                     " bytes of it arrived)");
+  fail(ProtocolError::Truncated,
+       "the stream ended inside a frame (" + std::to_string(buffer_.size()) + " bytes of it arrived)");
 }
 
 }  // namespace pvr

@@ -115,7 +115,8 @@ RenderMessage decode_render(const Frame& f) {
     if (!std::isfinite(v)) throw malformed(f, "a rotation value is not a finite number");
   }
   if (m.axis[0] == 0 && m.axis[1] == 0 && m.axis[2] == 0) throw malformed(f, "the rotation axis is 0,0,0");
-  if (m.frames < 1 || m.frames > 1000000) throw malformed(f, "frame count " + std::to_string(m.frames) + " is not in 1..1000000");
+  if (m.frames < 1 || m.frames > 1000000)
+    throw malformed(f, "frame count " + std::to_string(m.frames) + " is not in 1..1000000");
   return m;
 }
 
@@ -149,9 +150,11 @@ TinPartMessage decode_tin_part(const Frame& f) {
   if (!(m.epsilon >= 0)) throw malformed(f, "epsilon is negative");
   const std::uint32_t vertices = r.u32();
   if (std::uint64_t(vertices) * kTinVertexBytes > r.remaining())
-    throw malformed(f, std::to_string(vertices) + " vertices need " + std::to_string(std::uint64_t(vertices) * kTinVertexBytes) +
-                           " bytes, " + std::to_string(r.remaining()) + " are left");
-  if (std::uint64_t(m.first_vertex) + vertices > 0xffffffffull) throw malformed(f, "more than 2^32 vertices in a level");
+    throw malformed(f, std::to_string(vertices) + " vertices need " +
+                           std::to_string(std::uint64_t(vertices) * kTinVertexBytes) + " bytes, " +
+                           std::to_string(r.remaining()) + " are left");
+  if (std::uint64_t(m.first_vertex) + vertices > 0xffffffffull)
+    throw malformed(f, "more than 2^32 vertices in a level");
   m.vertices.resize(vertices);
   for (auto& v : m.vertices) {
     v.column = std::int32_t(r.u32());
@@ -162,14 +165,16 @@ TinPartMessage decode_tin_part(const Frame& f) {
   }
   const std::uint32_t triangles = r.u32();
   if (std::uint64_t(triangles) * kTinTriangleBytes != r.remaining())
-    throw malformed(f, std::to_string(triangles) + " triangles need " + std::to_string(std::uint64_t(triangles) * kTinTriangleBytes) +
-                           " bytes, " + std::to_string(r.remaining()) + " are left");
+    throw malformed(f, std::to_string(triangles) + " triangles need " +
+                           std::to_string(std::uint64_t(triangles) * kTinTriangleBytes) + " bytes, " +
+                           std::to_string(r.remaining()) + " are left");
   const std::uint64_t given = std::uint64_t(m.first_vertex) + vertices;
   m.triangles.resize(triangles);
   for (auto& t : m.triangles) {
     for (auto& corner : t) {
       corner = r.u32();
-      if (corner >= given) throw malformed(f, "a triangle uses vertex " + std::to_string(corner) + " of " + std::to_string(given));
+      if (corner >= given)
+        throw malformed(f, "a triangle uses vertex " + std::to_string(corner) + " of " + std::to_string(given));
     }
   }
   r.finish();
@@ -211,7 +216,8 @@ ImageMessage decode_image(const Frame& f) {
   m.width = r.u32();
   m.height = r.u32();
   const std::uint8_t encoding = r.u8();
-  if (m.width < 1 || m.height < 1 || m.width > std::uint32_t(kMaxImageSide) || m.height > std::uint32_t(kMaxImageSide)) {
+  if (m.width < 1 || m.height < 1 || m.width > std::uint32_t(kMaxImageSide) ||
+      m.height > std::uint32_t(kMaxImageSide)) {
     throw malformed(f, "image size " + std::to_string(m.width) + "x" + std::to_string(m.height) + " is not in 1.." +
                            std::to_string(kMaxImageSide));
   }

@@ -159,7 +159,8 @@ std::optional<Frame> Connection::receive(int timeout_ms) {
     if (auto f = buffered()) return f;
     int wait = -1;
     if (timeout_ms >= 0) {
-      wait = int(std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now()).count());
+      wait = int(
+          std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now()).count());
       if (wait <= 0) return std::nullopt;
     }
     if (!wait_readable(socket_.fd(), wait)) return std::nullopt;

@@ -64,7 +64,8 @@ std::string read_token_file(const std::string& path, bool create) {
                        (errno == ENOENT ? " (start pvrd once to create it, or give --token-file)" : ""));
     }
     create_token_file(path);
-    if (::stat(path.c_str(), &st) != 0) throw InputError(path + ": cannot read the token file: " + std::strerror(errno));
+    if (::stat(path.c_str(), &st) != 0)
+      throw InputError(path + ": cannot read the token file: " + std::strerror(errno));
   }
   if (!S_ISREG(st.st_mode)) throw InputError(path + ": the token file is not a regular file");
   if (st.st_mode & 077) {

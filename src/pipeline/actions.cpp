@@ -37,9 +37,14 @@ std::vector<std::uint8_t> encode_action(ActionId id, const std::vector<std::uint
   return std::move(w.bytes());
 }
 
-std::vector<std::uint8_t> encode_reframe(std::uint32_t generation, const Rotation& rotation, std::uint32_t image_request_id) {
+std::vector<std::uint8_t> encode_reframe(std::uint32_t generation, const Rotation& rotation,
+                                         std::uint32_t image_request_id) {
   ByteWriter w;
-  w.put(generation).put(rotation.axis).put(rotation.start_degrees).put(rotation.end_degrees).put<std::int32_t>(rotation.frames);
+  w.put(generation)
+      .put(rotation.axis)
+      .put(rotation.start_degrees)
+      .put(rotation.end_degrees)
+      .put<std::int32_t>(rotation.frames);
   w.put(image_request_id);
   return std::move(w.bytes());
 }

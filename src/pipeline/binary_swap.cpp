@@ -120,7 +120,8 @@ bool BinarySwap::advance(FrameState& f) {
   const auto release = [&](const SubImage& s) { buffer_bytes_ -= s.pixels.pixels().size() * sizeof(Pixel); };
   if (f.step == schedule_.steps.size()) {
     if (schedule_.to_collector) {
-      ctx_.outbox.send(ctx_.layout.collector, ctx_.tag(kTagBand), encode_band(f.frame, cluster_, crop(f.image, schedule_.piece)));
+      ctx_.outbox.send(ctx_.layout.collector, ctx_.tag(kTagBand),
+                       encode_band(f.frame, cluster_, crop(f.image, schedule_.piece)));
     }
     release(f.image);
     frames_.pop_front();
@@ -129,7 +130,8 @@ bool BinarySwap::advance(FrameState& f) {
   const SwapStep& s = schedule_.steps[f.step];
   if (!f.sent) {
     for (const auto& [leaf, rows] : s.sends) {
-      ctx_.outbox.send(rank_of(leaf), ctx_.tag(kTagSubImage), encode_subimage(f.frame, cluster_, s.node, crop(f.image, rows)));
+      ctx_.outbox.send(rank_of(leaf), ctx_.tag(kTagSubImage),
+                       encode_subimage(f.frame, cluster_, s.node, crop(f.image, rows)));
     }
     f.sent = true;
     if (s.kind == SwapStep::Kind::SendAway) {  // the rest of this frame is composited elsewhere
@@ -141,7 +143,8 @@ bool BinarySwap::advance(FrameState& f) {
   const auto it = arrived_.find({f.frame, s.node});
   if (it == arrived_.end()) return false;
   const auto start = std::chrono::steady_clock::now();
-  const bool lower_front = lower_child_in_front(ctx_.trees[std::size_t(cluster_)], s.node, ctx_.cameras.at(f.frame), ctx_.spacing);
+  const bool lower_front =
+      lower_child_in_front(ctx_.trees[std::size_t(cluster_)], s.node, ctx_.cameras.at(f.frame), ctx_.spacing);
   const SubImage mine = crop(f.image, s.keep);
   const SubImage theirs = crop(it->second, s.keep);
   release(f.image);
@@ -149,10 +152,8 @@ bool BinarySwap::advance(FrameState& f) {
   f.image = s.lower_side == lower_front ? composite_over(mine, theirs) : composite_over(theirs, mine);
   buffer_bytes_ += f.image.pixels.pixels().size() * sizeof(Pixel);
   arrived_.erase(it);
-  records_.push_back({{"frame", f.frame},
-                      {"cluster", cluster_},
-                      {"node", s.node},
-                      {"composite_seconds", seconds_since(start)}});
+  records_.push_back(
+      {{"frame", f.frame}, {"cluster", cluster_}, {"node", s.node}, {"composite_seconds", seconds_since(start)}});
   ++f.step;
   f.sent = false;
   return true;
@@ -160,7 +161,9 @@ bool BinarySwap::advance(FrameState& f) {
 
 nlohmann::json BinarySwap::report() const {
   if (schedule_.steps.empty()) return nullptr;
-  return {{"strategy", to_string(Compositing::BinarySwap)}, {"memory_bytes", {{"images_peak", buffer_bytes_peak_}}}, {"frames", records_}};
+  return {{"strategy", to_string(Compositing::BinarySwap)},
+          {"memory_bytes", {{"images_peak", buffer_bytes_peak_}}},
+          {"frames", records_}};
 }
 
 }  // namespace pvr

@@ -18,7 +18,8 @@ std::vector<int> parse_groups(const std::string& text) {
     const auto comma = text.find(',', start);
     const std::string part = text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
     const auto v = parse_integer(part);
-    if (!v || *v < 0 || *v > 1000) throw InputError("--group '" + text + "': expected group numbers 0,1,... separated by commas");
+    if (!v || *v < 0 || *v > 1000)
+      throw InputError("--group '" + text + "': expected group numbers 0,1,... separated by commas");
     out.push_back(int(*v));
     if (comma == std::string::npos) break;
     start = comma + 1;
@@ -38,7 +39,8 @@ std::vector<ClusterSpec> parse_cluster_option(const std::string& cluster, const 
   else throw InputError("--cluster '" + cluster + "': expected r,N (rendering), c[,N] (compositing) or cache,1");
   if (comma != std::string::npos) {
     const auto n = parse_integer(cluster.substr(comma + 1));
-    if (!n || *n < 1 || *n > 100000) throw InputError("--cluster '" + cluster + "': the size must be a positive integer");
+    if (!n || *n < 1 || *n > 100000)
+      throw InputError("--cluster '" + cluster + "': the size must be a positive integer");
     spec.size = int(*n);
   } else if (spec.kind != ClusterKind::Composite) {
     throw InputError("--cluster '" + cluster + "': a size is needed, as in " + kind + ",4");
@@ -101,8 +103,8 @@ std::string RankLayout::describe() const {
   if (cache >= 0) out << ", rank " << cache << " cache";
   for (std::size_t i = 0; i < render.size(); ++i) {
     const auto& r = render[i];
-    out << "; render cluster " << i << " (group " << r.group << ", band " << r.band + 1 << "/" << r.bands
-        << "): ranks " << r.ranks.front() << "-" << r.ranks.back() << ", composited by "
+    out << "; render cluster " << i << " (group " << r.group << ", band " << r.band + 1 << "/" << r.bands << "): ranks "
+        << r.ranks.front() << "-" << r.ranks.back() << ", composited by "
         << (r.compositing < 0 ? "the collector" : "compositing cluster " + std::to_string(r.compositing));
   }
   for (std::size_t i = 0; i < composite.size(); ++i) {
@@ -177,8 +179,8 @@ RankLayout make_layout(const std::vector<ClusterSpec>& given, int world, Composi
   layout.collector = next++;
   if (world > 0 && next != world) {
     throw InputError("the cluster configuration needs " + std::to_string(next) + " ranks (master, " +
-                     (layout.cache >= 0 ? "cache, " : "") + "rendering and compositing clusters, collector) but mpirun gave " +
-                     std::to_string(world));
+                     (layout.cache >= 0 ? "cache, " : "") +
+                     "rendering and compositing clusters, collector) but mpirun gave " + std::to_string(world));
   }
   for (auto& [g, clusters] : render_by_group) {
     const auto& comps = composite_by_group[g];

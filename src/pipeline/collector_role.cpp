@@ -15,11 +15,13 @@ void CollectorRole::on_band(const std::vector<std::uint8_t>& bytes) {
   const PixelRect rect = r.get<PixelRect>();
   const int w = ctx_.job.width, h = ctx_.job.height;
   if (cluster < 0 || std::size_t(cluster) >= ctx_.layout.render.size()) throw Error("band from an unknown cluster");
-  if (!rect.empty() && (rect.x0 < 0 || rect.y0 < 0 || rect.x1 > w || rect.y1 > h)) throw Error("band outside the image");
+  if (!rect.empty() && (rect.x0 < 0 || rect.y0 < 0 || rect.x1 > w || rect.y1 > h))
+    throw Error("band outside the image");
   if (r.remaining() != std::size_t(rect.width()) * rect.height() * 3) throw Error("band message has the wrong size");
   Frame& f = frames_[frame];
   if (f.rgb.empty()) f.rgb.assign(std::size_t(w) * h * 3, 0);
-  for (int y = rect.y0; !rect.empty() && y < rect.y1; ++y) r.get_bytes(&f.rgb[(std::size_t(y) * w + rect.x0) * 3], std::size_t(rect.width()) * 3);
+  for (int y = rect.y0; !rect.empty() && y < rect.y1; ++y)
+    r.get_bytes(&f.rgb[(std::size_t(y) * w + rect.x0) * 3], std::size_t(rect.width()) * 3);
   ++f.bands;
   // Tokens back to the cluster's root, lazily.
   if (collector_returns_tokens(ctx_) && ++owed_[cluster] >= lazy_token_batch(ctx_.options.tokens)) {

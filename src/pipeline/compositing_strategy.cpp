@@ -3,16 +3,15 @@
 #include "pvr/pipeline/compositing_strategy.hpp"
 
 #include "pvr/core/error.hpp"
+#include "pvr/pipeline/binary_swap.hpp"
 #include "pvr/pipeline/cluster_layout.hpp"
 #include "pvr/pipeline/pipeline_context.hpp"
-#include "pvr/pipeline/binary_swap.hpp"
 #include "pvr/pipeline/scanline_compositing.hpp"
 #include "pvr/pipeline/tree_compositing.hpp"
 
 namespace pvr {
 
 std::string to_string(Compositing c) { return kCompositingNames.name(c); }
-
 
 namespace {
 
@@ -41,7 +40,9 @@ std::unique_ptr<CompositingStrategy> make_scanlines(PipelineContext& ctx) {
 }
 
 int one_piece(const PipelineContext&, int) { return 1; }
-int a_piece_a_renderer(const PipelineContext& ctx, int cluster) { return int(ctx.layout.render[std::size_t(cluster)].ranks.size()); }
+int a_piece_a_renderer(const PipelineContext& ctx, int cluster) {
+  return int(ctx.layout.render[std::size_t(cluster)].ranks.size());
+}
 int swap_pieces(const PipelineContext& ctx, int cluster) { return binary_swap_pieces(ctx.trees[std::size_t(cluster)]); }
 
 // The one table: a row a strategy.

@@ -8,7 +8,8 @@ namespace pvr {
 
 void greet_session(Connection& c, const std::string& peer_name) {
   const char* key = std::getenv(kSessionKeyVariable);
-  if (!key || !*key) throw Error(std::string("pvr serve: $") + kSessionKeyVariable + " is not set (pvr serve is started by pvrd)");
+  if (!key || !*key)
+    throw Error(std::string("pvr serve: $") + kSessionKeyVariable + " is not set (pvr serve is started by pvrd)");
   c.send(make_frame(MessageType::Hello, 0, encode_hello({kProtocolVersion, kProtocolVersion, peer_name})));
   c.send(make_frame(MessageType::Auth, 0, encode_text(key)));
 }

@@ -18,7 +18,6 @@ namespace {
 // against a frame (tens of milliseconds).
 constexpr auto kPacingPoll = std::chrono::microseconds(200);
 
-
 }  // namespace
 
 Master::Master() { MPI_Comm_size(MPI_COMM_WORLD, &world_); }
@@ -135,8 +134,11 @@ nlohmann::json Master::render() {
   nlohmann::json frames = nlohmann::json::array();
   std::vector<double> intervals;
   for (std::size_t f = 0; f < total; ++f) {
-    frames.push_back({{"frame", f}, {"angle_degrees", angles[f]}, {"requested_seconds", requested[f]},
-                      {"done_seconds", finished[f]}, {"latency_seconds", finished[f] - requested[f]}});
+    frames.push_back({{"frame", f},
+                      {"angle_degrees", angles[f]},
+                      {"requested_seconds", requested[f]},
+                      {"done_seconds", finished[f]},
+                      {"latency_seconds", finished[f] - requested[f]}});
     if (f > 0) intervals.push_back(finished[f] - finished[f - 1]);
   }
   std::sort(intervals.begin(), intervals.end());

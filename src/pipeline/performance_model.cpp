@@ -25,7 +25,8 @@ std::vector<std::uint64_t> predicted_cluster_memory(const PipelineContext& ctx) 
   return out;
 }
 
-nlohmann::json performance_model(const PipelineContext& ctx, const nlohmann::json& ranks, const nlohmann::json& timing) {
+nlohmann::json performance_model(const PipelineContext& ctx, const nlohmann::json& ranks,
+                                 const nlohmann::json& timing) {
   // t_r: per frame, the slowest renderer; its median over frames.
   std::map<std::uint64_t, double> slowest;
   std::vector<double> composite;

@@ -53,12 +53,16 @@ int PipelineContext::host_of(int cluster, int node) const {
 
 PixelRect PipelineContext::band_rect(int cluster) const {
   const RenderCluster& rc = layout.render[std::size_t(cluster)];
-  return {0, band_row_begin(rc.band, rc.bands, job.height), job.width, band_row_begin(rc.band + 1, rc.bands, job.height)};
+  return {0, band_row_begin(rc.band, rc.bands, job.height), job.width,
+          band_row_begin(rc.band + 1, rc.bands, job.height)};
 }
 
 std::vector<std::uint8_t> encode_trees(const ScenePartition& partition) {
   ByteWriter w;
-  w.put(partition.dims).put(partition.spacing).put(partition.centre).put<std::uint32_t>(std::uint32_t(partition.trees.size()));
+  w.put(partition.dims)
+      .put(partition.spacing)
+      .put(partition.centre)
+      .put<std::uint32_t>(std::uint32_t(partition.trees.size()));
   for (const BspTree& t : partition.trees) {
     w.put<std::int32_t>(t.supervoxel).put(t.dims).put<std::uint32_t>(std::uint32_t(t.nodes.size()));
     for (const BspNode& n : t.nodes) w.put(n);

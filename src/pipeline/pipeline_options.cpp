@@ -6,10 +6,12 @@ namespace {
 using S = PipelineOptions;
 
 Knob<S> clusters_knob() {
-  Knob<S> k = other_knob<S>({.name = "cluster", .help = "the rendering, compositing and caching clusters", .places = kWire});
+  Knob<S> k =
+      other_knob<S>({.name = "cluster", .help = "the rendering, compositing and caching clusters", .places = kWire});
   k.put = [](ByteWriter& w, const S& s) {
     w.put<std::uint32_t>(std::uint32_t(s.clusters.size()));
-    for (const ClusterSpec& c : s.clusters) w.put<std::int32_t>(int(c.kind)).put<std::int32_t>(c.size).put<std::int32_t>(c.group);
+    for (const ClusterSpec& c : s.clusters)
+      w.put<std::int32_t>(int(c.kind)).put<std::int32_t>(c.size).put<std::int32_t>(c.group);
   };
   k.get = [](ByteReader& r, S& s) {
     s.clusters.resize(r.get<std::uint32_t>());
@@ -24,7 +26,8 @@ Knob<S> clusters_knob() {
 
 // The cap in MiB on the command line and in sessions, in bytes in the options.
 Knob<S> memory_cap_knob() {
-  Knob<S> k = other_knob<S>({.name = "memory-cap", .help = "Data memory per rendering rank, MiB (0: no cap)",
+  Knob<S> k = other_knob<S>({.name = "memory-cap",
+                             .help = "Data memory per rendering rank, MiB (0: no cap)",
                              .expected = "a non-negative number of MiB"});
   k.kind = KnobKind::Real;
   k.set = [expected = k.expected](S& s, const std::string& text, const Spelling& sp) {
@@ -43,25 +46,30 @@ Knob<S> memory_cap_knob() {
 const KnobTable<PipelineOptions>& pipeline_knobs() {
   static const KnobTable<S> table({
       clusters_knob(),
-      choice_knob<S>({.name = "compositing",
-                      .help = "tree (compositing ranks, the BSP tree's shape), binary-swap (the renderers swap halves) or "
-                              "scanlines (meshes: Ma's scheme)",
-                      .stats = "compositing"},
-                     &S::compositing, kCompositingNames),
+      choice_knob<S>(
+          {.name = "compositing",
+           .help = "tree (compositing ranks, the BSP tree's shape), binary-swap (the renderers swap halves) or "
+                   "scanlines (meshes: Ma's scheme)",
+           .stats = "compositing"},
+          &S::compositing, kCompositingNames),
       integer_knob<S>({.name = "tokens", .help = "Sub-images a child may send ahead of its parent", .stats = "tokens"},
                       &S::tokens, 1, 1024),
-      integer_knob<S>({.name = "frames-in-flight", .help = "Most frames requested and not yet done",
-                       .stats = "frames_in_flight"},
-                      &S::frames_in_flight, 1, 1024),
+      integer_knob<S>(
+          {.name = "frames-in-flight", .help = "Most frames requested and not yet done", .stats = "frames_in_flight"},
+          &S::frames_in_flight, 1, 1024),
       memory_cap_knob(),
-      boolean_knob<S>({.name = "discard", .help = "The collector drops frames (performance runs)", .places = kCli | kWire,
+      boolean_knob<S>({.name = "discard",
+                       .help = "The collector drops frames (performance runs)",
+                       .places = kCli | kWire,
                        .cli_flag = "on"},
                       &S::discard),
-      text_knob<S>({.name = "image-uplink", .help = "pvr serve: the session's HOST:PORT the collector sends frames to",
+      text_knob<S>({.name = "image-uplink",
+                    .help = "pvr serve: the session's HOST:PORT the collector sends frames to",
                     .places = kWire},
                    &S::image_uplink),
-      integer_knob<S>({.name = "image-request-id", .help = "pvr serve: the RENDER request the frames answer", .places = kWire},
-                      &S::image_request_id, 0, std::numeric_limits<std::uint32_t>::max()),
+      integer_knob<S>(
+          {.name = "image-request-id", .help = "pvr serve: the RENDER request the frames answer", .places = kWire},
+          &S::image_request_id, 0, std::numeric_limits<std::uint32_t>::max()),
       boolean_knob<S>({.name = "image-rle", .help = "pvr serve: RLE-coded frames, or raw RGB8", .places = kWire},
                       &S::image_rle),
   });

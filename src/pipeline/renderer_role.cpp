@@ -72,7 +72,8 @@ SubImage RendererRole::render(std::uint32_t frame) {
   LeafFrameStats stats;
   SubImage part{rect.empty() ? PixelRect{} : rect, {}};
   part.pixels = leaf_renderer_->render(camera, part.rect, stats);
-  image_bytes_peak_ = std::max<std::uint64_t>(image_bytes_peak_, std::uint64_t(part.rect.width()) * part.rect.height() * sizeof(Pixel));
+  image_bytes_peak_ =
+      std::max<std::uint64_t>(image_bytes_peak_, std::uint64_t(part.rect.width()) * part.rect.height() * sizeof(Pixel));
   frames_.push_back({{"frame", frame},
                      {"render_wall_seconds", stats.wall_seconds},
                      {"render_cpu_seconds", stats.cpu_seconds},
@@ -100,7 +101,6 @@ constexpr std::size_t kFragmentFramesAhead = 2;
 // piece restarts the sweep (one pass over the tetrahedra at its first row).
 constexpr int kFragmentPieces = 4;
 
-
 }  // namespace
 
 int RendererRole::pieces() const { return std::max(1, std::min(kFragmentPieces, ctx_.band_rect(cluster_).height())); }
@@ -111,9 +111,7 @@ PixelRect RendererRole::piece_rows(int piece) const {
           band.y0 + band_row_begin(piece + 1, pieces(), band.height())};
 }
 
-FragmentRouting RendererRole::routing() const {
-  return compositing_traits(ctx_.options.compositing).routing;
-}
+FragmentRouting RendererRole::routing() const { return compositing_traits(ctx_.options.compositing).routing; }
 
 void RendererRole::on_fragment(const std::vector<std::uint8_t>& bytes) {
   ByteReader r(bytes);
@@ -146,7 +144,8 @@ bool RendererRole::step_exchange(CompositingStrategy& compositing) {
       SubImage part = std::move(it->second.image);
       exchanges_.erase(it);
       rendered_.pop_front();
-      image_bytes_peak_ = std::max<std::uint64_t>(image_bytes_peak_, std::uint64_t(part.rect.width()) * part.rect.height() * sizeof(Pixel));
+      image_bytes_peak_ = std::max<std::uint64_t>(
+          image_bytes_peak_, std::uint64_t(part.rect.width()) * part.rect.height() * sizeof(Pixel));
       frames_[frame_records_.at(frame)]["footprint_pixels"] = part.rect.width() * part.rect.height();
       frame_records_.erase(frame);
       compositing.on_leaf_image(frame, std::move(part));
@@ -161,10 +160,18 @@ bool RendererRole::step_exchange(CompositingStrategy& compositing) {
   rendered_.push_back(pending_.front());
   pending_.pop_front();
   frame_records_[rendered_.back()] = frames_.size();
-  frames_.push_back({{"frame", rendered_.back()}, {"render_wall_seconds", 0.0}, {"render_cpu_seconds", 0.0}, {"samples", 0},
-                     {"fragments_made", 0}, {"pixels_covered", 0}, {"fragment_footprint_pixels", 0},
-                     {"fragment_bytes_sent", 0}, {"merge_seconds", 0.0}, {"fragments_merged", 0},
-                     {"fragment_bytes_received", 0}, {"pieces", pieces()}});
+  frames_.push_back({{"frame", rendered_.back()},
+                     {"render_wall_seconds", 0.0},
+                     {"render_cpu_seconds", 0.0},
+                     {"samples", 0},
+                     {"fragments_made", 0},
+                     {"pixels_covered", 0},
+                     {"fragment_footprint_pixels", 0},
+                     {"fragment_bytes_sent", 0},
+                     {"merge_seconds", 0.0},
+                     {"fragments_merged", 0},
+                     {"fragment_bytes_received", 0},
+                     {"pieces", pieces()}});
   next_piece_ = 0;
   render_piece(rendered_.back(), next_piece_++);
   return true;
@@ -193,7 +200,8 @@ void RendererRole::render_piece(std::uint32_t frame, int piece) {
   record["samples"] = record["samples"].get<std::uint64_t>() + stats.samples;
   record["fragments_made"] = record["fragments_made"].get<std::uint64_t>() + stats.fragments;
   record["pixels_covered"] = record["pixels_covered"].get<std::uint64_t>() + stats.pixels_covered;
-  record["fragment_footprint_pixels"] = record["fragment_footprint_pixels"].get<std::uint64_t>() + stats.footprint_pixels;
+  record["fragment_footprint_pixels"] =
+      record["fragment_footprint_pixels"].get<std::uint64_t>() + stats.footprint_pixels;
   record["fragment_bytes_sent"] = record["fragment_bytes_sent"].get<std::uint64_t>() + sent;
 }
 
@@ -235,13 +243,14 @@ void RendererRole::restart() {
 nlohmann::json RendererRole::report() const {
   const BspTree& tree = ctx_.trees[std::size_t(cluster_)];
   nlohmann::json report = {{"role", "render"},
-          {"cluster", cluster_},
-          {"leaf", leaf_},
-          {"full_supervoxels", tree.nodes[std::size_t(tree.leaves[std::size_t(leaf_)])].full},
-          {"memory_bytes", {{"data", leaf_renderer_ ? leaf_renderer_->data_bytes() : 0},
-                            {"acceleration", leaf_renderer_ ? leaf_renderer_->acceleration_bytes() : 0},
-                            {"images_peak", image_bytes_peak_}}},
-          {"frames", frames_}};
+                           {"cluster", cluster_},
+                           {"leaf", leaf_},
+                           {"full_supervoxels", tree.nodes[std::size_t(tree.leaves[std::size_t(leaf_)])].full},
+                           {"memory_bytes",
+                            {{"data", leaf_renderer_ ? leaf_renderer_->data_bytes() : 0},
+                             {"acceleration", leaf_renderer_ ? leaf_renderer_->acceleration_bytes() : 0},
+                             {"images_peak", image_bytes_peak_}}},
+                           {"frames", frames_}};
   const nlohmann::json content = leaf_renderer_ ? leaf_renderer_->describe() : nlohmann::json();
   if (!content.is_null()) report["leaf_content"] = content;
   return report;

@@ -28,9 +28,11 @@ TreeCompositing::TreeCompositing(PipelineContext& ctx) : ctx_(ctx) {
 
 void TreeCompositing::on_leaf_image(std::uint32_t frame, SubImage part) {
   PVR_CHECK(leaf_, "a leaf image on a rank that renders no leaf");
-  const bool root = ctx_.trees[std::size_t(leaf_->cluster)].nodes[std::size_t(leaf_->node)].parent < 0;  // a one-leaf tree
-  outgoing_.emplace_back(root ? kTagBand : kTagSubImage, root ? encode_band(frame, leaf_->cluster, part)
-                                                              : encode_subimage(frame, leaf_->cluster, leaf_->node, part));
+  const bool root =
+      ctx_.trees[std::size_t(leaf_->cluster)].nodes[std::size_t(leaf_->node)].parent < 0;  // a one-leaf tree
+  outgoing_.emplace_back(
+      root ? kTagBand : kTagSubImage,
+      root ? encode_band(frame, leaf_->cluster, part) : encode_subimage(frame, leaf_->cluster, leaf_->node, part));
 }
 
 bool TreeCompositing::send_leaf_image() {
@@ -97,14 +99,15 @@ bool TreeCompositing::try_composite(Node& n) {
   SubImage& upper = *it->second[1];
   const SubImage result = lower_front ? composite_over(lower, upper) : composite_over(upper, lower);
   buffer_bytes_ -= (std::size_t(lower.pixels.width()) * lower.pixels.height() +
-                    std::size_t(upper.pixels.width()) * upper.pixels.height()) * sizeof(Pixel);
+                    std::size_t(upper.pixels.width()) * upper.pixels.height()) *
+                   sizeof(Pixel);
   n.frames.erase(it);
   const int parent = tree.nodes[std::size_t(n.node)].parent;
   std::vector<std::uint8_t> message =
       parent < 0 ? encode_band(frame, n.cluster, result) : encode_subimage(frame, n.cluster, n.node, result);
   const std::size_t sent = message.size();
-  ctx_.outbox.send(parent < 0 ? ctx_.layout.collector : ctx_.host_of(n.cluster, parent), ctx_.tag(parent < 0 ? kTagBand : kTagSubImage),
-                   std::move(message));
+  ctx_.outbox.send(parent < 0 ? ctx_.layout.collector : ctx_.host_of(n.cluster, parent),
+                   ctx_.tag(parent < 0 ? kTagBand : kTagSubImage), std::move(message));
   --n.tokens_up;
   // Tokens go back to the children lazily, in batches.
   const int batch = lazy_token_batch(ctx_.options.tokens);

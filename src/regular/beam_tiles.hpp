@@ -8,9 +8,9 @@
 #include <utility>
 #include <vector>
 
+#include "preintegrated_packets.hpp"
 #include "pvr/regular/supervoxel_grid.hpp"
 #include "pvr/regular/supervoxel_traversal.hpp"
-#include "preintegrated_packets.hpp"
 #include "ray_beams.hpp"
 #include "region_ray.hpp"
 
@@ -36,9 +36,9 @@ struct RayGeometry {
 template <class Voxel, class Geometry>
 struct FrameBeams {
   const Geometry& rays;
-  const SupervoxelGrid& grid;          // the caster's
-  const SupervoxelGrid* beam_grid;     // the beams' (dilated by one supervoxel); null: each ray walks
-  int beam_k;                          // its supervoxels' edge
+  const SupervoxelGrid& grid;       // the caster's
+  const SupervoxelGrid* beam_grid;  // the beams' (dilated by one supervoxel); null: each ray walks
+  int beam_k;                       // its supervoxels' edge
   glm::dvec3 block_offset;
   const packets::Trilinear8<Voxel>& sample8;
   const PreintegratedTable& table;
@@ -52,16 +52,28 @@ struct FrameBeams {
 // PARC, each ray's runs), integrated into `image`; `beam_runs` is scratch.
 template <bool kPresence, class Voxel, class Geometry>
 void cast_tile_in_packets(const FrameBeams<Voxel, Geometry>& f, packets::TileRays& tile_rays,
-                          std::vector<std::pair<double, double>>& beam_runs, int x0, int y0, int x1, int y1, Image& image,
-                          std::uint64_t& ray_count, std::uint64_t& sample_count, std::uint64_t& early_count) {
+                          std::vector<std::pair<double, double>>& beam_runs, int x0, int y0, int x1, int y1,
+                          Image& image, std::uint64_t& ray_count, std::uint64_t& sample_count,
+                          std::uint64_t& early_count) {
   tile_rays.clear();
   // A ray and, with PARC, the stretches of the full-supervoxel runs [ta, tb]
   // for_each_run yields (from the stretch holding ta).
   const auto add_ray = [&](const RegionRay& rr, int px, int py, auto&& for_each_run) {
     ++ray_count;
-    packets::TileRay r{px, py, float(rr.o.x), float(rr.o.y), float(rr.o.z), float(rr.d.x), float(rr.d.y),
-                       float(rr.d.z), float(rr.t_enter), float(rr.t_exit), int(rr.k_first), int(rr.k_last),
-                       tile_rays.begin_ray(), 0};
+    packets::TileRay r{px,
+                       py,
+                       float(rr.o.x),
+                       float(rr.o.y),
+                       float(rr.o.z),
+                       float(rr.d.x),
+                       float(rr.d.y),
+                       float(rr.d.z),
+                       float(rr.t_enter),
+                       float(rr.t_exit),
+                       int(rr.k_first),
+                       int(rr.k_last),
+                       tile_rays.begin_ray(),
+                       0};
     long next = rr.k_first - 1;
     if constexpr (kPresence) {
       for_each_run([&](double ta, double tb) {
@@ -75,7 +87,9 @@ void cast_tile_in_packets(const FrameBeams<Voxel, Geometry>& f, packets::TileRay
     tile_rays.rays.push_back(r);
   };
   const auto own_walk = [&](const RegionRay& rr) {
-    return [&](auto&& visit) { for_each_full_interval(f.grid, rr.o - f.block_offset, rr.d, rr.t_enter, rr.t_exit, visit); };
+    return [&](auto&& visit) {
+      for_each_full_interval(f.grid, rr.o - f.block_offset, rr.d, rr.t_enter, rr.t_exit, visit);
+    };
   };
   if (!kPresence || !f.beam_grid) {
     RegionRay rr;
@@ -130,7 +144,10 @@ void cast_tile_in_packets(const FrameBeams<Voxel, Geometry>& f, packets::TileRay
         for (int px = bx; px < bx1; ++px)
           if (const int i = (py - y0) * kTile + px - x0; hit[i]) {
             if (!fits) add_ray(tile_ray[i], px, py, own_walk(tile_ray[i]));  // too wide: each ray walks
-            else add_ray(tile_ray[i], px, py, [&](auto&& visit) { for (const auto& [ta, tb] : beam_runs) visit(ta, tb); });
+            else
+              add_ray(tile_ray[i], px, py, [&](auto&& visit) {
+                for (const auto& [ta, tb] : beam_runs) visit(ta, tb);
+              });
           }
     };
     cast_beam(x0, y0, kTile, cast_beam);

@@ -16,8 +16,8 @@ const KnobTable<VolumePartitioning>& volume_partitioning_knobs() {
                       .help = "Partition: volumes content (full supervoxels, the default) or naive (equal volume)",
                       .stats = "balance"},
                      &S::balance, kVolumeBalanceNames),
-      integer_knob<S>({.name = "balance-supervoxel", .help = "Supervoxel edge the partition balances"}, &S::supervoxel, 1,
-                      1024),
+      integer_knob<S>({.name = "balance-supervoxel", .help = "Supervoxel edge the partition balances"}, &S::supervoxel,
+                      1, 1024),
   });
   return table;
 }

@@ -29,7 +29,7 @@ struct TileRay {
   int px, py;
   float ox, oy, oz, dx, dy, dz;
   float t_enter, t_exit;
-  int k_first, k_last;    // its lattice samples
+  int k_first, k_last;     // its lattice samples
   int run_begin, run_end;  // its runs of stretches, [begin, end) in TileRays::runs
 };
 
@@ -80,10 +80,14 @@ class Trilinear8 {
   template <class Real>
   explicit Trilinear8(const VolumeSampler<Real, Voxel>& s)
       : values_(s.values),
-        ox_(_mm256_set1_ps(float(s.ox))), oy_(_mm256_set1_ps(float(s.oy))), oz_(_mm256_set1_ps(float(s.oz))),
-        max_ix_(_mm256_set1_epi32(s.nx - 2)), max_iy_(_mm256_set1_epi32(s.ny - 2)),
+        ox_(_mm256_set1_ps(float(s.ox))),
+        oy_(_mm256_set1_ps(float(s.oy))),
+        oz_(_mm256_set1_ps(float(s.oz))),
+        max_ix_(_mm256_set1_epi32(s.nx - 2)),
+        max_iy_(_mm256_set1_epi32(s.ny - 2)),
         max_iz_(_mm256_set1_epi32(s.nz - 2)),
-        sy_(_mm256_set1_epi32(int(s.sy))), sz_(_mm256_set1_epi32(int(s.sz))),
+        sy_(_mm256_set1_epi32(int(s.sy))),
+        sz_(_mm256_set1_epi32(int(s.sz))),
         last_dword_(_mm256_set1_epi32(int(s.sz * std::size_t(s.nz)) - 4)) {}
 
   // Lanes outside `live` read voxel 0.
@@ -113,12 +117,14 @@ class Trilinear8 {
   void prefetch(__m256 x, __m256 y, __m256 z, __m256i live) const {
     // Clamped as floats, so a position far outside (or NaN) stays in the volume.
     const auto clamp_index = [](__m256 v, __m256 origin, __m256i max_i) {
-      const __m256 inside = _mm256_min_ps(_mm256_max_ps(_mm256_sub_ps(v, origin), _mm256_setzero_ps()),
-                                          _mm256_cvtepi32_ps(max_i));
+      const __m256 inside =
+          _mm256_min_ps(_mm256_max_ps(_mm256_sub_ps(v, origin), _mm256_setzero_ps()), _mm256_cvtepi32_ps(max_i));
       return _mm256_cvttps_epi32(inside);
     };
-    const __m256i ix = clamp_index(x, ox_, max_ix_), iy = clamp_index(y, oy_, max_iy_), iz = clamp_index(z, oz_, max_iz_);
-    const __m256i base = _mm256_add_epi32(_mm256_add_epi32(_mm256_mullo_epi32(iz, sz_), _mm256_mullo_epi32(iy, sy_)), ix);
+    const __m256i ix = clamp_index(x, ox_, max_ix_), iy = clamp_index(y, oy_, max_iy_),
+                  iz = clamp_index(z, oz_, max_iz_);
+    const __m256i base =
+        _mm256_add_epi32(_mm256_add_epi32(_mm256_mullo_epi32(iz, sz_), _mm256_mullo_epi32(iy, sy_)), ix);
     alignas(32) int at[8];
     _mm256_store_si256(reinterpret_cast<__m256i*>(at), base);
     const std::ptrdiff_t sy = _mm256_cvtsi256_si32(sy_), sz = _mm256_cvtsi256_si32(sz_);
@@ -168,8 +174,11 @@ class Trilinear8 {
 class PreintegratedTable8 {
  public:
   explicit PreintegratedTable8(const PreintegratedTable::Lattice& t)
-      : entries_(t.entries), lo_(_mm256_set1_ps(t.lo)), hi_(_mm256_set1_ps(t.hi)),
-        scale_(_mm256_set1_ps(t.scale)), bins_(_mm256_set1_epi32(t.bins)) {}
+      : entries_(t.entries),
+        lo_(_mm256_set1_ps(t.lo)),
+        hi_(_mm256_set1_ps(t.hi)),
+        scale_(_mm256_set1_ps(t.scale)),
+        bins_(_mm256_set1_epi32(t.bins)) {}
 
   __m256 step(__m256 front, __m256 back, __m256 want, __m256& r, __m256& g, __m256& b, __m256& a) const {
     const __m256 inside = _mm256_and_ps(
@@ -186,7 +195,8 @@ class PreintegratedTable8 {
     // Each entry by one 16-byte load and the eight transposed, not four gathers
     // (a gather of eight floats costs about as much as eight loads).
     const auto pair = [&](int l) {  // entries l and l + 4, one in each 128-bit half
-      return _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_loadu_ps(entries_ + at[l])), _mm_loadu_ps(entries_ + at[l + 4]), 1);
+      return _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_loadu_ps(entries_ + at[l])),
+                                  _mm_loadu_ps(entries_ + at[l + 4]), 1);
     };
     const __m256 e0 = pair(0), e1 = pair(1), e2 = pair(2), e3 = pair(3);
     const __m256 rg01 = _mm256_unpacklo_ps(e0, e1), ba01 = _mm256_unpackhi_ps(e0, e1);
@@ -285,8 +295,8 @@ void integrate_tile(const TileRays& tile, const Trilinear8<Voxel>& sample, const
     // scalars beyond the table one lane at a time.
     const __m256i stretching_i = _mm256_andnot_si256(at_front, lanes);
     const __m256 stretching = _mm256_castsi256_ps(stretching_i);
-    const __m256 full_step = _mm256_castsi256_ps(
-        _mm256_andnot_si256(_mm256_cmpgt_epi32(kf, stretch), _mm256_cmpgt_epi32(kl, stretch)));
+    const __m256 full_step =
+        _mm256_castsi256_ps(_mm256_andnot_si256(_mm256_cmpgt_epi32(kf, stretch), _mm256_cmpgt_epi32(kl, stretch)));
     const __m256 front_s = load(s_prev);
     __m256 er, eg, eb, ea;
     const __m256 answered = table8.step(front_s, s, _mm256_and_ps(stretching, full_step), er, eg, eb, ea);
@@ -296,10 +306,9 @@ void integrate_tile(const TileRays& tile, const Trilinear8<Voxel>& sample, const
       _mm256_store_ps(back_s, s), _mm256_store_ps(back_t, t);
       for (; rest; rest &= rest - 1) {
         const int l = __builtin_ctz(unsigned(rest));
-        const PreintegratedTable::Entry e =
-            (j[l] < k_first[l] || j[l] >= k_last[l])
-                ? table.stretch(s_prev[l], back_s[l], (back_t[l] - t_prev[l]) / dt)
-                : table.step(s_prev[l], back_s[l]);
+        const PreintegratedTable::Entry e = (j[l] < k_first[l] || j[l] >= k_last[l])
+                                                ? table.stretch(s_prev[l], back_s[l], (back_t[l] - t_prev[l]) / dt)
+                                                : table.step(s_prev[l], back_s[l]);
         r[l] = e.r, g[l] = e.g, b[l] = e.b, a[l] = e.alpha;
       }
       er = load(r), eg = load(g), eb = load(b), ea = load(a);

@@ -106,7 +106,7 @@ PreintegratedTable::PreintegratedTable(const TransferFunction& tf, double step, 
         composite_over(sum, PremultipliedRgba<double>{colour.r * alpha, colour.g * alpha, colour.b * alpha, alpha});
       }
       entries_[std::size_t(i) * kBins + std::size_t(j)] = {float(sum.r), float(sum.g), float(sum.b),
-                                                          float(std::min(sum.a, 1.0))};
+                                                           float(std::min(sum.a, 1.0))};
       depth_[std::size_t(i) * kBins + std::size_t(j)] = float(total_depth);
     }
   }

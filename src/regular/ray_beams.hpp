@@ -26,8 +26,8 @@ constexpr double kFineBeamGridBytes = 16.0 * (1 << 20);  // the finer grid's ran
 
 // How far the ray o + t d gets from the axis on any axis over [t0, t1]: on
 // each axis |(o - axis_o) + t (d - axis_d)| is convex in t, largest at an end.
-inline double spread(const glm::dvec3& axis_o, const glm::dvec3& axis_d, const glm::dvec3& o, const glm::dvec3& d, double t0,
-                     double t1) {
+inline double spread(const glm::dvec3& axis_o, const glm::dvec3& axis_d, const glm::dvec3& o, const glm::dvec3& d,
+                     double t0, double t1) {
   const glm::dvec3 a = glm::abs((o - axis_o) + t0 * (d - axis_d)), b = glm::abs((o - axis_o) + t1 * (d - axis_d));
   return std::max({a.x, a.y, a.z, b.x, b.y, b.z});
 }

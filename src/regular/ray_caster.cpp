@@ -9,12 +9,12 @@
 
 #include <omp.h>
 
+#include "beam_tiles.hpp"
+#include "preintegrated_packets.hpp"
 #include "pvr/core/error.hpp"
 #include "pvr/core/number_parsing.hpp"
 #include "pvr/regular/supervoxel_traversal.hpp"
 #include "pvr/regular/trilinear.hpp"
-#include "beam_tiles.hpp"
-#include "preintegrated_packets.hpp"
 #include "region_ray.hpp"
 
 namespace pvr {
@@ -78,7 +78,8 @@ bool clip_to_box(const glm::dvec3& o, const glm::dvec3& d, const glm::dvec3& lo,
 // How far from the volume's centre rays start: farthest at the image's corners (or at the eye).
 double farthest_ray_origin(const Camera& camera) {
   double farthest = 0.0;
-  for (const auto& [x, y] : {std::pair{0, 0}, {camera.width(), 0}, {0, camera.height()}, {camera.width(), camera.height()}})
+  for (const auto& [x, y] :
+       {std::pair{0, 0}, {camera.width(), 0}, {0, camera.height()}, {camera.width(), camera.height()}})
     farthest = std::max(farthest, glm::length(camera.ray(x, y).origin));
   return farthest;
 }
@@ -154,7 +155,7 @@ Volume extract_block(const Volume& whole, const VolumeBlock& block) {
 RayCaster::RayCaster(const Volume& volume, const TransferFunction& tf, const VolumeRenderSettings& settings,
                      std::optional<VolumeBlock> block)
     : quantized_(settings.voxels == VoxelPrecision::UInt16 && !settings.reference ? quantize_to_u16(volume, tf)
-                                                                                   : std::nullopt),
+                                                                                  : std::nullopt),
       quantized_tf_(quantized_ ? std::optional<TransferFunction>(quantized_->map(tf)) : std::nullopt),
       volume_(quantized_ ? quantized_->volume : volume),
       block_(block.value_or(VolumeBlock::whole(volume.dims))),
@@ -180,7 +181,8 @@ RayCaster::RayCaster(const Volume& volume, const TransferFunction& tf, const Vol
   if (preintegrated_ && settings_.presence && settings_.ray_packets && settings_.shading == Shading::None) {
     const int half = std::max(1, grid_.k() / 2);
     const glm::dvec3 fine_counts = glm::ceil(glm::dvec3(volume_.dims - 1) / double(half));
-    if (half < grid_.k() && fine_counts.x * fine_counts.y * fine_counts.z * 2 * sizeof(float) <= beams::kFineBeamGridBytes) {
+    if (half < grid_.k() &&
+        fine_counts.x * fine_counts.y * fine_counts.z * 2 * sizeof(float) <= beams::kFineBeamGridBytes) {
       SupervoxelGrid fine(volume_, half);
       fine.classify(opacity_nonzero);
       beam_k_ = half, beam_grid_ = fine.dilated(1);
@@ -228,8 +230,7 @@ Camera RayCaster::camera(const CameraSpec& spec, int width, int height) const {
 
 std::size_t RayCaster::bytes() const {
   return table_.bytes() + grid_.bytes() + (beam_grid_ ? beam_grid_->bytes() : 0) +
-         (preintegrated_ ? preintegrated_->bytes() : 0) +
-         (quantized_ ? quantized_->volume.bytes() : 0);
+         (preintegrated_ ? preintegrated_->bytes() : 0) + (quantized_ ? quantized_->volume.bytes() : 0);
 }
 
 Image RayCaster::render(const Camera& camera, VolumeFrameStats* stats, const ProgressCallback& progress) const {
@@ -276,16 +277,25 @@ void RayCaster::dispatch_render(const Camera& camera, PixelRect rect, Image& ima
     using Voxel = std::remove_cv_t<std::remove_pointer_t<decltype(voxels)>>;
     const auto by_shading = [&]<class Real, class Classifier, bool kPresence>(const Classifier& classify) {
       switch (settings_.shading) {
-        case Shading::None: render_tiles<Real, Voxel, Classifier, Shading::None, kPresence>(camera, rect, classify, image, s, progress); break;
-        case Shading::Phong: render_tiles<Real, Voxel, Classifier, Shading::Phong, kPresence>(camera, rect, classify, image, s, progress); break;
-        case Shading::PhongSobel: render_tiles<Real, Voxel, Classifier, Shading::PhongSobel, kPresence>(camera, rect, classify, image, s, progress); break;
+        case Shading::None:
+          render_tiles<Real, Voxel, Classifier, Shading::None, kPresence>(camera, rect, classify, image, s, progress);
+          break;
+        case Shading::Phong:
+          render_tiles<Real, Voxel, Classifier, Shading::Phong, kPresence>(camera, rect, classify, image, s, progress);
+          break;
+        case Shading::PhongSobel:
+          render_tiles<Real, Voxel, Classifier, Shading::PhongSobel, kPresence>(camera, rect, classify, image, s,
+                                                                                progress);
+          break;
       }
     };
     if (settings_.reference) {
       by_shading.template operator()<double, ExactClassifier, false>(ExactClassifier{tf_, settings_.step});
     } else if (preintegrated_) {
-      if (settings_.presence) by_shading.template operator()<float, PreintegratedClassifier, true>(PreintegratedClassifier{*preintegrated_});
-      else by_shading.template operator()<float, PreintegratedClassifier, false>(PreintegratedClassifier{*preintegrated_});
+      if (settings_.presence)
+        by_shading.template operator()<float, PreintegratedClassifier, true>(PreintegratedClassifier{*preintegrated_});
+      else
+        by_shading.template operator()<float, PreintegratedClassifier, false>(PreintegratedClassifier{*preintegrated_});
     } else if (settings_.presence) {
       by_shading.template operator()<float, TableClassifier, true>(TableClassifier{table_});
     } else {
@@ -302,7 +312,8 @@ void RayCaster::render_tiles(const Camera& camera, PixelRect rect, const Classif
   const VolumeSampler<Real, Voxel> sampler(volume_, block_.offset, block_.global_dims);
   const glm::dvec3 half_extent = glm::dvec3(block_.global_dims - 1) * 0.5;
   const glm::dvec3 inv_spacing = 1.0 / volume_.spacing;
-  const Real grad_scale[3] = {Real(inv_spacing.x), Real(inv_spacing.y), Real(inv_spacing.z)};  // index to physical units
+  const Real grad_scale[3] = {Real(inv_spacing.x), Real(inv_spacing.y),
+                              Real(inv_spacing.z)};  // index to physical units
   const glm::dvec3 region_lo(block_.region_lo), region_hi(block_.region_hi);
   const glm::dvec3 block_offset(block_.offset);
   const glm::bvec3 closed_hi = glm::equal(block_.region_hi, block_.global_dims - 1);
@@ -351,15 +362,16 @@ void RayCaster::render_tiles(const Camera& camera, PixelRect rect, const Classif
   const auto axis_ray = [&](double x, double y) { return camera.ray(rect.x0 + x, rect.y0 + y); };
   const beams::RayGeometry geometry{clip_ray, to_index_space, first_sample_at, axis_ray};
   const auto cast_tile_in_packets = [&](packets::TileRays& tile_rays, std::vector<std::pair<double, double>>& beam_runs,
-                                        int x0, int y0, int x1, int y1,
-                                        std::uint64_t& ray_count, std::uint64_t& sample_count,
-                                        std::uint64_t& early_count) {
+                                        int x0, int y0, int x1, int y1, std::uint64_t& ray_count,
+                                        std::uint64_t& sample_count, std::uint64_t& early_count) {
     if constexpr (kPacketable) {
-      const beams::FrameBeams<Voxel, std::remove_const_t<decltype(geometry)>> frame{geometry, grid_, beam_grid_ ? &*beam_grid_ : nullptr, beam_k_,
-                                                               block_offset, sample8, classify.table, dt, use_ert,
-                                                               float(ert), prefetch};
-      beams::cast_tile_in_packets<kPresence>(frame, tile_rays, beam_runs, x0, y0, x1, y1, image, ray_count, sample_count,
-                                             early_count);
+      const beams::FrameBeams<Voxel, std::remove_const_t<decltype(geometry)>> frame{
+          geometry,       grid_,        beam_grid_ ? &*beam_grid_ : nullptr,
+          beam_k_,        block_offset, sample8,
+          classify.table, dt,           use_ert,
+          float(ert),     prefetch};
+      beams::cast_tile_in_packets<kPresence>(frame, tile_rays, beam_runs, x0, y0, x1, y1, image, ray_count,
+                                             sample_count, early_count);
     }
   };
 #else
@@ -370,7 +382,7 @@ void RayCaster::render_tiles(const Camera& camera, PixelRect rect, const Classif
 
 #pragma omp parallel reduction(+ : rays, samples, early, packed)
   {
-    packets::TileRays tile_rays;  // the packet path's, reused by this thread's tiles
+    packets::TileRays tile_rays;                       // the packet path's, reused by this thread's tiles
     std::vector<std::pair<double, double>> beam_runs;  // the packet path's: the runs a beam's axis found
 #pragma omp for schedule(dynamic, 1)
     for (int tile = 0; tile < tile_count; ++tile) {
@@ -400,41 +412,41 @@ void RayCaster::render_tiles(const Camera& camera, PixelRect rect, const Classif
             const auto march = [&](long ka, long kb) -> bool {
               if constexpr (std::is_same_v<Classifier, PreintegratedClassifier>) return true;  // integrate() instead
               else {
-              samples += std::uint64_t(kb - ka + 1);
-              // In batches: the batch's trilinear samples are independent of one another
-              // and of the compositing chain, so their loads overlap.
-              constexpr int kBatch = 8;
-              for (long k0 = ka; k0 <= kb; k0 += kBatch) {
-                const int n = int(std::min<long>(kBatch, kb - k0 + 1));
-                Real scalar[kBatch];
-                for (int i = 0; i < n; ++i) {
-                  // Each position from k alone (no running sum): every traversal that
-                  // takes sample k takes it at bit-identical coordinates.
-                  const Real t = (Real(k0 + i) + Real(0.5)) * Real(dt);
-                  scalar[i] = sampler.sample_inside(ox + dx * t, oy + dy * t, oz + dz * t);
-                }
-                for (int i = 0; i < n; ++i) {
-                  const ClassifiedSample<Real> c = classify(scalar[i]);
-                  if (!(c.alpha > Real(0))) continue;
-                  const Real alpha = c.alpha;
-                  Real r = c.r, g = c.g, b = c.b;
-                  if constexpr (kShading != Shading::None) {
+                samples += std::uint64_t(kb - ka + 1);
+                // In batches: the batch's trilinear samples are independent of one another
+                // and of the compositing chain, so their loads overlap.
+                constexpr int kBatch = 8;
+                for (long k0 = ka; k0 <= kb; k0 += kBatch) {
+                  const int n = int(std::min<long>(kBatch, kb - k0 + 1));
+                  Real scalar[kBatch];
+                  for (int i = 0; i < n; ++i) {
+                    // Each position from k alone (no running sum): every traversal that
+                    // takes sample k takes it at bit-identical coordinates.
                     const Real t = (Real(k0 + i) + Real(0.5)) * Real(dt);
-                    shade<kShading>(sampler, grad_scale, world_dir, r, g, b, ox + dx * t, oy + dy * t, oz + dz * t);
+                    scalar[i] = sampler.sample_inside(ox + dx * t, oy + dy * t, oz + dz * t);
                   }
-                  const Real w = alpha * (Real(1) - aa);
-                  ar += r * w;
-                  ag += g * w;
-                  ab += b * w;
-                  aa += w;
-                  if (use_ert && aa >= ert) {
-                    samples -= std::uint64_t(kb - (k0 + n - 1));  // the batches not taken
-                    terminated = true;
-                    return false;
+                  for (int i = 0; i < n; ++i) {
+                    const ClassifiedSample<Real> c = classify(scalar[i]);
+                    if (!(c.alpha > Real(0))) continue;
+                    const Real alpha = c.alpha;
+                    Real r = c.r, g = c.g, b = c.b;
+                    if constexpr (kShading != Shading::None) {
+                      const Real t = (Real(k0 + i) + Real(0.5)) * Real(dt);
+                      shade<kShading>(sampler, grad_scale, world_dir, r, g, b, ox + dx * t, oy + dy * t, oz + dz * t);
+                    }
+                    const Real w = alpha * (Real(1) - aa);
+                    ar += r * w;
+                    ag += g * w;
+                    ab += b * w;
+                    aa += w;
+                    if (use_ert && aa >= ert) {
+                      samples -= std::uint64_t(kb - (k0 + n - 1));  // the batches not taken
+                      terminated = true;
+                      return false;
+                    }
                   }
                 }
-              }
-              return true;
+                return true;
               }
             };
 
@@ -475,7 +487,7 @@ void RayCaster::render_tiles(const Camera& camera, PixelRect rect, const Classif
                   if (!(e.alpha > Real(0))) continue;
                   Real r = e.r, g = e.g, b = e.b;
                   if constexpr (kShading != Shading::None) {  // shaded at the stretch's back end
-                    const Real inv = Real(1) / e.alpha;  // shade the colour, not its premultiplied form
+                    const Real inv = Real(1) / e.alpha;       // shade the colour, not its premultiplied form
                     r *= inv, g *= inv, b *= inv;
                     shade<kShading>(sampler, grad_scale, world_dir, r, g, b, sx, sy, sz);
                     r *= e.alpha, g *= e.alpha, b *= e.alpha;

@@ -23,7 +23,9 @@ SupervoxelGrid::SupervoxelGrid(glm::ivec3 dims, int k, bool with_ranges) : k_(k)
   macro_full_.assign(std::size_t(macro_counts_.x) * macro_counts_.y * macro_counts_.z, 0);
 }
 
-SupervoxelGrid::SupervoxelGrid(const Volume& volume, int k) : SupervoxelGrid(volume.dims, k) { add_block(volume, glm::ivec3(0)); }
+SupervoxelGrid::SupervoxelGrid(const Volume& volume, int k) : SupervoxelGrid(volume.dims, k) {
+  add_block(volume, glm::ivec3(0));
+}
 
 void SupervoxelGrid::add_block(const Volume& block, glm::ivec3 offset) {
   // Supervoxel c spans voxels c*k .. c*k + k, so voxel g lies in supervoxels (g-1)/k .. g/k.

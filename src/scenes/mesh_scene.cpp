@@ -4,16 +4,18 @@
 #include <cstdio>
 
 #include "pvr/core/error.hpp"
-#include "pvr/irregular/sweep/mesh_camera.hpp"
 #include "pvr/irregular/mesh_render_job.hpp"
 #include "pvr/irregular/parallel/stencils.hpp"
+#include "pvr/irregular/sweep/mesh_camera.hpp"
 #include "pvr/irregular/sweep/sweep_caster.hpp"
 #include "pvr/pipeline/compositing_strategy.hpp"
 
 namespace pvr {
 namespace {
 
-TetMesh read_mesh(const FrameJob& job, const MeshSceneSettings& s) { return load_mesh(job.dataset, job.array, s.source); }
+TetMesh read_mesh(const FrameJob& job, const MeshSceneSettings& s) {
+  return load_mesh(job.dataset, job.array, s.source);
+}
 
 // The views Balance "work" weighs the vertices in: up to 8 of the animation's frames, evenly spread.
 std::vector<MeshCamera> balance_views(const TetMesh& mesh, const FrameJob& job) {
@@ -66,7 +68,8 @@ StencilBand decode_stencils(const std::vector<std::uint8_t>& bytes, PixelRect ba
   for (std::uint32_t i = 0; i < rows; ++i) {
     const int y = r.get<std::int32_t>();
     const auto n = r.get<std::uint32_t>();
-    if (y <= last_row || y >= band.y1) throw Error(what + "row " + std::to_string(y) + " out of order or outside the band");
+    if (y <= last_row || y >= band.y1)
+      throw Error(what + "row " + std::to_string(y) + " out of order or outside the band");
     last_row = y;
     if (n > r.remaining() / kStencilWireBytes) throw Error(what + "row " + std::to_string(y) + " is cut short");
     auto& row = out.rows[std::size_t(y - band.y0)];
@@ -76,7 +79,8 @@ StencilBand decode_stencils(const std::vector<std::uint8_t>& bytes, PixelRect ba
       s.w0 = r.get<float>();
       s.w1 = r.get<float>();
       s.colour = {r.get<float>(), r.get<float>(), r.get<float>(), r.get<float>()};
-      if (s.x >= band.x1 || !std::isfinite(s.w0) || !std::isfinite(s.w1) || !(s.colour.a >= 0.0f && s.colour.a <= 1.0f)) {
+      if (s.x >= band.x1 || !std::isfinite(s.w0) || !std::isfinite(s.w1) ||
+          !(s.colour.a >= 0.0f && s.colour.a <= 1.0f)) {
         throw Error(what + "a stencil outside the band or with non-finite depth or opacity");
       }
     }
@@ -93,10 +97,9 @@ const KnobTable<MeshSceneSettings>& mesh_scene_knobs() {
     KnobTable<S> t;
     t.lift(mesh_source_knobs(), &S::source);
     t.lift(mesh_knobs(), &S::render);
-    t.add(choice_knob<S>({.name = "balance",
-                          .help = "meshes vertices (the default) or work (estimated sweep work)",
-                          .stats = "balance"},
-                         &S::balance, kMeshBalanceNames));
+    t.add(choice_knob<S>(
+        {.name = "balance", .help = "meshes vertices (the default) or work (estimated sweep work)", .stats = "balance"},
+        &S::balance, kMeshBalanceNames));
     return t;
   }();
   return table;
@@ -122,8 +125,9 @@ std::unique_ptr<Scene> MeshScene::decode(ByteReader& r) {
 // by the vertex balance; the rendering ranks read their own tetrahedra.
 ScenePartition MeshScene::partition_pieces(const FrameJob& job, const std::vector<int>& leaves) {
   if (settings_.balance == MeshBalance::Work) {
-    throw InputError(job.dataset + ": --balance work weighs every tetrahedron on the data-reading rank; a .pvtu read in place "
-                                   "is balanced by its vertices (--balance vertices)");
+    throw InputError(job.dataset +
+                     ": --balance work weighs every tetrahedron on the data-reading rank; a .pvtu read in place "
+                     "is balanced by its vertices (--balance vertices)");
   }
   pieces_ = std::make_shared<const VtkMeshIndex>(read_vtk_mesh_index(job.dataset, job.array));
   PieceReads reads;
@@ -135,14 +139,18 @@ ScenePartition MeshScene::partition_pieces(const FrameJob& job, const std::vecto
   if (points.positions.empty()) throw input_error(job.dataset, "its pieces hold no points");
   points.lo = points.hi = points.positions[0];
   for (const glm::dvec3& p : points.positions) points.lo = glm::min(points.lo, p), points.hi = glm::max(points.hi, p);
-  reads_ = {{"index", pieces_->path}, {"pieces_read", reads.files}, {"bytes_read", reads.bytes},
+  reads_ = {{"index", pieces_->path},
+            {"pieces_read", reads.files},
+            {"bytes_read", reads.bytes},
             {"why", "the vertex balance needs every piece's points"}};
   unit_length_ = settings_.render.unit_length > 0 ? settings_.render.unit_length : default_unit_length(points);
   // The pre-integration table's length: the mean spacing of the vertices (the
   // whole mesh's edges are not read here).
   const glm::dvec3 e = points.hi - points.lo;
-  table_length_ = std::cbrt(std::max(e.x, 1e-300) * std::max(e.y, 1e-300) * std::max(e.z, 1e-300) / double(points.positions.size()));
-  if (!(table_length_ > 0) || !std::isfinite(table_length_)) table_length_ = glm::length(e) > 0 ? glm::length(e) / 100 : 1.0;
+  table_length_ = std::cbrt(std::max(e.x, 1e-300) * std::max(e.y, 1e-300) * std::max(e.z, 1e-300) /
+                            double(points.positions.size()));
+  if (!(table_length_ > 0) || !std::isfinite(table_length_))
+    table_length_ = glm::length(e) > 0 ? glm::length(e) / 100 : 1.0;
   partitions_.clear();
   ScenePartition p;
   for (int n : leaves) {
@@ -150,7 +158,8 @@ ScenePartition MeshScene::partition_pieces(const FrameJob& job, const std::vecto
     MeshPartition& mp = partitions_.back();
     // The leaves' vertex counts (their tetrahedra are not known here).
     for (const glm::dvec3& v : points.positions) {
-      for (int node = mp.tree.leaves[std::size_t(mp.locator.leaf_of(v))]; node >= 0; node = mp.tree.nodes[std::size_t(node)].parent) {
+      for (int node = mp.tree.leaves[std::size_t(mp.locator.leaf_of(v))]; node >= 0;
+           node = mp.tree.nodes[std::size_t(node)].parent) {
         ++mp.tree.nodes[std::size_t(node)].vertices;
       }
     }
@@ -162,7 +171,8 @@ ScenePartition MeshScene::partition_pieces(const FrameJob& job, const std::vecto
 
 ScenePartition MeshScene::partition(const FrameJob& job, const TransferFunction&, const std::vector<int>& leaves,
                                     const PipelineOptions& options) {
-  if (!mesh_ && settings_.source.q_file.empty() && is_vtk_piece_index(job.dataset)) return partition_pieces(job, leaves);
+  if (!mesh_ && settings_.source.q_file.empty() && is_vtk_piece_index(job.dataset))
+    return partition_pieces(job, leaves);
   pieces_.reset();
   if (!mesh_) {
     mesh_ = std::make_shared<const TetMesh>(read_mesh(job, settings_));
@@ -190,7 +200,8 @@ ScenePartition MeshScene::partition(const FrameJob& job, const TransferFunction&
         const std::uint64_t need = leaf_bytes(mp.tree, l);
         if (need > options.memory_cap_bytes) {
           throw InputError("sub-mesh " + std::to_string(l) + " of " + std::to_string(n) + " needs about " +
-                           std::to_string(need >> 20) + " MiB, over --memory-cap: use more rendering ranks or raise it");
+                           std::to_string(need >> 20) +
+                           " MiB, over --memory-cap: use more rendering ranks or raise it");
         }
       }
     }
@@ -212,7 +223,8 @@ std::vector<std::uint8_t> MeshScene::leaf_payload(const ScenePartition&, int clu
     std::vector<std::int32_t> wanted;
     for (std::size_t i = 0; i < piece_boxes_.size(); ++i) {
       const auto& [plo, phi] = piece_boxes_[i];
-      if (glm::all(glm::lessThanEqual(plo, hi)) && glm::all(glm::lessThanEqual(lo, phi))) wanted.push_back(std::int32_t(i));
+      if (glm::all(glm::lessThanEqual(plo, hi)) && glm::all(glm::lessThanEqual(lo, phi)))
+        wanted.push_back(std::int32_t(i));
     }
     w.put_string(pieces_->path).put_string(pieces_->array).put(lo).put(hi);
     w.put<std::uint32_t>(std::uint32_t(mp.locator.nodes.size()));
@@ -235,7 +247,8 @@ void MeshScene::release_data() {
   partitions_.clear();
 }
 
-std::unique_ptr<LeafRenderer> MeshScene::make_leaf(const std::vector<std::uint8_t>& payload, const TransferFunction& tf) const {
+std::unique_ptr<LeafRenderer> MeshScene::make_leaf(const std::vector<std::uint8_t>& payload,
+                                                   const TransferFunction& tf) const {
   ByteReader r(payload);
   const bool in_place = r.get<std::uint8_t>() != 0;
   const int leaf = r.get<std::int32_t>();
@@ -263,11 +276,13 @@ std::unique_ptr<LeafRenderer> MeshScene::make_leaf(const std::vector<std::uint8_
     for (int& i : wanted) i = r.get<std::int32_t>();
     const VtkMeshIndex index = read_vtk_mesh_index(path, array);
     for (int i : wanted) {
-      if (i < 0 || std::size_t(i) >= index.files.size()) throw InputError(path + ": the index changed while the job ran");
+      if (i < 0 || std::size_t(i) >= index.files.size())
+        throw InputError(path + ": the index changed while the job ran");
     }
     PieceReads reads;
     TetMesh sub = read_vtk_mesh_pieces(
-        index, wanted, [&](const std::array<glm::dvec3, 4>& corners) { return locator.leaf_of_tet(corners) == leaf; }, &reads);
+        index, wanted, [&](const std::array<glm::dvec3, 4>& corners) { return locator.leaf_of_tet(corners) == leaf; },
+        &reads);
     return std::make_unique<MeshLeaf>(std::move(sub), leaf, std::move(regions), centre, tf, settings, table_length,
                                       InPlaceReads{std::move(reads), {box_lo, box_hi}});
   }
@@ -336,7 +351,8 @@ nlohmann::json MeshLeaf::describe() const {
 }
 
 std::vector<std::vector<std::uint8_t>> MeshLeaf::render_fragments(const Camera& camera, PixelRect band, PixelRect rows,
-                                                                  FragmentRouting routing, LeafFrameStats& stats) const {
+                                                                  FragmentRouting routing,
+                                                                  LeafFrameStats& stats) const {
   const MeshCamera mesh_camera(centre_, camera);
   const bool by_region = routing == FragmentRouting::ByRegion;
   std::vector<StencilBand> bands;
@@ -348,9 +364,10 @@ std::vector<std::vector<std::uint8_t>> MeshLeaf::render_fragments(const Camera& 
   }
   MeshFrameStats s;
   const StencilRouting to{by_region ? &regions_ : nullptr, &row_owner, rows.y0};
-  sweep_mesh_stretches(mesh_, mesh_camera, settings_, rows.y0, rows.y1, [&](int) {
-    return std::make_unique<StencilSink>(to, mesh_camera, integrate_, settings_.ert, bands);
-  }, &s, box_tree_.get());
+  sweep_mesh_stretches(
+      mesh_, mesh_camera, settings_, rows.y0, rows.y1,
+      [&](int) { return std::make_unique<StencilSink>(to, mesh_camera, integrate_, settings_.ert, bands); }, &s,
+      box_tree_.get());
   std::vector<std::vector<std::uint8_t>> parts;
   std::uint64_t stencils = 0;
   for (const StencilBand& b : bands) {

@@ -21,8 +21,8 @@ std::uint64_t largest_leaf(const BspTree& tree, std::size_t bytes_per_voxel) {
 
 // The requested partition, or the equal-volume one when the requested one puts
 // more on a rank than the memory cap allows; refuses when neither fits.
-BspTree feasible_partition(const SupervoxelGrid& grid, int leaves, VolumeBalance balance, const PipelineOptions& options,
-                           std::size_t bytes_per_voxel) {
+BspTree feasible_partition(const SupervoxelGrid& grid, int leaves, VolumeBalance balance,
+                           const PipelineOptions& options, std::size_t bytes_per_voxel) {
   BspTree tree = build_bsp(grid, leaves, balance);
   const std::uint64_t cap = options.memory_cap_bytes;
   if (cap == 0 || largest_leaf(tree, bytes_per_voxel) <= cap) return tree;
@@ -76,8 +76,11 @@ SupervoxelGrid VolumeScene::pieces_grid(const VtkImageIndex& index, int k, bool 
       grid.add_block(read_vtk_image_block(index, lo, hi, &reads, int(i)), lo);
     }
   }
-  reads_ = {{"index", index.path}, {"pieces_read", reads.files}, {"bytes_read", reads.bytes},
-            {"why", content ? "the content balance needs every piece's supervoxel ranges" : "the equal-volume balance needs the index alone"}};
+  reads_ = {{"index", index.path},
+            {"pieces_read", reads.files},
+            {"bytes_read", reads.bytes},
+            {"why", content ? "the content balance needs every piece's supervoxel ranges"
+                            : "the equal-volume balance needs the index alone"}};
   return grid;
 }
 
@@ -90,7 +93,8 @@ ScenePartition VolumeScene::partition(const FrameJob& job, const TransferFunctio
   ScenePartition p;
   if (!volume_ && is_vtk_piece_index(job.dataset)) {
     pieces_ = std::make_shared<const VtkImageIndex>(read_vtk_image_index(job.dataset, job.array));
-    grid.emplace(pieces_grid(*pieces_, settings_.partitioning.supervoxel, settings_.partitioning.balance == VolumeBalance::Content));
+    grid.emplace(pieces_grid(*pieces_, settings_.partitioning.supervoxel,
+                             settings_.partitioning.balance == VolumeBalance::Content));
     p = {pieces_->dims(), pieces_->world_spacing(), glm::dvec3(0.0), {}};
     Volume geometry;  // the checks a whole read makes, on the index's numbers
     geometry.dims = p.dims, geometry.spacing = p.spacing;
@@ -104,7 +108,8 @@ ScenePartition VolumeScene::partition(const FrameJob& job, const TransferFunctio
   bytes_per_voxel_ = volume_ ? volume_->bytes_per_voxel() : sizeof(float);  // pieces: read as floats
   // --voxels u16: a rank holds its float block and the block's 16-bit copy.
   if (settings_.render.voxels == VoxelPrecision::UInt16 && bytes_per_voxel_ == sizeof(float)) bytes_per_voxel_ += 2;
-  for (int n : leaves) p.trees.push_back(feasible_partition(*grid, n, settings_.partitioning.balance, options, bytes_per_voxel_));
+  for (int n : leaves)
+    p.trees.push_back(feasible_partition(*grid, n, settings_.partitioning.balance, options, bytes_per_voxel_));
   return p;
 }
 
@@ -155,13 +160,17 @@ std::uint64_t VolumeScene::leaf_bytes(const BspTree& tree, int leaf) const {
 
 VolumeLeaf::VolumeLeaf(Volume block_data, const VolumeBlock& block, const TransferFunction& tf,
                        const VolumeRenderSettings& settings, PieceReads reads)
-    : reads_(std::move(reads)), block_(block), data_(std::move(block_data)), tf_(tf),
+    : reads_(std::move(reads)),
+      block_(block),
+      data_(std::move(block_data)),
+      tf_(tf),
       caster_(std::make_unique<RayCaster>(data_, tf_, settings, block)) {}
 
 nlohmann::json VolumeLeaf::describe() const {
   if (reads_.files.empty()) return nullptr;
   const glm::ivec3 lo = block_.offset, hi = block_.offset + block_.block_dims() - 1;
-  return {{"pieces_read", reads_.files}, {"bytes_read", reads_.bytes}, {"block", {{lo.x, lo.y, lo.z}, {hi.x, hi.y, hi.z}}}};
+  return {
+      {"pieces_read", reads_.files}, {"bytes_read", reads_.bytes}, {"block", {{lo.x, lo.y, lo.z}, {hi.x, hi.y, hi.z}}}};
 }
 
 Image VolumeLeaf::render(const Camera& camera, PixelRect rect, LeafFrameStats& stats) const {

@@ -25,8 +25,11 @@ namespace {
 class ClientSession {
  public:
   ClientSession(Socket client, const DaemonConfig& config, const std::string& token, int number)
-      : client_(std::move(client), config.payload_limit), config_(config), token_(token),
-        log_("pvrd: session " + std::to_string(number)), number_(number) {}
+      : client_(std::move(client), config.payload_limit),
+        config_(config),
+        token_(token),
+        log_("pvrd: session " + std::to_string(number)),
+        number_(number) {}
 
   void run() {
     if (!handshake()) return;
@@ -48,17 +51,20 @@ class ClientSession {
     try {
       const auto hello = client_.receive(config_.handshake_timeout_ms);
       if (!hello) return refuse(ProtocolError::AuthenticationFailed, "no HELLO within the handshake timeout");
-      if (hello->type != MessageType::Hello) return refuse(ProtocolError::MalformedPayload, "expected HELLO, found " + to_string(hello->type));
+      if (hello->type != MessageType::Hello)
+        return refuse(ProtocolError::MalformedPayload, "expected HELLO, found " + to_string(hello->type));
       const HelloMessage h = decode_hello(*hello);
       if (h.lowest > kProtocolVersion || h.highest < kProtocolVersion) {
-        return refuse(ProtocolError::VersionMismatch, "pvrd speaks protocol version " + std::to_string(kProtocolVersion) +
-                                                          "; the client offers " +
+        return refuse(ProtocolError::VersionMismatch, "pvrd speaks protocol version " +
+                                                          std::to_string(kProtocolVersion) + "; the client offers " +
                                                           std::to_string(h.lowest) + ".." + std::to_string(h.highest));
       }
-      client_.send(make_frame(MessageType::Hello, hello->request_id, encode_hello({kProtocolVersion, kProtocolVersion, "pvrd"}), true));
+      client_.send(make_frame(MessageType::Hello, hello->request_id,
+                              encode_hello({kProtocolVersion, kProtocolVersion, "pvrd"}), true));
       const auto auth = client_.receive(config_.handshake_timeout_ms);
       if (!auth) return refuse(ProtocolError::AuthenticationFailed, "no AUTH within the handshake timeout");
-      if (auth->type != MessageType::Auth) return refuse(ProtocolError::AuthenticationFailed, "expected AUTH, found " + to_string(auth->type));
+      if (auth->type != MessageType::Auth)
+        return refuse(ProtocolError::AuthenticationFailed, "expected AUTH, found " + to_string(auth->type));
       if (!same_secret(decode_text(*auth), token_)) {
         return refuse(ProtocolError::AuthenticationFailed, "authentication failed: wrong token", auth->request_id);
       }
@@ -194,9 +200,7 @@ class ClientSession {
           reply_text(MessageType::Status, f.request_id, "ok");
           return;
         }
-        case MessageType::Render:
-          render(f);
-          return;
+        case MessageType::Render: render(f); return;
         case MessageType::Tin: {
           // Run where the DEM lives, in a child: the session keeps relaying meanwhile.
           const TinJob request = parse_tin_request(decode_set(f));
@@ -204,9 +208,7 @@ class ClientSession {
           log_.line("tin " + request.dem + " (request " + std::to_string(f.request_id) + ")");
           return;
         }
-        case MessageType::Status:
-          reply_text(MessageType::Status, f.request_id, status().dump());
-          return;
+        case MessageType::Status: reply_text(MessageType::Status, f.request_id, status().dump()); return;
         case MessageType::Perf:
           if (!renderer_) throw InputError("no renderer is running: render first");
           renderer_->control().send(f);
@@ -220,8 +222,7 @@ class ClientSession {
           client_.send(make_frame(MessageType::Bye, f.request_id, {}, true));
           client_.close();
           return;
-        default:
-          throw InputError("pvrd does not take " + to_string(f.type) + " messages from a client now");
+        default: throw InputError("pvrd does not take " + to_string(f.type) + " messages from a client now");
       }
     } catch (const InputError& e) {
       reply_error(f.request_id, e.what());
@@ -273,7 +274,9 @@ class ClientSession {
     if (!opened_) throw InputError("no renderer session: OPEN first");
     check_ready_to_render(settings_);
     const int ranks = renderer_ranks(settings_, open_ranks_ > 0 ? open_ranks_ : config_.np);
-    if (ranks > 1) (void)make_layout(settings_.pipeline.clusters, ranks, settings_.pipeline.compositing);  // a clear error now, not a dead job later
+    if (ranks > 1)
+      (void)make_layout(settings_.pipeline.clusters, ranks,
+                        settings_.pipeline.compositing);  // a clear error now, not a dead job later
     if (renderer_ && renderer_->ranks() != ranks) stop_renderer();
     if (!renderer_) start_renderer(ranks);
     renderer_->control().send(f);
@@ -316,7 +319,8 @@ class ClientSession {
     }
     if (!open && renderer_ && &c == &renderer_->control()) {
       // The master's connection ended: the job is over or dying; let waitpid tell.
-      for (int i = 0; i < kRendererExitPolls && !renderer_->exited(); ++i) ::poll(nullptr, 0, kRendererExitPollMilliseconds);
+      for (int i = 0; i < kRendererExitPolls && !renderer_->exited(); ++i)
+        ::poll(nullptr, 0, kRendererExitPollMilliseconds);
       if (renderer_->exited()) renderer_died();
       else stop_renderer();
     } else if (!open) {

@@ -48,7 +48,8 @@ void install(int signal_number, void (*handler)(int)) {
 // Too many sessions: say so without forking, and without waiting for the client.
 void refuse_busy(Socket client, int max_sessions) {
   const std::string why = "pvrd: too many sessions (at most " + std::to_string(max_sessions) + "); try again later";
-  const std::vector<std::uint8_t> bytes = encode_frame(make_frame(MessageType::Error, 0, encode_error({ProtocolError::RequestFailed, why}), true));
+  const std::vector<std::uint8_t> bytes =
+      encode_frame(make_frame(MessageType::Error, 0, encode_error({ProtocolError::RequestFailed, why}), true));
   fcntl(client.fd(), F_SETFL, O_NONBLOCK);
   (void)!::send(client.fd(), bytes.data(), bytes.size(), MSG_NOSIGNAL);
 }
@@ -68,8 +69,8 @@ int run_daemon(const DaemonConfig& config) {
   signal(SIGPIPE, SIG_IGN);
 
   const SessionLog log("pvrd");
-  log.line("token file " + token_path + "; at most " + std::to_string(config.max_sessions) + " sessions; renderer: " +
-           config.mpirun.front() + " -np N " + config.pvr + " serve");
+  log.line("token file " + token_path + "; at most " + std::to_string(config.max_sessions) +
+           " sessions; renderer: " + config.mpirun.front() + " -np N " + config.pvr + " serve");
   std::printf("pvrd: listening on %s:%d\n", config.listen.host.c_str(), port);
   std::fflush(stdout);
 

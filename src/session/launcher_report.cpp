@@ -10,7 +10,8 @@ void LauncherReport::take(const std::string& line) {
   static const std::regex exited(R"(Process name: \[\[\d+,\d+\],(\d+)\])");
   std::smatch m;
   if (rank_death_.empty() && std::regex_search(line, m, died)) {
-    rank_death_ = "rank " + m[1].str() + " (on node " + m[2].str() + ") died of signal " + m[3].str() + " (" + m[4].str() + ")";
+    rank_death_ =
+        "rank " + m[1].str() + " (on node " + m[2].str() + ") died of signal " + m[3].str() + " (" + m[4].str() + ")";
   } else if (std::regex_search(line, m, slots)) {
     slots_wanted_ = std::stol(m[1].str());
   } else if (failed_rank_.empty() && std::regex_search(line, m, exited)) {

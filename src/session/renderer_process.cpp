@@ -96,7 +96,10 @@ RendererProcess::RendererProcess(const DaemonConfig& config, int ranks, const st
       stop();
       const auto summary = report_.summary();
       throw Error("the renderer did not connect within " + std::to_string(config.renderer_start_timeout_ms / 1000) +
-                  " s" + (summary ? ": " + *summary : tail().empty() ? "" : ": " + tail()));
+                  " s" +
+                  (summary          ? ": " + *summary
+                   : tail().empty() ? ""
+                                    : ": " + tail()));
     }
     pollfd fds[2] = {{listener_.fd(), POLLIN, 0}, {output_.fd(), POLLIN, 0}};
     if (::poll(fds, 2, kPollMilliseconds) <= 0) continue;
@@ -167,7 +170,7 @@ bool RendererProcess::exited() {
 }
 
 std::string RendererProcess::exit_description() const {
-  std::string how = WIFEXITED(status_) ? "exit status " + std::to_string(WEXITSTATUS(status_))
+  std::string how = WIFEXITED(status_)     ? "exit status " + std::to_string(WEXITSTATUS(status_))
                     : WIFSIGNALED(status_) ? std::string("killed by signal ") + strsignal(WTERMSIG(status_))
                                            : "ended";
   // mpirun's messages, understood, rather than its wording (the log keeps that).
@@ -181,8 +184,7 @@ void RendererProcess::stop() {
   if (control_) {
     try {
       control_->send(make_frame(MessageType::Close, 0, {}));
-    } catch (const Error&) {
-    }
+    } catch (const Error&) {}
   }
   // Grace for a clean MPI shutdown, then the whole group.
   const auto wait_for = [&](double seconds) {

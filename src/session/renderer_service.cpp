@@ -9,6 +9,7 @@
 #include "pvr/core/stopwatch.hpp"
 #include "pvr/io/volume_readers.hpp"
 #include "pvr/io/vtk_xml_image.hpp"
+#include "pvr/irregular/mesh_render_job.hpp"
 #include "pvr/net/messages.hpp"
 #include "pvr/pipeline/actions.hpp"
 #include "pvr/pipeline/cluster_layout.hpp"
@@ -16,7 +17,6 @@
 #include "pvr/pipeline/master.hpp"
 #include "pvr/pipeline/performance_model.hpp"
 #include "pvr/pipeline/serving_rank.hpp"
-#include "pvr/irregular/mesh_render_job.hpp"
 #include "pvr/scenes/mesh_scene.hpp"
 #include "pvr/scenes/scene_decoder.hpp"
 #include "pvr/scenes/volume_scene.hpp"
@@ -46,7 +46,8 @@ nlohmann::json busy_time_per_rank(const nlohmann::json& ranks) {
 // Rank 0's side of the session.
 class RendererService {
  public:
-  RendererService(const Endpoint& session, int world) : control_(connect_tcp(session)), session_(session), world_(world) {
+  RendererService(const Endpoint& session, int world)
+      : control_(connect_tcp(session)), session_(session), world_(world) {
     greet_session(control_, "pvr serve control, " + std::to_string(world) + " ranks");
     if (world_ > 1) master_ = std::make_unique<Master>();
   }
@@ -74,18 +75,10 @@ class RendererService {
  private:
   void handle(const Frame& f) {
     switch (f.type) {
-      case MessageType::Set:
-        apply_session_options(settings_, decode_set(f));
-        return;
-      case MessageType::Render:
-        render(f.request_id, decode_render(f));
-        return;
-      case MessageType::Status:
-        reply(MessageType::Status, f.request_id, status().dump());
-        return;
-      case MessageType::Perf:
-        reply(MessageType::Perf, f.request_id, performance(decode_text(f)).dump());
-        return;
+      case MessageType::Set: apply_session_options(settings_, decode_set(f)); return;
+      case MessageType::Render: render(f.request_id, decode_render(f)); return;
+      case MessageType::Status: reply(MessageType::Status, f.request_id, status().dump()); return;
+      case MessageType::Perf: reply(MessageType::Perf, f.request_id, performance(decode_text(f)).dump()); return;
       default:
         throw ProtocolFailure(ProtocolError::UnknownType, "pvr serve does not take " + to_string(f.type) + " messages");
     }
@@ -93,7 +86,8 @@ class RendererService {
 
   // A caching rank reads the data: here only whether it is there is checked.
   static void check_file(const std::string& path) {
-    if (!path.empty() && !std::filesystem::is_regular_file(path)) throw InputError(path + ": no such file on the renderer's machine");
+    if (!path.empty() && !std::filesystem::is_regular_file(path))
+      throw InputError(path + ": no such file on the renderer's machine");
   }
 
   void reply(MessageType type, std::uint32_t id, const std::string& text) {
@@ -115,8 +109,8 @@ class RendererService {
 
   // The mesh of the current settings, kept between renders while they name the same one.
   std::shared_ptr<const TetMesh> mesh_for(const MeshRenderJob& job) {
-    const std::string name = job.dataset + "\n" + job.array + "\n" + job.source.q_file + "\n" + job.source.field + "\n" +
-                             std::to_string(job.source.stride);
+    const std::string name = job.dataset + "\n" + job.array + "\n" + job.source.q_file + "\n" + job.source.field +
+                             "\n" + std::to_string(job.source.stride);
     if (mesh_name_ != name || !mesh_) {
       mesh_.reset();
       mesh_ = std::make_shared<const TetMesh>(load_mesh(job.dataset, job.array, job.source));
@@ -126,10 +120,11 @@ class RendererService {
   }
 
   void send_image(std::uint32_t id, int frame, const Image& image) {
-    control_.send(make_frame(MessageType::Image, id,
-                             encode_image(std::uint32_t(frame), std::uint32_t(image.width()), std::uint32_t(image.height()),
-                                          image.to_rgb8(), settings_.rle ? ImageEncoding::RleRgb8 : ImageEncoding::Rgb8),
-                             true));
+    control_.send(
+        make_frame(MessageType::Image, id,
+                   encode_image(std::uint32_t(frame), std::uint32_t(image.width()), std::uint32_t(image.height()),
+                                image.to_rgb8(), settings_.rle ? ImageEncoding::RleRgb8 : ImageEncoding::Rgb8),
+                   true));
   }
 
   void render(std::uint32_t id, const RenderMessage& m) {
@@ -166,7 +161,8 @@ class RendererService {
       // Everything that can fail on bad input fails here, before any rank is told to work.
       (void)make_layout(options.clusters, world_, options.compositing);
       // A .pvti or .pvtu is read in place by the ranks, never whole here.
-      const bool master_reads = !is_vtk_piece_index(job.dataset) && std::none_of(options.clusters.begin(), options.clusters.end(),
+      const bool master_reads = !is_vtk_piece_index(job.dataset) &&
+                                std::none_of(options.clusters.begin(), options.clusters.end(),
                                              [](const ClusterSpec& c) { return c.kind == ClusterKind::Cache; });
       std::shared_ptr<Scene> scene;
       if (mesh) {
@@ -230,7 +226,8 @@ class RendererService {
 
   nlohmann::json performance(const std::string& request) const {
     if (request != "memory cluster" && request != "comp cluster latency") {
-      throw InputError("bad performance request \"" + request + "\": must be \"memory cluster\" or \"comp cluster latency\"");
+      throw InputError("bad performance request \"" + request +
+                       "\": must be \"memory cluster\" or \"comp cluster latency\"");
     }
     if (last_model_.is_null()) {
       throw InputError(world_ > 1 ? "no frames rendered in this configuration yet: render first"

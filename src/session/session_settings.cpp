@@ -15,8 +15,8 @@ using S = SessionSettings;
 // -cluster X adds clusters; `clear` (or nothing) removes them all. A -group
 // right after it, in the same set command, groups the clusters it added.
 Knob<S> cluster_knob() {
-  Knob<S> k = other_knob<S>({.name = "cluster", .help = "r,N | c[,N] | cache,1 adds a cluster; clear removes them all",
-                             .places = kSession});
+  Knob<S> k = other_knob<S>(
+      {.name = "cluster", .help = "r,N | c[,N] | cache,1 adds a cluster; clear removes them all", .places = kSession});
   k.set = [](S& s, const std::string& v, const Spelling&) {
     if (v == "clear" || v.empty()) {
       s.pipeline.clusters.clear();
@@ -33,8 +33,8 @@ Knob<S> cluster_knob() {
 }
 
 Knob<S> group_knob() {
-  Knob<S> k = other_knob<S>({.name = "group", .help = "after -cluster: its clusters' group numbers, e.g. 0,0,1,1",
-                             .places = kSession});
+  Knob<S> k = other_knob<S>(
+      {.name = "group", .help = "after -cluster: its clusters' group numbers, e.g. 0,0,1,1", .places = kSession});
   k.set = [](S& s, const std::string& v, const Spelling& sp) {
     if (!s.group_allowed) throw InputError(sp.option + ": must follow a -cluster option in the same set command");
     const std::vector<ClusterSpec> grouped = parse_cluster_option(s.last_cluster, v);
@@ -50,12 +50,15 @@ Knob<S> group_knob() {
 const KnobTable<S>& session_knobs() {
   static const KnobTable<S> table = [] {
     KnobTable<S> t;
-    t.lift(frame_knobs(), [](auto& s) -> auto& { return s.job; });
-    t.lift(volume_knobs(), [](auto& s) -> auto& { return s.job.settings; });
+    t.lift(
+        frame_knobs(), [](auto& s) -> auto& { return s.job; });
+    t.lift(
+        volume_knobs(), [](auto& s) -> auto& { return s.job.settings; });
     t.lift(volume_partitioning_knobs(), &S::partitioning);
     t.lift(mesh_scene_knobs(), &S::mesh);
     t.lift(pipeline_knobs(), &S::pipeline);
-    t.add(integer_knob<S>({.name = "nodes", .help = "ranks of the renderer (0: what the clusters need, or pvrd's --np)",
+    t.add(integer_knob<S>({.name = "nodes",
+                           .help = "ranks of the renderer (0: what the clusters need, or pvrd's --np)",
                            .places = kSession},
                           &S::nodes, 0, 100000));
     t.add(boolean_knob<S>({.name = "encoding", .help = "rle or raw: how images travel to pvrsh", .places = kSession},
@@ -101,7 +104,8 @@ void set_entry(S& s, const Entry& e, const std::string& value) {
     std::vector<std::string> all;
     bool taken = false;
     for (const Knob<S>* k : e.knobs) {
-      if (std::find(k->choices.begin(), k->choices.end(), value) != k->choices.end()) k->set(s, value, spelling), taken = true;
+      if (std::find(k->choices.begin(), k->choices.end(), value) != k->choices.end())
+        k->set(s, value, spelling), taken = true;
       for (const std::string& c : k->choices)
         if (std::find(all.begin(), all.end(), c) == all.end()) all.push_back(c);
     }
@@ -151,7 +155,8 @@ int renderer_ranks(const SessionSettings& s, int default_ranks) {
 void check_ready_to_render(const SessionSettings& s) {
   if (s.job.dataset.empty()) throw InputError("no dataset: set -dataset first");
   if (s.job.tf.empty()) throw InputError("no transfer function: set -tf first");
-  if (s.mesh.source.stride != 1 && s.mesh.source.q_file.empty()) throw InputError("-stride applies to PLOT3D grids (with -q) only");
+  if (s.mesh.source.stride != 1 && s.mesh.source.q_file.empty())
+    throw InputError("-stride applies to PLOT3D grids (with -q) only");
 }
 
 bool renders_mesh(const SessionSettings& s) { return !s.mesh.source.q_file.empty() || is_mesh_dataset(s.job.dataset); }

@@ -17,7 +17,8 @@ namespace pvr {
 TinProcess::TinProcess(const TinJob& request, std::uint32_t request_id, std::uint64_t payload_limit)
     : request_id_(request_id) {
   int ends[2];
-  if (socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, ends) != 0) throw Error(std::string("socketpair: ") + std::strerror(errno));
+  if (socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, ends) != 0)
+    throw Error(std::string("socketpair: ") + std::strerror(errno));
   Socket ours(ends[0]), theirs(ends[1]);
   pid_ = fork();
   if (pid_ < 0) throw Error(std::string("fork: ") + std::strerror(errno));
@@ -37,9 +38,9 @@ TinProcess::TinProcess(const TinJob& request, std::uint32_t request_id, std::uin
       code = 1;  // the session went away: nobody to tell
     } catch (const std::exception& e) {
       try {
-        out.send(make_frame(MessageType::Error, request_id, encode_error({ProtocolError::RequestFailed, e.what()}), true));
-      } catch (const std::exception&) {
-      }
+        out.send(
+            make_frame(MessageType::Error, request_id, encode_error({ProtocolError::RequestFailed, e.what()}), true));
+      } catch (const std::exception&) {}
     }
     _exit(code);  // no atexit handlers, no destructors of the session's objects
   }

@@ -10,7 +10,6 @@
 namespace pvr {
 namespace {
 
-
 // The Greedy-Cuts / decimation stream: each new grid point gets the next
 // number (first use, as TinWriter numbers them), and parts go out as they fill.
 class TinPartSender : public TinStream {

@@ -40,7 +40,8 @@ std::vector<DirectedEdge> boundary_edges(const HeightField& h, const std::vector
       add(h.grid_triangle_valid(x, y, true), h.grid_triangle_valid(x, y - 1, false), {x, y}, {x + 1, y}, false);
   for (int y = 0; y + 1 < h.height; ++y)
     for (int x = 0; x < h.width; ++x)  // vertical: upper(x-1, y) has (x,y)->(x,y+1)
-      add(h.grid_triangle_valid(x - 1, y, true), h.grid_triangle_valid(x, y, false), {x, y}, {x, y + 1}, cut[std::size_t(x)] != 0);
+      add(h.grid_triangle_valid(x - 1, y, true), h.grid_triangle_valid(x, y, false), {x, y}, {x, y + 1},
+          cut[std::size_t(x)] != 0);
   for (int y = 0; y + 1 < h.height; ++y)
     for (int x = 0; x + 1 < h.width; ++x)  // diagonal: lower(x, y) has (x,y)->(x+1,y+1)
       add(h.grid_triangle_valid(x, y, false), h.grid_triangle_valid(x, y, true), {x, y}, {x + 1, y + 1}, false);
@@ -168,8 +169,9 @@ DomainPlan plan_domain(const HeightField& dem, const TinFeatures& features, cons
         if (!conflict) chosen = c;
       }
       if (chosen < 0) {
-        throw InputError(dem.description + ": edge features cross every column through the NODATA hole between columns " +
-                         std::to_string(x0) + " and " + std::to_string(x1) + " between grid points; split them on a column");
+        throw InputError(
+            dem.description + ": edge features cross every column through the NODATA hole between columns " +
+            std::to_string(x0) + " and " + std::to_string(x1) + " between grid points; split them on a column");
       }
       cut[std::size_t(chosen)] = 1;
       plan.cut_columns.push_back(chosen);
@@ -198,7 +200,8 @@ DomainPlan plan_domain(const HeightField& dem, const TinFeatures& features, cons
     }
     breaks.push_back(pts.size() - 1);
     for (std::size_t k = 0; k + 1 < breaks.size(); ++k) {
-      const std::vector<P> part(pts.begin() + std::ptrdiff_t(breaks[k]), pts.begin() + std::ptrdiff_t(breaks[k + 1]) + 1);
+      const std::vector<P> part(pts.begin() + std::ptrdiff_t(breaks[k]),
+                                pts.begin() + std::ptrdiff_t(breaks[k + 1]) + 1);
       const std::vector<P> kept = simplify_canonically(part, fits, 3);
       for (std::size_t i = 0; i + 1 < kept.size(); ++i) plan.constraint_edges.emplace_back(kept[i], kept[i + 1]);
       for (P p : kept) keep_point(p);

@@ -11,9 +11,9 @@
 #include <utility>
 #include <vector>
 
+#include "polygon_set.hpp"
 #include "pvr/io/height_field.hpp"
 #include "pvr/tin/tin_features.hpp"
-#include "polygon_set.hpp"
 
 namespace pvr::tin_detail {
 
@@ -22,9 +22,9 @@ namespace pvr::tin_detail {
 using SegmentFits = std::function<bool(P, P, int)>;
 
 struct DomainPlan {
-  std::vector<std::vector<P>> loops;            // counter-clockwise simple polygons
+  std::vector<std::vector<P>> loops;              // counter-clockwise simple polygons
   std::vector<std::pair<P, P>> constraint_edges;  // simplified edge features
-  std::vector<P> constraint_points;             // point features and the ends of constraint edges
+  std::vector<P> constraint_points;               // point features and the ends of constraint edges
   std::vector<int> cut_columns;
 };
 

@@ -44,8 +44,12 @@ struct NodeMemo {
 class Simplifier {
  public:
   Simplifier(const HeightField& dem, const GreedyCutsOptions& o, const TriangleSink& emit)
-      : h_(dem), error_(dem, o.epsilon, o.feasibility == Feasibility::Strong), bite_reach_(o.bite_reach),
-        strong_(o.feasibility == Feasibility::Strong), safe_(dem, error_, o.primitive_edge_boxes), emit_(emit),
+      : h_(dem),
+        error_(dem, o.epsilon, o.feasibility == Feasibility::Strong),
+        bite_reach_(o.bite_reach),
+        strong_(o.feasibility == Feasibility::Strong),
+        safe_(dem, error_, o.primitive_edge_boxes),
+        emit_(emit),
         polys_(dem.width, dem.height) {
     polys_.set_listener({[this](int v) {
                            if (std::size_t(v) >= memo_.size()) memo_.resize(std::size_t(v) + 1);
@@ -63,12 +67,11 @@ class Simplifier {
                            t.thin_failed_next = f.thin_failed_next;
                            f.bite_tested_next = P(-1, -1);
                          }});
-    const tin_detail::DomainPlan plan =
-        tin_detail::plan_domain(dem, o.features, [this](P a, P b, int sides) {
-          // Under strong feasibility a kept edge must also be closable from the domain's side(s).
-          return error_.segment(a, b) <= error_.limit() &&
-                 (!strong_ || ((!(sides & 1) || safe_.safe(a, b)) && (!(sides & 2) || safe_.safe(b, a))));
-        });
+    const tin_detail::DomainPlan plan = tin_detail::plan_domain(dem, o.features, [this](P a, P b, int sides) {
+      // Under strong feasibility a kept edge must also be closable from the domain's side(s).
+      return error_.segment(a, b) <= error_.limit() &&
+             (!strong_ || ((!(sides & 1) || safe_.safe(a, b)) && (!(sides & 2) || safe_.safe(b, a))));
+    });
     constraint_edges_ = plan.constraint_edges;
     constraint_points_ = plan.constraint_points;
     stats_.cut_columns = plan.cut_columns.size();
@@ -78,7 +81,8 @@ class Simplifier {
   GreedyCutsStats run() {
     schedule_.run(*this);
     stats_.peak_polygon_vertices = polys_.peak_nodes();
-    stats_.peak_polygon_bytes = polys_.peak_bytes() + polys_.peak_nodes() * sizeof(NodeMemo) + schedule_.peak_entries() * sizeof(int);
+    stats_.peak_polygon_bytes =
+        polys_.peak_bytes() + polys_.peak_nodes() * sizeof(NodeMemo) + schedule_.peak_entries() * sizeof(int);
     return stats_;
   }
 
@@ -100,7 +104,8 @@ class Simplifier {
           std::min(u.y, w.y) > box.hi.y) {
         continue;
       }
-      if (segments_cross_properly(a, b, u, w) || segments_cross_properly(b, c, u, w) || segments_cross_properly(c, a, u, w)) {
+      if (segments_cross_properly(a, b, u, w) || segments_cross_properly(b, c, u, w) ||
+          segments_cross_properly(c, a, u, w)) {
         return false;
       }
     }
@@ -116,14 +121,17 @@ class Simplifier {
     return twice_area / (l[1] * l[2]) >= kMinSine;  // the sine of the smallest angle
   }
 
-  bool feasible(P a, P b, P c) const { return respects_features(a, b, c) && error_.triangle(a, b, c) <= error_.limit(); }
+  bool feasible(P a, P b, P c) const {
+    return respects_features(a, b, c) && error_.triangle(a, b, c) <= error_.limit();
+  }
 
   // feasible(), and under strong feasibility each new polygon edge safe:
   // `open_bc`/`open_ca` say that edge b-c / c-a of the triangle stays on a polygon.
   bool fits(P a, P b, P c, bool open_bc, bool open_ca) const {
     if (!feasible(a, b, c)) return false;
     if (!strong_) return true;
-    if (safe_.any_primitive() && ((open_bc && safe_.must_be_primitive(b, c)) || (open_ca && safe_.must_be_primitive(c, a)))) {
+    if (safe_.any_primitive() &&
+        ((open_bc && safe_.must_be_primitive(b, c)) || (open_ca && safe_.must_be_primitive(c, a)))) {
       return false;
     }
     return (!open_bc || safe_.safe(c, b)) && (!open_ca || safe_.safe(a, c));
@@ -253,12 +261,14 @@ class Simplifier {
       const int old_id = polys_[a].polygon;
       const int q = polys_.split(a, ip);
       ++stats_.splits;
-      schedule_.queue_ear(a), schedule_.queue_ear(b), schedule_.queue_ear(ip), schedule_.queue_ear(q), schedule_.queue_bite(a), schedule_.queue_bite(ip);
+      schedule_.queue_ear(a), schedule_.queue_ear(b), schedule_.queue_ear(ip), schedule_.queue_ear(q),
+          schedule_.queue_bite(a), schedule_.queue_bite(ip);
       schedule_.schedule_pieces(old_id, {a, b, ip, q});
       return;
     }
     const int u = polys_.insert_after(a, p);
-    schedule_.queue_ear(a), schedule_.queue_ear(u), schedule_.queue_ear(b), schedule_.queue_bite(a), schedule_.queue_bite(u);
+    schedule_.queue_ear(a), schedule_.queue_ear(u), schedule_.queue_ear(b), schedule_.queue_bite(a),
+        schedule_.queue_bite(u);
     split_at_nearest_edge(u);
   }
 
@@ -280,12 +290,14 @@ class Simplifier {
     }
     if (best < 0) return;
     const int l = polys_.next(best);
-    if (!valid_bite(best, p, u) || !fits(polys_.at(best), polys_.at(l), p, u != polys_.next(l), u != polys_.prev(best))) return;
+    if (!valid_bite(best, p, u) || !fits(polys_.at(best), polys_.at(l), p, u != polys_.next(l), u != polys_.prev(best)))
+      return;
     output(polys_.at(best), polys_.at(l), p);
     const int old_id = polys_[best].polygon;
     const int q = polys_.split(best, u);
     ++stats_.splits;
-    schedule_.queue_ear(best), schedule_.queue_ear(l), schedule_.queue_ear(u), schedule_.queue_ear(q), schedule_.queue_bite(best), schedule_.queue_bite(u);
+    schedule_.queue_ear(best), schedule_.queue_ear(l), schedule_.queue_ear(u), schedule_.queue_ear(q),
+        schedule_.queue_bite(best), schedule_.queue_bite(u);
     schedule_.schedule_pieces(old_id, {best, l, u, q});
   }
 
@@ -317,7 +329,6 @@ class Simplifier {
     if (split_edge(nodes) || thin_bite(nodes) || full_search(nodes)) return;
     least_deviation_ear(nodes);
   }
-
 
   // Bites (v, next(v), p) if it fits and is valid; `blocked` is set when it fits
   // but the polygon is in the way. Fit first: these triangles are thin and cheap to scan.
@@ -371,7 +382,8 @@ class Simplifier {
       if (memo_[std::size_t(v)].thin_failed_next == b) continue;
       bool blocked = false;
       const int g = std::gcd(std::abs(b.x - a.x), std::abs(b.y - a.y));
-      if (for_each_thin_apex(h_, a, b, 2 * g + 64, [&](P q) { return try_apex(v, q, stats_.thin_bites, blocked); })) return true;
+      if (for_each_thin_apex(h_, a, b, 2 * g + 64, [&](P q) { return try_apex(v, q, stats_.thin_bites, blocked); }))
+        return true;
       if (!blocked) memo_[std::size_t(v)].thin_failed_next = b;
     }
     return false;
@@ -453,7 +465,8 @@ GreedyCutsStats greedy_cuts(const HeightField& dem, const GreedyCutsOptions& opt
     throw InputError("epsilon must be a non-negative number, found " + std::to_string(options.epsilon));
   }
   if (!(options.bite_reach >= 0.5) || !(options.bite_reach <= 64)) {
-    throw InputError("the bite reach must be between 0.5 and 64 edge lengths, found " + std::to_string(options.bite_reach));
+    throw InputError("the bite reach must be between 0.5 and 64 edge lengths, found " +
+                     std::to_string(options.bite_reach));
   }
   if (!options.features.empty()) validate_tin_features(options.features, dem);
   check_height_range(dem, dem.description.empty() ? "DEM" : dem.description);

@@ -10,8 +10,8 @@
 
 #include "domain_polygons.hpp"
 #include "grid_predicates.hpp"
-#include "vertical_error.hpp"
 #include "pvr/core/error.hpp"
+#include "vertical_error.hpp"
 
 namespace pvr {
 namespace {
@@ -22,7 +22,8 @@ struct FaceInfo {
   std::uint64_t stamp = 0;  // heap entries for an older stamp are stale
 };
 using Vb = CGAL::Triangulation_vertex_base_2<Kernel>;
-using Fb = CGAL::Triangulation_face_base_with_info_2<FaceInfo, Kernel, CGAL::Constrained_triangulation_face_base_2<Kernel>>;
+using Fb =
+    CGAL::Triangulation_face_base_with_info_2<FaceInfo, Kernel, CGAL::Constrained_triangulation_face_base_2<Kernel>>;
 using Tds = CGAL::Triangulation_data_structure_2<Vb, Fb>;
 using Cdt = CGAL::Constrained_Delaunay_triangulation_2<Kernel, Tds, CGAL::Exact_predicates_tag>;
 using Face = Cdt::Face_handle;
@@ -45,7 +46,8 @@ class Inserter {
   GreedyInsertionStats run(const TriangleSink& emit) {
     const auto plan = tin_detail::plan_domain(h_, {}, [this](P a, P b, int) { return run_fits(a, b); });
     for (const auto& loop : plan.loops)
-      for (std::size_t i = 0; i < loop.size(); ++i) cdt_.insert_constraint(point(loop[i]), point(loop[(i + 1) % loop.size()]));
+      for (std::size_t i = 0; i < loop.size(); ++i)
+        cdt_.insert_constraint(point(loop[i]), point(loop[(i + 1) % loop.size()]));
     for (auto f = cdt_.finite_faces_begin(); f != cdt_.finite_faces_end(); ++f) rescan(f);
     while (!heap_.empty()) {
       const Candidate c = heap_.top();
@@ -56,7 +58,8 @@ class Inserter {
       const auto v = cdt_.insert(point(c.point), c.face);
       // The worst point is never a vertex (rescan skips them), so each insertion adds
       // one: without that guard, a vertex reported as worst would be inserted forever.
-      PVR_CHECK(cdt_.number_of_vertices() > vertices_before, "greedy insertion: the worst point of a triangle is already a vertex");
+      PVR_CHECK(cdt_.number_of_vertices() > vertices_before,
+                "greedy insertion: the worst point of a triangle is already a vertex");
       ++stats_.insertions;
       auto f = cdt_.incident_faces(v), done = f;
       do {
@@ -68,7 +71,9 @@ class Inserter {
                         peak_heap_ * sizeof(Candidate);
     for (auto f = cdt_.finite_faces_begin(); f != cdt_.finite_faces_end(); ++f) {
       if (!f->info().in_domain) continue;
-      const auto g = [&](int i) { return P(int(std::lround(f->vertex(i)->point().x())), int(std::lround(f->vertex(i)->point().y()))); };
+      const auto g = [&](int i) {
+        return P(int(std::lround(f->vertex(i)->point().x())), int(std::lround(f->vertex(i)->point().y())));
+      };
       emit(g(0), g(1), g(2));
       ++stats_.triangles;
     }
@@ -90,12 +95,15 @@ class Inserter {
   // A face is inside the domain when the grid triangle under its centroid is valid.
   bool in_domain(P a, P b, P c) const {
     const double x = (a.x + b.x + c.x) / 3.0, y = (a.y + b.y + c.y) / 3.0;
-    const int sx = std::clamp(int(std::floor(x)), 0, h_.width - 2), sy = std::clamp(int(std::floor(y)), 0, h_.height - 2);
+    const int sx = std::clamp(int(std::floor(x)), 0, h_.width - 2),
+              sy = std::clamp(int(std::floor(y)), 0, h_.height - 2);
     return h_.grid_triangle_valid(sx, sy, x - sx >= y - sy);
   }
 
   void rescan(Face f) {
-    const auto g = [&](int i) { return P(int(std::lround(f->vertex(i)->point().x())), int(std::lround(f->vertex(i)->point().y()))); };
+    const auto g = [&](int i) {
+      return P(int(std::lround(f->vertex(i)->point().x())), int(std::lround(f->vertex(i)->point().y())));
+    };
     const P a = g(0), b = g(1), c = g(2);
     f->info().stamp = ++stamp_;
     f->info().in_domain = in_domain(a, b, c);

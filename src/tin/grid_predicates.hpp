@@ -53,7 +53,8 @@ inline std::int64_t floor_div(std::int64_t a, std::int64_t b) {
 inline std::int64_t ceil_div(std::int64_t a, std::int64_t b) { return -floor_div(-a, b); }
 
 inline Box box_of(P a, P b, P c) {
-  return {{std::min({a.x, b.x, c.x}), std::min({a.y, b.y, c.y})}, {std::max({a.x, b.x, c.x}), std::max({a.y, b.y, c.y})}};
+  return {{std::min({a.x, b.x, c.x}), std::min({a.y, b.y, c.y})},
+          {std::max({a.x, b.x, c.x}), std::max({a.y, b.y, c.y})}};
 }
 
 // s, t with s*x + t*y = gcd(x, y) (> 0).

@@ -8,7 +8,8 @@
 namespace pvr::tin_detail {
 
 PolygonSet::PolygonSet(int width, int height)
-    : cells_x_(std::max(1, width / kCell + 1)), cells_y_(std::max(1, height / kCell + 1)),
+    : cells_x_(std::max(1, width / kCell + 1)),
+      cells_y_(std::max(1, height / kCell + 1)),
       buckets_(std::size_t(cells_x_) * std::size_t(cells_y_)) {}
 
 P PolygonSet::cell_of(P p) const {

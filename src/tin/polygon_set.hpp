@@ -63,7 +63,9 @@ class PolygonSet {
 
   std::size_t peak_nodes() const { return peak_nodes_; }
   std::size_t peak_bytes() const;  // nodes and bucket entries at their peak
-  bool is_live_polygon(int id) const { return id >= 0 && std::size_t(id) < heads_.size() && heads_[std::size_t(id)] >= 0; }
+  bool is_live_polygon(int id) const {
+    return id >= 0 && std::size_t(id) < heads_.size() && heads_[std::size_t(id)] >= 0;
+  }
   int head(int polygon) const { return heads_[std::size_t(polygon)]; }
 
   // Calls f(node) once for every edge (node -> next) of `polygon` whose bucket
@@ -88,7 +90,7 @@ class PolygonSet {
  private:
   int allocate(P p, int polygon);
   void release(int v);
-  void file_edge(int v);    // into the buckets its segment passes
+  void file_edge(int v);  // into the buckets its segment passes
   void unfile_edge(int v);
   void refile_edge(int v) {
     unfile_edge(v);

@@ -18,7 +18,7 @@ inline constexpr int kMaxTriangulatedPolygon = 24;
 
 struct PolygonTriangulation {
   double worst = std::numeric_limits<double>::infinity();  // the largest triangle cost; infinite: none within the limit
-  std::vector<std::array<int, 3>> triangles;                 // indices into the polygon, counter-clockwise
+  std::vector<std::array<int, 3>> triangles;               // indices into the polygon, counter-clockwise
   bool found() const { return worst != std::numeric_limits<double>::infinity(); }
 };
 

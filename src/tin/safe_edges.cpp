@@ -7,13 +7,14 @@
 namespace pvr::tin_detail {
 namespace {
 
-constexpr int kPrimitiveCell = 8;  // grid points a side of a cell of the primitive-edge mask
-constexpr int kSafeDepth = 4096;   // safe(): long primitive edges shrink one step a level
+constexpr int kPrimitiveCell = 8;                           // grid points a side of a cell of the primitive-edge mask
+constexpr int kSafeDepth = 4096;                            // safe(): long primitive edges shrink one step a level
 constexpr std::size_t kMemoEntries = std::size_t(1) << 20;  // then the memo starts afresh
 
 }  // namespace
 
-SafeEdges::SafeEdges(const HeightField& dem, const VerticalError& error, const std::vector<std::array<int, 4>>& primitive_boxes)
+SafeEdges::SafeEdges(const HeightField& dem, const VerticalError& error,
+                     const std::vector<std::array<int, 4>>& primitive_boxes)
     : h_(dem), error_(error), any_primitive_(!primitive_boxes.empty()) {
   mark_primitive_cells(primitive_boxes);
 }
@@ -21,8 +22,9 @@ SafeEdges::SafeEdges(const HeightField& dem, const VerticalError& error, const s
 bool SafeEdges::safe(P u, P w, int depth) const {
   const P d = w - u;
   if (std::max(std::abs(d.x), std::abs(d.y)) <= 1 && d != P(1, -1) && d != P(-1, 1)) return true;
-  const std::uint64_t key = (std::uint64_t(std::uint32_t(u.x)) * 73856093u) ^ (std::uint64_t(std::uint32_t(u.y)) << 20) ^
-                            (std::uint64_t(std::uint32_t(w.x)) << 40) ^ (std::uint64_t(std::uint32_t(w.y)) * 19349663u);
+  const std::uint64_t key = (std::uint64_t(std::uint32_t(u.x)) * 73856093u) ^
+                            (std::uint64_t(std::uint32_t(u.y)) << 20) ^ (std::uint64_t(std::uint32_t(w.x)) << 40) ^
+                            (std::uint64_t(std::uint32_t(w.y)) * 19349663u);
   if (const auto it = memo_.find(key); it != memo_.end() && it->second.first == u && it->second.second.first == w) {
     return it->second.second.second;
   }
@@ -55,7 +57,8 @@ void SafeEdges::mark_primitive_cells(const std::vector<std::array<int, 4>>& boxe
   primitive_cells_.assign(std::size_t(primitive_cells_x_) * std::size_t(cells_y), 0);
   for (const auto& b : boxes)
     for (int y = std::max(0, b[1] / kPrimitiveCell); y <= std::min(cells_y - 1, b[3] / kPrimitiveCell); ++y)
-      for (int x = std::max(0, b[0] / kPrimitiveCell); x <= std::min(primitive_cells_x_ - 1, b[2] / kPrimitiveCell); ++x)
+      for (int x = std::max(0, b[0] / kPrimitiveCell); x <= std::min(primitive_cells_x_ - 1, b[2] / kPrimitiveCell);
+           ++x)
         primitive_cells_[std::size_t(y) * std::size_t(primitive_cells_x_) + std::size_t(x)] = 1;
 }
 

@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numeric>
 #include <numbers>
+#include <numeric>
 #include <unordered_map>
 #include <unordered_set>
 
@@ -91,7 +91,8 @@ void add_edge(EdgeBalance& balance, glm::ivec2 a, glm::ivec2 b, int count) {
 }
 
 template <class Problem>
-void check_edge_balance(const HeightField& dem, const std::vector<Triangle>& triangles, TinCheck& check, Problem& problem) {
+void check_edge_balance(const HeightField& dem, const std::vector<Triangle>& triangles, TinCheck& check,
+                        Problem& problem) {
   // The TIN's unmatched edges, cut into unit steps of the grid.
   EdgeBalance tin_edges;
   for (const Triangle& t : triangles)
@@ -132,8 +133,8 @@ void check_edge_balance(const HeightField& dem, const std::vector<Triangle>& tri
     for (const auto& [kb, net] : row) {
       if (net == 0) continue;
       check.unmatched_edges += std::size_t(std::abs(net));
-      problem("the TIN's edges and the domain's boundary disagree at (" + std::to_string(std::uint32_t(ka >> 32)) + ", " +
-              std::to_string(std::uint32_t(ka)) + ")-(" + std::to_string(std::uint32_t(kb >> 32)) + ", " +
+      problem("the TIN's edges and the domain's boundary disagree at (" + std::to_string(std::uint32_t(ka >> 32)) +
+              ", " + std::to_string(std::uint32_t(ka)) + ")-(" + std::to_string(std::uint32_t(kb >> 32)) + ", " +
               std::to_string(std::uint32_t(kb)) + ")");
     }
 }
@@ -175,8 +176,9 @@ TinCheck check_tin(const HeightField& dem, const Tin& tin, double sliver_degrees
     for (int k = 0; k < 3; ++k) {
       const glm::dvec2 a(t.p[k]), b(t.p[(k + 1) % 3]), c(t.p[(k + 2) % 3]);
       const glm::dvec2 u = b - a, v = c - a;
-      smallest = std::min(smallest, std::acos(std::clamp(glm::dot(u, v) / (glm::length(u) * glm::length(v)), -1.0, 1.0)) *
-                                        180.0 / std::numbers::pi);
+      smallest =
+          std::min(smallest, std::acos(std::clamp(glm::dot(u, v) / (glm::length(u) * glm::length(v)), -1.0, 1.0)) *
+                                 180.0 / std::numbers::pi);
     }
     check.min_angle_degrees = std::min(check.min_angle_degrees, smallest);
     check.min_angle_histogram[std::min<std::size_t>(17, std::size_t(smallest / 5.0))]++;
@@ -237,8 +239,8 @@ TinCheck check_tin(const HeightField& dem, const Tin& tin, double sliver_degrees
       }
       if (owned[i] > 1) {
         ++check.overlapped;
-        problem("grid point (" + std::to_string(x) + ", " + std::to_string(y) + ") is in " +
-                std::to_string(owned[i]) + " triangles");
+        problem("grid point (" + std::to_string(x) + ", " + std::to_string(y) + ") is in " + std::to_string(owned[i]) +
+                " triangles");
       }
       const double e = std::abs(tin_height[i] - dem.at(x, y));
       check.max_error = std::max(check.max_error, e);

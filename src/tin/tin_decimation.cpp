@@ -34,13 +34,13 @@ struct TinDecimator::Impl {
   TinDecimationOptions o;
   tin_detail::VerticalError error;
   TinMesh mesh;
-  std::vector<char> locked;            // features and their edges' vertices
-  std::vector<std::uint32_t> stamp;    // queue entries of an older stamp are stale
+  std::vector<char> locked;          // features and their edges' vertices
+  std::vector<std::uint32_t> stamp;  // queue entries of an older stamp are stale
   // A neighbour's removal changed the star: the entry's cost is a guess, and is
   // recomputed when it comes up (once, however many neighbours went meanwhile).
   std::vector<char> dirty;
-  std::vector<char> queued;            // has a current entry
-  std::vector<float> triangle_error;   // per slot, for flips; NaN: not known
+  std::vector<char> queued;           // has a current entry
+  std::vector<float> triangle_error;  // per slot, for flips; NaN: not known
   std::priority_queue<Entry, std::vector<Entry>, std::greater<>> queue;
   std::size_t peak_queue = 0;
   TinDecimationStats stats;
@@ -84,14 +84,16 @@ struct TinDecimator::Impl {
       // Only from a straight run of the boundary: the domain keeps its outline.
       const P p = mesh.position(v), before = polygon.back(), after = polygon.front();
       if (tin_detail::orientation(before, p, after) != 0) return none;
-      if (std::int64_t(p.x - before.x) * (after.x - p.x) + std::int64_t(p.y - before.y) * (after.y - p.y) <= 0) return none;
+      if (std::int64_t(p.x - before.x) * (after.x - p.x) + std::int64_t(p.y - before.y) * (after.y - p.y) <= 0)
+        return none;
     }
     if (int(polygon.size()) > tin_detail::kMaxTriangulatedPolygon) {
       ++stats.polygons_too_large;
       return none;
     }
     return tin_detail::triangulate_min_max(
-        polygon, [&](int i, int j, int k) { return error.triangle(polygon[i], polygon[j], polygon[k]); }, error.limit());
+        polygon, [&](int i, int j, int k) { return error.triangle(polygon[i], polygon[j], polygon[k]); },
+        error.limit());
   }
 
   void push(double cost, int v) {
@@ -163,7 +165,8 @@ struct TinDecimator::Impl {
         const int h = mesh.across(int(t), i);
         if (h == TinMesh::kNone || h / 3 < int(t)) continue;
         const int u = h / 3, j = h % 3;
-        const int ia = mesh.corner(int(t), i), ib = mesh.corner(int(t), (i + 1) % 3), ic = mesh.corner(int(t), (i + 2) % 3);
+        const int ia = mesh.corner(int(t), i), ib = mesh.corner(int(t), (i + 1) % 3),
+                  ic = mesh.corner(int(t), (i + 2) % 3);
         const int id = mesh.corner(u, (j + 2) % 3);
         const P a = mesh.position(ia), b = mesh.position(ib), c = mesh.position(ic), d = mesh.position(id);
         if (tin_detail::cross(a, d, c) <= 0 || tin_detail::cross(d, b, c) <= 0) continue;
@@ -190,7 +193,8 @@ struct TinDecimator::Impl {
     const auto start = std::chrono::steady_clock::now();
     if (std::isfinite(o.seconds_budget)) {
       has_deadline = true;
-      deadline = start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(o.seconds_budget));
+      deadline = start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                             std::chrono::duration<double>(o.seconds_budget));
     }
     mesh.link();
     stats.triangles_before = mesh.triangle_count();
@@ -210,14 +214,16 @@ struct TinDecimator::Impl {
       for (int v : touched)
         if (mesh.triangles_at(v) > 0) mark_dirty(v);
     }
-    stats.peak_bytes = mesh.memory_bytes() + peak_queue * sizeof(Entry) +
-                       locked.capacity() + dirty.capacity() + queued.capacity() + stamp.capacity() * sizeof(std::uint32_t) + triangle_error.capacity() * sizeof(float);
+    stats.peak_bytes = mesh.memory_bytes() + peak_queue * sizeof(Entry) + locked.capacity() + dirty.capacity() +
+                       queued.capacity() + stamp.capacity() * sizeof(std::uint32_t) +
+                       triangle_error.capacity() * sizeof(float);
     stats.triangles = mesh.triangle_count();
     stats.vertices = 0;
     for (int v = 0; v < mesh.vertex_count(); ++v) stats.vertices += mesh.triangles_at(v) > 0;
     for (std::size_t t = 0; t < mesh.slot_count(); ++t)
       if (mesh.alive(int(t)))
-        emit(mesh.position(mesh.corner(int(t), 0)), mesh.position(mesh.corner(int(t), 1)), mesh.position(mesh.corner(int(t), 2)));
+        emit(mesh.position(mesh.corner(int(t), 0)), mesh.position(mesh.corner(int(t), 1)),
+             mesh.position(mesh.corner(int(t), 2)));
     stats.seconds = seconds_since(start);
     return stats;
   }
@@ -239,7 +245,8 @@ void TinDecimator::set_seconds_budget(double seconds) { impl_->o.seconds_budget 
 
 TinDecimationStats TinDecimator::run(const TriangleSink& emit) { return impl_->run(emit); }
 
-Tin decimate_tin(const HeightField& dem, const Tin& tin, const TinDecimationOptions& options, TinDecimationStats* stats) {
+Tin decimate_tin(const HeightField& dem, const Tin& tin, const TinDecimationOptions& options,
+                 TinDecimationStats* stats) {
   TinDecimator decimator(dem, options);
   const TriangleSink add = decimator.sink();
   for (const auto& t : tin.triangles) add(tin.vertices[t[0]], tin.vertices[t[1]], tin.vertices[t[2]]);

@@ -8,9 +8,9 @@
 #include <sstream>
 #include <unordered_set>
 
+#include "grid_predicates.hpp"
 #include "pvr/core/error.hpp"
 #include "pvr/core/number_parsing.hpp"
-#include "grid_predicates.hpp"
 
 namespace pvr {
 namespace {
@@ -69,8 +69,8 @@ TinFeatures read_tin_features(const std::string& path) {
     while (words >> token) {
       const auto v = parse_integer(token);
       if (!v || *v < 0 || *v > 1 << 30) {
-        throw InputError(path + ":" + std::to_string(number) + ": expected a non-negative integer grid coordinate, found '" +
-                         token + "'");
+        throw InputError(path + ":" + std::to_string(number) +
+                         ": expected a non-negative integer grid coordinate, found '" + token + "'");
       }
       values.push_back(int(*v));
     }
@@ -84,12 +84,14 @@ TinFeatures read_tin_features(const std::string& path) {
       }
       for (std::size_t i = 2; i + 1 < values.size(); i += 2) {
         const glm::ivec2 a(values[i - 2], values[i - 1]), b(values[i], values[i + 1]);
-        if (a == b) throw InputError(path + ":" + std::to_string(number) + ": a line repeats the point " + point_text(a));
+        if (a == b)
+          throw InputError(path + ":" + std::to_string(number) + ": a line repeats the point " + point_text(a));
         f.edges.emplace_back(a, b);
         f.edge_lines.push_back(number);
       }
     } else {
-      throw InputError(path + ":" + std::to_string(number) + ": unknown feature '" + kind + "', expected point or line");
+      throw InputError(path + ":" + std::to_string(number) + ": unknown feature '" + kind +
+                       "', expected point or line");
     }
   }
   return f;
@@ -112,7 +114,8 @@ void validate_tin_features(const TinFeatures& f, const HeightField& dem) {
       throw InputError(at + what + " " + point_text(p) + " lies outside the " + std::to_string(dem.width) + "x" +
                        std::to_string(dem.height) + " grid of " + dem.description);
     }
-    if (!dem.is_valid(p.x, p.y)) throw InputError(at + what + " " + point_text(p) + " is a NODATA sample of " + dem.description);
+    if (!dem.is_valid(p.x, p.y))
+      throw InputError(at + what + " " + point_text(p) + " is a NODATA sample of " + dem.description);
   };
   for (std::size_t i = 0; i < f.points.size(); ++i) check_point(f.points[i], "point feature", where(f.point_lines, i));
   for (std::size_t e = 0; e < f.edges.size(); ++e) {
@@ -135,16 +138,19 @@ void validate_tin_features(const TinFeatures& f, const HeightField& dem) {
     for (std::size_t j = i + 1; j < f.edges.size(); ++j) {
       const auto [a, b] = f.edges[i];
       const auto [c, d] = f.edges[j];
-      const int o1 = orientation(a, b, c), o2 = orientation(a, b, d), o3 = orientation(c, d, a), o4 = orientation(c, d, b);
+      const int o1 = orientation(a, b, c), o2 = orientation(a, b, d), o3 = orientation(c, d, a),
+                o4 = orientation(c, d, b);
       const bool proper = o1 * o2 < 0 && o3 * o4 < 0;
-      const bool overlap = o1 == 0 && o2 == 0 &&
-                           (strictly_inside_segment(a, b, c) || strictly_inside_segment(a, b, d) ||
-                            strictly_inside_segment(c, d, a) || strictly_inside_segment(c, d, b) || (a == c && b == d) ||
-                            (a == d && b == c));
+      const bool overlap =
+          o1 == 0 && o2 == 0 &&
+          (strictly_inside_segment(a, b, c) || strictly_inside_segment(a, b, d) || strictly_inside_segment(c, d, a) ||
+           strictly_inside_segment(c, d, b) || (a == c && b == d) || (a == d && b == c));
       if (proper || overlap) {
-        const std::string also = f.source.empty() || j >= f.edge_lines.size() ? "" : " (line " + std::to_string(f.edge_lines[j]) + ")";
-        throw InputError(where(f.edge_lines, i) + "edge features " + point_text(a) + "-" + point_text(b) + " and " + point_text(c) + "-" +
-                         point_text(d) + also + (proper ? " cross between grid points" : " overlap"));
+        const std::string also =
+            f.source.empty() || j >= f.edge_lines.size() ? "" : " (line " + std::to_string(f.edge_lines[j]) + ")";
+        throw InputError(where(f.edge_lines, i) + "edge features " + point_text(a) + "-" + point_text(b) + " and " +
+                         point_text(c) + "-" + point_text(d) + also +
+                         (proper ? " cross between grid points" : " overlap"));
       }
     }
 }

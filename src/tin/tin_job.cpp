@@ -70,8 +70,8 @@ std::string hierarchy_path(const std::string& path, double eps) {
 
 std::size_t run_tin_job(const TinJob& job, TinStream* stream) {
   check_tin_levels(job, false);
-  HeightField dem = job.raw_layout.empty() ? read_height_field(job.dem)
-                                           : read_raw_dem(job.dem, parse_raw_dem_layout(job.raw_layout));
+  HeightField dem =
+      job.raw_layout.empty() ? read_height_field(job.dem) : read_raw_dem(job.dem, parse_raw_dem_layout(job.raw_layout));
   if (!job.window.empty()) dem = crop_height_field(dem, job.window);
   if (!job.dem_out.empty()) write_esri_ascii(job.dem_out, dem);
   TinOptions options;
@@ -112,30 +112,36 @@ std::size_t run_tin_job(const TinJob& job, TinStream* stream) {
     if (stream_preview) stream->preview(tin_preview(dem, kept));
     if (want_stats) {
       const std::size_t peak_rss = peak_resident_bytes();
-      nlohmann::json doc = {
-          {"dem", dem.description},
-          {"grid", {dem.width, dem.height}},
-          {"valid_samples", dem.valid_count()},
-          {"epsilon", eps},
-          {"method", kTinMethodNames.name(job.method)},
-          {"feasibility", kFeasibilityNames.name(made.feasibility)},
-          {"triangles", triangles},
-          {"vertices", writer ? writer->vertex_count() : made.vertices},
-          {"seconds", seconds},
-          {"input_bytes", dem.heights.size() * (sizeof(double) + sizeof(std::uint8_t))},
-          {"peak_rss_beyond_input_bytes", peak_rss > rss_input ? peak_rss - rss_input : 0},
-          {"triangles_kept_for_checking", keep},
-          {"working_bytes", made.working_bytes}};
+      nlohmann::json doc = {{"dem", dem.description},
+                            {"grid", {dem.width, dem.height}},
+                            {"valid_samples", dem.valid_count()},
+                            {"epsilon", eps},
+                            {"method", kTinMethodNames.name(job.method)},
+                            {"feasibility", kFeasibilityNames.name(made.feasibility)},
+                            {"triangles", triangles},
+                            {"vertices", writer ? writer->vertex_count() : made.vertices},
+                            {"seconds", seconds},
+                            {"input_bytes", dem.heights.size() * (sizeof(double) + sizeof(std::uint8_t))},
+                            {"peak_rss_beyond_input_bytes", peak_rss > rss_input ? peak_rss - rss_input : 0},
+                            {"triangles_kept_for_checking", keep},
+                            {"working_bytes", made.working_bytes}};
       doc.update(made.stats);
       if (check) {
         const TinCheck c = check_tin(dem, kept);
-        doc["check"] = {{"max_error", c.max_error}, {"rms_error", c.rms_error},
+        doc["check"] = {{"max_error", c.max_error},
+                        {"rms_error", c.rms_error},
                         {"max_error_continuous", c.max_error_continuous},
-                        {"covers_exactly_once", c.covers_exactly_once()}, {"points", c.points},
-                        {"isolated", c.isolated}, {"uncovered", c.uncovered}, {"overlapped", c.overlapped},
-                        {"t_junctions", c.t_junctions}, {"unmatched_edges", c.unmatched_edges},
-                        {"min_angle_degrees", c.min_angle_degrees}, {"slivers_under_5deg", c.slivers},
-                        {"min_angle_histogram_5deg", c.min_angle_histogram}, {"first_problem", c.first_problem}};
+                        {"covers_exactly_once", c.covers_exactly_once()},
+                        {"points", c.points},
+                        {"isolated", c.isolated},
+                        {"uncovered", c.uncovered},
+                        {"overlapped", c.overlapped},
+                        {"t_junctions", c.t_junctions},
+                        {"unmatched_edges", c.unmatched_edges},
+                        {"min_angle_degrees", c.min_angle_degrees},
+                        {"slivers_under_5deg", c.slivers},
+                        {"min_angle_histogram_5deg", c.min_angle_histogram},
+                        {"first_problem", c.first_problem}};
         if (!options.features.empty()) {
           const FeatureCheck f = check_tin_features(kept, options.features);
           doc["check"]["features_kept"] = f.ok();

@@ -17,8 +17,10 @@ InputError not_both(const Spelling& sp) {
 }
 
 Knob<S> epsilon_knob() {
-  Knob<S> k = other_knob<S>({.name = "epsilon", .help = "Largest vertical error (or --hierarchy)",
-                             .places = kCli | kSession, .expected = "a non-negative number"});
+  Knob<S> k = other_knob<S>({.name = "epsilon",
+                             .help = "Largest vertical error (or --hierarchy)",
+                             .places = kCli | kSession,
+                             .expected = "a non-negative number"});
   k.kind = KnobKind::Real;
   k.set = [expected = k.expected](S& s, const std::string& text, const Spelling& sp) {
     const auto v = parse_finite_real(text);
@@ -31,7 +33,8 @@ Knob<S> epsilon_knob() {
 }
 
 Knob<S> hierarchy_knob() {
-  Knob<S> k = other_knob<S>({.name = "hierarchy", .help = "Decreasing epsilons E1,E2,...: one TIN each, OUT_e<E>.ext",
+  Knob<S> k = other_knob<S>({.name = "hierarchy",
+                             .help = "Decreasing epsilons E1,E2,...: one TIN each, OUT_e<E>.ext",
                              .places = kCli | kSession});
   k.set = [](S& s, const std::string& text, const Spelling& sp) {
     std::vector<double> levels = parse_hierarchy(text, sp.option);
@@ -50,10 +53,11 @@ Knob<S> hierarchy_knob() {
 }
 
 Knob<S> start_knob() {
-  Knob<S> k = other_knob<S>({.name = "start",
-                             .help = "Decimation: the TIN it starts from, insertion or greedy-cuts (default: insertion for "
-                                     "weak, greedy-cuts for strong or --features)",
-                             .places = kCli | kSession});
+  Knob<S> k =
+      other_knob<S>({.name = "start",
+                     .help = "Decimation: the TIN it starts from, insertion or greedy-cuts (default: insertion for "
+                             "weak, greedy-cuts for strong or --features)",
+                     .places = kCli | kSession});
   k.kind = KnobKind::Choice;
   k.choices = kTinStartNames.names();
   k.set = [](S& s, const std::string& text, const Spelling& sp) {
@@ -75,26 +79,31 @@ Knob<S> off_flag(const KnobSpec& spec, M member) {
 }  // namespace
 
 const KnobTable<TinJob>& tin_knobs() {
-  static const std::string dem_help = "DEM file (" + dem_formats().extension_list() + "), gen:KIND:WxH, or raw with --raw";
+  static const std::string dem_help =
+      "DEM file (" + dem_formats().extension_list() + "), gen:KIND:WxH, or raw with --raw";
   static const KnobTable<S> table({
-      boolean_knob<S>({.name = "check", .help = "Run the brute-force checker on each level (0 or 1)", .places = kSession},
-                      &S::check, {"1", "0"}),
-      off_flag({.name = "no-check", .help = "With --stats: skip the checker (and keeping the triangles), for memory runs",
-                .places = kCli, .cli_flag = "on"},
+      boolean_knob<S>(
+          {.name = "check", .help = "Run the brute-force checker on each level (0 or 1)", .places = kSession},
+          &S::check, {"1", "0"}),
+      off_flag({.name = "no-check",
+                .help = "With --stats: skip the checker (and keeping the triangles), for memory runs",
+                .places = kCli,
+                .cli_flag = "on"},
                &S::check),
-      text_knob<S>({.name = "dem",
-                    .help = dem_help.c_str(),
-                    .places = kCli | kSession,
-                    .required = true,
-                    .positional = true},
-                   &S::dem),
+      text_knob<S>(
+          {.name = "dem", .help = dem_help.c_str(), .places = kCli | kSession, .required = true, .positional = true},
+          &S::dem),
       epsilon_knob(),
-      text_knob<S>({.name = "features", .help = "Point and edge features to keep (docs/formats.md)", .places = kCli | kSession},
-                   &S::features_path),
-      choice_knob<S>({.name = "feasibility", .help = "weak: at grid points; strong: on the whole surface",
+      text_knob<S>(
+          {.name = "features", .help = "Point and edge features to keep (docs/formats.md)", .places = kCli | kSession},
+          &S::features_path),
+      choice_knob<S>({.name = "feasibility",
+                      .help = "weak: at grid points; strong: on the whole surface",
                       .places = kCli | kSession},
                      &S::feasibility, kFeasibilityNames),
-      boolean_knob<S>({.name = "georef", .help = "Write map coordinates instead of column/row", .places = kCli | kSession,
+      boolean_knob<S>({.name = "georef",
+                       .help = "Write map coordinates instead of column/row",
+                       .places = kCli | kSession,
                        .cli_flag = "1"},
                       &S::georef, {"1", "0"}),
       hierarchy_knob(),
@@ -104,38 +113,49 @@ const KnobTable<TinJob>& tin_knobs() {
                       .places = kCli | kSession},
                      &S::method, kTinMethodNames),
       text_knob<S>({.name = "out", .help = "TIN file: .obj, .ply or .off", .places = kCli | kSession}, &S::out),
-      boolean_knob<S>({.name = "preview", .help = "Each level's preview (the shaded DEM and its TIN) as an image (0 or 1)",
+      boolean_knob<S>({.name = "preview",
+                       .help = "Each level's preview (the shaded DEM and its TIN) as an image (0 or 1)",
                        .places = kSession},
                       &S::previews, {"1", "0"}),
-      text_knob<S>({.name = "raw", .help = "Layout of a raw DEM: WxH:TYPE[:little|big][:nodata=V]", .places = kCli | kSession},
-                   &S::raw_layout),
+      text_knob<S>(
+          {.name = "raw", .help = "Layout of a raw DEM: WxH:TYPE[:little|big][:nodata=V]", .places = kCli | kSession},
+          &S::raw_layout),
       start_knob(),
-      real_knob<S>({.name = "time-budget",
-                    .help = "Decimation: stop removing vertices after this many seconds (each level), keeping what is made",
-                    .places = kCli | kSession,
-                    .expected = "a non-negative number of seconds"},
-                   &S::time_budget_seconds, RealRange{0.0, std::numeric_limits<double>::infinity()}),
-      text_knob<S>({.name = "window", .help = "C0,R0,W,H: only this window of the DEM (e.g. Table 1's 120x120)",
+      real_knob<S>(
+          {.name = "time-budget",
+           .help = "Decimation: stop removing vertices after this many seconds (each level), keeping what is made",
+           .places = kCli | kSession,
+           .expected = "a non-negative number of seconds"},
+          &S::time_budget_seconds, RealRange{0.0, std::numeric_limits<double>::infinity()}),
+      text_knob<S>({.name = "window",
+                    .help = "C0,R0,W,H: only this window of the DEM (e.g. Table 1's 120x120)",
                     .places = kCli | kSession},
                    &S::window),
       text_knob<S>({.name = "stats", .help = "Counts, time, memory and the checker's errors as JSON", .places = kCli},
                    &S::stats_path),
-      text_knob<S>({.name = "png", .help = "Preview: the shaded DEM with the TIN's edges", .places = kCli}, &S::png_path),
+      text_knob<S>({.name = "png", .help = "Preview: the shaded DEM with the TIN's edges", .places = kCli},
+                   &S::png_path),
       text_knob<S>({.name = "write-dem",
                     .help = "Also write the DEM it simplifies (after --window) as an ESRI ASCII grid (.asc)",
                     .places = kCli},
                    &S::dem_out),
-      real_knob<S>({.name = "bite-reach", .help = "Greedy biting starts this many edge lengths inwards (the dissertation: 1)",
-                    .places = kCli},
-                   [](auto& s) -> auto& { return s.greedy_cuts.bite_reach; }, kPositive),
-      off_flag({.name = "allow-fallbacks",
-                .help = "Strong: one pass, taking least-deviation ears at dead ends (the dissertation's relaxation)",
-                .places = kCli, .cli_flag = "on"},
-               [](auto& s) -> auto& { return s.greedy_cuts.strict_strong; }),
-      off_flag({.name = "one-pass",
-                .help = "Weak: only the weak pass (faster; by default the strong pass runs too and the smaller TIN is kept)",
-                .places = kCli, .cli_flag = "on"},
-               [](auto& s) -> auto& { return s.greedy_cuts.keep_smaller_strong; }),
+      real_knob<S>(
+          {.name = "bite-reach",
+           .help = "Greedy biting starts this many edge lengths inwards (the dissertation: 1)",
+           .places = kCli},
+          [](auto& s) -> auto& { return s.greedy_cuts.bite_reach; }, kPositive),
+      off_flag(
+          {.name = "allow-fallbacks",
+           .help = "Strong: one pass, taking least-deviation ears at dead ends (the dissertation's relaxation)",
+           .places = kCli,
+           .cli_flag = "on"},
+          [](auto& s) -> auto& { return s.greedy_cuts.strict_strong; }),
+      off_flag(
+          {.name = "one-pass",
+           .help = "Weak: only the weak pass (faster; by default the strong pass runs too and the smaller TIN is kept)",
+           .places = kCli,
+           .cli_flag = "on"},
+          [](auto& s) -> auto& { return s.greedy_cuts.keep_smaller_strong; }),
       boolean_knob<S>({.name = "quiet", .help = "No summary line", .places = kCli, .cli_flag = "on"}, &S::quiet),
   });
   return table;

@@ -41,7 +41,8 @@ Image tin_preview(const HeightField& dem, const Tin& tin) {
   const auto centre = [&](glm::ivec2 p) { return glm::dvec2(p) * double(scale) + 0.5 * scale; };
   for (const auto& t : tin.triangles)
     for (int k = 0; k < 3; ++k) {
-      const glm::dvec2 a = centre(tin.vertices[t[std::size_t(k)]]), b = centre(tin.vertices[t[std::size_t((k + 1) % 3)]]);
+      const glm::dvec2 a = centre(tin.vertices[t[std::size_t(k)]]),
+                       b = centre(tin.vertices[t[std::size_t((k + 1) % 3)]]);
       const int steps = int(std::ceil(std::max(std::abs(b.x - a.x), std::abs(b.y - a.y)))) + 1;
       for (int s = 0; s <= steps; ++s) {
         const glm::dvec2 q = a + (b - a) * (double(s) / steps);

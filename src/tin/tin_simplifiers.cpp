@@ -75,7 +75,8 @@ class DecimationSimplifier : public TinSimplifier {
   DecimationSimplifier(std::unique_ptr<TinSimplifier> start, TinMethod start_method)
       : start_(std::move(start)), start_method_(start_method) {}
 
-  TinMade make(const HeightField& dem, const TinOptions& level, double deadline_seconds, const TriangleSink& emit) override {
+  TinMade make(const HeightField& dem, const TinOptions& level, double deadline_seconds,
+               const TriangleSink& emit) override {
     const auto begun = std::chrono::steady_clock::now();
     TinDecimationOptions d;
     static_cast<TinOptions&>(d) = level;
@@ -114,11 +115,13 @@ std::unique_ptr<TinSimplifier> make_one(TinMethod method, const TinJob& job, boo
 
 std::unique_ptr<TinSimplifier> make_tin_simplifier(const TinJob& job, const TinOptions& options) {
   const bool decimate = job.method == TinMethod::Decimation;
-  if (job.start == TinMethod::Decimation) throw InputError("--start: decimation cannot start from itself (greedy-cuts or insertion)");
-  const TinMethod made_by = !decimate                                                              ? job.method
-                            : job.start                                                            ? *job.start
-                            : options.feasibility == Feasibility::Strong || !options.features.empty() ? TinMethod::GreedyCuts
-                                                                                                   : TinMethod::Insertion;
+  if (job.start == TinMethod::Decimation)
+    throw InputError("--start: decimation cannot start from itself (greedy-cuts or insertion)");
+  const TinMethod made_by = !decimate   ? job.method
+                            : job.start ? *job.start
+                            : options.feasibility == Feasibility::Strong || !options.features.empty()
+                                ? TinMethod::GreedyCuts
+                                : TinMethod::Insertion;
   if (job.start && !decimate) throw InputError("--start needs --method decimation");
   if (made_by == TinMethod::Insertion && !options.features.empty())
     throw InputError("--features needs greedy-cuts (insertion keeps no features)");

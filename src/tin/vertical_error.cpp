@@ -109,7 +109,8 @@ double VerticalError::edge(P a, P b) const {
   const double za = z(a), zb = z(b);
   const auto at = [&](double u) {  // u in (0, 1) along a -> b
     const double x = da.x + u * (db.x - da.x), y = da.y + u * (db.y - da.y);
-    const int ix = std::clamp(int(std::floor(x)), 0, h_.width - 2), iy = std::clamp(int(std::floor(y)), 0, h_.height - 2);
+    const int ix = std::clamp(int(std::floor(x)), 0, h_.width - 2),
+              iy = std::clamp(int(std::floor(y)), 0, h_.height - 2);
     const double fx = x - ix, fy = y - iy;
     const double h00 = h_.at(ix, iy), h11 = h_.at(ix + 1, iy + 1);
     const double surface = fx >= fy ? h00 + fx * (h_.at(ix + 1, iy) - h00) + fy * (h11 - h_.at(ix + 1, iy))

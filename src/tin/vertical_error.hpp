@@ -4,8 +4,8 @@
 // at the grid points under the triangle; strong feasibility also along the
 // edges, where they cross the grid's edges (the DEM's own surface: squares split
 // by their (x, y)-(x+1, y+1) diagonal; Figure 25's circles).
-#include "pvr/io/height_field.hpp"
 #include "polygon_set.hpp"
+#include "pvr/io/height_field.hpp"
 
 namespace pvr::tin_detail {
 

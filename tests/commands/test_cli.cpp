@@ -29,7 +29,8 @@ void expect_one_line_error(const std::string& args, const std::vector<std::strin
   ASSERT_FALSE(r.output.empty()) << args;
   EXPECT_EQ(r.output.find('\n'), r.output.size() - 1) << "not a single line: " << r.output;
   EXPECT_EQ(r.output.rfind("pvr: ", 0), 0u) << r.output;
-  for (const auto& f : fragments) EXPECT_NE(r.output.find(f), std::string::npos) << "missing '" << f << "' in: " << r.output;
+  for (const auto& f : fragments)
+    EXPECT_NE(r.output.find(f), std::string::npos) << "missing '" << f << "' in: " << r.output;
 }
 
 std::size_t count_of(const std::string& text, const std::string& what) {
@@ -40,11 +41,14 @@ std::size_t count_of(const std::string& text, const std::string& what) {
 
 TEST(PvrCli, RendersAnAnimationAndWritesStats) {
   test::TempDir dir;
-  const Result r = run_pvr("render gen:blobs:24 --tf " + std::string(PVR_SOURCE_DIR) + "/data/tf/blobs.tf --size 40x30 --out " +
-                           dir.file("f%03d.png") + " --rotate 0,1,0 0,360:3 --stats " + dir.file("s.json") + " --quiet");
+  const Result r =
+      run_pvr("render gen:blobs:24 --tf " + std::string(PVR_SOURCE_DIR) + "/data/tf/blobs.tf --size 40x30 --out " +
+              dir.file("f%03d.png") + " --rotate 0,1,0 0,360:3 --stats " + dir.file("s.json") + " --quiet");
   EXPECT_EQ(r.exit_code, 0) << r.output;
-  for (const char* f : {"f000.png", "f001.png", "f002.png", "s.json"}) EXPECT_TRUE(std::filesystem::exists(dir.file(f))) << f;
-  const Result exr = run_pvr("render gen:blobs:16 --tf " + tf_path() + " --size 8x8 --out " + dir.file("a.exr") + " --quiet --reference");
+  for (const char* f : {"f000.png", "f001.png", "f002.png", "s.json"})
+    EXPECT_TRUE(std::filesystem::exists(dir.file(f))) << f;
+  const Result exr = run_pvr("render gen:blobs:16 --tf " + tf_path() + " --size 8x8 --out " + dir.file("a.exr") +
+                             " --quiet --reference");
   EXPECT_EQ(exr.exit_code, 0) << exr.output;
   // Frames 0 and 1 of a turn differ: compare must fail on them and pass within a tolerance they meet.
   const Result differ = run_pvr("compare " + dir.file("f000.png") + " " + dir.file("f001.png") + " --max-abs 0");
@@ -74,8 +78,10 @@ TEST(PvrCli, BadArgumentsGiveExitTwoAndOneLine) {
   expect_one_line_error(base + "--zoom 0", {"zoom"});
   expect_one_line_error(base + "--eye 0,1,0 --center 0,0,0 --up 0,1,0", {"parallel"});
   expect_one_line_error("render gen:blobs:8 --tf " + tf_path() + " --out '/tmp/a%d%d.png'", {"--out", "one"});
-  expect_one_line_error("render gen:blobs:8 --tf " + tf_path() + " --out '/tmp/a%s.png'", {"--out", "integer conversion"});
-  expect_one_line_error("render gen:blobs:8 --tf " + tf_path() + " --out /tmp/a.png --rotate 0,1,0 0,360:4", {"frame-number"});
+  expect_one_line_error("render gen:blobs:8 --tf " + tf_path() + " --out '/tmp/a%s.png'",
+                        {"--out", "integer conversion"});
+  expect_one_line_error("render gen:blobs:8 --tf " + tf_path() + " --out /tmp/a.png --rotate 0,1,0 0,360:4",
+                        {"frame-number"});
 }
 
 TEST(PvrCli, BadInputFilesGiveExitTwoAndWhere) {
@@ -86,8 +92,10 @@ TEST(PvrCli, BadInputFilesGiveExitTwoAndWhere) {
   expect_one_line_error("render gen:blobs:8 --tf /nonexistent/t.tf" + out, {"/nonexistent/t.tf", "cannot open"});
   const std::string bad_tf = dir.write("bad.tf", "10 0 0 1 0\n20 0 0 1\n");
   expect_one_line_error("render gen:blobs:8 --tf " + bad_tf + out, {"bad.tf", "line 2", "expected 5 numbers"});
-  const std::string trunc = dir.write("t.nrrd", "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 4 4 4\nencoding: raw\n\nabc");
-  expect_one_line_error("render " + trunc + " --tf " + tf_path() + out, {"t.nrrd", "offset", "truncated", "expected 64 bytes"});
+  const std::string trunc =
+      dir.write("t.nrrd", "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 4 4 4\nencoding: raw\n\nabc");
+  expect_one_line_error("render " + trunc + " --tf " + tf_path() + out,
+                        {"t.nrrd", "offset", "truncated", "expected 64 bytes"});
   expect_one_line_error("render gen:blobs:8 --tf '{1 2 3}'" + out, {"groups of 5"});
   // Each kind of bad volume from item 4, through the program: exit 2, file and place named.
   const std::string head = "NRRD0004\ndimension: 3\nencoding: raw\nendian: little\n";
@@ -100,7 +108,8 @@ TEST(PvrCli, BadInputFilesGiveExitTwoAndWhere) {
   expect_one_line_error("render " + zero + " --tf " + tf_path() + out, {"zero.nrrd", "line 6", "size 0"});
   const std::string type = dir.write("type.mhd", "NDims = 3\nDimSize = 2 2 2\nElementType = MET_LONG_LONG\n");
   expect_one_line_error("render " + type + " --tf " + tf_path() + out, {"type.mhd", "line 3", "unknown ElementType"});
-  const std::string dims = dir.write("dims.vtk", "# vtk DataFile Version 3.0\nx\nBINARY\nDATASET STRUCTURED_POINTS\nDIMENSIONS 2 2\n");
+  const std::string dims =
+      dir.write("dims.vtk", "# vtk DataFile Version 3.0\nx\nBINARY\nDATASET STRUCTURED_POINTS\nDIMENSIONS 2 2\n");
   expect_one_line_error("render " + dims + " --tf " + tf_path() + out, {"dims.vtk", "line 5", "DIMENSIONS nx ny nz"});
   const std::string slc = dir.write("cut.slc", "11111\n4 4 4 8\n1 1 1\n1 6 0 1\n0 0 X3 X\x03");
   expect_one_line_error("render " + slc + " --tf " + tf_path() + out, {"cut.slc", "offset", "slice 0"});
@@ -119,10 +128,14 @@ TEST(PvrCli, OnceCrashingInputsGiveOneLine) {
   expect_one_line_error("render gen:blobs:16 --tf " + bad + "repro_tf_huge.tf --size 16x16" + out,
                         {"repro_tf_huge.tf", "span more than the largest double"});
   expect_one_line_error("render gen:blobs:16 --tf " + tf_path() + " --size 16x16 --zoom 1e-308" + out, {"zoom"});
-  expect_one_line_error("render gen:blobs:16 --tf " + tf_path() + " --size 16x16 --step 1e-9" + out, {"samples per ray"});
-  const std::string nrrd = dir.write("thin.nrrd", "NRRD0005\ntype: uchar\ndimension: 3\nsizes: 4 4 4\nspacings: 1 1 1e-308\n"
-                                                  "encoding: raw\n\n" + std::string(64, '\x40'));
-  expect_one_line_error("render " + nrrd + " --tf " + tf_path() + " --size 16x16" + out, {"thin.nrrd", "line 5", "too small"});
+  expect_one_line_error("render gen:blobs:16 --tf " + tf_path() + " --size 16x16 --step 1e-9" + out,
+                        {"samples per ray"});
+  const std::string nrrd = dir.write("thin.nrrd",
+                                     "NRRD0005\ntype: uchar\ndimension: 3\nsizes: 4 4 4\nspacings: 1 1 1e-308\n"
+                                     "encoding: raw\n\n" +
+                                         std::string(64, '\x40'));
+  expect_one_line_error("render " + nrrd + " --tf " + tf_path() + " --size 16x16" + out,
+                        {"thin.nrrd", "line 5", "too small"});
   std::string asc = "ncols 6\nnrows 5\nxllcorner 0\nyllcorner 0\ncellsize 1\n";
   for (int i = 0; i < 30; ++i) asc += (i == 14 ? "-1e308" : std::to_string(i % 6)) + (i % 6 == 5 ? "\n" : " ");
   const std::string deep = dir.write("deep.asc", asc);
@@ -142,32 +155,39 @@ TEST(PvrCli, HeadersClaimingMoreThanTheFileHoldsAreRefusedBeforeAllocating) {
   test::TempDir dir;
   const std::string tf = " --tf " + tf_path() + " --size 8x8 --out " + dir.file("o.png");
   const auto refused = [&](const std::string& args, const std::vector<std::string>& fragments) {
-    const Result r = test::run_command("(ulimit -v 1000000; " + std::string(PVR_EXECUTABLE) + " " + args + " 2>&1 >/dev/null)");
+    const Result r =
+        test::run_command("(ulimit -v 1000000; " + std::string(PVR_EXECUTABLE) + " " + args + " 2>&1 >/dev/null)");
     EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.output;
     EXPECT_EQ(r.output.find('\n'), r.output.size() - 1) << "not a single line: " << r.output;
     for (const auto& f : fragments) EXPECT_NE(r.output.find(f), std::string::npos) << r.output << "\nmissing: " << f;
   };
-  const std::string nrrd = dir.write("big.nrrd", "NRRD0004\ntype: uint8\ndimension: 3\nsizes: 1200 1200 1200\nencoding: raw\n\nabc");
+  const std::string nrrd =
+      dir.write("big.nrrd", "NRRD0004\ntype: uint8\ndimension: 3\nsizes: 1200 1200 1200\nencoding: raw\n\nabc");
   refused("render " + nrrd + tf, {"big.nrrd", "truncated", "1728000000 bytes"});
-  const std::string mhd = dir.write("big.mha", "NDims = 3\nDimSize = 1200 1200 1200\nElementType = MET_FLOAT\nElementDataFile = LOCAL\nabc");
+  const std::string mhd = dir.write(
+      "big.mha", "NDims = 3\nDimSize = 1200 1200 1200\nElementType = MET_FLOAT\nElementDataFile = LOCAL\nabc");
   refused("render " + mhd + tf, {"big.mha", "truncated"});
-  const std::string vtk = dir.write("big.vtk", "# vtk DataFile Version 3.0\nt\nASCII\nDATASET STRUCTURED_POINTS\nDIMENSIONS 1200 1200 1200\n"
-                                               "POINT_DATA 1728000000\nSCALARS s float\nLOOKUP_TABLE default\n1 2 3\n");
+  const std::string vtk =
+      dir.write("big.vtk",
+                "# vtk DataFile Version 3.0\nt\nASCII\nDATASET STRUCTURED_POINTS\nDIMENSIONS 1200 1200 1200\n"
+                "POINT_DATA 1728000000\nSCALARS s float\nLOOKUP_TABLE default\n1 2 3\n");
   refused("render " + vtk + tf, {"big.vtk", "truncated", "ASCII scalars"});
   const std::string tet = dir.write("big.tet", "TET\n300000000 0\n");
   refused("render " + tet + tf, {"big.tet", "truncated", "300000000 values"});
-  const std::string ug = dir.write("big_ug.vtk", "# vtk DataFile Version 3.0\nt\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS 300000000 float\n0 0 0\n");
+  const std::string ug = dir.write(
+      "big_ug.vtk", "# vtk DataFile Version 3.0\nt\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS 300000000 float\n0 0 0\n");
   refused("render " + ug + tf, {"big_ug.vtk", "truncated", "POINTS"});
   const std::string node = dir.write("big.node", "300000000 3 1 0\n1 0 0 0 0\n");
   dir.write("big.ele", "1 4 0\n1 1 1 1 1\n");
   refused("render " + node + tf, {"big.node", "truncated", "the points"});
-  const std::string asc = dir.write("big.asc", "ncols 30000\nnrows 20000\nxllcorner 0\nyllcorner 0\ncellsize 1\n1 2 3\n");
+  const std::string asc =
+      dir.write("big.asc", "ncols 30000\nnrows 20000\nxllcorner 0\nyllcorner 0\ncellsize 1\n1 2 3\n");
   refused("tin " + asc + " --epsilon 1 --out " + dir.file("t.obj"), {"big.asc", "truncated", "30000x20000"});
   // A 300-byte TIFF whose header says 30000x30000 16-bit pixels, uncompressed.
   std::string tif = std::string("II*\0\x08\0\0\0", 8);
   const auto u16 = [&](unsigned v) { tif += char(v & 255), tif += char(v >> 8); };
   const auto u32 = [&](unsigned v) { u16(v & 0xffff), u16(v >> 16); };
-  const unsigned entries[][3] = {{256, 4, 30000}, {257, 4, 30000}, {258, 3, 16}, {259, 3, 1}, {262, 3, 1},
+  const unsigned entries[][3] = {{256, 4, 30000}, {257, 4, 30000}, {258, 3, 16},    {259, 3, 1},           {262, 3, 1},
                                  {273, 4, 200},   {277, 3, 1},     {278, 4, 30000}, {279, 4, 1800000000u}, {339, 3, 1}};
   u16(10);
   for (const auto& e : entries) {
@@ -177,7 +197,8 @@ TEST(PvrCli, HeadersClaimingMoreThanTheFileHoldsAreRefusedBeforeAllocating) {
   }
   u32(0);
   tif.resize(300, '\0');
-  refused("tin " + dir.write("lie.tif", tif) + " --epsilon 1 --out " + dir.file("t.obj"), {"lie.tif", "truncated", "30000x30000 pixels"});
+  refused("tin " + dir.write("lie.tif", tif) + " --epsilon 1 --out " + dir.file("t.obj"),
+          {"lie.tif", "truncated", "30000x30000 pixels"});
 }
 
 // --max-memory (default: the machine's memory, or a lower ulimit) refuses data and
@@ -185,16 +206,19 @@ TEST(PvrCli, HeadersClaimingMoreThanTheFileHoldsAreRefusedBeforeAllocating) {
 TEST(PvrCli, MemoryLimitRefusesWhatCannotFitBeforeAllocating) {
   test::TempDir dir;
   const std::string out = " --out " + dir.file("o.png");
-  expect_one_line_error("render gen:blobs:1100 --tf " + tf_path() + out + " --max-memory 2G",
-                        {"gen:blobs", "1100x1100x1100 float32 voxels", "needs 5.0 GiB", "limit of 2.0 GiB (--max-memory)"});
+  expect_one_line_error(
+      "render gen:blobs:1100 --tf " + tf_path() + out + " --max-memory 2G",
+      {"gen:blobs", "1100x1100x1100 float32 voxels", "needs 5.0 GiB", "limit of 2.0 GiB (--max-memory)"});
   expect_one_line_error("--max-memory 4G render gen:blobs:16 --size 16384x16384 --tf " + tf_path() + out,
                         {"--size 16384x16384: the image", "limit of 4.0 GiB"});
   // The default follows a lower address-space limit.
-  const Result limited = test::run_command("(ulimit -v 3000000; " + std::string(PVR_EXECUTABLE) +
-                                           " render gen:blobs:16 --size 16384x16384 --tf " + tf_path() + out + " 2>&1 >/dev/null)");
+  const Result limited =
+      test::run_command("(ulimit -v 3000000; " + std::string(PVR_EXECUTABLE) +
+                        " render gen:blobs:16 --size 16384x16384 --tf " + tf_path() + out + " 2>&1 >/dev/null)");
   EXPECT_EQ(limited.exit_code, 2) << limited.output;
   EXPECT_NE(limited.output.find("--size 16384x16384: the image: needs 5.0 GiB, more than the memory limit of 2.9 GiB"),
-            std::string::npos) << limited.output;
+            std::string::npos)
+      << limited.output;
   const std::string dem = test::shared_data("terrain/SainteHelens.dem");
   expect_one_line_error("tin " + dem + " --epsilon 5 --out " + dir.file("t.obj") + " --max-memory 1M",
                         {"SainteHelens.dem: 327x466 heights", "(--max-memory)"});
@@ -233,7 +257,8 @@ TEST(PvrCli, TinFromAnEsriGrid) {
   expect_one_line_error("tin " + dem + " --epsilon 1 --window 100,0,120,67", {"window 120x67 at (100, 0) leaves"});
   expect_one_line_error("tin " + dem + " --epsilon 1 --window 1,2,3", {"C0,R0,W,H"});
   expect_one_line_error("tin " + dem + " --epsilon 1 --method fastest", {"--method"});
-  expect_one_line_error("tin " + dem + " --epsilon 1 --method greedy-cuts --start insertion", {"--start needs --method decimation"});
+  expect_one_line_error("tin " + dem + " --epsilon 1 --method greedy-cuts --start insertion",
+                        {"--start needs --method decimation"});
   expect_one_line_error("tin " + dem + " --epsilon 1 --start insertion --feasibility strong", {"--start greedy-cuts"});
   expect_one_line_error("tin " + dem + " --epsilon 1 --start decimation", {"--start"});
   expect_one_line_error("tin " + dem + " --epsilon 1 --time-budget -1", {"--time-budget"});
@@ -285,9 +310,11 @@ TEST(PvrCli, TinWritesTheDemItSimplifiesForOtherTools) {
     EXPECT_NE(at, std::string::npos) << key << " in " << text.str();
     return at == std::string::npos ? std::string() : text.str().substr(at, text.str().find_first_of(",\n}", at) - at);
   };
-  for (const char* key : {"triangles", "valid_samples", "vertices"}) EXPECT_EQ(field("a.json", key), field("b.json", key));
+  for (const char* key : {"triangles", "valid_samples", "vertices"})
+    EXPECT_EQ(field("a.json", key), field("b.json", key));
   EXPECT_NE(field("a.json", "valid_samples"), "\"valid_samples\": 24000");  // the window holds NODATA
-  expect_one_line_error("tin " + dem + " --epsilon 5 --write-dem /nonexistent/w.asc", {"/nonexistent/w.asc", "cannot write"});
+  expect_one_line_error("tin " + dem + " --epsilon 5 --write-dem /nonexistent/w.asc",
+                        {"/nonexistent/w.asc", "cannot write"});
 }
 
 // `pvr render MESH`: the shared VTK mesh and the Blunt Fin (PLOT3D), stats,
@@ -296,8 +323,8 @@ TEST(PvrCli, RendersTetrahedralMeshes) {
   test::TempDir dir;
   const std::string mesh = test::shared_data("tets/tetraMesh.vtk");
   const std::string tf = "--tf '{0 0.1 0.2 0.9 0.02} {0.5 0.9 0.8 0.1 0.3} {1 1 0.1 0.1 0.05}'";
-  Result r = run_pvr("render " + mesh + " " + tf + " --size 64x48 --out " + dir.file("m.png") + " --stats " + dir.file("m.json") +
-                     " --scanline-stats " + dir.file("m.csv"));
+  Result r = run_pvr("render " + mesh + " " + tf + " --size 64x48 --out " + dir.file("m.png") + " --stats " +
+                     dir.file("m.json") + " --scanline-stats " + dir.file("m.csv"));
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("160 tetrahedra"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("reoriented"), std::string::npos) << r.output;  // the file lists 80 of them inverted
@@ -317,26 +344,31 @@ TEST(PvrCli, RendersTetrahedralMeshes) {
   r = run_pvr("compare " + dir.file("m.png") + " " + dir.file("r.png") + " --max-abs 0.0157");
   EXPECT_EQ(r.exit_code, 0) << r.output;
 
-  const std::string fin = test::shared_data("plot3d/bluntfinxyz.bin") + " --q " + test::shared_data("plot3d/bluntfinq.bin");
-  r = run_pvr("render " + fin + " --field pressure --stride 4 --tf '{0.6 0 0 1 0} {0.8 1 1 0 0.3}' --size 40x20 --integration "
-              "preintegrated --order tree --threads 2 --rotate 0,1,0 0,90:2 --perspective 30 --out " + dir.file("fin%d.png"));
+  const std::string fin =
+      test::shared_data("plot3d/bluntfinxyz.bin") + " --q " + test::shared_data("plot3d/bluntfinq.bin");
+  r = run_pvr("render " + fin +
+              " --field pressure --stride 4 --tf '{0.6 0 0 1 0} {0.8 1 1 0 0.3}' --size 40x20 --integration "
+              "preintegrated --order tree --threads 2 --rotate 0,1,0 0,90:2 --perspective 30 --out " +
+              dir.file("fin%d.png"));
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_TRUE(std::filesystem::exists(dir.file("fin1.png")));
 
   const std::string out = " --out " + dir.file("x.png");
   expect_one_line_error("render " + mesh + " " + tf + out + " --step 0.2", {"--step", "regular volumes only"});
   expect_one_line_error("render " + mesh + " " + tf + out + " --shading phong", {"--shading", "regular volumes only"});
-  expect_one_line_error("render gen:blobs:8 --tf " + tf_path() + out + " --integration midpoint", {"--integration", "meshes only"});
+  expect_one_line_error("render gen:blobs:8 --tf " + tf_path() + out + " --integration midpoint",
+                        {"--integration", "meshes only"});
   expect_one_line_error("render " + mesh + " " + tf + out + " --stride 2", {"--stride", "PLOT3D"});
   expect_one_line_error("render " + fin + " " + tf + out + " --field vorticity", {"--field", "vorticity"});
   expect_one_line_error("render " + mesh + " " + tf + out + " --unit-length -1", {"--unit-length"});
-  expect_one_line_error("render " + mesh + " " + tf + out + " --quiet --perspective 40 --eye 0,0,0 --center 0,0,-1", {"eye plane"});
+  expect_one_line_error("render " + mesh + " " + tf + out + " --quiet --perspective 40 --eye 0,0,0 --center 0,0,-1",
+                        {"eye plane"});
   const std::string cut = dir.write("cut.tet", "TET\n4 1\n0 0 0 0\n1 0 0 0\n");
   expect_one_line_error("render " + cut + " " + tf + out, {"cut.tet", "ends"});
   const std::string bad = dir.write("bad.tet", "TET\n4 1\n0 0 0 0\n1 0 0 0\n0 1 0 0\n0 0 1 0\n0 1 2 4\n");
   expect_one_line_error("render " + bad + " " + tf + out, {"bad.tet", "line 7", "index 3 of tetrahedron 0"});
-  r = test::run_command("timeout -k 5 60 mpirun --allow-run-as-root --oversubscribe -np 2 " + std::string(PVR_EXECUTABLE) + " render " +
-                        mesh + " " + tf + out + " 2>&1");
+  r = test::run_command("timeout -k 5 60 mpirun --allow-run-as-root --oversubscribe -np 2 " +
+                        std::string(PVR_EXECUTABLE) + " render " + mesh + " " + tf + out + " 2>&1");
   EXPECT_NE(r.exit_code, 0);
   EXPECT_NE(r.output.find("at least 3 ranks"), std::string::npos) << r.output;
   expect_one_line_error("render " + mesh + " " + tf + out + " --cluster r,2", {"--cluster", "mpirun"});

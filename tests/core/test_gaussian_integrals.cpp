@@ -23,11 +23,12 @@ TEST(GaussianIntegrals, ErfcxMatchesItsDefinitionAndAsymptote) {
 
 // Reference values from mpmath at 40 digits: sqrt(pi)/2 exp(-x^2) erfi(x).
 TEST(GaussianIntegrals, DawsonMatchesHighPrecisionValues) {
-  const double table[][2] = {{-7.0, -0.072180974658236292028},   {-1.3, -0.4833975173848241246},  {-0.01, -0.0099993333599992383203}, {0.19, 0.18549268702269874939}, {0.2, 0.19475103336802805989},
-                             {0.0, 0},                          {0.015, 0.014997750202486982239}, {0.021, 0.020993827088956388957},
-                             {0.3, 0.28263166502131191946},     {0.92413, 0.54104422459258493993}, {2.0, 0.30134038892379196603},
-                             {5.5, 0.092493232310754759967},    {49.0, 0.010206207926525387588}, {51.0, 0.0098058073012195972657},
-                             {300.0, 0.0016666759260802512004}};
+  const double table[][2] = {
+      {-7.0, -0.072180974658236292028},  {-1.3, -0.4833975173848241246},   {-0.01, -0.0099993333599992383203},
+      {0.19, 0.18549268702269874939},    {0.2, 0.19475103336802805989},    {0.0, 0},
+      {0.015, 0.014997750202486982239},  {0.021, 0.020993827088956388957}, {0.3, 0.28263166502131191946},
+      {0.92413, 0.54104422459258493993}, {2.0, 0.30134038892379196603},    {5.5, 0.092493232310754759967},
+      {49.0, 0.010206207926525387588},   {51.0, 0.0098058073012195972657}, {300.0, 0.0016666759260802512004}};
   for (const auto& [x, d] : table) EXPECT_NEAR(dawson(x), d, 2e-15 * std::abs(d) + 1e-300) << x;
 }
 
@@ -60,10 +61,16 @@ TEST(GaussianIntegrals, TransmittanceIntegralMatchesHighPrecisionQuadrature) {
 // The exact closed forms against the numerical reference integral, for
 // transfer functions with several control points and extreme opacities.
 TEST(GaussianIntegrals, ExactSegmentsMatchTheReferenceIntegral) {
-  const TransferFunction tf({{0.0, {1, 0, 0}, 0.0}, {0.2, {0, 1, 0}, 0.999999}, {0.5, {0, 0, 1}, 0.001}, {1.0, {1, 1, 1}, 0.5}});
+  const TransferFunction tf(
+      {{0.0, {1, 0, 0}, 0.0}, {0.2, {0, 1, 0}, 0.999999}, {0.5, {0, 0, 1}, 0.001}, {1.0, {1, 1, 1}, 0.5}});
   const ExtinctionModel model(tf, 0.1);
-  for (const auto& [s0, s1, length] : std::vector<std::array<double, 3>>{
-           {0.0, 1.0, 1.0}, {1.0, 0.0, 0.3}, {0.1, 0.15, 1e-4}, {0.45, 0.55, 2.0}, {0.6, 0.6, 0.7}, {0.9, 0.1, 1e-12}, {0.2, 0.2, 5.0}}) {
+  for (const auto& [s0, s1, length] : std::vector<std::array<double, 3>>{{0.0, 1.0, 1.0},
+                                                                         {1.0, 0.0, 0.3},
+                                                                         {0.1, 0.15, 1e-4},
+                                                                         {0.45, 0.55, 2.0},
+                                                                         {0.6, 0.6, 0.7},
+                                                                         {0.9, 0.1, 1e-12},
+                                                                         {0.2, 0.2, 5.0}}) {
     const Rgba e = integrate_exact(model, s0, s1, length), r = reference_integral(model, s0, s1, length);
     EXPECT_NEAR(e.a, r.a, 1e-9) << s0 << " " << s1 << " " << length;
     EXPECT_NEAR(e.r, r.r, 1e-9) << s0 << " " << s1 << " " << length;

@@ -76,7 +76,18 @@ TEST(DifferentialOpacity, IsFiniteAtTheExtremes) {
 // The sweep's cheaper 1 - e^-d agrees with expm1 to a few ulps everywhere:
 // tiny depths, both sides of the switch at 1/4, opaque depths, the extremes.
 TEST(OpacityOfDepth, AgreesWithExpm1ToAFewUlps) {
-  std::vector<double> depths = {0.0, 1e-300, 1e-17, 1e-9, 0.02, 0.2499999999, 0.25, 0.2500000001, 1, 10, 745, 1e300,
+  std::vector<double> depths = {0.0,
+                                1e-300,
+                                1e-17,
+                                1e-9,
+                                0.02,
+                                0.2499999999,
+                                0.25,
+                                0.2500000001,
+                                1,
+                                10,
+                                745,
+                                1e300,
                                 std::numeric_limits<double>::infinity()};
   for (double d = 1e-12; d < 60; d *= 1.01) depths.push_back(d);
   for (const double d : depths) {

@@ -28,10 +28,10 @@ TEST(Rle, ShrinksBackground) {
 }
 
 TEST(Rle, RejectsMalformedCode) {
-  EXPECT_THROW(rle_decode_rgb8({0x05, 1, 2, 3}, 6), Error);       // literal run cut short
-  EXPECT_THROW(rle_decode_rgb8({0xff, 1, 2, 3}, 10), Error);      // decodes to 129 > 10 pixels
-  EXPECT_THROW(rle_decode_rgb8({0x80, 1, 2, 3}, 3), Error);       // 2 pixels, 3 expected
-  EXPECT_THROW(rle_decode_rgb8({0x80, 1}, 2), Error);             // repeat without its pixel
+  EXPECT_THROW(rle_decode_rgb8({0x05, 1, 2, 3}, 6), Error);   // literal run cut short
+  EXPECT_THROW(rle_decode_rgb8({0xff, 1, 2, 3}, 10), Error);  // decodes to 129 > 10 pixels
+  EXPECT_THROW(rle_decode_rgb8({0x80, 1, 2, 3}, 3), Error);   // 2 pixels, 3 expected
+  EXPECT_THROW(rle_decode_rgb8({0x80, 1}, 2), Error);         // repeat without its pixel
   EXPECT_NO_THROW(rle_decode_rgb8({0x80, 1, 2, 3}, 2));
 }
 

@@ -21,7 +21,7 @@ TEST(TransferFunction, ParsesTextWithComments) {
   ASSERT_EQ(tf.points().size(), 3u);
   EXPECT_DOUBLE_EQ(tf.evaluate(55).opacity, 0.25);
   EXPECT_DOUBLE_EQ(tf.evaluate(55).colour.b, 0.5);
-  EXPECT_DOUBLE_EQ(tf.evaluate(0).opacity, 0.0);    // clamped below
+  EXPECT_DOUBLE_EQ(tf.evaluate(0).opacity, 0.0);     // clamped below
   EXPECT_DOUBLE_EQ(tf.evaluate(300).colour.r, 1.0);  // clamped above
 }
 

@@ -16,7 +16,9 @@ int main(int argc, char** argv) {
     std::ofstream(dir / ("seed" + std::to_string(n++)), std::ios::binary)
         .write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
   };
-  const auto frame = [](MessageType t, std::vector<std::uint8_t> p) { return encode_frame(make_frame(t, 7, std::move(p))); };
+  const auto frame = [](MessageType t, std::vector<std::uint8_t> p) {
+    return encode_frame(make_frame(t, 7, std::move(p)));
+  };
   std::vector<std::uint8_t> rgb(16 * 8 * 3, 0);
   for (std::size_t i = 0; i < rgb.size(); i += 7) rgb[i] = std::uint8_t(i);
   TinPartMessage part;
@@ -40,7 +42,8 @@ int main(int argc, char** argv) {
       frame(MessageType::Error, encode_error({ProtocolError::RequestFailed, "no dataset"})),
       frame(MessageType::Close, {}),
       frame(MessageType::Bye, {}),
-      frame(MessageType::Tin, encode_set({{"-dem", "gen:fractal:64x64:1"}, {"-epsilon", "2"}, {"-method", "decimation"}})),
+      frame(MessageType::Tin,
+            encode_set({{"-dem", "gen:fractal:64x64:1"}, {"-epsilon", "2"}, {"-method", "decimation"}})),
       frame(MessageType::TinPart, encode_tin_part(part)),
       frame(MessageType::TinPart, encode_tin_part(later)),
   };

@@ -57,14 +57,18 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (size < 1) return 0;
   const int family = data[0] % 17;
   ++data, --size;
-  static const char* kExtensions[] = {".slc", ".nrrd", ".mha", ".vtk", ".vtk", ".tet", ".node", ".xyz",
-                                      ".asc", ".dem",  ".hgt", ".raw", ".tf",  ".features", ".vti", ".vtu", ".tif"};
+  static const char* kExtensions[] = {".slc", ".nrrd", ".mha", ".vtk", ".vtk",      ".tet", ".node", ".xyz", ".asc",
+                                      ".dem", ".hgt",  ".raw", ".tf",  ".features", ".vti", ".vtu",  ".tif"};
   const std::string path = temp_path(kExtensions[family]);
   write(path, data, size);
   try {
     switch (family) {
-      case 0: case 1: case 2: case 3: (void)pvr::read_volume(path); break;
-      case 4: case 5: (void)pvr::read_tet_mesh(path); break;
+      case 0:
+      case 1:
+      case 2:
+      case 3: (void)pvr::read_volume(path); break;
+      case 4:
+      case 5: (void)pvr::read_tet_mesh(path); break;
       case 6: {
         static const std::uint8_t ele[] = "1 4 0\n1 1 2 3 4\n";
         write(temp_path(".ele"), ele, sizeof ele - 1);
@@ -79,7 +83,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         (void)pvr::read_plot3d(path, q, "pressure", nullptr, 1 + int(size % 3));
         break;
       }
-      case 8: case 9: case 10: case 16: (void)pvr::read_height_field(path); break;
+      case 8:
+      case 9:
+      case 10:
+      case 16: (void)pvr::read_height_field(path); break;
       case 11: {
         const std::string layouts[] = {"4x3:int16:big", "3x3:float32:little:nodata=-1", "2x5:uint8"};
         (void)pvr::read_raw_dem(path, pvr::parse_raw_dem_layout(layouts[size % 3]));
@@ -97,8 +104,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     // The expected answer to a malformed file: one line naming the file (or a file it names).
     const std::string what = e.what();
     if (what.find('\n') != std::string::npos) __builtin_trap();
-    if (family != 12 && what.find(g_directory) == std::string::npos && what.find(": cannot open") == std::string::npos &&
-        what.find(": is a directory") == std::string::npos) {
+    if (family != 12 && what.find(g_directory) == std::string::npos &&
+        what.find(": cannot open") == std::string::npos && what.find(": is a directory") == std::string::npos) {
       __builtin_trap();
     }
   }

@@ -97,7 +97,8 @@ TEST(HeightField, EsriRejectsBadInput) {
   test::TempDir dir;
   const std::string head = "ncols 3\nnrows 2\nxllcorner 0\nyllcorner 0\ncellsize 1\n";
   const std::string few = dir.write("few.asc", head + "1 2 3\n4\n");
-  expect_input_error([&] { read_esri_ascii(few); }, {"few.asc", "line 7", "truncated", "expected 6 heights", "found 4"});
+  expect_input_error([&] { read_esri_ascii(few); },
+                     {"few.asc", "line 7", "truncated", "expected 6 heights", "found 4"});
   const std::string many = dir.write("many.asc", head + "1 2 3\n4 5 6\n7\n");
   expect_input_error([&] { read_esri_ascii(many); }, {"many.asc", "line 8", "more values"});
   const std::string word = dir.write("word.asc", head + "1 2 3\n4 x 6\n");
@@ -155,8 +156,10 @@ TEST(HeightField, RawFloatsInEitherByteOrder) {
     SCOPED_TRACE(name);
     std::string f32, f64;
     for (const double h : heights) test::append_bytes(f32, float(h), order), test::append_bytes(f64, h, order);
-    const HeightField f = read_raw_dem(dir.write("f32_" + name + ".raw", f32), parse_raw_dem_layout("2x2:float32:" + name));
-    const HeightField d = read_raw_dem(dir.write("f64_" + name + ".raw", f64), parse_raw_dem_layout("2x2:float64:" + name));
+    const HeightField f =
+        read_raw_dem(dir.write("f32_" + name + ".raw", f32), parse_raw_dem_layout("2x2:float32:" + name));
+    const HeightField d =
+        read_raw_dem(dir.write("f64_" + name + ".raw", f64), parse_raw_dem_layout("2x2:float64:" + name));
     for (std::size_t i = 0; i < 4; ++i) {
       EXPECT_EQ(f.heights[i], double(float(heights[i])));
       EXPECT_EQ(d.heights[i], heights[i]);

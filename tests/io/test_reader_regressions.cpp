@@ -35,7 +35,8 @@ TEST(CrashRegressions, TransferFunctionSpanningMoreThanADoubleIsRefused) {
 // ncols 4294967297 was read as 1 column (truncated to int).
 TEST(CrashRegressions, GridSidesBeyondAnIntAreRefused) {
   test::TempDir dir;
-  const std::string asc = dir.write("wide.asc", "ncols 4294967297\nnrows 1\nxllcorner 0\nyllcorner 0\ncellsize 1\n1 2\n");
+  const std::string asc =
+      dir.write("wide.asc", "ncols 4294967297\nnrows 1\nxllcorner 0\nyllcorner 0\ncellsize 1\n1 2\n");
   test::expect_input_error([&] { read_height_field(asc); }, {"wide.asc", "ncols and nrows", "4294967297"});
 }
 
@@ -53,7 +54,8 @@ TEST(CrashRegressions, DirectoriesAreRefusedAsInput) {
   }
   test::expect_input_error([&] { TransferFunction::read_file(dir.file("x.tf")); }, {"x.tf", "is a directory"});
   // A detached header whose data file is its own folder.
-  const std::string nhdr = dir.write("v.nhdr", "NRRD0005\ntype: uchar\ndimension: 3\nsizes: 2 2 2\nencoding: raw\ndata file: .\n");
+  const std::string nhdr =
+      dir.write("v.nhdr", "NRRD0005\ntype: uchar\ndimension: 3\nsizes: 2 2 2\nencoding: raw\ndata file: .\n");
   test::expect_input_error([&] { read_volume(nhdr); }, {"v.nhdr: data file '.'", "is a directory"});
 }
 

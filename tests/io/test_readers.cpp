@@ -7,8 +7,8 @@
 #include <cstring>
 #include <limits>
 
-#include "pvr/io/binary_data.hpp"
 #include "pvr/core/number_parsing.hpp"
+#include "pvr/io/binary_data.hpp"
 #include "pvr/io/volume_readers.hpp"
 #include "test_support.hpp"
 
@@ -52,9 +52,14 @@ double expected(std::size_t i, ScalarType t) {
 void expect_values(const Volume& v, ScalarType t) {
   ASSERT_EQ(v.dims, kDims);
   // 8- and 16-bit unsigned voxels are kept as stored; every other type becomes float32.
-  EXPECT_EQ(v.type, t == ScalarType::U8 ? VoxelType::UInt8 : t == ScalarType::U16 ? VoxelType::UInt16 : VoxelType::Float32)
+  EXPECT_EQ(v.type, t == ScalarType::U8    ? VoxelType::UInt8
+                    : t == ScalarType::U16 ? VoxelType::UInt16
+                                           : VoxelType::Float32)
       << scalar_type_name(t);
-  EXPECT_EQ(v.bytes(), v.voxel_count() * (t == ScalarType::U8 ? 1 : t == ScalarType::U16 ? 2 : 4)) << scalar_type_name(t);
+  EXPECT_EQ(v.bytes(), v.voxel_count() * (t == ScalarType::U8    ? 1
+                                          : t == ScalarType::U16 ? 2
+                                                                 : 4))
+      << scalar_type_name(t);
   for (std::size_t i = 0; i < v.voxel_count(); ++i) ASSERT_DOUBLE_EQ(v.value(i), expected(i, t)) << "voxel " << i;
 }
 
@@ -69,7 +74,8 @@ std::string nrrd_type(ScalarType t) {
 }
 
 std::string nrrd_header(ScalarType t, ByteOrder order, const std::string& extra = "") {
-  return "NRRD0004\n# test\ntype: " + nrrd_type(t) + "\ndimension: 3\nsizes: 4 3 2\nspacings: 1 2 0.5\nencoding: raw\n" +
+  return "NRRD0004\n# test\ntype: " + nrrd_type(t) +
+         "\ndimension: 3\nsizes: 4 3 2\nspacings: 1 2 0.5\nencoding: raw\n" +
          "endian: " + (order == ByteOrder::Big ? "big" : "little") + "\n" + extra;
 }
 
@@ -91,20 +97,24 @@ TEST(NrrdReader, AttachedEveryTypeAndByteOrder) {
 TEST(NrrdReader, DetachedHeaderWithByteSkip) {
   TempDir dir;
   dir.write("v.raw", "JUNK" + payload(ScalarType::I16, ByteOrder::Big, 24));
-  const std::string p = dir.write("v.nhdr", nrrd_header(ScalarType::I16, ByteOrder::Big, "byte skip: 4\ndata file: v.raw\n"));
+  const std::string p =
+      dir.write("v.nhdr", nrrd_header(ScalarType::I16, ByteOrder::Big, "byte skip: 4\ndata file: v.raw\n"));
   expect_values(read_volume(p), ScalarType::I16);
   // byte skip -1: the payload is the file's last bytes, whatever precedes it.
   dir.write("end.raw", "ANY LENGTH OF JUNK" + payload(ScalarType::U16, ByteOrder::Little, 24));
-  const std::string end = dir.write("end.nhdr", nrrd_header(ScalarType::U16, ByteOrder::Little, "byte skip: -1\ndata file: end.raw\n"));
+  const std::string end =
+      dir.write("end.nhdr", nrrd_header(ScalarType::U16, ByteOrder::Little, "byte skip: -1\ndata file: end.raw\n"));
   expect_values(read_volume(end), ScalarType::U16);
   dir.write("tiny.raw", "abc");
-  const std::string tiny = dir.write("tiny.nhdr", nrrd_header(ScalarType::U16, ByteOrder::Little, "byte skip: -1\ndata file: tiny.raw\n"));
+  const std::string tiny =
+      dir.write("tiny.nhdr", nrrd_header(ScalarType::U16, ByteOrder::Little, "byte skip: -1\ndata file: tiny.raw\n"));
   expect_input_error([&] { read_volume(tiny); }, {"tiny.raw", "truncated", "expected 48 bytes"});
 }
 
 TEST(NrrdReader, SpaceDirectionsGiveSpacing) {
   TempDir dir;
-  const std::string h = "NRRD0005\ntype: uchar\ndimension: 3\nsizes: 4 3 2\nspace directions: (3,0,4) (0,2,0) (0,0,1)\nencoding: raw\n\n";
+  const std::string h =
+      "NRRD0005\ntype: uchar\ndimension: 3\nsizes: 4 3 2\nspace directions: (3,0,4) (0,2,0) (0,0,1)\nencoding: raw\n\n";
   const Volume v = read_nrrd(dir.write("v.nrrd", h + payload(ScalarType::U8, ByteOrder::Little, 24)));
   EXPECT_EQ(v.spacing, glm::dvec3(5, 2, 1));
 }
@@ -119,7 +129,8 @@ TEST(NrrdReader, RejectsBadInput) {
   expect_input_error([&] { read_nrrd(lies); }, {"lies.nrrd", "size mismatch", "48", "96"});
   const std::string dims = dir.write("dims.nrrd", "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 4 3\nencoding: raw\n\n");
   expect_input_error([&] { read_nrrd(dims); }, {"dims.nrrd", "line 4", "expected 3 sizes", "found 2"});
-  const std::string zero = dir.write("zero.nrrd", "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 4 0 2\nencoding: raw\n\n");
+  const std::string zero =
+      dir.write("zero.nrrd", "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 4 0 2\nencoding: raw\n\n");
   expect_input_error([&] { read_nrrd(zero); }, {"zero.nrrd", "line 4", "size 0"});
   const std::string type = dir.write("type.nrrd", "NRRD0004\ntype: complex\n");
   expect_input_error([&] { read_nrrd(type); }, {"type.nrrd", "line 2", "unknown type 'complex'"});
@@ -138,11 +149,13 @@ TEST(NrrdReader, RejectsBadInput) {
   std::memcpy(&inf[4 * 3], ib, 4);
   const std::string infp = dir.write("inf.nrrd", nrrd_header(ScalarType::F32, ByteOrder::Big) + "\n" + inf);
   expect_input_error([&] { read_nrrd(infp); }, {"inf.nrrd", "voxel 3 is infinite"});
-  const std::string missing = dir.write("missing.nhdr", nrrd_header(ScalarType::U8, ByteOrder::Little, "data file: nothere.raw\n"));
+  const std::string missing =
+      dir.write("missing.nhdr", nrrd_header(ScalarType::U8, ByteOrder::Little, "data file: nothere.raw\n"));
   expect_input_error([&] { read_nrrd(missing); }, {"nothere.raw", "cannot open"});
   const std::string magic = dir.write("magic.nrrd", "PNG\n");
   expect_input_error([&] { read_nrrd(magic); }, {"magic.nrrd", "line 1", "not a NRRD file"});
-  const std::string thin = dir.write("thin.nrrd", "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 4 1 2\nencoding: raw\n\n12345678");
+  const std::string thin =
+      dir.write("thin.nrrd", "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 4 1 2\nencoding: raw\n\n12345678");
   expect_input_error([&] { read_nrrd(thin); }, {"thin.nrrd", "at least 2 voxels"});
 }
 
@@ -175,7 +188,8 @@ TEST(MetaImageReader, RejectsBadInput) {
   TempDir dir;
   dir.write("short.raw", payload(ScalarType::U8, ByteOrder::Little, 20));
   const std::string p = dir.write("short.mhd", mhd_header("MET_UCHAR", false, "short.raw"));
-  expect_input_error([&] { read_metaimage(p); }, {"short.raw", "offset 0", "truncated", "expected 24 bytes", "found 20"});
+  expect_input_error([&] { read_metaimage(p); },
+                     {"short.raw", "offset 0", "truncated", "expected 24 bytes", "found 20"});
   const std::string t = dir.write("type.mhd", mhd_header("MET_COMPLEX", false, "LOCAL"));
   expect_input_error([&] { read_metaimage(t); }, {"type.mhd", "line 5", "unknown ElementType 'MET_COMPLEX'"});
   const std::string z = dir.write("zero.mhd", "NDims = 3\nDimSize = 0 3 2\n");
@@ -184,7 +198,8 @@ TEST(MetaImageReader, RejectsBadInput) {
   expect_input_error([&] { read_metaimage(c); }, {"comp.mhd", "line 2", "compressed"});
   const std::string g = dir.write("garbage.mhd", "hello world\n");
   expect_input_error([&] { read_metaimage(g); }, {"garbage.mhd", "line 1", "not a MetaImage header"});
-  const std::string lies = dir.write("lies.mha", mhd_header("MET_UCHAR", false, "LOCAL") + payload(ScalarType::U8, ByteOrder::Little, 30));
+  const std::string lies =
+      dir.write("lies.mha", mhd_header("MET_UCHAR", false, "LOCAL") + payload(ScalarType::U8, ByteOrder::Little, 30));
   expect_input_error([&] { read_metaimage(lies); }, {"lies.mha", "size mismatch"});
 }
 
@@ -201,7 +216,8 @@ TEST(VtkReader, BinaryIsBigEndian) {
                                                       {ScalarType::I16, "short"},
                                                       {ScalarType::F32, "float"}};
   for (auto [t, name] : types) {
-    const Volume v = read_vtk_structured_points(dir.write("b.vtk", vtk_header("BINARY", name) + payload(t, ByteOrder::Big, 24)));
+    const Volume v =
+        read_vtk_structured_points(dir.write("b.vtk", vtk_header("BINARY", name) + payload(t, ByteOrder::Big, 24)));
     expect_values(v, t);
     EXPECT_EQ(v.spacing, glm::dvec3(1, 1, 3));
   }
@@ -223,7 +239,8 @@ TEST(VtkReader, RealIronProtein) {
 TEST(VtkReader, RejectsBadInput) {
   TempDir dir;
   const std::string t = dir.write("t.vtk", vtk_header("BINARY", "unsigned_char") + "short");
-  expect_input_error([&] { read_vtk_structured_points(t); }, {"t.vtk", "offset", "truncated", "expected 24 bytes", "found 5"});
+  expect_input_error([&] { read_vtk_structured_points(t); },
+                     {"t.vtk", "offset", "truncated", "expected 24 bytes", "found 5"});
   const std::string lie = dir.write("lie.vtk", vtk_header("BINARY", "unsigned_char", 25));
   expect_input_error([&] { read_vtk_structured_points(lie); }, {"lie.vtk", "POINT_DATA 25", "DIMENSIONS 4x3x2"});
   const std::string type = dir.write("type.vtk", vtk_header("BINARY", "bit"));
@@ -233,10 +250,13 @@ TEST(VtkReader, RejectsBadInput) {
   const std::string words = dir.write("words.vtk", vtk_header("ASCII", "float") + "1 2 x3");
   expect_input_error([&] { read_vtk_structured_points(words); }, {"words.vtk", "line 11", "found 'x3'"});
   const std::string few = dir.write("few.vtk", vtk_header("ASCII", "float") + "1 2 3");
-  expect_input_error([&] { read_vtk_structured_points(few); }, {"few.vtk", "truncated", "expected 24 scalar values, found 3"});
+  expect_input_error([&] { read_vtk_structured_points(few); },
+                     {"few.vtk", "truncated", "expected 24 scalar values, found 3"});
   const std::string grid = dir.write("grid.vtk", "# vtk DataFile Version 2.0\nx\nASCII\nDATASET UNSTRUCTURED_GRID\n");
-  expect_input_error([&] { read_vtk_structured_points(grid); }, {"grid.vtk", "line 4", "UNSTRUCTURED_GRID", "expected STRUCTURED_POINTS"});
-  const std::string zero = dir.write("zero.vtk", "# vtk DataFile Version 2.0\nx\nASCII\nDATASET STRUCTURED_POINTS\nDIMENSIONS 0 1 1\n");
+  expect_input_error([&] { read_vtk_structured_points(grid); },
+                     {"grid.vtk", "line 4", "UNSTRUCTURED_GRID", "expected STRUCTURED_POINTS"});
+  const std::string zero =
+      dir.write("zero.vtk", "# vtk DataFile Version 2.0\nx\nASCII\nDATASET STRUCTURED_POINTS\nDIMENSIONS 0 1 1\n");
   expect_input_error([&] { read_vtk_structured_points(zero); }, {"zero.vtk", "line 5", "dimension 0"});
 }
 
@@ -264,7 +284,8 @@ std::string tiny_slc(const std::string& dims, const std::vector<std::string>& sl
 TEST(SlcReader, DecodesRunsAndLiterals) {
   TempDir dir;
   // 3x2 slices: "repeat 9 x4" + "2 literals"; then 6 literals.
-  const std::string a = std::string("\x04\x09\x82\x01\x02\x00", 6), b = std::string("\x86\x01\x02\x03\x04\x05\x06\x00", 8);
+  const std::string a = std::string("\x04\x09\x82\x01\x02\x00", 6),
+                    b = std::string("\x86\x01\x02\x03\x04\x05\x06\x00", 8);
   const Volume v = read_volume(dir.write("t.slc", tiny_slc("3 2 2", {a, b})));
   EXPECT_EQ(v.dims, glm::ivec3(3, 2, 2));
   EXPECT_EQ(v.spacing.z, 2.0);
@@ -289,7 +310,8 @@ TEST(SlcReader, RejectsBadInput) {
   expect_input_error([&] { read_slc(magic); }, {"magic.slc", "offset 0", "magic 11111"});
   // A real file cut short.
   const std::vector<std::uint8_t> neghip = read_file_bytes(test::shared_data("volumes/neghip.slc"));
-  const std::string cut = dir.write("cut.slc", std::vector<std::uint8_t>(neghip.begin(), neghip.begin() + neghip.size() / 2));
+  const std::string cut =
+      dir.write("cut.slc", std::vector<std::uint8_t>(neghip.begin(), neghip.begin() + neghip.size() / 2));
   expect_input_error([&] { read_slc(cut); }, {"cut.slc", "offset", "truncated"});
 }
 

@@ -58,8 +58,8 @@ void expect_same_mesh(const TetMesh& a, const TetMesh& b, const std::string& wha
 
 // Renders with the pvr program, returning the image.
 Image render(const std::string& dataset, const std::string& tf, const std::string& out, const std::string& extra = "") {
-  const auto r = test::run_command(std::string(PVR_EXECUTABLE) + " render " + dataset + " --tf '" + tf + "' --size 96x80 --quiet --out " + out +
-                                   " " + extra);
+  const auto r = test::run_command(std::string(PVR_EXECUTABLE) + " render " + dataset + " --tf '" + tf +
+                                   "' --size 96x80 --quiet --out " + out + " " + extra);
   EXPECT_EQ(r.exit_code, 0) << r.output;
   return read_image(out);
 }
@@ -90,11 +90,12 @@ std::vector<VtkXmlWriteOptions> every_encoding() {
 
 TEST(VtkXmlImage, FilesVtkWroteReadAsItsLegacyFile) {
   const Volume legacy = read_volume(vtk_file("blob.vtk"));
-  for (const char* name : {"blob_ascii.vti", "blob_binary.vti", "blob_binary_zlib.vti", "blob_appended.vti", "blob_appended_zlib64.vti",
-                           "blob_appended_base64.vti", "blob_bigendian_zlib.vti"}) {
+  for (const char* name : {"blob_ascii.vti", "blob_binary.vti", "blob_binary_zlib.vti", "blob_appended.vti",
+                           "blob_appended_zlib64.vti", "blob_appended_base64.vti", "blob_bigendian_zlib.vti"}) {
     expect_same_volume(read_volume(vtk_file(name)), legacy, name);
   }
-  expect_same_volume(read_volume(vtk_file("wavelet4.pvti")), read_volume(vtk_file("wavelet_image.vtk")), "wavelet4.pvti");
+  expect_same_volume(read_volume(vtk_file("wavelet4.pvti")), read_volume(vtk_file("wavelet_image.vtk")),
+                     "wavelet4.pvti");
 }
 
 TEST(VtkXmlImage, ArrayChoice) {
@@ -104,8 +105,10 @@ TEST(VtkXmlImage, ArrayChoice) {
   EXPECT_EQ(ramp.at(3, 2, 1), float((3 * 7 + 2 * 3 + 1 * 11) % 256));
   EXPECT_EQ(ramp.type, VoxelType::UInt8);  // kept as stored
   EXPECT_EQ(read_volume(vtk_file("blob_binary_zlib.vti")).type, VoxelType::Float32);
-  expect_input_error([] { read_volume(vtk_file("blob_appended.vti"), "gradient"); }, {"blob_appended.vti", "Name=\"gradient\"", "3 components"});
-  expect_input_error([] { read_volume(vtk_file("blob_appended.vti"), "pressure"); }, {"blob_appended.vti", "no point-data array \"pressure\"", "density"});
+  expect_input_error([] { read_volume(vtk_file("blob_appended.vti"), "gradient"); },
+                     {"blob_appended.vti", "Name=\"gradient\"", "3 components"});
+  expect_input_error([] { read_volume(vtk_file("blob_appended.vti"), "pressure"); },
+                     {"blob_appended.vti", "no point-data array \"pressure\"", "density"});
   expect_input_error([] { read_volume(vtk_file("blob.vtk"), "ramp"); }, {"blob.vtk", "--array"});
 }
 
@@ -146,7 +149,8 @@ TEST(VtkXmlImage, DirectionPermutesAndFlipsTheAxes) {
     for (int y = 0; y < 4; ++y)
       for (int x = 0; x < 3; ++x) EXPECT_EQ(w.at(x, y, z), v.at(y, 2 - x, z));
   test::write_vti(dir.file("r.vti"), v, {}, {}, "0.8 -0.6 0 0.6 0.8 0 0 0 1");
-  expect_input_error([&] { read_volume(dir.file("r.vti")); }, {"r.vti", "<ImageData>", "Direction", "not a permutation"});
+  expect_input_error([&] { read_volume(dir.file("r.vti")); },
+                     {"r.vti", "<ImageData>", "Direction", "not a permutation"});
 }
 
 TEST(VtkXmlImage, BlockReadsOnlyTheOverlappingPieces) {
@@ -202,7 +206,8 @@ TEST(VtkXmlMesh, TetraMeshInEveryEncodingRendersAsTheLegacyFile) {
 }
 
 // A copy of `file` with its first `find` replaced by `replace`.
-std::string edited(const TempDir& dir, const std::string& file, const std::string& name, const std::string& find, const std::string& replace) {
+std::string edited(const TempDir& dir, const std::string& file, const std::string& name, const std::string& find,
+                   const std::string& replace) {
   std::ifstream in(file, std::ios::binary);
   std::string s((std::istreambuf_iterator<char>(in)), {});
   const auto at = s.find(find);
@@ -232,7 +237,8 @@ TEST(VtkXmlErrors, EachNamesTheFileAndTheElement) {
 
   const std::string t = truncated(dir, dir.file("raw.vti"), "short.vti", size - 900);
   expect_input_error([&] { read_volume(t); }, {"short.vti", "Name=\"scalars\"", "truncated"});
-  const std::string bad64 = edited(dir, dir.file("b64.vti"), "bad64.vti", "format=\"binary\">", "format=\"binary\">AA*A");
+  const std::string bad64 =
+      edited(dir, dir.file("b64.vti"), "bad64.vti", "format=\"binary\">", "format=\"binary\">AA*A");
   expect_input_error([&] { read_volume(bad64); }, {"bad64.vti", "Name=\"scalars\"", "bad base64"});
   // A compressed block whose bytes were damaged does not inflate to its stated size.
   {
@@ -242,14 +248,18 @@ TEST(VtkXmlErrors, EachNamesTheFileAndTheElement) {
     for (std::size_t i = data + 10; i < data + 40; ++i) s[i] = char(0x55);
     dir.write("damaged.vti", s);
   }
-  expect_input_error([&] { read_volume(dir.file("damaged.vti")); }, {"damaged.vti", "Name=\"scalars\"", "does not inflate"});
+  expect_input_error([&] { read_volume(dir.file("damaged.vti")); },
+                     {"damaged.vti", "Name=\"scalars\"", "does not inflate"});
   // The extent claims more points than the array holds.
-  const std::string longer = edited(dir, edited(dir, dir.file("raw.vti"), "l1.vti", "WholeExtent=\"0 19", "WholeExtent=\"0 29"), "longer.vti",
-                                    "Piece Extent=\"0 19", "Piece Extent=\"0 29");
+  const std::string longer =
+      edited(dir, edited(dir, dir.file("raw.vti"), "l1.vti", "WholeExtent=\"0 19", "WholeExtent=\"0 29"), "longer.vti",
+             "Piece Extent=\"0 19", "Piece Extent=\"0 29");
   expect_input_error([&] { read_volume(longer); }, {"longer.vti", "Name=\"scalars\"", "states 4800 bytes", "7200"});
   // A huge extent in a small file is refused before anything is allocated.
-  const std::string huge = edited(dir, edited(dir, dir.file("zlib.vti"), "h1.vti", "WholeExtent=\"0 19 0 9 0 5", "WholeExtent=\"0 99999 0 99999 0 5"),
-                                  "huge.vti", "Piece Extent=\"0 19 0 9 0 5", "Piece Extent=\"0 99999 0 99999 0 5");
+  const std::string huge = edited(
+      dir,
+      edited(dir, dir.file("zlib.vti"), "h1.vti", "WholeExtent=\"0 19 0 9 0 5", "WholeExtent=\"0 99999 0 99999 0 5"),
+      "huge.vti", "Piece Extent=\"0 19 0 9 0 5", "Piece Extent=\"0 99999 0 99999 0 5");
   expect_input_error([&] { read_volume(huge); }, {"huge.vti", "60000000000 points cannot be held"});
   const std::string lz4 = edited(dir, dir.file("zlib.vti"), "lz4.vti", "vtkZLibDataCompressor", "vtkLZ4DataCompressor");
   expect_input_error([&] { read_volume(lz4); }, {"lz4.vti", "<VTKFile>", "vtkLZ4DataCompressor"});
@@ -274,20 +284,25 @@ TEST(VtkXmlErrors, MeshesNameTheFileAndTheElement) {
   VtkXmlWriteOptions ascii;
   ascii.format = Format::Ascii;
   test::write_vtu(dir.file("a.vtu"), mesh, ascii);
-  const std::string points = edited(dir, dir.file("a.vtu"), "points.vtu", "NumberOfPoints=\"", "NumberOfPoints=\"2000000");
+  const std::string points =
+      edited(dir, dir.file("a.vtu"), "points.vtu", "NumberOfPoints=\"", "NumberOfPoints=\"2000000");
   expect_input_error([&] { read_tet_mesh(points); }, {"points.vtu", "<DataArray", "truncated"});
-  const std::string type = edited(dir, dir.file("a.vtu"), "type.vtu", "Name=\"types\" NumberOfComponents=\"1\" format=\"ascii\">10",
-                                  "Name=\"types\" NumberOfComponents=\"1\" format=\"ascii\">42");
+  const std::string type =
+      edited(dir, dir.file("a.vtu"), "type.vtu", "Name=\"types\" NumberOfComponents=\"1\" format=\"ascii\">10",
+             "Name=\"types\" NumberOfComponents=\"1\" format=\"ascii\">42");
   expect_input_error([&] { read_tet_mesh(type); }, {"type.vtu", "Name=\"types\"", "cell 0 is of VTK type 42"});
-  const std::string index = edited(dir, dir.file("a.vtu"), "index.vtu", "Name=\"connectivity\" NumberOfComponents=\"1\" format=\"ascii\">0",
-                                   "Name=\"connectivity\" NumberOfComponents=\"1\" format=\"ascii\">900");
+  const std::string index =
+      edited(dir, dir.file("a.vtu"), "index.vtu", "Name=\"connectivity\" NumberOfComponents=\"1\" format=\"ascii\">0",
+             "Name=\"connectivity\" NumberOfComponents=\"1\" format=\"ascii\">900");
   expect_input_error([&] { read_tet_mesh(index); }, {"index.vtu", "Name=\"connectivity\"", "uses point 900"});
-  const std::string offsets = edited(dir, dir.file("a.vtu"), "offsets.vtu", "Name=\"offsets\" NumberOfComponents=\"1\" format=\"ascii\">4",
-                                     "Name=\"offsets\" NumberOfComponents=\"1\" format=\"ascii\">5");
+  const std::string offsets =
+      edited(dir, dir.file("a.vtu"), "offsets.vtu", "Name=\"offsets\" NumberOfComponents=\"1\" format=\"ascii\">4",
+             "Name=\"offsets\" NumberOfComponents=\"1\" format=\"ascii\">5");
   expect_input_error([&] { read_tet_mesh(offsets); }, {"offsets.vtu", "Name=\"offsets\"", "lists 5 points"});
   const std::string missing = edited(dir, dir.file("a.vtu"), "missing.vtu", "Name=\"offsets\"", "Name=\"offs\"");
   expect_input_error([&] { read_tet_mesh(missing); }, {"missing.vtu", "<Cells>", "offsets"});
-  expect_input_error([&] { read_tet_mesh(dir.file("a.vtu"), "pressure"); }, {"a.vtu", "<PointData>", "pressure", "scalars"});
+  expect_input_error([&] { read_tet_mesh(dir.file("a.vtu"), "pressure"); },
+                     {"a.vtu", "<PointData>", "pressure", "scalars"});
 }
 
 }  // namespace

@@ -43,7 +43,8 @@ struct Expected {
   double r, a;
 };
 
-void expect_closed_form(bool cube, Scalar scalar, const TransferFunction& tf, const std::function<Expected(double length)>& formula) {
+void expect_closed_form(bool cube, Scalar scalar, const TransferFunction& tf,
+                        const std::function<Expected(double length)>& formula) {
   test::TempDir dir;
   const TetMesh mesh = make_mesh(dir, cube, scalar);
   const MeshCamera camera(mesh, CameraSpec{}, 64, 64);  // the front view: rays along -z

@@ -29,10 +29,16 @@ std::vector<Shape> shapes() {
   for (int i = 0; i < 9; ++i) nine.push_back({i / 8.0, {0.1 * i, 0.2, 1 - 0.1 * i}, 0.1 * i});
   return {
       // The benchmarks' translucent ramp: four pieces, the last point repeated.
-      {"ramp", {{0, {0.1, 0.2, 0.9}, 0}, {0.1, {0.2, 0.7, 1}, 0.08}, {0.25, {0.9, 0.9, 0.3}, 0.3}, {1, {1, 0.2, 0.1}, 0.6}, {1, {1, 0.2, 0.1}, 0.6}}},
+      {"ramp",
+       {{0, {0.1, 0.2, 0.9}, 0},
+        {0.1, {0.2, 0.7, 1}, 0.08},
+        {0.25, {0.9, 0.9, 0.3}, 0.3},
+        {1, {1, 0.2, 0.1}, 0.6},
+        {1, {1, 0.2, 0.1}, 0.6}}},
       {"two points", {{0.2, {1, 0, 0}, 0.1}, {0.8, {0, 0, 1}, 0.9}}},
       // A step (two points at one scalar) inside, and a transparent run at the start.
-      {"step", {{0, {1, 1, 1}, 0}, {0.3, {1, 1, 1}, 0}, {0.5, {1, 0, 0}, 0.2}, {0.5, {0, 1, 0}, 0.7}, {1, {0, 0, 1}, 1}}},
+      {"step",
+       {{0, {1, 1, 1}, 0}, {0.3, {1, 1, 1}, 0}, {0.5, {1, 0, 0}, 0.2}, {0.5, {0, 1, 0}, 0.7}, {1, {0, 0, 1}, 1}}},
       {"nine points", nine},
       {"twenty points", many},
       {"one point", {{0.5, {0.3, 0.6, 0.9}, 0.4}}},
@@ -64,7 +70,8 @@ std::vector<std::array<double, 3>> stretches(const std::vector<ControlPoint>& po
 TEST(StretchBatches, EveryModeGivesWhatOneStretchAtATimeGives) {
   for (const Shape& shape : shapes()) {
     const TransferFunction tf(shape.points, shape.name);
-    for (const SegmentIntegration mode : {SegmentIntegration::Exact, SegmentIntegration::Midpoint, SegmentIntegration::Preintegrated}) {
+    for (const SegmentIntegration mode :
+         {SegmentIntegration::Exact, SegmentIntegration::Midpoint, SegmentIntegration::Preintegrated}) {
       const SegmentIntegrator integrate(tf, 0.1, mode, 0.1);
       const auto all = stretches(shape.points, mode != SegmentIntegration::Preintegrated);
       std::size_t at = 0;
@@ -72,7 +79,8 @@ TEST(StretchBatches, EveryModeGivesWhatOneStretchAtATimeGives) {
       for (int size = 1; at < all.size(); size = size % StretchBatch::kSize + 1) {
         StretchBatch batch;
         for (; batch.size < size && at < all.size(); ++batch.size, ++at)
-          batch.s_front[batch.size] = all[at][0], batch.s_back[batch.size] = all[at][1], batch.length[batch.size] = all[at][2];
+          batch.s_front[batch.size] = all[at][0], batch.s_back[batch.size] = all[at][1],
+          batch.length[batch.size] = all[at][2];
         StretchColours colours;
         integrate(batch, colours);
         for (int k = 0; k < batch.size; ++k) {

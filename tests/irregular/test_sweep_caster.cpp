@@ -23,8 +23,8 @@ struct View {
 };
 
 const View kViews[] = {
-    {"front", {0, 1, 0}, 0, false},      {"side", {0, 1, 0}, 90, false},     {"top", {1, 0, 0}, 90, false},
-    {"oblique", {1, 1, 0}, 37, false},    {"persp-front", {0, 1, 0}, 0, true}, {"persp-oblique", {1, 2, 3}, 61, true},
+    {"front", {0, 1, 0}, 0, false},    {"side", {0, 1, 0}, 90, false},      {"top", {1, 0, 0}, 90, false},
+    {"oblique", {1, 1, 0}, 37, false}, {"persp-front", {0, 1, 0}, 0, true}, {"persp-oblique", {1, 2, 3}, 61, true},
 };
 
 TransferFunction ramp_tf(double lo, double hi) {
@@ -55,14 +55,15 @@ void expect_matches_reference(const TetMesh& mesh, const TransferFunction& tf, i
         for (int x = 0; x < width; ++x) {
           const Pixel a = sweep.at(x, y), b = reference.at(x, y);
           if (std::abs(a.a - b.a) > 4.0 / 255 || std::abs(a.r - b.r) > 4.0 / 255)
-            ADD_FAILURE() << v.name << " pixel " << x << "," << y << " sweep a " << a.a << " r " << a.r << " reference a " << b.a << " r " << b.r;
+            ADD_FAILURE() << v.name << " pixel " << x << "," << y << " sweep a " << a.a << " r " << a.r
+                          << " reference a " << b.a << " r " << b.r;
         }
     }
     EXPECT_GT(ref_stats.pixels_covered, 0u) << v.name;
     EXPECT_EQ(sweep_stats.pixels_covered, ref_stats.pixels_covered) << v.name;
-    std::printf("%-14s rms %.4f/255 max %.1f/255 covered %llu/%llu sweep %.1f ms float max %.2e mean alpha %.3f\n", v.name, d.rms * 255,
-                d.max_abs * 255, (unsigned long long)sweep_stats.pixels_covered, (unsigned long long)ref_stats.pixels_covered,
-                sweep_stats.wall_seconds * 1e3, f.max_abs, mean);
+    std::printf("%-14s rms %.4f/255 max %.1f/255 covered %llu/%llu sweep %.1f ms float max %.2e mean alpha %.3f\n",
+                v.name, d.rms * 255, d.max_abs * 255, (unsigned long long)sweep_stats.pixels_covered,
+                (unsigned long long)ref_stats.pixels_covered, sweep_stats.wall_seconds * 1e3, f.max_abs, mean);
   }
 }
 
@@ -83,8 +84,8 @@ double edge_ratio(const TetMesh& m) {
 }
 
 void expect_tetgen_mesh_matches(const TetMesh& mesh, std::size_t components) {
-  std::printf("%s: %zu tetrahedra, %zu components, %zu external faces\n", mesh.description.c_str(), mesh.tets.size(), mesh.components,
-              mesh.external_faces);
+  std::printf("%s: %zu tetrahedra, %zu components, %zu external faces\n", mesh.description.c_str(), mesh.tets.size(),
+              mesh.components, mesh.external_faces);
   EXPECT_EQ(mesh.components, components);
   expect_matches_reference(mesh, ramp_tf(mesh.scalar_min, mesh.scalar_max), 96, 80);
 }
@@ -141,8 +142,8 @@ TEST(SweepCaster, CellsSpanningOneToHundredThousandMatchTheReference) {
   const Image bucketed = render_mesh_sweep(mesh, ramp_tf(mesh.scalar_min, mesh.scalar_max), camera, buckets, &c);
   std::printf("lock-step: %llu of %zu slices rebuilt, %llu events against %llu\n", (unsigned long long)b.slices_rebuilt,
               b.scanlines.size(), (unsigned long long)b.events, (unsigned long long)a.events);
-  std::printf("buckets: %llu tetrahedra activated against the sweep's %llu, of %zu\n", (unsigned long long)c.activations,
-              (unsigned long long)a.activations, mesh.tets.size());
+  std::printf("buckets: %llu tetrahedra activated against the sweep's %llu, of %zu\n",
+              (unsigned long long)c.activations, (unsigned long long)a.activations, mesh.tets.size());
   EXPECT_GT(b.slices_rebuilt, 0u);
   EXPECT_LT(b.events, a.events);
   // Most of this mesh lies between two of the 20 scanlines: the buckets never touch it.
@@ -161,8 +162,8 @@ TEST(SweepCaster, CellsSpanningOneToHundredThousandMatchTheReference) {
 }
 
 TEST(SweepCaster, CoarseBluntFinMatchesTheReference) {
-  const TetMesh fin = read_plot3d(test::shared_data("plot3d/bluntfinxyz.bin"), test::shared_data("plot3d/bluntfinq.bin"), "density",
-                                  nullptr, 3);
+  const TetMesh fin = read_plot3d(test::shared_data("plot3d/bluntfinxyz.bin"),
+                                  test::shared_data("plot3d/bluntfinq.bin"), "density", nullptr, 3);
   EXPECT_LT(fin.tets.size(), 10000u);
   expect_matches_reference(fin, ramp_tf(fin.scalar_min, fin.scalar_max), 120, 64);
 }
@@ -172,8 +173,8 @@ TEST(SweepCaster, CoarseBluntFinMatchesTheReference) {
 // those past the crossing that ended the ray. Counted against a sink that
 // composites one stretch at a time and ends the ray by the same rule.
 TEST(SweepCaster, EarlyTerminationCountsOnlyTheStretchesComposited) {
-  const TetMesh fin = read_plot3d(test::shared_data("plot3d/bluntfinxyz.bin"), test::shared_data("plot3d/bluntfinq.bin"), "density",
-                                  nullptr, 2);
+  const TetMesh fin = read_plot3d(test::shared_data("plot3d/bluntfinxyz.bin"),
+                                  test::shared_data("plot3d/bluntfinq.bin"), "density", nullptr, 2);
   const TransferFunction tf = ramp_tf(fin.scalar_min, fin.scalar_max);
   CameraSpec spec;
   spec.zoom = 2.5;
@@ -184,7 +185,8 @@ TEST(SweepCaster, EarlyTerminationCountsOnlyTheStretchesComposited) {
     double ert;
     std::uint64_t& count;
     Rgba acc;
-    OneAtATime(const SegmentIntegrator& i, const MeshCamera& c, double e, std::uint64_t& n) : integrate(i), camera(c), ert(e), count(n) {}
+    OneAtATime(const SegmentIntegrator& i, const MeshCamera& c, double e, std::uint64_t& n)
+        : integrate(i), camera(c), ert(e), count(n) {}
     void begin_ray(int, int, double) override { acc = {}; }
     void stretch(double w0, double q0, double w1, double q1, double length) override {
       ++count;
@@ -193,7 +195,8 @@ TEST(SweepCaster, EarlyTerminationCountsOnlyTheStretchesComposited) {
     bool ray_done() const override { return acc.a >= ert; }
     void end_ray() override {}
   };
-  for (const SegmentIntegration mode : {SegmentIntegration::Exact, SegmentIntegration::Midpoint, SegmentIntegration::Preintegrated}) {
+  for (const SegmentIntegration mode :
+       {SegmentIntegration::Exact, SegmentIntegration::Midpoint, SegmentIntegration::Preintegrated}) {
     MeshRenderSettings s;
     s.integration = mode;
     s.threads = 1;
@@ -202,13 +205,15 @@ TEST(SweepCaster, EarlyTerminationCountsOnlyTheStretchesComposited) {
     render_mesh_sweep(fin, tf, camera, s, &stats);
     const SegmentIntegrator integrate(tf, default_unit_length(fin), mode, 0.1);
     std::uint64_t one_at_a_time = 0;
-    sweep_mesh_stretches(fin, camera, s, 0, 64, [&](int) { return std::make_unique<OneAtATime>(integrate, camera, s.ert, one_at_a_time); });
+    sweep_mesh_stretches(fin, camera, s, 0, 64,
+                         [&](int) { return std::make_unique<OneAtATime>(integrate, camera, s.ert, one_at_a_time); });
     s.ert = 1.0;
     render_mesh_sweep(fin, tf, camera, s, &all_stats);
     std::printf("%s: %llu stretches to ert 0.9, %llu without\n", kSegmentIntegrationNames.name(mode).c_str(),
                 (unsigned long long)stats.intervals, (unsigned long long)all_stats.intervals);
     EXPECT_EQ(stats.intervals, one_at_a_time) << kSegmentIntegrationNames.name(mode);
-    EXPECT_LT(stats.intervals, all_stats.intervals * 9 / 10) << kSegmentIntegrationNames.name(mode);  // the rays did end early
+    EXPECT_LT(stats.intervals, all_stats.intervals * 9 / 10)
+        << kSegmentIntegrationNames.name(mode);  // the rays did end early
   }
 }
 
@@ -217,8 +222,8 @@ TEST(SweepCaster, EarlyTerminationCountsOnlyTheStretchesComposited) {
 // midpoint and pre-integrated integration stay within 1/255 RMS of the
 // reference (midpoint's worst pixel further); early termination changes pixels by at most 1 - threshold.
 TEST(SweepCaster, KnobsAgree) {
-  const TetMesh fin = read_plot3d(test::shared_data("plot3d/bluntfinxyz.bin"), test::shared_data("plot3d/bluntfinq.bin"), "density",
-                                  nullptr, 2);
+  const TetMesh fin = read_plot3d(test::shared_data("plot3d/bluntfinxyz.bin"),
+                                  test::shared_data("plot3d/bluntfinq.bin"), "density", nullptr, 2);
   const TransferFunction tf = ramp_tf(fin.scalar_min, fin.scalar_max);
   CameraSpec spec;
   spec.rotation_axis = {1, 0.5, 0};

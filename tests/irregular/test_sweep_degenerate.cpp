@@ -11,12 +11,12 @@
 #include <cstring>
 #include <vector>
 
+#include "grid_meshes.hpp"
 #include "pvr/core/error.hpp"
 #include "pvr/io/image_io.hpp"
 #include "pvr/irregular/mesh/mesh_readers.hpp"
 #include "pvr/irregular/sweep/naive_caster.hpp"
 #include "pvr/irregular/sweep/sweep_caster.hpp"
-#include "grid_meshes.hpp"
 #include "test_support.hpp"
 
 namespace pvr {
@@ -33,7 +33,8 @@ void expect_finite(const Image& image, const char* what) {
 }
 
 // Sweep and reference agree; returns the pixels the sweep covered.
-std::uint64_t expect_matches_reference(const TetMesh& mesh, const CameraSpec& spec, int width, int height, const char* what) {
+std::uint64_t expect_matches_reference(const TetMesh& mesh, const CameraSpec& spec, int width, int height,
+                                       const char* what) {
   const MeshCamera camera(mesh, spec, width, height);
   const TransferFunction tf = ramp_tf(mesh.scalar_min, mesh.scalar_max);
   MeshRenderSettings settings;
@@ -47,7 +48,6 @@ std::uint64_t expect_matches_reference(const TetMesh& mesh, const CameraSpec& sp
   EXPECT_EQ(sweep_stats.pixels_covered, ref_stats.pixels_covered) << what;
   return sweep_stats.pixels_covered;
 }
-
 
 // Extents 16 x 32 x 32 (a half diagonal of 24) at zoom 0.75 in a 64x64 image:
 // the front view maps world (x, y) to screen (x + 32, 32 - y) exactly, so the
@@ -91,7 +91,8 @@ TEST(SweepDegenerate, DuplicateVertices) {
       const double x = block + (i & 1), y = (i >> 1) & 1, z = i >> 2;
       // grid_mesh's density, linear on these vertices (y is 0 or 1).
       const double density = 1.0 + 0.02 * x + 0.01 * y / 16 + 0.015 * z;
-      text += std::to_string(x) + " " + std::to_string(y) + " " + std::to_string(z) + " " + std::to_string(density) + "\n";
+      text +=
+          std::to_string(x) + " " + std::to_string(y) + " " + std::to_string(z) + " " + std::to_string(density) + "\n";
     }
   for (int block = 0; block < 2; ++block) {
     std::istringstream in(cube);
@@ -135,7 +136,8 @@ std::vector<CameraSpec> front_side_and_oblique() {
 TEST(SweepDegenerate, PinchedAtACornerOrAnEdge) {
   test::TempDir dir;
   for (const auto& [name, offset] : {std::pair{"corner", std::array{1, 1, 1}}, {"edge", std::array{1, 1, 0}}}) {
-    const TetMesh mesh = read_tet_mesh(dir.write(std::string(name) + ".tet", test::two_cubes(offset[0], offset[1], offset[2])));
+    const TetMesh mesh =
+        read_tet_mesh(dir.write(std::string(name) + ".tet", test::two_cubes(offset[0], offset[1], offset[2])));
     ASSERT_FALSE(mesh.pinched_fans.empty()) << name;
     for (const CameraSpec& spec : front_side_and_oblique()) {
       const std::uint64_t covered = expect_matches_reference(mesh, spec, 48, 48, name);
@@ -149,7 +151,8 @@ TEST(SweepDegenerate, PinchedAtACornerOrAnEdge) {
 TEST(SweepDegenerate, AVertexManyTetrahedraMeetAt) {
   test::TempDir dir;
   const TetMesh mesh = read_tet_mesh(dir.write("hub.tet", test::hub_tets(600)));
-  for (const CameraSpec& spec : front_side_and_oblique()) EXPECT_GT(expect_matches_reference(mesh, spec, 64, 64, "hub"), 500u);
+  for (const CameraSpec& spec : front_side_and_oblique())
+    EXPECT_GT(expect_matches_reference(mesh, spec, 64, 64, "hub"), 500u);
 }
 
 // Four tetrahedra around a sliver of volume ~1e-12 of theirs.
@@ -224,7 +227,8 @@ TEST(SweepDegenerate, OutsideTheViewAndAroundTheEye) {
   CameraSpec inside;
   inside.projection = Projection::Perspective;
   inside.look_at = LookAt{c, c + glm::dvec3(0, 0, -1), {0, 1, 0}};
-  test::expect_input_error([&] { render_mesh_sweep(mesh, tf, MeshCamera(mesh, inside, 32, 32), settings); }, {"eye plane"});
+  test::expect_input_error([&] { render_mesh_sweep(mesh, tf, MeshCamera(mesh, inside, 32, 32), settings); },
+                           {"eye plane"});
 }
 
 TEST(SweepDegenerate, EmptyMesh) {

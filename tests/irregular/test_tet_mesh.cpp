@@ -10,9 +10,9 @@
 #include <sstream>
 #include <vector>
 
+#include "grid_meshes.hpp"
 #include "pvr/irregular/mesh/mesh_readers.hpp"
 #include "pvr/irregular/mesh/vertex_star.hpp"
-#include "grid_meshes.hpp"
 #include "test_support.hpp"
 
 namespace pvr {
@@ -114,7 +114,8 @@ TEST(TetMesh, DisjointPiecesAreComponentsAndInvertedTetsAreRepaired) {
   test::TempDir dir;
   // Two separate tetrahedra, the second listed inverted.
   const TetMesh m = read_tet_mesh(dir.write(
-      "two.tet", "TET\n8 2\n0 0 0 0\n1 0 0 0\n0 1 0 0\n0 0 1 0\n5 0 0 1\n6 0 0 1\n5 1 0 1\n5 0 1 1\n0 1 2 3\n4 5 7 6\n"));
+      "two.tet",
+      "TET\n8 2\n0 0 0 0\n1 0 0 0\n0 1 0 0\n0 0 1 0\n5 0 0 1\n6 0 0 1\n5 1 0 1\n5 0 1 1\n0 1 2 3\n4 5 7 6\n"));
   EXPECT_EQ(m.components, 2u);
   EXPECT_EQ(m.repaired_orientations, 1u);
   EXPECT_EQ(m.external_faces, 8u);
@@ -124,8 +125,10 @@ TEST(TetMesh, TetgenFilesReadByEitherName) {
   test::TempDir dir;
   std::ostringstream node, ele;
   node << "8 3 1 0\n";
-  const double p[8][4] = {{0, 0, 0, 0}, {1, 0, 0, 1}, {0, 1, 0, 2}, {1, 1, 0, 3}, {0, 0, 1, 3}, {1, 0, 1, 4}, {0, 1, 1, 5}, {1, 1, 1, 6}};
-  for (int i = 0; i < 8; ++i) node << i + 1 << " " << p[i][0] << " " << p[i][1] << " " << p[i][2] << " " << p[i][3] << "\n";
+  const double p[8][4] = {{0, 0, 0, 0}, {1, 0, 0, 1}, {0, 1, 0, 2}, {1, 1, 0, 3},
+                          {0, 0, 1, 3}, {1, 0, 1, 4}, {0, 1, 1, 5}, {1, 1, 1, 6}};
+  for (int i = 0; i < 8; ++i)
+    node << i + 1 << " " << p[i][0] << " " << p[i][1] << " " << p[i][2] << " " << p[i][3] << "\n";
   ele << "5 4 0\n1 1 2 3 5\n2 2 4 3 8\n3 2 5 6 8\n4 3 5 8 7\n5 2 3 5 8\n";
   dir.write("cube.node", node.str());
   const std::string ele_path = dir.write("cube.ele", ele.str());
@@ -162,12 +165,14 @@ TEST(TetMesh, VtkBinaryEqualsAscii) {
   ascii += "CELLS 2 10\n";
   binary += "\nCELLS 2 10\n";
   for (const auto& c : cells) {
-    ascii += "4 " + std::to_string(c[0]) + " " + std::to_string(c[1]) + " " + std::to_string(c[2]) + " " + std::to_string(c[3]) + "\n";
+    ascii += "4 " + std::to_string(c[0]) + " " + std::to_string(c[1]) + " " + std::to_string(c[2]) + " " +
+             std::to_string(c[3]) + "\n";
     binary += big_endian_int(4);
     for (int v : c) binary += big_endian_int(v);
   }
   ascii += "CELL_TYPES 2\n10\n10\nPOINT_DATA 5\nSCALARS s float 1\nLOOKUP_TABLE default\n0 1 2 3 4\n";
-  binary += "\nCELL_TYPES 2\n" + big_endian_int(10) + big_endian_int(10) + "\nPOINT_DATA 5\nSCALARS s float\nLOOKUP_TABLE default\n";
+  binary += "\nCELL_TYPES 2\n" + big_endian_int(10) + big_endian_int(10) +
+            "\nPOINT_DATA 5\nSCALARS s float\nLOOKUP_TABLE default\n";
   for (int i = 0; i < 5; ++i) binary += big_endian_float(float(i));
   binary += "\n";
   const TetMesh a = read_tet_mesh(dir.write("a.vtk", ascii)), b = read_tet_mesh(dir.write("b.vtk", binary));
@@ -181,18 +186,23 @@ TEST(TetMesh, VtkBinaryEqualsAscii) {
 
 TEST(TetMesh, BadInputGetsClearErrors) {
   test::TempDir dir;
-  test::expect_input_error([&] { read_tet_mesh(dir.write("z.tet", "TET\n4 1\n0 0 0 0\n1 0 0 0\n0 1 0 0\n1 1 0 0\n0 1 2 3\n")); },
-                           {"z.tet", "tetrahedron 0", "zero volume"});
-  test::expect_input_error([&] { read_tet_mesh(dir.write("i.tet", "TET\n4 1\n0 0 0 0\n1 0 0 0\n0 1 0 0\n0 0 1 0\n0 1 2 9\n")); },
-                           {"i.tet", "line 7", "index 3 of tetrahedron 0"});
-  test::expect_input_error([&] { read_tet_mesh(dir.write("n.tet", "TET\n4 1\n0 0 0 0\n1 0 0 nan\n0 1 0 0\n0 0 1 0\n0 1 2 3\n")); },
-                           {"n.tet", "line 4", "finite"});
-  test::expect_input_error([&] { read_tet_mesh(dir.write("t.tet", "TET\n4 1\n0 0 0 0\n1 0 0 0\n")); }, {"t.tet", "ends"});
+  test::expect_input_error(
+      [&] { read_tet_mesh(dir.write("z.tet", "TET\n4 1\n0 0 0 0\n1 0 0 0\n0 1 0 0\n1 1 0 0\n0 1 2 3\n")); },
+      {"z.tet", "tetrahedron 0", "zero volume"});
+  test::expect_input_error(
+      [&] { read_tet_mesh(dir.write("i.tet", "TET\n4 1\n0 0 0 0\n1 0 0 0\n0 1 0 0\n0 0 1 0\n0 1 2 9\n")); },
+      {"i.tet", "line 7", "index 3 of tetrahedron 0"});
+  test::expect_input_error(
+      [&] { read_tet_mesh(dir.write("n.tet", "TET\n4 1\n0 0 0 0\n1 0 0 nan\n0 1 0 0\n0 0 1 0\n0 1 2 3\n")); },
+      {"n.tet", "line 4", "finite"});
+  test::expect_input_error([&] { read_tet_mesh(dir.write("t.tet", "TET\n4 1\n0 0 0 0\n1 0 0 0\n")); },
+                           {"t.tet", "ends"});
   // Three tetrahedra on one face: not a manifold.
   test::expect_input_error(
       [&] {
-        read_tet_mesh(dir.write("m.tet", "TET\n6 3\n0 0 0 0\n1 0 0 0\n0 1 0 0\n0 0 1 0\n0 0 -1 0\n1 1 1 0\n"
-                                         "0 1 2 3\n0 2 1 4\n0 1 2 5\n"));
+        read_tet_mesh(dir.write("m.tet",
+                                "TET\n6 3\n0 0 0 0\n1 0 0 0\n0 1 0 0\n0 0 1 0\n0 0 -1 0\n1 1 1 0\n"
+                                "0 1 2 3\n0 2 1 4\n0 1 2 5\n"));
       },
       {"m.tet", "more than two"});
   // Two tetrahedra on the same side of their shared face overlap.
@@ -202,14 +212,18 @@ TEST(TetMesh, BadInputGetsClearErrors) {
       },
       {"o.tet", "tetrahedra 0 and 1 overlap", "same side of their shared face"});
   std::string hex = "# vtk DataFile Version 2.0\nh\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS 8 float\n";
-  for (int i = 0; i < 8; ++i) hex += std::to_string(i & 1) + " " + std::to_string((i >> 1) & 1) + " " + std::to_string(i >> 2) + "\n";
-  hex += "CELLS 1 9\n8 0 1 3 2 4 5 7 6\nCELL_TYPES 1\n12\nPOINT_DATA 8\nSCALARS s float\nLOOKUP_TABLE default\n0 0 0 0 0 0 0 0\n";
+  for (int i = 0; i < 8; ++i)
+    hex += std::to_string(i & 1) + " " + std::to_string((i >> 1) & 1) + " " + std::to_string(i >> 2) + "\n";
+  hex +=
+      "CELLS 1 9\n8 0 1 3 2 4 5 7 6\nCELL_TYPES 1\n12\nPOINT_DATA 8\nSCALARS s float\nLOOKUP_TABLE default\n0 0 0 0 0 "
+      "0 0 0\n";
   std::string poly = hex;
   poly.replace(poly.find("CELL_TYPES 1\n12"), 15, "CELL_TYPES 1\n42");
   test::expect_input_error([&] { read_tet_mesh(dir.write("p.vtk", poly)); }, {"p.vtk", "type 42", "hexahedra (12)"});
   std::string short_hex = hex;
   short_hex.replace(short_hex.find("CELLS 1 9\n8 0 1 3 2 4 5 7 6"), 26, "CELLS 1 8\n7 0 1 3 2 4 5 7");
-  test::expect_input_error([&] { read_tet_mesh(dir.write("s.vtk", short_hex)); }, {"s.vtk", "lists 7 points, expected 8"});
+  test::expect_input_error([&] { read_tet_mesh(dir.write("s.vtk", short_hex)); },
+                           {"s.vtk", "lists 7 points, expected 8"});
   test::expect_input_error([&] { read_tet_mesh(dir.write("x.msh", "")); }, {"x.msh", "unknown mesh format"});
 }
 
@@ -242,14 +256,17 @@ TEST(TetMesh, VtkHexahedraWedgesAndVoxelsSplitConsistently) {
     for (int y = 0; y < 2; ++y)
       for (int x = 0; x < 2; ++x) {
         const int kind = (x + 2 * y + 4 * z) % 3;
-        const std::string c000 = id(x, y, z), c100 = id(x + 1, y, z), c010 = id(x, y + 1, z), c110 = id(x + 1, y + 1, z),
-                          c001 = id(x, y, z + 1), c101 = id(x + 1, y, z + 1), c011 = id(x, y + 1, z + 1), c111 = id(x + 1, y + 1, z + 1);
+        const std::string c000 = id(x, y, z), c100 = id(x + 1, y, z), c010 = id(x, y + 1, z),
+                          c110 = id(x + 1, y + 1, z), c001 = id(x, y, z + 1), c101 = id(x + 1, y, z + 1),
+                          c011 = id(x, y + 1, z + 1), c111 = id(x + 1, y + 1, z + 1);
         if (kind == 0) {  // hexahedron
-          cells += "8 " + c000 + " " + c100 + " " + c110 + " " + c010 + " " + c001 + " " + c101 + " " + c111 + " " + c011 + "\n";
+          cells += "8 " + c000 + " " + c100 + " " + c110 + " " + c010 + " " + c001 + " " + c101 + " " + c111 + " " +
+                   c011 + "\n";
           types += "12\n";
           cell_count += 1, list_size += 9;
         } else if (kind == 1) {  // voxel
-          cells += "8 " + c000 + " " + c100 + " " + c010 + " " + c110 + " " + c001 + " " + c101 + " " + c011 + " " + c111 + "\n";
+          cells += "8 " + c000 + " " + c100 + " " + c010 + " " + c110 + " " + c001 + " " + c101 + " " + c011 + " " +
+                   c111 + "\n";
           types += "11\n";
           cell_count += 1, list_size += 9;
         } else {  // two wedges, cut along the vertical plane through 000-110
@@ -259,9 +276,10 @@ TEST(TetMesh, VtkHexahedraWedgesAndVoxelsSplitConsistently) {
           cell_count += 2, list_size += 14;
         }
       }
-  const std::string legacy = "# vtk DataFile Version 4.2\nblock\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS 27 double\n" + points +
-                             "CELLS " + std::to_string(cell_count) + " " + std::to_string(list_size) + "\n" + cells +
-                             "CELL_TYPES " + std::to_string(cell_count) + "\n" + types + "POINT_DATA 27\nSCALARS s double 1\nLOOKUP_TABLE default\n" + scalars;
+  const std::string legacy = "# vtk DataFile Version 4.2\nblock\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS 27 double\n" +
+                             points + "CELLS " + std::to_string(cell_count) + " " + std::to_string(list_size) + "\n" +
+                             cells + "CELL_TYPES " + std::to_string(cell_count) + "\n" + types +
+                             "POINT_DATA 27\nSCALARS s double 1\nLOOKUP_TABLE default\n" + scalars;
   test::TempDir dir;
   const TetMesh m = read_tet_mesh(dir.write("block.vtk", legacy));
   EXPECT_NEAR(mesh_volume(m), 8.0, 1e-12);
@@ -285,10 +303,11 @@ TEST(TetMesh, VtkHexahedraWedgesAndVoxelsSplitConsistently) {
       offsets.append(" ").append(std::to_string(at));
     }
   }
-  const std::string v51 = "# vtk DataFile Version 5.1\nblock\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS 27 double\n" + points +
-                          "CELLS " + std::to_string(cell_count + 1) + " " + std::to_string(list_size - cell_count) +
-                          "\nOFFSETS vtktypeint64\n" + offsets + "\nCONNECTIVITY vtktypeint64\n" + connectivity + "\nCELL_TYPES " +
-                          std::to_string(cell_count) + "\n" + types + "POINT_DATA 27\nSCALARS s double 1\nLOOKUP_TABLE default\n" + scalars;
+  const std::string v51 =
+      "# vtk DataFile Version 5.1\nblock\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS 27 double\n" + points + "CELLS " +
+      std::to_string(cell_count + 1) + " " + std::to_string(list_size - cell_count) + "\nOFFSETS vtktypeint64\n" +
+      offsets + "\nCONNECTIVITY vtktypeint64\n" + connectivity + "\nCELL_TYPES " + std::to_string(cell_count) + "\n" +
+      types + "POINT_DATA 27\nSCALARS s double 1\nLOOKUP_TABLE default\n" + scalars;
   const TetMesh m51 = read_tet_mesh(dir.write("block51.vtk", v51));
   EXPECT_EQ(m51.tets, m.tets);
   std::string bad = v51;
@@ -300,7 +319,8 @@ TEST(TetMesh, VtkHexahedraWedgesAndVoxelsSplitConsistently) {
 // collapsed into a wedge by repeated points drops its empty pieces.
 TEST(TetMesh, VtkPyramidsAndCollapsedCells) {
   std::string points;
-  for (int i = 0; i < 8; ++i) points += std::to_string(i & 1) + " " + std::to_string((i >> 1) & 1) + " " + std::to_string(i >> 2) + "\n";
+  for (int i = 0; i < 8; ++i)
+    points += std::to_string(i & 1) + " " + std::to_string((i >> 1) & 1) + " " + std::to_string(i >> 2) + "\n";
   points += "0.5 0.5 0.5\n";
   const char* faces[6] = {"0 1 3 2", "4 5 7 6", "0 1 5 4", "2 3 7 6", "0 2 6 4", "1 3 7 5"};
   std::string cells, types;
@@ -309,16 +329,18 @@ TEST(TetMesh, VtkPyramidsAndCollapsedCells) {
     types.append("14\n");
   }
   const std::string scalars = "0 1 2 3 4 5 6 7 8\n";
-  const std::string text = "# vtk DataFile Version 3.0\np\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS 9 float\n" + points +
-                           "CELLS 6 36\n" + cells + "CELL_TYPES 6\n" + types + "POINT_DATA 9\nSCALARS s float\nLOOKUP_TABLE default\n" + scalars;
+  const std::string text = "# vtk DataFile Version 3.0\np\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS 9 float\n" +
+                           points + "CELLS 6 36\n" + cells + "CELL_TYPES 6\n" + types +
+                           "POINT_DATA 9\nSCALARS s float\nLOOKUP_TABLE default\n" + scalars;
   test::TempDir dir;
   const TetMesh m = read_tet_mesh(dir.write("pyr.vtk", text));
   EXPECT_EQ(m.tets.size(), 12u);
   EXPECT_NEAR(mesh_volume(m), 1.0, 1e-12);
   EXPECT_EQ(m.external_faces, 12u);
   // Hexahedron 0 1 3 2 | 4 5 5 4: the top face collapsed to an edge, a wedge.
-  const std::string wedge = "# vtk DataFile Version 3.0\nw\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS 9 float\n" + points +
-                            "CELLS 1 9\n8 0 1 3 2 4 5 5 4\nCELL_TYPES 1\n12\nPOINT_DATA 9\nSCALARS s float\nLOOKUP_TABLE default\n" + scalars;
+  const std::string wedge =
+      "# vtk DataFile Version 3.0\nw\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS 9 float\n" + points +
+      "CELLS 1 9\n8 0 1 3 2 4 5 5 4\nCELL_TYPES 1\n12\nPOINT_DATA 9\nSCALARS s float\nLOOKUP_TABLE default\n" + scalars;
   const TetMesh w = read_tet_mesh(dir.write("w.vtk", wedge));
   EXPECT_NEAR(mesh_volume(w), 0.5, 1e-12);
   EXPECT_GT(w.dropped_tets, 0u);
@@ -332,19 +354,21 @@ namespace {
 
 TEST(Plot3d, BluntFinAndCombustor) {
   std::size_t dropped = 0;
-  const TetMesh fin = read_plot3d(test::shared_data("plot3d/bluntfinxyz.bin"), test::shared_data("plot3d/bluntfinq.bin"),
-                                  "density", &dropped);
+  const TetMesh fin = read_plot3d(test::shared_data("plot3d/bluntfinxyz.bin"),
+                                  test::shared_data("plot3d/bluntfinq.bin"), "density", &dropped);
   EXPECT_EQ(fin.positions.size(), 40960u);
   EXPECT_EQ(fin.tets.size() + dropped, 187395u);  // 39 x 31 x 31 cells, five each
-  EXPECT_LT(dropped, 200u);                        // collapsed cells along the fin's singular line
+  EXPECT_LT(dropped, 200u);                       // collapsed cells along the fin's singular line
   EXPECT_EQ(fin.components, 1u);
   EXPECT_GT(fin.scalar_min, 0.0);
   for (const char* field : {"pressure", "velocity", "x-momentum", "energy"}) {
-    const TetMesh m = read_plot3d(test::shared_data("plot3d/bluntfinxyz.bin"), test::shared_data("plot3d/bluntfinq.bin"), field);
+    const TetMesh m =
+        read_plot3d(test::shared_data("plot3d/bluntfinxyz.bin"), test::shared_data("plot3d/bluntfinq.bin"), field);
     EXPECT_EQ(m.tets.size(), fin.tets.size()) << field;
     EXPECT_LT(m.scalar_min, m.scalar_max) << field;
   }
-  const TetMesh comb = read_plot3d(test::shared_data("plot3d/combxyz.bin"), test::shared_data("plot3d/combq.bin"), "density", &dropped);
+  const TetMesh comb =
+      read_plot3d(test::shared_data("plot3d/combxyz.bin"), test::shared_data("plot3d/combq.bin"), "density", &dropped);
   EXPECT_EQ(comb.tets.size() + dropped, 56u * 32u * 24u * 5u);
   EXPECT_EQ(comb.components, 1u);
 }
@@ -376,11 +400,13 @@ TEST(Plot3d, IblankAndBadInput) {
   EXPECT_EQ(read_plot3d(dir.write("g.xyz", xyz), q_path, "density").tets.size(), 10u);
   EXPECT_EQ(read_plot3d(dir.write("b.xyz", xyz + iblank), q_path, "pressure").tets.size(), 5u);
   test::expect_input_error([&] { read_plot3d(dir.file("g.xyz"), q_path, "vorticity"); }, {"vorticity", "density"});
-  test::expect_input_error([&] { read_plot3d(dir.write("t.xyz", xyz.substr(0, 60)), q_path, "density"); }, {"t.xyz", "truncated"});
-  test::expect_input_error([&] { read_plot3d(dir.write("l.xyz", be32(3) + be32(2) + be32(1 << 30)), q_path, "density"); },
-                           {"l.xyz", "out of range"});
+  test::expect_input_error([&] { read_plot3d(dir.write("t.xyz", xyz.substr(0, 60)), q_path, "density"); },
+                           {"t.xyz", "truncated"});
   test::expect_input_error(
-      [&] { read_plot3d(dir.file("g.xyz"), test::shared_data("plot3d/combq.bin"), "density"); }, {"combq.bin", "the Q grid is 57x33x25"});
+      [&] { read_plot3d(dir.write("l.xyz", be32(3) + be32(2) + be32(1 << 30)), q_path, "density"); },
+      {"l.xyz", "out of range"});
+  test::expect_input_error([&] { read_plot3d(dir.file("g.xyz"), test::shared_data("plot3d/combq.bin"), "density"); },
+                           {"combq.bin", "the Q grid is 57x33x25"});
 }
 
 }  // namespace

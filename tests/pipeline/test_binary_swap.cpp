@@ -60,7 +60,8 @@ std::vector<SubImage> execute(const BspTree& tree, const std::vector<SwapSchedul
       const SwapStep& st = s.steps[step[l]];
       if (!sent[l]) {
         for (const auto& [to, rows] : st.sends) {
-          EXPECT_TRUE(mailbox.emplace(std::make_pair(to, st.node), crop(images[l], rows)).second) << "two pieces for one";
+          EXPECT_TRUE(mailbox.emplace(std::make_pair(to, st.node), crop(images[l], rows)).second)
+              << "two pieces for one";
         }
         sent[l] = progress = true;
         if (st.kind == SwapStep::Kind::SendAway) done[l] = true;
@@ -77,7 +78,8 @@ std::vector<SubImage> execute(const BspTree& tree, const std::vector<SwapSchedul
       progress = true;
     }
   }
-  for (std::size_t l = 0; l < schedules.size(); ++l) EXPECT_TRUE(done[l]) << "leaf " << l << " never finished: a deadlock";
+  for (std::size_t l = 0; l < schedules.size(); ++l)
+    EXPECT_TRUE(done[l]) << "leaf " << l << " never finished: a deadlock";
   EXPECT_TRUE(mailbox.empty()) << "pieces sent and never composited";
   return pieces;
 }
@@ -104,7 +106,8 @@ TEST(BinarySwap, PiecesTileTheBandAndEqualTheLeavesInVisibilityOrder) {
       for (int y = s.piece.y0; y < s.piece.y1; ++y) ++covered[std::size_t(y)];
     }
     EXPECT_EQ(holders, pieces);
-    for (int y = band.y0; y < band.y1; ++y) EXPECT_EQ(covered[std::size_t(y)], 1) << "row " << y << ", " << leaves << " leaves";
+    for (int y = band.y0; y < band.y1; ++y)
+      EXPECT_EQ(covered[std::size_t(y)], 1) << "row " << y << ", " << leaves << " leaves";
 
     for (const glm::dvec3 axis : {glm::dvec3(0, 1, 0), glm::dvec3(1, 0, 0), glm::dvec3(1, 2, 3)}) {
       for (const double angle : {0.0, 100.0, 200.0, 300.0}) {
@@ -127,7 +130,8 @@ TEST(BinarySwap, PiecesTileTheBandAndEqualTheLeavesInVisibilityOrder) {
           float worst = 0;
           for (std::size_t i = 0; i < want.pixels().size(); ++i) {
             const Pixel a = want.pixels()[i], b = got.pixels()[i];
-            worst = std::max({worst, std::abs(a.r - b.r), std::abs(a.g - b.g), std::abs(a.b - b.b), std::abs(a.a - b.a)});
+            worst =
+                std::max({worst, std::abs(a.r - b.r), std::abs(a.g - b.g), std::abs(a.b - b.b), std::abs(a.a - b.a)});
           }
           EXPECT_LE(worst, 1e-5f) << leaves << " leaves, axis " << axis.x << axis.y << axis.z << " angle " << angle;
         }

@@ -12,7 +12,8 @@ std::vector<ClusterSpec> specs(std::vector<std::string> args) { return take_clus
 
 TEST(ClusterLayout, Figure42) {
   // -cluster r,16 -group 0,0,1,1 ; -cluster c -group 0,0
-  const RankLayout l = make_layout(specs({"--cluster", "r,16", "--group", "0,0,1,1", "--cluster", "c", "--group", "0,0"}), 96);
+  const RankLayout l =
+      make_layout(specs({"--cluster", "r,16", "--group", "0,0,1,1", "--cluster", "c", "--group", "0,0"}), 96);
   ASSERT_EQ(l.render.size(), 4u);
   EXPECT_EQ(l.groups, 2);
   EXPECT_EQ(l.render[0].bands, 2);
@@ -52,8 +53,11 @@ TEST(ClusterLayout, BinarySwapRendersOnEveryRankAndTakesNoCompositingCluster) {
     EXPECT_EQ(int(l.render[0].ranks.size()), world - 2);
     EXPECT_TRUE(l.composite.empty());
   }
-  test::expect_input_error([] { make_layout(specs({"--cluster", "r,4", "--cluster", "c,1"}), 7, Compositing::BinarySwap); },
-                           {"binary-swap", "drop the compositing clusters"});
+  test::expect_input_error(
+      [] {
+        make_layout(specs({"--cluster", "r,4", "--cluster", "c,1"}), 7, Compositing::BinarySwap);
+      },
+      {"binary-swap", "drop the compositing clusters"});
   // The command line's --compositing: its knob's parser.
   const auto parse_compositing = [](const std::string& text) {
     PipelineOptions o;
@@ -62,7 +66,8 @@ TEST(ClusterLayout, BinarySwapRendersOnEveryRankAndTakesNoCompositingCluster) {
     return o.compositing;
   };
   EXPECT_EQ(parse_compositing("binary-swap"), Compositing::BinarySwap);
-  test::expect_input_error([&] { parse_compositing("radix-k"); }, {"--compositing", "tree, binary-swap or scanlines", "radix-k"});
+  test::expect_input_error([&] { parse_compositing("radix-k"); },
+                           {"--compositing", "tree, binary-swap or scanlines", "radix-k"});
 }
 
 TEST(ClusterLayout, ClearErrors) {
@@ -75,8 +80,11 @@ TEST(ClusterLayout, ClearErrors) {
   test::expect_input_error([] { specs({"--group", "0,1"}); }, {"must follow a --cluster"});
   test::expect_input_error([] { specs({"--cluster", "cache,2"}); }, {"cache,1"});
   test::expect_input_error([] { make_layout(specs({"--cluster", "c,1"}), 3); }, {"rendering cluster"});
-  test::expect_input_error([] { make_layout(specs({"--cluster", "r,2", "--cluster", "c,1", "--group", "3"}), 5); },
-                           {"group 3 has no rendering cluster"});
+  test::expect_input_error(
+      [] {
+        make_layout(specs({"--cluster", "r,2", "--cluster", "c,1", "--group", "3"}), 5);
+      },
+      {"group 3 has no rendering cluster"});
 }
 
 TEST(ClusterLayout, OtherArgumentsStay) {

@@ -37,9 +37,13 @@ std::vector<FastMode> fast_modes() {
       {"supervoxel 8", with([](VolumeRenderSettings& s) { s.supervoxel = 8; }), 2.0 / 255},
       {"supervoxel 16", with([](VolumeRenderSettings& s) { s.supervoxel = 16; }), 2.0 / 255},
       // Pre-integrated classification: at each step less error than post-classification's.
-      {"preintegrated, step 0.5", with([](VolumeRenderSettings& s) { s.classification = Classification::Preintegrated; }), 1.0 / 255},
-      {"preintegrated, step 1.5", with([](VolumeRenderSettings& s) { s.classification = Classification::Preintegrated, s.step = 1.5; }), 2.5 / 255},
-      {"preintegrated, step 2", with([](VolumeRenderSettings& s) { s.classification = Classification::Preintegrated, s.step = 2; }), 3.0 / 255},
+      {"preintegrated, step 0.5",
+       with([](VolumeRenderSettings& s) { s.classification = Classification::Preintegrated; }), 1.0 / 255},
+      {"preintegrated, step 1.5",
+       with([](VolumeRenderSettings& s) { s.classification = Classification::Preintegrated, s.step = 1.5; }),
+       2.5 / 255},
+      {"preintegrated, step 2",
+       with([](VolumeRenderSettings& s) { s.classification = Classification::Preintegrated, s.step = 2; }), 3.0 / 255},
   };
 }
 

@@ -41,7 +41,8 @@ TEST(CrashRegressions, ExtremeZoomIsRefused) {
   for (const double zoom : {1e-308, 1e308}) {
     CameraSpec spec;
     spec.zoom = zoom;
-    test::expect_input_error([&] { caster.camera(spec, 16, 16); }, {"zoom must be a positive number", "1e-09 to 1e+09"});
+    test::expect_input_error([&] { caster.camera(spec, 16, 16); },
+                             {"zoom must be a positive number", "1e-09 to 1e+09"});
     spec.projection = Projection::Perspective;
     test::expect_input_error([&] { caster.camera(spec, 16, 16); }, {"zoom must be a positive number"});
   }
@@ -69,7 +70,8 @@ TEST(CrashRegressions, ExtremeSpacingsAreRefused) {
   // 1e-300 is a normal double, but a step in its units takes 1e300 samples a ray.
   const Volume thin = read_volume(nrrd_with_spacings(dir, "thin.nrrd", "1 1 1e-300"));
   const TransferFunction tf({{0.0, glm::dvec3(1), 0.0}, {255.0, glm::dvec3(1), 1.0}});
-  test::expect_input_error([&] { RayCaster(thin, tf, VolumeRenderSettings{}); }, {"samples per ray", "limit", "--step"});
+  test::expect_input_error([&] { RayCaster(thin, tf, VolumeRenderSettings{}); },
+                           {"samples per ray", "limit", "--step"});
 }
 
 TEST(CrashRegressions, TinyStepIsRefusedNotRun) {

@@ -16,8 +16,8 @@ namespace {
 
 std::vector<CameraSpec> views(Projection projection) {
   std::vector<CameraSpec> out;
-  const std::pair<glm::dvec3, double> r[] = {{{0, 1, 0}, 0},  {{0, 1, 0}, 90},  {{0, 1, 0}, 180}, {{0, 1, 0}, 270},
-                                             {{1, 0, 0}, 90}, {{1, 0, 0}, -90}, {{1, 1, 0}, 45},  {{1, 2, 3}, 130},
+  const std::pair<glm::dvec3, double> r[] = {{{0, 1, 0}, 0},   {{0, 1, 0}, 90},  {{0, 1, 0}, 180}, {{0, 1, 0}, 270},
+                                             {{1, 0, 0}, 90},  {{1, 0, 0}, -90}, {{1, 1, 0}, 45},  {{1, 2, 3}, 130},
                                              {{0, 1, 1}, 200}, {{3, 1, 0}, 300}};
   for (auto [axis, angle] : r) {
     CameraSpec s;
@@ -29,8 +29,8 @@ std::vector<CameraSpec> views(Projection projection) {
   return out;
 }
 
-Image render_by_leaves(const Volume& v, const TransferFunction& tf, const VolumeRenderSettings& settings, const BspTree& tree,
-                       const Camera& camera) {
+Image render_by_leaves(const Volume& v, const TransferFunction& tf, const VolumeRenderSettings& settings,
+                       const BspTree& tree, const Camera& camera) {
   std::vector<SubImage> parts(tree.leaves.size());
   std::vector<Volume> blocks;
   for (std::size_t l = 0; l < tree.leaves.size(); ++l) {

@@ -208,9 +208,9 @@ TEST(PreintegratedCaster, CompositedLeavesEqualTheSingleRender) {
       const double leaves_error = compare_rgb8(full, ref).rms, single_error = compare_rgb8(single, ref).rms;
       EXPECT_LE(between.rms, 1.0 / 255) << "step " << step << " angle " << view.rotation_degrees;
       EXPECT_LE(leaves_error, single_error * 1.1 + 0.1 / 255) << "step " << step << " angle " << view.rotation_degrees;
-      std::printf("[leaves] step %.1f angle %.0f: leaves vs single rms %.2f max %.0f /255; vs reference %.2f and %.2f\n",
-                  step, view.rotation_degrees, between.rms * 255, between.max_abs * 255, leaves_error * 255,
-                  single_error * 255);
+      std::printf(
+          "[leaves] step %.1f angle %.0f: leaves vs single rms %.2f max %.0f /255; vs reference %.2f and %.2f\n", step,
+          view.rotation_degrees, between.rms * 255, between.max_abs * 255, leaves_error * 255, single_error * 255);
     }
   }
 }
@@ -232,7 +232,8 @@ TEST(PreintegratedCaster, RayPacketsMatchOneRayAtATime) {
   floats.update_range();
   const TransferFunction tf = TransferFunction::read_file(std::string(PVR_SOURCE_DIR) + "/data/tf/neghip.tf");
   const TransferFunction wide_tf = TransferFunction::parse_list(
-      "{2570 0.1 0.2 0.9 0} {10280 0.1 0.5 1 0.03} {23130 0.2 0.9 0.4 0.08} {38550 1 0.75 0.2 0.25} {51400 1 0.25 0.1 0.5}");
+      "{2570 0.1 0.2 0.9 0} {10280 0.1 0.5 1 0.03} {23130 0.2 0.9 0.4 0.08} {38550 1 0.75 0.2 0.25} {51400 1 0.25 0.1 "
+      "0.5}");
   for (const auto& [v, f] : {std::pair{&bytes, &tf}, {&wide, &wide_tf}, {&floats, &tf}}) {
     for (const bool presence : {true, false}) {
       for (const double ert : {0.995, 0.3}) {
@@ -283,7 +284,8 @@ TEST(PreintegratedCaster, BeamsFindEveryFullSupervoxelTheirRaysMeet) {
   allocate_volume(v, {48, 40, 44}, "sparse");
   for (int n = 0; n < 40; ++n) v.values[std::uniform_int_distribution<std::size_t>(0, v.voxel_count() - 1)(rng)] = 1;
   v.update_range();
-  const TransferFunction tf = TransferFunction::parse_list("{0 1 1 1 0} {0.1 1 1 1 0} {0.2 1 0.8 0.6 0.6} {1 1 0.5 0.2 1}");
+  const TransferFunction tf =
+      TransferFunction::parse_list("{0 1 1 1 0} {0.1 1 1 1 0} {0.2 1 0.8 0.6 0.6} {1 1 0.5 0.2 1}");
   for (int k : {4, 3, 1}) {
     VolumeRenderSettings packed = preintegrated(0.5);
     packed.supervoxel = k;
@@ -299,8 +301,8 @@ TEST(PreintegratedCaster, BeamsFindEveryFullSupervoxelTheirRaysMeet) {
         const Image ia = a.render(a.camera(view, 120, 100), &sa), ib = b.render(b.camera(view, 120, 100), &sb);
         c.render(c.camera(view, 120, 100), &sc);
         const ImageDifference d = compare_rgb8(ia, ib);
-        const std::string what =
-            "k " + std::to_string(k) + " angle " + std::to_string(view.rotation_degrees) + " zoom " + std::to_string(zoom);
+        const std::string what = "k " + std::to_string(k) + " angle " + std::to_string(view.rotation_degrees) +
+                                 " zoom " + std::to_string(zoom);
         EXPECT_LE(d.max_abs, 1.0 / 255 + 1e-9) << what;
         int lit = 0;
         for (int y = 0; y < ib.height(); ++y)
@@ -315,9 +317,9 @@ TEST(PreintegratedCaster, BeamsFindEveryFullSupervoxelTheirRaysMeet) {
         packed_samples += sa.samples, single_samples += sb.samples;
       }
     }
-  #if defined(__AVX2__) && defined(__FMA__)
+#if defined(__AVX2__) && defined(__FMA__)
     EXPECT_NE(packed_samples, single_samples) << "k " << k;  // the beams were taken (not the rays' own walks)
-  #endif
+#endif
   }
 }
 

@@ -20,9 +20,7 @@ Volume constant_volume(glm::ivec3 dims, float value) {
   return v;
 }
 
-TransferFunction neghip_tf() {
-  return TransferFunction::read_file(std::string(PVR_SOURCE_DIR) + "/data/tf/neghip.tf");
-}
+TransferFunction neghip_tf() { return TransferFunction::read_file(std::string(PVR_SOURCE_DIR) + "/data/tf/neghip.tf"); }
 
 // The eight views of the PARC test: six axis directions and two oblique.
 std::vector<CameraSpec> eight_views() {
@@ -66,7 +64,7 @@ TEST_P(ConstantSlab, MatchesItsClosedForm) {
   const double depth = double(stats.samples) * step;
   EXPECT_NEAR(depth, 32.0, step);
   const double want = c.model == ExponentialModel::Exact ? slab_intensity_exact(colour, c.opacity, depth)
-                                                          : slab_intensity_taylor(colour, c.opacity, depth, step);
+                                                         : slab_intensity_taylor(colour, c.opacity, depth, step);
   const Pixel& p = image.at(0, 0);
   EXPECT_NEAR(p.r, want, 1e-5 * want) << "O=" << c.opacity;
   EXPECT_NEAR(p.a, want / colour, 1e-5 * want / colour);
@@ -78,14 +76,16 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(SlabCase{1e-6, ExponentialModel::Exact, false}, SlabCase{0.5, ExponentialModel::Exact, false},
                       SlabCase{0.999999, ExponentialModel::Exact, false}, SlabCase{1.0, ExponentialModel::Exact, false},
                       SlabCase{1e-6, ExponentialModel::Taylor, false}, SlabCase{0.5, ExponentialModel::Taylor, false},
-                      SlabCase{0.999999, ExponentialModel::Taylor, false}, SlabCase{1.0, ExponentialModel::Taylor, false},
-                      SlabCase{1e-6, ExponentialModel::Exact, true}, SlabCase{0.5, ExponentialModel::Exact, true},
-                      SlabCase{0.999999, ExponentialModel::Exact, true}, SlabCase{1.0, ExponentialModel::Exact, true}),
+                      SlabCase{0.999999, ExponentialModel::Taylor, false},
+                      SlabCase{1.0, ExponentialModel::Taylor, false}, SlabCase{1e-6, ExponentialModel::Exact, true},
+                      SlabCase{0.5, ExponentialModel::Exact, true}, SlabCase{0.999999, ExponentialModel::Exact, true},
+                      SlabCase{1.0, ExponentialModel::Exact, true}),
     [](const ::testing::TestParamInfo<SlabCase>& info) {
       std::string name = std::string(info.param.reference ? "Reference" : "Fast") +
                          (info.param.model == ExponentialModel::Exact ? "Exact" : "Taylor") + "_O" +
                          std::to_string(info.param.opacity);
-      for (char& ch : name) if (ch == '.') ch = '_';
+      for (char& ch : name)
+        if (ch == '.') ch = '_';
       return name;
     });
 

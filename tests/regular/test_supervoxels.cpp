@@ -92,9 +92,8 @@ TEST(SupervoxelGrid, FullBoxIsTheTightBoxOfTheFullSupervoxels) {
   EXPECT_EQ(empty.full_count(), 0u);
   EXPECT_GT(empty.full_box_lo().x, empty.full_box_hi().x);
   int runs = 0;
-  for_each_full_interval(empty, {-5, 3, 4}, glm::normalize(glm::dvec3(1, 0.2, 0.1)), 5, 60, [&](double, double) {
-    return ++runs, true;
-  });
+  for_each_full_interval(empty, {-5, 3, 4}, glm::normalize(glm::dvec3(1, 0.2, 0.1)), 5, 60,
+                         [&](double, double) { return ++runs, true; });
   EXPECT_EQ(runs, 0);
 
   v.values[v.index(8, 30, 6)] = 1;    // supervoxels 1..2 along x (on their shared face), 7 along y, 1 along z
@@ -216,7 +215,8 @@ TEST(SupervoxelWalk, RunsAreThePartsOfTheRayInFullSupervoxels) {
         bool on_plane = false;  // a point on a supervoxel face belongs to either side
         for (int a = 0; a < 3; ++a) on_plane |= std::abs(p[a] - std::round(p[a])) < 1e-7;
         const auto near_end = [&](double e) { return std::abs(t - e) < 1e-7; };
-        if (on_plane || std::any_of(runs.begin(), runs.end(), [&](auto& r) { return near_end(r.first) || near_end(r.second); }))
+        if (on_plane ||
+            std::any_of(runs.begin(), runs.end(), [&](auto& r) { return near_end(r.first) || near_end(r.second); }))
           continue;
         const glm::ivec3 c = glm::clamp(glm::ivec3(glm::floor(p)), glm::ivec3(0), grid.counts() - 1);
         const bool inside = std::any_of(runs.begin(), runs.end(), [&](auto& r) { return t > r.first && t < r.second; });

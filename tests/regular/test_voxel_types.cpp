@@ -59,7 +59,8 @@ TEST(VoxelTypes, SixteenBitsRenderAsTheirFloats) {
   v.update_range();
   EXPECT_EQ(v.bytes(), 2 * v.voxel_count());
   EXPECT_EQ(v.max_value, 255.0f * 257);
-  expect_same_images(v, TransferFunction::parse_list("{2570 0.1 0.2 0.9 0} {23130 0.2 0.9 0.4 0.08} {51400 1 0.3 0.1 0.5}"));
+  expect_same_images(
+      v, TransferFunction::parse_list("{2570 0.1 0.2 0.9 0} {23130 0.2 0.9 0.4 0.08} {51400 1 0.3 0.1 0.5}"));
 }
 
 // The memory target: neghip at supervoxel size 4 in at most 1.3 bytes a voxel

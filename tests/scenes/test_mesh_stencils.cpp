@@ -9,18 +9,18 @@
 #include <cmath>
 #include <set>
 
+#include "grid_meshes.hpp"
 #include "pvr/core/view_order.hpp"
 #include "pvr/io/image_io.hpp"
-#include "pvr/irregular/parallel/mesh_partition.hpp"
 #include "pvr/irregular/mesh/mesh_readers.hpp"
+#include "pvr/irregular/parallel/mesh_partition.hpp"
 #include "pvr/irregular/parallel/stencils.hpp"
 #include "pvr/irregular/sweep/sweep_caster.hpp"
 #include "pvr/pipeline/cluster_layout.hpp"
 #include "pvr/pipeline/compositing_strategy.hpp"
 #include "pvr/scenes/mesh_scene.hpp"
-#include "grid_meshes.hpp"
-#include "tetgen_meshes.hpp"
 #include "test_support.hpp"
+#include "tetgen_meshes.hpp"
 
 namespace pvr {
 namespace {
@@ -30,9 +30,10 @@ using test::ramp_tf;
 
 // What the pipeline's ranks do, in one process: partition, payloads, leaves,
 // fragments exchanged, merged and composited. Returns the frame.
-Image render_through_stencils(const std::shared_ptr<const TetMesh>& mesh, const TransferFunction& tf, const CameraSpec& spec,
-                              int width, int height, int leaves, MeshBalance balance, FragmentRouting routing,
-                              double ert = 0.995, std::vector<std::size_t>* tets_per_leaf = nullptr) {
+Image render_through_stencils(const std::shared_ptr<const TetMesh>& mesh, const TransferFunction& tf,
+                              const CameraSpec& spec, int width, int height, int leaves, MeshBalance balance,
+                              FragmentRouting routing, double ert = 0.995,
+                              std::vector<std::size_t>* tets_per_leaf = nullptr) {
   MeshSceneSettings settings;
   settings.balance = balance;
   settings.render.threads = 2;
@@ -67,7 +68,8 @@ Image render_through_stencils(const std::shared_ptr<const TetMesh>& mesh, const 
       std::vector<std::vector<std::uint8_t>> received;
       for (int l = 0; l < leaves; ++l) received.push_back(sent[std::size_t(l)][std::size_t(r)]);
       LeafFrameStats stats;
-      const SubImage part = leaf[std::size_t(r)]->merge_fragments(received, fragment_rows(band, rows, routing, r, leaves), stats);
+      const SubImage part =
+          leaf[std::size_t(r)]->merge_fragments(received, fragment_rows(band, rows, routing, r, leaves), stats);
       merged[std::size_t(r)] = composite_over(merged[std::size_t(r)], part);
     }
   }
@@ -163,8 +165,10 @@ TEST(MeshPartition, EveryTetrahedronOnceVerticesBalancedAnyLeafCount) {
     const MeshPartition w = partition_mesh(mesh, leaves, weights);
     std::vector<double> weight_in(std::size_t(leaves), 0.0);
     double total = 0;
-    for (std::size_t t = 0; t < weights.size(); ++t) weight_in[std::size_t(region_of(w, centroid[t]))] += weights[t], total += weights[t];
-    for (double c : weight_in) EXPECT_NEAR(c, total / leaves, 0.01 * total / leaves + 6) << leaves << " leaves, weighted";
+    for (std::size_t t = 0; t < weights.size(); ++t)
+      weight_in[std::size_t(region_of(w, centroid[t]))] += weights[t], total += weights[t];
+    for (double c : weight_in)
+      EXPECT_NEAR(c, total / leaves, 0.01 * total / leaves + 6) << leaves << " leaves, weighted";
   }
   EXPECT_THROW(partition_mesh(mesh, 0), InputError);
 }
@@ -261,7 +265,8 @@ TEST(StencilSink, CutsAtPlanesMergesNeighboursAndKeepsGaps) {
   RegionTree regions;
   regions.leaves = 2;
   regions.nodes.resize(3);
-  regions.nodes[0].axis = 2, regions.nodes[0].plane = 0.0, regions.nodes[0].children[0] = 1, regions.nodes[0].children[1] = 2;
+  regions.nodes[0].axis = 2, regions.nodes[0].plane = 0.0, regions.nodes[0].children[0] = 1,
+  regions.nodes[0].children[1] = 2;
   regions.nodes[1].leaf = 0, regions.nodes[2].leaf = 1;
   std::vector<RegionTree::Span> spans;
   regions.along_ray(camera, MeshCamera::sample_x(3), MeshCamera::sample_y(3), spans);
@@ -294,8 +299,10 @@ TEST(StencilSink, CutsAtPlanesMergesNeighboursAndKeepsGaps) {
   ASSERT_EQ(cut[0].rows[3].size(), 1u);
   ASSERT_EQ(cut[1].rows[3].size(), 1u);
   Rgba both;
-  composite_over(both, Rgba{cut[1].rows[3][0].colour.r, cut[1].rows[3][0].colour.g, cut[1].rows[3][0].colour.b, cut[1].rows[3][0].colour.a});
-  composite_over(both, Rgba{cut[0].rows[3][0].colour.r, cut[0].rows[3][0].colour.g, cut[0].rows[3][0].colour.b, cut[0].rows[3][0].colour.a});
+  composite_over(both, Rgba{cut[1].rows[3][0].colour.r, cut[1].rows[3][0].colour.g, cut[1].rows[3][0].colour.b,
+                            cut[1].rows[3][0].colour.a});
+  composite_over(both, Rgba{cut[0].rows[3][0].colour.r, cut[0].rows[3][0].colour.g, cut[0].rows[3][0].colour.b,
+                            cut[0].rows[3][0].colour.a});
   const Rgba whole = integrate(0.0, 1.0, 1.0);
   EXPECT_NEAR(both.a, whole.a, 1e-6);
   EXPECT_NEAR(both.r, whole.r, 1e-6);
@@ -310,8 +317,9 @@ TEST(StencilExchange, MatchesTheSweepOnTetGenMeshes) {
   CameraSpec persp = oblique;
   persp.projection = Projection::Perspective;
   persp.fov_degrees = 40;
-  for (const auto& [name, mesh] : {std::pair{"torus", test::torus(dir)}, std::pair{"cavity", test::cube_with_cavity(dir)},
-                                   std::pair{"spheres", test::two_spheres(dir)}, std::pair{"graded 1:100,000", test::graded_cube(dir)}}) {
+  for (const auto& [name, mesh] :
+       {std::pair{"torus", test::torus(dir)}, std::pair{"cavity", test::cube_with_cavity(dir)},
+        std::pair{"spheres", test::two_spheres(dir)}, std::pair{"graded 1:100,000", test::graded_cube(dir)}}) {
     const auto shared = std::make_shared<const TetMesh>(mesh);
     expect_matches_sweep(shared, oblique, 48, 40, std::string(name) + ", orthographic");
     expect_matches_sweep(shared, persp, 48, 40, std::string(name) + ", perspective");
@@ -324,8 +332,8 @@ TEST(StencilExchange, MatchesTheSweepOnTetGenMeshes) {
 // exactly on them; the rays of the side view run inside planes.
 TEST(StencilExchange, CellsOnCutPlanesAndVerticesOnPixelCentres) {
   test::TempDir dir;
-  const auto mesh = std::make_shared<const TetMesh>(grid_mesh(dir, {-8, -4.5, -1.5, 0.5, 2.5, 5.5, 8},
-                                                             {-16, -11.5, -6.5, -2.5, 0.5, 3.5, 9.5, 16}, {-16, -8, 0, 8, 16}));
+  const auto mesh = std::make_shared<const TetMesh>(grid_mesh(
+      dir, {-8, -4.5, -1.5, 0.5, 2.5, 5.5, 8}, {-16, -11.5, -6.5, -2.5, 0.5, 3.5, 9.5, 16}, {-16, -8, 0, 8, 16}));
   const MeshPartition p = partition_mesh(*mesh, 4);
   int planes_on_vertices = 0;
   for (const auto& n : p.regions.nodes) {
@@ -382,9 +390,11 @@ TEST(StencilExchange, EmptySubMeshesAndRegionsOutOfView) {
   spec.rotation_axis = {1, 1, 0};
   spec.rotation_degrees = 25;
   std::vector<std::size_t> tets;
-  const Image parts = render_through_stencils(single, tf, spec, 32, 32, 5, MeshBalance::Vertices, FragmentRouting::ByRegion, 0.995, &tets);
+  const Image parts = render_through_stencils(single, tf, spec, 32, 32, 5, MeshBalance::Vertices,
+                                              FragmentRouting::ByRegion, 0.995, &tets);
   EXPECT_EQ(std::count(tets.begin(), tets.end(), 0u), 4);
-  expect_close(parts, render_mesh_sweep(one, tf, MeshCamera(one, spec, 32, 32), MeshRenderSettings{}), "one tetrahedron, 5 leaves");
+  expect_close(parts, render_mesh_sweep(one, tf, MeshCamera(one, spec, 32, 32), MeshRenderSettings{}),
+               "one tetrahedron, 5 leaves");
 
   test::TempDir dir;
   const auto spheres = std::make_shared<const TetMesh>(test::two_spheres(dir));

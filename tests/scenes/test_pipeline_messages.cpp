@@ -31,9 +31,8 @@ TEST(PipelineMessages, EnumeratorsAreCheckedAgainstTheirRange) {
     w.put<double>(1.5).put<std::int32_t>(v);
     ByteReader r(w.bytes());
     r.get<double>();
-    test::expect_error_of<Error>([&] { r.get_enum(kShadingNames); },
-                              {"malformed pipeline message", "shading at byte 8", "is " + std::to_string(v),
-                               "expected 0 to 2"});
+    test::expect_error_of<Error>([&] { r.get_enum(kShadingNames); }, {"malformed pipeline message", "shading at byte 8",
+                                                                      "is " + std::to_string(v), "expected 0 to 2"});
   }
 }
 
@@ -44,7 +43,8 @@ TEST(PipelineMessages, ScenesRefuseAnOutOfRangeSetting) {
     // step (8 bytes), presence (1), supervoxel (4), exponential model (4), ert (8), then the shading.
     put_int32_at(w.bytes(), 25, 7);
     ByteReader r(w.bytes());
-    test::expect_error_of<Error>([&] { decode_scene(VolumeScene::kKind, r); }, {"shading at byte 25 is 7", "expected 0 to 2"});
+    test::expect_error_of<Error>([&] { decode_scene(VolumeScene::kKind, r); },
+                                 {"shading at byte 25 is 7", "expected 0 to 2"});
   }
   {
     ByteWriter w;
@@ -65,7 +65,7 @@ TEST(PipelineMessages, ScenesRefuseAnOutOfRangeSetting) {
     put_int32_at(w.bytes(), at, 3);
     ByteReader r(w.bytes());
     test::expect_error_of<Error>([&] { decode_scene(MeshScene::kKind, r); },
-                      {"slice update at byte " + std::to_string(at) + " is 3", "expected 0 to 2"});
+                                 {"slice update at byte " + std::to_string(at) + " is 3", "expected 0 to 2"});
   }
   {
     ByteWriter w;

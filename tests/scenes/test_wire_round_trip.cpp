@@ -83,7 +83,9 @@ void expect_every_knob_round_trips(const KnobTable<S>& table, const char* what) 
   EXPECT_GE(changed, 3) << what;
   const S back = decoded(table, all);
   for (const Knob<S>& k : table.knobs())
-    if (k.in(kWire) && k.text) EXPECT_EQ(k.text(back), k.text(all)) << what << ": " << k.name;
+    if (k.in(kWire) && k.text) {
+      EXPECT_EQ(k.text(back), k.text(all)) << what << ": " << k.name;
+    }
 }
 
 TEST(WireRoundTrip, EveryKnobOfEveryTable) {
@@ -115,8 +117,9 @@ void expect_enumerators_checked(const KnobTable<S>& table, const char* what,
   const S s{};
   int checked = 0;
   for (const Knob<S>& k : table.knobs()) {
-    const bool enumerator = (k.kind == KnobKind::Choice && k.name != "field") ||  // field travels as its text
-                            std::find(led_by_enumerator.begin(), led_by_enumerator.end(), k.name) != led_by_enumerator.end();
+    const bool enumerator =
+        (k.kind == KnobKind::Choice && k.name != "field") ||  // field travels as its text
+        std::find(led_by_enumerator.begin(), led_by_enumerator.end(), k.name) != led_by_enumerator.end();
     if (!k.in(kWire) || !enumerator) continue;
     ByteWriter w;
     table.encode(w, s);
@@ -125,8 +128,9 @@ void expect_enumerators_checked(const KnobTable<S>& table, const char* what,
     std::memcpy(w.bytes().data() + at, &bad, sizeof bad);
     ByteReader r(w.bytes());
     S out;
-    test::expect_error_of<Error>([&] { table.decode(r, out); },
-                                 {"malformed pipeline message", "at byte " + std::to_string(at) + " is " + std::to_string(bad)});
+    test::expect_error_of<Error>(
+        [&] { table.decode(r, out); },
+        {"malformed pipeline message", "at byte " + std::to_string(at) + " is " + std::to_string(bad)});
     ++checked;
   }
   EXPECT_GE(checked, 1) << what;
@@ -141,7 +145,10 @@ TEST(WireRoundTrip, AnEnumeratorOutOfItsTableIsRefusedWhereverItIs) {
 
 TEST(WireRoundTrip, ClustersKeepKindSizeGroupAndOrder) {
   PipelineOptions o;
-  o.clusters = {{ClusterKind::Cache, 1, 0}, {ClusterKind::Render, 4, 1}, {ClusterKind::Composite, 0, 1}, {ClusterKind::Render, 2, 0}};
+  o.clusters = {{ClusterKind::Cache, 1, 0},
+                {ClusterKind::Render, 4, 1},
+                {ClusterKind::Composite, 0, 1},
+                {ClusterKind::Render, 2, 0}};
   const PipelineOptions back = decoded(pipeline_knobs(), o);
   ASSERT_EQ(back.clusters.size(), o.clusters.size());
   for (std::size_t i = 0; i < o.clusters.size(); ++i) {
@@ -171,7 +178,8 @@ TEST(WireRoundTrip, ConfigureCarriesJobOptionsAndEitherScene) {
   mesh.source = {"grid.q", "pressure", 3};
   mesh.render.integration = SegmentIntegration::Midpoint, mesh.render.threads = 3, mesh.balance = MeshBalance::Work;
   const std::string tf = "0 0 0 0 0\n1 1 1 1 1\n";
-  const std::vector<std::shared_ptr<Scene>> scenes = {std::make_shared<VolumeScene>(volume), std::make_shared<MeshScene>(mesh)};
+  const std::vector<std::shared_ptr<Scene>> scenes = {std::make_shared<VolumeScene>(volume),
+                                                      std::make_shared<MeshScene>(mesh)};
   for (const auto& scene : scenes) {
     const std::vector<std::uint8_t> bytes = encode_configure(job, tf, *scene, o);
     ByteReader r(bytes);
@@ -186,12 +194,16 @@ TEST(WireRoundTrip, ConfigureCarriesJobOptionsAndEitherScene) {
     EXPECT_EQ(scene2->settings_stats(), scene->settings_stats());
     EXPECT_EQ(encode_configure(job2, tf2, *scene2, o2), bytes) << scene->kind();
     for (const Knob<FrameJob>& k : frame_knobs().knobs())
-      if (k.in(kWire) && k.text && k.name != "tf") EXPECT_EQ(k.text(job2), k.text(job)) << k.name;
+      if (k.in(kWire) && k.text && k.name != "tf") {
+        EXPECT_EQ(k.text(job2), k.text(job)) << k.name;
+      }
     ASSERT_TRUE(job2.camera.look_at.has_value());
     EXPECT_EQ(job2.camera.look_at->center, job.camera.look_at->center);
     EXPECT_EQ(job2.camera.look_at->up, job.camera.look_at->up);
     for (const Knob<PipelineOptions>& k : pipeline_knobs().knobs())
-      if (k.in(kWire) && k.text) EXPECT_EQ(k.text(o2), k.text(o)) << k.name;
+      if (k.in(kWire) && k.text) {
+        EXPECT_EQ(k.text(o2), k.text(o)) << k.name;
+      }
   }
 }
 
@@ -227,7 +239,9 @@ TEST(WireRoundTrip, SubImagesKeepFrameClusterNodeRectangleAndPixels) {
   EXPECT_EQ(m.image.rect.x0, 3);
   EXPECT_EQ(m.image.rect.y1, 9);
   ASSERT_EQ(m.image.pixels.pixels().size(), part.pixels.pixels().size());
-  EXPECT_EQ(std::memcmp(m.image.pixels.pixels().data(), part.pixels.pixels().data(), part.pixels.pixels().size() * sizeof(Pixel)), 0);
+  EXPECT_EQ(std::memcmp(m.image.pixels.pixels().data(), part.pixels.pixels().data(),
+                        part.pixels.pixels().size() * sizeof(Pixel)),
+            0);
   test::expect_error_of<Error>([&] { decode_subimage(encode_subimage(42, 2, 0, part), ctx); }, {"unknown cluster"});
   test::expect_error_of<Error>([&] { decode_subimage(encode_subimage(42, 1, 3, part), ctx); }, {"unknown tree node"});
 }
@@ -244,7 +258,8 @@ TEST(WireRoundTrip, ProtocolMessagesKeepEveryField) {
     EXPECT_EQ(got->request_id, 7u);
     return *got;
   };
-  const HelloMessage hello = decode_hello(through(MessageType::Hello, encode_hello({kProtocolVersion, kProtocolVersion, "pvrsh test"})));
+  const HelloMessage hello =
+      decode_hello(through(MessageType::Hello, encode_hello({kProtocolVersion, kProtocolVersion, "pvrsh test"})));
   EXPECT_EQ(hello.lowest, kProtocolVersion);
   EXPECT_EQ(hello.highest, kProtocolVersion);
   EXPECT_EQ(hello.peer, "pvrsh test");
@@ -259,7 +274,8 @@ TEST(WireRoundTrip, ProtocolMessagesKeepEveryField) {
   EXPECT_EQ(render.start_degrees, -10);
   EXPECT_EQ(render.end_degrees, 350);
   EXPECT_EQ(render.frames, 12u);
-  const ErrorMessage error = decode_error(through(MessageType::Error, encode_error({ProtocolError::RequestFailed, "no dataset"})));
+  const ErrorMessage error =
+      decode_error(through(MessageType::Error, encode_error({ProtocolError::RequestFailed, "no dataset"})));
   EXPECT_EQ(error.code, ProtocolError::RequestFailed);
   EXPECT_EQ(error.message, "no dataset");
   EXPECT_EQ(decode_text(through(MessageType::Status, encode_text("{\"renders\": 3}"))), "{\"renders\": 3}");
@@ -271,7 +287,9 @@ TEST(WireRoundTrip, ProtocolMessagesKeepEveryField) {
     EXPECT_EQ(image.width, 4u);
     EXPECT_EQ(image.height, 3u);
     EXPECT_EQ(image.encoding, encoding);
-    if (encoding == ImageEncoding::Rgb8) EXPECT_EQ(image.pixels, rgb);
+    if (encoding == ImageEncoding::Rgb8) {
+      EXPECT_EQ(image.pixels, rgb);
+    }
   }
 }
 

@@ -12,10 +12,10 @@
 #include <fstream>
 #include <thread>
 
+#include <nlohmann/json.hpp>
 #include "pvr/net/messages.hpp"
 #include "pvr/net/socket.hpp"
 #include "pvr/tin/tin_job.hpp"
-#include <nlohmann/json.hpp>
 #include "test_support.hpp"
 
 namespace pvr {
@@ -25,9 +25,7 @@ class Pvrd : public ::testing::Test {
  protected:
   void SetUp() override {
     token_path_ = dir_.path() + "/token";
-    {
-      std::ofstream(token_path_) << "the-secret\n";
-    }
+    { std::ofstream(token_path_) << "the-secret\n"; }
     ::chmod(token_path_.c_str(), 0600);
     const std::string command = std::string(PVRD_EXECUTABLE) + " --listen 127.0.0.1:0 --token-file " + token_path_ +
                                 " --handshake-timeout 1000 --max-sessions 3 2>" + dir_.path() + "/pvrd.log";
@@ -264,7 +262,8 @@ TEST_F(Pvrd, StreamsATinAndRefusesBadRequests) {
   refused({{"-epsilon", "1"}}, "tin needs -dem FILE");
   refused({{"-dem", dem}, {"-epsilon", "x"}}, "expected a non-negative number for -epsilon");
   refused({{"-dem", "/nonexistent.asc"}, {"-epsilon", "1"}}, "/nonexistent.asc");  // from the job's child
-  refused({{"-dem", dem}, {"-epsilon", "1"}, {"-feasibility", "strong"}, {"-start", "insertion"}}, "--start greedy-cuts");
+  refused({{"-dem", dem}, {"-epsilon", "1"}, {"-feasibility", "strong"}, {"-start", "insertion"}},
+          "--start greedy-cuts");
   c.send(make_frame(MessageType::Status, 22, encode_text("")));
   const auto s = c.receive(5000);
   ASSERT_TRUE(s.has_value());

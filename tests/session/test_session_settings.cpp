@@ -32,7 +32,9 @@ TEST(SessionSettings, EveryOptionIsListedSortedWithItsHelp) {
   for (std::size_t i = 0; i < options.size(); ++i) {
     EXPECT_EQ(options[i].name[0], '-') << options[i].name;
     EXPECT_GT(std::string(options[i].help).size(), 5u) << options[i].name;
-    if (i > 0) EXPECT_LT(std::string(options[i - 1].name), std::string(options[i].name));
+    if (i > 0) {
+      EXPECT_LT(std::string(options[i - 1].name), std::string(options[i].name));
+    }
   }
   const std::string bad = refusal({{"-bogus", "1"}});
   EXPECT_EQ(bad.rfind("bad option \"-bogus\": must be -array, -balance, ", 0), 0u) << bad;
@@ -40,15 +42,32 @@ TEST(SessionSettings, EveryOptionIsListedSortedWithItsHelp) {
 }
 
 TEST(SessionSettings, EachKnobSetsItsCastersValue) {
-  const SessionSettings s = with({{"-step", "0.25"},   {"-supervoxel", "8"},        {"-exp", "taylor"},
-                                  {"-shading", "phong"}, {"-presence", "off"},       {"-ray-packets", "off"},
-                                  {"-voxels", "u16"},   {"-integration", "midpoint"}, {"-order", "tree"},
-                                  {"-slices", "sweep"}, {"-threads", "3"},           {"-unit-length", "0.5"},
-                                  {"-imagesz", "40,30"}, {"-zoom", "2"},             {"-perspective", "30"},
-                                  {"-tokens", "5"},     {"-frames-in-flight", "7"},  {"-memory-cap", "2"},
-                                  {"-compositing", "binary-swap"}, {"-nodes", "9"},  {"-encoding", "raw"},
-                                  {"-balance-supervoxel", "3"}, {"-q", " grid.q "},  {"-field", "pressure"},
-                                  {"-stride", "2"},     {"-array", " density "}});
+  const SessionSettings s = with({{"-step", "0.25"},
+                                  {"-supervoxel", "8"},
+                                  {"-exp", "taylor"},
+                                  {"-shading", "phong"},
+                                  {"-presence", "off"},
+                                  {"-ray-packets", "off"},
+                                  {"-voxels", "u16"},
+                                  {"-integration", "midpoint"},
+                                  {"-order", "tree"},
+                                  {"-slices", "sweep"},
+                                  {"-threads", "3"},
+                                  {"-unit-length", "0.5"},
+                                  {"-imagesz", "40,30"},
+                                  {"-zoom", "2"},
+                                  {"-perspective", "30"},
+                                  {"-tokens", "5"},
+                                  {"-frames-in-flight", "7"},
+                                  {"-memory-cap", "2"},
+                                  {"-compositing", "binary-swap"},
+                                  {"-nodes", "9"},
+                                  {"-encoding", "raw"},
+                                  {"-balance-supervoxel", "3"},
+                                  {"-q", " grid.q "},
+                                  {"-field", "pressure"},
+                                  {"-stride", "2"},
+                                  {"-array", " density "}});
   EXPECT_EQ(s.job.settings.step, 0.25);
   EXPECT_EQ(s.job.settings.supervoxel, 8);
   EXPECT_EQ(s.job.settings.exponential, ExponentialModel::Taylor);
@@ -98,8 +117,10 @@ TEST(SessionSettings, RefusalsReadLikeTcl) {
   EXPECT_EQ(refusal({{"-imagesz", "12"}}), "-imagesz: expected X,Y with integers in 1..16384 but got \"12\"");
   EXPECT_EQ(refusal({{"-ray-packets", "maybe"}}), "-ray-packets: bad value \"maybe\": must be on or off");
   EXPECT_EQ(refusal({{"-encoding", "png"}}), "-encoding: bad value \"png\": must be rle or raw");
-  EXPECT_EQ(refusal({{"-step", "abc"}}), "expected a positive number of voxels (at most 1000) for -step but got \"abc\"");
-  EXPECT_EQ(refusal({{"-supervoxel", "0"}}), "expected a supervoxel edge in 1..1024 voxels for -supervoxel but got \"0\"");
+  EXPECT_EQ(refusal({{"-step", "abc"}}),
+            "expected a positive number of voxels (at most 1000) for -step but got \"abc\"");
+  EXPECT_EQ(refusal({{"-supervoxel", "0"}}),
+            "expected a supervoxel edge in 1..1024 voxels for -supervoxel but got \"0\"");
   EXPECT_EQ(refusal({{"-eye", "1,2"}}), "expected X,Y,Z for -eye but got \"1,2\"");
   EXPECT_EQ(refusal({{"-dataset", " "}}), "expected a file name or gen:blobs:SIZE for -dataset but got \" \"");
   EXPECT_NE(refusal({{"-tf", "{1 2 3}"}}).find("groups of 5"), std::string::npos);
@@ -108,7 +129,11 @@ TEST(SessionSettings, RefusalsReadLikeTcl) {
 TEST(SessionSettings, ASetIsAllOrNothing) {
   SessionSettings s;
   apply_session_options(s, {{"-step", "0.75"}});
-  test::expect_input_error([&] { apply_session_options(s, {{"-step", "0.25"}, {"-shading", "toon"}}); }, {"-shading", "toon"});
+  test::expect_input_error(
+      [&] {
+        apply_session_options(s, {{"-step", "0.25"}, {"-shading", "toon"}});
+      },
+      {"-shading", "toon"});
   EXPECT_EQ(s.job.settings.step, 0.75);
   EXPECT_EQ(s.job.settings.shading, Shading::None);
 }
@@ -145,17 +170,27 @@ TEST(SessionSettings, LookAtViewAndTheJobsASessionMakes) {
   EXPECT_EQ(mesh.settings.integration, SegmentIntegration::Preintegrated);
   EXPECT_FALSE(renders_mesh(with({{"-dataset", "gen:blobs:8"}})));
   EXPECT_TRUE(renders_mesh(with({{"-dataset", "x.bin"}, {"-q", "x.q"}})));
-  test::expect_input_error([] { check_ready_to_render(with({{"-dataset", "m.tet"}, {"-tf", "{0 0 0 0 0}"}, {"-stride", "2"}})); },
-                           {"-stride applies to PLOT3D grids"});
+  test::expect_input_error(
+      [] {
+        check_ready_to_render(with({{"-dataset", "m.tet"}, {"-tf", "{0 0 0 0 0}"}, {"-stride", "2"}}));
+      },
+      {"-stride applies to PLOT3D grids"});
   const VolumeSceneSettings volume = volume_scene_settings(with({{"-step", "0.3"}, {"-balance", "naive"}}));
   EXPECT_EQ(volume.render.step, 0.3);
   EXPECT_EQ(volume.partitioning.balance, VolumeBalance::Naive);
 }
 
 TEST(TinRequest, OptionsTheirRefusalsAndWhatPvrshKeeps) {
-  const TinJob job = parse_tin_request({{"-dem", "d.asc"}, {"-hierarchy", "9,3"}, {"-feasibility", "strong"},
-                                        {"-method", "greedy-cuts"}, {"-check", "0"}, {"-preview", "1"}, {"-window", "1,2,3,4"},
-                                        {"-time-budget", "2.5"}, {"-raw", "4x4:int16"}, {"-features", "f.txt"}});
+  const TinJob job = parse_tin_request({{"-dem", "d.asc"},
+                                        {"-hierarchy", "9,3"},
+                                        {"-feasibility", "strong"},
+                                        {"-method", "greedy-cuts"},
+                                        {"-check", "0"},
+                                        {"-preview", "1"},
+                                        {"-window", "1,2,3,4"},
+                                        {"-time-budget", "2.5"},
+                                        {"-raw", "4x4:int16"},
+                                        {"-features", "f.txt"}});
   EXPECT_EQ(job.dem, "d.asc");
   EXPECT_EQ(job.epsilons, (std::vector<double>{9, 3}));
   EXPECT_EQ(job.feasibility, Feasibility::Strong);
@@ -167,18 +202,33 @@ TEST(TinRequest, OptionsTheirRefusalsAndWhatPvrshKeeps) {
   EXPECT_EQ(job.raw_layout, "4x4:int16");
   EXPECT_EQ(job.features_path, "f.txt");
   EXPECT_TRUE(job.quiet);
-  test::expect_input_error([] { parse_tin_request({{"-dem", "d"}, {"-epsilon", "1"}, {"-out", "t.obj"}}); },
-                           {"bad option \"-out\": must be -check, -dem, -epsilon, -features, -feasibility, -hierarchy"});
+  test::expect_input_error(
+      [] {
+        parse_tin_request({{"-dem", "d"}, {"-epsilon", "1"}, {"-out", "t.obj"}});
+      },
+      {"bad option \"-out\": must be -check, -dem, -epsilon, -features, -feasibility, -hierarchy"});
   test::expect_input_error([] { parse_tin_request({{"-epsilon", "1"}}); }, {"tin needs -dem FILE"});
   test::expect_input_error([] { parse_tin_request({{"-dem", "d"}}); }, {"tin needs one of -epsilon E or -hierarchy"});
-  test::expect_input_error([] { parse_tin_request({{"-dem", "d"}, {"-epsilon", "1"}, {"-hierarchy", "3,2"}}); },
-                           {"one of -epsilon E or -hierarchy", "not both"});
-  test::expect_input_error([] { parse_tin_request({{"-dem", "d"}, {"-epsilon", "-1"}}); },
-                           {"expected a non-negative number for -epsilon but got \"-1\""});
-  test::expect_input_error([] { parse_tin_request({{"-dem", "d"}, {"-epsilon", "1"}, {"-start", "decimation"}}); },
-                           {"-start: bad value \"decimation\": must be greedy-cuts or insertion"});
-  test::expect_input_error([] { parse_tin_request({{"-dem", "d"}, {"-epsilon", "1"}, {"-check", "yes"}}); },
-                           {"-check: bad value \"yes\": must be 1 or 0"});
+  test::expect_input_error(
+      [] {
+        parse_tin_request({{"-dem", "d"}, {"-epsilon", "1"}, {"-hierarchy", "3,2"}});
+      },
+      {"one of -epsilon E or -hierarchy", "not both"});
+  test::expect_input_error(
+      [] {
+        parse_tin_request({{"-dem", "d"}, {"-epsilon", "-1"}});
+      },
+      {"expected a non-negative number for -epsilon but got \"-1\""});
+  test::expect_input_error(
+      [] {
+        parse_tin_request({{"-dem", "d"}, {"-epsilon", "1"}, {"-start", "decimation"}});
+      },
+      {"-start: bad value \"decimation\": must be greedy-cuts or insertion"});
+  test::expect_input_error(
+      [] {
+        parse_tin_request({{"-dem", "d"}, {"-epsilon", "1"}, {"-check", "yes"}});
+      },
+      {"-check: bad value \"yes\": must be 1 or 0"});
 }
 
 }  // namespace

@@ -43,15 +43,15 @@ inline std::vector<HeightField> generated_terrains() {
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> noise(-5, 5);
   return {
-      generated(20, 15, [](int, int) { return 7.0; }),                                     // flat
-      generated(21, 21, [](int x, int y) { return x == 10 && y == 10 ? 100.0 : 0.0; }),     // a single spike
-      generated(30, 20, [](int x, int) { return 50.0 - 4.0 * std::abs(x - 15); }),          // a ridge
-      generated(25, 25, [](int x, int) { return x < 12 ? 0.0 : 30.0; }),                   // a step fault
-      generated(24, 18, [&](int, int) { return noise(rng); }),                             // white noise
-      generated(2, 2, [](int x, int y) { return double(x * 3 + y); }),                     // 2x2
-      generated(2, 40, [](int, int y) { return std::sin(y * 0.7) * 10; }),                  // 2 x N
-      generated(40, 2, [](int x, int) { return std::cos(x * 0.5) * 10; }),                  // N x 2
-      generated(30, 30, [](int x, int y) { return 1e6 + 0.01 * (x * x + y * y); }),        // huge heights
+      generated(20, 15, [](int, int) { return 7.0; }),                                   // flat
+      generated(21, 21, [](int x, int y) { return x == 10 && y == 10 ? 100.0 : 0.0; }),  // a single spike
+      generated(30, 20, [](int x, int) { return 50.0 - 4.0 * std::abs(x - 15); }),       // a ridge
+      generated(25, 25, [](int x, int) { return x < 12 ? 0.0 : 30.0; }),                 // a step fault
+      generated(24, 18, [&](int, int) { return noise(rng); }),                           // white noise
+      generated(2, 2, [](int x, int y) { return double(x * 3 + y); }),                   // 2x2
+      generated(2, 40, [](int, int y) { return std::sin(y * 0.7) * 10; }),               // 2 x N
+      generated(40, 2, [](int x, int) { return std::cos(x * 0.5) * 10; }),               // N x 2
+      generated(30, 30, [](int x, int y) { return 1e6 + 0.01 * (x * x + y * y); }),      // huge heights
   };
 }
 

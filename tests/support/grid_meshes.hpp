@@ -35,7 +35,8 @@ inline TetMesh grid_mesh(const TempDir& dir, const std::vector<double>& xs, cons
   for (int a = 0; a < 5; ++a)
     for (double z : zs)
       for (double y : ys)
-        for (double x : xs) q += be_float(a == 0 ? float(1.0 + 0.02 * x + 0.01 * y * y / 16 + 0.015 * z) : a == 4 ? 1.0f : 0.0f);
+        for (double x : xs)
+          q += be_float(a == 0 ? float(1.0 + 0.02 * x + 0.01 * y * y / 16 + 0.015 * z) : a == 4 ? 1.0f : 0.0f);
   return read_plot3d(dir.write("g.xyz", xyz), dir.write("g.q", q), "density");
 }
 
@@ -70,7 +71,8 @@ inline std::string two_cubes(int ox, int oy, int oz) {
 // z = 0 and an apex above and below, as a .tet text (scalar 1 at the hub, 2
 // and 3 at the apexes, 4 on the ring).
 inline std::string hub_tets(int ring) {
-  std::string text = "TET\n" + std::to_string(ring + 3) + " " + std::to_string(2 * ring) + "\n0 0 0 1\n0 0 1 2\n0 0 -1 3\n";
+  std::string text =
+      "TET\n" + std::to_string(ring + 3) + " " + std::to_string(2 * ring) + "\n0 0 0 1\n0 0 1 2\n0 0 -1 3\n";
   for (int i = 0; i < ring; ++i) {
     const double a = 2 * M_PI * i / ring;
     text += std::to_string(std::cos(a)) + " " + std::to_string(std::sin(a)) + " 0 4\n";
@@ -84,7 +86,8 @@ inline std::string hub_tets(int ring) {
 }
 
 inline TransferFunction ramp_tf(double lo, double hi) {
-  return TransferFunction({{lo, {0.1, 0.2, 0.9}, 0.05}, {0.5 * (lo + hi), {0.9, 0.8, 0.1}, 0.4}, {hi, {1.0, 0.1, 0.1}, 0.1}});
+  return TransferFunction(
+      {{lo, {0.1, 0.2, 0.9}, 0.05}, {0.5 * (lo + hi), {0.9, 0.8, 0.1}, 0.4}, {hi, {1.0, 0.1, 0.1}, 0.1}});
 }
 
 }  // namespace pvr::test

@@ -32,8 +32,12 @@ struct Plc {
   void add_box(glm::dvec3 lo, glm::dvec3 hi) {
     int c[8];
     for (int i = 0; i < 8; ++i) c[i] = add({(i & 1) ? hi.x : lo.x, (i & 2) ? hi.y : lo.y, (i & 4) ? hi.z : lo.z});
-    facets.insert(facets.end(), {{c[0], c[1], c[3], c[2]}, {c[4], c[5], c[7], c[6]}, {c[0], c[1], c[5], c[4]},
-                                 {c[2], c[3], c[7], c[6]}, {c[0], c[2], c[6], c[4]}, {c[1], c[3], c[7], c[5]}});
+    facets.insert(facets.end(), {{c[0], c[1], c[3], c[2]},
+                                 {c[4], c[5], c[7], c[6]},
+                                 {c[0], c[1], c[5], c[4]},
+                                 {c[2], c[3], c[7], c[6]},
+                                 {c[0], c[2], c[6], c[4]},
+                                 {c[1], c[3], c[7], c[5]}});
   }
   // A closed surface from a (u, v) grid: u wraps; v wraps (torus) or ends in poles.
   void add_surface(int nu, int nv, bool wrap_v, const std::function<glm::dvec3(double, double)>& at) {
@@ -65,7 +69,8 @@ inline TetMesh tetgen_mesh(const TempDir& dir, const std::string& name, const Pl
   std::ostringstream poly;
   poly.precision(17);
   poly << plc.points.size() << " 3 0 0\n";
-  for (std::size_t i = 0; i < plc.points.size(); ++i) poly << i << ' ' << plc.points[i].x << ' ' << plc.points[i].y << ' ' << plc.points[i].z << '\n';
+  for (std::size_t i = 0; i < plc.points.size(); ++i)
+    poly << i << ' ' << plc.points[i].x << ' ' << plc.points[i].y << ' ' << plc.points[i].z << '\n';
   poly << plc.facets.size() << " 0\n";
   for (const auto& f : plc.facets) {
     poly << "1\n" << f.size();
@@ -73,7 +78,8 @@ inline TetMesh tetgen_mesh(const TempDir& dir, const std::string& name, const Pl
     poly << '\n';
   }
   poly << plc.holes.size() << '\n';
-  for (std::size_t i = 0; i < plc.holes.size(); ++i) poly << i << ' ' << plc.holes[i].x << ' ' << plc.holes[i].y << ' ' << plc.holes[i].z << '\n';
+  for (std::size_t i = 0; i < plc.holes.size(); ++i)
+    poly << i << ' ' << plc.holes[i].x << ' ' << plc.holes[i].y << ' ' << plc.holes[i].z << '\n';
   poly << "0\n";
   const std::string path = dir.write(name + ".poly", poly.str());
   const CommandResult r = run_command("tetgen -p" + switches + "Q " + path + " 2>&1");
@@ -116,7 +122,8 @@ inline TetMesh torus(const TempDir& dir) {
   constexpr double kTwoPi = 6.283185307179586;
   plc.add_surface(32, 12, true, [](double u, double v) {
     const double a = kTwoPi * u, b = kTwoPi * v;
-    return glm::dvec3((1.0 + 0.4 * std::cos(b)) * std::cos(a), (1.0 + 0.4 * std::cos(b)) * std::sin(a), 0.4 * std::sin(b));
+    return glm::dvec3((1.0 + 0.4 * std::cos(b)) * std::cos(a), (1.0 + 0.4 * std::cos(b)) * std::sin(a),
+                      0.4 * std::sin(b));
   });
   return tetgen_mesh(dir, "torus", plc, "q1.5a0.003");
 }

@@ -29,7 +29,10 @@ struct VtkXmlWriteOptions {
   bool appended_base64 = false;
   std::size_t block_size = 1000;  // small, so arrays take several blocks
   std::string name() const {
-    std::string s = format == Format::Ascii ? "ascii" : format == Format::Binary ? "binary" : appended_base64 ? "appended64" : "appended";
+    std::string s = format == Format::Ascii    ? "ascii"
+                    : format == Format::Binary ? "binary"
+                    : appended_base64          ? "appended64"
+                                               : "appended";
     return s + (zlib ? "_zlib" : "") + (header64 ? "_h64" : "") + (big_endian ? "_be" : "");
   }
 };
@@ -57,7 +60,8 @@ struct XmlArray {
 };
 
 template <class T>
-XmlArray make_array(const std::string& type, const std::string& name, int components, const std::vector<T>& values, bool big_endian) {
+XmlArray make_array(const std::string& type, const std::string& name, int components, const std::vector<T>& values,
+                    bool big_endian) {
   XmlArray a{type, name, components, {}, {}};
   a.bytes.resize(values.size() * sizeof(T));
   std::ostringstream text;
@@ -80,13 +84,15 @@ class VtkXmlWriter {
 
   // The <DataArray> element; appended data is gathered for the end of the file.
   std::string element(const XmlArray& a) {
-    std::string head = "<DataArray type=\"" + a.type + "\" Name=\"" + a.name + "\" NumberOfComponents=\"" + std::to_string(a.components) + "\"";
+    std::string head = "<DataArray type=\"" + a.type + "\" Name=\"" + a.name + "\" NumberOfComponents=\"" +
+                       std::to_string(a.components) + "\"";
     using F = VtkXmlWriteOptions::Format;
     if (o_.format == F::Ascii) return head + " format=\"ascii\">" + a.ascii + "</DataArray>\n";
     const auto [header, body] = encode(a.bytes);
     if (o_.format == F::Binary) {
       // VTK encodes a compressed array's header apart from its blocks.
-      const std::string text = o_.zlib ? base64_encode(header) + base64_encode(body) : base64_encode(concat(header, body));
+      const std::string text =
+          o_.zlib ? base64_encode(header) + base64_encode(body) : base64_encode(concat(header, body));
       return head + " format=\"binary\">" + text + "</DataArray>\n";
     }
     const std::string offset = std::to_string(appended_size());
@@ -101,8 +107,8 @@ class VtkXmlWriter {
 
   std::string root(const std::string& type) const {
     return "<?xml version=\"1.0\"?>\n<VTKFile type=\"" + type + "\" version=\"1.0\" byte_order=\"" +
-           (o_.big_endian ? "BigEndian" : "LittleEndian") + "\" header_type=\"" + (o_.header64 ? "UInt64" : "UInt32") + "\"" +
-           (o_.zlib ? " compressor=\"vtkZLibDataCompressor\"" : "") + ">\n";
+           (o_.big_endian ? "BigEndian" : "LittleEndian") + "\" header_type=\"" + (o_.header64 ? "UInt64" : "UInt32") +
+           "\"" + (o_.zlib ? " compressor=\"vtkZLibDataCompressor\"" : "") + ">\n";
   }
   std::string appended_block() const {
     if (o_.format != VtkXmlWriteOptions::Format::Appended) return "";
@@ -165,8 +171,8 @@ inline std::string extent_text(const std::array<int, 6>& e) {
 }
 
 // Writes the points of `extent` (inclusive, within the volume) as one .vti piece.
-inline void write_vti(const std::string& path, const Volume& v, const VtkXmlWriteOptions& o, std::array<int, 6> extent = {},
-                      const std::string& direction = "") {
+inline void write_vti(const std::string& path, const Volume& v, const VtkXmlWriteOptions& o,
+                      std::array<int, 6> extent = {}, const std::string& direction = "") {
   if (extent == std::array<int, 6>{}) extent = {0, v.dims.x - 1, 0, v.dims.y - 1, 0, v.dims.z - 1};
   std::vector<float> values;
   for (int z = extent[4]; z <= extent[5]; ++z)
@@ -175,8 +181,9 @@ inline void write_vti(const std::string& path, const Volume& v, const VtkXmlWrit
   VtkXmlWriter w(o);
   std::ostringstream s;
   s.precision(17);
-  s << w.root("ImageData") << "<ImageData WholeExtent=\"" << extent_text(extent) << "\" Origin=\"0 0 0\" Spacing=\"" << v.spacing.x << ' '
-    << v.spacing.y << ' ' << v.spacing.z << "\"" << (direction.empty() ? "" : " Direction=\"" + direction + "\"") << ">\n";
+  s << w.root("ImageData") << "<ImageData WholeExtent=\"" << extent_text(extent) << "\" Origin=\"0 0 0\" Spacing=\""
+    << v.spacing.x << ' ' << v.spacing.y << ' ' << v.spacing.z << "\""
+    << (direction.empty() ? "" : " Direction=\"" + direction + "\"") << ">\n";
   s << "<Piece Extent=\"" << extent_text(extent) << "\">\n<PointData Scalars=\"scalars\">\n";
   s << w.element(make_array("Float32", "scalars", 1, values, o.big_endian));
   s << "</PointData>\n<CellData/>\n</Piece>\n</ImageData>\n" << w.appended_block() << "</VTKFile>\n";
@@ -188,17 +195,20 @@ inline void write_pvti(const std::string& path, const Volume& v, const VtkXmlWri
   const std::filesystem::path p(path);
   std::ostringstream s;
   s.precision(17);
-  s << "<?xml version=\"1.0\"?>\n<VTKFile type=\"PImageData\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt32\">\n";
-  s << "<PImageData WholeExtent=\"0 " << v.dims.x - 1 << " 0 " << v.dims.y - 1 << " 0 " << v.dims.z - 1 << "\" GhostLevel=\"0\" Origin=\"0 0 0\" Spacing=\""
-    << v.spacing.x << ' ' << v.spacing.y << ' ' << v.spacing.z << "\">\n";
+  s << "<?xml version=\"1.0\"?>\n<VTKFile type=\"PImageData\" version=\"1.0\" byte_order=\"LittleEndian\" "
+       "header_type=\"UInt32\">\n";
+  s << "<PImageData WholeExtent=\"0 " << v.dims.x - 1 << " 0 " << v.dims.y - 1 << " 0 " << v.dims.z - 1
+    << "\" GhostLevel=\"0\" Origin=\"0 0 0\" Spacing=\"" << v.spacing.x << ' ' << v.spacing.y << ' ' << v.spacing.z
+    << "\">\n";
   s << "<PPointData Scalars=\"scalars\"><PDataArray type=\"Float32\" Name=\"scalars\"/></PPointData>\n";
   const auto cut = [](int n, int parts, int i) { return i * (n - 1) / parts; };
   int k = 0;
   for (int z = 0; z < splits.z; ++z)
     for (int y = 0; y < splits.y; ++y)
       for (int x = 0; x < splits.x; ++x, ++k) {
-        const std::array<int, 6> e{cut(v.dims.x, splits.x, x), cut(v.dims.x, splits.x, x + 1), cut(v.dims.y, splits.y, y),
-                                   cut(v.dims.y, splits.y, y + 1), cut(v.dims.z, splits.z, z), cut(v.dims.z, splits.z, z + 1)};
+        const std::array<int, 6> e{cut(v.dims.x, splits.x, x), cut(v.dims.x, splits.x, x + 1),
+                                   cut(v.dims.y, splits.y, y), cut(v.dims.y, splits.y, y + 1),
+                                   cut(v.dims.z, splits.z, z), cut(v.dims.z, splits.z, z + 1)};
         const std::string name = p.stem().string() + "_" + std::to_string(k) + ".vti";
         write_vti((p.parent_path() / name).string(), v, o, e);
         s << "<Piece Extent=\"" << extent_text(e) << "\" Source=\"" << name << "\"/>\n";
@@ -209,8 +219,8 @@ inline void write_pvti(const std::string& path, const Volume& v, const VtkXmlWri
 
 // Writes tetrahedra `tets` of the mesh (indices into mesh.tets; empty: all) as one .vtu,
 // with only the points they use; `ghost` marks those that are vtkGhostType duplicates.
-inline void write_vtu(const std::string& path, const TetMesh& m, const VtkXmlWriteOptions& o, std::vector<std::size_t> tets = {},
-                      const std::vector<std::uint8_t>& ghost = {}) {
+inline void write_vtu(const std::string& path, const TetMesh& m, const VtkXmlWriteOptions& o,
+                      std::vector<std::size_t> tets = {}, const std::vector<std::uint8_t>& ghost = {}) {
   if (tets.empty()) {
     for (std::size_t t = 0; t < m.tets.size(); ++t) tets.push_back(t);
   }
@@ -233,11 +243,14 @@ inline void write_vtu(const std::string& path, const TetMesh& m, const VtkXmlWri
   }
   VtkXmlWriter w(o);
   std::ostringstream s;
-  s << w.root("UnstructuredGrid") << "<UnstructuredGrid>\n<Piece NumberOfPoints=\"" << local.size() << "\" NumberOfCells=\"" << tets.size() << "\">\n";
-  s << "<PointData Scalars=\"scalars\">\n" << w.element(make_array("Float32", "scalars", 1, scalars, o.big_endian)) << "</PointData>\n";
+  s << w.root("UnstructuredGrid") << "<UnstructuredGrid>\n<Piece NumberOfPoints=\"" << local.size()
+    << "\" NumberOfCells=\"" << tets.size() << "\">\n";
+  s << "<PointData Scalars=\"scalars\">\n"
+    << w.element(make_array("Float32", "scalars", 1, scalars, o.big_endian)) << "</PointData>\n";
   s << "<CellData>\n";
   if (!ghost.empty()) s << w.element(make_array("UInt8", "vtkGhostType", 1, ghost, o.big_endian));
-  s << "</CellData>\n<Points>\n" << w.element(make_array("Float64", "Points", 3, xyz, o.big_endian)) << "</Points>\n<Cells>\n";
+  s << "</CellData>\n<Points>\n"
+    << w.element(make_array("Float64", "Points", 3, xyz, o.big_endian)) << "</Points>\n<Cells>\n";
   s << w.element(make_array("Int64", "connectivity", 1, connectivity, o.big_endian));
   s << w.element(make_array("Int64", "offsets", 1, offsets, o.big_endian));
   s << w.element(make_array("UInt8", "types", 1, types, o.big_endian));
@@ -256,8 +269,10 @@ inline void write_pvtu(const std::string& path, const TetMesh& m, const VtkXmlWr
     owner[t] = std::clamp(int((x - m.lo.x) / (m.hi.x - m.lo.x) * pieces), 0, pieces - 1);
   }
   std::ostringstream s;
-  s << "<?xml version=\"1.0\"?>\n<VTKFile type=\"PUnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt32\">\n";
-  s << "<PUnstructuredGrid GhostLevel=\"1\">\n<PPointData Scalars=\"scalars\"><PDataArray type=\"Float32\" Name=\"scalars\"/></PPointData>\n";
+  s << "<?xml version=\"1.0\"?>\n<VTKFile type=\"PUnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" "
+       "header_type=\"UInt32\">\n";
+  s << "<PUnstructuredGrid GhostLevel=\"1\">\n<PPointData Scalars=\"scalars\"><PDataArray type=\"Float32\" "
+       "Name=\"scalars\"/></PPointData>\n";
   s << "<PCellData><PDataArray type=\"UInt8\" Name=\"vtkGhostType\"/></PCellData>\n";
   s << "<PPoints><PDataArray type=\"Float64\" NumberOfComponents=\"3\"/></PPoints>\n";
   for (int k = 0; k < pieces; ++k) {
@@ -268,7 +283,8 @@ inline void write_pvtu(const std::string& path, const TetMesh& m, const VtkXmlWr
     std::vector<std::size_t> tets;
     std::vector<std::uint8_t> ghost;
     for (std::size_t t = 0; t < m.tets.size(); ++t) {
-      const bool near = std::any_of(m.tets[t].begin(), m.tets[t].end(), [&](std::uint32_t v) { return touches[v] != 0; });
+      const bool near =
+          std::any_of(m.tets[t].begin(), m.tets[t].end(), [&](std::uint32_t v) { return touches[v] != 0; });
       if (owner[t] == k || near) tets.push_back(t), ghost.push_back(owner[t] == k ? 0 : 1);
     }
     const std::string name = p.stem().string() + "_" + std::to_string(k) + ".vtu";

@@ -8,10 +8,10 @@
 #include <filesystem>
 #include <string>
 
+#include "generated_dems.hpp"
 #include "pvr/io/procedural_height_field.hpp"
 #include "pvr/tin/greedy_cuts.hpp"
 #include "pvr/tin/tin_checker.hpp"
-#include "generated_dems.hpp"
 #include "test_support.hpp"
 
 namespace pvr {
@@ -49,7 +49,8 @@ TinCheck expect_valid_tin(const HeightField& dem, const GreedyCutsOptions& o, Gr
   } else {
     // One pass: the least-deviation fallback (section 6.3.3) is the only way past epsilon, and says by how much.
     const double grid_bound = stats.fallbacks_over_epsilon_at_grid_points == 0
-                                  ? o.epsilon : std::max(o.epsilon, stats.worst_fallback_deviation);
+                                  ? o.epsilon
+                                  : std::max(o.epsilon, stats.worst_fallback_deviation);
     EXPECT_LE(c.max_error, grid_bound + 1e-9) << what;
     EXPECT_LE(c.max_error_continuous, std::max(o.epsilon, stats.worst_fallback_deviation) + 1e-9) << what;
   }
@@ -94,9 +95,9 @@ TEST(GreedyCuts, NodataIslandsAreHoles) {
 }
 
 TEST(GreedyCuts, ProfilesAndEmptyDomainsGiveNoTriangle) {
-  for (const HeightField& d : {generated(1, 9, [](int, int y) { return double(y); }),
-                               generated(9, 1, [](int x, int) { return double(x); }),
-                               generated(1, 1, [](int, int) { return 1.0; })}) {
+  for (const HeightField& d :
+       {generated(1, 9, [](int, int y) { return double(y); }), generated(9, 1, [](int x, int) { return double(x); }),
+        generated(1, 1, [](int, int) { return 1.0; })}) {
     GreedyCutsStats stats;
     const Tin tin = greedy_cuts_tin(d, options(1.0, Feasibility::Weak), &stats);
     EXPECT_TRUE(tin.triangles.empty());
@@ -230,8 +231,7 @@ TEST(GreedyCuts, WorkingMemoryFollowsTheBoundary) {
   // A large terrain: the polygons held at the peak are fewer vertices than the
   // domain's perimeter, a small fraction of the triangles, and a tenth of the heights' bytes.
   const HeightField d = make_procedural_height_field("gen:fractal:1200x1200:2");
-  const GreedyCutsStats s =
-      greedy_cuts(d, options(2.0, Feasibility::Weak), [](glm::ivec2, glm::ivec2, glm::ivec2) {});
+  const GreedyCutsStats s = greedy_cuts(d, options(2.0, Feasibility::Weak), [](glm::ivec2, glm::ivec2, glm::ivec2) {});
   EXPECT_GT(s.triangles, 100000u);
   EXPECT_LT(s.peak_polygon_vertices, std::size_t(2 * (d.width + d.height)));
   EXPECT_LT(s.peak_polygon_vertices * 50, s.triangles);

@@ -5,13 +5,13 @@
 // from; on the shared DEMs, generated extremes, 2xN, Nx2 and epsilon 0.
 #include <gtest/gtest.h>
 
+#include "../../src/tin/grid_predicates.hpp"
+#include "../../src/tin/polygon_triangulation.hpp"
+#include "generated_dems.hpp"
 #include "pvr/io/procedural_height_field.hpp"
 #include "pvr/tin/greedy_insertion.hpp"
 #include "pvr/tin/tin_checker.hpp"
 #include "pvr/tin/tin_decimation.hpp"
-#include "generated_dems.hpp"
-#include "../../src/tin/grid_predicates.hpp"
-#include "../../src/tin/polygon_triangulation.hpp"
 #include "test_support.hpp"
 
 namespace pvr {
@@ -33,8 +33,8 @@ Tin greedy_cuts_start(const HeightField& dem, double eps, Feasibility f, const T
 }
 
 // Decimates `start`, checks the result and returns it.
-Tin expect_valid_decimation(const HeightField& dem, const Tin& start, double eps, Feasibility f, const std::string& what,
-                            const TinFeatures& features = {}) {
+Tin expect_valid_decimation(const HeightField& dem, const Tin& start, double eps, Feasibility f,
+                            const std::string& what, const TinFeatures& features = {}) {
   TinDecimationOptions o;
   o.epsilon = eps;
   o.feasibility = f;
@@ -98,13 +98,15 @@ TEST(TinDecimation, NodataHolesAndPinchesStay) {
   for (const HeightField& d : dems)
     for (double eps : {0.0, 0.5, 5.0, 1000.0}) {
       expect_valid_decimation(d, insertion_tin(d, eps), eps, Feasibility::Weak, "from insertion");
-      expect_valid_decimation(d, greedy_cuts_start(d, eps, Feasibility::Strong), eps, Feasibility::Strong, "from greedy-cuts");
+      expect_valid_decimation(d, greedy_cuts_start(d, eps, Feasibility::Strong), eps, Feasibility::Strong,
+                              "from greedy-cuts");
     }
 }
 
 TEST(TinDecimation, OnSharedDemsFewerTrianglesThanItsStart) {
-  for (const char* f : {"terrain/landlab_west_bijou_escarpment_129x67.asc", "terrain/landlab_SRTMGL3_boulder_240x144.asc",
-                        "terrain/landlab_pre_runout_DEM_80x122.asc", "terrain/SainteHelens.dem"}) {
+  for (const char* f :
+       {"terrain/landlab_west_bijou_escarpment_129x67.asc", "terrain/landlab_SRTMGL3_boulder_240x144.asc",
+        "terrain/landlab_pre_runout_DEM_80x122.asc", "terrain/SainteHelens.dem"}) {
     const HeightField d = read_height_field(test::shared_data(f));
     for (double eps : {1.0, 10.0}) {
       const Tin start = insertion_tin(d, eps);

@@ -57,29 +57,33 @@ void finishes_within_seconds(F&& f, int seconds) {
 
 TEST(CrashRegressions, GreedyInsertionRefusesOverflowingHeights) {
   const HeightField dem = ramp_with(-1e308);
-  finishes_within_seconds([&] {
-    test::expect_input_error([&] { greedy_insertion(dem, 1.0, [](glm::ivec2, glm::ivec2, glm::ivec2) {}); },
-                             {"ramp", "height 1e+308", "column 0, row 0", "out of range"});
-  }, 30);
+  finishes_within_seconds(
+      [&] {
+        test::expect_input_error([&] { greedy_insertion(dem, 1.0, [](glm::ivec2, glm::ivec2, glm::ivec2) {}); },
+                                 {"ramp", "height 1e+308", "column 0, row 0", "out of range"});
+      },
+      30);
 }
 
 TEST(CrashRegressions, GreedyInsertionFinishesAtTheLargestHeights) {
   const HeightField dem = ramp_with(-kMaxAbsHeight);
-  finishes_within_seconds([&] {
-    Tin tin;
-    std::vector<std::int64_t> ids(dem.heights.size(), -1);
-    const auto stats = greedy_insertion(dem, 1.0, [&](glm::ivec2 a, glm::ivec2 b, glm::ivec2 c) {
-      const auto index = [&](glm::ivec2 p) {
-        std::int64_t& id = ids[dem.index(p.x, p.y)];
-        if (id < 0) id = std::int64_t(tin.vertices.size()), tin.vertices.push_back(p);
-        return std::uint32_t(id);
-      };
-      tin.triangles.push_back({index(a), index(b), index(c)});
-    });
-    const TinCheck check = check_tin(dem, tin);
-    EXPECT_TRUE(check.covers_exactly_once()) << check.first_problem;
-    EXPECT_LE(stats.insertions, std::size_t(dem.width * dem.height));
-  }, 30);
+  finishes_within_seconds(
+      [&] {
+        Tin tin;
+        std::vector<std::int64_t> ids(dem.heights.size(), -1);
+        const auto stats = greedy_insertion(dem, 1.0, [&](glm::ivec2 a, glm::ivec2 b, glm::ivec2 c) {
+          const auto index = [&](glm::ivec2 p) {
+            std::int64_t& id = ids[dem.index(p.x, p.y)];
+            if (id < 0) id = std::int64_t(tin.vertices.size()), tin.vertices.push_back(p);
+            return std::uint32_t(id);
+          };
+          tin.triangles.push_back({index(a), index(b), index(c)});
+        });
+        const TinCheck check = check_tin(dem, tin);
+        EXPECT_TRUE(check.covers_exactly_once()) << check.first_problem;
+        EXPECT_LE(stats.insertions, std::size_t(dem.width * dem.height));
+      },
+      30);
 }
 
 }  // namespace

@@ -55,11 +55,12 @@ class KnobOptions {
   };
   template <class S>
   void add_option(const Knob<S>& k, const std::string& default_text, const std::string& group) {
-    add_entry(k.name, k.help, k.kind, k.cli_flag, k.cli_values, k.required, k.positional, k.choices, default_text, group);
+    add_entry(k.name, k.help, k.kind, k.cli_flag, k.cli_values, k.required, k.positional, k.choices, default_text,
+              group);
   }
-  void add_entry(const std::string& name, const std::string& help, KnobKind kind, const std::string& cli_flag, int values,
-                 bool required, bool positional, const std::vector<std::string>& choices, const std::string& default_text,
-                 const std::string& group);
+  void add_entry(const std::string& name, const std::string& help, KnobKind kind, const std::string& cli_flag,
+                 int values, bool required, bool positional, const std::vector<std::string>& choices,
+                 const std::string& default_text, const std::string& group);
 
   CLI::App* command_;
   std::map<std::string, Entry> entries_;

@@ -9,18 +9,17 @@
 
 #include <glm/glm.hpp>
 
-
 namespace pvr {
 
 // A binary space partition of the supervoxel grid into axis-aligned boxes.
 struct BspNode {
-  glm::ivec3 lo{0}, hi{0};  // supervoxel box [lo, hi)
-  int axis = -1;            // cut axis of an internal node, -1 for a leaf
-  int cut = 0;              // cut position, a supervoxel coordinate along axis (lo < cut < hi)
+  glm::ivec3 lo{0}, hi{0};     // supervoxel box [lo, hi)
+  int axis = -1;               // cut axis of an internal node, -1 for a leaf
+  int cut = 0;                 // cut position, a supervoxel coordinate along axis (lo < cut < hi)
   int children[2] = {-1, -1};  // [lower side, upper side]
   int parent = -1;
-  int leaf = -1;            // leaf number (0..leaves-1) for a leaf
-  std::uint64_t full = 0;   // full supervoxels inside (a sub-mesh leaf: its tetrahedra)
+  int leaf = -1;               // leaf number (0..leaves-1) for a leaf
+  std::uint64_t full = 0;      // full supervoxels inside (a sub-mesh leaf: its tetrahedra)
   std::uint64_t vertices = 0;  // a sub-mesh leaf: the vertices its tetrahedra use (0 for volumes)
 };
 

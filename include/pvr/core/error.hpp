@@ -27,8 +27,8 @@ class InternalError : public Error {
 [[noreturn]] void throw_internal_error(const char* file, int line, const std::string& what);
 
 // Checks an invariant: PVR_CHECK(best >= 0, "greedy-cuts: no triangle fits inside a polygon").
-#define PVR_CHECK(condition, what)                                              \
-  do {                                                                          \
+#define PVR_CHECK(condition, what)                                             \
+  do {                                                                         \
     if (!(condition)) ::pvr::throw_internal_error(__FILE__, __LINE__, (what)); \
   } while (false)
 

@@ -12,15 +12,15 @@
 namespace pvr {
 
 struct FrameJob {
-  std::string dataset;     // file or generator spec (gen:blobs:SIZE)
-  std::string array;       // VTK XML files: the point-data array to render (empty: the active scalars)
-  std::string tf;          // transfer-function file, or an inline list "{s r g b o} ..."
+  std::string dataset;  // file or generator spec (gen:blobs:SIZE)
+  std::string array;    // VTK XML files: the point-data array to render (empty: the active scalars)
+  std::string tf;       // transfer-function file, or an inline list "{s r g b o} ..."
   std::string out_pattern;
   std::string stats_path;  // optional JSON
   int width = 512, height = 512;
   Rotation rotation;
-  CameraSpec camera;       // projection, fov and look-at; the rotation fills axis/angle per frame
-  bool quiet = false;      // no progress line, no summary
+  CameraSpec camera;   // projection, fov and look-at; the rotation fills axis/angle per frame
+  bool quiet = false;  // no progress line, no summary
 };
 
 // The knobs every job has, in their wire order: dataset (the command line's

@@ -53,9 +53,9 @@ enum class KnobKind { Real, Integer, Choice, Boolean, Text, Other };
 
 // What a table's builders take: the knob's words.
 struct KnobSpec {
-  const char* name;               // "step": --step on the command line, -step in sessions
-  const char* help;               // one line, for --help and pvrsh's option list
-  const char* stats = "";         // its key in --stats' settings; "" for none
+  const char* name;        // "step": --step on the command line, -step in sessions
+  const char* help;        // one line, for --help and pvrsh's option list
+  const char* stats = "";  // its key in --stats' settings; "" for none
   unsigned places = kEverywhere;
   const char* session_name = "";  // its name in sessions where that differs ("imagesz")
   const char* expected = "";      // what a valid value is, where the kind's phrase is not enough
@@ -132,9 +132,7 @@ InputError out_of_range(const std::string& name, const std::string& expected, co
 struct RealRange {
   double lo = -std::numeric_limits<double>::infinity(), hi = std::numeric_limits<double>::infinity();
   bool lo_open = false, hi_open = false;
-  bool contains(double v) const {
-    return (lo_open ? v > lo : v >= lo) && (hi_open ? v < hi : v <= hi);
-  }
+  bool contains(double v) const { return (lo_open ? v > lo : v >= lo) && (hi_open ? v < hi : v <= hi); }
   // "a positive number", "a non-negative number", "a number in (0, 1]".
   std::string phrase() const;
 };
@@ -269,7 +267,8 @@ class KnobTable {
     o.name = k.name, o.help = k.help, o.stats_key = k.stats_key, o.session_name = k.session_name;
     o.expected = k.expected, o.cli_flag = k.cli_flag, o.places = k.places, o.kind = k.kind, o.choices = k.choices;
     o.cli_values = k.cli_values, o.required = k.required, o.positional = k.positional;
-    if (k.set) o.set = [k, lens](S& s, const std::string& t, const Spelling& sp) { k.set(std::invoke(lens, s), t, sp); };
+    if (k.set)
+      o.set = [k, lens](S& s, const std::string& t, const Spelling& sp) { k.set(std::invoke(lens, s), t, sp); };
     if (k.text) o.text = [k, lens](const S& s) { return k.text(std::invoke(lens, s)); };
     if (k.check) o.check = [k, lens](const S& s) { k.check(std::invoke(lens, s)); };
     if (k.put) o.put = [k, lens](ByteWriter& w, const S& s) { k.put(w, std::invoke(lens, s)); };

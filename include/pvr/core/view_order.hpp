@@ -4,8 +4,8 @@
 // is the side the rays come from; for a perspective view, the side holding the eye.
 #include <vector>
 
-#include "pvr/core/camera.hpp"
 #include "pvr/core/bsp_tree.hpp"
+#include "pvr/core/camera.hpp"
 
 namespace pvr {
 

@@ -5,9 +5,9 @@
 #include <cstddef>
 #include <cstdint>
 #include <stdexcept>
+#include <string>
 #include <type_traits>
 #include <utility>
-#include <string>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -32,15 +32,13 @@ struct Volume {
   float max_value = 0.0f;
   std::string description;  // where it came from, for messages and stats
 
-  std::size_t voxel_count() const {
-    return static_cast<std::size_t>(dims.x) * dims.y * dims.z;
-  }
-  std::size_t index(int x, int y, int z) const {
-    return (static_cast<std::size_t>(z) * dims.y + y) * dims.x + x;
-  }
+  std::size_t voxel_count() const { return static_cast<std::size_t>(dims.x) * dims.y * dims.z; }
+  std::size_t index(int x, int y, int z) const { return (static_cast<std::size_t>(z) * dims.y + y) * dims.x + x; }
   float at(int x, int y, int z) const { return value(index(x, y, z)); }
   float value(std::size_t i) const {
-    return type == VoxelType::UInt8 ? float(values_u8[i]) : type == VoxelType::UInt16 ? float(values_u16[i]) : values[i];
+    return type == VoxelType::UInt8    ? float(values_u8[i])
+           : type == VoxelType::UInt16 ? float(values_u16[i])
+                                       : values[i];
   }
   // f(const T* voxels) with T the stored type: the one place code branches on it.
   template <class F>
@@ -74,7 +72,8 @@ struct Volume {
 template <class T>
 const T* typed_voxels(const Volume& v) {
   const auto check = [&](VoxelType want) {
-    if (v.type != want) throw std::logic_error("volume holds " + voxel_type_name(v.type) + ", read as " + voxel_type_name(want));
+    if (v.type != want)
+      throw std::logic_error("volume holds " + voxel_type_name(v.type) + ", read as " + voxel_type_name(want));
   };
   if constexpr (std::is_same_v<T, std::uint8_t>) return check(VoxelType::UInt8), v.values_u8.data();
   else if constexpr (std::is_same_v<T, std::uint16_t>) return check(VoxelType::UInt16), v.values_u16.data();
@@ -99,6 +98,5 @@ void set_volume_dims(Volume& volume, glm::ivec3 dims, const std::string& source)
 void allocate_voxels(Volume& volume, const std::string& source, VoxelType type = VoxelType::Float32);
 // set_volume_dims, then allocate_voxels.
 void allocate_volume(Volume& volume, glm::ivec3 dims, const std::string& source, VoxelType type = VoxelType::Float32);
-
 
 }  // namespace pvr

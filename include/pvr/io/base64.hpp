@@ -15,6 +15,7 @@ struct Base64Failure {
 
 // Decodes up to `max_bytes` bytes (stops once that many are out); a character
 // outside the alphabet (or a stray '=') is a failure at its offset.
-std::vector<std::uint8_t> decode_base64(std::string_view text, std::size_t max_bytes, std::optional<Base64Failure>& failure);
+std::vector<std::uint8_t> decode_base64(std::string_view text, std::size_t max_bytes,
+                                        std::optional<Base64Failure>& failure);
 
 }  // namespace pvr

@@ -19,8 +19,8 @@ std::vector<std::uint8_t> read_file_bytes(const std::string& path);
 // The data file a detached header names (NRRD's "data file", MetaImage's
 // ElementDataFile): its errors name the header and the field too, as
 // "HEADER: data file 'NAME': PATH: is a directory, expected a file".
-std::vector<std::uint8_t> read_detached_data(const std::string& header, const std::string& field, const std::string& name,
-                                             const std::string& path);
+std::vector<std::uint8_t> read_detached_data(const std::string& header, const std::string& field,
+                                             const std::string& name, const std::string& path);
 
 // Refuses, before anything is allocated, `values` elements that the `available`
 // bytes left in `file` cannot hold at `min_bytes_each` bytes each (text: a digit

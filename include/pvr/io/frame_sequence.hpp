@@ -18,7 +18,8 @@ class FrameSequence {
   using Progress = std::function<void(std::size_t done, std::size_t total)>;
   // Renders frame `frame` seen from `view`, reporting its own progress, and fills
   // `record` with what it measured.
-  using RenderFrame = std::function<Image(int frame, const CameraSpec& view, const Progress& progress, nlohmann::json& record)>;
+  using RenderFrame =
+      std::function<Image(int frame, const CameraSpec& view, const Progress& progress, nlohmann::json& record)>;
   // Where a finished image goes instead of a file (pvr serve); empty: its file.
   using OnFrame = std::function<void(int frame, const Image& image)>;
 
@@ -34,8 +35,8 @@ class FrameSequence {
   // kind of data: {"dataset", "image", "settings" (the frame knobs' and the
   // caster's, as their tables give them), "memory_bytes", "frames"} and the
   // kind's own keys in `extra`.
-  void write_stats(const std::string& dataset, nlohmann::json settings, nlohmann::json memory_bytes, nlohmann::json frames,
-                   nlohmann::json extra = nlohmann::json::object()) const;
+  void write_stats(const std::string& dataset, nlohmann::json settings, nlohmann::json memory_bytes,
+                   nlohmann::json frames, nlohmann::json extra = nlohmann::json::object()) const;
 
  private:
   const FrameJob& job_;

@@ -13,8 +13,8 @@
 namespace pvr {
 
 struct HeightField {
-  int width = 0, height = 0;     // columns, rows
-  std::vector<double> heights;   // row-major; unspecified where invalid
+  int width = 0, height = 0;    // columns, rows
+  std::vector<double> heights;  // row-major; unspecified where invalid
   std::vector<std::uint8_t> valid;
   // Map coordinates of the centre of sample (0, 0) and the spacing; rows go south.
   double x0 = 0, y0 = 0, dx = 1, dy = 1;
@@ -56,7 +56,7 @@ HeightField read_raw_dem(const std::string& path, const RawDemLayout& layout);
 // "WxH:TYPE[:little|big][:nodata=V]", TYPE one of int8 uint8 int16 uint16 int32 uint32 float32 float64.
 RawDemLayout parse_raw_dem_layout(const std::string& spec);
 
-HeightField read_geotiff(const std::string& path);     // .tif/.tiff through OpenImageIO, first channel
+HeightField read_geotiff(const std::string& path);  // .tif/.tiff through OpenImageIO, first channel
 
 // The window of `columns` x `rows` samples from (column0, row0), map coordinates
 // kept; throws InputError when it leaves the grid.

@@ -18,10 +18,10 @@ inline constexpr int kOiioPluginAbi = 1;
 
 struct RasterInfo {
   int width = 0, height = 0, depth = 1, channels = 0;
-  int sample_bytes = 0;          // of the file's own sample type
-  std::string type;              // "uint16", "float", ...
-  bool integer_or_float = false; // a type read_heights can keep exactly
-  std::string nodata;            // GDAL's NODATA tag, if any
+  int sample_bytes = 0;           // of the file's own sample type
+  std::string type;               // "uint16", "float", ...
+  bool integer_or_float = false;  // a type read_heights can keep exactly
+  std::string nodata;             // GDAL's NODATA tag, if any
 };
 
 struct OiioPlugin {

@@ -14,7 +14,7 @@
 
 namespace pvr {
 
-bool is_procedural_height_field(const std::string& spec);    // "gen:..." (what the DEM readers take as generated)
+bool is_procedural_height_field(const std::string& spec);     // "gen:..." (what the DEM readers take as generated)
 bool names_procedural_height_field(const std::string& spec);  // and of one of those kinds (not a generated volume)
 HeightField make_procedural_height_field(const std::string& spec);  // throws InputError
 

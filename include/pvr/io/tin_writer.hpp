@@ -63,8 +63,8 @@ class TinWriter {
   std::string path_;
   Format format_;
   bool georef_;
-  std::FILE* main_ = nullptr;     // OBJ: the file; PLY/OFF: vertices
-  std::FILE* faces_ = nullptr;    // PLY/OFF only
+  std::FILE* main_ = nullptr;                           // OBJ: the file; PLY/OFF: vertices
+  std::FILE* faces_ = nullptr;                          // PLY/OFF only
   std::unordered_map<std::uint64_t, std::size_t> ids_;  // grid point -> number (DEM input)
   struct GivenVertex {
     glm::ivec2 p;

@@ -9,10 +9,10 @@
 
 namespace pvr {
 
-Volume read_slc(const std::string& path);                     // VolVis SLC, RLE or raw slices
-Volume read_nrrd(const std::string& path);                    // .nrrd (attached) or .nhdr (detached)
-Volume read_metaimage(const std::string& path);               // .mhd (detached) or .mha (local data)
-Volume read_vtk_structured_points(const std::string& path);   // legacy VTK, ASCII or BINARY
+Volume read_slc(const std::string& path);                    // VolVis SLC, RLE or raw slices
+Volume read_nrrd(const std::string& path);                   // .nrrd (attached) or .nhdr (detached)
+Volume read_metaimage(const std::string& path);              // .mhd (detached) or .mha (local data)
+Volume read_vtk_structured_points(const std::string& path);  // legacy VTK, ASCII or BINARY
 
 // Every volume format, one row each (docs/formats.md): the procedural
 // gen:blobs:SIZE, SLC, NRRD, MetaImage, legacy VTK, VTK XML .vti and .pvti.

@@ -18,7 +18,7 @@ using VtkExtent = std::array<long long, 6>;  // x0 x1 y0 y1 z0 z1, inclusive poi
 
 struct VtkImagePiece {
   VtkExtent extent{};
-  std::string file;     // the .vti holding it
+  std::string file;       // the .vti holding it
   int piece_in_file = 0;  // which <Piece> of that file
 };
 
@@ -34,7 +34,7 @@ struct VtkImageIndex {
   std::string array;  // the point-data array rendered
   std::vector<VtkImagePiece> pieces;
 
-  glm::ivec3 dims() const;             // points, in world axis order
+  glm::ivec3 dims() const;  // points, in world axis order
   glm::dvec3 world_spacing() const;
   // The piece's points as world-order indices of the whole grid, inclusive.
   void piece_box(const VtkImagePiece& piece, glm::ivec3& lo, glm::ivec3& hi) const;
@@ -54,7 +54,8 @@ VtkImageIndex read_vtk_image_index(const std::string& path, const std::string& a
 // Points lo..hi (world-order indices of the whole grid, inclusive) read from the
 // pieces that overlap them, and only those; every point must be in some piece.
 // With `only_piece`, from that piece alone (lo..hi its piece_box).
-Volume read_vtk_image_block(const VtkImageIndex& index, glm::ivec3 lo, glm::ivec3 hi, PieceReads* reads = nullptr, int only_piece = -1);
+Volume read_vtk_image_block(const VtkImageIndex& index, glm::ivec3 lo, glm::ivec3 hi, PieceReads* reads = nullptr,
+                            int only_piece = -1);
 
 // Whether `path` names a .pvti or .pvtu: pieces a pipeline's ranks can read in place.
 bool is_vtk_piece_index(const std::string& path);

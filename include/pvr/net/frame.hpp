@@ -11,15 +11,32 @@
 namespace pvr {
 
 enum class MessageType : std::uint16_t {
-  Hello = 1, Auth = 2, Open = 3, Set = 4, Render = 5, Image = 6,
-  Status = 7, Perf = 8, Error = 9, Close = 10, Bye = 11, Tin = 12, TinPart = 13,
+  Hello = 1,
+  Auth = 2,
+  Open = 3,
+  Set = 4,
+  Render = 5,
+  Image = 6,
+  Status = 7,
+  Perf = 8,
+  Error = 9,
+  Close = 10,
+  Bye = 11,
+  Tin = 12,
+  TinPart = 13,
 };
 std::optional<MessageType> message_type_from(std::uint16_t value);
 std::string to_string(MessageType type);
 
 enum class ProtocolError : std::uint32_t {
-  BadMagic = 1, VersionMismatch = 2, UnknownType = 3, TooLong = 4,
-  Truncated = 5, MalformedPayload = 6, AuthenticationFailed = 7, RequestFailed = 8,
+  BadMagic = 1,
+  VersionMismatch = 2,
+  UnknownType = 3,
+  TooLong = 4,
+  Truncated = 5,
+  MalformedPayload = 6,
+  AuthenticationFailed = 7,
+  RequestFailed = 8,
 };
 
 inline constexpr std::uint16_t kProtocolVersion = 1;

@@ -44,9 +44,9 @@ struct ImageMessage {
 struct TinPartMessage {
   std::uint32_t level = 0;
   double epsilon = 0;
-  std::string description;                 // the DEM's, for the file's comment
-  double x0 = 0, y0 = 0, dx = 1, dy = 1;   // the grid on the map (HeightField's)
-  std::uint32_t first_vertex = 0;          // vertices in the level's earlier parts
+  std::string description;                // the DEM's, for the file's comment
+  double x0 = 0, y0 = 0, dx = 1, dy = 1;  // the grid on the map (HeightField's)
+  std::uint32_t first_vertex = 0;         // vertices in the level's earlier parts
   struct Vertex {
     std::int32_t column = 0, row = 0;
     double height = 0;
@@ -59,7 +59,6 @@ struct ErrorMessage {
   ProtocolError code = ProtocolError::RequestFailed;
   std::string message;
 };
-
 
 Frame make_frame(MessageType type, std::uint32_t request_id, std::vector<std::uint8_t> payload, bool reply = false);
 

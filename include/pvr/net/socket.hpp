@@ -43,7 +43,7 @@ class Socket {
 
 Socket listen_tcp(const Endpoint& where, int backlog = 64);  // throws Error naming the address
 int local_port(const Socket& s);
-Socket connect_tcp(const Endpoint& where);                   // throws Error naming the address
+Socket connect_tcp(const Endpoint& where);  // throws Error naming the address
 // The next connection on a listening socket (invalid when none is pending).
 // Both ends of every connection have Nagle off: a small frame after a large one
 // (a render's STATUS after its last IMAGE) must not wait for a delayed ACK.

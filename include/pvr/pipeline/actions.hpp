@@ -34,7 +34,8 @@ void dispatch_action(ServingRank& rank, const std::vector<std::uint8_t>& bytes);
 std::vector<std::uint8_t> encode_action(ActionId id, const std::vector<std::uint8_t>& args = {});
 std::vector<std::uint8_t> encode_configure(const FrameJob& job, const std::string& tf_text, const Scene& scene,
                                            const PipelineOptions& options);
-std::vector<std::uint8_t> encode_reframe(std::uint32_t generation, const Rotation& rotation, std::uint32_t image_request_id);
+std::vector<std::uint8_t> encode_reframe(std::uint32_t generation, const Rotation& rotation,
+                                         std::uint32_t image_request_id);
 void decode_reframe(ByteReader& r, std::uint32_t& generation, Rotation& rotation, std::uint32_t& image_request_id);
 // Fills job, tf_text and options, and returns the scene `decode` builds.
 std::unique_ptr<Scene> decode_configure(ByteReader& r, const SceneDecoder& decode, FrameJob& job, std::string& tf_text,

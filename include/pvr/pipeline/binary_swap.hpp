@@ -22,10 +22,10 @@ namespace pvr {
 struct SwapStep {
   enum class Kind { Exchange, SendAway, Receive };
   Kind kind = Kind::Exchange;
-  int node = 0;              // the BSP node composited at
-  bool lower_side = false;   // this rank's leaves are under children[0]
-  int peer = -1;             // Exchange, Receive: the leaf whose piece comes in
-  PixelRect keep;            // Exchange, Receive: the rows held afterwards
+  int node = 0;                                  // the BSP node composited at
+  bool lower_side = false;                       // this rank's leaves are under children[0]
+  int peer = -1;                                 // Exchange, Receive: the leaf whose piece comes in
+  PixelRect keep;                                // Exchange, Receive: the rows held afterwards
   std::vector<std::pair<int, PixelRect>> sends;  // Exchange, SendAway: (leaf, rows) sent
 };
 
@@ -63,8 +63,8 @@ class BinarySwap : public CompositingStrategy {
   PipelineContext& ctx_;
   int cluster_, leaf_;
   SwapSchedule schedule_;
-  std::deque<FrameState> frames_;                                   // in frame order
-  std::map<std::pair<std::uint32_t, int>, SubImage> arrived_;        // (frame, node) -> piece
+  std::deque<FrameState> frames_;                              // in frame order
+  std::map<std::pair<std::uint32_t, int>, SubImage> arrived_;  // (frame, node) -> piece
   nlohmann::json records_ = nlohmann::json::array();
   std::uint64_t buffer_bytes_ = 0, buffer_bytes_peak_ = 0;
 };

@@ -28,7 +28,7 @@ inline constexpr EnumNames<ClusterKind, 3> kClusterKindNames{
 
 struct ClusterSpec {
   ClusterKind kind = ClusterKind::Render;
-  int size = 0;   // 0: default (compositing clusters only)
+  int size = 0;  // 0: default (compositing clusters only)
   int group = 0;
 };
 

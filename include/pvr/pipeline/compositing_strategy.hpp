@@ -26,7 +26,8 @@ namespace pvr {
 
 enum class Compositing { Tree, BinarySwap, Scanlines };
 inline constexpr EnumNames<Compositing, 3> kCompositingNames{
-    "compositing", {{{Compositing::Tree, "tree"}, {Compositing::BinarySwap, "binary-swap"}, {Compositing::Scanlines, "scanlines"}}}};
+    "compositing",
+    {{{Compositing::Tree, "tree"}, {Compositing::BinarySwap, "binary-swap"}, {Compositing::Scanlines, "scanlines"}}}};
 std::string to_string(Compositing c);
 
 struct PipelineContext;

@@ -22,9 +22,9 @@ enum class FragmentRouting { ByRegion, ByScanline };
 
 struct LeafFrameStats {
   double wall_seconds = 0, cpu_seconds = 0;
-  std::uint64_t samples = 0;  // the leaf's own unit of work (ray samples, segments, ...)
-  std::uint64_t fragments = 0;  // fragments made (render_fragments) or merged (merge_fragments)
-  std::uint64_t pixels_covered = 0;  // render_fragments: pixels some fragment covers
+  std::uint64_t samples = 0;           // the leaf's own unit of work (ray samples, segments, ...)
+  std::uint64_t fragments = 0;         // fragments made (render_fragments) or merged (merge_fragments)
+  std::uint64_t pixels_covered = 0;    // render_fragments: pixels some fragment covers
   std::uint64_t footprint_pixels = 0;  // render_fragments: their bounding rectangle (what a leaf image would send)
 };
 
@@ -61,7 +61,8 @@ class LeafRenderer {
   // (ByScanline) on `rows` (the piece's, or their part this leaf owns) from
   // every leaf's fragments for it (element l from leaf l, this one's
   // included); throws Error for malformed fragments.
-  virtual SubImage merge_fragments(const std::vector<std::vector<std::uint8_t>>&, PixelRect /*rows*/, LeafFrameStats&) const {
+  virtual SubImage merge_fragments(const std::vector<std::vector<std::uint8_t>>&, PixelRect /*rows*/,
+                                   LeafFrameStats&) const {
     return {};
   }
 };

@@ -24,8 +24,8 @@ namespace pvr {
 class Outbox {
  public:
   void send(int dest, int tag, std::vector<std::uint8_t> bytes);
-  void poll();      // frees completed sends
-  void drain();     // waits for every send
+  void poll();   // frees completed sends
+  void drain();  // waits for every send
   std::uint64_t bytes_sent() const { return bytes_sent_; }
   ~Outbox() { drain(); }
 
@@ -52,8 +52,8 @@ struct PipelineContext {
   // Set once the data is loaded: the whole volume's shape and each render cluster's tree.
   glm::ivec3 dims{0};
   glm::dvec3 spacing{1.0};
-  glm::dvec3 centre{0.0};      // the grid's centre in the data's coordinates
-  std::vector<BspTree> trees;  // per render cluster
+  glm::dvec3 centre{0.0};                   // the grid's centre in the data's coordinates
+  std::vector<BspTree> trees;               // per render cluster
   std::vector<std::vector<int>> bfs_index;  // per cluster: node -> breadth-first index among internal nodes
   std::map<std::uint32_t, Camera> cameras;  // frames announced and not yet finished
   Outbox outbox;

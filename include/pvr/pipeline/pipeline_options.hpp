@@ -14,15 +14,15 @@ namespace pvr {
 struct PipelineOptions {
   std::vector<ClusterSpec> clusters;  // empty: the default layout for the ranks mpirun gave
   Compositing compositing = Compositing::Tree;
-  int tokens = 2;                     // sub-images a child may send ahead of its parent (tree)
-  int frames_in_flight = 4;           // the master's window limit (slow start from 1)
-  std::uint64_t memory_cap_bytes = 0; // per rendering rank; 0: no cap
-  bool discard = false;               // collector drops frames (performance runs)
+  int tokens = 2;                      // sub-images a child may send ahead of its parent (tree)
+  int frames_in_flight = 4;            // the master's window limit (slow start from 1)
+  std::uint64_t memory_cap_bytes = 0;  // per rendering rank; 0: no cap
+  bool discard = false;                // collector drops frames (performance runs)
   // pvr serve: the collector sends each frame as an IMAGE message to this
   // HOST:PORT (the pvrd session) instead of writing files; empty: files.
   std::string image_uplink;
-  std::uint32_t image_request_id = 0; // the RENDER request the images answer
-  bool image_rle = true;              // RLE-coded IMAGE payloads, or raw RGB8
+  std::uint32_t image_request_id = 0;  // the RENDER request the images answer
+  bool image_rle = true;               // RLE-coded IMAGE payloads, or raw RGB8
   // Throws InputError when a knob is out of its table's range.
   void validate() const;
 };

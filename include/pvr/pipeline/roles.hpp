@@ -42,7 +42,7 @@ class RendererRole {
   bool step_exchange(CompositingStrategy& compositing);
   bool merge_a_complete_piece();
   void render_piece(std::uint32_t frame, int piece);
-  int pieces() const;                 // pieces of rows a band's fragments go in
+  int pieces() const;  // pieces of rows a band's fragments go in
   PixelRect piece_rows(int piece) const;
   FragmentRouting routing() const;
   PipelineContext& ctx_;
@@ -60,9 +60,9 @@ class RendererRole {
     SubImage image;  // the merged pieces so far
     int merged = 0;
   };
-  std::map<std::uint32_t, Exchange> exchanges_;  // frames with fragments here
-  std::deque<std::uint32_t> rendered_;           // frames this rank renders or rendered, not yet handed on
-  int next_piece_ = 0;                           // of rendered_.back()
+  std::map<std::uint32_t, Exchange> exchanges_;         // frames with fragments here
+  std::deque<std::uint32_t> rendered_;                  // frames this rank renders or rendered, not yet handed on
+  int next_piece_ = 0;                                  // of rendered_.back()
   std::map<std::uint32_t, std::size_t> frame_records_;  // frame -> its entry in frames_
   nlohmann::json frames_ = nlohmann::json::array();
   std::uint64_t image_bytes_peak_ = 0;

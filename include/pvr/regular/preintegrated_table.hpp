@@ -66,7 +66,7 @@ class PreintegratedTable {
   Entry inside(float s_front, float s_back, float fraction) const;
   int bins_ = 0;  // per side
   float lo_ = 0, hi_ = 0, scale_ = 0;
-  Entry below_{}, above_{};  // a whole step held at the first or the last control point
+  Entry below_{}, above_{};     // a whole step held at the first or the last control point
   std::vector<Entry> entries_;  // [front bin][back bin]
   std::vector<float> depth_;    // the entries' optical depths, for partial stretches
 };

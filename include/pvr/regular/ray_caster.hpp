@@ -17,8 +17,8 @@
 #include "pvr/core/transfer_table.hpp"
 #include "pvr/core/volume.hpp"
 #include "pvr/regular/preintegrated_table.hpp"
-#include "pvr/regular/volume_render_settings.hpp"
 #include "pvr/regular/supervoxel_grid.hpp"
+#include "pvr/regular/volume_render_settings.hpp"
 #include "pvr/regular/voxel_quantization.hpp"
 
 namespace pvr {
@@ -83,8 +83,8 @@ class RayCaster {
   double last_sample_index(const Camera& camera) const;
 
   template <class Real, class Voxel, class Classifier, Shading kShading, bool kPresence>
-  void render_tiles(const Camera& camera, PixelRect rect, const Classifier& classify, Image& image, VolumeFrameStats& stats,
-                    const ProgressCallback& progress) const;
+  void render_tiles(const Camera& camera, PixelRect rect, const Classifier& classify, Image& image,
+                    VolumeFrameStats& stats, const ProgressCallback& progress) const;
   void dispatch_render(const Camera& camera, PixelRect rect, Image& image, VolumeFrameStats& stats,
                        const ProgressCallback& progress) const;
 

@@ -47,7 +47,7 @@ struct Axis {
 // caster and not in the float one, and their images, equal bit for bit
 // (test_voxel_types), differed in the last bit.
 [[gnu::noinline]] inline bool clip_to_full_box(const SupervoxelGrid& grid, const Axis axis[3], double& t_enter,
-                                                double& t_exit) {
+                                               double& t_exit) {
   const glm::ivec3 box_lo = grid.full_box_lo(), box_hi = grid.full_box_hi(), counts = grid.counts();
   for (int a = 0; a < 3; ++a) {
     if (box_lo[a] > box_hi[a]) return false;  // nothing is full
@@ -122,7 +122,8 @@ void for_each_full_interval(const SupervoxelGrid& grid, glm::dvec3 origin, glm::
     }
     double nx = next[0], ny = next[1], nz = next[2];
     int left_x = left[0], left_y = left[1], left_z = left[2];
-    const double delta_x = std::abs(axis[0].inv_dq), delta_y = std::abs(axis[1].inv_dq), delta_z = std::abs(axis[2].inv_dq);
+    const double delta_x = std::abs(axis[0].inv_dq), delta_y = std::abs(axis[1].inv_dq),
+                 delta_z = std::abs(axis[2].inv_dq);
     const std::ptrdiff_t step_x = axis[0].step, step_y = axis[1].step * stride[1], step_z = axis[2].step * stride[2];
     double t = t0;
     while (t < t1) {

@@ -15,15 +15,23 @@ template <class Real, class Voxel = float>
 struct VolumeSampler {
   const Voxel* values;
   int nx, ny, nz;
-  std::size_t sy, sz;         // strides of y and z in the block
-  Real ox, oy, oz;            // block offset
-  Real max_x, max_y, max_z;   // the whole volume's last index (clamping is global)
+  std::size_t sy, sz;        // strides of y and z in the block
+  Real ox, oy, oz;           // block offset
+  Real max_x, max_y, max_z;  // the whole volume's last index (clamping is global)
 
   VolumeSampler(const Volume& block, glm::ivec3 offset, glm::ivec3 global_dims)
-      : values(typed_voxels<Voxel>(block)), nx(block.dims.x), ny(block.dims.y), nz(block.dims.z),
-        sy(std::size_t(block.dims.x)), sz(std::size_t(block.dims.x) * block.dims.y),
-        ox(Real(offset.x)), oy(Real(offset.y)), oz(Real(offset.z)),
-        max_x(Real(global_dims.x - 1)), max_y(Real(global_dims.y - 1)), max_z(Real(global_dims.z - 1)) {}
+      : values(typed_voxels<Voxel>(block)),
+        nx(block.dims.x),
+        ny(block.dims.y),
+        nz(block.dims.z),
+        sy(std::size_t(block.dims.x)),
+        sz(std::size_t(block.dims.x) * block.dims.y),
+        ox(Real(offset.x)),
+        oy(Real(offset.y)),
+        oz(Real(offset.z)),
+        max_x(Real(global_dims.x - 1)),
+        max_y(Real(global_dims.y - 1)),
+        max_z(Real(global_dims.z - 1)) {}
 
   explicit VolumeSampler(const Volume& v) : VolumeSampler(v, glm::ivec3(0), v.dims) {}
 

@@ -34,14 +34,14 @@ inline constexpr EnumNames<VoxelPrecision, 2> kVoxelPrecisionNames{
     "voxel precision", {{{VoxelPrecision::Stored, "stored"}, {VoxelPrecision::UInt16, "u16"}}}};
 
 struct VolumeRenderSettings {
-  double step = 0.5;         // sample spacing, voxel units (the smallest voxel spacing)
-  bool presence = true;      // PARC: sample only inside full supervoxels
-  int supervoxel = 4;        // supervoxel edge k in voxel cells
+  double step = 0.5;     // sample spacing, voxel units (the smallest voxel spacing)
+  bool presence = true;  // PARC: sample only inside full supervoxels
+  int supervoxel = 4;    // supervoxel edge k in voxel cells
   ExponentialModel exponential = ExponentialModel::Exact;
-  double ert = 0.995;        // early ray termination once opacity reaches this; >= 1 disables
+  double ert = 0.995;  // early ray termination once opacity reaches this; >= 1 disables
   Shading shading = Shading::None;
   Classification classification = Classification::Post;
-  bool reference = false;    // see reference(): the yardstick for every fast mode
+  bool reference = false;  // see reference(): the yardstick for every fast mode
   // Pre-integrated unshaded rays eight at a time where the build has AVX2
   // (preintegrated_packets.hpp); off: one at a time, the same integral.
   bool ray_packets = true;
@@ -64,10 +64,10 @@ double reference_step(double step);
 const KnobTable<VolumeRenderSettings>& volume_knobs();
 
 struct VolumeFrameStats {
-  std::uint64_t rays = 0;                  // rays that met the volume's box
-  std::uint64_t samples = 0;               // trilinear samples taken
+  std::uint64_t rays = 0;     // rays that met the volume's box
+  std::uint64_t samples = 0;  // trilinear samples taken
   std::uint64_t rays_terminated_early = 0;
-  std::uint64_t rays_in_packets = 0;       // of the rays, those cast eight at a time
+  std::uint64_t rays_in_packets = 0;  // of the rays, those cast eight at a time
   std::uint64_t full_supervoxels = 0;
   std::uint64_t supervoxels = 0;
   double wall_seconds = 0;

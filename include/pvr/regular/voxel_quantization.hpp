@@ -12,8 +12,8 @@
 namespace pvr {
 
 struct QuantizedVolume {
-  Volume volume;                     // UInt16: round((value - offset) * scale)
-  double offset = 0.0, scale = 1.0;  // scale = 65535 / (max - min)
+  Volume volume;                                           // UInt16: round((value - offset) * scale)
+  double offset = 0.0, scale = 1.0;                        // scale = 65535 / (max - min)
   TransferFunction map(const TransferFunction& tf) const;  // the same function of the copy's values
 };
 

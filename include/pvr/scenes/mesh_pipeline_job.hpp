@@ -3,8 +3,8 @@
 // pipeline (Chapter 5) as a MeshScene: sub-meshes on the rendering ranks,
 // stencils to the regions' ranks, then the same compositing and collector as
 // volumes. Same image as run_mesh_render_job within a tolerance.
-#include "pvr/irregular/parallel/mesh_partition.hpp"
 #include "pvr/irregular/mesh_render_job.hpp"
+#include "pvr/irregular/parallel/mesh_partition.hpp"
 #include "pvr/pipeline/pipeline_job.hpp"
 
 namespace pvr {

@@ -13,13 +13,13 @@
 #include <string>
 #include <vector>
 
-#include "pvr/irregular/parallel/mesh_partition.hpp"
-#include "pvr/irregular/sweep/mesh_render_settings.hpp"
 #include "pvr/irregular/integration/segment_integration.hpp"
 #include "pvr/irregular/mesh/mesh_source.hpp"
 #include "pvr/irregular/mesh/tet_box_tree.hpp"
 #include "pvr/irregular/mesh/tet_mesh.hpp"
 #include "pvr/irregular/mesh/vtk_xml_mesh.hpp"
+#include "pvr/irregular/parallel/mesh_partition.hpp"
+#include "pvr/irregular/sweep/mesh_render_settings.hpp"
 #include "pvr/pipeline/scene.hpp"
 
 namespace pvr {
@@ -65,7 +65,7 @@ class MeshScene : public Scene {
   std::vector<std::pair<glm::dvec3, glm::dvec3>> piece_boxes_;  // each piece's points' box
   nlohmann::json reads_;
   std::shared_ptr<const TetMesh> mesh_;
-  std::vector<MeshPartition> partitions_;  // per rendering cluster, on the data-reading rank
+  std::vector<MeshPartition> partitions_;      // per rendering cluster, on the data-reading rank
   double unit_length_ = 0, table_length_ = 1;  // the whole mesh's, for every sub-mesh
 };
 
@@ -88,7 +88,8 @@ class MeshLeaf : public LeafRenderer {
 
   bool exchanges_fragments() const override { return true; }
   std::vector<std::vector<std::uint8_t>> render_fragments(const Camera& camera, PixelRect band, PixelRect rows,
-                                                          FragmentRouting routing, LeafFrameStats& stats) const override;
+                                                          FragmentRouting routing,
+                                                          LeafFrameStats& stats) const override;
   SubImage merge_fragments(const std::vector<std::vector<std::uint8_t>>& parts, PixelRect rows,
                            LeafFrameStats& stats) const override;
 

@@ -62,8 +62,8 @@ class VolumeScene : public Scene {
 // voxels) and the caster over it, sampling in the whole volume's coordinates.
 class VolumeLeaf : public LeafRenderer {
  public:
-  VolumeLeaf(Volume block_data, const VolumeBlock& block, const TransferFunction& tf, const VolumeRenderSettings& settings,
-             PieceReads reads = {});
+  VolumeLeaf(Volume block_data, const VolumeBlock& block, const TransferFunction& tf,
+             const VolumeRenderSettings& settings, PieceReads reads = {});
   PixelRect footprint(const Camera& camera) const override { return caster_->footprint(camera); }
   Image render(const Camera& camera, PixelRect rect, LeafFrameStats& stats) const override;
   std::uint64_t data_bytes() const override { return data_.bytes(); }

@@ -16,8 +16,8 @@ class LauncherReport {
   std::optional<std::string> summary() const;
 
  private:
-  std::string rank_death_;  // "rank 2 (on node vm) died of signal 9 (Killed)"
-  long slots_wanted_ = 0;   // from "not enough slots ... to satisfy the N slots"
+  std::string rank_death_;   // "rank 2 (on node vm) died of signal 9 (Killed)"
+  long slots_wanted_ = 0;    // from "not enough slots ... to satisfy the N slots"
   std::string failed_rank_;  // "rank 3 exited with status 1" (mpirun's "process rank N ... exited")
 };
 

@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
+#include "pvr/irregular/mesh_render_job.hpp"
 #include "pvr/net/messages.hpp"
 #include "pvr/pipeline/pipeline_options.hpp"
-#include "pvr/irregular/mesh_render_job.hpp"
 #include "pvr/regular/volume_render_job.hpp"
 #include "pvr/scenes/mesh_scene.hpp"
 #include "pvr/scenes/volume_scene.hpp"
@@ -24,9 +24,9 @@ struct SessionOption {
 const std::vector<SessionOption>& session_options();
 
 struct SessionSettings {
-  VolumeRenderJob job;               // the frames, the view and (for volumes) the ray caster's knobs
-  VolumePartitioning partitioning;   // for volumes: -balance content|naive, -balance-supervoxel
-  MeshSceneSettings mesh;            // for meshes: -q, -field, -stride, the sweep's knobs and -balance vertices|work
+  VolumeRenderJob job;              // the frames, the view and (for volumes) the ray caster's knobs
+  VolumePartitioning partitioning;  // for volumes: -balance content|naive, -balance-supervoxel
+  MeshSceneSettings mesh;           // for meshes: -q, -field, -stride, the sweep's knobs and -balance vertices|work
   PipelineOptions pipeline;
   int nodes = 0;  // ranks for the renderer; 0: what the clusters need, or pvrd's default
   bool rle = true;

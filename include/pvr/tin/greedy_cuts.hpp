@@ -8,8 +8,8 @@
 // as they are made; only the polygons' boundaries are held.
 #include <array>
 #include <functional>
-#include <vector>
 #include <string>
+#include <vector>
 
 #include "pvr/io/height_field.hpp"
 #include "pvr/tin/tin.hpp"
@@ -45,12 +45,12 @@ struct GreedyCutsStats {
   std::size_t fallbacks = 0;
   double worst_fallback_deviation = 0;
   std::size_t fallbacks_over_epsilon_at_grid_points = 0;  // of those, ears not even weakly feasible
-  bool made_by_strong_pass = false;   // weak with keep_smaller_strong: the strong pass won
+  bool made_by_strong_pass = false;                       // weak with keep_smaller_strong: the strong pass won
   std::size_t other_pass_triangles = 0;
-  std::size_t strong_passes = 0;      // strong: passes made to get rid of the dead ends
+  std::size_t strong_passes = 0;              // strong: passes made to get rid of the dead ends
   std::vector<std::array<int, 4>> dead_ends;  // boxes of the polygons a fallback ear was taken in
-  std::size_t cut_columns = 0;            // columns cut to open NODATA holes
-  std::size_t peak_polygon_vertices = 0;  // the working memory, beyond the height array
+  std::size_t cut_columns = 0;                // columns cut to open NODATA holes
+  std::size_t peak_polygon_vertices = 0;      // the working memory, beyond the height array
   std::size_t peak_polygon_bytes = 0;
 };
 

@@ -26,21 +26,21 @@
 namespace pvr {
 
 struct TinCheck {
-  std::size_t points = 0;             // valid grid points in the domain
-  std::size_t isolated = 0;           // valid points in no valid grid triangle (not coverable)
-  std::size_t unmatched_edges = 0;    // edge-balance defects: gaps, overlaps or spill over the domain's boundary
-  std::size_t uncovered = 0;          // valid points in no triangle (gaps)
-  std::size_t overlapped = 0;         // points owned by more than one triangle (overlaps)
-  std::size_t covered_nodata = 0;     // NODATA points inside a triangle (the TIN must leave holes)
-  std::size_t t_junctions = 0;        // vertices lying inside another triangle's edge
-  std::size_t degenerate = 0;         // zero-area, clockwise or out-of-grid triangles, invalid vertices
-  double max_error = 0;               // max |TIN - H| over valid grid points (weak feasibility)
+  std::size_t points = 0;           // valid grid points in the domain
+  std::size_t isolated = 0;         // valid points in no valid grid triangle (not coverable)
+  std::size_t unmatched_edges = 0;  // edge-balance defects: gaps, overlaps or spill over the domain's boundary
+  std::size_t uncovered = 0;        // valid points in no triangle (gaps)
+  std::size_t overlapped = 0;       // points owned by more than one triangle (overlaps)
+  std::size_t covered_nodata = 0;   // NODATA points inside a triangle (the TIN must leave holes)
+  std::size_t t_junctions = 0;      // vertices lying inside another triangle's edge
+  std::size_t degenerate = 0;       // zero-area, clockwise or out-of-grid triangles, invalid vertices
+  double max_error = 0;             // max |TIN - H| over valid grid points (weak feasibility)
   double rms_error = 0;
-  double max_error_continuous = 0;    // also at triangle-edge / grid-edge crossings (strong feasibility)
+  double max_error_continuous = 0;  // also at triangle-edge / grid-edge crossings (strong feasibility)
   double min_angle_degrees = 180;
-  std::size_t slivers = 0;            // triangles whose smallest angle is under the sliver limit
+  std::size_t slivers = 0;                       // triangles whose smallest angle is under the sliver limit
   std::vector<std::size_t> min_angle_histogram;  // triangles per 5-degree bin of smallest angle
-  std::string first_problem;          // a readable description of the first defect found
+  std::string first_problem;                     // a readable description of the first defect found
 
   bool covers_exactly_once() const {
     return uncovered == 0 && overlapped == 0 && covered_nodata == 0 && t_junctions == 0 && degenerate == 0 &&

@@ -23,8 +23,8 @@
 namespace pvr {
 
 struct TinDecimationOptions : TinOptions {
-  bool flips = true;     // data-dependent edge flips between rounds
-  int max_rounds = 6;    // rounds of (removals, flips); each stops when nothing more goes
+  bool flips = true;   // data-dependent edge flips between rounds
+  int max_rounds = 6;  // rounds of (removals, flips); each stops when nothing more goes
   // Anytime: the TIN is valid after every removal, so the pass may stop at a
   // deadline and hand over what it has (infinite: run to the end).
   double seconds_budget = std::numeric_limits<double>::infinity();
@@ -56,6 +56,7 @@ class TinDecimator {
 };
 
 // Convenience (tests): decimate a TIN in memory.
-Tin decimate_tin(const HeightField& dem, const Tin& tin, const TinDecimationOptions& options, TinDecimationStats* stats = nullptr);
+Tin decimate_tin(const HeightField& dem, const Tin& tin, const TinDecimationOptions& options,
+                 TinDecimationStats* stats = nullptr);
 
 }  // namespace pvr

@@ -18,8 +18,10 @@ namespace pvr {
 // decimation: a TIN made by another method (its start), then decimated
 // (tin_decimation.hpp); the default, for it makes the smallest TINs.
 enum class TinMethod { GreedyCuts, Insertion, Decimation };
-inline constexpr EnumNames<TinMethod, 3> kTinMethodNames{
-    "method", {{{TinMethod::GreedyCuts, "greedy-cuts"}, {TinMethod::Insertion, "insertion"}, {TinMethod::Decimation, "decimation"}}}};
+inline constexpr EnumNames<TinMethod, 3> kTinMethodNames{"method",
+                                                         {{{TinMethod::GreedyCuts, "greedy-cuts"},
+                                                           {TinMethod::Insertion, "insertion"},
+                                                           {TinMethod::Decimation, "decimation"}}}};
 // What decimation may start from.
 inline constexpr EnumNames<TinMethod, 2> kTinStartNames{
     "start", {{{TinMethod::GreedyCuts, "greedy-cuts"}, {TinMethod::Insertion, "insertion"}}}};
@@ -44,10 +46,10 @@ struct TinJob {
   // every step): the smallest TIN within a time budget.
   double time_budget_seconds = std::numeric_limits<double>::infinity();
   GreedyCutsTuning greedy_cuts;
-  bool check = true;          // with --stats: run the checker (keeps the triangles)
+  bool check = true;  // with --stats: run the checker (keeps the triangles)
   bool georef = false;
   bool quiet = false;
-  bool previews = false;      // sessions: each level's preview streamed as an image (TinStream::preview)
+  bool previews = false;  // sessions: each level's preview streamed as an image (TinStream::preview)
 };
 
 // The knobs, in the order pvrsh lists them: check (sessions: 0|1; the command

@@ -17,9 +17,9 @@ namespace pvr {
 // What making one level's TIN gave.
 struct TinMade {
   std::size_t triangles = 0;
-  std::size_t vertices = 0;       // when the method counts them (decimation); else 0
-  std::size_t working_bytes = 0;  // the method's peak memory beyond the DEM
-  Feasibility feasibility = Feasibility::Weak;  // what the TIN holds to
+  std::size_t vertices = 0;                         // when the method counts them (decimation); else 0
+  std::size_t working_bytes = 0;                    // the method's peak memory beyond the DEM
+  Feasibility feasibility = Feasibility::Weak;      // what the TIN holds to
   nlohmann::json stats = nlohmann::json::object();  // the method's own --stats keys (operations, ...)
   std::vector<std::string> warnings;                // for the summary line
 };

@@ -13,7 +13,8 @@ ExtinctionModel::ExtinctionModel(const TransferFunction& tf, double unit_length)
   if (!(unit_length > 0.0) || !std::isfinite(unit_length)) throw InputError("--unit-length must be a positive number");
   for (const ControlPoint& p : tf.points())
     points_.push_back({p.scalar, p.colour, differential_opacity(p.opacity) / unit_length});
-  for (std::size_t i = 0; i + 1 < points_.size(); ++i) per_scalar_.push_back(1.0 / (points_[i + 1].scalar - points_[i].scalar));
+  for (std::size_t i = 0; i + 1 < points_.size(); ++i)
+    per_scalar_.push_back(1.0 / (points_[i + 1].scalar - points_[i].scalar));
 }
 
 namespace {
@@ -48,17 +49,18 @@ Rgba rgba(const glm::dvec3& c, double a) { return {c.r, c.g, c.b, a}; }
 Rgba integrate_exact(const ExtinctionModel& model, double s0, double s1, double length) {
   Rgba out;
   if (!(length > 0.0)) return out;
-  for_each_piece(model, s0, s1, length, [&](const ExtinctionModel::Point& a, const ExtinctionModel::Point& b, double l) {
-    // Transmittance T(u) = exp(-(ta u + (tb - ta) u^2 / (2l))). Integrating
-    // c tau T by parts: colour = c_a (1 - J/l) + c_b (J/l - T(l)), J = int T.
-    const double depth = 0.5 * (a.extinction + b.extinction) * l;
-    if (!(depth > 0.0)) return;
-    double one_minus = 0;
-    transmittance_integral(a.extinction, (b.extinction - a.extinction) / (2.0 * l), l, &one_minus);
-    const double alpha = opacity_of_depth(depth);
-    const double wa = std::clamp(one_minus / l, 0.0, alpha), wb = alpha - wa;
-    composite_over(out, rgba(a.colour * wa + b.colour * wb, alpha));
-  });
+  for_each_piece(model, s0, s1, length,
+                 [&](const ExtinctionModel::Point& a, const ExtinctionModel::Point& b, double l) {
+                   // Transmittance T(u) = exp(-(ta u + (tb - ta) u^2 / (2l))). Integrating
+                   // c tau T by parts: colour = c_a (1 - J/l) + c_b (J/l - T(l)), J = int T.
+                   const double depth = 0.5 * (a.extinction + b.extinction) * l;
+                   if (!(depth > 0.0)) return;
+                   double one_minus = 0;
+                   transmittance_integral(a.extinction, (b.extinction - a.extinction) / (2.0 * l), l, &one_minus);
+                   const double alpha = opacity_of_depth(depth);
+                   const double wa = std::clamp(one_minus / l, 0.0, alpha), wb = alpha - wa;
+                   composite_over(out, rgba(a.colour * wa + b.colour * wb, alpha));
+                 });
   return out;
 }
 
@@ -69,25 +71,26 @@ Rgba reference_integral(const ExtinctionModel& model, double s0, double s1, doub
                                                      0.17392742256872693};
   Rgba out;
   if (!(length > 0.0)) return out;
-  for_each_piece(model, s0, s1, length, [&](const ExtinctionModel::Point& a, const ExtinctionModel::Point& b, double l) {
-    const double depth = 0.5 * (a.extinction + b.extinction) * l;
-    const int steps = int(std::clamp(std::ceil(depth * 64.0), 4.0, 65536.0));
-    const double h = l / steps;
-    for (int i = 0; i < steps; ++i) {
-      const double f0 = double(i) / steps, f1 = double(i + 1) / steps;
-      const double t0 = a.extinction + (b.extinction - a.extinction) * f0;
-      const double t1 = a.extinction + (b.extinction - a.extinction) * f1;
-      const glm::dvec3 c0 = a.colour + (b.colour - a.colour) * f0, c1 = a.colour + (b.colour - a.colour) * f1;
-      glm::dvec3 colour{0};
-      for (std::size_t k = 0; k < kNodes.size(); ++k) {
-        const double u = kNodes[k] * h;
-        const double tau = t0 + (t1 - t0) * kNodes[k];
-        const double optical = t0 * u + (t1 - t0) * u * u / (2.0 * h);
-        colour += (c0 + (c1 - c0) * kNodes[k]) * (tau * std::exp(-optical) * kWeights[k] * h);
-      }
-      composite_over(out, rgba(colour, -std::expm1(-0.5 * (t0 + t1) * h)));
-    }
-  });
+  for_each_piece(
+      model, s0, s1, length, [&](const ExtinctionModel::Point& a, const ExtinctionModel::Point& b, double l) {
+        const double depth = 0.5 * (a.extinction + b.extinction) * l;
+        const int steps = int(std::clamp(std::ceil(depth * 64.0), 4.0, 65536.0));
+        const double h = l / steps;
+        for (int i = 0; i < steps; ++i) {
+          const double f0 = double(i) / steps, f1 = double(i + 1) / steps;
+          const double t0 = a.extinction + (b.extinction - a.extinction) * f0;
+          const double t1 = a.extinction + (b.extinction - a.extinction) * f1;
+          const glm::dvec3 c0 = a.colour + (b.colour - a.colour) * f0, c1 = a.colour + (b.colour - a.colour) * f1;
+          glm::dvec3 colour{0};
+          for (std::size_t k = 0; k < kNodes.size(); ++k) {
+            const double u = kNodes[k] * h;
+            const double tau = t0 + (t1 - t0) * kNodes[k];
+            const double optical = t0 * u + (t1 - t0) * u * u / (2.0 * h);
+            colour += (c0 + (c1 - c0) * kNodes[k]) * (tau * std::exp(-optical) * kWeights[k] * h);
+          }
+          composite_over(out, rgba(colour, -std::expm1(-0.5 * (t0 + t1) * h)));
+        }
+      });
   return out;
 }
 
@@ -108,8 +111,8 @@ PreintegrationTable::PreintegrationTable(const ExtinctionModel& model, double ta
       const double k = a > 1e-300 ? 1.0 / a : 0.0;
       const double depth = -std::log1p(-a);
       // Vanishing opacity: the colour's limit is the emission ratio c, kept from the integral.
-      table_[std::size_t(i) * size + j] = a > 1e-300 ? glm::vec4(v.r * k, v.g * k, v.b * k, depth)
-                                                     : glm::vec4(model.at(lo_ + i / scale_).colour, 0.0f);
+      table_[std::size_t(i) * size + j] =
+          a > 1e-300 ? glm::vec4(v.r * k, v.g * k, v.b * k, depth) : glm::vec4(model.at(lo_ + i / scale_).colour, 0.0f);
     }
 }
 

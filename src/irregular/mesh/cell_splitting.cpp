@@ -11,7 +11,8 @@ struct CellFaces {
   int sizes[6];
   int v[6][4];
 };
-constexpr CellFaces kHexFaces{6, {4, 4, 4, 4, 4, 4}, {{0, 1, 2, 3}, {4, 5, 6, 7}, {0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}}};
+constexpr CellFaces kHexFaces{
+    6, {4, 4, 4, 4, 4, 4}, {{0, 1, 2, 3}, {4, 5, 6, 7}, {0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}}};
 constexpr CellFaces kWedgeFaces{5, {3, 3, 4, 4, 4}, {{0, 1, 2}, {3, 4, 5}, {0, 1, 4, 3}, {1, 2, 5, 4}, {2, 0, 3, 5}}};
 constexpr CellFaces kPyramidFaces{5, {4, 3, 3, 3, 3}, {{0, 1, 2, 3}, {0, 1, 4}, {1, 2, 4}, {2, 3, 4}, {3, 0, 4}}};
 

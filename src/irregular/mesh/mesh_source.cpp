@@ -11,7 +11,8 @@ const KnobTable<MeshSource>& mesh_source_knobs() {
     Knob<S> field = text_knob<S>({.name = "field", .help = "PLOT3D quantity of the --q file"}, &S::field,
                                  [](const std::string& v, const Spelling& sp) {
                                    const std::vector<std::string> names(kPlot3dFields.begin(), kPlot3dFields.end());
-                                   if (std::find(names.begin(), names.end(), v) == names.end()) throw sp.refuse_choice(names, v);
+                                   if (std::find(names.begin(), names.end(), v) == names.end())
+                                     throw sp.refuse_choice(names, v);
                                    return v;
                                  });
     field.kind = KnobKind::Choice;
@@ -20,7 +21,8 @@ const KnobTable<MeshSource>& mesh_source_knobs() {
         text_knob<S>({.name = "q", .help = "PLOT3D Q file (on the renderer's machine): the dataset is its XYZ grid"},
                      &S::q_file, [](const std::string& v, const Spelling&) { return trim(v); }),
         field,
-        integer_knob<S>({.name = "stride", .help = "PLOT3D: keep every Nth grid line (a coarser mesh)",
+        integer_knob<S>({.name = "stride",
+                         .help = "PLOT3D: keep every Nth grid line (a coarser mesh)",
                          .expected = "a stride in 1..1048576"},
                         &S::stride, 1, 1 << 20),
     };
@@ -30,7 +32,8 @@ const KnobTable<MeshSource>& mesh_source_knobs() {
 
 TetMesh load_mesh(const std::string& dataset, const std::string& array, const MeshSource& source) {
   if (!source.q_file.empty()) {
-    if (!array.empty()) throw InputError("--array applies to VTK XML files; a PLOT3D grid's quantity is chosen with --field");
+    if (!array.empty())
+      throw InputError("--array applies to VTK XML files; a PLOT3D grid's quantity is chosen with --field");
     return read_plot3d(dataset, source.q_file, source.field, nullptr, source.stride);
   }
   if (source.stride != 1) throw InputError("--stride applies to PLOT3D grids (with --q) only");

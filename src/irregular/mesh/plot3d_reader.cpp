@@ -30,11 +30,14 @@ struct Dims {
 };
 
 Dims read_dims(const std::vector<std::uint8_t>& b, const std::string& path) {
-  if (b.size() < 12) throw input_error_at_offset(path, 0, "truncated: a PLOT3D file starts with three int32 dimensions");
+  if (b.size() < 12)
+    throw input_error_at_offset(path, 0, "truncated: a PLOT3D file starts with three int32 dimensions");
   const auto d = [&](std::size_t at) {
     const auto v = std::int32_t(big_u32(b, at));
     if (v < 2 || v > (1 << 20)) {
-      throw input_error_at_offset(path, at, "dimension " + std::to_string(v) + " out of range 2..2^20 (is the file big-endian, 3-D, one grid?)");
+      throw input_error_at_offset(
+          path, at,
+          "dimension " + std::to_string(v) + " out of range 2..2^20 (is the file big-endian, 3-D, one grid?)");
     }
     return std::size_t(v);
   };
@@ -45,8 +48,9 @@ Dims read_dims(const std::vector<std::uint8_t>& b, const std::string& path) {
 
 void need(const std::vector<std::uint8_t>& b, std::size_t bytes, const std::string& path, const std::string& what) {
   if (b.size() < bytes) {
-    throw input_error_at_offset(path, b.size(), "truncated: " + what + " needs " + std::to_string(bytes) + " bytes, the file has " +
-                                                    std::to_string(b.size()));
+    throw input_error_at_offset(
+        path, b.size(),
+        "truncated: " + what + " needs " + std::to_string(bytes) + " bytes, the file has " + std::to_string(b.size()));
   }
 }
 
@@ -81,9 +85,10 @@ Dims coarsen(TetMesh& m, std::vector<std::uint8_t>& blanked, const Dims& d, std:
 
 }  // namespace
 
-TetMesh read_plot3d(const std::string& xyz_path, const std::string& q_path, const std::string& field, std::size_t* dropped,
-                    int stride) {
-  if (stride < 1 || stride > 1 << 20) throw InputError("--stride: expected a positive integer, found " + std::to_string(stride));
+TetMesh read_plot3d(const std::string& xyz_path, const std::string& q_path, const std::string& field,
+                    std::size_t* dropped, int stride) {
+  if (stride < 1 || stride > 1 << 20)
+    throw InputError("--stride: expected a positive integer, found " + std::to_string(stride));
   int field_index = -1;
   for (int i = 0; i < int(kPlot3dFields.size()); ++i)
     if (field == kPlot3dFields[std::size_t(i)]) field_index = i;
@@ -106,9 +111,10 @@ TetMesh read_plot3d(const std::string& xyz_path, const std::string& q_path, cons
   const auto q = read_file_bytes(q_path);
   const Dims dq = read_dims(q, q_path);
   if (dq.ni != full.ni || dq.nj != full.nj || dq.nk != full.nk) {
-    throw input_error_at_offset(q_path, 0, "the Q grid is " + std::to_string(dq.ni) + "x" + std::to_string(dq.nj) + "x" +
-                                               std::to_string(dq.nk) + ", the XYZ grid " + std::to_string(full.ni) + "x" +
-                                               std::to_string(full.nj) + "x" + std::to_string(full.nk));
+    throw input_error_at_offset(q_path, 0,
+                                "the Q grid is " + std::to_string(dq.ni) + "x" + std::to_string(dq.nj) + "x" +
+                                    std::to_string(dq.nk) + ", the XYZ grid " + std::to_string(full.ni) + "x" +
+                                    std::to_string(full.nj) + "x" + std::to_string(full.nk));
   }
   need(q, 28 + 20 * n, q_path, "the five Q arrays");
   TetMesh m;
@@ -131,7 +137,9 @@ TetMesh read_plot3d(const std::string& xyz_path, const std::string& q_path, cons
       default: s = e; break;
     }
     if (!std::isfinite(s) && !blanked[i]) {
-      throw input_error_at_offset(q_path, 28 + 4 * i, "point " + std::to_string(i) + ": the " + field + " is not finite (density " + std::to_string(rho) + ")");
+      throw input_error_at_offset(
+          q_path, 28 + 4 * i,
+          "point " + std::to_string(i) + ": the " + field + " is not finite (density " + std::to_string(rho) + ")");
     }
     m.scalars[i] = std::isfinite(s) ? s : 0.0;
   }
@@ -163,7 +171,8 @@ TetMesh read_plot3d(const std::string& xyz_path, const std::string& q_path, cons
         const auto& split = ((i + j + k) % 2 == 0) ? kEven : kOdd;
         for (const auto& t : split) {
           const std::array<std::uint32_t, 4> tet{c[t[0]], c[t[1]], c[t[2]], c[t[3]]};
-          const glm::dvec3 a = m.positions[tet[0]], b = m.positions[tet[1]], cc = m.positions[tet[2]], dd = m.positions[tet[3]];
+          const glm::dvec3 a = m.positions[tet[0]], b = m.positions[tet[1]], cc = m.positions[tet[2]],
+                           dd = m.positions[tet[3]];
           const double v6 = glm::dot(b - a, glm::cross(cc - a, dd - a));
           double longest = 0;
           for (const auto& [p, r] : {std::pair{a, b}, {a, cc}, {a, dd}, {b, cc}, {b, dd}, {cc, dd}})

@@ -14,7 +14,8 @@ TetMesh read_tet_file(const std::string& path) {
   if (in.expect("the magic word TET") != "TET") throw in.error("expected the magic word TET on the first line");
   TetMesh m;
   m.description = path;
-  const long long nv = in.integer("the vertex count", 0, kMaxMeshElements), nt = in.integer("the tetrahedron count", 0, kMaxMeshElements);
+  const long long nv = in.integer("the vertex count", 0, kMaxMeshElements),
+                  nt = in.integer("the tetrahedron count", 0, kMaxMeshElements);
   // "x y z s" and "i j k l": at least 8 characters each.
   check_room(std::uint64_t(nv) + std::uint64_t(nt), 8.0, in.remaining(), path, "the vertices and tetrahedra");
   m.positions.resize(std::size_t(nv));

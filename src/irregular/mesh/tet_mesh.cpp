@@ -81,9 +81,10 @@ void link_faces(TetMesh& m, const std::string& file) {
         if (run > 2) {
           const std::uint32_t c = keys[i + 2].slot;
           const std::array<std::uint32_t, 3> fc = face(m.tets[c / 4], int(c % 4));
-          throw input_error(file, "face (" + std::to_string(fc[0]) + " " + std::to_string(fc[1]) + " " + std::to_string(fc[2]) +
-                                      ") is shared by more than two tetrahedra (" + std::to_string(a / 4) + ", " +
-                                      std::to_string(c / 4) + ", ...): the mesh is not manifold");
+          throw input_error(file, "face (" + std::to_string(fc[0]) + " " + std::to_string(fc[1]) + " " +
+                                      std::to_string(fc[2]) + ") is shared by more than two tetrahedra (" +
+                                      std::to_string(a / 4) + ", " + std::to_string(c / 4) +
+                                      ", ...): the mesh is not manifold");
         }
         m.neighbours[a / 4][a % 4] = std::int32_t(b / 4);
         m.neighbours[b / 4][b % 4] = std::int32_t(a / 4);
@@ -144,8 +145,8 @@ void finish_tet_mesh(TetMesh& m, const std::string& file) {
   require_memory(double(m.tets.size()) * 100.0 + double(m.positions.size()) * 41.0,
                  file + ": " + std::to_string(m.tets.size()) + " tetrahedra");
   if (m.scalars.size() != m.positions.size()) {
-    throw input_error(file, std::to_string(m.positions.size()) + " vertices but " + std::to_string(m.scalars.size()) +
-                                " scalars");
+    throw input_error(
+        file, std::to_string(m.positions.size()) + " vertices but " + std::to_string(m.scalars.size()) + " scalars");
   }
   for (std::size_t i = 0; i < m.positions.size(); ++i) {
     const glm::dvec3 p = m.positions[i];
@@ -164,7 +165,8 @@ void finish_tet_mesh(TetMesh& m, const std::string& file) {
     }
     const glm::dvec3 a = m.positions[tet[0]], b = m.positions[tet[1]], c = m.positions[tet[2]], d = m.positions[tet[3]];
     double longest = 0;
-    for (const auto& [p, q] : {std::pair{a, b}, {a, c}, {a, d}, {b, c}, {b, d}, {c, d}}) longest = std::max(longest, glm::length(q - p));
+    for (const auto& [p, q] : {std::pair{a, b}, {a, c}, {a, d}, {b, c}, {b, d}, {c, d}})
+      longest = std::max(longest, glm::length(q - p));
     const double v6 = six_volume(a, b, c, d);
     if (!(std::abs(v6) > 1e-14 * longest * longest * longest)) {
       throw input_error(file, "tetrahedron " + std::to_string(t) + " (" + std::to_string(tet[0]) + " " +

@@ -27,7 +27,8 @@ TetMesh read_tetgen(const std::string& path) {
     for (long long i = 0; i < n; ++i) {
       const long long index = in.integer("the index of point " + std::to_string(i), 0, kMaxMeshElements);
       if (i == 0) first_index = index;
-      if (index != first_index + i) throw in.error("points must be numbered in order; expected " + std::to_string(first_index + i));
+      if (index != first_index + i)
+        throw in.error("points must be numbered in order; expected " + std::to_string(first_index + i));
       m.positions[std::size_t(i)] = {in.real("x"), in.real("y"), in.real("z")};
       m.scalars[std::size_t(i)] = in.real("the first attribute");
       for (long long a = 1; a < attributes; ++a) in.real("attribute " + std::to_string(a));
@@ -47,7 +48,8 @@ TetMesh read_tetgen(const std::string& path) {
     for (long long t = 0; t < n; ++t) {
       in.integer("the index of tetrahedron " + std::to_string(t), 0, kMaxMeshElements);
       for (long long k = 0; k < per; ++k) {
-        const long long v = in.integer("a node of tetrahedron " + std::to_string(t), first_index, first_index + count - 1);
+        const long long v =
+            in.integer("a node of tetrahedron " + std::to_string(t), first_index, first_index + count - 1);
         if (k < 4) m.tets[std::size_t(t)][std::size_t(k)] = std::uint32_t(v - first_index);  // corner nodes only
       }
       for (long long a = 0; a < attributes; ++a) in.real("a region attribute");

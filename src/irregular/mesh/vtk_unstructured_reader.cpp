@@ -124,7 +124,8 @@ bool read_header(const std::vector<std::uint8_t>& bytes, const std::string& path
   line_text(at);  // title
   const std::string mode = line_text(at);
   const bool binary = mode.rfind("BINARY", 0) == 0;
-  if (!binary && mode.rfind("ASCII", 0) != 0) throw input_error_at_line(path, 3, "expected ASCII or BINARY, found '" + mode + "'");
+  if (!binary && mode.rfind("ASCII", 0) != 0)
+    throw input_error_at_line(path, 3, "expected ASCII or BINARY, found '" + mode + "'");
   after_header = at;
   return binary;
 }
@@ -147,17 +148,19 @@ void read_cells(TextTokens& tokens, LegacyArrays& arrays, const std::string& pat
   check_room(std::uint64_t(cells.count) + size, arrays.binary() ? 4.0 : 2.0, tokens.remaining(), path,
              "OFFSETS and CONNECTIVITY");
   std::vector<long long> offsets(cells.count), connectivity(size);
-  arrays.integers(cells.count, "OFFSETS", [&](std::size_t i, long long v) { offsets[i] = v; },
-                  arrays.integer_width(tokens.expect("the offsets type")));
+  arrays.integers(
+      cells.count, "OFFSETS", [&](std::size_t i, long long v) { offsets[i] = v; },
+      arrays.integer_width(tokens.expect("the offsets type")));
   if (tokens.expect("CONNECTIVITY") != "CONNECTIVITY") throw tokens.error("expected CONNECTIVITY after OFFSETS");
-  arrays.integers(size, "CONNECTIVITY", [&](std::size_t i, long long v) { connectivity[i] = v; },
-                  arrays.integer_width(tokens.expect("the connectivity type")));
+  arrays.integers(
+      size, "CONNECTIVITY", [&](std::size_t i, long long v) { connectivity[i] = v; },
+      arrays.integer_width(tokens.expect("the connectivity type")));
   cells.count -= 1;
   for (std::size_t c = 0; c < cells.count; ++c) {
     const long long a = offsets[c], b = offsets[c + 1];
     if (a < 0 || b < a || std::size_t(b) > size) {
-      throw tokens.error("OFFSETS: cell " + std::to_string(c) + " spans " + std::to_string(a) + ".." + std::to_string(b) +
-                         " of a connectivity array of " + std::to_string(size));
+      throw tokens.error("OFFSETS: cell " + std::to_string(c) + " spans " + std::to_string(a) + ".." +
+                         std::to_string(b) + " of a connectivity array of " + std::to_string(size));
     }
     cells.list.push_back(b - a);
     cells.list.insert(cells.list.end(), connectivity.begin() + a, connectivity.begin() + b);
@@ -183,9 +186,9 @@ void read_scalars(TextTokens& tokens, LegacyArrays& arrays, const std::string& p
   };
   if (type == "float" || type == "double") {
     arrays.reals(n, type, "SCALARS", store);
-  } else if (type == "int" || (!arrays.binary() && (type == "short" || type == "long" || type == "char" ||
-                                                    type == "unsigned_char" || type == "unsigned_short" ||
-                                                    type == "unsigned_int"))) {
+  } else if (type == "int" ||
+             (!arrays.binary() && (type == "short" || type == "long" || type == "char" || type == "unsigned_char" ||
+                                   type == "unsigned_short" || type == "unsigned_int"))) {
     arrays.integers(n, "SCALARS", [&](std::size_t i, long long v) { store(i, double(v)); });
   } else {
     throw tokens.error("scalars of type '" + type + "' are not read (float, double or int)");
@@ -203,8 +206,9 @@ void add_cells(const LegacyCells& cells, const std::string& path, TetMesh& m) {
     if (n < 1 || k + std::size_t(n) > cells.list.size())
       throw input_error(path, "cell " + std::to_string(c) + " has a bad point count");
     if (!is_splittable_vtk_cell(type)) {
-      throw input_error(path, "cell " + std::to_string(c) + " is of VTK type " + std::to_string(type) +
-                                  "; read are tetrahedra (10), voxels (11), hexahedra (12), wedges (13) and pyramids (14)");
+      throw input_error(path,
+                        "cell " + std::to_string(c) + " is of VTK type " + std::to_string(type) +
+                            "; read are tetrahedra (10), voxels (11), hexahedra (12), wedges (13) and pyramids (14)");
     }
     if (n != vtk_cell_points(type)) {
       throw input_error(path, "cell " + std::to_string(c) + " of VTK type " + std::to_string(type) + " lists " +
@@ -250,7 +254,8 @@ TetMesh read_vtk_unstructured(const std::string& path) {
       read_cells(tokens, arrays, path, cells);
     } else if (word == "CELL_TYPES") {
       const auto n = std::size_t(tokens.integer("the cell-type count", 0, kMaxMeshElements));
-      if (n != cells.count) throw tokens.error("CELL_TYPES " + std::to_string(n) + " but CELLS " + std::to_string(cells.count));
+      if (n != cells.count)
+        throw tokens.error("CELL_TYPES " + std::to_string(n) + " but CELLS " + std::to_string(cells.count));
       check_room(n, binary ? 4.0 : 2.0, tokens.remaining(), path, "CELL_TYPES");
       cells.types.resize(n);
       arrays.integers(n, "CELL_TYPES", [&](std::size_t i, long long v) { cells.types[i] = v; });
@@ -258,7 +263,8 @@ TetMesh read_vtk_unstructured(const std::string& path) {
       in_cells = false;
       const auto n = std::size_t(tokens.integer("the point-data count", 0, kMaxMeshElements));
       if (n != m.positions.size())
-        throw tokens.error("POINT_DATA " + std::to_string(n) + " for " + std::to_string(m.positions.size()) + " points");
+        throw tokens.error("POINT_DATA " + std::to_string(n) + " for " + std::to_string(m.positions.size()) +
+                           " points");
     } else if (word == "CELL_DATA") {
       tokens.integer("the cell-data count", 0, kMaxMeshElements);
       in_cells = true;
@@ -266,7 +272,8 @@ TetMesh read_vtk_unstructured(const std::string& path) {
       const bool wanted = !in_cells && !have_scalars;  // the first array of point data
       read_scalars(tokens, arrays, path, in_cells ? cells.count : m.positions.size(), wanted, m.scalars);
       have_scalars = have_scalars || wanted;
-    } else if (word == "FIELD" || word == "VECTORS" || word == "NORMALS" || word == "TENSORS" || word == "TEXTURE_COORDINATES") {
+    } else if (word == "FIELD" || word == "VECTORS" || word == "NORMALS" || word == "TENSORS" ||
+               word == "TEXTURE_COORDINATES") {
       break;  // nothing more this reader needs
     } else {
       throw tokens.error("unexpected '" + word + "'");

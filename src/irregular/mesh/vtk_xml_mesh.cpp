@@ -2,8 +2,8 @@
 
 #include <bit>
 #include <filesystem>
-#include <numeric>
 #include <limits>
+#include <numeric>
 #include <unordered_map>
 #include <unordered_set>
 
@@ -25,7 +25,8 @@ pugi::xml_node named_array(const VtkXmlFile& f, pugi::xml_node parent, const cha
 
 std::uint64_t count_attribute(const VtkXmlFile& f, pugi::xml_node piece, const char* name) {
   const long long n = f.integers(piece, name, 1)[0];
-  if (n < 0 || std::uint64_t(n) >= kMaxPoints) throw f.error(piece, std::string(name) + " " + std::to_string(n) + ", expected 0 to 2^31 - 1");
+  if (n < 0 || std::uint64_t(n) >= kMaxPoints)
+    throw f.error(piece, std::string(name) + " " + std::to_string(n) + ", expected 0 to 2^31 - 1");
   return std::uint64_t(n);
 }
 
@@ -34,7 +35,8 @@ std::vector<glm::dvec3> piece_points(const VtkXmlFile& f, pugi::xml_node piece) 
   std::vector<glm::dvec3> positions;
   if (n == 0) return positions;
   const pugi::xml_node array = f.child(f.child(piece, "Points"), "DataArray");
-  if (f.components(array) != 3) throw f.error(array, "points have " + std::to_string(f.components(array)) + " components, expected 3");
+  if (f.components(array) != 3)
+    throw f.error(array, "points have " + std::to_string(f.components(array)) + " components, expected 3");
   std::vector<double> xyz;
   f.read_array(array, 3 * n, xyz);
   positions.resize(n);
@@ -53,7 +55,8 @@ struct PositionHash {
 };
 PositionKey key_of(const glm::dvec3& p) {
   // +0.0 and -0.0 are one position.
-  return {std::bit_cast<std::uint64_t>(p.x + 0.0), std::bit_cast<std::uint64_t>(p.y + 0.0), std::bit_cast<std::uint64_t>(p.z + 0.0)};
+  return {std::bit_cast<std::uint64_t>(p.x + 0.0), std::bit_cast<std::uint64_t>(p.y + 0.0),
+          std::bit_cast<std::uint64_t>(p.z + 0.0)};
 }
 
 // Gathers pieces into one mesh, a position shared by two pieces becoming one
@@ -75,8 +78,8 @@ class MeshAssembler {
     std::int64_t previous = 0;
     for (std::uint64_t c = 0; c < cells; ++c) {
       if (offsets[c] < previous) {
-        throw f.error(offsets_array, "cell " + std::to_string(c) + " ends at " + std::to_string(offsets[c]) + ", before the previous cell's end " +
-                                         std::to_string(previous));
+        throw f.error(offsets_array, "cell " + std::to_string(c) + " ends at " + std::to_string(offsets[c]) +
+                                         ", before the previous cell's end " + std::to_string(previous));
       }
       previous = offsets[c];
     }
@@ -111,12 +114,13 @@ class MeshAssembler {
       const int type = int(types[c]);
       const std::string cell = "cell " + std::to_string(c);
       if (!is_splittable_vtk_cell(type)) {
-        throw f.error(named_array(f, cell_node, "types"), cell + " is of VTK type " + std::to_string(types[c]) +
-                                                            "; read are tetrahedra (10), voxels (11), hexahedra (12), wedges (13) and pyramids (14)");
+        throw f.error(named_array(f, cell_node, "types"),
+                      cell + " is of VTK type " + std::to_string(types[c]) +
+                          "; read are tetrahedra (10), voxels (11), hexahedra (12), wedges (13) and pyramids (14)");
       }
       if (count != vtk_cell_points(type)) {
-        throw f.error(offsets_array, cell + " of VTK type " + std::to_string(type) + " lists " + std::to_string(count) + " points, expected " +
-                                         std::to_string(vtk_cell_points(type)));
+        throw f.error(offsets_array, cell + " of VTK type " + std::to_string(type) + " lists " + std::to_string(count) +
+                                         " points, expected " + std::to_string(vtk_cell_points(type)));
       }
       std::uint32_t ids[8];
       for (std::int64_t j = 0; j < count; ++j) {
@@ -129,7 +133,8 @@ class MeshAssembler {
       start = end;
       if (!ghosts.empty() && (ghosts[c] & 1)) continue;  // vtkGhostType DUPLICATECELL: another piece owns it
       split.clear();
-      mesh_.dropped_tets += split_vtk_cell(type, std::span<const std::uint32_t>(ids, std::size_t(count)), positions, split);
+      mesh_.dropped_tets +=
+          split_vtk_cell(type, std::span<const std::uint32_t>(ids, std::size_t(count)), positions, split);
       for (const auto& t : split) {
         if (keep && !keep({positions[t[0]], positions[t[1]], positions[t[2]], positions[t[3]]})) continue;
         mesh_.tets.push_back({vertex_of(t[0]), vertex_of(t[1]), vertex_of(t[2]), vertex_of(t[3])});
@@ -185,7 +190,8 @@ VtkMeshIndex read_vtk_mesh_index(const std::string& path, const std::string& arr
   return index;
 }
 
-TetMesh read_vtk_mesh_pieces(const VtkMeshIndex& index, const std::vector<int>& pieces, const TetFilter& keep, PieceReads* reads) {
+TetMesh read_vtk_mesh_pieces(const VtkMeshIndex& index, const std::vector<int>& pieces, const TetFilter& keep,
+                             PieceReads* reads) {
   MeshAssembler assembler;
   for (const int p : pieces) {
     const std::string& file = index.files.at(std::size_t(p));

@@ -40,14 +40,12 @@ double projected_area(const glm::dvec2* s) {
   return 0.25 * twice;  // every point of the projection is covered by two faces, each half its cross product
 }
 
-
-
 // Cuts boxes at weighted quantiles of points: the vertices (weight 1 each),
 // or the tetrahedra's centroids weighted by their work.
 struct Splitter {
   const std::vector<glm::dvec3>& points;
   const std::vector<double>& weights;  // empty: 1 each
-  glm::dvec3 lo, extent;  // the root box
+  glm::dvec3 lo, extent;               // the root box
   MeshPartition& out;
 
   double plane_abs(int axis, int cut) const { return lo[axis] + extent[axis] * (double(cut) / kMeshCutGrid); }
@@ -65,7 +63,9 @@ struct Splitter {
     // Longest axis in world units; one too thin to cut on the grid gives way to the next.
     int axes[3] = {0, 1, 2};
     const auto world_extent = [&](int a) { return extent[a] * double(nhi[a] - nlo[a]) / kMeshCutGrid; };
-    std::sort(axes, axes + 3, [&](int a, int b) { return world_extent(a) > world_extent(b) || (world_extent(a) == world_extent(b) && a < b); });
+    std::sort(axes, axes + 3, [&](int a, int b) {
+      return world_extent(a) > world_extent(b) || (world_extent(a) == world_extent(b) && a < b);
+    });
     int axis = -1;
     for (int a : axes) {
       if (nhi[a] - nlo[a] >= 2 && extent[a] > 0) {
@@ -160,7 +160,8 @@ std::vector<double> sweep_work_weights(const TetMesh& mesh, const std::vector<Me
   for (const MeshCamera& camera : views) {
     const glm::dvec3 right = camera.camera().right(), up = camera.camera().up(), forward = camera.camera().forward();
     const glm::dvec3 extent = mesh.hi - mesh.lo;
-    const double depth = std::abs(forward.x) * extent.x + std::abs(forward.y) * extent.y + std::abs(forward.z) * extent.z;
+    const double depth =
+        std::abs(forward.x) * extent.x + std::abs(forward.y) * extent.y + std::abs(forward.z) * extent.z;
     for (std::size_t v = 0; v < screen.size(); ++v) screen[v] = camera.screen(mesh.positions[v]);
     for (std::size_t i = 0; i < mesh.tets.size(); ++i) {
       const auto& t = mesh.tets[i];
@@ -171,9 +172,12 @@ std::vector<double> sweep_work_weights(const TetMesh& mesh, const std::vector<Me
         world[k] = {glm::dot(p, right), glm::dot(p, up)};
       }
       const glm::dvec3 a = mesh.positions[t[0]];
-      const double volume = std::abs(glm::dot(mesh.positions[t[1]] - a, glm::cross(mesh.positions[t[2]] - a, mesh.positions[t[3]] - a))) / 6.0;
+      const double volume =
+          std::abs(glm::dot(mesh.positions[t[1]] - a, glm::cross(mesh.positions[t[2]] - a, mesh.positions[t[3]] - a))) /
+          6.0;
       const double area = projected_area(px), area_world = projected_area(world);
-      // Its share of covered pixels: its extent along the ray (volume / world area) over the mesh's depth, times its pixels.
+      // Its share of covered pixels: its extent along the ray (volume / world area) over the mesh's depth, times its
+      // pixels.
       const double covered = area_world > 0 && depth > 0 ? area * (volume / area_world) / depth : 0.0;
       double top = px[0].y, bottom = px[0].y;
       for (int k = 1; k < 4; ++k) top = std::min(top, px[k].y), bottom = std::max(bottom, px[k].y);
@@ -212,7 +216,8 @@ int MeshLeafLocator::leaf_of_tet(const std::array<glm::dvec3, 4>& corners) const
 
 MeshPartition partition_mesh(const TetMesh& mesh, int leaves, const std::vector<double>& tet_weights) {
   if (leaves < 1) throw InputError("a mesh partition needs at least one leaf");
-  PVR_CHECK(tet_weights.empty() || tet_weights.size() == mesh.tets.size(), "mesh partition: one weight per tetrahedron");
+  PVR_CHECK(tet_weights.empty() || tet_weights.size() == mesh.tets.size(),
+            "mesh partition: one weight per tetrahedron");
   MeshPartition out;
   glm::dvec3 extent = mesh.hi - mesh.lo;
   for (int a = 0; a < 3; ++a)
@@ -230,7 +235,8 @@ MeshPartition partition_mesh(const TetMesh& mesh, int leaves, const std::vector<
   if (!tet_weights.empty()) {
     centroids.reserve(mesh.tets.size());
     for (const auto& t : mesh.tets)
-      centroids.push_back(0.25 * (mesh.positions[t[0]] + mesh.positions[t[1]] + mesh.positions[t[2]] + mesh.positions[t[3]]));
+      centroids.push_back(0.25 *
+                          (mesh.positions[t[0]] + mesh.positions[t[1]] + mesh.positions[t[2]] + mesh.positions[t[3]]));
   }
   const std::vector<glm::dvec3>& points = tet_weights.empty() ? mesh.positions : centroids;
   Splitter splitter{points, tet_weights, mesh.lo, extent, out};
@@ -301,7 +307,9 @@ TetMesh extract_sub_mesh(const TetMesh& mesh, const std::vector<std::uint32_t>& 
     sub.positions.push_back(mesh.positions[v]);
     sub.scalars.push_back(mesh.scalars[v]);
   }
-  const auto renumber = [&](std::uint32_t v) { return std::uint32_t(std::lower_bound(used.begin(), used.end(), v) - used.begin()); };
+  const auto renumber = [&](std::uint32_t v) {
+    return std::uint32_t(std::lower_bound(used.begin(), used.end(), v) - used.begin());
+  };
   sub.tets.reserve(tets.size());
   for (std::uint32_t t : tets) {
     const auto& tet = mesh.tets[t];

@@ -18,8 +18,8 @@ std::size_t StencilBand::pixels() const {
   return n;
 }
 
-StencilSink::StencilSink(const StencilRouting& to, const MeshCamera& camera, const SegmentIntegrator& integrate, double ert,
-                         std::vector<StencilBand>& bands)
+StencilSink::StencilSink(const StencilRouting& to, const MeshCamera& camera, const SegmentIntegrator& integrate,
+                         double ert, std::vector<StencilBand>& bands)
     : to_(to), camera_(camera), integrate_(integrate), ert_(ert), bands_(bands) {}
 
 void StencilSink::begin_ray(int x, int row, double secant) {

@@ -4,7 +4,8 @@
 
 namespace pvr::sweep_detail {
 
-ActiveTet make_active(const TetMesh& mesh, const MeshCamera& camera, const std::vector<ScreenVertex>& screen, std::uint32_t t) {
+ActiveTet make_active(const TetMesh& mesh, const MeshCamera& camera, const std::vector<ScreenVertex>& screen,
+                      std::uint32_t t) {
   const auto& tet = mesh.tets[t];
   ActiveTet a{t, {0, 1, 2, 3}, {}, {}};
   for (int i = 0; i < 4; ++i) {
@@ -29,7 +30,8 @@ std::int64_t count_edges_crossing(const TetMesh& mesh, const std::vector<ActiveT
       for (int j = i + 1; j < 4; ++j) {
         const double lo = std::min(a.s[i].y, a.s[j].y), hi = std::max(a.s[i].y, a.s[j].y);
         if (lo <= y && y < hi) {
-          const std::uint32_t u = std::min(t[std::size_t(i)], t[std::size_t(j)]), v = std::max(t[std::size_t(i)], t[std::size_t(j)]);
+          const std::uint32_t u = std::min(t[std::size_t(i)], t[std::size_t(j)]),
+                              v = std::max(t[std::size_t(i)], t[std::size_t(j)]);
           edges.push_back(std::uint64_t(u) << 32 | v);
         }
       }

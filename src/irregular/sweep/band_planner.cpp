@@ -21,7 +21,8 @@ constexpr double kMicrosecondsPerRow = 1e-3;
 std::pair<int, int> covered_rows(const TetMesh& mesh, const MeshCamera& camera, int height) {
   double ymin = INFINITY, ymax = -INFINITY;
   for (int c = 0; c < 8; ++c) {
-    const glm::dvec3 p{(c & 1) ? mesh.hi.x : mesh.lo.x, (c & 2) ? mesh.hi.y : mesh.lo.y, (c & 4) ? mesh.hi.z : mesh.lo.z};
+    const glm::dvec3 p{(c & 1) ? mesh.hi.x : mesh.lo.x, (c & 2) ? mesh.hi.y : mesh.lo.y,
+                       (c & 4) ? mesh.hi.z : mesh.lo.z};
     if (camera.perspective() && !(camera.camera_depth(p) > 0.0)) return {0, height};
     const double y = camera.screen(p).y;
     ymin = std::min(ymin, y), ymax = std::max(ymax, y);
@@ -38,12 +39,13 @@ void project_vertices(const TetMesh& mesh, const MeshCamera& camera, int threads
   for (std::size_t v = 0; v < nv; ++v) screen[v] = camera.screen(mesh.positions[v]);
 }
 
-std::vector<int> balanced_bands(const TetMesh& mesh, const MeshCamera& camera, int row_lo, int row_hi, int bands, int threads,
-                                const std::vector<ScreenVertex>& screen) {
+std::vector<int> balanced_bands(const TetMesh& mesh, const MeshCamera& camera, int row_lo, int row_hi, int bands,
+                                int threads, const std::vector<ScreenVertex>& screen) {
   const std::size_t nv = mesh.positions.size();
   const double width = camera.camera().width();
   const int rows = row_hi - row_lo;
-  // Row r's scanline is sample_y(r); a y range [lo, hi) holds rows ceil(lo - sample_y(0)) .. ceil(hi - sample_y(0)) - 1.
+  // Row r's scanline is sample_y(r); a y range [lo, hi) holds rows ceil(lo - sample_y(0)) .. ceil(hi - sample_y(0))
+  // - 1.
   const auto row_at = [&](double y) {
     return int(std::clamp(std::ceil(y - MeshCamera::sample_y(0)), double(row_lo), double(row_hi))) - row_lo;
   };
@@ -80,7 +82,8 @@ std::vector<int> balanced_bands(const TetMesh& mesh, const MeshCamera& camera, i
   double sum = 0;
   for (int r = 0; r < rows && int(bounds.size()) < bands; ++r) {
     sum += std::max(0.0, cost[std::size_t(r)]) + kMicrosecondsPerRow;
-    if (sum >= total * double(bounds.size()) / bands && row_lo + r + 1 > bounds.back()) bounds.push_back(row_lo + r + 1);
+    if (sum >= total * double(bounds.size()) / bands && row_lo + r + 1 > bounds.back())
+      bounds.push_back(row_lo + r + 1);
   }
   if (bounds.back() != row_hi) bounds.push_back(row_hi);
   return bounds;

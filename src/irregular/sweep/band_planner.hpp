@@ -4,8 +4,8 @@
 #include <utility>
 #include <vector>
 
-#include "pvr/irregular/sweep/mesh_camera.hpp"
 #include "pvr/irregular/mesh/tet_mesh.hpp"
+#include "pvr/irregular/sweep/mesh_camera.hpp"
 
 namespace pvr::sweep_detail {
 
@@ -16,8 +16,8 @@ std::pair<int, int> covered_rows(const TetMesh& mesh, const MeshCamera& camera, 
 // work is estimated from the vertices whose events fall in it and the
 // tetrahedra crossing it, each by its width in pixels, from the vertices'
 // screen positions (project_vertices).
-std::vector<int> balanced_bands(const TetMesh& mesh, const MeshCamera& camera, int row_lo, int row_hi, int bands, int threads,
-                                const std::vector<ScreenVertex>& screen);
+std::vector<int> balanced_bands(const TetMesh& mesh, const MeshCamera& camera, int row_lo, int row_hi, int bands,
+                                int threads, const std::vector<ScreenVertex>& screen);
 
 // Every vertex's screen position, projected once a frame on `threads`: the
 // sweeps read it instead of projecting a vertex for each tetrahedron around it.

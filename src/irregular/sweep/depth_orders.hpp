@@ -41,7 +41,9 @@ class SegmentBuckets {
     sort(segments, &Segment::first, lo, hi);
     return {lo, hi};
   }
-  std::size_t bytes() const { return (order.capacity() + bucket.capacity() + fill_.capacity()) * sizeof(std::uint32_t); }
+  std::size_t bytes() const {
+    return (order.capacity() + bucket.capacity() + fill_.capacity()) * sizeof(std::uint32_t);
+  }
 
   std::vector<std::uint32_t> order, bucket;
 
@@ -90,10 +92,12 @@ class IncrementalDepthOrder {
             // The place last scanline, in this scanline's list (merged_ holds what
             // precedes `from`); a face new to the list starts where the previous fresh one went.
             const std::ptrdiff_t guess =
-                place == kNoPlace ? 0 : std::max<std::ptrdiff_t>(0, std::ptrdiff_t(place) - std::ptrdiff_t(merged_.size()));
+                place == kNoPlace ? 0
+                                  : std::max<std::ptrdiff_t>(0, std::ptrdiff_t(place) - std::ptrdiff_t(merged_.size()));
             at = gallop(from, live_.end(), f, guess, less);
             place = std::uint32_t(merged_.size() + std::size_t(at - from));
-          } else {  // searched outwards from where the previous fresh segment went: O(log distance), a merge when many start
+          } else {  // searched outwards from where the previous fresh segment went: O(log distance), a merge when many
+                    // start
             at = gallop(from, live_.end(), f, 0, less);
           }
           merged_.insert(merged_.end(), from, at);
@@ -117,7 +121,8 @@ class IncrementalDepthOrder {
 
   std::uint64_t comparisons() const { return comparisons_; }
   std::size_t bytes() const {
-    return first_.bytes() + (live_.capacity() + merged_.capacity() + fresh_.capacity()) * sizeof(Live) + keyed_.capacity() * sizeof(Keyed);
+    return first_.bytes() + (live_.capacity() + merged_.capacity() + fresh_.capacity()) * sizeof(Live) +
+           keyed_.capacity() * sizeof(Keyed);
   }
 
  private:
@@ -147,8 +152,8 @@ class IncrementalDepthOrder {
   // lower_bound in [from, end) searched outwards from a guess (an offset from
   // `from`), in O(log distance) comparisons.
   template <class Less>
-  static std::vector<Live>::iterator gallop(std::vector<Live>::iterator from, std::vector<Live>::iterator end, const Live& f,
-                                            std::ptrdiff_t guess, Less&& less) {
+  static std::vector<Live>::iterator gallop(std::vector<Live>::iterator from, std::vector<Live>::iterator end,
+                                            const Live& f, std::ptrdiff_t guess, Less&& less) {
     const std::ptrdiff_t size = end - from;
     const std::ptrdiff_t at = std::min(guess, size);
     std::ptrdiff_t lo, hi, step = 1;

@@ -46,7 +46,9 @@ WorldTet make_world_tet(const TetMesh& mesh, const MeshCamera& camera, std::uint
   // Scalar gradient from the three edges at vertex 0 (Cramer's rule).
   const glm::dvec3 e1 = p[1] - p[0], e2 = p[2] - p[0], e3 = p[3] - p[0];
   const double det = glm::dot(e1, glm::cross(e2, e3));
-  w.gradient = ((s[1] - s[0]) * glm::cross(e2, e3) + (s[2] - s[0]) * glm::cross(e3, e1) + (s[3] - s[0]) * glm::cross(e1, e2)) / det;
+  w.gradient =
+      ((s[1] - s[0]) * glm::cross(e2, e3) + (s[2] - s[0]) * glm::cross(e3, e1) + (s[3] - s[0]) * glm::cross(e1, e2)) /
+      det;
   w.scalar_at_origin = s[0] - glm::dot(w.gradient, p[0]);
   w.scalar_lo = std::min({s[0], s[1], s[2], s[3]});
   w.scalar_hi = std::max({s[0], s[1], s[2], s[3]});
@@ -121,7 +123,8 @@ Image render_mesh_reference(const TetMesh& mesh, const TransferFunction& tf, con
         }
         if (miss || !(t0 < t1)) continue;
         const auto scalar = [&](double t) {
-          return std::clamp(w.scalar_at_origin + glm::dot(w.gradient, ray.origin + ray.direction * t), w.scalar_lo, w.scalar_hi);
+          return std::clamp(w.scalar_at_origin + glm::dot(w.gradient, ray.origin + ray.direction * t), w.scalar_lo,
+                            w.scalar_hi);
         };
         stretches.push_back({t0, t1, scalar(t0), scalar(t1)});
       }

@@ -9,7 +9,8 @@
 
 namespace pvr::sweep_detail {
 
-TetRowBuckets::TetRowBuckets(const TetMesh& mesh, const std::vector<ScreenVertex>& screen, int row_lo, int row_hi, int threads)
+TetRowBuckets::TetRowBuckets(const TetMesh& mesh, const std::vector<ScreenVertex>& screen, int row_lo, int row_hi,
+                             int threads)
     : row_lo_(row_lo), row_hi_(row_hi) {
   const std::size_t rows = std::size_t(std::max(0, row_hi - row_lo));
   const std::size_t n = mesh.tets.size();
@@ -18,7 +19,8 @@ TetRowBuckets::TetRowBuckets(const TetMesh& mesh, const std::vector<ScreenVertex
     const auto& v = mesh.tets[t];
     const double top = std::min(std::min(screen[v[0]].y, screen[v[1]].y), std::min(screen[v[2]].y, screen[v[3]].y));
     const double bottom = std::max(std::max(screen[v[0]].y, screen[v[1]].y), std::max(screen[v[2]].y, screen[v[3]].y));
-    return std::pair{MeshCamera::first_row_at_or_below(top, row_lo, row_hi), MeshCamera::first_row_at_or_below(bottom, row_lo, row_hi) - 1};
+    return std::pair{MeshCamera::first_row_at_or_below(top, row_lo, row_hi),
+                     MeshCamera::first_row_at_or_below(bottom, row_lo, row_hi) - 1};
   };
   // A counting sort on the threads: each counts, then files, one contiguous
   // range of tetrahedra, so a bucket holds its tetrahedra in index order.

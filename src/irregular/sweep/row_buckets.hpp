@@ -40,7 +40,8 @@ class TetRowBuckets {
 // A band's walk down the buckets.
 class BucketSlices {
  public:
-  BucketSlices(const SliceSource& c, const TetRowBuckets& buckets) : c_(c), buckets_(buckets), next_row_(buckets.row_lo()) {}
+  BucketSlices(const SliceSource& c, const TetRowBuckets& buckets)
+      : c_(c), buckets_(buckets), next_row_(buckets.row_lo()) {}
 
   // The slice at `row`: the active tetrahedra of every bucket up to it that
   // reach it. Rows come in increasing order (a band's first may be any).
@@ -48,12 +49,14 @@ class BucketSlices {
 
   std::vector<ActiveTet>& active() { return active_; }
   std::int64_t active_edges() const { return active_edges_; }  // with scanline_stats
-  std::size_t bytes() const { return active_.capacity() * sizeof(ActiveTet) + last_rows_.capacity() * sizeof(std::int32_t); }
+  std::size_t bytes() const {
+    return active_.capacity() * sizeof(ActiveTet) + last_rows_.capacity() * sizeof(std::int32_t);
+  }
 
  private:
   SliceSource c_;
   const TetRowBuckets& buckets_;
-  int next_row_;                         // the first bucket not yet taken
+  int next_row_;  // the first bucket not yet taken
   std::vector<ActiveTet> active_;
   std::vector<std::int32_t> last_rows_;  // aligned with active_
   std::int64_t active_edges_ = 0;

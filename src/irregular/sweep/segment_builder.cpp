@@ -41,8 +41,8 @@ void SegmentBuilder::build(const std::vector<ActiveTet>& active, double y, std::
       const int i0 = first_sample_at_or_after(p.x), i1 = first_sample_at_or_after(r.x) - 1;
       if (i0 > i1) continue;
       const double per_x = 1.0 / (r.x - p.x);  // one division for both slopes
-      segments.push_back({p.x, p.w, p.q, (r.w - p.w) * per_x, (r.q - p.q) * per_x, std::int32_t(a.tet), n, r.x, i0, i1, slot,
-                          std::uint8_t(k)});
+      segments.push_back({p.x, p.w, p.q, (r.w - p.w) * per_x, (r.q - p.q) * per_x, std::int32_t(a.tet), n, r.x, i0, i1,
+                          slot, std::uint8_t(k)});
     }
   }
 }

@@ -32,10 +32,13 @@ void SliceSweep::advance_to(double y, bool race, MeshFrameStats& stats) {
 
 std::size_t SliceSweep::bytes() const {
   return found_set_.bytes() + found_.capacity() * sizeof(std::uint32_t) + slots_.bytes() + queued_.capacity() +
-         heap_.capacity() * sizeof(Event) + active_.capacity() * sizeof(ActiveTet) + neighbours_.capacity() * sizeof(std::uint32_t) + star_.bytes();
+         heap_.capacity() * sizeof(Event) + active_.capacity() * sizeof(ActiveTet) +
+         neighbours_.capacity() * sizeof(std::uint32_t) + star_.bytes();
 }
 
-ActiveTet SliceSweep::make_active(std::uint32_t t) const { return sweep_detail::make_active(c_.mesh, c_.camera, c_.screen, t); }
+ActiveTet SliceSweep::make_active(std::uint32_t t) const {
+  return sweep_detail::make_active(c_.mesh, c_.camera, c_.screen, t);
+}
 
 void SliceSweep::push(std::uint32_t v, double y, std::uint32_t tet) {
   queued_[v] = 1;
@@ -159,7 +162,8 @@ void SliceSweep::adopt_rebuilt_slice(double y) {
     }
   }
   while (!heap_.empty() && heap_.front().y <= y) pop();
-  if (c_.settings.scanline_stats) active_edges_ = count_edges_crossing(c_.mesh, active_, y);  // the dropped events were not counted
+  if (c_.settings.scanline_stats)
+    active_edges_ = count_edges_crossing(c_.mesh, active_, y);  // the dropped events were not counted
 }
 
 // Returns the tetrahedra it looked at (the lock-step's unit of work).

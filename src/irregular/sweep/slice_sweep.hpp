@@ -10,12 +10,12 @@
 #include <cstdint>
 #include <vector>
 
-#include "pvr/irregular/sweep/mesh_camera.hpp"
-#include "pvr/irregular/sweep/mesh_render_settings.hpp"
 #include "pvr/irregular/mesh/tet_box_tree.hpp"
 #include "pvr/irregular/mesh/tet_mesh.hpp"
 #include "pvr/irregular/mesh/tet_slot_map.hpp"
 #include "pvr/irregular/mesh/vertex_star.hpp"
+#include "pvr/irregular/sweep/mesh_camera.hpp"
+#include "pvr/irregular/sweep/mesh_render_settings.hpp"
 #include "sweep_types.hpp"
 
 namespace pvr::sweep_detail {

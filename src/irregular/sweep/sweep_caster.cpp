@@ -12,9 +12,9 @@
 
 #include <omp.h>
 
-#include "pvr/core/error.hpp"
 #include "band_planner.hpp"
 #include "depth_orders.hpp"
+#include "pvr/core/error.hpp"
 #include "row_buckets.hpp"
 #include "segment_builder.hpp"
 #include "slice_sweep.hpp"
@@ -84,7 +84,8 @@ class ImageSink {
       integrate_(batch_, colours_);
       // Kept as the transmission T (alpha is 1 - T): one product a stretch on the chain, not a sum and a product.
       for (int k = 0; k < batch_.size; ++k) {
-        acc_.r += colours_.r[k] * transmission_, acc_.g += colours_.g[k] * transmission_, acc_.b += colours_.b[k] * transmission_;
+        acc_.r += colours_.r[k] * transmission_, acc_.g += colours_.g[k] * transmission_,
+            acc_.b += colours_.b[k] * transmission_;
         transmission_ *= 1.0 - colours_.a[k];
         if (((crossing_ends_ >> k) & 1) && 1.0 - transmission_ >= ert_) {
           done_ = true;
@@ -153,18 +154,20 @@ class BandSweep {
           [&](auto& slices) -> std::vector<ActiveTet>& {
             if constexpr (std::is_same_v<std::decay_t<decltype(slices)>, SliceSweep>)
               slices.advance_to(y, row > row_begin_, stats);  // the band's first slice is built, not raced for
-            else
-              slices.advance_to(row, stats);
+            else slices.advance_to(row, stats);
             return slices.active();
           },
           slices_);
       segment_builder_.build(active, y, segments_);
-      std::visit([&](auto& order) {
-        order.sweep_row(segments_, active, c_.width, [&](int pixel, auto&& next) { shade(pixel, row, next); });
-      }, depth_order_);
+      std::visit(
+          [&](auto& order) {
+            order.sweep_row(segments_, active, c_.width, [&](int pixel, auto&& next) { shade(pixel, row, next); });
+          },
+          depth_order_);
       stats.segments += segments_.size();
       stats.peak_active_tets = std::max<std::uint64_t>(stats.peak_active_tets, active.size());
-      if (const auto* sweep = std::get_if<SliceSweep>(&slices_)) stats.peak_queue = std::max<std::uint64_t>(stats.peak_queue, sweep->queued());
+      if (const auto* sweep = std::get_if<SliceSweep>(&slices_))
+        stats.peak_queue = std::max<std::uint64_t>(stats.peak_queue, sweep->queued());
       if (lines) {
         const std::int64_t edges = std::visit([](const auto& slices) { return slices.active_edges(); }, slices_);
         lines->push_back({row, active.size(), std::uint64_t(std::max<std::int64_t>(0, edges)), segments_.size(),
@@ -183,7 +186,8 @@ class BandSweep {
   }
 
   std::size_t bytes() const {
-    return std::visit([](const auto& slices) { return slices.bytes(); }, slices_) + segments_.capacity() * sizeof(Segment) +
+    return std::visit([](const auto& slices) { return slices.bytes(); }, slices_) +
+           segments_.capacity() * sizeof(Segment) +
            std::visit([](const auto& order) { return order.bytes(); }, depth_order_);
   }
 
@@ -284,9 +288,9 @@ class BandSweep {
 // threads, each band's stretches handed to make_sink(band)'s sink. Returns
 // the integrator's bytes to count in the working memory through `extra_bytes`.
 template <class MakeSink>
-void sweep_frame(const TetMesh& mesh, const MeshCamera& camera, const MeshRenderSettings& settings, int row_begin, int row_end,
-                 MeshFrameStats& stats, const MeshProgress& progress, const TetBoxTree* given_tree, std::size_t extra_bytes,
-                 MakeSink&& make_sink) {
+void sweep_frame(const TetMesh& mesh, const MeshCamera& camera, const MeshRenderSettings& settings, int row_begin,
+                 int row_end, MeshFrameStats& stats, const MeshProgress& progress, const TetBoxTree* given_tree,
+                 std::size_t extra_bytes, MakeSink&& make_sink) {
   const Camera& cam = camera.camera();
   if (mesh.tets.empty() || !camera.mesh_in_front(mesh)) return;
   auto [row_lo, row_hi] = covered_rows(mesh, camera, cam.height());
@@ -299,8 +303,9 @@ void sweep_frame(const TetMesh& mesh, const MeshCamera& camera, const MeshRender
   const int rows = row_hi - row_lo;
   std::vector<ScreenVertex> screen;
   project_vertices(mesh, camera, threads, screen);
-  const std::vector<int> bounds = threads == 1 ? std::vector<int>{row_lo, row_hi}
-                                               : balanced_bands(mesh, camera, row_lo, row_hi, std::min(rows, 3 * threads), threads, screen);
+  const std::vector<int> bounds =
+      threads == 1 ? std::vector<int>{row_lo, row_hi}
+                   : balanced_bands(mesh, camera, row_lo, row_hi, std::min(rows, 3 * threads), threads, screen);
   const int bands = int(bounds.size()) - 1;
   std::unique_ptr<TetBoxTree> own_tree;
   const TetBoxTree* tree = nullptr;
@@ -311,8 +316,18 @@ void sweep_frame(const TetMesh& mesh, const MeshCamera& camera, const MeshRender
   }
   std::optional<TetRowBuckets> buckets;
   if (settings.slices == SliceUpdate::Buckets) buckets.emplace(mesh, screen, row_lo, row_hi, threads);
-  const Context context{mesh,   progress, progress_mutex, rows_done, std::size_t(rows), camera, settings, cam.width(), cam.height(),
-                        screen, tree,     buckets ? &*buckets : nullptr};
+  const Context context{mesh,
+                        progress,
+                        progress_mutex,
+                        rows_done,
+                        std::size_t(rows),
+                        camera,
+                        settings,
+                        cam.width(),
+                        cam.height(),
+                        screen,
+                        tree,
+                        buckets ? &*buckets : nullptr};
   std::vector<std::vector<ScanlineStats>> lines(std::size_t(bands), std::vector<ScanlineStats>{});
   std::mutex merge;
   std::size_t band_bytes = 0;
@@ -343,8 +358,8 @@ void sweep_frame(const TetMesh& mesh, const MeshCamera& camera, const MeshRender
     }
   }
   if (failure) std::rethrow_exception(failure);
-  stats.working_bytes = band_bytes * std::size_t(std::min(threads, bands)) + extra_bytes + screen.capacity() * sizeof(ScreenVertex) +
-                       (buckets ? buckets->bytes() : 0);
+  stats.working_bytes = band_bytes * std::size_t(std::min(threads, bands)) + extra_bytes +
+                        screen.capacity() * sizeof(ScreenVertex) + (buckets ? buckets->bytes() : 0);
   stats.working_bytes_per_thread = band_bytes;
   for (auto& band : lines) stats.scanlines.insert(stats.scanlines.end(), band.begin(), band.end());
 }
@@ -374,8 +389,8 @@ double typical_stretch_length(const TetMesh& mesh) {
 }
 
 Image render_mesh_sweep(const TetMesh& mesh, const TransferFunction& tf, const MeshCamera& camera,
-                        const MeshRenderSettings& settings, MeshFrameStats* stats_out,
-                        const MeshProgress& progress, const TetBoxTree* given_tree) {
+                        const MeshRenderSettings& settings, MeshFrameStats* stats_out, const MeshProgress& progress,
+                        const TetBoxTree* given_tree) {
   settings.validate();
   const Camera& cam = camera.camera();
   Image image(cam.width(), cam.height());
@@ -391,8 +406,9 @@ Image render_mesh_sweep(const TetMesh& mesh, const TransferFunction& tf, const M
   return image;
 }
 
-void sweep_mesh_stretches(const TetMesh& mesh, const MeshCamera& camera, const MeshRenderSettings& settings, int row_begin,
-                          int row_end, const std::function<std::unique_ptr<StretchSink>(int band)>& make_sink,
+void sweep_mesh_stretches(const TetMesh& mesh, const MeshCamera& camera, const MeshRenderSettings& settings,
+                          int row_begin, int row_end,
+                          const std::function<std::unique_ptr<StretchSink>(int band)>& make_sink,
                           MeshFrameStats* stats_out, const TetBoxTree* tree) {
   settings.validate();
   MeshFrameStats stats;

@@ -14,7 +14,9 @@ struct Event {
   std::uint32_t vertex;
   std::uint32_t tet;  // one incident to it: where the walk around it starts (vertex_star.hpp)
 };
-inline bool before(double ya, std::uint32_t va, double yb, std::uint32_t vb) { return ya < yb || (ya == yb && va < vb); }
+inline bool before(double ya, std::uint32_t va, double yb, std::uint32_t vb) {
+  return ya < yb || (ya == yb && va < vb);
+}
 struct LaterEvent {  // makes std::push_heap a min-heap
   bool operator()(const Event& a, const Event& b) const { return before(b.y, b.vertex, a.y, a.vertex); }
 };
@@ -27,8 +29,9 @@ struct ActiveTet {
   std::uint32_t tet;
   std::uint8_t order[4];  // local vertex indices in sweep order; order[3] is the last
   ScreenVertex s[4];
-  double q[4];            // the scalar's screen attribute (MeshCamera::attribute)
-  std::uint32_t place[4] = {kNoPlace, kNoPlace, kNoPlace, kNoPlace};  // DepthOrder::Coherent: face k's place on the last scanline
+  double q[4];  // the scalar's screen attribute (MeshCamera::attribute)
+  std::uint32_t place[4] = {kNoPlace, kNoPlace, kNoPlace,
+                            kNoPlace};  // DepthOrder::Coherent: face k's place on the last scanline
 };
 
 // Local edges (i, j), i < j, numbered 0..5; and a face's edges (faces as kFaceVertices).
@@ -39,10 +42,10 @@ constexpr int kEdgeEnds[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}}
 // What a pixel reads comes first (48 bytes of the 72), so it mostly lies in one cache line.
 struct Segment {
   double x0, w0, q0, slope_w, slope_q;  // the far end is x1 along the slopes
-  std::int32_t tet_a, tet_b;  // the face's tetrahedra (tet_a its owner, tet_b -1 on the boundary)
+  std::int32_t tet_a, tet_b;            // the face's tetrahedra (tet_a its owner, tet_b -1 on the boundary)
   double x1;
-  int first, last;            // pixels covered, first..last
-  std::uint32_t slot;         // its tetrahedron's place in the active list (fixed during a scanline), and face
+  int first, last;     // pixels covered, first..last
+  std::uint32_t slot;  // its tetrahedron's place in the active list (fixed during a scanline), and face
   std::uint8_t k;
   std::uint32_t face() const { return std::uint32_t(tet_a) * 4 + k; }  // the last tie-break
   double w(double px) const { return px == x0 ? w0 : w0 + (px - x0) * slope_w; }

@@ -13,8 +13,8 @@ inline CommandResult run_mpi_pvr(int ranks, const std::string& args, int seconds
   ::setenv("OMPI_ALLOW_RUN_AS_ROOT", "1", 1);
   ::setenv("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1", 1);
   ::setenv("OMP_NUM_THREADS", "1", 1);
-  return run_command("timeout -k 5 " + std::to_string(seconds) + " mpirun --oversubscribe -np " + std::to_string(ranks) +
-                     " " + PVR_EXECUTABLE + " " + args);
+  return run_command("timeout -k 5 " + std::to_string(seconds) + " mpirun --oversubscribe -np " +
+                     std::to_string(ranks) + " " + PVR_EXECUTABLE + " " + args);
 }
 
 }  // namespace pvr::test

@@ -116,8 +116,8 @@ TEST(Pipeline, BinarySwapWithGroupsBandsAndACachingRank) {
                             {7, "--cluster cache,1 --cluster r,4 --frames-in-flight 1"}};
   for (const Config& c : configs) {
     std::filesystem::remove_all(dir.file("mpi"));
-    const test::CommandResult r = run_mpi_pvr(c.ranks, args + " " + c.clusters + " --out " + dir.file("mpi/f%03d.png") +
-                                                           " --stats " + dir.file("s.json"));
+    const test::CommandResult r = run_mpi_pvr(
+        c.ranks, args + " " + c.clusters + " --out " + dir.file("mpi/f%03d.png") + " --stats " + dir.file("s.json"));
     ASSERT_EQ(r.exit_code, 0) << c.clusters << "\n" << r.output;
     expect_same_frames(dir.file("mpi"), dir.file("single"), 4, c.clusters);
     nlohmann::json stats;
@@ -129,7 +129,8 @@ TEST(Pipeline, BinarySwapWithGroupsBandsAndACachingRank) {
     }
     EXPECT_GT(composited, 0) << c.clusters;
   }
-  const test::CommandResult refused = run_mpi_pvr(6, args + " --cluster r,3 --cluster c,1 --out " + dir.file("x%03d.png"), 60);
+  const test::CommandResult refused =
+      run_mpi_pvr(6, args + " --cluster r,3 --cluster c,1 --out " + dir.file("x%03d.png"), 60);
   EXPECT_EQ(refused.exit_code, 2) << refused.output;
   EXPECT_NE(refused.output.find("drop the compositing clusters"), std::string::npos) << refused.output;
 }
@@ -175,9 +176,9 @@ TEST(Pipeline, SixteenBitCopiesOfAFloatVolumeGiveTheSingleProcessImage) {
 
 TEST(Pipeline, StatsReportRanksAndTheModel) {
   test::TempDir dir;
-  const test::CommandResult r = run_mpi_pvr(
-      7, common_args() + "--rotate 0,1,0 0,360:6 --cluster r,4 --cluster c,1 --discard --out " + dir.file("f%03d.png") +
-             " --stats " + dir.file("s.json"));
+  const test::CommandResult r =
+      run_mpi_pvr(7, common_args() + "--rotate 0,1,0 0,360:6 --cluster r,4 --cluster c,1 --discard --out " +
+                         dir.file("f%03d.png") + " --stats " + dir.file("s.json"));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_FALSE(std::filesystem::exists(dir.file("f000.png")));  // discarded
   nlohmann::json stats;
@@ -204,11 +205,12 @@ TEST(Pipeline, ReconfiguresBetweenRendersWithoutRestarting) {
   const std::string tf = std::string(PVR_SOURCE_DIR) + "/data/tf/neghip.tf";
   ::setenv("OMPI_ALLOW_RUN_AS_ROOT", "1", 1);
   ::setenv("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1", 1);
-  const test::CommandResult r = test::run_command("timeout -k 5 120 mpirun --oversubscribe -np 7 " +
-                                                  std::string(RECONFIGURE_SESSION) + " " +
-                                                  test::shared_data("volumes/neghip.slc") + " " + tf + " " + dir.path());
+  const test::CommandResult r =
+      test::run_command("timeout -k 5 120 mpirun --oversubscribe -np 7 " + std::string(RECONFIGURE_SESSION) + " " +
+                        test::shared_data("volumes/neghip.slc") + " " + tf + " " + dir.path());
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  const std::string base = "render " + test::shared_data("volumes/neghip.slc") + " --tf " + tf + " --size 96x80 --quiet ";
+  const std::string base =
+      "render " + test::shared_data("volumes/neghip.slc") + " --tf " + tf + " --size 96x80 --quiet ";
   render_single(base + "--rotate 0,1,0 0,360:4", dir.file("ref1/f%03d.png"));
   render_single(base + "--rotate 1,2,3 30,390:4 --perspective 30", dir.file("ref2/f%03d.png"));
   expect_same_frames(dir.file("first"), dir.file("ref1"), 4, "first configuration");
@@ -223,7 +225,8 @@ TEST(Pipeline, FailuresEndTheJobWithAMessage) {
     const char* message;
   };
   const Failure failures[] = {
-      {"the master cannot read the data", 5, "/nonexistent/volume.slc", "pvr: /nonexistent/volume.slc: cannot open file"},
+      {"the master cannot read the data", 5, "/nonexistent/volume.slc",
+       "pvr: /nonexistent/volume.slc: cannot open file"},
       {"the caching rank cannot", 5, "/nonexistent/volume.slc --cluster cache,1 --cluster r,2",
        "pvr: rank 1: /nonexistent/volume.slc: cannot open file"},
       {"wrong rank count", 5, "gen:blobs:16 --cluster r,4 --cluster c,2", "needs 8 ranks"},
@@ -252,18 +255,26 @@ TEST(Pipeline, AKilledRenderingRankEndsTheJobNamingIt) {
   // Rank 2 is the second renderer (the layout line says "ranks 1-2"); it is found by
   // its environment once three frames are out, so the kill lands mid-animation.
   const std::string script =
-      job + " > " + log + " 2>&1 & job=$!\n"
-      "for i in $(seq 300); do [ -e " + dir.file("f003.png") + " ] && break; sleep 0.1; done\n"
+      job + " > " + log +
+      " 2>&1 & job=$!\n"
+      "for i in $(seq 300); do [ -e " +
+      dir.file("f003.png") +
+      " ] && break; sleep 0.1; done\n"
       "victim=''\n"
-      "for p in $(pgrep -f -- '" + out + "'); do\n"
+      "for p in $(pgrep -f -- '" +
+      out +
+      "'); do\n"
       "  tr '\\0' '\\n' < /proc/$p/environ 2>/dev/null | grep -qx OMPI_COMM_WORLD_RANK=2 && victim=$p\n"
       "done\n"
       "[ -n \"$victim\" ] || { echo 'no rank 2 found'; kill $job; exit 9; }\n"
       "kill -9 $victim; start=$(date +%s%N)\n"
       "wait $job; rc=$?; end=$(date +%s%N)\n"
       "sleep 1\n"
-      "echo \"rc=$rc ms=$(( (end - start) / 1000000 )) left=$(pgrep -f -- '" + out + "' | wc -l)\"\n"
-      "cat " + log + "\n";
+      "echo \"rc=$rc ms=$(( (end - start) / 1000000 )) left=$(pgrep -f -- '" +
+      out +
+      "' | wc -l)\"\n"
+      "cat " +
+      log + "\n";
   const std::string script_path = dir.write("kill.sh", script);
   const test::CommandResult r = test::run_command("bash " + script_path);
   int rc = -1, ms = -1, left = -1;
@@ -281,9 +292,11 @@ TEST(Pipeline, MemoryCapFallsBackToAFeasiblePartition) {
   test::TempDir dir;
   // neghip (bytes, as stored) in 3 leaves: the content cuts make the largest leaf
   // 0.108 MiB, the equal-volume cuts 0.102 MiB; a cap between the two forces the fallback.
-  const test::CommandResult r = run_mpi_pvr(
-      6, common_args() + "--rotate 0,1,0 0,360:2 --cluster r,3 --cluster c,1 --memory-cap 0.105 --out " +
-             dir.file("f%03d.png"), 60);
+  const test::CommandResult r =
+      run_mpi_pvr(6,
+                  common_args() + "--rotate 0,1,0 0,360:2 --cluster r,3 --cluster c,1 --memory-cap 0.105 --out " +
+                      dir.file("f%03d.png"),
+                  60);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("using the equal-volume partition instead"), std::string::npos) << r.output;
 }

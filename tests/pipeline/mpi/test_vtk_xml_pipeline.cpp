@@ -49,12 +49,16 @@ TEST(PiecesInPlace, PvtiOfFourPiecesRendersAsTheWholeFile) {
   const std::string common = " --tf " + tf + " --size 128x128 --rotate 0,1,0 0,90:2 --quiet";
   for (const std::string balance : {"content", "naive"}) {
     SCOPED_TRACE(balance);
-    const auto whole = test::run_mpi_pvr(5, "render " + slc + common + " --balance " + balance + " --out " + dir.file("whole_%d.png"));
+    const auto whole =
+        test::run_mpi_pvr(5, "render " + slc + common + " --balance " + balance + " --out " + dir.file("whole_%d.png"));
     ASSERT_EQ(whole.exit_code, 0) << whole.output;
-    const auto pieces = test::run_mpi_pvr(5, "render " + dir.file("n.pvti") + common + " --balance " + balance + " --out " +
-                                                 dir.file("pieces_%d.png") + " --stats " + dir.file("s.json"));
+    const auto pieces =
+        test::run_mpi_pvr(5, "render " + dir.file("n.pvti") + common + " --balance " + balance + " --out " +
+                                 dir.file("pieces_%d.png") + " --stats " + dir.file("s.json"));
     ASSERT_EQ(pieces.exit_code, 0) << pieces.output;
-    for (int f = 0; f < 2; ++f) expect_same_image(dir.file("pieces_" + std::to_string(f) + ".png"), dir.file("whole_" + std::to_string(f) + ".png"), 0.0);
+    for (int f = 0; f < 2; ++f)
+      expect_same_image(dir.file("pieces_" + std::to_string(f) + ".png"),
+                        dir.file("whole_" + std::to_string(f) + ".png"), 0.0);
 
     const nlohmann::json stats = read_stats(dir.file("s.json"));
     const VtkImageIndex index = read_vtk_image_index(dir.file("n.pvti"), "");
@@ -87,7 +91,8 @@ TEST(PiecesInPlace, PvtiOfFourPiecesRendersAsTheWholeFile) {
 TEST(PiecesInPlace, PvtuOfThreePiecesRendersAsTheWholeFile) {
   TempDir dir;
   // The Blunt Fin's grid, coarsened, as three slabs with a layer of ghost cells.
-  const TetMesh fin = read_plot3d(test::shared_data("plot3d/bluntfinxyz.bin"), test::shared_data("plot3d/bluntfinq.bin"), "density", nullptr, 2);
+  const TetMesh fin = read_plot3d(test::shared_data("plot3d/bluntfinxyz.bin"),
+                                  test::shared_data("plot3d/bluntfinq.bin"), "density", nullptr, 2);
   test::VtkXmlWriteOptions zlib;
   zlib.zlib = true;
   test::write_vtu(dir.file("fin.vtu"), fin, zlib);
@@ -96,8 +101,8 @@ TEST(PiecesInPlace, PvtuOfThreePiecesRendersAsTheWholeFile) {
   const std::string common = " --tf '" + tf_list + "' --size 160x100 --quiet";
   const auto whole = test::run_mpi_pvr(5, "render " + dir.file("fin.vtu") + common + " --out " + dir.file("whole.png"));
   ASSERT_EQ(whole.exit_code, 0) << whole.output;
-  const auto pieces = test::run_mpi_pvr(5, "render " + dir.file("fin3.pvtu") + common + " --out " + dir.file("pieces.png") + " --stats " +
-                                               dir.file("s.json"));
+  const auto pieces = test::run_mpi_pvr(5, "render " + dir.file("fin3.pvtu") + common + " --out " +
+                                               dir.file("pieces.png") + " --stats " + dir.file("s.json"));
   ASSERT_EQ(pieces.exit_code, 0) << pieces.output;
   expect_same_image(dir.file("pieces.png"), dir.file("whole.png"), 1.0 / 255 + 1e-9);
 
@@ -124,7 +129,8 @@ TEST(PiecesInPlace, PvtuOfThreePiecesRendersAsTheWholeFile) {
   EXPECT_EQ(tets, fin.tets.size()) << "every tetrahedron rendered once, ghosts left out";
   EXPECT_GE(fewer, 1) << "some rank reads fewer than all the pieces";
   // --balance work needs the whole mesh on one rank: refused, with the way out.
-  const auto work = test::run_mpi_pvr(5, "render " + dir.file("fin3.pvtu") + common + " --balance work --out " + dir.file("w.png"));
+  const auto work =
+      test::run_mpi_pvr(5, "render " + dir.file("fin3.pvtu") + common + " --balance work --out " + dir.file("w.png"));
   EXPECT_EQ(work.exit_code, 2) << work.output;
   EXPECT_NE(work.output.find("--balance vertices"), std::string::npos) << work.output;
 }

@@ -29,7 +29,9 @@ namespace pvr {
 
 enum class SegmentIntegration { Exact, Midpoint, Preintegrated };
 inline constexpr EnumNames<SegmentIntegration, 3> kSegmentIntegrationNames{
-    "integration", {{{SegmentIntegration::Exact, "exact"}, {SegmentIntegration::Midpoint, "midpoint"},
+    "integration",
+    {{{SegmentIntegration::Exact, "exact"},
+      {SegmentIntegration::Midpoint, "midpoint"},
       {SegmentIntegration::Preintegrated, "preintegrated"}}}};
 
 using Rgba = PremultipliedRgba<double>;
@@ -140,7 +142,8 @@ class SegmentIntegrator {
 inline ExtinctionModel::Point ExtinctionModel::at(double s) const {
   if (!(s > points_.front().scalar)) return points_.front();  // NaN included
   if (s >= points_.back().scalar) return points_.back();
-  const auto hi = std::upper_bound(points_.begin(), points_.end(), s, [](double v, const Point& p) { return v < p.scalar; });
+  const auto hi =
+      std::upper_bound(points_.begin(), points_.end(), s, [](double v, const Point& p) { return v < p.scalar; });
   const Point& b = *hi;
   const Point& a = *(hi - 1);
   const double t = (s - a.scalar) * per_scalar_[std::size_t(hi - points_.begin()) - 1];
@@ -166,7 +169,8 @@ inline Rgba PreintegrationTable::lookup(double s0, double s1, double length) con
   coordinate(s0, i, fi);
   coordinate(s1, j, fj);
   const auto at = [&](int a, int b) { return glm::dvec4(table_[std::size_t(a) * size_ + b]); };
-  const glm::dvec4 v = (at(i, j) * (1 - fj) + at(i, j + 1) * fj) * (1 - fi) + (at(i + 1, j) * (1 - fj) + at(i + 1, j + 1) * fj) * fi;
+  const glm::dvec4 v =
+      (at(i, j) * (1 - fj) + at(i, j + 1) * fj) * (1 - fi) + (at(i + 1, j) * (1 - fj) + at(i + 1, j + 1) * fj) * fi;
   const double alpha = opacity_of_depth(v.a * (length / table_length_));
   return {v.r * alpha, v.g * alpha, v.b * alpha, alpha};
 }

@@ -23,7 +23,7 @@ bool is_splittable_vtk_cell(int vtk_type);
 int vtk_cell_points(int vtk_type);  // points a cell of that type lists
 
 // Appends the cell's tetrahedra to `out`; returns how many collapsed ones were left out.
-std::size_t split_vtk_cell(int vtk_type, std::span<const std::uint32_t> points, const std::vector<glm::dvec3>& positions,
-                           std::vector<std::array<std::uint32_t, 4>>& out);
+std::size_t split_vtk_cell(int vtk_type, std::span<const std::uint32_t> points,
+                           const std::vector<glm::dvec3>& positions, std::vector<std::array<std::uint32_t, 4>>& out);
 
 }  // namespace pvr

@@ -19,8 +19,9 @@ class TetBoxTree {
   explicit TetBoxTree(const TetMesh& mesh);
 
   struct Node {
-    glm::dvec3 centre, half;       // the box
-    std::uint32_t first, count;    // a leaf: tets_[first .. first + count); an inner node: count 0, children first, first + 1
+    glm::dvec3 centre, half;  // the box
+    std::uint32_t first,
+        count;  // a leaf: tets_[first .. first + count); an inner node: count 0, children first, first + 1
   };
   const std::vector<Node>& nodes() const { return nodes_; }
   const std::vector<std::uint32_t>& tets() const { return tets_; }

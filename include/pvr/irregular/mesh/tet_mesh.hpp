@@ -31,7 +31,7 @@ struct TetMesh {
   std::vector<std::pair<std::uint32_t, std::uint32_t>> pinched_fans;
   std::size_t external_faces = 0, components = 0, repaired_orientations = 0;
   std::size_t dropped_tets = 0;  // set by readers: zero-volume pieces of collapsed cells left out
-  glm::dvec3 lo{0}, hi{0};  // bounding box
+  glm::dvec3 lo{0}, hi{0};       // bounding box
   double scalar_min = 0, scalar_max = 0;
 
   std::size_t bytes() const;  // what the mesh holds, all arrays together

@@ -5,10 +5,9 @@
 // of its box, placed so the weight on each side is in proportion to the
 // leaves there (any leaf count): the vertex count (Balance "vertices"), or the
 // tetrahedra's estimated sweep work, each at its centroid (Balance "work",
-// sweep_work_weights). A vertex exactly on a cut plane is on its upper side. Each tetrahedron goes to the leaf holding most of its
-// vertices, ties to the lowest leaf number. So a sub-mesh's tetrahedra reach
-// out of its box; the regions, not the sub-meshes, tile space, and stencils
-// are clipped at the regions' planes (irregular/stencils.hpp).
+// sweep_work_weights). A vertex exactly on a cut plane is on its upper side. Each tetrahedron goes to the leaf holding
+// most of its vertices, ties to the lowest leaf number. So a sub-mesh's tetrahedra reach out of its box; the regions,
+// not the sub-meshes, tile space, and stencils are clipped at the regions' planes (irregular/stencils.hpp).
 //
 // The cuts lie on a grid of kMeshCutGrid steps per axis over the box, so the
 // BSP tree is the pipeline's integer BspTree over a virtual grid: dims
@@ -20,9 +19,9 @@
 
 #include "pvr/core/bsp_tree.hpp"
 #include "pvr/core/enum_names.hpp"
+#include "pvr/irregular/mesh/tet_mesh.hpp"
 #include "pvr/irregular/sweep/mesh_camera.hpp"
 #include "pvr/irregular/sweep/mesh_render_settings.hpp"
-#include "pvr/irregular/mesh/tet_mesh.hpp"
 
 namespace pvr {
 
@@ -36,8 +35,8 @@ inline constexpr int kMeshCutGrid = 1 << 20;
 // box's centre (MeshCamera's coordinates): what the sub-meshes clip at.
 struct RegionTree {
   struct Node {
-    int axis = -1;           // -1: a leaf
-    double plane = 0;        // along axis, relative to the centre
+    int axis = -1;     // -1: a leaf
+    double plane = 0;  // along axis, relative to the centre
     int children[2] = {-1, -1};
     int leaf = -1;
   };
@@ -60,8 +59,8 @@ struct RegionTree {
 // its own tetrahedra from pieces of the mesh.
 struct MeshLeafLocator {
   struct Node {
-    int axis = -1;       // -1: a leaf
-    double plane = 0;    // absolute, along axis
+    int axis = -1;     // -1: a leaf
+    double plane = 0;  // absolute, along axis
     int children[2] = {-1, -1};
     int leaf = -1;
   };
@@ -75,11 +74,11 @@ struct MeshLeafLocator {
 struct MeshPartition {
   BspTree tree;
   MeshLeafLocator locator;
-  glm::ivec3 dims{0};           // the virtual grid
+  glm::ivec3 dims{0};  // the virtual grid
   glm::dvec3 spacing{1.0};
-  glm::dvec3 centre{0.0};       // of the mesh's box, where the grid is centred
+  glm::dvec3 centre{0.0};  // of the mesh's box, where the grid is centred
   RegionTree regions;
-  std::vector<std::vector<std::uint32_t>> leaf_tets;  // per leaf, ascending
+  std::vector<std::vector<std::uint32_t>> leaf_tets;          // per leaf, ascending
   std::vector<std::pair<glm::dvec3, glm::dvec3>> leaf_boxes;  // per leaf, world coordinates (closed)
 };
 

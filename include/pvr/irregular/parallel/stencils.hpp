@@ -17,9 +17,9 @@
 #include <vector>
 
 #include "pvr/core/image.hpp"
-#include "pvr/irregular/sweep/mesh_camera.hpp"
-#include "pvr/irregular/parallel/mesh_partition.hpp"
 #include "pvr/irregular/integration/segment_integration.hpp"
+#include "pvr/irregular/parallel/mesh_partition.hpp"
+#include "pvr/irregular/sweep/mesh_camera.hpp"
 #include "pvr/irregular/sweep/sweep_caster.hpp"
 
 namespace pvr {

@@ -60,7 +60,9 @@ class MeshCamera {
     const glm::dvec3 s = camera_.screen_point(world - centre_);
     return {s.x, s.y, perspective() ? -1.0 / s.z : s.z};
   }
-  double camera_depth(const glm::dvec3& world) const { return glm::dot(world - centre_ - camera_.eye(), camera_.forward()); }
+  double camera_depth(const glm::dvec3& world) const {
+    return glm::dot(world - centre_ - camera_.eye(), camera_.forward());
+  }
   // Whether the mesh can be drawn: always for orthographic views; for
   // perspective ones when every vertex is in front of the eye plane (false
   // when none is). A mesh reaching the eye plane is an InputError, for the

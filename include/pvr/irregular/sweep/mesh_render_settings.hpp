@@ -22,7 +22,8 @@ namespace pvr {
 // placed on the previous scanline, reusing the order between scanlines too.
 enum class DepthOrder { Tree, Incremental, Coherent };
 inline constexpr EnumNames<DepthOrder, 3> kDepthOrderNames{
-    "depth order", {{{DepthOrder::Incremental, "incremental"}, {DepthOrder::Coherent, "coherent"}, {DepthOrder::Tree, "tree"}}}};
+    "depth order",
+    {{{DepthOrder::Incremental, "incremental"}, {DepthOrder::Coherent, "coherent"}, {DepthOrder::Tree, "tree"}}}};
 
 // How the 3-D sweep gets from one scanline's slice to the next. Sweep: process
 // the events between them. LockStep (section 4.4): alternate, step for step,
@@ -36,16 +37,17 @@ inline constexpr EnumNames<DepthOrder, 3> kDepthOrderNames{
 // the tetrahedra past their last; one cut by no scanline is never touched again.
 enum class SliceUpdate { Sweep, LockStep, Buckets };
 inline constexpr EnumNames<SliceUpdate, 3> kSliceUpdateNames{
-    "slice update", {{{SliceUpdate::Sweep, "sweep"}, {SliceUpdate::LockStep, "lockstep"}, {SliceUpdate::Buckets, "buckets"}}}};
+    "slice update",
+    {{{SliceUpdate::Sweep, "sweep"}, {SliceUpdate::LockStep, "lockstep"}, {SliceUpdate::Buckets, "buckets"}}}};
 
 struct MeshRenderSettings {
   SegmentIntegration integration = SegmentIntegration::Exact;
   DepthOrder order = DepthOrder::Incremental;
   SliceUpdate slices = SliceUpdate::Buckets;
-  int threads = 0;           // 0: all the cores OpenMP sees; bands of scanlines, each with its own sweep
-  double unit_length = 0;    // world length of one opacity unit; 0: the bounding-box diagonal / 100
-  double ert = 0.995;        // stop a ray once its opacity reaches this (as for regular grids); >= 1 never
-  bool reference = false;    // the naive caster (every ray against every tetrahedron, sorted)
+  int threads = 0;              // 0: all the cores OpenMP sees; bands of scanlines, each with its own sweep
+  double unit_length = 0;       // world length of one opacity unit; 0: the bounding-box diagonal / 100
+  double ert = 0.995;           // stop a ray once its opacity reaches this (as for regular grids); >= 1 never
+  bool reference = false;       // the naive caster (every ray against every tetrahedron, sorted)
   bool scanline_stats = false;  // per-scanline counts and times (and exact active-edge counts)
   // One process: that CSV (frame,row,active_tets,active_edges,segments,events,seconds); turns scanline_stats on.
   std::string scanline_path;
@@ -66,17 +68,17 @@ struct ScanlineStats {
 };
 
 struct MeshFrameStats {
-  std::uint64_t events = 0;           // vertices taken from the event queue
-  std::uint64_t activations = 0;      // tetrahedra entering the active set
-  std::uint64_t segments = 0;         // face slices, summed over scanlines
-  std::uint64_t intervals = 0;        // ray segments inside a tetrahedron integrated
-  std::uint64_t pixels_covered = 0;   // pixels whose ray met the mesh
+  std::uint64_t events = 0;          // vertices taken from the event queue
+  std::uint64_t activations = 0;     // tetrahedra entering the active set
+  std::uint64_t segments = 0;        // face slices, summed over scanlines
+  std::uint64_t intervals = 0;       // ray segments inside a tetrahedron integrated
+  std::uint64_t pixels_covered = 0;  // pixels whose ray met the mesh
   std::uint64_t peak_active_tets = 0;
   std::uint64_t peak_queue = 0;
-  std::uint64_t depth_comparisons = 0;  // segment depth comparisons of the 2-D sweeps (DepthOrder's cost)
-  std::uint64_t slices_rebuilt = 0;   // lock-step: transitions the rebuild won
-  std::uint64_t box_tree_bytes = 0;   // lock-step: the tree's memory (built once per mesh)
-  std::uint64_t working_bytes = 0;    // the sweeps' own memory (all bands together), beyond the mesh
+  std::uint64_t depth_comparisons = 0;         // segment depth comparisons of the 2-D sweeps (DepthOrder's cost)
+  std::uint64_t slices_rebuilt = 0;            // lock-step: transitions the rebuild won
+  std::uint64_t box_tree_bytes = 0;            // lock-step: the tree's memory (built once per mesh)
+  std::uint64_t working_bytes = 0;             // the sweeps' own memory (all bands together), beyond the mesh
   std::uint64_t working_bytes_per_thread = 0;  // the largest band's sweep: what one thread holds
   double wall_seconds = 0;
   double cpu_seconds = 0;

@@ -6,9 +6,9 @@
 // closed forms. For small meshes; its cost is pixels x tetrahedra per row.
 #include "pvr/core/image.hpp"
 #include "pvr/core/transfer_function.hpp"
+#include "pvr/irregular/mesh/tet_mesh.hpp"
 #include "pvr/irregular/sweep/mesh_camera.hpp"
 #include "pvr/irregular/sweep/mesh_render_settings.hpp"
-#include "pvr/irregular/mesh/tet_mesh.hpp"
 
 namespace pvr {
 

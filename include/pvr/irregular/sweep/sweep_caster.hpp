@@ -41,10 +41,10 @@
 
 #include "pvr/core/image.hpp"
 #include "pvr/core/transfer_function.hpp"
-#include "pvr/irregular/sweep/mesh_camera.hpp"
-#include "pvr/irregular/sweep/mesh_render_settings.hpp"
 #include "pvr/irregular/mesh/tet_box_tree.hpp"
 #include "pvr/irregular/mesh/tet_mesh.hpp"
+#include "pvr/irregular/sweep/mesh_camera.hpp"
+#include "pvr/irregular/sweep/mesh_render_settings.hpp"
 
 namespace pvr {
 
@@ -75,8 +75,9 @@ class StretchSink {
 
 // The sweep of render_mesh_sweep over rows [row_begin, row_end) only, each
 // ray's stretches handed to the sink make_sink(band) made for its band.
-void sweep_mesh_stretches(const TetMesh& mesh, const MeshCamera& camera, const MeshRenderSettings& settings, int row_begin,
-                          int row_end, const std::function<std::unique_ptr<StretchSink>(int band)>& make_sink,
+void sweep_mesh_stretches(const TetMesh& mesh, const MeshCamera& camera, const MeshRenderSettings& settings,
+                          int row_begin, int row_end,
+                          const std::function<std::unique_ptr<StretchSink>(int band)>& make_sink,
                           MeshFrameStats* stats = nullptr, const TetBoxTree* tree = nullptr);
 
 // The length the pre-integration table is made for: the mean edge of a sample of the tetrahedra.
