@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """Two builds side by side (scripts/bench.sh compare REV): one case of each suite
-(single-process volume, MPI pipeline, sweep-plane caster, Greedy-Cuts), in 3
+(single-process volume, MPI pipeline, sweep-plane caster, Greedy-Cuts), in 3 (ROUNDS)
 interleaved rounds so the machine's drift hits both alike; medians and new/old.
 
 usage: bench_compare.py OLD_PVR NEW_PVR"""
@@ -37,7 +37,8 @@ cases = {
                                                       "--out", os.path.join(tempfile.gettempdir(), "bench-compare.obj"), "--no-check"]),
 }
 res = {k: {"old": [], "new": []} for k in cases}
-for rnd in range(3):
+ROUNDS = int(os.environ.get("ROUNDS", "3"))
+for rnd in range(ROUNDS):
     for k, f in cases.items():
         for name, p in (("old", OLD), ("new", NEW)) if rnd % 2 == 0 else (("new", NEW), ("old", OLD)):
             res[k][name].append(f(p))

@@ -45,6 +45,27 @@ std::string epsilon_text(double eps) {
   return s.str();
 }
 
+// The brute-force checker's verdict on a level's TIN, as --stats has it.
+nlohmann::json check_stats(const HeightField& dem, const Tin& tin, const TinFeatures& features) {
+  const TinCheck c = check_tin(dem, tin);
+  nlohmann::json check = {{"max_error", c.max_error},
+                          {"rms_error", c.rms_error},
+                          {"max_error_continuous", c.max_error_continuous},
+                          {"covers_exactly_once", c.covers_exactly_once()},
+                          {"points", c.points},
+                          {"isolated", c.isolated},
+                          {"uncovered", c.uncovered},
+                          {"overlapped", c.overlapped},
+                          {"t_junctions", c.t_junctions},
+                          {"unmatched_edges", c.unmatched_edges},
+                          {"min_angle_degrees", c.min_angle_degrees},
+                          {"slivers_under_5deg", c.slivers},
+                          {"min_angle_histogram_5deg", c.min_angle_histogram},
+                          {"first_problem", c.first_problem}};
+  if (!features.empty()) check["features_kept"] = check_tin_features(tin, features).ok();
+  return check;
+}
+
 }  // namespace
 
 std::vector<double> parse_hierarchy(const std::string& list, const std::string& option) {
@@ -126,27 +147,7 @@ std::size_t run_tin_job(const TinJob& job, TinStream* stream) {
                             {"triangles_kept_for_checking", keep},
                             {"working_bytes", made.working_bytes}};
       doc.update(made.stats);
-      if (check) {
-        const TinCheck c = check_tin(dem, kept);
-        doc["check"] = {{"max_error", c.max_error},
-                        {"rms_error", c.rms_error},
-                        {"max_error_continuous", c.max_error_continuous},
-                        {"covers_exactly_once", c.covers_exactly_once()},
-                        {"points", c.points},
-                        {"isolated", c.isolated},
-                        {"uncovered", c.uncovered},
-                        {"overlapped", c.overlapped},
-                        {"t_junctions", c.t_junctions},
-                        {"unmatched_edges", c.unmatched_edges},
-                        {"min_angle_degrees", c.min_angle_degrees},
-                        {"slivers_under_5deg", c.slivers},
-                        {"min_angle_histogram_5deg", c.min_angle_histogram},
-                        {"first_problem", c.first_problem}};
-        if (!options.features.empty()) {
-          const FeatureCheck f = check_tin_features(kept, options.features);
-          doc["check"]["features_kept"] = f.ok();
-        }
-      }
+      if (check) doc["check"] = check_stats(dem, kept, options.features);
       if (stream) stream->end(doc.dump());
       documents.push_back(doc);
     }
