@@ -9,6 +9,7 @@ set(pvr_data_sources
   core/image_size.cpp
   core/rotation.cpp
   core/frame_path.cpp
+  core/time_selection.cpp
   core/bsp_tree.cpp
   core/view_order.cpp
   core/volume.cpp
@@ -22,6 +23,7 @@ set(pvr_data_sources
   core/gaussian_integrals.cpp
   io/binary_data.cpp
   io/header_lines.cpp
+  io/time_series.cpp
   io/scalar_type_names.cpp
   io/slc_reader.cpp
   io/nrrd_reader.cpp

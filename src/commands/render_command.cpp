@@ -4,6 +4,7 @@
 #include "pvr/commands/command.hpp"
 #include "pvr/commands/knob_options.hpp"
 #include "pvr/core/error.hpp"
+#include "pvr/io/time_series.hpp"
 #include "pvr/io/volume_readers.hpp"
 #include "pvr/irregular/mesh_render_job.hpp"
 #include "pvr/regular/volume_render_job.hpp"
@@ -27,7 +28,8 @@ class RenderCommand : public Command {
     options_.add(pipeline_knobs(), mpi);
     subcommand_->get_option("dataset")->description(
         "Volume file (" + volume_formats().extension_list() + ") or gen:blobs:SIZE; or a tetrahedral mesh (" +
-        mesh_formats().extension_list() + "; .vtk: UNSTRUCTURED_GRID) or a PLOT3D XYZ file with --q");
+        mesh_formats().extension_list() + "; .vtk: UNSTRUCTURED_GRID) or a PLOT3D XYZ file with --q; or " +
+        kTimeSeriesHelp + " of either");
     // --cluster and --group are read before CLI11 (take_cluster_arguments): their order matters. Listed for --help.
     subcommand_
         ->add_option("--cluster", cluster_help_, "r,N | c[,N] | cache,1: a rendering, compositing or caching cluster")
@@ -38,6 +40,8 @@ class RenderCommand : public Command {
 
   int run(const CommandLine& line) override {
     const std::string dataset = options_.text("dataset");
+    if (options_.given("time") && options_.given("time-values"))
+      throw InputError("--time and --time-values both pick a series' steps: give one of them");
     if (options_.given("q") || is_mesh_dataset(dataset)) return render_mesh(line, dataset);
     return render_volume(line, dataset);
   }

@@ -8,8 +8,6 @@
 namespace pvr {
 namespace {
 
-using S = FrameJob;
-
 std::string vector_text(const glm::dvec3& v) {
   return format_real(v.x) + "," + format_real(v.y) + "," + format_real(v.z);
 }
@@ -20,42 +18,42 @@ glm::dvec3 vector_of(const std::string& text, const Spelling& sp) {
   return *v;
 }
 
-Knob<S> size_knob() {
-  Knob<S> k = other_knob<S>({.name = "size",
-                             .help = "Image size WxH (in sessions -imagesz X,Y)",
-                             .places = kEverywhere,
-                             .session_name = "imagesz"});
+Knob<FrameJob> size_knob() {
+  Knob<FrameJob> k = other_knob<FrameJob>({.name = "size",
+                                           .help = "Image size WxH (in sessions -imagesz X,Y)",
+                                           .places = kEverywhere,
+                                           .session_name = "imagesz"});
   k.kind = KnobKind::Other;
-  k.set = [](S& s, const std::string& text, const Spelling& sp) {
+  k.set = [](FrameJob& s, const std::string& text, const Spelling& sp) {
     const ImageSize size = parse_image_size(text, sp.option);
     s.width = size.width, s.height = size.height;
   };
-  k.text = [](const S& s) { return std::to_string(s.width) + "x" + std::to_string(s.height); };
-  k.put = [](ByteWriter& w, const S& s) { w.put<std::int32_t>(s.width).put<std::int32_t>(s.height); };
-  k.get = [](ByteReader& r, S& s) { s.width = r.get<std::int32_t>(), s.height = r.get<std::int32_t>(); };
+  k.text = [](const FrameJob& s) { return std::to_string(s.width) + "x" + std::to_string(s.height); };
+  k.put = [](ByteWriter& w, const FrameJob& s) { w.put<std::int32_t>(s.width).put<std::int32_t>(s.height); };
+  k.get = [](ByteReader& r, FrameJob& s) { s.width = r.get<std::int32_t>(), s.height = r.get<std::int32_t>(); };
   return k;
 }
 
-Knob<S> rotate_knob() {
-  Knob<S> k = other_knob<S>({.name = "rotate",
-                             .help = "Rotation axis and frames: X,Y,Z S,E:N (one frame at 0 by default)",
-                             .places = kCli | kWire,
-                             .cli_values = 2});
-  k.set = [](S& s, const std::string& text, const Spelling&) {
+Knob<FrameJob> rotate_knob() {
+  Knob<FrameJob> k = other_knob<FrameJob>({.name = "rotate",
+                                           .help = "Rotation axis and frames: X,Y,Z S,E:N (one frame at 0 by default)",
+                                           .places = kCli | kWire,
+                                           .cli_values = 2});
+  k.set = [](FrameJob& s, const std::string& text, const Spelling&) {
     const auto space = text.find(' ');
     s.rotation = parse_rotation(text.substr(0, space), space == std::string::npos ? "" : text.substr(space + 1));
   };
-  k.text = [](const S& s) {
+  k.text = [](const FrameJob& s) {
     return vector_text(s.rotation.axis) + " " + format_real(s.rotation.start_degrees) + "," +
            format_real(s.rotation.end_degrees) + ":" + std::to_string(s.rotation.frames);
   };
-  k.put = [](ByteWriter& w, const S& s) {
+  k.put = [](ByteWriter& w, const FrameJob& s) {
     w.put(s.rotation.axis)
         .put(s.rotation.start_degrees)
         .put(s.rotation.end_degrees)
         .put<std::int32_t>(s.rotation.frames);
   };
-  k.get = [](ByteReader& r, S& s) {
+  k.get = [](ByteReader& r, FrameJob& s) {
     s.rotation.axis = r.get<glm::dvec3>();
     s.rotation.start_degrees = r.get<double>();
     s.rotation.end_degrees = r.get<double>();
@@ -65,36 +63,38 @@ Knob<S> rotate_knob() {
 }
 
 // The field of view in degrees; 0 is orthographic.
-Knob<S> perspective_knob() {
-  Knob<S> k =
-      other_knob<S>({.name = "perspective",
-                     .help = "Perspective projection with this vertical field of view (degrees); 0: orthographic",
-                     .stats = "projection",
-                     .expected = "a field of view in degrees below 180 (0: orthographic)"});
+Knob<FrameJob> perspective_knob() {
+  Knob<FrameJob> k = other_knob<FrameJob>(
+      {.name = "perspective",
+       .help = "Perspective projection with this vertical field of view (degrees); 0: orthographic",
+       .stats = "projection",
+       .expected = "a field of view in degrees below 180 (0: orthographic)"});
   k.kind = KnobKind::Real;
-  k.set = [expected = k.expected](S& s, const std::string& text, const Spelling& sp) {
+  k.set = [expected = k.expected](FrameJob& s, const std::string& text, const Spelling& sp) {
     const auto fov = parse_finite_real(text);
     if (!fov || *fov < 0 || *fov >= 180) throw sp.refuse(expected, text);
     s.camera.projection = *fov > 0 ? Projection::Perspective : Projection::Orthographic;
     if (*fov > 0) s.camera.fov_degrees = *fov;
   };
-  k.text = [](const S& s) {
+  k.text = [](const FrameJob& s) {
     return s.camera.projection == Projection::Perspective ? format_real(s.camera.fov_degrees) : std::string("0");
   };
-  k.put = [](ByteWriter& w, const S& s) { w.put<std::int32_t>(int(s.camera.projection)).put(s.camera.fov_degrees); };
-  k.get = [](ByteReader& r, S& s) {
+  k.put = [](ByteWriter& w, const FrameJob& s) {
+    w.put<std::int32_t>(int(s.camera.projection)).put(s.camera.fov_degrees);
+  };
+  k.get = [](ByteReader& r, FrameJob& s) {
     s.camera.projection = r.get_enum(kProjectionNames);
     s.camera.fov_degrees = r.get<double>();
   };
-  k.stats = [](const S& s) { return nlohmann::json(kProjectionNames.name(s.camera.projection)); };
+  k.stats = [](const FrameJob& s) { return nlohmann::json(kProjectionNames.name(s.camera.projection)); };
   return k;
 }
 
 // The look-at view: eye turns it on (empty: off) and carries center and up on the wire.
-Knob<S> eye_knob() {
-  Knob<S> k = other_knob<S>(
+Knob<FrameJob> eye_knob() {
+  Knob<FrameJob> k = other_knob<FrameJob>(
       {.name = "eye", .help = "Look-at view: eye position X,Y,Z (replaces the rotation's view; empty: off)"});
-  k.set = [](S& s, const std::string& text, const Spelling& sp) {
+  k.set = [](FrameJob& s, const std::string& text, const Spelling& sp) {
     if (text.empty()) {
       s.camera.look_at.reset();
       return;
@@ -103,13 +103,13 @@ Knob<S> eye_knob() {
     l.eye = vector_of(text, sp);
     s.camera.look_at = l;
   };
-  k.text = [](const S& s) { return s.camera.look_at ? vector_text(s.camera.look_at->eye) : std::string(); };
-  k.put = [](ByteWriter& w, const S& s) {
+  k.text = [](const FrameJob& s) { return s.camera.look_at ? vector_text(s.camera.look_at->eye) : std::string(); };
+  k.put = [](ByteWriter& w, const FrameJob& s) {
     const auto& l = s.camera.look_at;
     w.put<std::uint8_t>(l ? 1 : 0);
     if (l) w.put(l->eye).put(l->center).put(l->up);
   };
-  k.get = [](ByteReader& r, S& s) {
+  k.get = [](ByteReader& r, FrameJob& s) {
     if (r.get<std::uint8_t>()) {
       LookAt l;
       l.eye = r.get<glm::dvec3>();
@@ -124,52 +124,95 @@ Knob<S> eye_knob() {
 }
 
 // center and up: a field of the look-at view eye turned on (none: nothing to change).
-Knob<S> look_at_field_knob(const KnobSpec& spec, glm::dvec3 LookAt::*field) {
-  Knob<S> k = other_knob<S>(spec);
-  k.set = [field](S& s, const std::string& text, const Spelling& sp) {
+Knob<FrameJob> look_at_field_knob(const KnobSpec& spec, glm::dvec3 LookAt::*field) {
+  Knob<FrameJob> k = other_knob<FrameJob>(spec);
+  k.set = [field](FrameJob& s, const std::string& text, const Spelling& sp) {
     LookAt l = s.camera.look_at.value_or(LookAt{});
     l.*field = vector_of(text, sp);
     if (s.camera.look_at) s.camera.look_at = l;
   };
-  k.text = [field](const S& s) { return vector_text(s.camera.look_at.value_or(LookAt{}).*field); };
+  k.text = [field](const FrameJob& s) { return vector_text(s.camera.look_at.value_or(LookAt{}).*field); };
+  return k;
+}
+
+// --time FIRST:LAST[:STRIDE] and --time-values T0:T1:N set one selection; time carries it on the wire.
+Knob<FrameJob> time_knob() {
+  Knob<FrameJob> k = other_knob<FrameJob>(
+      {.name = "time",
+       .help = "A time series' steps by index: FIRST:LAST[:STRIDE] (LAST included; all by default)",
+       .stats = "time",
+       .places = kCli | kWire});
+  k.set = [](FrameJob& s, const std::string& text, const Spelling& sp) {
+    s.time = trim(text).empty() ? TimeSelection{} : parse_time_indices(text, sp.option);
+  };
+  k.text = [](const FrameJob& s) {
+    return s.time.kind == TimeSelection::Kind::Indices ? s.time.text() : std::string();
+  };
+  k.put = [](ByteWriter& w, const FrameJob& s) {
+    w.put<std::int32_t>(std::int32_t(s.time.kind)).put(s.time.first).put(s.time.last).put(s.time.stride);
+    w.put(s.time.t0).put(s.time.t1).put(s.time.count);
+  };
+  k.get = [](ByteReader& r, FrameJob& s) {
+    const auto kind = r.get<std::int32_t>();
+    if (kind < 0 || kind > int(TimeSelection::Kind::Values)) throw Error("Configure: unknown time selection");
+    s.time.kind = TimeSelection::Kind(kind);
+    s.time.first = r.get<long long>(), s.time.last = r.get<long long>(), s.time.stride = r.get<long long>();
+    s.time.t0 = r.get<double>(), s.time.t1 = r.get<double>(), s.time.count = r.get<long long>();
+  };
+  k.stats = [](const FrameJob& s) { return s.time.all() ? nlohmann::json("all") : nlohmann::json(s.time.text()); };
+  return k;
+}
+
+Knob<FrameJob> time_values_knob() {
+  Knob<FrameJob> k = other_knob<FrameJob>(
+      {.name = "time-values",
+       .help = "A time series' steps nearest N times from T0 to T1 (both included): T0:T1:N (instead of --time)",
+       .places = kCli});
+  k.set = [](FrameJob& s, const std::string& text, const Spelling& sp) {
+    s.time = trim(text).empty() ? TimeSelection{} : parse_time_values(text, sp.option);
+  };
+  k.text = [](const FrameJob& s) { return s.time.kind == TimeSelection::Kind::Values ? s.time.text() : std::string(); };
   return k;
 }
 
 }  // namespace
 
 const KnobTable<FrameJob>& frame_knobs() {
-  static const KnobTable<S> table({
-      text_knob<S>({.name = "dataset",
-                    .help = "the dataset: a file on the renderer's machine, or gen:blobs:SIZE",
-                    .required = true,
-                    .positional = true},
-                   &S::dataset,
-                   [](const std::string& v, const Spelling& sp) {
-                     if (trim(v).empty()) throw sp.refuse("a file name or gen:blobs:SIZE", v);
-                     return v;
-                   }),
-      text_knob<S>({.name = "array",
-                    .help = "VTK XML files: the point-data array to render (\"\": the active scalars, else the first "
-                            "one-component array)"},
-                   &S::array, [](const std::string& v, const Spelling&) { return trim(v); }),
-      text_knob<S>(
+  static const KnobTable<FrameJob> table({
+      text_knob<FrameJob>({.name = "dataset",
+                           .help = "the dataset: a file on the renderer's machine, or gen:blobs:SIZE",
+                           .required = true,
+                           .positional = true},
+                          &FrameJob::dataset,
+                          [](const std::string& v, const Spelling& sp) {
+                            if (trim(v).empty()) throw sp.refuse("a file name or gen:blobs:SIZE", v);
+                            return v;
+                          }),
+      text_knob<FrameJob>(
+          {.name = "array",
+           .help = "VTK XML files: the point-data array to render (\"\": the active scalars, else the first "
+                   "one-component array)"},
+          &FrameJob::array, [](const std::string& v, const Spelling&) { return trim(v); }),
+      time_knob(),
+      time_values_knob(),
+      text_knob<FrameJob>(
           {.name = "tf",
            .help = "Transfer function: a file (on the renderer's machine), or an inline list \"{s r g b o} ...\"",
            .required = true},
-          &S::tf,
+          &FrameJob::tf,
           [](const std::string& v, const Spelling&) {
             (void)load_transfer_function(v);  // refused now, with its file and line, not at the render
             return v;
           }),
-      text_knob<S>({.name = "out",
-                    .help = "Output path, printf-style frame number (out/f%03d.png); .png or .exr",
-                    .places = kCli | kWire,
-                    .required = true},
-                   &S::out_pattern),
+      text_knob<FrameJob>({.name = "out",
+                           .help = "Output path, printf-style frame number (out/f%03d.png); .png or .exr",
+                           .places = kCli | kWire,
+                           .required = true},
+                          &FrameJob::out_pattern),
       size_knob(),
       rotate_knob(),
       perspective_knob(),
-      real_knob<S>(
+      real_knob<FrameJob>(
           {.name = "zoom",
            .help = "Magnification (1 frames the data's bounding sphere)",
            .expected = "a magnification from 1e-09 to 1e+09"},
@@ -180,9 +223,14 @@ const KnobTable<FrameJob>& frame_knobs() {
           &LookAt::center),
       look_at_field_knob({.name = "up", .help = "Look-at view: the up direction X,Y,Z", .places = kCli | kSession},
                          &LookAt::up),
-      text_knob<S>({.name = "stats", .help = "Write per-frame statistics as JSON", .places = kCli}, &S::stats_path),
-      boolean_knob<S>({.name = "quiet", .help = "No progress line or summary", .places = kCli, .cli_flag = "on"},
-                      &S::quiet),
+      text_knob<FrameJob>({.name = "stats", .help = "Write per-frame statistics as JSON", .places = kCli},
+                          &FrameJob::stats_path),
+      integer_knob<FrameJob>({.name = "first-frame",
+                              .help = "The first frame's number in the output files' names",
+                              .places = kWire},
+                             &FrameJob::first_frame, 0, 100000000),
+      boolean_knob<FrameJob>({.name = "quiet", .help = "No progress line or summary", .places = kCli, .cli_flag = "on"},
+                             &FrameJob::quiet),
   });
   return table;
 }

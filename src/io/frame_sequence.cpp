@@ -8,8 +8,8 @@
 
 namespace pvr {
 
-FrameSequence::FrameSequence(const FrameJob& job, OnFrame on_frame)
-    : job_(job), on_frame_(std::move(on_frame)), angles_(job.rotation.angles()) {
+FrameSequence::FrameSequence(const FrameJob& job, OnFrame on_frame, const SeriesPlan* series)
+    : job_(job), on_frame_(std::move(on_frame)), series_(series), angles_(job.rotation.angles()) {
   if (!on_frame_) validate_frame_pattern(job.out_pattern, job.rotation.frames);
   check_image_size(job.width, job.height, "--size");
 }
@@ -38,6 +38,12 @@ nlohmann::json FrameSequence::run(const RenderFrame& render) const {
     record["frame"] = f;
     record["angle_degrees"] = angles_[f];
     record["file"] = path;
+    if (series_) {
+      const TimeStep& step = series_->step_of_frame(f);
+      record["step"] = series_->steps[f];
+      record["time"] = step.time;
+      record["step_files"] = step.files;
+    }
     records.push_back(std::move(record));
   }
   progress.finish();
@@ -47,6 +53,20 @@ nlohmann::json FrameSequence::run(const RenderFrame& render) const {
 std::string FrameSequence::files() const {
   const std::string first = format_frame_path(job_.out_pattern, 0);
   return angles_.size() <= 1 ? first : first + " .. " + format_frame_path(job_.out_pattern, int(angles_.size()) - 1);
+}
+
+nlohmann::json FrameSequence::series_stats(double read_seconds) const {
+  if (!series_) return nullptr;
+  nlohmann::json steps = nlohmann::json::array();
+  for (std::size_t i : series_->steps) {
+    const TimeStep& s = series_->series.steps[i];
+    steps.push_back({{"step", i}, {"time", s.time}, {"files", s.files}});
+  }
+  return {{"spec", series_->series.spec},
+          {"how", series_->series.how},
+          {"steps_in_series", series_->series.steps.size()},
+          {"steps", steps},
+          {"read_seconds", read_seconds}};
 }
 
 void FrameSequence::write_stats(const std::string& dataset, nlohmann::json settings, nlohmann::json memory_bytes,

@@ -1,6 +1,7 @@
 // The volume formats' registry: one row a format.
 #include "pvr/core/error.hpp"
 #include "pvr/io/procedural_volume.hpp"
+#include "pvr/io/time_series.hpp"
 #include "pvr/io/volume_readers.hpp"
 #include "pvr/io/vtk_xml_image.hpp"
 
@@ -76,5 +77,19 @@ const FormatRegistry<Volume>& volume_formats() {
 }
 
 Volume read_volume(const std::string& spec, const std::string& array) { return volume_formats().read(spec, array); }
+
+Volume read_volume_step(const TimeStep& step, const std::string& array) {
+  if (step.files.size() == 1) return read_volume(step.files[0], array);
+  const std::string name = step.describe();
+  const VtkImageIndex index = read_vtk_image_parts_index(step.files, array, name);
+  Volume v = read_vtk_image_block(index, glm::ivec3(0), index.dims() - 1);
+  check_volume_geometry(v, name);
+  return v;
+}
+
+Volume read_job_volume(const std::string& spec, const TimeSelection& time, const std::string& array) {
+  if (!is_time_series(spec)) return read_volume(spec, array);
+  return read_volume_step(selected_step(spec, time), array);
+}
 
 }  // namespace pvr

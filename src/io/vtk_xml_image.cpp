@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "pvr/core/error.hpp"
+#include "pvr/core/file_names.hpp"
 #include "pvr/core/strings.hpp"
 #include "pvr/io/vtk_xml_file.hpp"
 
@@ -280,6 +281,35 @@ bool is_vtk_piece_index(const std::string& path) {
 VtkImageIndex read_vtk_image_index(const std::string& path, const std::string& array) {
   const VtkXmlFile f(path, {"ImageData", "PImageData"});
   return index_of(f, array);
+}
+
+VtkImageIndex read_vtk_image_parts_index(const std::vector<std::string>& files, const std::string& array,
+                                         const std::string& name) {
+  PVR_CHECK(!files.empty(), "a grid in parts needs a part");
+  VtkImageIndex whole;
+  for (std::size_t i = 0; i < files.size(); ++i) {
+    if (file_extension(files[i]) != ".vti")
+      throw input_error(files[i], "a part of " + name + ": parts of a grid are read from .vti files");
+    const VtkXmlFile f(files[i], {"ImageData"});
+    const VtkImageIndex part = index_of(f, i == 0 ? array : whole.array);
+    if (i == 0) {
+      whole = part;
+      whole.path = name;
+      whole.pieces.clear();
+    } else {
+      if (part.spacing != whole.spacing || part.axis != whole.axis || part.flip != whole.flip)
+        throw input_error(files[i], "its Spacing or Direction differs from " + files[0] + "'s (parts of " + name + ")");
+      for (std::size_t j = 0; j < 6; j += 2) {
+        whole.whole_extent[j] = std::min(whole.whole_extent[j], part.whole_extent[j]);
+        whole.whole_extent[j + 1] = std::max(whole.whole_extent[j + 1], part.whole_extent[j + 1]);
+      }
+    }
+    for (VtkImagePiece p : part.pieces) {
+      p.file = files[i];  // found again in its file by its Extent
+      whole.pieces.push_back(std::move(p));
+    }
+  }
+  return whole;
 }
 
 Volume read_vtk_image_block(const VtkImageIndex& index, glm::ivec3 lo, glm::ivec3 hi, PieceReads* reads,

@@ -56,7 +56,7 @@ bool CollectorRole::step() {
           .send(ctx_.options.image_request_id, next_, ctx_.job.width, ctx_.job.height, it->second.rgb,
                 ctx_.options.image_rle ? &rle : nullptr);
     } else if (!ctx_.options.discard) {
-      const std::string path = format_frame_path(ctx_.job.out_pattern, int(next_));
+      const std::string path = format_frame_path(ctx_.job.out_pattern, ctx_.job.first_frame + int(next_));
       write_rgb8_image(path, ctx_.job.width, ctx_.job.height, it->second.rgb);
       written_.push_back(path);
     }

@@ -2,10 +2,17 @@
 
 #include <mpi.h>
 
+#include <algorithm>
+#include <chrono>
 #include <cstdio>
+#include <optional>
 
 #include "pvr/core/error.hpp"
+#include "pvr/core/frame_path.hpp"
+#include "pvr/core/progress.hpp"
+#include "pvr/core/stopwatch.hpp"
 #include "pvr/io/json_file.hpp"
+#include "pvr/io/time_series.hpp"
 #include "pvr/pipeline/master.hpp"
 #include "pvr/pipeline/performance_model.hpp"
 #include "pvr/pipeline/serving_rank.hpp"
@@ -43,6 +50,78 @@ void write_stats(const FrameJob& job, const Master& master, const nlohmann::json
   std::exit(code);
 }
 
+// A time series, a step at a time: each step's one frame is a configuration of
+// its own (the step's data read, partitioned and scattered by the data-reading
+// rank, then rendered), so a step's partition follows its own data. Frame f is
+// step plan.steps[f] at the rotation's f-th angle.
+void render_series(Master& master, const PipelineRun& run, const SeriesPlan& plan) {
+  const std::vector<double> angles = run.job.rotation.angles();
+  validate_frame_pattern(run.job.out_pattern, int(angles.size()));
+  const auto start = std::chrono::steady_clock::now();
+  nlohmann::json frames = nlohmann::json::array(), steps = nlohmann::json::array(), ranks;
+  std::vector<double> done, intervals;
+  ProgressLine progress("pvr render", !run.job.quiet && ProgressLine::stderr_is_terminal());
+  double load_seconds = 0;
+  for (std::size_t f = 0; f < angles.size(); ++f) {
+    FrameJob job = run.job;
+    job.time = {.kind = TimeSelection::Kind::Indices,
+                .first = (long long)plan.steps[f],
+                .last = (long long)plan.steps[f],
+                .stride = 1};
+    job.rotation.start_degrees = job.rotation.end_degrees = angles[f];
+    job.rotation.frames = 1;
+    job.first_frame = int(f);
+    job.quiet = true;
+    master.configure(job, run.scene, run.options);
+    master.load();
+    const nlohmann::json timing = master.render();
+    ranks = master.finish();
+    const double load = timing["load_seconds"].get<double>();
+    load_seconds += load;
+    done.push_back(seconds_since(start));
+    if (f > 0) intervals.push_back(done[f] - done[f - 1]);
+    const TimeStep& step = plan.step_of_frame(f);
+    frames.push_back({{"frame", f},
+                      {"step", plan.steps[f]},
+                      {"time", step.time},
+                      {"step_files", step.files},
+                      {"angle_degrees", angles[f]},
+                      {"load_seconds", load},
+                      {"render_seconds", timing["total_seconds"]},
+                      {"done_seconds", done[f]}});
+    steps.push_back({{"step", plan.steps[f]}, {"ranks", ranks}});
+    progress.update(f + 1, angles.size(), "step " + std::to_string(f + 1) + "/" + std::to_string(angles.size()));
+  }
+  progress.finish();
+  std::sort(intervals.begin(), intervals.end());
+  const double steady = intervals.empty() ? 0.0 : intervals[intervals.size() / 2];
+  if (!run.job.stats_path.empty()) {
+    const PipelineContext& ctx = master.context();
+    nlohmann::json doc = {{"dataset", plan.series.spec},
+                          {"image", {run.job.width, run.job.height}},
+                          {"layout", ctx.layout.describe()},
+                          {"series", {{"spec", plan.series.spec},
+                                      {"how", plan.series.how},
+                                      {"steps_in_series", plan.series.steps.size()},
+                                      {"partitions", angles.size()}}},  // one a step (see render_series)
+                          {"timing",
+                           {{"frames", frames},
+                            {"load_seconds", load_seconds},
+                            {"total_seconds", seconds_since(start)},
+                            {"first_frame_latency_seconds", done.empty() ? 0.0 : done[0]},
+                            {"steady_frame_seconds", steady}}},
+                          {"steps", steps},
+                          {"ranks", ranks}};
+    doc.update(pipeline_knobs().stats(ctx.options));
+    doc["settings"] = ctx.scene->settings_stats();
+    write_json_file(run.job.stats_path, doc);
+  }
+  if (!run.job.quiet) {
+    std::fprintf(stderr, "pvr: %zu steps of %s; first frame after %.3f s, then every %.3f s (median)\n",
+                 angles.size(), plan.series.spec.c_str(), done.empty() ? 0.0 : done[0], steady);
+  }
+}
+
 }  // namespace
 
 int run_pipeline(const std::vector<PipelineRun>& runs, const SceneDecoder& decode) {
@@ -54,7 +133,12 @@ int run_pipeline(const std::vector<PipelineRun>& runs, const SceneDecoder& decod
       return 0;
     }
     Master master;
-    for (const PipelineRun& run : runs) {
+    for (const PipelineRun& given : runs) {
+      PipelineRun run = given;
+      if (const std::optional<SeriesPlan> plan = plan_series(run.job)) {
+        render_series(master, run, *plan);
+        continue;
+      }
       master.configure(run.job, run.scene, run.options);
       master.load();
       const nlohmann::json timing = master.render();

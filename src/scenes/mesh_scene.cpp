@@ -14,7 +14,7 @@ namespace pvr {
 namespace {
 
 TetMesh read_mesh(const FrameJob& job, const MeshSceneSettings& s) {
-  return load_mesh(job.dataset, job.array, s.source);
+  return load_job_mesh(job.dataset, job.time, job.array, s.source);
 }
 
 // The views Balance "work" weighs the vertices in: up to 8 of the animation's frames, evenly spread.

@@ -100,7 +100,7 @@ ScenePartition VolumeScene::partition(const FrameJob& job, const TransferFunctio
     geometry.dims = p.dims, geometry.spacing = p.spacing;
     check_volume_geometry(geometry, job.dataset);
   } else {
-    if (!volume_) volume_ = std::make_shared<const Volume>(read_volume(job.dataset, job.array));
+    if (!volume_) volume_ = std::make_shared<const Volume>(read_job_volume(job.dataset, job.time, job.array));
     grid.emplace(*volume_, settings_.partitioning.supervoxel);
     p = {volume_->dims, volume_->spacing, glm::dvec3(0.0), {}};
   }

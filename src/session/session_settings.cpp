@@ -10,14 +10,12 @@
 namespace pvr {
 namespace {
 
-using S = SessionSettings;
-
 // -cluster X adds clusters; `clear` (or nothing) removes them all. A -group
 // right after it, in the same set command, groups the clusters it added.
-Knob<S> cluster_knob() {
-  Knob<S> k = other_knob<S>(
+Knob<SessionSettings> cluster_knob() {
+  Knob<SessionSettings> k = other_knob<SessionSettings>(
       {.name = "cluster", .help = "r,N | c[,N] | cache,1 adds a cluster; clear removes them all", .places = kSession});
-  k.set = [](S& s, const std::string& v, const Spelling&) {
+  k.set = [](SessionSettings& s, const std::string& v, const Spelling&) {
     if (v == "clear" || v.empty()) {
       s.pipeline.clusters.clear();
       s.group_allowed = false;
@@ -32,10 +30,10 @@ Knob<S> cluster_knob() {
   return k;
 }
 
-Knob<S> group_knob() {
-  Knob<S> k = other_knob<S>(
+Knob<SessionSettings> group_knob() {
+  Knob<SessionSettings> k = other_knob<SessionSettings>(
       {.name = "group", .help = "after -cluster: its clusters' group numbers, e.g. 0,0,1,1", .places = kSession});
-  k.set = [](S& s, const std::string& v, const Spelling& sp) {
+  k.set = [](SessionSettings& s, const std::string& v, const Spelling& sp) {
     if (!s.group_allowed) throw InputError(sp.option + ": must follow a -cluster option in the same set command");
     const std::vector<ClusterSpec> grouped = parse_cluster_option(s.last_cluster, v);
     s.pipeline.clusters.resize(s.last_cluster_begin);
@@ -47,22 +45,23 @@ Knob<S> group_knob() {
 
 // Every knob a session takes: the job's, the volume caster's and partitioning's,
 // the mesh scene's and the pipeline's (their tables), and the session's own.
-const KnobTable<S>& session_knobs() {
-  static const KnobTable<S> table = [] {
-    KnobTable<S> t;
+const KnobTable<SessionSettings>& session_knobs() {
+  static const KnobTable<SessionSettings> table = [] {
+    KnobTable<SessionSettings> t;
     t.lift(
         frame_knobs(), [](auto& s) -> auto& { return s.job; });
     t.lift(
         volume_knobs(), [](auto& s) -> auto& { return s.job.settings; });
-    t.lift(volume_partitioning_knobs(), &S::partitioning);
-    t.lift(mesh_scene_knobs(), &S::mesh);
-    t.lift(pipeline_knobs(), &S::pipeline);
-    t.add(integer_knob<S>({.name = "nodes",
-                           .help = "ranks of the renderer (0: what the clusters need, or pvrd's --np)",
-                           .places = kSession},
-                          &S::nodes, 0, 100000));
-    t.add(boolean_knob<S>({.name = "encoding", .help = "rle or raw: how images travel to pvrsh", .places = kSession},
-                          &S::rle, {"rle", "raw"}));
+    t.lift(volume_partitioning_knobs(), &SessionSettings::partitioning);
+    t.lift(mesh_scene_knobs(), &SessionSettings::mesh);
+    t.lift(pipeline_knobs(), &SessionSettings::pipeline);
+    t.add(integer_knob<SessionSettings>({.name = "nodes",
+                                         .help = "ranks of the renderer (0: what the clusters need, or pvrd's --np)",
+                                         .places = kSession},
+                                        &SessionSettings::nodes, 0, 100000));
+    t.add(boolean_knob<SessionSettings>(
+        {.name = "encoding", .help = "rle or raw: how images travel to pvrsh", .places = kSession},
+        &SessionSettings::rle, {"rle", "raw"}));
     t.add(cluster_knob());
     t.add(group_knob());
     return t;
@@ -74,14 +73,14 @@ const KnobTable<S>& session_knobs() {
 // casters'; -balance goes to the volume's or the mesh's by its value).
 struct Entry {
   SessionOption option;
-  std::vector<const Knob<S>*> knobs;
+  std::vector<const Knob<SessionSettings>*> knobs;
   std::string help;
 };
 
 const std::map<std::string, Entry>& entries() {
   static const std::map<std::string, Entry> table = [] {
     std::map<std::string, Entry> out;
-    for (const Knob<S>& k : session_knobs().knobs()) {
+    for (const Knob<SessionSettings>& k : session_knobs().knobs()) {
       if (!k.in(kSession)) continue;
       Entry& e = out[k.option(true)];
       e.knobs.push_back(&k);
@@ -95,15 +94,15 @@ const std::map<std::string, Entry>& entries() {
   return table;
 }
 
-void set_entry(S& s, const Entry& e, const std::string& value) {
+void set_entry(SessionSettings& s, const Entry& e, const std::string& value) {
   const Spelling spelling{e.option.name, true};
-  const bool choices = std::all_of(e.knobs.begin(), e.knobs.end(), [](const Knob<S>* k) {
+  const bool choices = std::all_of(e.knobs.begin(), e.knobs.end(), [](const Knob<SessionSettings>* k) {
     return k->kind == KnobKind::Choice || k->kind == KnobKind::Boolean;
   });
   if (e.knobs.size() > 1 && choices) {  // the knobs whose spelling it is (-balance: one; -reference: both)
     std::vector<std::string> all;
     bool taken = false;
-    for (const Knob<S>* k : e.knobs) {
+    for (const Knob<SessionSettings>* k : e.knobs) {
       if (std::find(k->choices.begin(), k->choices.end(), value) != k->choices.end())
         k->set(s, value, spelling), taken = true;
       for (const std::string& c : k->choices)
@@ -112,7 +111,7 @@ void set_entry(S& s, const Entry& e, const std::string& value) {
     if (!taken) throw spelling.refuse_choice(all, value);
     return;
   }
-  for (const Knob<S>* k : e.knobs) k->set(s, value, spelling);
+  for (const Knob<SessionSettings>* k : e.knobs) k->set(s, value, spelling);
 }
 
 }  // namespace

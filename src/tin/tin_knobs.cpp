@@ -5,8 +5,6 @@
 namespace pvr {
 namespace {
 
-using S = TinJob;
-
 // "--" on the command line, "-" in sessions: how this front end spells an option.
 std::string dashes(const Spelling& sp) { return sp.option.rfind("--", 0) == 0 ? "--" : "-"; }
 
@@ -16,32 +14,32 @@ InputError not_both(const Spelling& sp) {
                     "hierarchy E1,E2,..., not both");
 }
 
-Knob<S> epsilon_knob() {
-  Knob<S> k = other_knob<S>({.name = "epsilon",
-                             .help = "Largest vertical error (or --hierarchy)",
-                             .places = kCli | kSession,
-                             .expected = "a non-negative number"});
+Knob<TinJob> epsilon_knob() {
+  Knob<TinJob> k = other_knob<TinJob>({.name = "epsilon",
+                                       .help = "Largest vertical error (or --hierarchy)",
+                                       .places = kCli | kSession,
+                                       .expected = "a non-negative number"});
   k.kind = KnobKind::Real;
-  k.set = [expected = k.expected](S& s, const std::string& text, const Spelling& sp) {
+  k.set = [expected = k.expected](TinJob& s, const std::string& text, const Spelling& sp) {
     const auto v = parse_finite_real(text);
     if (!v || *v < 0) throw sp.refuse(expected, text);
     if (!s.epsilons.empty()) throw not_both(sp);
     s.epsilons = {*v};
   };
-  k.text = [](const S& s) { return s.epsilons.size() == 1 ? format_real(s.epsilons[0]) : std::string(); };
+  k.text = [](const TinJob& s) { return s.epsilons.size() == 1 ? format_real(s.epsilons[0]) : std::string(); };
   return k;
 }
 
-Knob<S> hierarchy_knob() {
-  Knob<S> k = other_knob<S>({.name = "hierarchy",
-                             .help = "Decreasing epsilons E1,E2,...: one TIN each, OUT_e<E>.ext",
-                             .places = kCli | kSession});
-  k.set = [](S& s, const std::string& text, const Spelling& sp) {
+Knob<TinJob> hierarchy_knob() {
+  Knob<TinJob> k = other_knob<TinJob>({.name = "hierarchy",
+                                       .help = "Decreasing epsilons E1,E2,...: one TIN each, OUT_e<E>.ext",
+                                       .places = kCli | kSession});
+  k.set = [](TinJob& s, const std::string& text, const Spelling& sp) {
     std::vector<double> levels = parse_hierarchy(text, sp.option);
     if (!s.epsilons.empty()) throw not_both(sp);
     s.epsilons = std::move(levels);
   };
-  k.text = [](const S& s) {
+  k.text = [](const TinJob& s) {
     std::string list;
     for (double e : s.epsilons) {
       if (!list.empty()) list += ',';
@@ -52,27 +50,27 @@ Knob<S> hierarchy_knob() {
   return k;
 }
 
-Knob<S> start_knob() {
-  Knob<S> k =
-      other_knob<S>({.name = "start",
-                     .help = "Decimation: the TIN it starts from, insertion or greedy-cuts (default: insertion for "
-                             "weak, greedy-cuts for strong or --features)",
-                     .places = kCli | kSession});
+Knob<TinJob> start_knob() {
+  Knob<TinJob> k = other_knob<TinJob>(
+      {.name = "start",
+       .help = "Decimation: the TIN it starts from, insertion or greedy-cuts (default: insertion for "
+               "weak, greedy-cuts for strong or --features)",
+       .places = kCli | kSession});
   k.kind = KnobKind::Choice;
   k.choices = kTinStartNames.names();
-  k.set = [](S& s, const std::string& text, const Spelling& sp) {
+  k.set = [](TinJob& s, const std::string& text, const Spelling& sp) {
     if (!kTinStartNames.contains(text)) throw sp.refuse_choice(kTinStartNames.names(), text);
     s.start = kTinStartNames.parse(text, sp.option);
   };
-  k.text = [](const S& s) { return s.start ? kTinMethodNames.name(*s.start) : std::string(); };
+  k.text = [](const TinJob& s) { return s.start ? kTinMethodNames.name(*s.start) : std::string(); };
   return k;
 }
 
 // A command-line flag that turns a switch of the job off (--no-check, --one-pass, --allow-fallbacks).
 template <class M>
-Knob<S> off_flag(const KnobSpec& spec, M member) {
-  Knob<S> k = other_knob<S>(spec);
-  k.set = [member](S& s, const std::string&, const Spelling&) { std::invoke(member, s) = false; };
+Knob<TinJob> off_flag(const KnobSpec& spec, M member) {
+  Knob<TinJob> k = other_knob<TinJob>(spec);
+  k.set = [member](TinJob& s, const std::string&, const Spelling&) { std::invoke(member, s) = false; };
   return k;
 }
 
@@ -81,65 +79,68 @@ Knob<S> off_flag(const KnobSpec& spec, M member) {
 const KnobTable<TinJob>& tin_knobs() {
   static const std::string dem_help =
       "DEM file (" + dem_formats().extension_list() + "), gen:KIND:WxH, or raw with --raw";
-  static const KnobTable<S> table({
-      boolean_knob<S>(
+  static const KnobTable<TinJob> table({
+      boolean_knob<TinJob>(
           {.name = "check", .help = "Run the brute-force checker on each level (0 or 1)", .places = kSession},
-          &S::check, {"1", "0"}),
+          &TinJob::check, {"1", "0"}),
       off_flag({.name = "no-check",
                 .help = "With --stats: skip the checker (and keeping the triangles), for memory runs",
                 .places = kCli,
                 .cli_flag = "on"},
-               &S::check),
-      text_knob<S>(
+               &TinJob::check),
+      text_knob<TinJob>(
           {.name = "dem", .help = dem_help.c_str(), .places = kCli | kSession, .required = true, .positional = true},
-          &S::dem),
+          &TinJob::dem),
       epsilon_knob(),
-      text_knob<S>(
+      text_knob<TinJob>(
           {.name = "features", .help = "Point and edge features to keep (docs/formats.md)", .places = kCli | kSession},
-          &S::features_path),
-      choice_knob<S>({.name = "feasibility",
-                      .help = "weak: at grid points; strong: on the whole surface",
-                      .places = kCli | kSession},
-                     &S::feasibility, kFeasibilityNames),
-      boolean_knob<S>({.name = "georef",
-                       .help = "Write map coordinates instead of column/row",
-                       .places = kCli | kSession,
-                       .cli_flag = "1"},
-                      &S::georef, {"1", "0"}),
+          &TinJob::features_path),
+      choice_knob<TinJob>({.name = "feasibility",
+                           .help = "weak: at grid points; strong: on the whole surface",
+                           .places = kCli | kSession},
+                          &TinJob::feasibility, kFeasibilityNames),
+      boolean_knob<TinJob>({.name = "georef",
+                            .help = "Write map coordinates instead of column/row",
+                            .places = kCli | kSession,
+                            .cli_flag = "1"},
+                           &TinJob::georef, {"1", "0"}),
       hierarchy_knob(),
-      choice_knob<S>({.name = "method",
-                      .help = "decimation (the smallest TINs: a TIN by --start, then every vertex it can do without "
-                              "removed), greedy-cuts, or insertion (the top-down baseline)",
-                      .places = kCli | kSession},
-                     &S::method, kTinMethodNames),
-      text_knob<S>({.name = "out", .help = "TIN file: .obj, .ply or .off", .places = kCli | kSession}, &S::out),
-      boolean_knob<S>({.name = "preview",
-                       .help = "Each level's preview (the shaded DEM and its TIN) as an image (0 or 1)",
-                       .places = kSession},
-                      &S::previews, {"1", "0"}),
-      text_knob<S>(
+      choice_knob<TinJob>(
+          {.name = "method",
+           .help = "decimation (the smallest TINs: a TIN by --start, then every vertex it can do without "
+                   "removed), greedy-cuts, or insertion (the top-down baseline)",
+           .places = kCli | kSession},
+          &TinJob::method, kTinMethodNames),
+      text_knob<TinJob>({.name = "out", .help = "TIN file: .obj, .ply or .off", .places = kCli | kSession},
+                        &TinJob::out),
+      boolean_knob<TinJob>({.name = "preview",
+                            .help = "Each level's preview (the shaded DEM and its TIN) as an image (0 or 1)",
+                            .places = kSession},
+                           &TinJob::previews, {"1", "0"}),
+      text_knob<TinJob>(
           {.name = "raw", .help = "Layout of a raw DEM: WxH:TYPE[:little|big][:nodata=V]", .places = kCli | kSession},
-          &S::raw_layout),
+          &TinJob::raw_layout),
       start_knob(),
-      real_knob<S>(
+      real_knob<TinJob>(
           {.name = "time-budget",
            .help = "Decimation: stop removing vertices after this many seconds (each level), keeping what is made",
            .places = kCli | kSession,
            .expected = "a non-negative number of seconds"},
-          &S::time_budget_seconds, RealRange{0.0, std::numeric_limits<double>::infinity()}),
-      text_knob<S>({.name = "window",
-                    .help = "C0,R0,W,H: only this window of the DEM (e.g. Table 1's 120x120)",
-                    .places = kCli | kSession},
-                   &S::window),
-      text_knob<S>({.name = "stats", .help = "Counts, time, memory and the checker's errors as JSON", .places = kCli},
-                   &S::stats_path),
-      text_knob<S>({.name = "png", .help = "Preview: the shaded DEM with the TIN's edges", .places = kCli},
-                   &S::png_path),
-      text_knob<S>({.name = "write-dem",
-                    .help = "Also write the DEM it simplifies (after --window) as an ESRI ASCII grid (.asc)",
-                    .places = kCli},
-                   &S::dem_out),
-      real_knob<S>(
+          &TinJob::time_budget_seconds, RealRange{0.0, std::numeric_limits<double>::infinity()}),
+      text_knob<TinJob>({.name = "window",
+                         .help = "C0,R0,W,H: only this window of the DEM (e.g. Table 1's 120x120)",
+                         .places = kCli | kSession},
+                        &TinJob::window),
+      text_knob<TinJob>(
+          {.name = "stats", .help = "Counts, time, memory and the checker's errors as JSON", .places = kCli},
+          &TinJob::stats_path),
+      text_knob<TinJob>({.name = "png", .help = "Preview: the shaded DEM with the TIN's edges", .places = kCli},
+                        &TinJob::png_path),
+      text_knob<TinJob>({.name = "write-dem",
+                         .help = "Also write the DEM it simplifies (after --window) as an ESRI ASCII grid (.asc)",
+                         .places = kCli},
+                        &TinJob::dem_out),
+      real_knob<TinJob>(
           {.name = "bite-reach",
            .help = "Greedy biting starts this many edge lengths inwards (the dissertation: 1)",
            .places = kCli},
@@ -156,7 +157,8 @@ const KnobTable<TinJob>& tin_knobs() {
            .places = kCli,
            .cli_flag = "on"},
           [](auto& s) -> auto& { return s.greedy_cuts.keep_smaller_strong; }),
-      boolean_knob<S>({.name = "quiet", .help = "No summary line", .places = kCli, .cli_flag = "on"}, &S::quiet),
+      boolean_knob<TinJob>({.name = "quiet", .help = "No summary line", .places = kCli, .cli_flag = "on"},
+                           &TinJob::quiet),
   });
   return table;
 }

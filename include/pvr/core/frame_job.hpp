@@ -8,12 +8,14 @@
 #include "pvr/core/camera.hpp"
 #include "pvr/core/knob_table.hpp"
 #include "pvr/core/rotation.hpp"
+#include "pvr/core/time_selection.hpp"
 
 namespace pvr {
 
 struct FrameJob {
   std::string dataset;  // file or generator spec (gen:blobs:SIZE)
   std::string array;    // VTK XML files: the point-data array to render (empty: the active scalars)
+  TimeSelection time;   // a time series' steps to render (--time, --time-values); all by default
   std::string tf;       // transfer-function file, or an inline list "{s r g b o} ..."
   std::string out_pattern;
   std::string stats_path;  // optional JSON
@@ -21,11 +23,15 @@ struct FrameJob {
   Rotation rotation;
   CameraSpec camera;   // projection, fov and look-at; the rotation fills axis/angle per frame
   bool quiet = false;  // no progress line, no summary
+  // The number the first frame's file gets (the pipeline renders a series a
+  // step at a time: step f's one frame is frame f of the series).
+  int first_frame = 0;
 };
 
 // The knobs every job has, in their wire order: dataset (the command line's
-// positional argument), array, tf, out, size (-imagesz in sessions), rotate,
-// perspective, zoom, eye, center, up; stats and quiet on the command line only.
+// positional argument), array, time (which carries time-values too), tf, out, size (-imagesz in sessions), rotate,
+// perspective, zoom, eye, center, up; stats and quiet on the command line only;
+// first-frame on the wire only.
 // A look-at view travels with eye (center and up with it).
 const KnobTable<FrameJob>& frame_knobs();
 

@@ -10,6 +10,7 @@
 #include "pvr/core/camera.hpp"
 #include "pvr/core/frame_job.hpp"
 #include "pvr/core/image.hpp"
+#include "pvr/io/time_series.hpp"
 
 namespace pvr {
 
@@ -24,7 +25,8 @@ class FrameSequence {
   using OnFrame = std::function<void(int frame, const Image& image)>;
 
   // Checks the output pattern against the frame count (unless images are handed on) and the image size.
-  FrameSequence(const FrameJob& job, OnFrame on_frame = {});
+  // With a series' plan, each frame's record says its step, time and file.
+  FrameSequence(const FrameJob& job, OnFrame on_frame = {}, const SeriesPlan* series = nullptr);
 
   std::size_t size() const { return angles_.size(); }
   // Every frame in order; the records, each with its frame, angle and file added.
@@ -35,12 +37,16 @@ class FrameSequence {
   // kind of data: {"dataset", "image", "settings" (the frame knobs' and the
   // caster's, as their tables give them), "memory_bytes", "frames"} and the
   // kind's own keys in `extra`.
+  // The series' part of --stats: {"spec", "how", "steps" (each selected step's
+  // index, time and files), "read_seconds"}.
+  nlohmann::json series_stats(double read_seconds) const;
   void write_stats(const std::string& dataset, nlohmann::json settings, nlohmann::json memory_bytes,
                    nlohmann::json frames, nlohmann::json extra = nlohmann::json::object()) const;
 
  private:
   const FrameJob& job_;
   OnFrame on_frame_;
+  const SeriesPlan* series_;
   std::vector<double> angles_;
 };
 

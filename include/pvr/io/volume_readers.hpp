@@ -22,4 +22,11 @@ const FormatRegistry<Volume>& volume_formats();
 // holds several; empty: its active scalars) and checks the geometry.
 Volume read_volume(const std::string& spec, const std::string& array = "");
 
+// One step of a time series: its file, or its parts (.vti pieces of one grid).
+struct TimeStep;
+Volume read_volume_step(const TimeStep& step, const std::string& array = "");
+// A job's dataset: `spec`, or the one step `time` selects when spec is a series.
+struct TimeSelection;
+Volume read_job_volume(const std::string& spec, const TimeSelection& time, const std::string& array);
+
 }  // namespace pvr

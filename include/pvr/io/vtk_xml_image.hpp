@@ -57,6 +57,13 @@ VtkImageIndex read_vtk_image_index(const std::string& path, const std::string& a
 Volume read_vtk_image_block(const VtkImageIndex& index, glm::ivec3 lo, glm::ivec3 hi, PieceReads* reads = nullptr,
                             int only_piece = -1);
 
+// The index of one grid written in parts, a .vti each (a time step's parts in
+// a .pvd): their pieces in one whole extent, the union of theirs (the parts'
+// extents are in one index space, as VTK's piece writers give them); spacing,
+// direction and the array must agree. `name` stands for the whole in messages.
+VtkImageIndex read_vtk_image_parts_index(const std::vector<std::string>& files, const std::string& array,
+                                         const std::string& name);
+
 // Whether `path` names a .pvti or .pvtu: pieces a pipeline's ranks can read in place.
 bool is_vtk_piece_index(const std::string& path);
 

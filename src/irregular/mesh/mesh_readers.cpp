@@ -2,6 +2,7 @@
 #include <fstream>
 
 #include "pvr/core/error.hpp"
+#include "pvr/io/time_series.hpp"
 #include "pvr/irregular/mesh/mesh_readers.hpp"
 #include "pvr/irregular/mesh/vtk_xml_mesh.hpp"
 
@@ -68,6 +69,10 @@ const FormatRegistry<TetMesh>& mesh_formats() {
 
 TetMesh read_tet_mesh(const std::string& path, const std::string& array) { return mesh_formats().read(path, array); }
 
-bool is_mesh_dataset(const std::string& path) { return mesh_formats().owns(path); }
+bool is_mesh_dataset(const std::string& path) {
+  // A series is of the kind of its first step's file (its steps must all be of that kind).
+  if (is_time_series(path)) return mesh_formats().owns(read_time_series(path).steps.front().files.front());
+  return mesh_formats().owns(path);
+}
 
 }  // namespace pvr

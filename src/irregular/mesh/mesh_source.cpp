@@ -1,7 +1,10 @@
 #include "pvr/irregular/mesh/mesh_source.hpp"
 
+#include "pvr/core/file_names.hpp"
 #include "pvr/core/strings.hpp"
+#include "pvr/io/time_series.hpp"
 #include "pvr/irregular/mesh/mesh_readers.hpp"
+#include "pvr/irregular/mesh/vtk_xml_mesh.hpp"
 
 namespace pvr {
 
@@ -38,6 +41,32 @@ TetMesh load_mesh(const std::string& dataset, const std::string& array, const Me
   }
   if (source.stride != 1) throw InputError("--stride applies to PLOT3D grids (with --q) only");
   return read_tet_mesh(dataset, array);
+}
+
+}  // namespace pvr
+
+namespace pvr {
+
+TetMesh load_mesh_step(const TimeStep& step, const std::string& array, const MeshSource& source) {
+  if (!source.q_file.empty()) throw InputError("--q: a PLOT3D grid is one dataset, not a time series");
+  if (step.files.size() == 1) return load_mesh(step.files[0], array, source);
+  VtkMeshIndex index;
+  index.path = step.describe();
+  for (const std::string& f : step.files) {
+    if (file_extension(f) != ".vtu")
+      throw input_error(f, "a part of " + index.path + ": parts of a mesh are read from .vtu files");
+    index.files.push_back(f);
+  }
+  index.array = read_vtk_mesh_index(step.files[0], array).array;
+  std::vector<int> all(index.files.size());
+  for (std::size_t i = 0; i < all.size(); ++i) all[i] = int(i);
+  return read_vtk_mesh_pieces(index, all);
+}
+
+TetMesh load_job_mesh(const std::string& dataset, const TimeSelection& time, const std::string& array,
+                      const MeshSource& source) {
+  if (!is_time_series(dataset)) return load_mesh(dataset, array, source);
+  return load_mesh_step(selected_step(dataset, time), array, source);
 }
 
 }  // namespace pvr

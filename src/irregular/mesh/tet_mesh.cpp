@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <numeric>
 
 #include "pvr/core/error.hpp"
@@ -203,6 +204,40 @@ void finish_tet_mesh(TetMesh& m, const std::string& file) {
     const auto [smin, smax] = std::minmax_element(m.scalars.begin(), m.scalars.end());
     m.scalar_min = *smin, m.scalar_max = *smax;
   }
+}
+
+}  // namespace pvr
+
+namespace pvr {
+namespace {
+
+// Eight bytes at a time, each word mixed in (splitmix64's finaliser): fast on
+// hundreds of megabytes, and every bit of every word reaches the hash.
+std::uint64_t hash_words(const void* data, std::size_t bytes, std::uint64_t h) {
+  const auto mix = [](std::uint64_t x) {
+    x += 0x9e3779b97f4a7c15ull;
+    x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ull;
+    x = (x ^ (x >> 27)) * 0x94d049bb133111ebull;
+    return x ^ (x >> 31);
+  };
+  const auto* p = static_cast<const unsigned char*>(data);
+  std::size_t i = 0;
+  for (; i + 8 <= bytes; i += 8) {
+    std::uint64_t w;
+    std::memcpy(&w, p + i, 8);
+    h = mix(h ^ w);
+  }
+  std::uint64_t tail = 0;
+  std::memcpy(&tail, p + i, bytes - i);
+  return mix(h ^ tail ^ (std::uint64_t(bytes) << 56));
+}
+
+}  // namespace
+
+MeshTopologyKey topology_key(const TetMesh& mesh) {
+  std::uint64_t h = hash_words(mesh.tets.data(), mesh.tets.size() * sizeof(mesh.tets[0]), 0x5eed);
+  h = hash_words(mesh.positions.data(), mesh.positions.size() * sizeof(glm::dvec3), h);
+  return {mesh.positions.size(), mesh.tets.size(), h};
 }
 
 }  // namespace pvr

@@ -31,7 +31,7 @@ const FormatRegistry<TetMesh>& mesh_formats();
 TetMesh read_tet_mesh(const std::string& path, const std::string& array = "");
 
 // Whether the dataset is a mesh by its name (and, for .vtk, its DATASET line:
-// other .vtk files are volumes).
+// other .vtk files are volumes); a time series by its first step's.
 bool is_mesh_dataset(const std::string& path);
 
 }  // namespace pvr

@@ -22,4 +22,13 @@ const KnobTable<MeshSource>& mesh_source_knobs();
 // InputError for bad input, or options that do not apply to the dataset.
 TetMesh load_mesh(const std::string& dataset, const std::string& array, const MeshSource& source);
 
+// One step of a time series: its file, or its parts (.vtu pieces of one mesh,
+// a point several parts share becoming one vertex). PLOT3D grids are not series.
+struct TimeStep;
+TetMesh load_mesh_step(const TimeStep& step, const std::string& array, const MeshSource& source);
+// A job's mesh: `dataset`, or the one step `time` selects when it is a series.
+struct TimeSelection;
+TetMesh load_job_mesh(const std::string& dataset, const TimeSelection& time, const std::string& array,
+                      const MeshSource& source);
+
 }  // namespace pvr

@@ -46,4 +46,13 @@ struct TetMesh {
 // more than two tetrahedra, or by two on the same side of it, is an InputError.
 void finish_tet_mesh(TetMesh& mesh, const std::string& file);
 
+// What a time series' steps share when only their scalars change: the counts
+// and a hash of the connectivity and the positions. Equal keys are taken as the
+// same mesh (a 64-bit hash: a false match is a 1 in 2^64 chance).
+struct MeshTopologyKey {
+  std::uint64_t vertices = 0, tets = 0, hash = 0;
+  bool operator==(const MeshTopologyKey&) const = default;
+};
+MeshTopologyKey topology_key(const TetMesh& mesh);
+
 }  // namespace pvr

@@ -1,0 +1,71 @@
+#pragma once
+// A time series named as one dataset (docs/formats.md, "Time series"): a
+// printf pattern (run/step_%04d.vti), a glob (run/step_*.vti), a ParaView
+// collection (.pvd: <DataSet timestep= part= file=>) or VTK's .series JSON.
+// Each step is one dataset of a format the volume or mesh registry reads, in
+// one file or in several parts (pieces of one grid or mesh). Only the names and
+// the times are read here; the steps' data is read when it is rendered.
+#include <string>
+#include <vector>
+
+#include "pvr/core/time_selection.hpp"
+
+namespace pvr {
+
+struct TimeStep {
+  double time = 0;                 // the file's time value; patterns and globs: the number in the name
+  std::vector<std::string> files;  // its parts, in part order (most steps have one)
+  // "run/step_0003.vti", or "run.pvd step 3 (4 parts)", for messages.
+  std::string describe() const;
+};
+
+struct TimeSeries {
+  std::string spec;  // as named
+  std::string how;   // "printf pattern", "glob", "ParaView collection", "VTK .series"
+  std::vector<TimeStep> steps;
+};
+
+// Whether `spec` names a series rather than one dataset: a .pvd or .series
+// file, a pattern with one integer conversion (%d, %04d), or a glob (* ? [).
+bool is_time_series(const std::string& spec);
+
+// The steps, in time order (patterns and globs: numeric order of the step
+// number in the name). Throws InputError naming the file (and its line or
+// offset) for a pattern that matches nothing, a gap in a pattern's numbers, a
+// step's file that is missing, times that are not increasing, or a malformed
+// collection.
+TimeSeries read_time_series(const std::string& spec);
+
+// The one step `selection` picks of the series `spec` (the pipeline's data-reading
+// rank reads a series a step at a time); an InputError if it picks several.
+TimeStep selected_step(const std::string& spec, const TimeSelection& selection);
+
+// One line for help texts: the ways a series is named.
+extern const char* const kTimeSeriesHelp;
+
+// The steps a selection takes (TimeSelection::select on the series' times).
+std::vector<std::size_t> select_steps(const TimeSeries& series, const TimeSelection& selection);
+
+}  // namespace pvr
+
+#include <optional>
+
+#include "pvr/core/frame_job.hpp"
+
+namespace pvr {
+
+// What a job renders of a series: one frame a selected step, in order. The
+// rotation spans the run (its S,E spread over the steps, so its N must be 1 or
+// the number of steps).
+struct SeriesPlan {
+  TimeSeries series;
+  std::vector<std::size_t> steps;  // frame f shows series.steps[steps[f]]
+  const TimeStep& step_of_frame(std::size_t f) const { return series.steps[steps[f]]; }
+};
+
+// The job's series and its frames, the rotation's frame count set to the
+// steps'; nullopt for a dataset that is not a series (then --time and
+// --time-values are refused). Throws InputError for a bad series or selection.
+std::optional<SeriesPlan> plan_series(FrameJob& job);
+
+}  // namespace pvr

@@ -1,0 +1,141 @@
+// `pvr render SERIES` in one process: one frame a step, each equal to rendering
+// that step's file alone; the mesh series keep or change their topology as
+// --stats says; bad series are one line naming the file.
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+#include "pvr/core/number_parsing.hpp"
+#include "pvr/io/image_io.hpp"
+#include "pvr/io/time_series.hpp"
+#include "test_support.hpp"
+
+namespace pvr {
+namespace {
+
+using test::TempDir;
+
+std::string series_file(const std::string& name) {
+  return std::string(PVR_SOURCE_DIR) + "/tests/data/time_series/" + name;
+}
+std::string tf() { return std::string(PVR_SOURCE_DIR) + "/data/tf/blobs.tf"; }
+
+test::CommandResult pvr(const std::string& args) {
+  return test::run_command(std::string(PVR_EXECUTABLE) + " " + args + " 2>&1");
+}
+
+nlohmann::json read_json(const std::string& path) {
+  std::ifstream in(path);
+  return nlohmann::json::parse(in);
+}
+
+// The frames of `series` rendered at once equal each step's file rendered alone at the frame's angle.
+void expect_frames_equal_steps(const std::string& series, const std::string& extra) {
+  SCOPED_TRACE(series);
+  TempDir dir;
+  const std::string common = " --tf " + tf() + " --size 48x40 --quiet" + extra;
+  const auto all = pvr("render " + series_file(series) + common + " --rotate 0,1,0 0,120:1 --out " +
+                       dir.file("f%02d.png") + " --stats " + dir.file("s.json"));
+  ASSERT_EQ(all.exit_code, 0) << all.output;
+  const nlohmann::json stats = read_json(dir.file("s.json"));
+  const auto& frames = stats["frames"];
+  const TimeSeries s = read_time_series(series_file(series));
+  ASSERT_EQ(frames.size(), s.steps.size());
+  for (std::size_t f = 0; f < frames.size(); ++f) {
+    EXPECT_EQ(frames[f]["step"], f);
+    EXPECT_DOUBLE_EQ(frames[f]["time"].get<double>(), s.steps[f].time);
+    const std::string angle = format_real(120.0 * double(f) / double(frames.size()));
+    // A step in parts is rendered alone from its parts' own collection, one step long.
+    std::string alone = s.steps[f].files[0];
+    if (s.steps[f].files.size() > 1) alone = series_file(series) + " --time " + std::to_string(f);
+    const auto one = pvr("render " + alone + common + " --rotate 0,1,0 " + angle + "," + angle + ":1 --out " +
+                         dir.file("one.png"));
+    ASSERT_EQ(one.exit_code, 0) << one.output;
+    char name[16];
+    std::snprintf(name, sizeof name, "f%02zu.png", f);
+    const ImageDifference d = compare_rgb8(read_image(dir.file(name)), read_image(dir.file("one.png")));
+    EXPECT_LE(d.rms, 1.0 / 255) << "frame " << f;
+    EXPECT_EQ(d.max_abs, 0) << "one process, frame " << f;  // the same caster on the same data
+  }
+}
+
+TEST(TimeSeriesCli, EveryFrameIsItsStepRenderedAlone) {
+  expect_frames_equal_steps("blob.pvd", "");
+  expect_frames_equal_steps("blob.series", "");
+  expect_frames_equal_steps("blob_%04d.vti", "");
+  expect_frames_equal_steps("wave.pvd", "");
+  expect_frames_equal_steps("remesh.pvd", "");
+}
+
+TEST(TimeSeriesCli, AStepInPartsRendersAsTheWholeStep) {
+  TempDir dir;
+  for (const auto& [whole, parts] : {std::pair{"blob.pvd", "blob_parts.pvd"}, std::pair{"wave.pvd", "wave_parts.pvd"}}) {
+    const std::string common = " --tf " + tf() + " --size 48x40 --quiet --rotate 0,1,0 0,90:1";
+    ASSERT_EQ(pvr("render " + series_file(whole) + common + " --out " + dir.file("w%d.png")).exit_code, 0);
+    ASSERT_EQ(pvr("render " + series_file(parts) + common + " --out " + dir.file("p%d.png")).exit_code, 0);
+    for (int f = 0; f < 4; ++f) {
+      const ImageDifference d = compare_rgb8(read_image(dir.file("w" + std::to_string(f) + ".png")),
+                                             read_image(dir.file("p" + std::to_string(f) + ".png")));
+      EXPECT_LE(d.rms, 1.0 / 255) << parts << " frame " << f;
+    }
+  }
+}
+
+TEST(TimeSeriesCli, AFixedMeshKeepsItsTopologyAndAChangedOneIsReread) {
+  TempDir dir;
+  for (const auto& [series, changes] : {std::pair{"wave.pvd", 0}, std::pair{"remesh.pvd", 2}}) {
+    const auto r = pvr("render " + series_file(series) + " --tf " + tf() + " --size 24x24 --quiet --out " +
+                       dir.file("f%d.png") + " --stats " + dir.file("s.json"));
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const nlohmann::json stats = read_json(dir.file("s.json"));
+    EXPECT_EQ(stats["series"]["topology_changes"], changes) << series;
+    EXPECT_EQ(stats["series"]["steps_read"], stats["frames"].size()) << series;
+  }
+}
+
+TEST(TimeSeriesCli, TimeSelectionsPickTheirSteps) {
+  TempDir dir;
+  const std::string common = series_file("blob.pvd") + " --tf " + tf() + " --size 16x16 --quiet --out " +
+                             dir.file("f%d.png") + " --stats " + dir.file("s.json");
+  ASSERT_EQ(pvr("render " + common + " --time 1:3:2").exit_code, 0);
+  nlohmann::json frames = read_json(dir.file("s.json"))["frames"];
+  ASSERT_EQ(frames.size(), 2u);
+  EXPECT_EQ(frames[0]["step"], 1);
+  EXPECT_EQ(frames[1]["step"], 3);
+  ASSERT_EQ(pvr("render " + common + " --time-values 0.2:1.4:3").exit_code, 0);
+  frames = read_json(dir.file("s.json"))["frames"];
+  ASSERT_EQ(frames.size(), 3u);
+  EXPECT_EQ(frames[1]["step"], 2);
+}
+
+void expect_one_line(const std::string& args, const std::vector<std::string>& fragments) {
+  const auto r = pvr(args + " --quiet");
+  EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.output;
+  EXPECT_EQ(r.output.find('\n'), r.output.size() - 1) << "not one line: " << r.output;
+  for (const auto& f : fragments) EXPECT_NE(r.output.find(f), std::string::npos) << f << " in " << r.output;
+}
+
+TEST(TimeSeriesCli, BadSeriesAreOneLineNamingTheFileAndTheStep) {
+  TempDir dir;
+  const std::string out = " --tf " + tf() + " --size 16x16 --out " + dir.file("f%d.png");
+  expect_one_line("render " + dir.file("none_%03d.vti") + out, {"none_%03d.vti", "matches no file"});
+  expect_one_line("render " + series_file("blob.pvd") + out + " --time 2:7", {"blob.pvd", "step 7", "4 steps"});
+  expect_one_line("render " + series_file("blob.pvd") + out + " --time-values 1:9:2", {"blob.pvd", "outside"});
+  expect_one_line("render " + series_file("blob.pvd") + out + " --time 0:1 --time-values 0:1:2",
+                  {"--time", "--time-values", "one of"});
+  std::filesystem::copy(series_file("blob_0000.vti"), dir.file("d_0.vti"));
+  std::filesystem::copy(series_file("blob_parts_0001_0.vti"), dir.file("d_1.vti"));  // half the z extent
+  expect_one_line("render " + dir.file("d_%d.vti") + out, {"d_1.vti", "step 1", "same dims"});
+  std::filesystem::copy(series_file("blob_0002.vti"), dir.file("a_0.vti"));
+  dir.write("a.pvd", "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n<Collection>\n"
+                     "<DataSet timestep=\"0\" file=\"a_0.vti\"/>\n</Collection>\n</VTKFile>\n");
+  expect_one_line("render " + dir.file("a.pvd") + out + " --array pressure", {"a_0.vti", "pressure"});
+  std::filesystem::copy(series_file("wave_0000.vtu"), dir.file("m_0.vtu"));
+  std::filesystem::copy(series_file("blob_0001.vti"), dir.file("m_1.vtu"));
+  expect_one_line("render " + dir.file("m_%d.vtu") + out, {"m_1.vtu"});
+}
+
+}  // namespace
+}  // namespace pvr
