@@ -14,6 +14,8 @@
 #   vtk-xml   reading VTK XML files (.vti .pvti .vtu .pvtu) against VTK 9.7.1's readers, side by side
 #   irregular-mpi  meshes through the MPI pipeline: balance (vertices vs work), stencils, memory per
 #             rank, frames in flight, and ParaView (mpirun pvbatch, installed here) side by side
+#   time      time series through the pipeline: frame interval with no caching rank, cache,1 and
+#             cache,2 against render alone and read alone (cold page cache), and ParaView's .pvd playback
 #   all       every suite above but compare, one after another (what docs/performance.md quotes),
 #             each with the load average at its start and its duration
 # CSV files and PNG plots go to docs/bench/; docs/performance.md discusses them, and
@@ -26,7 +28,7 @@ shift || true
 
 case "$suite" in
   all)
-    for each in regular peers scaling irregular irregular-mpi pipeline session tin vtk-xml; do
+    for each in regular peers scaling irregular irregular-mpi pipeline session tin vtk-xml time; do
       start=$(date +%s)
       echo "bench all: $each, $(date -u +%FT%TZ), load $(cut -d' ' -f1-3 /proc/loadavg)"
       "$0" "$each" "$@"
@@ -129,8 +131,27 @@ case "$suite" in
     fi
     /usr/bin/python3 "$root/scripts/bench_vtk_xml.py" "$build/bin/pvr-load-bench" "$venv/bin/python" "$root/docs/bench" "$@"
     ;;
+  time)
+    "$root/scripts/build.sh"
+    # VTK 9.7.1 writes the series (the benchmarks' own environment); ParaView plays it (Debian, installed here).
+    venv="$build/bench-venv"
+    if [ ! -x "$venv/bin/python" ] || ! "$venv/bin/python" -c "import vtk" 2>/dev/null; then
+      (python3 -m venv "$venv" && "$venv/bin/pip" install -q vtk==9.7.1 numpy) >/dev/null 2>&1 ||
+        { echo "bench: VTK 9.7.1 could not be installed from PyPI" >&2; exit 1; }
+    fi
+    if ! command -v pvbatch >/dev/null || ! command -v xvfb-run >/dev/null; then
+      if [ "$(id -u)" -eq 0 ]; then
+        DEBIAN_FRONTEND=noninteractive apt-get install -y -q paraview xvfb >/dev/null ||
+          echo "bench: ParaView could not be installed; its rows are left out" >&2
+      else
+        echo "bench: pvbatch missing (apt-get install paraview xvfb as root); its rows are left out" >&2
+      fi
+    fi
+    /usr/bin/python3 "$root/scripts/bench_time.py" "$build/bin/pvr" "$build/bin/pvr-load-bench" "$venv/bin/python" \
+      "$root/docs/bench" "$@"
+    ;;
   *)
-    echo "usage: scripts/bench.sh all|regular|pipeline|session|tin|irregular|irregular-mpi|peers|scaling|vtk-xml|compare REV [--quick]" >&2
+    echo "usage: scripts/bench.sh all|regular|pipeline|session|tin|irregular|irregular-mpi|peers|scaling|vtk-xml|time|compare REV [--quick]" >&2
     exit 2
     ;;
 esac

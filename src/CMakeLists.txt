@@ -16,6 +16,7 @@ set(pvr_data_sources
   core/transfer_function.cpp
   core/transfer_table.cpp
   core/camera.cpp
+  core/camera_path.cpp
   core/image.cpp
   core/rle.cpp
   core/sub_image.cpp
@@ -24,6 +25,7 @@ set(pvr_data_sources
   io/binary_data.cpp
   io/header_lines.cpp
   io/time_series.cpp
+  io/series_plan.cpp
   io/scalar_type_names.cpp
   io/slc_reader.cpp
   io/nrrd_reader.cpp
@@ -172,6 +174,8 @@ add_library(pvr_commands STATIC
   commands/tin_command.cpp
   commands/compare_command.cpp
   commands/serve_command.cpp
+  commands/info_command.cpp
+  commands/dataset_info.cpp
 )
 target_link_libraries(pvr_commands PUBLIC pvr CLI11::CLI11)
 target_compile_options(pvr_commands PRIVATE -O3)

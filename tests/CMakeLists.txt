@@ -68,7 +68,9 @@ pvr_mpi_test(test_vtk_xml_pipeline_mpi pipeline/mpi/test_vtk_xml_pipeline.cpp)
 add_dependencies(test_vtk_xml_pipeline_mpi pvr_cli)
 target_link_libraries(test_vtk_xml_pipeline_mpi_objects PRIVATE ZLIB::ZLIB)
 target_link_libraries(test_vtk_xml_pipeline_mpi PRIVATE ZLIB::ZLIB)
-foreach(t test_pipeline_mpi test_mesh_pipeline_mpi test_vtk_xml_pipeline_mpi)
+pvr_mpi_test(test_time_series_pipeline_mpi pipeline/mpi/test_time_series_pipeline.cpp)
+add_dependencies(test_time_series_pipeline_mpi pvr_cli)
+foreach(t test_pipeline_mpi test_mesh_pipeline_mpi test_vtk_xml_pipeline_mpi test_time_series_pipeline_mpi)
   target_include_directories(${t}_objects PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/mpi)
 endforeach()
 
@@ -139,7 +141,8 @@ foreach(source core/volume.cpp core/memory_limit.cpp core/error.cpp core/strings
                io/text_tokens.cpp irregular/mesh/tet_file_reader.cpp irregular/mesh/tetgen_reader.cpp
                irregular/mesh/vtk_unstructured_reader.cpp
                irregular/mesh/mesh_readers.cpp irregular/mesh/cell_splitting.cpp irregular/mesh/tet_mesh.cpp irregular/mesh/vertex_star.cpp irregular/mesh/plot3d_reader.cpp
-               irregular/mesh/vtk_xml_mesh.cpp tin/tin_features.cpp io/oiio_loader.cpp)
+               irregular/mesh/vtk_xml_mesh.cpp tin/tin_features.cpp io/oiio_loader.cpp
+               io/time_series.cpp core/time_selection.cpp core/frame_path.cpp)
   list(APPEND readers_fuzz_sources ${PROJECT_SOURCE_DIR}/src/${source})
 endforeach()
 set(readers_fuzzer ${PROJECT_BINARY_DIR}/bin/pvr-readers-fuzzer)

@@ -46,6 +46,7 @@ int main(int argc, char** argv) {
   commands.push_back(pvr::add_tin_command(app));
   commands.push_back(pvr::add_serve_command(app));
   commands.push_back(pvr::add_compare_command(app));
+  commands.push_back(pvr::add_info_command(app));
 
   std::vector<std::string> args(argv + 1, argv + argc);
   try {

@@ -62,6 +62,7 @@ Camera::Camera(const CameraSpec& spec, double radius, int width, int height)
   }
   right_ = glm::normalize(right_);
   up_ = glm::cross(right_, forward_);
+  eye_ += spec.translation;
 
   const double aspect = double(width) / double(height);
   // Fit the sphere into the shorter image side.

@@ -1,5 +1,8 @@
 #include "pvr/core/frame_job.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 #include "pvr/core/frame_path.hpp"
 #include "pvr/core/image_size.hpp"
 #include "pvr/core/strings.hpp"
@@ -150,7 +153,7 @@ Knob<FrameJob> time_knob() {
   };
   k.put = [](ByteWriter& w, const FrameJob& s) {
     w.put<std::int32_t>(std::int32_t(s.time.kind)).put(s.time.first).put(s.time.last).put(s.time.stride);
-    w.put(s.time.t0).put(s.time.t1).put(s.time.count);
+    w.put(s.time.t0).put(s.time.t1).put(s.time.count).put(s.time.from);
   };
   k.get = [](ByteReader& r, FrameJob& s) {
     const auto kind = r.get<std::int32_t>();
@@ -158,6 +161,7 @@ Knob<FrameJob> time_knob() {
     s.time.kind = TimeSelection::Kind(kind);
     s.time.first = r.get<long long>(), s.time.last = r.get<long long>(), s.time.stride = r.get<long long>();
     s.time.t0 = r.get<double>(), s.time.t1 = r.get<double>(), s.time.count = r.get<long long>();
+    s.time.from = r.get<long long>();
   };
   k.stats = [](const FrameJob& s) { return s.time.all() ? nlohmann::json("all") : nlohmann::json(s.time.text()); };
   return k;
@@ -175,7 +179,77 @@ Knob<FrameJob> time_values_knob() {
   return k;
 }
 
+Knob<FrameJob> path_knob() {
+  Knob<FrameJob> k = other_knob<FrameJob>(
+      {.name = "path",
+       .help =
+           "Camera path: key frames, one a line: time eye(x y z) center(x y z) up(x y z) [zoom] (docs/user-guide.md)",
+       .places = kCli});
+  k.set = [](FrameJob& s, const std::string& text, const Spelling&) {
+    s.path = trim(text).empty() ? CameraPath{} : read_camera_path(text);
+  };
+  k.text = [](const FrameJob&) { return std::string(); };
+  return k;
+}
+
+Knob<FrameJob> translate_knob() {
+  Knob<FrameJob> k = other_knob<FrameJob>({.name = "translate",
+                                           .help = "Move the view by DX,DY,DZ over N frames: DX,DY,DZ N",
+                                           .places = kCli,
+                                           .cli_values = 2});
+  k.set = [](FrameJob& s, const std::string& text, const Spelling&) {
+    const auto space = text.find(' ');
+    s.translate = parse_translation(text.substr(0, space), space == std::string::npos ? "" : text.substr(space + 1));
+  };
+  k.text = [](const FrameJob& s) {
+    return s.translate.empty() ? std::string()
+                               : vector_text(s.translate.offset) + " " + std::to_string(s.translate.frames);
+  };
+  return k;
+}
+
 }  // namespace
+
+void settle_frames(FrameJob& job, int series_steps) {
+  const bool ranged = job.rotation.start_degrees != job.rotation.end_degrees || job.rotation.frames > 1;
+  if (!job.path.empty() && ranged)
+    throw InputError("--path and --rotate: a camera path gives every frame's view; leave the rotation out");
+  if (!job.path.empty() && job.camera.look_at)
+    throw InputError("--path and --eye: a camera path gives every frame's view; leave the look-at view out");
+  struct Count {
+    const char* option;
+    int n;
+  };
+  std::vector<Count> counts = {{"--rotate", job.rotation.frames}, {"--translate", job.translate.frames}};
+  if (!job.path.empty() && series_steps == 0)
+    counts.push_back({"--path", job.path.frames > 0 ? job.path.frames : int(job.path.keys.size())});
+  int n = series_steps;
+  if (n == 0)
+    for (const Count& c : counts) n = std::max(n, c.n);
+  for (const Count& c : counts) {
+    if (c.n != 1 && c.n != n) {
+      throw InputError(std::string(c.option) + " gives " + std::to_string(c.n) + " frames where the animation has " +
+                       std::to_string(n) + (series_steps ? " (one a step of the series): give N as 1 or " : ": give ") +
+                       std::to_string(n));
+    }
+  }
+  job.rotation.frames = std::max(n, 1);
+}
+
+CameraSpec frame_view(const FrameJob& job, int frame, double time) {
+  CameraSpec v = job.camera;
+  const Rotation& r = job.rotation;
+  v.rotation_axis = r.axis;
+  v.rotation_degrees = r.start_degrees + (r.end_degrees - r.start_degrees) * frame / r.frames;
+  if (!job.path.empty()) {
+    const CameraKey k = job.path.at(std::isnan(time) ? job.path.frame_time(frame, r.frames) : time);
+    v.look_at = k.view;
+    v.zoom = k.zoom;
+  }
+  // A series the pipeline renders in several configurations numbers its frames from first_frame.
+  v.translation = job.translate.at(job.first_frame + frame, job.first_frame + r.frames);
+  return v;
+}
 
 const KnobTable<FrameJob>& frame_knobs() {
   static const KnobTable<FrameJob> table({
@@ -211,6 +285,8 @@ const KnobTable<FrameJob>& frame_knobs() {
                           &FrameJob::out_pattern),
       size_knob(),
       rotate_knob(),
+      path_knob(),
+      translate_knob(),
       perspective_knob(),
       real_knob<FrameJob>(
           {.name = "zoom",
@@ -225,10 +301,9 @@ const KnobTable<FrameJob>& frame_knobs() {
                          &LookAt::up),
       text_knob<FrameJob>({.name = "stats", .help = "Write per-frame statistics as JSON", .places = kCli},
                           &FrameJob::stats_path),
-      integer_knob<FrameJob>({.name = "first-frame",
-                              .help = "The first frame's number in the output files' names",
-                              .places = kWire},
-                             &FrameJob::first_frame, 0, 100000000),
+      integer_knob<FrameJob>(
+          {.name = "first-frame", .help = "The first frame's number in the output files' names", .places = kWire},
+          &FrameJob::first_frame, 0, 100000000),
       boolean_knob<FrameJob>({.name = "quiet", .help = "No progress line or summary", .places = kCli, .cli_flag = "on"},
                              &FrameJob::quiet),
   });

@@ -37,7 +37,8 @@ std::string TimeSelection::text() const {
 TimeSelection parse_time_indices(const std::string& text, const std::string& option) {
   const std::vector<std::string> parts = colon_parts(text);
   const auto refuse = [&] {
-    return InputError(option + ": expected FIRST:LAST[:STRIDE] (step indices from 0, LAST included, STRIDE >= 1), found '" +
+    return InputError(option +
+                      ": expected FIRST:LAST[:STRIDE] (step indices from 0, LAST included, STRIDE >= 1), found '" +
                       text + "'");
   };
   if (parts.size() > 3) throw refuse();
@@ -81,8 +82,8 @@ std::vector<std::size_t> TimeSelection::select(const std::vector<double>& times,
       break;
     case Kind::Indices:
       if (std::size_t(last) >= n) {
-        throw InputError(what + ": --time " + text() + " asks for step " + std::to_string(last) + ", but the series has " +
-                         std::to_string(n) + " steps (0.." + std::to_string(n - 1) + ")");
+        throw InputError(what + ": --time " + text() + " asks for step " + std::to_string(last) +
+                         ", but the series has " + std::to_string(n) + " steps (0.." + std::to_string(n - 1) + ")");
       }
       for (long long i = first; i <= last; i += stride) out.push_back(std::size_t(i));
       break;
@@ -104,6 +105,9 @@ std::vector<std::size_t> TimeSelection::select(const std::vector<double>& times,
       break;
     }
   }
+  if (from > 0)
+    out.erase(out.begin(), out.begin() + std::ptrdiff_t(std::min<std::size_t>(std::size_t(from), out.size())));
+  if (out.empty()) throw InputError(what + ": no step is left of the selection from its step " + std::to_string(from));
   return out;
 }
 

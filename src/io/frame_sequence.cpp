@@ -1,5 +1,7 @@
 #include "pvr/io/frame_sequence.hpp"
 
+#include <cmath>
+
 #include "pvr/core/frame_path.hpp"
 #include "pvr/core/image_size.hpp"
 #include "pvr/core/progress.hpp"
@@ -19,9 +21,8 @@ nlohmann::json FrameSequence::run(const RenderFrame& render) const {
   ProgressLine progress("pvr render", !job_.quiet && ProgressLine::stderr_is_terminal());
   const std::size_t n = angles_.size();
   for (std::size_t f = 0; f < n; ++f) {
-    CameraSpec view = job_.camera;
-    view.rotation_axis = job_.rotation.axis;
-    view.rotation_degrees = angles_[f];
+    const double time = series_ ? series_->step_of_frame(f).time : std::nan("");
+    const CameraSpec view = frame_view(job_, int(f), time);
     const std::string detail = "frame " + std::to_string(f + 1) + "/" + std::to_string(n);
     const Progress on_progress = [&](std::size_t done, std::size_t total) {
       progress.update(f * total + done, n * total, detail);

@@ -5,11 +5,11 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
-#include <optional>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <regex>
 #include <sstream>
 
@@ -57,7 +57,8 @@ std::string parent_of(const std::string& path) {
 // A step file named by a collection: relative to the collection's folder.
 std::string beside(const std::string& collection, const std::string& file) {
   const fs::path p(file);
-  return p.is_absolute() ? p.lexically_normal().string() : (fs::path(collection).parent_path() / p).lexically_normal().string();
+  return p.is_absolute() ? p.lexically_normal().string()
+                         : (fs::path(collection).parent_path() / p).lexically_normal().string();
 }
 
 // The number a step's name ends with (its last run of digits), for globs' order.
@@ -143,8 +144,8 @@ TimeSeries read_glob(const std::string& spec) {
   TimeSeries s{spec, "glob", {}};
   for (std::size_t i = 0; i < numbered.size(); ++i) {
     if (i > 0 && numbered[i].first == numbered[i - 1].first) {
-      throw input_error(numbered[i].second, "has the same step number as " + numbered[i - 1].second + " (both match " +
-                                                spec + ")");
+      throw input_error(numbered[i].second,
+                        "has the same step number as " + numbered[i - 1].second + " (both match " + spec + ")");
     }
     s.steps.push_back({double(numbered[i].first), {numbered[i].second}});
   }
@@ -170,7 +171,8 @@ TimeSeries read_pvd(const std::string& spec) {
     long long part = 0;
     if (d.attribute("part")) {
       const auto p = parse_integer(d.attribute("part").value());
-      if (!p || *p < 0) throw f.error(d, std::string("part \"") + d.attribute("part").value() + "\" is not a part number");
+      if (!p || *p < 0)
+        throw f.error(d, std::string("part \"") + d.attribute("part").value() + "\" is not a part number");
       part = *p;
     }
     auto& parts = steps[time];
@@ -202,7 +204,8 @@ TimeSeries read_series_json(const std::string& spec) {
     throw input_error_at_offset(spec, e.byte, "not valid JSON: " + std::string(e.what()));
   }
   if (!doc.is_object() || !doc.contains("files") || !doc["files"].is_array()) {
-    throw input_error(spec, "expected {\"file-series-version\": \"1.0\", \"files\": [{\"name\": ..., \"time\": ...}, ...]}");
+    throw input_error(spec,
+                      "expected {\"file-series-version\": \"1.0\", \"files\": [{\"name\": ..., \"time\": ...}, ...]}");
   }
   TimeSeries s{spec, "VTK .series", {}};
   const auto& files = doc["files"];
@@ -265,30 +268,6 @@ std::vector<std::size_t> select_steps(const TimeSeries& series, const TimeSelect
   std::vector<double> times;
   for (const TimeStep& s : series.steps) times.push_back(s.time);
   return selection.select(times, series.spec);
-}
-
-}  // namespace pvr
-
-namespace pvr {
-
-std::optional<SeriesPlan> plan_series(FrameJob& job) {
-  if (!is_time_series(job.dataset)) {
-    if (!job.time.all()) {
-      throw InputError(job.dataset + ": --time and --time-values pick steps of a time series (" +
-                       std::string(kTimeSeriesHelp) + "); this is one dataset");
-    }
-    return std::nullopt;
-  }
-  SeriesPlan plan{read_time_series(job.dataset), {}};
-  plan.steps = select_steps(plan.series, job.time);
-  const int frames = int(plan.steps.size());
-  if (job.rotation.frames != 1 && job.rotation.frames != frames) {
-    throw InputError("--rotate: a time series renders one frame a step, so the rotation's S,E span the " +
-                     std::to_string(frames) + " steps selected; give N as 1 or " + std::to_string(frames) +
-                     ", not " + std::to_string(job.rotation.frames));
-  }
-  job.rotation.frames = frames;
-  return plan;
 }
 
 }  // namespace pvr

@@ -56,7 +56,9 @@ void warn_about(const TetMesh& mesh, const std::string& name) {
 int run_mesh_render_job(const MeshRenderJob& given) {
   given.settings.validate();
   MeshRenderJob job = given;
-  const std::optional<SeriesPlan> plan = job.mesh ? std::nullopt : plan_series(job);
+  std::optional<SeriesPlan> plan;
+  if (job.mesh) settle_frames(job, 0);  // the data handed in (pvr serve) is one dataset
+  else plan = plan_series(job);
   const FrameSequence sequence(job, job.on_frame, plan ? &*plan : nullptr);
   const TransferFunction tf = load_transfer_function(job.tf);
   const auto load_start = std::chrono::steady_clock::now();

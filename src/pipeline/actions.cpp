@@ -37,6 +37,31 @@ std::vector<std::uint8_t> encode_action(ActionId id, const std::vector<std::uint
   return std::move(w.bytes());
 }
 
+void put_view(ByteWriter& w, const CameraSpec& v) {
+  w.put<std::int32_t>(std::int32_t(v.projection)).put(v.fov_degrees).put(v.rotation_axis).put(v.rotation_degrees);
+  w.put<std::uint8_t>(v.look_at ? 1 : 0);
+  if (v.look_at) w.put(v.look_at->eye).put(v.look_at->center).put(v.look_at->up);
+  w.put(v.zoom).put(v.translation);
+}
+
+CameraSpec get_view(ByteReader& r) {
+  CameraSpec v;
+  v.projection = r.get_enum(kProjectionNames);
+  v.fov_degrees = r.get<double>();
+  v.rotation_axis = r.get<glm::dvec3>();
+  v.rotation_degrees = r.get<double>();
+  if (r.get<std::uint8_t>()) {
+    LookAt l;
+    l.eye = r.get<glm::dvec3>();
+    l.center = r.get<glm::dvec3>();
+    l.up = r.get<glm::dvec3>();
+    v.look_at = l;
+  }
+  v.zoom = r.get<double>();
+  v.translation = r.get<glm::dvec3>();
+  return v;
+}
+
 std::vector<std::uint8_t> encode_reframe(std::uint32_t generation, const Rotation& rotation,
                                          std::uint32_t image_request_id) {
   ByteWriter w;

@@ -11,6 +11,9 @@
 namespace pvr {
 namespace {
 
+// A caching cluster's largest size: enough to hide any reading a frame can wait for.
+constexpr int kMostCacheRanks = 64;
+
 std::vector<int> parse_groups(const std::string& text) {
   std::vector<int> out;
   std::size_t start = 0;
@@ -36,7 +39,7 @@ std::vector<ClusterSpec> parse_cluster_option(const std::string& cluster, const 
   if (kind == "r") spec.kind = ClusterKind::Render;
   else if (kind == "c") spec.kind = ClusterKind::Composite;
   else if (kind == "cache") spec.kind = ClusterKind::Cache;
-  else throw InputError("--cluster '" + cluster + "': expected r,N (rendering), c[,N] (compositing) or cache,1");
+  else throw InputError("--cluster '" + cluster + "': expected r,N (rendering), c[,N] (compositing) or cache,N");
   if (comma != std::string::npos) {
     const auto n = parse_integer(cluster.substr(comma + 1));
     if (!n || *n < 1 || *n > 100000)
@@ -45,8 +48,9 @@ std::vector<ClusterSpec> parse_cluster_option(const std::string& cluster, const 
   } else if (spec.kind != ClusterKind::Composite) {
     throw InputError("--cluster '" + cluster + "': a size is needed, as in " + kind + ",4");
   }
-  if (spec.kind == ClusterKind::Cache && spec.size != 1) {
-    throw InputError("--cluster '" + cluster + "': the caching cluster has one rank (cache,1)");
+  if (spec.kind == ClusterKind::Cache && spec.size > kMostCacheRanks) {
+    throw InputError("--cluster '" + cluster + "': the caching cluster has 1 to " + std::to_string(kMostCacheRanks) +
+                     " ranks");
   }
   std::vector<ClusterSpec> out;
   if (!group) {
@@ -97,10 +101,15 @@ int RankLayout::compositor_for(int cluster, int bfs_index) const {
   return ranks[std::size_t(bfs_index) % ranks.size()];
 }
 
+bool RankLayout::reads_data(int rank) const {
+  return cache.empty() ? rank == master : std::find(cache.begin(), cache.end(), rank) != cache.end();
+}
+
 std::string RankLayout::describe() const {
   std::ostringstream out;
   out << "rank " << master << " master";
-  if (cache >= 0) out << ", rank " << cache << " cache";
+  if (cache.size() == 1) out << ", rank " << cache[0] << " cache";
+  if (cache.size() > 1) out << ", ranks " << cache.front() << "-" << cache.back() << " cache";
   for (std::size_t i = 0; i < render.size(); ++i) {
     const auto& r = render[i];
     out << "; render cluster " << i << " (group " << r.group << ", band " << r.band + 1 << "/" << r.bands << "): ranks "
@@ -142,8 +151,8 @@ RankLayout make_layout(const std::vector<ClusterSpec>& given, int world, Composi
   int next = 1;
   for (const ClusterSpec& s : specs) {
     if (s.kind != ClusterKind::Cache) continue;
-    if (layout.cache >= 0) throw InputError("--cluster cache,1 given twice");
-    layout.cache = next++;
+    if (!layout.cache.empty()) throw InputError("--cluster cache,N given twice");
+    for (int i = 0; i < s.size; ++i) layout.cache.push_back(next++);
   }
   std::map<int, std::vector<int>> render_by_group, composite_by_group;
   for (const ClusterSpec& s : specs) {
@@ -179,7 +188,7 @@ RankLayout make_layout(const std::vector<ClusterSpec>& given, int world, Composi
   layout.collector = next++;
   if (world > 0 && next != world) {
     throw InputError("the cluster configuration needs " + std::to_string(next) + " ranks (master, " +
-                     (layout.cache >= 0 ? "cache, " : "") +
+                     (layout.cache.empty() ? "" : "cache, ") +
                      "rendering and compositing clusters, collector) but mpirun gave " + std::to_string(world));
   }
   for (auto& [g, clusters] : render_by_group) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <thread>
 
@@ -43,6 +44,9 @@ void Master::configure(const FrameJob& job, std::shared_ptr<Scene> scene, const 
   const TransferFunction tf = load_transfer_function(job.tf);
   ctx_.tf = std::make_unique<TransferFunction>(tf);
   ctx_.trees.clear();
+  ctx_.series = series_of(job);  // its frames were settled before (its rotation's frames are its steps)
+  reader_.reset();
+  stop_slot_.reset();
   ByteWriter args;
   args.put(ctx_.generation);
   const std::vector<std::uint8_t> rest = encode_configure(job, tf.to_text(), *ctx_.scene, options);
@@ -61,15 +65,45 @@ void Master::reframe(const Rotation& rotation, std::uint32_t image_request_id) {
 
 void Master::load() {
   const auto start = std::chrono::steady_clock::now();
-  if (ctx_.layout.cache < 0) {
+  if (ctx_.layout.cache.empty()) {
     load_and_scatter(ctx_);
+    reader_ = std::make_unique<StepReader>(ctx_, 0);
+    read_steps();
   } else {
     send_action(ActionId::Load);
     MPI_Status status;
-    MPI_Probe(ctx_.layout.cache, ctx_.tag(kTagBlock), MPI_COMM_WORLD, &status);
+    MPI_Probe(ctx_.layout.reader_of(0), ctx_.tag(kTagTrees), MPI_COMM_WORLD, &status);
     decode_trees(receive(status), ctx_);
   }
   load_seconds_ = seconds_since(start);
+}
+
+void Master::read_steps() {
+  if (!reader_) return;
+  while (const auto slot = reader_->next(reader_->limit())) {
+    const auto start = std::chrono::steady_clock::now();
+    const bool kept = scatter_step(ctx_, *slot);
+    reader_->done(*slot, kept, seconds_since(start));
+    if (!kept) stop_slot_ = std::min(stop_slot_.value_or(*slot), *slot);
+  }
+  ctx_.outbox.poll();
+}
+
+bool Master::take_message(const MPI_Status& status, std::uint64_t& raw, std::uint64_t& rle, std::uint32_t& frame) {
+  std::vector<std::uint8_t> bytes = receive(status);
+  if (tag_generation(status.MPI_TAG) != ctx_.generation % kGenerations) return false;  // an earlier configuration's
+  ByteReader r(bytes);
+  if (tag_kind(status.MPI_TAG) == kTagRepartition) {
+    const auto slot = r.get<std::uint32_t>();
+    stop_slot_ = std::min(stop_slot_.value_or(slot), slot);
+    return false;
+  }
+  if (tag_kind(status.MPI_TAG) != kTagFrameDone)
+    throw Error("the master got an unexpected message (tag " + std::to_string(status.MPI_TAG) + ")");
+  frame = r.get<std::uint32_t>();
+  raw += r.get<std::uint64_t>();
+  rle += r.get<std::uint64_t>();
+  return true;
 }
 
 nlohmann::json Master::render() {
@@ -91,24 +125,33 @@ nlohmann::json Master::render() {
   const auto start = std::chrono::steady_clock::now();
   double last_request = -1e30;
   ProgressLine progress("pvr render", !ctx_.job.quiet && ProgressLine::stderr_is_terminal());
-  while (done < total) {
+  // A series' step that cannot keep the partition ends the frames here at its
+  // slot (stop_slot_): the caller partitions again from there.
+  const auto end = [&] { return std::min<std::size_t>(total, stop_slot_.value_or(std::uint32_t(total))); };
+  while (done < end()) {
     const double now = seconds_since(start);
     const double spacing = estimate / window;
-    if (next < total && outstanding < std::size_t(window) && now - last_request >= spacing) {
+    if (next < end() && outstanding < std::size_t(window) && now - last_request >= spacing) {
       ByteWriter w;
-      w.put<std::uint32_t>(std::uint32_t(next)).put(angles[next]);
+      const std::uint32_t slot = ctx_.series ? std::uint32_t(next) : 0;
+      const double time = ctx_.series ? ctx_.series->step_of_frame(next).time : std::nan("");
+      w.put<std::uint32_t>(std::uint32_t(next));
+      put_view(w, frame_view(ctx_.job, int(next), time));
+      w.put(slot);
       send_action(ActionId::Render, w.bytes());
       requested[next] = now;
       last_request = now;
       ++next;
       ++outstanding;
+      // The master reading: the next steps while this frame renders.
+      if (reader_) reader_->raise_limit(slot), read_steps();
       continue;
     }
     int flag = 0;
     MPI_Status status;
-    MPI_Iprobe(ctx_.layout.collector, ctx_.tag(kTagFrameDone), MPI_COMM_WORLD, &flag, &status);
-    if (!flag && (outstanding >= std::size_t(window) || next >= total)) {
-      MPI_Probe(ctx_.layout.collector, ctx_.tag(kTagFrameDone), MPI_COMM_WORLD, &status);  // nothing to send: wait
+    MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &status);
+    if (!flag && (outstanding >= std::size_t(window) || next >= end())) {
+      MPI_Probe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &status);  // nothing to send: wait
       flag = 1;
     }
     if (!flag) {
@@ -116,11 +159,8 @@ nlohmann::json Master::render() {
       ctx_.outbox.poll();
       continue;
     }
-    const std::vector<std::uint8_t> bytes = receive(status);
-    ByteReader r(bytes);
-    const auto frame = r.get<std::uint32_t>();
-    raw += r.get<std::uint64_t>();
-    rle += r.get<std::uint64_t>();
+    std::uint32_t frame = 0;
+    if (!take_message(status, raw, rle, frame)) continue;
     const double t = seconds_since(start);
     finished[frame] = t;
     const double measured = t - requested[frame];
@@ -133,7 +173,7 @@ nlohmann::json Master::render() {
   progress.finish();
   nlohmann::json frames = nlohmann::json::array();
   std::vector<double> intervals;
-  for (std::size_t f = 0; f < total; ++f) {
+  for (std::size_t f = 0; f < done; ++f) {
     frames.push_back({{"frame", f},
                       {"angle_degrees", angles[f]},
                       {"requested_seconds", requested[f]},
@@ -143,13 +183,16 @@ nlohmann::json Master::render() {
   }
   std::sort(intervals.begin(), intervals.end());
   const double total_s = seconds_since(start);
-  return {{"frames", frames},
-          {"load_seconds", load_seconds_},
-          {"total_seconds", total_s},
-          {"first_frame_latency_seconds", total ? finished[0] : 0.0},
-          {"steady_frame_seconds", intervals.empty() ? 0.0 : intervals[intervals.size() / 2]},
-          {"frame_time_estimate_seconds", estimate},
-          {"rle_ratio", rle ? double(raw) / double(rle) : 0.0}};
+  nlohmann::json timing = {{"frames", frames},
+                           {"load_seconds", load_seconds_},
+                           {"total_seconds", total_s},
+                           {"first_frame_latency_seconds", total ? finished[0] : 0.0},
+                           {"steady_frame_seconds", intervals.empty() ? 0.0 : intervals[intervals.size() / 2]},
+                           {"frame_time_estimate_seconds", estimate},
+                           {"rle_ratio", rle ? double(raw) / double(rle) : 0.0}};
+  if (stop_slot_ && *stop_slot_ < total) timing["stopped_at_frame"] = *stop_slot_;
+  if (reader_ && ctx_.series) timing["master_reads"] = reader_->report();
+  return timing;
 }
 
 nlohmann::json Master::finish() {

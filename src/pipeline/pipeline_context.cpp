@@ -33,10 +33,8 @@ std::vector<std::uint8_t> receive(const MPI_Status& status) {
   return bytes;
 }
 
-Camera PipelineContext::make_camera(double angle_degrees) const {
-  CameraSpec spec = job.camera;
-  spec.rotation_axis = job.rotation.axis;
-  spec.rotation_degrees = angle_degrees;
+Camera PipelineContext::make_camera(const CameraSpec& view) const {
+  CameraSpec spec = view;
   if (spec.look_at) {  // given in the data's coordinates; the camera's are centred on the grid
     spec.look_at->eye -= centre;
     spec.look_at->center -= centre;
@@ -57,11 +55,22 @@ PixelRect PipelineContext::band_rect(int cluster) const {
           band_row_begin(rc.band + 1, rc.bands, job.height)};
 }
 
+FrameJob PipelineContext::job_of_slot(std::uint32_t slot) const {
+  FrameJob j = job;
+  if (series) {
+    const long long step = (long long)series->steps.at(slot);
+    j.time = {.kind = TimeSelection::Kind::Indices, .first = step, .last = step, .stride = 1};
+    j.rotation.frames = 1;
+  }
+  return j;
+}
+
 std::vector<std::uint8_t> encode_trees(const ScenePartition& partition) {
   ByteWriter w;
   w.put(partition.dims)
       .put(partition.spacing)
       .put(partition.centre)
+      .put(partition.data_key)
       .put<std::uint32_t>(std::uint32_t(partition.trees.size()));
   for (const BspTree& t : partition.trees) {
     w.put<std::int32_t>(t.supervoxel).put(t.dims).put<std::uint32_t>(std::uint32_t(t.nodes.size()));
@@ -77,6 +86,7 @@ void decode_trees(const std::vector<std::uint8_t>& bytes, PipelineContext& ctx) 
   ctx.dims = r.get<glm::ivec3>();
   ctx.spacing = r.get<glm::dvec3>();
   ctx.centre = r.get<glm::dvec3>();
+  ctx.data_key = r.get<std::uint64_t>();
   const auto count = r.get<std::uint32_t>();
   ctx.trees.assign(count, BspTree{});
   ctx.bfs_index.assign(count, {});

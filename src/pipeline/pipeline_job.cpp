@@ -35,7 +35,7 @@ void write_stats(const FrameJob& job, const Master& master, const nlohmann::json
   doc["settings"] = ctx.scene->settings_stats();
   if (doc["settings"].contains("balance")) doc["balance"] = doc["settings"]["balance"];
   // Data read in place: what the data-reading rank read to cut it (the master, without a caching rank).
-  if (ctx.layout.cache < 0) {
+  if (ctx.layout.cache.empty()) {
     if (const nlohmann::json reads = ctx.scene->data_reads(); !reads.is_null()) doc["data_reads"] = reads;
   }
   write_json_file(job.stats_path, doc);
@@ -50,49 +50,55 @@ void write_stats(const FrameJob& job, const Master& master, const nlohmann::json
   std::exit(code);
 }
 
-// A time series, a step at a time: each step's one frame is a configuration of
-// its own (the step's data read, partitioned and scattered by the data-reading
-// rank, then rendered), so a step's partition follows its own data. Frame f is
-// step plan.steps[f] at the rotation's f-th angle.
+// A time series through one configuration a partition: the first step is read
+// and partitioned (by the master or the first caching rank); the later steps are
+// read by the data-reading ranks in turn, ahead of the frames, and cut by the
+// same trees. A step that cannot keep them (a mesh whose cells or points
+// changed) ends the configuration there, and the next one partitions that
+// step. Frame f shows step plan.steps[f] at the rotation's f-th angle.
 void render_series(Master& master, const PipelineRun& run, const SeriesPlan& plan) {
   const std::vector<double> angles = run.job.rotation.angles();
   validate_frame_pattern(run.job.out_pattern, int(angles.size()));
   const auto start = std::chrono::steady_clock::now();
-  nlohmann::json frames = nlohmann::json::array(), steps = nlohmann::json::array(), ranks;
-  std::vector<double> done, intervals;
-  ProgressLine progress("pvr render", !run.job.quiet && ProgressLine::stderr_is_terminal());
+  nlohmann::json frames = nlohmann::json::array(), partitions = nlohmann::json::array(), ranks;
+  std::vector<double> done;
   double load_seconds = 0;
-  for (std::size_t f = 0; f < angles.size(); ++f) {
+  std::size_t first = 0;
+  while (first < angles.size()) {
     FrameJob job = run.job;
-    job.time = {.kind = TimeSelection::Kind::Indices,
-                .first = (long long)plan.steps[f],
-                .last = (long long)plan.steps[f],
-                .stride = 1};
-    job.rotation.start_degrees = job.rotation.end_degrees = angles[f];
-    job.rotation.frames = 1;
-    job.first_frame = int(f);
-    job.quiet = true;
+    const std::size_t left = angles.size() - first;
+    job.time.from = run.job.time.from + (long long)first;
+    job.rotation.start_degrees = angles[first];
+    job.rotation.end_degrees = run.job.rotation.end_degrees;  // the frames left keep their angles
+    job.rotation.frames = int(left);
+    job.first_frame = int(first);
     master.configure(job, run.scene, run.options);
     master.load();
     const nlohmann::json timing = master.render();
     ranks = master.finish();
-    const double load = timing["load_seconds"].get<double>();
-    load_seconds += load;
-    done.push_back(seconds_since(start));
-    if (f > 0) intervals.push_back(done[f] - done[f - 1]);
-    const TimeStep& step = plan.step_of_frame(f);
-    frames.push_back({{"frame", f},
-                      {"step", plan.steps[f]},
-                      {"time", step.time},
-                      {"step_files", step.files},
-                      {"angle_degrees", angles[f]},
-                      {"load_seconds", load},
-                      {"render_seconds", timing["total_seconds"]},
-                      {"done_seconds", done[f]}});
-    steps.push_back({{"step", plan.steps[f]}, {"ranks", ranks}});
-    progress.update(f + 1, angles.size(), "step " + std::to_string(f + 1) + "/" + std::to_string(angles.size()));
+    const double offset = done.empty() ? 0.0 : done.back();
+    load_seconds += timing["load_seconds"].get<double>();
+    std::size_t rendered = 0;
+    for (const nlohmann::json& t : timing["frames"]) {
+      const std::size_t f = first + t["frame"].get<std::size_t>();
+      const TimeStep& step = plan.step_of_frame(f);
+      nlohmann::json record = t;
+      record["frame"] = f;
+      record["step"] = plan.steps[f];
+      record["time"] = step.time;
+      record["step_files"] = step.files;
+      record["done_seconds"] = offset + timing["load_seconds"].get<double>() + t["done_seconds"].get<double>();
+      done.push_back(record["done_seconds"].get<double>());
+      frames.push_back(std::move(record));
+      ++rendered;
+    }
+    partitions.push_back(
+        {{"first_frame", first}, {"frames", rendered}, {"load_seconds", timing["load_seconds"]}, {"ranks", ranks}});
+    PVR_CHECK(rendered > 0, "a configuration of a series rendered no frame");
+    first += rendered;
   }
-  progress.finish();
+  std::vector<double> intervals;
+  for (std::size_t i = 1; i < done.size(); ++i) intervals.push_back(done[i] - done[i - 1]);
   std::sort(intervals.begin(), intervals.end());
   const double steady = intervals.empty() ? 0.0 : intervals[intervals.size() / 2];
   if (!run.job.stats_path.empty()) {
@@ -100,25 +106,28 @@ void render_series(Master& master, const PipelineRun& run, const SeriesPlan& pla
     nlohmann::json doc = {{"dataset", plan.series.spec},
                           {"image", {run.job.width, run.job.height}},
                           {"layout", ctx.layout.describe()},
-                          {"series", {{"spec", plan.series.spec},
-                                      {"how", plan.series.how},
-                                      {"steps_in_series", plan.series.steps.size()},
-                                      {"partitions", angles.size()}}},  // one a step (see render_series)
+                          {"series",
+                           {{"spec", plan.series.spec},
+                            {"how", plan.series.how},
+                            {"steps_in_series", plan.series.steps.size()},
+                            {"partitions", partitions.size()},  // configurations: one a change of the mesh
+                            {"configurations", partitions}}},
                           {"timing",
                            {{"frames", frames},
                             {"load_seconds", load_seconds},
                             {"total_seconds", seconds_since(start)},
                             {"first_frame_latency_seconds", done.empty() ? 0.0 : done[0]},
                             {"steady_frame_seconds", steady}}},
-                          {"steps", steps},
                           {"ranks", ranks}};
     doc.update(pipeline_knobs().stats(ctx.options));
     doc["settings"] = ctx.scene->settings_stats();
     write_json_file(run.job.stats_path, doc);
   }
   if (!run.job.quiet) {
-    std::fprintf(stderr, "pvr: %zu steps of %s; first frame after %.3f s, then every %.3f s (median)\n",
-                 angles.size(), plan.series.spec.c_str(), done.empty() ? 0.0 : done[0], steady);
+    std::fprintf(stderr,
+                 "pvr: %zu steps of %s (%zu partition%s); first frame after %.3f s, then every %.3f s (median)\n",
+                 angles.size(), plan.series.spec.c_str(), partitions.size(), partitions.size() == 1 ? "" : "s",
+                 done.empty() ? 0.0 : done[0], steady);
   }
 }
 

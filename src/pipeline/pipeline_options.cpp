@@ -56,6 +56,12 @@ const KnobTable<PipelineOptions>& pipeline_knobs() {
       integer_knob<PipelineOptions>(
           {.name = "frames-in-flight", .help = "Most frames requested and not yet done", .stats = "frames_in_flight"},
           &PipelineOptions::frames_in_flight, 1, 1024),
+      integer_knob<PipelineOptions>({.name = "read-ahead",
+                                     .help = "A time series: steps read and sent ahead of the frame requested (the "
+                                             "caching ranks', or the master's)",
+                                     .stats = "read_ahead",
+                                     .places = kCli | kWire},
+                                    &PipelineOptions::read_ahead, 0, 64),
       memory_cap_knob(),
       boolean_knob<PipelineOptions>({.name = "discard",
                                      .help = "The collector drops frames (performance runs)",

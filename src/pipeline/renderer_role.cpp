@@ -1,4 +1,6 @@
+#include <algorithm>
 #include <chrono>
+#include <limits>
 
 #include "pvr/core/stopwatch.hpp"
 #include "pvr/pipeline/roles.hpp"
@@ -46,32 +48,74 @@ std::vector<std::uint8_t> encode_band(std::uint32_t frame, int cluster, const Su
 RendererRole::RendererRole(PipelineContext& ctx, int cluster, int leaf) : ctx_(ctx), cluster_(cluster), leaf_(leaf) {}
 
 void RendererRole::on_block(const std::vector<std::uint8_t>& bytes) {
-  leaf_renderer_ = ctx_.scene->make_leaf(bytes, *ctx_.tf);
+  ByteReader r(bytes);
+  const auto slot = r.get<std::uint32_t>();
+  if (payloads_.count(slot) || leaf_renderers_.count(slot))
+    throw Error("a leaf for slot " + std::to_string(slot) + " twice");
+  leaf_bytes_received_ += bytes.size();
+  payloads_[slot].assign(bytes.begin() + std::ptrdiff_t(bytes.size() - r.remaining()), bytes.end());
 }
 
-void RendererRole::on_render(std::uint32_t frame) {
-  if (ctx_.group_of(frame) == ctx_.layout.render[std::size_t(cluster_)].group) pending_.push_back(frame);
+void RendererRole::on_render(std::uint32_t frame, std::uint32_t slot) {
+  if (ctx_.group_of(frame) != ctx_.layout.render[std::size_t(cluster_)].group) return;
+  pending_.push_back(frame);
+  frame_slots_[frame] = slot;
+}
+
+const LeafRenderer* RendererRole::leaf_for(std::uint32_t frame) {
+  const std::uint32_t slot = frame_slots_.at(frame);
+  if (auto it = leaf_renderers_.find(slot); it != leaf_renderers_.end()) return it->second.get();
+  auto payload = payloads_.find(slot);
+  if (payload == payloads_.end()) return nullptr;  // its step is still on its way
+  // A step may send only what changed since an earlier one of the same partition: the latest leaf.
+  const LeafRenderer* before = leaf_renderers_.empty() ? nullptr : leaf_renderers_.rbegin()->second.get();
+  std::unique_ptr<LeafRenderer> made = ctx_.scene->make_leaf(payload->second, *ctx_.tf, before);
+  payloads_.erase(payload);
+  latest_ = made.get();
+  ++leaves_built_;
+  const LeafRenderer* leaf = (leaf_renderers_[slot] = std::move(made)).get();
+  leaves_held_peak_ = std::max(leaves_held_peak_, leaf_renderers_.size());
+  return leaf;
+}
+
+void RendererRole::drop_finished_leaves() {
+  // Frames go in slot order: the oldest frame still here needs its slot's leaf, later ones later slots.
+  std::uint32_t oldest = std::numeric_limits<std::uint32_t>::max();
+  for (std::uint32_t f : rendered_) oldest = std::min(oldest, frame_slots_.at(f));
+  for (std::uint32_t f : pending_) oldest = std::min(oldest, frame_slots_.at(f));
+  if (oldest == std::numeric_limits<std::uint32_t>::max()) {
+    // Nothing waits: keep the latest leaf (a session renders it again; a series' next step builds on it).
+    if (leaf_renderers_.size() <= 1) return;
+    oldest = leaf_renderers_.rbegin()->first;
+  }
+  while (leaf_renderers_.size() > 1 && leaf_renderers_.begin()->first < oldest) {
+    if (latest_ == leaf_renderers_.begin()->second.get()) latest_ = nullptr;
+    leaf_renderers_.erase(leaf_renderers_.begin());
+  }
+  if (!latest_ && !leaf_renderers_.empty()) latest_ = leaf_renderers_.rbegin()->second.get();
 }
 
 bool RendererRole::step(CompositingStrategy& compositing) {
-  if (!leaf_renderer_) return false;
-  if (leaf_renderer_->exchanges_fragments()) return step_exchange(compositing);
+  if (ctx_.scene->exchanges_fragments()) return step_exchange(compositing);
   PVR_CHECK(!compositing_traits(ctx_.options.compositing).needs_fragments,
             "--compositing " + to_string(ctx_.options.compositing) + " with a leaf that has no fragments");
   // Render ahead only as far as the strategy takes images: further frames would only wait in memory.
-  if (pending_.empty() || !compositing.accepts_leaf_image()) return false;
+  if (pending_.empty() || !compositing.accepts_leaf_image() || !leaf_for(pending_.front())) return false;
   const std::uint32_t frame = pending_.front();
   pending_.pop_front();
   compositing.on_leaf_image(frame, render(frame));
+  frame_slots_.erase(frame);
+  drop_finished_leaves();
   return true;
 }
 
 SubImage RendererRole::render(std::uint32_t frame) {
   const Camera& camera = ctx_.cameras.at(frame);
-  const PixelRect rect = leaf_renderer_->footprint(camera).intersect(ctx_.band_rect(cluster_));
+  const LeafRenderer& leaf = *leaf_for(frame);
+  const PixelRect rect = leaf.footprint(camera).intersect(ctx_.band_rect(cluster_));
   LeafFrameStats stats;
   SubImage part{rect.empty() ? PixelRect{} : rect, {}};
-  part.pixels = leaf_renderer_->render(camera, part.rect, stats);
+  part.pixels = leaf.render(camera, part.rect, stats);
   image_bytes_peak_ =
       std::max<std::uint64_t>(image_bytes_peak_, std::uint64_t(part.rect.width()) * part.rect.height() * sizeof(Pixel));
   frames_.push_back({{"frame", frame},
@@ -149,6 +193,8 @@ bool RendererRole::step_exchange(CompositingStrategy& compositing) {
       frames_[frame_records_.at(frame)]["footprint_pixels"] = part.rect.width() * part.rect.height();
       frame_records_.erase(frame);
       compositing.on_leaf_image(frame, std::move(part));
+      frame_slots_.erase(frame);
+      drop_finished_leaves();
       return true;
     }
   }
@@ -156,7 +202,7 @@ bool RendererRole::step_exchange(CompositingStrategy& compositing) {
     render_piece(rendered_.back(), next_piece_++);
     return true;
   }
-  if (pending_.empty() || rendered_.size() >= kFragmentFramesAhead) return false;
+  if (pending_.empty() || rendered_.size() >= kFragmentFramesAhead || !leaf_for(pending_.front())) return false;
   rendered_.push_back(pending_.front());
   pending_.pop_front();
   frame_records_[rendered_.back()] = frames_.size();
@@ -181,7 +227,7 @@ void RendererRole::render_piece(std::uint32_t frame, int piece) {
   const Camera& camera = ctx_.cameras.at(frame);
   LeafFrameStats stats;
   std::vector<std::vector<std::uint8_t>> parts =
-      leaf_renderer_->render_fragments(camera, ctx_.band_rect(cluster_), piece_rows(piece), routing(), stats);
+      leaf_for(frame)->render_fragments(camera, ctx_.band_rect(cluster_), piece_rows(piece), routing(), stats);
   const auto& ranks = ctx_.layout.render[std::size_t(cluster_)].ranks;
   PVR_CHECK(parts.size() == ranks.size(), "a leaf rendered fragments for another number of leaves");
   std::uint64_t sent = 0;
@@ -216,7 +262,7 @@ bool RendererRole::merge_a_complete_piece() {
       for (const auto& part : p.parts) received += part.size();
       LeafFrameStats stats;
       const PixelRect rows = fragment_rows(ctx_.band_rect(cluster_), piece_rows(piece), routing(), leaf_, leaves);
-      const SubImage merged = leaf_renderer_->merge_fragments(p.parts, rows, stats);
+      const SubImage merged = leaf_for(frame)->merge_fragments(p.parts, rows, stats);
       e.image = composite_over(e.image, merged);  // pieces hold disjoint rows: the union
       p.merged = true;
       p.parts = {};
@@ -233,6 +279,7 @@ bool RendererRole::merge_a_complete_piece() {
 
 void RendererRole::restart() {
   pending_.clear();
+  frame_slots_.clear();
   exchanges_.clear();
   rendered_.clear();
   next_piece_ = 0;
@@ -247,11 +294,16 @@ nlohmann::json RendererRole::report() const {
                            {"leaf", leaf_},
                            {"full_supervoxels", tree.nodes[std::size_t(tree.leaves[std::size_t(leaf_)])].full},
                            {"memory_bytes",
-                            {{"data", leaf_renderer_ ? leaf_renderer_->data_bytes() : 0},
-                             {"acceleration", leaf_renderer_ ? leaf_renderer_->acceleration_bytes() : 0},
+                            {{"data", latest_ ? latest_->data_bytes() : 0},
+                             {"acceleration", latest_ ? latest_->acceleration_bytes() : 0},
                              {"images_peak", image_bytes_peak_}}},
                            {"frames", frames_}};
-  const nlohmann::json content = leaf_renderer_ ? leaf_renderer_->describe() : nlohmann::json();
+  if (leaves_built_ > 1) {
+    report["series"] = {{"leaves_built", leaves_built_},
+                        {"leaves_held_peak", leaves_held_peak_},
+                        {"leaf_bytes_received", leaf_bytes_received_}};
+  }
+  const nlohmann::json content = latest_ ? latest_->describe() : nlohmann::json();
   if (!content.is_null()) report["leaf_content"] = content;
   return report;
 }

@@ -1,5 +1,9 @@
 #include "pvr/pipeline/serving_rank.hpp"
 
+#include <algorithm>
+#include <chrono>
+
+#include "pvr/core/stopwatch.hpp"
 #include "pvr/pipeline/actions.hpp"
 
 namespace pvr {
@@ -31,6 +35,15 @@ void ServingRank::run() {
 
 bool ServingRank::step() {
   bool did = false;
+  // A caching rank reads its next step once the trees cut it, and within its read-ahead.
+  if (reader_ && ctx_.loaded()) {
+    if (const auto slot = reader_->next(reader_->limit())) {
+      const auto start = std::chrono::steady_clock::now();
+      const bool kept = scatter_step(ctx_, *slot);
+      reader_->done(*slot, kept, seconds_since(start));
+      did = true;
+    }
+  }
   if (renderer_ && compositing_ && renderer_->step(*compositing_)) did = true;
   if (compositing_ && compositing_->step()) did = true;
   if (collector_ && collector_->step()) did = true;
@@ -45,7 +58,7 @@ ServingRank::Fate ServingRank::fate_of(int tag) const {
     return newer ? Fate::Wait : Fate::Drop;
   }
   // Of this configuration, but only the trees can be used before the trees.
-  return ctx_.loaded() || tag_kind(tag) == kTagBlock ? Fate::Deliver : Fate::Wait;
+  return ctx_.loaded() || tag_kind(tag) == kTagTrees ? Fate::Deliver : Fate::Wait;
 }
 
 void ServingRank::handle(const MPI_Status& status) {
@@ -76,10 +89,13 @@ void ServingRank::replay_early_messages() {
 
 void ServingRank::deliver(int tag, const std::vector<std::uint8_t>& bytes) {
   switch (tag) {
+    case kTagTrees:
+      if (ctx_.loaded()) throw Error("the trees twice in one configuration");
+      on_trees(bytes);
+      break;
     case kTagBlock:
-      if (!ctx_.loaded()) on_trees(bytes);
-      else if (renderer_) renderer_->on_block(bytes);
-      else throw Error("a data block for a rank that does not render");
+      if (!renderer_) throw Error("a data block for a rank that does not render");
+      renderer_->on_block(bytes);
       break;
     case kTagSubImage:
       if (!compositing_) throw Error("a sub-image for a rank that does not composite");
@@ -106,15 +122,16 @@ void ServingRank::deliver(int tag, const std::vector<std::uint8_t>& bytes) {
 
 void ServingRank::on_trees(const std::vector<std::uint8_t>& bytes) {
   decode_trees(bytes, ctx_);
-  compositing_ = make_compositing_strategy(ctx_);
-  for (auto [frame, angle] : early_frames_) start_frame(frame, angle);
+  // A caching rank has no part in compositing: it needs the trees to cut its steps.
+  if (!reader_) compositing_ = make_compositing_strategy(ctx_);
+  for (const auto& [frame, view, slot] : early_frames_) start_frame(frame, view, slot);
   early_frames_.clear();
   replay_early_messages();
 }
 
-void ServingRank::start_frame(std::uint32_t frame, double angle) {
-  ctx_.cameras.emplace(frame, ctx_.make_camera(angle));
-  if (renderer_) renderer_->on_render(frame);
+void ServingRank::start_frame(std::uint32_t frame, const CameraSpec& view, std::uint32_t slot) {
+  ctx_.cameras.emplace(frame, ctx_.make_camera(view));
+  if (renderer_) renderer_->on_render(frame, slot);
 }
 
 void ServingRank::configure(ByteReader& args) {
@@ -140,6 +157,12 @@ void ServingRank::configure(ByteReader& args) {
     }
   }
   if (ctx_.rank == ctx_.layout.collector) collector_ = std::make_unique<CollectorRole>(ctx_);
+  reader_.reset();
+  ctx_.series.reset();
+  if (std::find(ctx_.layout.cache.begin(), ctx_.layout.cache.end(), ctx_.rank) != ctx_.layout.cache.end()) {
+    ctx_.series = series_of(ctx_.job);  // as the master resolved it
+    reader_ = std::make_unique<StepReader>(ctx_, ctx_.rank);
+  }
   // What earlier configurations left is dropped; the trees (or more) may already be here.
   replay_early_messages();
 }
@@ -152,20 +175,22 @@ void ServingRank::reframe(ByteReader& args) {
   ctx_.cameras.clear();
   early_frames_.clear();
   if (renderer_) renderer_->restart();
-  if (ctx_.loaded()) compositing_ = make_compositing_strategy(ctx_);
+  if (ctx_.loaded() && !reader_) compositing_ = make_compositing_strategy(ctx_);
   if (collector_) collector_ = std::make_unique<CollectorRole>(ctx_);
   replay_early_messages();
 }
 
 void ServingRank::load(ByteReader&) {
-  if (ctx_.rank == ctx_.layout.cache) load_and_scatter(ctx_);
+  if (!ctx_.layout.cache.empty() && ctx_.rank == ctx_.layout.reader_of(0)) load_and_scatter(ctx_);
 }
 
 void ServingRank::render(ByteReader& args) {
   const auto frame = args.get<std::uint32_t>();
-  const double angle = args.get<double>();
-  if (ctx_.loaded()) start_frame(frame, angle);
-  else early_frames_.emplace_back(frame, angle);
+  const CameraSpec view = get_view(args);
+  const auto slot = args.get<std::uint32_t>();
+  if (reader_) reader_->raise_limit(slot);
+  if (ctx_.loaded()) start_frame(frame, view, slot);
+  else early_frames_.emplace_back(frame, view, slot);
 }
 
 void ServingRank::finish(ByteReader&) {
@@ -183,9 +208,10 @@ void ServingRank::finish(ByteReader&) {
     role = "collector";
   }
   if (collector_) report["collector"] = collector_->report();
-  if (ctx_.rank == ctx_.layout.cache) {
+  if (reader_) {
     role = "cache";
     if (const nlohmann::json reads = ctx_.scene->data_reads(); !reads.is_null()) report["data_reads"] = reads;
+    if (ctx_.series) report["series_reads"] = reader_->report();
   }
   report["role"] = role;
   ctx_.outbox.send(0, ctx_.tag(kTagReport), [&] {

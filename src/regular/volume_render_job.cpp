@@ -25,7 +25,9 @@ std::string dims_text(glm::ivec3 d) {
 int run_volume_render_job(const VolumeRenderJob& given) {
   given.settings.validate();
   VolumeRenderJob job = given;
-  const std::optional<SeriesPlan> plan = job.volume ? std::nullopt : plan_series(job);
+  std::optional<SeriesPlan> plan;
+  if (job.volume) settle_frames(job, 0);  // the data handed in (pvr serve) is one dataset
+  else plan = plan_series(job);
   const FrameSequence sequence(job, job.on_frame, plan ? &*plan : nullptr);
   const TransferFunction tf = load_transfer_function(job.tf);
   // A series' steps are read as their frames come; a step is read once however many frames show it.

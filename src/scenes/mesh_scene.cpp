@@ -1,9 +1,11 @@
 #include "pvr/scenes/mesh_scene.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
 #include "pvr/core/error.hpp"
+#include "pvr/io/time_series.hpp"
 #include "pvr/irregular/mesh_render_job.hpp"
 #include "pvr/irregular/parallel/stencils.hpp"
 #include "pvr/irregular/sweep/mesh_camera.hpp"
@@ -174,6 +176,8 @@ ScenePartition MeshScene::partition(const FrameJob& job, const TransferFunction&
   if (!mesh_ && settings_.source.q_file.empty() && is_vtk_piece_index(job.dataset))
     return partition_pieces(job, leaves);
   pieces_.reset();
+  series_ = is_time_series(job.dataset);
+  scalars_only_ = false;  // the renderers get their whole sub-meshes
   if (!mesh_) {
     mesh_ = std::make_shared<const TetMesh>(read_mesh(job, settings_));
     if (!job.quiet && mesh_->repaired_orientations) {
@@ -195,6 +199,7 @@ ScenePartition MeshScene::partition(const FrameJob& job, const TransferFunction&
     const MeshPartition& mp = partitions_.back();
     p.dims = mp.dims, p.spacing = mp.spacing, p.centre = mp.centre;
     p.trees.push_back(mp.tree);
+    p.data_key = topology_key(mesh).hash;
     if (options.memory_cap_bytes > 0) {
       for (int l = 0; l < n; ++l) {
         const std::uint64_t need = leaf_bytes(mp.tree, l);
@@ -209,10 +214,28 @@ ScenePartition MeshScene::partition(const FrameJob& job, const TransferFunction&
   return p;
 }
 
+bool MeshScene::load_step(const FrameJob& job, const TransferFunction& tf, const ScenePartition& p,
+                          const std::vector<int>& leaves, const PipelineOptions& options) {
+  auto next = std::make_shared<const TetMesh>(read_mesh(job, settings_));
+  if (topology_key(*next).hash != p.data_key) return false;
+  mesh_ = std::move(next);
+  // The same cells and points cut the same way: a reader that has not cut this
+  // mesh yet cuts it now (the partition depends on nothing else).
+  if (partitions_.empty()) partition(job, tf, leaves, options);
+  scalars_only_ = true;  // each renderer holds this sub-mesh already: its scalars are enough
+  return true;
+}
+
 std::vector<std::uint8_t> MeshScene::leaf_payload(const ScenePartition&, int cluster, int leaf) const {
   PVR_CHECK(mesh_ || pieces_, "mesh scene: a leaf asked for before the mesh was read");
   const MeshPartition& mp = partitions_[std::size_t(cluster)];
   ByteWriter w;
+  if (scalars_only_) {
+    const TetMesh sub = extract_sub_mesh(*mesh_, mp.leaf_tets[std::size_t(leaf)]);
+    w.put<std::uint8_t>(2).put<std::int32_t>(leaf).put<std::uint64_t>(sub.scalars.size());
+    w.put_bytes(sub.scalars.data(), sub.scalars.size() * sizeof(double));
+    return std::move(w.bytes());
+  }
   w.put<std::uint8_t>(pieces_ ? 1 : 0);
   w.put<std::int32_t>(leaf).put(mp.centre).put(unit_length_).put(table_length_);
   w.put<std::uint32_t>(std::uint32_t(mp.regions.nodes.size())).put<std::int32_t>(mp.regions.leaves);
@@ -244,13 +267,26 @@ std::vector<std::uint8_t> MeshScene::leaf_payload(const ScenePartition&, int clu
 
 void MeshScene::release_data() {
   mesh_.reset();
-  partitions_.clear();
+  if (!series_) partitions_.clear();  // a series' next steps are cut the same way
 }
 
-std::unique_ptr<LeafRenderer> MeshScene::make_leaf(const std::vector<std::uint8_t>& payload,
-                                                   const TransferFunction& tf) const {
+std::unique_ptr<LeafRenderer> MeshScene::make_leaf(const std::vector<std::uint8_t>& payload, const TransferFunction& tf,
+                                                   const LeafRenderer* previous) const {
   ByteReader r(payload);
-  const bool in_place = r.get<std::uint8_t>() != 0;
+  const auto kind = r.get<std::uint8_t>();
+  if (kind == 2) {  // a series' step of the same mesh: the previous step's sub-mesh, these scalars
+    const auto* before = dynamic_cast<const MeshLeaf*>(previous);
+    const int leaf = r.get<std::int32_t>();
+    const auto count = r.get<std::uint64_t>();
+    if (!before || before->leaf() != leaf) throw Error("a sub-mesh's scalars for a rank without its sub-mesh");
+    if (count != before->vertices() || r.remaining() != count * sizeof(double))
+      throw Error("sub-mesh scalars of the wrong size");
+    std::vector<double> scalars(count);
+    r.get_bytes(scalars.data(), count * sizeof(double));
+    return before->with_scalars(std::move(scalars));
+  }
+  if (kind > 2) throw Error("sub-mesh message of an unknown kind");
+  const bool in_place = kind != 0;
   const int leaf = r.get<std::int32_t>();
   const auto centre = r.get<glm::dvec3>();
   MeshRenderSettings settings = settings_.render;
@@ -317,8 +353,19 @@ MeshLeaf::MeshLeaf(TetMesh sub_mesh, int leaf, RegionTree regions, glm::dvec3 ce
       centre_(centre),
       tf_(tf),
       settings_(settings),
+      table_length_(table_length),
       integrate_(tf_, settings.unit_length, settings.integration, table_length) {
   if (settings_.slices == SliceUpdate::LockStep && !mesh_.tets.empty()) box_tree_ = std::make_unique<TetBoxTree>(mesh_);
+}
+
+std::unique_ptr<MeshLeaf> MeshLeaf::with_scalars(std::vector<double> scalars) const {
+  TetMesh m = mesh_;
+  m.scalars = std::move(scalars);
+  m.scalar_min = m.scalars.empty() ? 0.0 : *std::min_element(m.scalars.begin(), m.scalars.end());
+  m.scalar_max = m.scalars.empty() ? 0.0 : *std::max_element(m.scalars.begin(), m.scalars.end());
+  for (double v : m.scalars)
+    if (!std::isfinite(v)) throw InputError(m.description + ": a scalar of a step is not finite");
+  return std::make_unique<MeshLeaf>(std::move(m), leaf_, regions_, centre_, tf_, settings_, table_length_, reads_);
 }
 
 PixelRect MeshLeaf::footprint(const Camera& camera) const { return {0, 0, camera.width(), camera.height()}; }

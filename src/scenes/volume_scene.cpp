@@ -5,6 +5,7 @@
 
 #include "pvr/core/error.hpp"
 #include "pvr/core/transfer_table.hpp"
+#include "pvr/io/time_series.hpp"
 #include "pvr/io/volume_readers.hpp"
 #include "pvr/regular/partition.hpp"
 
@@ -12,6 +13,14 @@ namespace pvr {
 namespace {
 
 double mib(std::uint64_t bytes) { return double(bytes) / (1024.0 * 1024.0); }
+
+std::string dims_text(glm::ivec3 d) {
+  return std::to_string(d.x) + "x" + std::to_string(d.y) + "x" + std::to_string(d.z);
+}
+
+std::uint64_t dims_key(glm::ivec3 d) {
+  return (std::uint64_t(std::uint32_t(d.x)) << 42) ^ (std::uint64_t(std::uint32_t(d.y)) << 21) ^ std::uint32_t(d.z);
+}
 
 std::uint64_t largest_leaf(const BspTree& tree, std::size_t bytes_per_voxel) {
   std::uint64_t most = 0;
@@ -110,7 +119,22 @@ ScenePartition VolumeScene::partition(const FrameJob& job, const TransferFunctio
   if (settings_.render.voxels == VoxelPrecision::UInt16 && bytes_per_voxel_ == sizeof(float)) bytes_per_voxel_ += 2;
   for (int n : leaves)
     p.trees.push_back(feasible_partition(*grid, n, settings_.partitioning.balance, options, bytes_per_voxel_));
+  p.data_key = dims_key(p.dims);
   return p;
+}
+
+bool VolumeScene::load_step(const FrameJob& job, const TransferFunction&, const ScenePartition& p,
+                            const std::vector<int>&, const PipelineOptions&) {
+  const TimeStep step = selected_step(job.dataset, job.time);
+  auto next = std::make_shared<const Volume>(read_volume_step(step, job.array));
+  if (next->dims != p.dims) {
+    throw input_error(step.describe(), "a step of " + job.dataset + " has " + dims_text(next->dims) +
+                                           " voxels where the steps before have " + dims_text(p.dims) +
+                                           ": every step must have the same dims");
+  }
+  volume_ = std::move(next);
+  pieces_.reset();
+  return true;
 }
 
 std::vector<std::uint8_t> VolumeScene::leaf_payload(const ScenePartition& p, int cluster, int leaf) const {
@@ -130,7 +154,7 @@ std::vector<std::uint8_t> VolumeScene::leaf_payload(const ScenePartition& p, int
 }
 
 std::unique_ptr<LeafRenderer> VolumeScene::make_leaf(const std::vector<std::uint8_t>& payload,
-                                                     const TransferFunction& tf) const {
+                                                     const TransferFunction& tf, const LeafRenderer*) const {
   ByteReader r(payload);
   const bool in_place = r.get<std::uint8_t>() != 0;
   const auto block = r.get<VolumeBlock>();

@@ -50,8 +50,8 @@ void expect_frames_equal_steps(const std::string& series, const std::string& ext
     // A step in parts is rendered alone from its parts' own collection, one step long.
     std::string alone = s.steps[f].files[0];
     if (s.steps[f].files.size() > 1) alone = series_file(series) + " --time " + std::to_string(f);
-    const auto one = pvr("render " + alone + common + " --rotate 0,1,0 " + angle + "," + angle + ":1 --out " +
-                         dir.file("one.png"));
+    const auto one =
+        pvr("render " + alone + common + " --rotate 0,1,0 " + angle + "," + angle + ":1 --out " + dir.file("one.png"));
     ASSERT_EQ(one.exit_code, 0) << one.output;
     char name[16];
     std::snprintf(name, sizeof name, "f%02zu.png", f);
@@ -71,7 +71,8 @@ TEST(TimeSeriesCli, EveryFrameIsItsStepRenderedAlone) {
 
 TEST(TimeSeriesCli, AStepInPartsRendersAsTheWholeStep) {
   TempDir dir;
-  for (const auto& [whole, parts] : {std::pair{"blob.pvd", "blob_parts.pvd"}, std::pair{"wave.pvd", "wave_parts.pvd"}}) {
+  for (const auto& [whole, parts] :
+       {std::pair{"blob.pvd", "blob_parts.pvd"}, std::pair{"wave.pvd", "wave_parts.pvd"}}) {
     const std::string common = " --tf " + tf() + " --size 48x40 --quiet --rotate 0,1,0 0,90:1";
     ASSERT_EQ(pvr("render " + series_file(whole) + common + " --out " + dir.file("w%d.png")).exit_code, 0);
     ASSERT_EQ(pvr("render " + series_file(parts) + common + " --out " + dir.file("p%d.png")).exit_code, 0);
@@ -110,6 +111,32 @@ TEST(TimeSeriesCli, TimeSelectionsPickTheirSteps) {
   EXPECT_EQ(frames[1]["step"], 2);
 }
 
+TEST(TimeSeriesCli, InfoPrintsWhatADatasetHolds) {
+  const auto series = pvr("info " + series_file("blob.pvd") + " --json");
+  ASSERT_EQ(series.exit_code, 0) << series.output;
+  const nlohmann::json s = nlohmann::json::parse(series.output);
+  EXPECT_EQ(s["kind"], "volume");
+  EXPECT_EQ(s["format"], "VTK XML image");
+  EXPECT_EQ(s["dims"], nlohmann::json({16, 14, 12}));
+  ASSERT_EQ(s["steps"].size(), 4u);
+  EXPECT_DOUBLE_EQ(s["steps"][3]["time"].get<double>(), 1.5);
+  ASSERT_EQ(s["arrays"].size(), 1u);
+  EXPECT_EQ(s["arrays"][0]["name"], "density");
+  EXPECT_NEAR(s["arrays"][0]["range"][1].get<double>(), s["range"][1].get<double>(), 1e-6);
+  const auto mesh = pvr("info " + series_file("wave_0000.vtu") + " --json");
+  ASSERT_EQ(mesh.exit_code, 0) << mesh.output;
+  const nlohmann::json m = nlohmann::json::parse(mesh.output);
+  EXPECT_EQ(m["kind"], "mesh");
+  EXPECT_EQ(m["tetrahedra"], 2560);
+  EXPECT_EQ(m["components"], 1);
+  const auto text = pvr("info " + series_file("wave_parts.pvd"));
+  ASSERT_EQ(text.exit_code, 0) << text.output;
+  for (const char* f : {"mesh", "4 time steps", "step 3", "+1 parts"})
+    EXPECT_NE(text.output.find(f), std::string::npos) << f << " in " << text.output;
+  const auto bad = pvr("info " + series_file("nothing_%02d.vti"));
+  EXPECT_EQ(bad.exit_code, 2) << bad.output;
+}
+
 void expect_one_line(const std::string& args, const std::vector<std::string>& fragments) {
   const auto r = pvr(args + " --quiet");
   EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.output;
@@ -129,8 +156,9 @@ TEST(TimeSeriesCli, BadSeriesAreOneLineNamingTheFileAndTheStep) {
   std::filesystem::copy(series_file("blob_parts_0001_0.vti"), dir.file("d_1.vti"));  // half the z extent
   expect_one_line("render " + dir.file("d_%d.vti") + out, {"d_1.vti", "step 1", "same dims"});
   std::filesystem::copy(series_file("blob_0002.vti"), dir.file("a_0.vti"));
-  dir.write("a.pvd", "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n<Collection>\n"
-                     "<DataSet timestep=\"0\" file=\"a_0.vti\"/>\n</Collection>\n</VTKFile>\n");
+  dir.write("a.pvd",
+            "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n<Collection>\n"
+            "<DataSet timestep=\"0\" file=\"a_0.vti\"/>\n</Collection>\n</VTKFile>\n");
   expect_one_line("render " + dir.file("a.pvd") + out + " --array pressure", {"a_0.vti", "pressure"});
   std::filesystem::copy(series_file("wave_0000.vtu"), dir.file("m_0.vtu"));
   std::filesystem::copy(series_file("blob_0001.vti"), dir.file("m_1.vtu"));

@@ -62,7 +62,8 @@ TEST(TimeSeries, ParaViewCollectionGivesStepsInTimeOrderWithTheirParts) {
 
 TEST(TimeSeries, PatternsAndGlobsGoInNumericOrder) {
   TempDir dir;
-  for (int n : {10, 2, 0, 8, 4, 6}) test::write_vti(dir.file("s_" + std::to_string(n) + ".vti"), small_volume(3, 0), {});
+  for (int n : {10, 2, 0, 8, 4, 6})
+    test::write_vti(dir.file("s_" + std::to_string(n) + ".vti"), small_volume(3, 0), {});
   dir.write("s_x.vti", "not a step");
   const TimeSeries glob = read_time_series(dir.file("s_[0-9]*.vti"));
   ASSERT_EQ(glob.steps.size(), 6u);
@@ -81,11 +82,14 @@ TEST(TimeSeries, BadSeriesNameTheirFile) {
   test::expect_input_error([&] { read_time_series(dir.file("none_%03d.vti")); }, {"none_%03d.vti", "matches no file"});
   test::expect_input_error([&] { read_time_series(dir.file("none_*.vti")); }, {"matches no file"});
   const std::string head = "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n<Collection>\n";
-  dir.write("missing.pvd", head + "<DataSet timestep=\"0\" file=\"g_0.vti\"/>\n<DataSet timestep=\"1\" file=\"gone.vti\"/>\n"
-                                  "</Collection>\n</VTKFile>\n");
+  dir.write("missing.pvd",
+            head +
+                "<DataSet timestep=\"0\" file=\"g_0.vti\"/>\n<DataSet timestep=\"1\" file=\"gone.vti\"/>\n"
+                "</Collection>\n</VTKFile>\n");
   test::expect_input_error([&] { read_time_series(dir.file("missing.pvd")); }, {"missing.pvd", "gone.vti", "missing"});
-  dir.write("twice.pvd", head + "<DataSet timestep=\"0\" part=\"0\" file=\"g_0.vti\"/>\n"
-                                "<DataSet timestep=\"0\" part=\"0\" file=\"g_1.vti\"/>\n</Collection>\n</VTKFile>\n");
+  dir.write("twice.pvd", head +
+                             "<DataSet timestep=\"0\" part=\"0\" file=\"g_0.vti\"/>\n"
+                             "<DataSet timestep=\"0\" part=\"0\" file=\"g_1.vti\"/>\n</Collection>\n</VTKFile>\n");
   test::expect_input_error([&] { read_time_series(dir.file("twice.pvd")); }, {"twice.pvd", "part 0 twice"});
   dir.write("cut.pvd", head + "<DataSet timestep=\"0\" file=\"g_0.vti\"");
   test::expect_input_error([&] { read_time_series(dir.file("cut.pvd")); }, {"cut.pvd", "offset"});
@@ -156,7 +160,7 @@ TEST(TimeSeries, APlanTakesOneFrameAStepAndTheRotationSpansTheRun) {
   EXPECT_EQ(job.rotation.angles(), (std::vector<double>{0, 30, 60}));
   FrameJob wrong = job;
   wrong.rotation = parse_rotation("0,1,0", "0,90:5");
-  test::expect_input_error([&] { plan_series(wrong); }, {"--rotate", "one frame a step"});
+  test::expect_input_error([&] { plan_series(wrong); }, {"--rotate", "one a step"});
   FrameJob one;
   one.dataset = "gen:blobs:8";
   EXPECT_FALSE(plan_series(one));

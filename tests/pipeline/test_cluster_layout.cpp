@@ -70,6 +70,20 @@ TEST(ClusterLayout, BinarySwapRendersOnEveryRankAndTakesNoCompositingCluster) {
                            {"--compositing", "tree, binary-swap or scanlines", "radix-k"});
 }
 
+TEST(ClusterLayout, ACachingClusterReadsTheStepsInTurn) {
+  const RankLayout l = make_layout(specs({"--cluster", "cache,3", "--cluster", "r,2"}), 7);
+  EXPECT_EQ(l.cache, (std::vector<int>{1, 2, 3}));
+  EXPECT_EQ(l.render[0].ranks, (std::vector<int>{4, 5}));
+  EXPECT_EQ(l.reader_of(0), 1);
+  EXPECT_EQ(l.reader_of(4), 2);
+  EXPECT_TRUE(l.reads_data(3));
+  EXPECT_FALSE(l.reads_data(0));
+  const RankLayout none = make_layout(specs({"--cluster", "r,2"}), 4);
+  EXPECT_EQ(none.reader_of(5), 0);
+  EXPECT_TRUE(none.reads_data(0));
+  EXPECT_NE(l.describe().find("ranks 1-3 cache"), std::string::npos) << l.describe();
+}
+
 TEST(ClusterLayout, ClearErrors) {
   test::expect_input_error([] { make_layout({}, 2); }, {"at least 3 ranks"});
   test::expect_input_error([] { make_layout(specs({"--cluster", "r,4"}), 5); }, {"needs 6 ranks", "gave 5"});
@@ -78,7 +92,8 @@ TEST(ClusterLayout, ClearErrors) {
   test::expect_input_error([] { specs({"--cluster", "r,-1"}); }, {"positive integer"});
   test::expect_input_error([] { specs({"--cluster", "r,2", "--group", "0,x"}); }, {"--group"});
   test::expect_input_error([] { specs({"--group", "0,1"}); }, {"must follow a --cluster"});
-  test::expect_input_error([] { specs({"--cluster", "cache,2"}); }, {"cache,1"});
+  test::expect_input_error([] { specs({"--cluster", "cache,65"}); }, {"1 to 64"});
+  test::expect_input_error([] { specs({"--cluster", "cache,0"}); }, {"positive integer"});
   test::expect_input_error([] { make_layout(specs({"--cluster", "c,1"}), 3); }, {"rendering cluster"});
   test::expect_input_error(
       [] {

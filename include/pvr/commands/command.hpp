@@ -1,5 +1,5 @@
 #pragma once
-// The subcommands of `pvr` (render, tin, compare, serve). Each registers its own
+// The subcommands of `pvr` (render, tin, compare, serve, info). Each registers its own
 // options on the program's parser and runs once the arguments are parsed; the
 // program itself (src/apps/pvr.cpp) only starts MPI, parses, and reports errors.
 #include <memory>
@@ -34,5 +34,6 @@ std::unique_ptr<Command> add_render_command(CLI::App& app);
 std::unique_ptr<Command> add_tin_command(CLI::App& app);
 std::unique_ptr<Command> add_compare_command(CLI::App& app);
 std::unique_ptr<Command> add_serve_command(CLI::App& app);
+std::unique_ptr<Command> add_info_command(CLI::App& app);
 
 }  // namespace pvr

@@ -34,6 +34,7 @@ struct CameraSpec {
   double rotation_degrees = 0.0;
   std::optional<LookAt> look_at;  // when set, replaces the rotation
   double zoom = 1.0;              // > 1 magnifies: the framed region shrinks by this factor
+  glm::dvec3 translation{0};      // the whole view moved by this (eye and the point looked at alike)
 };
 
 struct Ray {

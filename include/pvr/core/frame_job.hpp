@@ -6,6 +6,7 @@
 #include <string>
 
 #include "pvr/core/camera.hpp"
+#include "pvr/core/camera_path.hpp"
 #include "pvr/core/knob_table.hpp"
 #include "pvr/core/rotation.hpp"
 #include "pvr/core/time_selection.hpp"
@@ -21,8 +22,10 @@ struct FrameJob {
   std::string stats_path;  // optional JSON
   int width = 512, height = 512;
   Rotation rotation;
-  CameraSpec camera;   // projection, fov and look-at; the rotation fills axis/angle per frame
-  bool quiet = false;  // no progress line, no summary
+  CameraSpec camera;          // projection, fov and look-at; the rotation fills axis/angle per frame
+  CameraPath path;            // --path: key frames whose views replace the rotation's
+  ViewTranslation translate;  // --translate: the view moved over the frames
+  bool quiet = false;         // no progress line, no summary
   // The number the first frame's file gets (the pipeline renders a series a
   // step at a time: step f's one frame is frame f of the series).
   int first_frame = 0;
@@ -34,5 +37,16 @@ struct FrameJob {
 // first-frame on the wire only.
 // A look-at view travels with eye (center and up with it).
 const KnobTable<FrameJob>& frame_knobs();
+
+// Settles the job's frame count into rotation.frames: a series' steps
+// (`series_steps` > 0), else the largest N of --rotate, --path and
+// --translate; every N given must be 1 or that count. Throws InputError when
+// they disagree, or a path is given with a rotation range or a look-at view.
+void settle_frames(FrameJob& job, int series_steps);
+
+// Frame f's view (after settle_frames): the rotation's angle, the path's key
+// view and zoom at `time` (NaN: the frame's own time along the path), the
+// translation's share.
+CameraSpec frame_view(const FrameJob& job, int frame, double time);
 
 }  // namespace pvr

@@ -14,6 +14,9 @@ struct TimeSelection {
   long long first = 0, last = 0, stride = 1;  // Indices
   double t0 = 0, t1 = 0;                      // Values
   long long count = 0;                        // Values
+  // The selection from its `from`-th step on (the pipeline goes on from the
+  // step where a series' mesh changed, in a configuration of its own).
+  long long from = 0;
 
   bool all() const { return kind == Kind::All; }
   // "0:63:2", "0.5:2.5:5", "" (all): the option's text.

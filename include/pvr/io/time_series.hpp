@@ -63,9 +63,11 @@ struct SeriesPlan {
   const TimeStep& step_of_frame(std::size_t f) const { return series.steps[steps[f]]; }
 };
 
-// The job's series and its frames, the rotation's frame count set to the
-// steps'; nullopt for a dataset that is not a series (then --time and
+// The job's series and its frames, the frame count settled (settle_frames: a
+// series' steps); nullopt for a dataset that is not a series (then --time and
 // --time-values are refused). Throws InputError for a bad series or selection.
 std::optional<SeriesPlan> plan_series(FrameJob& job);
+// The series of a job already settled (the pipeline's ranks, from Configure).
+std::optional<SeriesPlan> series_of(const FrameJob& job);
 
 }  // namespace pvr

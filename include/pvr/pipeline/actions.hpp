@@ -34,6 +34,10 @@ void dispatch_action(ServingRank& rank, const std::vector<std::uint8_t>& bytes);
 std::vector<std::uint8_t> encode_action(ActionId id, const std::vector<std::uint8_t>& args = {});
 std::vector<std::uint8_t> encode_configure(const FrameJob& job, const std::string& tf_text, const Scene& scene,
                                            const PipelineOptions& options);
+// A frame's view in a Render action (the master computes it: frame_view).
+void put_view(ByteWriter& w, const CameraSpec& view);
+CameraSpec get_view(ByteReader& r);
+
 std::vector<std::uint8_t> encode_reframe(std::uint32_t generation, const Rotation& rotation,
                                          std::uint32_t image_request_id);
 void decode_reframe(ByteReader& r, std::uint32_t& generation, Rotation& rotation, std::uint32_t& image_request_id);

@@ -4,9 +4,10 @@
 //   --cluster r,N [--group g1,...,gm]   m rendering clusters of N ranks (m = 1 without --group)
 //   --cluster c[,N] [--group g1,...]    compositing clusters (N defaults to the internal node
 //                                       count of the tree each one serves)
-//   --cluster cache,1                   a caching rank that reads and scatters the data
+//   --cluster cache,N                   a caching cluster: N ranks that read and scatter the
+//                                       data (a time series' steps in turn, ahead of the frames)
 //
-// Rank 0 is the master, then the caching rank, the rendering clusters, the
+// Rank 0 is the master, then the caching ranks, the rendering clusters, the
 // compositing clusters in the order given, and the last rank is the collector.
 // Rendering clusters of one group split the image by scanlines (each renders a
 // band); groups take frames in turn. A rendering cluster's compositing tree has
@@ -14,6 +15,7 @@
 // ranks of the compositing cluster serving it (virtualisation when there are
 // fewer ranks than nodes). A group without compositing clusters is composited
 // on the collector.
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -51,11 +53,16 @@ struct RankLayout {
   int world = 0;
   int master = 0;
   int collector = 0;
-  int cache = -1;  // -1: the master reads and scatters the data
+  std::vector<int> cache;  // the caching ranks; none: the master reads and scatters the data
   std::vector<RenderCluster> render;
   std::vector<CompositeCluster> composite;
   int groups = 1;
 
+  // The rank that reads and scatters a time series' step `slot` (its frame): the
+  // caching ranks in turn, or the master; slot 0 (and a static dataset) is
+  // read, and partitioned, by the first of them.
+  int reader_of(std::uint32_t slot) const { return cache.empty() ? master : cache[std::size_t(slot) % cache.size()]; }
+  bool reads_data(int rank) const;
   // The rank hosting internal node number `bfs_index` (breadth-first) of render cluster c's tree.
   int compositor_for(int cluster, int bfs_index) const;
   std::string describe() const;

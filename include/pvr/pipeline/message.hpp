@@ -9,14 +9,16 @@
 namespace pvr {
 
 enum MessageTag : int {
-  kTagAction = 1,     // master -> every rank: an action id and its arguments
-  kTagBlock = 2,      // master/cache -> renderer: its BSP leaf's voxels
-  kTagSubImage = 3,   // renderer/compositor -> compositor: a node's sub-image of a frame
-  kTagToken = 4,      // compositor/collector -> child: permission to send more sub-images
-  kTagBand = 5,       // compositing root -> collector: a frame's band as RGB8
-  kTagFrameDone = 6,  // collector -> master: a frame is complete
-  kTagReport = 7,     // every rank -> master at the end: its performance record (JSON)
-  kTagFragment = 8,   // renderer -> renderer of its cluster: a frame's fragments in that one's region
+  kTagAction = 1,       // master -> every rank: an action id and its arguments
+  kTagBlock = 2,        // master/cache -> every rank: the trees; -> renderer: a step's leaf (its slot first)
+  kTagSubImage = 3,     // renderer/compositor -> compositor: a node's sub-image of a frame
+  kTagToken = 4,        // compositor/collector -> child: permission to send more sub-images
+  kTagBand = 5,         // compositing root -> collector: a frame's band as RGB8
+  kTagFrameDone = 6,    // collector -> master: a frame is complete
+  kTagReport = 7,       // every rank -> master at the end: its performance record (JSON)
+  kTagFragment = 8,     // renderer -> renderer of its cluster: a frame's fragments in that one's region
+  kTagRepartition = 9,  // data-reading rank -> master: a series' step cannot keep the partition (its mesh changed)
+  kTagTrees = 10,       // the partitioning rank -> every rank: the BSP trees (before any leaf can be used)
 };
 
 // Every message but actions also carries the configuration generation it

@@ -14,8 +14,10 @@ namespace pvr {
 struct PipelineOptions {
   std::vector<ClusterSpec> clusters;  // empty: the default layout for the ranks mpirun gave
   Compositing compositing = Compositing::Tree;
-  int tokens = 2;                      // sub-images a child may send ahead of its parent (tree)
-  int frames_in_flight = 4;            // the master's window limit (slow start from 1)
+  int tokens = 2;            // sub-images a child may send ahead of its parent (tree)
+  int frames_in_flight = 4;  // the master's window limit (slow start from 1)
+  // A time series: steps the data-reading ranks send ahead of the last frame requested.
+  int read_ahead = 2;
   std::uint64_t memory_cap_bytes = 0;  // per rendering rank; 0: no cap
   bool discard = false;                // collector drops frames (performance runs)
   // pvr serve: the collector sends each frame as an IMAGE message to this

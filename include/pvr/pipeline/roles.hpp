@@ -3,6 +3,7 @@
 #include <deque>
 #include <map>
 #include <memory>
+#include <optional>
 
 #include <nlohmann/json.hpp>
 
@@ -18,15 +19,41 @@ inline int lazy_token_batch(int tokens) { return std::max(1, (tokens + 1) / 2); 
 
 // Has the scene read and partitioned for every rendering cluster, and sends the
 // trees to every rank and each leaf's bytes to its renderer (the master's or
-// the caching rank's job).
+// the first caching rank's job); a series: its first step (slot 0).
 void load_and_scatter(PipelineContext& ctx);
+// A series' later step, by the rank that reads it (RankLayout::reader_of): read
+// and cut with the partition every rank holds, each leaf sent to its renderer.
+// False when the step cannot keep the partition (Scene::load_step): it tells
+// the master, which partitions again from that step.
+bool scatter_step(PipelineContext& ctx, std::uint32_t slot);
+// What a data-reading rank reads ahead: the slots that are its own, in order, up
+// to a limit the frames requested move on (RankLayout::reader_of, read_ahead).
+class StepReader {
+ public:
+  StepReader(const PipelineContext& ctx, int rank);
+  // The next slot to read while it is within `limit`, or nullopt; a failed step ends the reading.
+  std::optional<std::uint32_t> next(std::uint32_t limit) const;
+  void done(std::uint32_t slot, bool kept, double seconds);
+  void raise_limit(std::uint32_t frame_requested);
+  std::uint32_t limit() const { return limit_; }
+  bool stopped() const { return stopped_; }
+  nlohmann::json report() const;
+
+ private:
+  std::vector<std::uint32_t> mine_;  // the slots this rank reads
+  std::size_t next_ = 0;
+  std::uint32_t limit_ = 0, read_ahead_ = 0;
+  bool stopped_ = false;
+  nlohmann::json read_ = nlohmann::json::array();
+};
 
 // A rendering rank: one BSP leaf of one rendering cluster, whatever the scene's leaves are.
 class RendererRole {
  public:
   RendererRole(PipelineContext& ctx, int cluster, int leaf);
+  // A step's leaf (its slot first): kept until the frames of its slot come.
   void on_block(const std::vector<std::uint8_t>& bytes);
-  void on_render(std::uint32_t frame);
+  void on_render(std::uint32_t frame, std::uint32_t slot);
   // Another leaf's fragments in this leaf's region (LeafRenderer::exchanges_fragments).
   void on_fragment(const std::vector<std::uint8_t>& bytes);
   // Renders the next frame when `compositing` takes its image; false when it must wait.
@@ -45,9 +72,19 @@ class RendererRole {
   int pieces() const;  // pieces of rows a band's fragments go in
   PixelRect piece_rows(int piece) const;
   FragmentRouting routing() const;
+  // The leaf frame `frame` renders, built from its slot's payload when first
+  // needed; null while that payload has not come.
+  const LeafRenderer* leaf_for(std::uint32_t frame);
+  // Frees the leaves of slots no frame here still needs.
+  void drop_finished_leaves();
   PipelineContext& ctx_;
   int cluster_, leaf_;
-  std::unique_ptr<LeafRenderer> leaf_renderer_;
+  std::map<std::uint32_t, std::vector<std::uint8_t>> payloads_;            // slot -> its leaf's bytes, not yet built
+  std::map<std::uint32_t, std::unique_ptr<LeafRenderer>> leaf_renderers_;  // slot -> its leaf
+  const LeafRenderer* latest_ = nullptr;                                   // the last leaf built (for reports)
+  std::map<std::uint32_t, std::uint32_t> frame_slots_;                     // frames announced -> their slot
+  std::size_t leaves_built_ = 0, leaves_held_peak_ = 0;
+  std::uint64_t leaf_bytes_received_ = 0;
   std::deque<std::uint32_t> pending_;
   struct Piece {
     std::vector<std::vector<std::uint8_t>> parts;  // per leaf

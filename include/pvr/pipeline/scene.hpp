@@ -28,6 +28,10 @@ struct ScenePartition {
   glm::dvec3 spacing{1.0};
   glm::dvec3 centre{0.0};  // the grid's centre in the data's coordinates (look-at views are given in those)
   std::vector<BspTree> trees;
+  // What a time series' later step must share with the partitioned one to be
+  // cut by the same trees (Scene::load_step): a hash of the volume's dims, of a
+  // mesh's cells and points.
+  std::uint64_t data_key = 0;
 };
 
 class Scene {
@@ -47,14 +51,25 @@ class Scene {
   // or a partition that does not fit options.memory_cap_bytes.
   virtual ScenePartition partition(const FrameJob& job, const TransferFunction& tf, const std::vector<int>& leaves,
                                    const PipelineOptions& options) = 0;
-  // The bytes rendering rank `leaf` of `cluster` needs; after partition().
+  // A time series' later step, on the rank that reads it: reads the step `job`
+  // names (its time selection picks one) and makes it what leaf_payload() cuts
+  // with the partition `p` that every rank holds. False when the step's data
+  // key differs (a mesh whose cells or points changed): the pipeline then
+  // partitions again from that step. Throws InputError for bad data, and for a
+  // volume step whose dims differ.
+  virtual bool load_step(const FrameJob& job, const TransferFunction& tf, const ScenePartition& p,
+                         const std::vector<int>& leaves, const PipelineOptions& options) = 0;
+  // The bytes rendering rank `leaf` of `cluster` needs; after partition() or load_step().
   virtual std::vector<std::uint8_t> leaf_payload(const ScenePartition& p, int cluster, int leaf) const = 0;
-  // Once every leaf is sent: what the data-reading rank may free.
+  // Once every leaf is sent: what the data-reading rank may free (a series
+  // keeps what cuts its next steps).
   virtual void release_data() {}
 
-  // On a rendering rank: its leaf, from leaf_payload's bytes.
-  virtual std::unique_ptr<LeafRenderer> make_leaf(const std::vector<std::uint8_t>& payload,
-                                                  const TransferFunction& tf) const = 0;
+  // On a rendering rank: its leaf, from leaf_payload's bytes. `previous`: the
+  // leaf of an earlier step of the same partition, if the rank has one (a
+  // step may send only what changed).
+  virtual std::unique_ptr<LeafRenderer> make_leaf(const std::vector<std::uint8_t>& payload, const TransferFunction& tf,
+                                                  const LeafRenderer* previous = nullptr) const = 0;
   // What a rendering rank needs for a leaf, predicted from the tree (the performance model's).
   virtual std::uint64_t leaf_bytes(const BspTree& tree, int leaf) const = 0;
   // What the data-reading rank read (files and bytes) when the data is read in

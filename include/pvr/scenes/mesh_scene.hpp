@@ -49,10 +49,13 @@ class MeshScene : public Scene {
   nlohmann::json settings_stats() const override { return mesh_scene_knobs().stats(settings_); }
   ScenePartition partition(const FrameJob& job, const TransferFunction& tf, const std::vector<int>& leaves,
                            const PipelineOptions& options) override;
+  // A step with the partitioned mesh's cells and points: its sub-meshes' scalars only.
+  bool load_step(const FrameJob& job, const TransferFunction& tf, const ScenePartition& p,
+                 const std::vector<int>& leaves, const PipelineOptions& options) override;
   std::vector<std::uint8_t> leaf_payload(const ScenePartition& p, int cluster, int leaf) const override;
   void release_data() override;
-  std::unique_ptr<LeafRenderer> make_leaf(const std::vector<std::uint8_t>& payload,
-                                          const TransferFunction& tf) const override;
+  std::unique_ptr<LeafRenderer> make_leaf(const std::vector<std::uint8_t>& payload, const TransferFunction& tf,
+                                          const LeafRenderer* previous = nullptr) const override;
   std::uint64_t leaf_bytes(const BspTree& tree, int leaf) const override;
   bool exchanges_fragments() const override { return true; }
   nlohmann::json data_reads() const override { return reads_; }
@@ -66,6 +69,8 @@ class MeshScene : public Scene {
   nlohmann::json reads_;
   std::shared_ptr<const TetMesh> mesh_;
   std::vector<MeshPartition> partitions_;      // per rendering cluster, on the data-reading rank
+  bool series_ = false;                        // a time series: the partitions outlive a step's mesh
+  bool scalars_only_ = false;                  // a step of the partitioned mesh: leaves get their scalars
   double unit_length_ = 0, table_length_ = 1;  // the whole mesh's, for every sub-mesh
 };
 
@@ -80,6 +85,10 @@ class MeshLeaf : public LeafRenderer {
  public:
   MeshLeaf(TetMesh sub_mesh, int leaf, RegionTree regions, glm::dvec3 centre, const TransferFunction& tf,
            const MeshRenderSettings& settings, double table_length, InPlaceReads reads = {});
+  // This leaf for a step of the same mesh with other scalars (one a vertex, in this sub-mesh's order).
+  std::unique_ptr<MeshLeaf> with_scalars(std::vector<double> scalars) const;
+  int leaf() const { return leaf_; }
+  std::size_t vertices() const { return mesh_.positions.size(); }
   PixelRect footprint(const Camera& camera) const override;
   Image render(const Camera& camera, PixelRect rect, LeafFrameStats& stats) const override;
   std::uint64_t data_bytes() const override { return mesh_.bytes(); }
@@ -101,6 +110,7 @@ class MeshLeaf : public LeafRenderer {
   glm::dvec3 centre_;
   TransferFunction tf_;
   MeshRenderSettings settings_;  // unit_length: the whole mesh's
+  double table_length_;
   SegmentIntegrator integrate_;
   std::unique_ptr<TetBoxTree> box_tree_;  // lock-step only
 };

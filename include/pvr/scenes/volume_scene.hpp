@@ -41,10 +41,12 @@ class VolumeScene : public Scene {
   nlohmann::json settings_stats() const override { return volume_scene_knobs().stats(settings_); }
   ScenePartition partition(const FrameJob& job, const TransferFunction& tf, const std::vector<int>& leaves,
                            const PipelineOptions& options) override;
+  bool load_step(const FrameJob& job, const TransferFunction& tf, const ScenePartition& p,
+                 const std::vector<int>& leaves, const PipelineOptions& options) override;
   std::vector<std::uint8_t> leaf_payload(const ScenePartition& p, int cluster, int leaf) const override;
   void release_data() override { volume_.reset(); }
-  std::unique_ptr<LeafRenderer> make_leaf(const std::vector<std::uint8_t>& payload,
-                                          const TransferFunction& tf) const override;
+  std::unique_ptr<LeafRenderer> make_leaf(const std::vector<std::uint8_t>& payload, const TransferFunction& tf,
+                                          const LeafRenderer* previous = nullptr) const override;
   std::uint64_t leaf_bytes(const BspTree& tree, int leaf) const override;
   nlohmann::json data_reads() const override { return reads_; }
 
