@@ -22,6 +22,7 @@ namespace eval ::pvrgui {
         status "Not connected" progress 0 connected 0 busy 0 kind volume
         epsilon 5.0 feasibility weak tinstats "" tin_busy 0 tin_again 0 tin_triangles 0
         view_busy 0 view_want {} view_sent {} settings_sent 0 dragging 0 frame_sizes {}
+        steps {} time_index 0 steplabel "" step_busy 0 step_want -1 step_sent -1
     }
     # The trackball's orientation, a unit quaternion {w x y z}, and the last mouse position.
     variable q {1.0 0.0 0.0 0.0}
@@ -111,6 +112,13 @@ proc ::pvrgui::build {args} {
     grid .m.terrain.el .m.terrain.eps .m.terrain.ev .m.terrain.f -padx 2
     grid .m.terrain.stats - - - -sticky w
 
+    # A time series: the slider shows one step (at the current view), Play runs the steps from it on.
+    ttk::labelframe .m.time -text "Time series (a .pvd, .series, pattern or glob as the dataset)" -padding 4
+    ttk::scale .m.time.s -from 0 -to 1 -length 200 -variable ::pvrgui::v(time_index) -command ::pvrgui::step_moved
+    ttk::label .m.time.l -textvariable ::pvrgui::v(steplabel) -width 22
+    ttk::button .m.time.play -text "Play" -command ::pvrgui::play
+    pack .m.time.s .m.time.l .m.time.play -side left -padx 2
+
     ttk::frame .m.run
     ttk::button .m.run.render -text "Render" -command ::pvrgui::render
     ttk::button .m.run.clusters -text "Clusters..." -command {wm deiconify .cluster; raise .cluster}
@@ -123,7 +131,7 @@ proc ::pvrgui::build {args} {
     canvas .m.perf.c -width 300 -height 90 -background white -highlightthickness 0
     pack .m.perf.c
 
-    pack .m.conn .m.view .m.tf .m.terrain .m.run .m.status .m.perf -fill x -pady 3
+    pack .m.conn .m.view .m.tf .m.terrain .m.time .m.run .m.status .m.perf -fill x -pady 3
 
     build_cluster_window
     toplevel .image
@@ -166,6 +174,94 @@ proc ::pvrgui::dataset_changed {args} {
     variable v
     set v(kind) [dataset_kind $v(dataset)]
     set v(settings_sent) 0
+    # A series' steps, read here for the slider (the renderer reads their data).
+    if {[catch {::pvr::wire::series_steps $v(dataset)} v(steps)]} {
+        set v(status) "Error: $v(steps)"
+        set v(steps) {}
+    }
+    set n [llength $v(steps)]
+    set state [expr {$n > 1 ? "!disabled" : "disabled"}]
+    .m.time.s state $state
+    .m.time.play state $state
+    .m.time.s configure -to [expr {max(1, $n - 1)}]
+    set v(time_index) 0
+    show_step_label 0
+}
+
+# ---- time series: the step slider and Play ----------------------------------------
+
+proc ::pvrgui::show_step_label {k} {
+    variable v
+    set n [llength $v(steps)]
+    set v(steplabel) [expr {$n ? "step $k of [expr {$n - 1}], time [lindex $v(steps) $k 1]" : "one dataset"}]
+}
+
+proc ::pvrgui::step_moved {value} {
+    variable v
+    set k [expr {int(round($value))}]
+    if {![llength $v(steps)] || $k == $v(step_want)} return
+    set v(step_want) $k
+    show_step_label $k
+    if {!$v(step_busy)} send_step
+}
+
+# One step render in flight at most: the slider's latest step is the next one sent.
+proc ::pvrgui::send_step {} {
+    variable v
+    variable session
+    if {!$v(connected)} connect
+    set k $v(step_want)
+    set v(step_sent) $k
+    lassign [view_rotation] axis angle
+    if {[catch {
+        if {!$v(settings_sent)} push_settings
+        $session set -imagesz $v(width),$v(height) -step $v(step)
+        $session render time $k,$k rotate $axis $angle,$angle
+    } message]} {
+        set v(status) "Error: $message"
+        return
+    }
+    set v(step_busy) 1
+    set v(status) "Step $k..."
+    when_done 5 ::pvrgui::step_done
+}
+
+proc ::pvrgui::step_done {} {
+    variable v
+    variable session
+    set v(step_busy) 0
+    if {[catch {$session wait -timeout 0} message]} {
+        set v(status) "Error: $message"
+        return
+    }
+    set v(status) "Step $v(step_sent) shown"
+    if {$v(step_want) != $v(step_sent)} send_step
+}
+
+# Play: the steps from the slider's on, one frame each, at the current view.
+proc ::pvrgui::play {} {
+    variable v
+    variable session
+    set n [llength $v(steps)]
+    if {$n < 2} return
+    if {!$v(connected)} connect
+    if {$v(busy)} { set v(status) "A render is running"; return }
+    set first [expr {int(round($v(time_index)))}]
+    if {$first >= $n - 1} { set first 0 }
+    lassign [view_rotation] axis angle
+    if {[catch {
+        push_settings
+        $session render time $first,[expr {$n - 1}] rotate $axis $angle,$angle
+    } message]} {
+        set v(status) "Error: $message"
+        return
+    }
+    set v(frames) [expr {$n - $first}]
+    set v(busy) 1
+    set v(progress) 0
+    .m.run.bar configure -maximum $v(frames)
+    set v(status) "Playing steps $first to [expr {$n - 1}]..."
+    after 100 ::pvrgui::watch
 }
 
 proc ::pvrgui::choose_dataset {} {

@@ -11,6 +11,7 @@
 
 #include "pvr/io/height_field.hpp"
 #include "pvr/io/image_io.hpp"
+#include "pvr/io/time_series.hpp"
 #include "pvr/io/tin_writer.hpp"
 #include "pvr/io/volume_readers.hpp"
 #include "pvr/irregular/mesh/mesh_readers.hpp"
@@ -183,7 +184,7 @@ int encode_command(ClientData, Tcl_Interp* interp, int objc, Tcl_Obj* const objv
     pvr::RenderMessage m;
     double v[5];
     int frames;
-    if (objc != 8) return wrong_args(interp, objc, objv, 2, "x y z start end frames");
+    if (objc != 8 && objc != 9) return wrong_args(interp, objc, objv, 2, "x y z start end frames ?time?");
     for (int i = 0; i < 5; ++i) {
       if (Tcl_GetDoubleFromObj(interp, objv[2 + i], &v[i]) != TCL_OK) return TCL_ERROR;
     }
@@ -192,6 +193,7 @@ int encode_command(ClientData, Tcl_Interp* interp, int objc, Tcl_Obj* const objv
     m.start_degrees = v[3];
     m.end_degrees = v[4];
     m.frames = std::uint32_t(frames);
+    if (objc == 9) m.time = Tcl_GetString(objv[8]);
     out = pvr::encode_render(m);
   }
   Tcl_SetObjResult(interp, bytes_obj(out));
@@ -480,7 +482,16 @@ int formats_command(ClientData, Tcl_Interp* interp, int objc, Tcl_Obj* const obj
 // legacy .vtk this machine cannot read: its header decides, where the renderer is).
 int dataset_kind_command(ClientData, Tcl_Interp* interp, int objc, Tcl_Obj* const objv[]) {
   if (objc != 2) return wrong_args(interp, objc, objv, 1, "path");
-  const std::string path = Tcl_GetString(objv[1]);
+  std::string path = Tcl_GetString(objv[1]);
+  // A time series is of its first step's kind (when it can be read here).
+  if (pvr::is_time_series(path)) {
+    try {
+      path = pvr::read_time_series(path).steps.front().files.front();
+    } catch (const pvr::Error&) {
+      Tcl_SetObjResult(interp, Tcl_NewStringObj("volume or mesh", -1));
+      return TCL_OK;
+    }
+  }
   std::string kind = "volume";
   if (pvr::dem_formats().owns(path)) {
     kind = "DEM";
@@ -491,6 +502,29 @@ int dataset_kind_command(ClientData, Tcl_Interp* interp, int objc, Tcl_Obj* cons
     else kind = mesh->owns(path) ? "mesh" : "volume";
   }
   Tcl_SetObjResult(interp, Tcl_NewStringObj(kind.c_str(), -1));
+  return TCL_OK;
+}
+
+// ::pvr::wire::series_steps PATH -> {{step time} ...} of a time series read
+// here (the GUI's time slider), {} for one dataset; an error for a bad series.
+int series_steps_command(ClientData, Tcl_Interp* interp, int objc, Tcl_Obj* const objv[]) {
+  if (objc != 2) return wrong_args(interp, objc, objv, 1, "path");
+  const std::string path = Tcl_GetString(objv[1]);
+  Tcl_Obj* list = Tcl_NewListObj(0, nullptr);
+  if (pvr::is_time_series(path)) {
+    try {
+      const pvr::TimeSeries series = pvr::read_time_series(path);
+      for (std::size_t i = 0; i < series.steps.size(); ++i) {
+        Tcl_Obj* pair[2] = {Tcl_NewWideIntObj(Tcl_WideInt(i)), Tcl_NewDoubleObj(series.steps[i].time)};
+        Tcl_ListObjAppendElement(interp, list, Tcl_NewListObj(2, pair));
+      }
+    } catch (const pvr::Error& e) {
+      Tcl_DecrRefCount(list);
+      Tcl_SetObjResult(interp, Tcl_NewStringObj(e.what(), -1));
+      return TCL_ERROR;
+    }
+  }
+  Tcl_SetObjResult(interp, list);
   return TCL_OK;
 }
 
@@ -509,6 +543,7 @@ extern "C" int Pvrtcl_Init(Tcl_Interp* interp) {
   Tcl_CreateObjCommand(interp, "::pvr::wire::tin_options", tin_options_command, nullptr, nullptr);
   Tcl_CreateObjCommand(interp, "::pvr::wire::formats", formats_command, nullptr, nullptr);
   Tcl_CreateObjCommand(interp, "::pvr::wire::dataset_kind", dataset_kind_command, nullptr, nullptr);
+  Tcl_CreateObjCommand(interp, "::pvr::wire::series_steps", series_steps_command, nullptr, nullptr);
   Tcl_CreateObjCommand(interp, "::pvr::wire::tin_writer", new_tin_writer, nullptr, nullptr);
   // The protocol version the HELLO offers, from the one constant (net/frame.hpp).
   Tcl_SetVar2Ex(interp, "::pvr::wire::protocol_version", nullptr, Tcl_NewIntObj(pvr::kProtocolVersion), 0);

@@ -100,6 +100,7 @@ OptionList decode_set(const Frame& f) {
 std::vector<std::uint8_t> encode_render(const RenderMessage& m) {
   PayloadWriter w;
   w.f64(m.axis[0]).f64(m.axis[1]).f64(m.axis[2]).f64(m.start_degrees).f64(m.end_degrees).u32(m.frames);
+  if (!m.time.empty()) w.string(m.time);
   return std::move(w.result());
 }
 
@@ -110,6 +111,10 @@ RenderMessage decode_render(const Frame& f) {
   m.start_degrees = r.f64();
   m.end_degrees = r.f64();
   m.frames = r.u32();
+  if (r.remaining() > 0) {
+    m.time = r.string();
+    if (m.time.empty() || m.time.size() > 64) throw malformed(f, "the time steps are empty or longer than 64 bytes");
+  }
   r.finish();
   for (double v : {m.axis[0], m.axis[1], m.axis[2], m.start_degrees, m.end_degrees}) {
     if (!std::isfinite(v)) throw malformed(f, "a rotation value is not a finite number");

@@ -53,8 +53,8 @@ bool CollectorRole::step() {
     rle_bytes_ += rle.size();
     if (!ctx_.options.image_uplink.empty()) {
       ImageUplink::to(ctx_.options.image_uplink, ctx_.rank)
-          .send(ctx_.options.image_request_id, next_, ctx_.job.width, ctx_.job.height, it->second.rgb,
-                ctx_.options.image_rle ? &rle : nullptr);
+          .send(ctx_.options.image_request_id, std::uint32_t(ctx_.job.first_frame) + next_, ctx_.job.width,
+                ctx_.job.height, it->second.rgb, ctx_.options.image_rle ? &rle : nullptr);
     } else if (!ctx_.options.discard) {
       const std::string path = format_frame_path(ctx_.job.out_pattern, ctx_.job.first_frame + int(next_));
       write_rgb8_image(path, ctx_.job.width, ctx_.job.height, it->second.rgb);

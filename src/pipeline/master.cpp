@@ -35,7 +35,7 @@ void Master::configure(const FrameJob& job, std::shared_ptr<Scene> scene, const 
     throw InputError("--compositing " + to_string(options.compositing) +
                      " depth-sorts fragments: meshes only; this is a " + scene->kind() + " (use tree or binary-swap)");
   }
-  if (options.image_uplink.empty()) validate_frame_pattern(job.out_pattern, job.rotation.frames);
+  if (options.image_uplink.empty() && !options.discard) validate_frame_pattern(job.out_pattern, job.rotation.frames);
   ctx_.job = job;
   ctx_.scene = std::move(scene);
   ctx_.options = options;

@@ -50,15 +50,18 @@ void write_stats(const FrameJob& job, const Master& master, const nlohmann::json
   std::exit(code);
 }
 
+}  // namespace
+
 // A time series through one configuration a partition: the first step is read
 // and partitioned (by the master or the first caching rank); the later steps are
 // read by the data-reading ranks in turn, ahead of the frames, and cut by the
 // same trees. A step that cannot keep them (a mesh whose cells or points
 // changed) ends the configuration there, and the next one partitions that
 // step. Frame f shows step plan.steps[f] at the rotation's f-th angle.
-void render_series(Master& master, const PipelineRun& run, const SeriesPlan& plan) {
+nlohmann::json render_series(Master& master, const PipelineRun& run, const SeriesPlan& plan) {
   const std::vector<double> angles = run.job.rotation.angles();
-  validate_frame_pattern(run.job.out_pattern, int(angles.size()));
+  if (run.options.image_uplink.empty() && !run.options.discard)
+    validate_frame_pattern(run.job.out_pattern, int(angles.size()));
   const auto start = std::chrono::steady_clock::now();
   nlohmann::json frames = nlohmann::json::array(), partitions = nlohmann::json::array(), ranks;
   std::vector<double> done;
@@ -101,33 +104,39 @@ void render_series(Master& master, const PipelineRun& run, const SeriesPlan& pla
   for (std::size_t i = 1; i < done.size(); ++i) intervals.push_back(done[i] - done[i - 1]);
   std::sort(intervals.begin(), intervals.end());
   const double steady = intervals.empty() ? 0.0 : intervals[intervals.size() / 2];
-  if (!run.job.stats_path.empty()) {
-    const PipelineContext& ctx = master.context();
-    nlohmann::json doc = {{"dataset", plan.series.spec},
-                          {"image", {run.job.width, run.job.height}},
-                          {"layout", ctx.layout.describe()},
-                          {"series",
-                           {{"spec", plan.series.spec},
-                            {"how", plan.series.how},
-                            {"steps_in_series", plan.series.steps.size()},
-                            {"partitions", partitions.size()},  // configurations: one a change of the mesh
-                            {"configurations", partitions}}},
-                          {"timing",
-                           {{"frames", frames},
-                            {"load_seconds", load_seconds},
-                            {"total_seconds", seconds_since(start)},
-                            {"first_frame_latency_seconds", done.empty() ? 0.0 : done[0]},
-                            {"steady_frame_seconds", steady}}},
-                          {"ranks", ranks}};
-    doc.update(pipeline_knobs().stats(ctx.options));
-    doc["settings"] = ctx.scene->settings_stats();
-    write_json_file(run.job.stats_path, doc);
-  }
+  const PipelineContext& ctx = master.context();
+  nlohmann::json doc = {{"dataset", plan.series.spec},
+                        {"image", {run.job.width, run.job.height}},
+                        {"layout", ctx.layout.describe()},
+                        {"series",
+                         {{"spec", plan.series.spec},
+                          {"how", plan.series.how},
+                          {"steps_in_series", plan.series.steps.size()},
+                          {"partitions", partitions.size()},  // configurations: one a change of the mesh
+                          {"configurations", partitions}}},
+                        {"timing",
+                         {{"frames", frames},
+                          {"load_seconds", load_seconds},
+                          {"total_seconds", seconds_since(start)},
+                          {"first_frame_latency_seconds", done.empty() ? 0.0 : done[0]},
+                          {"steady_frame_seconds", steady}}},
+                        {"ranks", ranks}};
+  doc.update(pipeline_knobs().stats(ctx.options));
+  doc["settings"] = ctx.scene->settings_stats();
+  return doc;
+}
+
+namespace {
+
+void report_series(const PipelineRun& run, const SeriesPlan& plan, const nlohmann::json& doc) {
+  if (!run.job.stats_path.empty()) write_json_file(run.job.stats_path, doc);
   if (!run.job.quiet) {
+    const std::size_t partitions = doc["series"]["partitions"];
     std::fprintf(stderr,
                  "pvr: %zu steps of %s (%zu partition%s); first frame after %.3f s, then every %.3f s (median)\n",
-                 angles.size(), plan.series.spec.c_str(), partitions.size(), partitions.size() == 1 ? "" : "s",
-                 done.empty() ? 0.0 : done[0], steady);
+                 doc["timing"]["frames"].size(), plan.series.spec.c_str(), partitions, partitions == 1 ? "" : "s",
+                 doc["timing"]["first_frame_latency_seconds"].get<double>(),
+                 doc["timing"]["steady_frame_seconds"].get<double>());
   }
 }
 
@@ -145,7 +154,7 @@ int run_pipeline(const std::vector<PipelineRun>& runs, const SceneDecoder& decod
     for (const PipelineRun& given : runs) {
       PipelineRun run = given;
       if (const std::optional<SeriesPlan> plan = plan_series(run.job)) {
-        render_series(master, run, *plan);
+        report_series(run, *plan, render_series(master, run, *plan));
         continue;
       }
       master.configure(run.job, run.scene, run.options);

@@ -280,7 +280,9 @@ class ClientSession {
     if (renderer_ && renderer_->ranks() != ranks) stop_renderer();
     if (!renderer_) start_renderer(ranks);
     renderer_->control().send(f);
-    pending_[f.request_id].frames = m.frames;
+    // Frames kept where the renderer runs (-keep) or dropped (-discard) do not come: the STATUS is the reply.
+    const bool frames_come = settings_.keep_dir.empty() && !settings_.pipeline.discard;
+    pending_[f.request_id].frames = frames_come ? m.frames : 0;
   }
 
   void start_renderer(int ranks) {

@@ -4,9 +4,14 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <functional>
+#include <optional>
 
 #include "pvr/core/error.hpp"
+#include "pvr/core/frame_path.hpp"
 #include "pvr/core/stopwatch.hpp"
+#include "pvr/io/image_io.hpp"
+#include "pvr/io/time_series.hpp"
 #include "pvr/io/volume_readers.hpp"
 #include "pvr/io/vtk_xml_image.hpp"
 #include "pvr/irregular/mesh_render_job.hpp"
@@ -16,6 +21,7 @@
 #include "pvr/pipeline/image_uplink.hpp"
 #include "pvr/pipeline/master.hpp"
 #include "pvr/pipeline/performance_model.hpp"
+#include "pvr/pipeline/pipeline_job.hpp"
 #include "pvr/pipeline/serving_rank.hpp"
 #include "pvr/scenes/mesh_scene.hpp"
 #include "pvr/scenes/scene_decoder.hpp"
@@ -127,6 +133,18 @@ class RendererService {
                    true));
   }
 
+  // Where a render's frames go: sent to pvrsh, written where pvrd runs (-keep), or dropped (-discard).
+  std::function<void(int, const Image&)> frame_sink(std::uint32_t id) {
+    if (settings_.pipeline.discard) return [](int, const Image&) {};
+    if (!settings_.keep_dir.empty()) {
+      std::filesystem::create_directories(settings_.keep_dir);
+      return [dir = settings_.keep_dir](int frame, const Image& image) {
+        write_image(format_frame_path(dir + "/frame_%05d.png", frame), image);
+      };
+    }
+    return [this, id](int frame, const Image& image) { send_image(id, frame, image); };
+  }
+
   void render(std::uint32_t id, const RenderMessage& m) {
     check_ready_to_render(settings_);
     const bool mesh = renders_mesh(settings_);
@@ -136,38 +154,61 @@ class RendererService {
     job.rotation.start_degrees = m.start_degrees;
     job.rotation.end_degrees = m.end_degrees;
     job.rotation.frames = int(m.frames);
+    // `render time`: a series' steps, one frame a step, read as they come (never held between renders).
+    job.time = m.time.empty() ? TimeSelection{} : parse_time_indices(m.time, "render time");
+    FrameJob planned = job;
+    const std::optional<SeriesPlan> plan = plan_series(planned);
+    if (plan && planned.rotation.frames != int(m.frames)) {
+      throw InputError("render time " + m.time + ": " + std::to_string(planned.rotation.frames) +
+                       " steps selected, but " + std::to_string(m.frames) + " frames asked for");
+    }
+    if (plan) job.rotation.frames = planned.rotation.frames;
     MeshRenderJob meshes = mesh_job(settings_);
     static_cast<FrameJob&>(meshes) = job;
     nlohmann::json result = {{"frames", m.frames}, {"ranks", world_}};
+    if (plan) {
+      nlohmann::json steps = nlohmann::json::array();
+      for (std::size_t f = 0; f < plan->steps.size(); ++f)
+        steps.push_back({{"frame", f}, {"step", plan->steps[f]}, {"time", plan->step_of_frame(f).time}});
+      result["steps"] = steps;
+    }
+    if (!settings_.keep_dir.empty() && !settings_.pipeline.discard) result["kept"] = settings_.keep_dir;
     if (!master_) {
-      // One rank: render here and send each frame on the control connection.
+      // One rank: render here; each frame goes where the session's settings say.
       const auto start = std::chrono::steady_clock::now();
       if (mesh) {
-        meshes.mesh = mesh_for(meshes);
-        meshes.on_frame = [&](int frame, const Image& image) { send_image(id, frame, image); };
+        if (!plan) meshes.mesh = mesh_for(meshes);
+        meshes.on_frame = frame_sink(id);
         run_mesh_render_job(meshes);
       } else {
-        job.volume = volume_for(job.dataset, job.array);
-        job.on_frame = [&](int frame, const Image& image) { send_image(id, frame, image); };
+        if (!plan) job.volume = volume_for(job.dataset, job.array);
+        job.on_frame = frame_sink(id);
         run_volume_render_job(job);
       }
       result["timing"] = {{"total_seconds", seconds_since(start)}};
       last_model_ = nullptr;
     } else {
       PipelineOptions options = settings_.pipeline;
-      options.image_uplink = session_.text();
+      // The collector sends the frames to pvrsh, writes them where pvrd runs (-keep), or drops them.
+      const bool keep = !settings_.keep_dir.empty() && !options.discard;
+      if (!keep && !options.discard) options.image_uplink = session_.text();
       options.image_request_id = id;
       options.image_rle = settings_.rle;
+      if (keep) {
+        std::filesystem::create_directories(settings_.keep_dir);
+        job.out_pattern = settings_.keep_dir + "/frame_%05d.png";
+      }
       // Everything that can fail on bad input fails here, before any rank is told to work.
       (void)make_layout(options.clusters, world_, options.compositing);
-      // A .pvti or .pvtu is read in place by the ranks, never whole here.
-      const bool master_reads = !is_vtk_piece_index(job.dataset) &&
+      // A .pvti or .pvtu is read in place by the ranks, never whole here; a series' steps by the data-reading ranks.
+      const bool master_reads = !plan && !is_vtk_piece_index(job.dataset) &&
                                 std::none_of(options.clusters.begin(), options.clusters.end(),
                                              [](const ClusterSpec& c) { return c.kind == ClusterKind::Cache; });
       std::shared_ptr<Scene> scene;
       if (mesh) {
         std::shared_ptr<const TetMesh> data;
         if (master_reads) data = mesh_for(meshes);
+        else if (plan) (void)0;
         else if (!is_vtk_piece_index(job.dataset)) check_file(meshes.dataset), check_file(meshes.source.q_file);
         else check_file(meshes.dataset);
         scene = std::make_shared<MeshScene>(settings_.mesh, std::move(data));
@@ -175,29 +216,44 @@ class RendererService {
         job.settings.validate();
         std::shared_ptr<const Volume> volume;
         if (master_reads) volume = volume_for(job.dataset, job.array);
-        else if (!job.dataset.starts_with("gen:")) check_file(job.dataset);
+        else if (!plan && !job.dataset.starts_with("gen:")) check_file(job.dataset);
         scene = std::make_shared<VolumeScene>(volume_scene_settings(settings_), std::move(volume));
       }
       // Only the view changed since the last render: the ranks keep their data,
       // partition and roles (Reframe), and the render costs the frames alone.
+      // A series' steps come anew each render: it configures.
       FrameJob unrotated = job;
       unrotated.rotation = {};
       PipelineOptions unrequested = options;
       unrequested.image_request_id = 0;
       const std::vector<std::uint8_t> key = encode_configure(unrotated, job.tf, *scene, unrequested);
-      const bool reframe = key == configured_;
-      if (!reframe) master_->configure(job, std::move(scene), options);
-      configured_ = key;
+      const bool reframe = key == configured_ && !plan;
+      configured_ = plan ? std::vector<std::uint8_t>{} : key;
       try {
-        if (reframe) master_->reframe(job.rotation, id);
-        else master_->load();
-        result["timing"] = master_->render();
-        const nlohmann::json ranks = master_->finish();
-        last_model_ = performance_model(master_->context(), ranks, result["timing"]);
-        result["ranks"] = busy_time_per_rank(ranks);
-        result["model"] = last_model_;
-        result["layout"] = master_->context().layout.describe();
-        result["state_kept"] = reframe;
+        if (plan) {
+          const nlohmann::json doc = render_series(*master_, {job, std::move(scene), options}, *plan);
+          result["timing"] = doc["timing"];
+          result["ranks"] = busy_time_per_rank(doc["ranks"]);
+          result["series"] = doc["series"];
+          result["layout"] = master_->context().layout.describe();
+          result["state_kept"] = false;
+          last_model_ = nullptr;
+        } else {
+          if (!reframe) master_->configure(job, std::move(scene), options);
+          if (reframe) master_->reframe(job.rotation, id);
+          else master_->load();
+          result["timing"] = master_->render();
+          const nlohmann::json ranks = master_->finish();
+          last_model_ = performance_model(master_->context(), ranks, result["timing"]);
+          result["ranks"] = busy_time_per_rank(ranks);
+          result["model"] = last_model_;
+          result["layout"] = master_->context().layout.describe();
+          result["state_kept"] = reframe;
+        }
+      } catch (const InputError& e) {
+        // A bad step: the other ranks may wait on it: the job cannot go on. pvrd reports it.
+        SessionLog("pvr serve").line(e.what());
+        MPI_Abort(MPI_COMM_WORLD, 2);
       } catch (const std::exception& e) {
         // The other ranks are mid-action: the job cannot go on. pvrd reports it.
         SessionLog("pvr serve").line(e.what());

@@ -14,7 +14,7 @@ namespace {
 // right after it, in the same set command, groups the clusters it added.
 Knob<SessionSettings> cluster_knob() {
   Knob<SessionSettings> k = other_knob<SessionSettings>(
-      {.name = "cluster", .help = "r,N | c[,N] | cache,1 adds a cluster; clear removes them all", .places = kSession});
+      {.name = "cluster", .help = "r,N | c[,N] | cache,N adds a cluster; clear removes them all", .places = kSession});
   k.set = [](SessionSettings& s, const std::string& v, const Spelling&) {
     if (v == "clear" || v.empty()) {
       s.pipeline.clusters.clear();
@@ -62,6 +62,11 @@ const KnobTable<SessionSettings>& session_knobs() {
     t.add(boolean_knob<SessionSettings>(
         {.name = "encoding", .help = "rle or raw: how images travel to pvrsh", .places = kSession},
         &SessionSettings::rle, {"rle", "raw"}));
+    t.add(text_knob<SessionSettings>(
+        {.name = "keep",
+         .help = "a folder where pvrd runs: the frames are written there (frame_NNNNN.png), not sent (\"\": sent)",
+         .places = kSession},
+        &SessionSettings::keep_dir, [](const std::string& v, const Spelling&) { return trim(v); }));
     t.add(cluster_knob());
     t.add(group_knob());
     return t;

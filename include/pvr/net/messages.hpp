@@ -27,6 +27,9 @@ struct RenderMessage {
   std::array<double, 3> axis{0, 1, 0};
   double start_degrees = 0, end_degrees = 0;
   std::uint32_t frames = 1;
+  // A time series' steps, as --time spells them (FIRST:LAST[:STRIDE]); empty: a
+  // rotation of one dataset. On the wire after the rotation, when not empty.
+  std::string time;
 };
 
 enum class ImageEncoding : std::uint8_t { Rgb8 = 0, RleRgb8 = 1 };

@@ -30,6 +30,9 @@ struct SessionSettings {
   PipelineOptions pipeline;
   int nodes = 0;  // ranks for the renderer; 0: what the clusters need, or pvrd's default
   bool rle = true;
+  // -keep DIR: the renderer writes the frames there, where pvrd runs, instead
+  // of sending them (section 7.2.3); -discard 1 drops them (pipeline.discard).
+  std::string keep_dir;
   // `-cluster X` adds clusters (Figure 42 sets rendering then compositing
   // clusters on two lines); a `-group` right after it groups those clusters.
   std::string last_cluster;

@@ -292,23 +292,58 @@ proc ::pvr::ResolvePaths {ns settings} {
 }
 
 # render rotate|rotation X,Y,Z S,E:N: N frames at S + i (E - S) / N degrees.
+# render time FIRST,LAST[:STRIDE] ?rotate X,Y,Z A0,A1?: a time series' steps
+# FIRST to LAST (LAST included), one frame a step; a rotation spans them (frame
+# i at A0 + i (A1 - A0) / N). While it runs, ::pvr::result holds the step and
+# frame shown last; once done, the server's statistics with each frame's step and time.
 proc ::pvr::M_render {ns args} {
     upvar #0 ${ns}::name name ${ns}::sock sock ${ns}::renders renders
-    if {[llength $args] != 3} { WrongArgs "$name render rotate X,Y,Z S,E:N" }
-    lassign $args kind axis range
-    if {$kind ni {rotate rotation}} { BadOption option $kind {rotate rotation} }
+    set kind [lindex $args 0]
+    if {$kind ni {rotate rotation time}} {
+        if {[llength $args] == 0} { WrongArgs "$name render rotate X,Y,Z S,E:N | time FIRST,LAST?:STRIDE? ..." }
+        BadOption option $kind {rotate rotation time}
+    }
+    set usage [expr {$kind eq "time" ? "$name render time FIRST,LAST?:STRIDE? ?rotate X,Y,Z A0,A1?"
+                                     : "$name render $kind X,Y,Z S,E:N"}]
+    set time {}
+    if {$kind eq "time"} {
+        if {[llength $args] != 2 && [llength $args] != 5} { WrongArgs $usage }
+        set steps [lindex $args 1]
+        if {![regexp {^([0-9]+),([0-9]+)(?::([0-9]+))?$} $steps -> first last stride] || $last < $first ||
+            ($stride ne "" && $stride < 1)} {
+            ::pvr::Fail VALUE "bad steps \"$steps\": must be FIRST,LAST or FIRST,LAST:STRIDE (step indices, LAST >= FIRST)"
+        }
+        if {$stride eq ""} { set stride 1 }
+        set frames [expr {($last - $first) / $stride + 1}]
+        set time $first:$last:$stride
+        set axis 0,1,0
+        set start 0
+        set end 0
+        if {[llength $args] == 5} {
+            lassign [lrange $args 2 end] rotate axis angles
+            if {$rotate ni {rotate rotation}} { BadOption option $rotate {rotate rotation} }
+            if {![regexp {^([^,:]+),([^,:]+)$} $angles -> start end] || ![string is double -strict $start] ||
+                ![string is double -strict $end]} {
+                ::pvr::Fail VALUE "bad angles \"$angles\": must be A0,A1 (degrees over the steps)"
+            }
+        }
+    } else {
+        if {[llength $args] != 3} { WrongArgs $usage }
+        lassign $args kind axis range
+        if {![regexp {^([^,:]+),([^,:]+):([0-9]+)$} $range -> start end frames] ||
+            ![string is double -strict $start] || ![string is double -strict $end] || $frames < 1} {
+            ::pvr::Fail VALUE "bad range \"$range\": must be S,E:N with N a positive integer"
+        }
+    }
     set a [split $axis ,]
     if {[llength $a] != 3 || ![string is double -strict [lindex $a 0]] || ![string is double -strict [lindex $a 1]] ||
         ![string is double -strict [lindex $a 2]]} {
         ::pvr::Fail VALUE "bad axis \"$axis\": must be X,Y,Z"
     }
-    if {![regexp {^([^,:]+),([^,:]+):([0-9]+)$} $range -> start end frames] ||
-        ![string is double -strict $start] || ![string is double -strict $end] || $frames < 1} {
-        ::pvr::Fail VALUE "bad range \"$range\": must be S,E:N with N a positive integer"
-    }
     if {$sock eq ""} { ::pvr::Fail STATE "$name is not open: $name open host:port first" }
-    set id [Send $ns RENDER [::pvr::wire::encode render {*}$a $start $end $frames]]
+    set id [Send $ns RENDER [::pvr::wire::encode render {*}$a $start $end $frames {*}[expr {$time eq "" ? {} : [list $time]}]]]
     dict set renders $id [dict create frames $frames received 0 started [clock milliseconds]]
+    if {$time ne ""} { dict set renders $id steps [list $first $stride] }
     return $id
 }
 
@@ -552,6 +587,9 @@ proc ::pvr::Deliver {ns type id flags payload} {
                 TinDone $ns $id [::pvr::wire::json [::pvr::wire::decode text $payload]]
             } elseif {[dict exists $renders $id] && $type eq "STATUS"} {
                 set result [::pvr::wire::json [::pvr::wire::decode text $payload]]
+                if {[dict exists $result steps] && [llength [dict get $result steps]]} {
+                    dict set result step [dict get [lindex [dict get $result steps] end] step]
+                }
                 set ${ns}::lastResult $result
                 Finish $ns $id [dict create result $result]
             } elseif {[info exists ${ns}::calling($id)]} {
@@ -597,6 +635,11 @@ proc ::pvr::Image {ns id payload} {
     lassign [::pvr::wire::image info $payload] frame width height
     incr ${ns}::framesReceived
     if {[dict exists $renders $id]} { dict with renders $id { incr received } }
+    # A series' frame: the step it shows is ::pvr::result's while the render runs.
+    if {[dict exists $renders $id steps]} {
+        lassign [dict get $renders $id steps] first stride
+        set ${ns}::lastResult [dict create frame $frame step [expr {$first + $frame * $stride}] running 1]
+    }
     if {$opt(-window) ne ""} { ::pvr::wire::image photo $payload $opt(-window) }
     if {[set ${ns}::fileChannel] ne ""} {
         puts -nonewline [set ${ns}::fileChannel] [::pvr::wire::frame IMAGE $id 1 $payload]
