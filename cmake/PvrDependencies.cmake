@@ -65,6 +65,15 @@ if(NOT pugixml_FOUND)
   pvr_missing("pugixml" "libpugixml-dev")
 endif()
 
+# HDF5 for XDMF's heavy data: Debian's MPI build (ranks may read their own hyperslabs).
+find_package(PkgConfig QUIET)
+if(PkgConfig_FOUND)
+  pkg_check_modules(PVR_HDF5 QUIET IMPORTED_TARGET hdf5-openmpi)
+endif()
+if(NOT PVR_HDF5_FOUND)
+  pvr_missing("HDF5 (hdf5-openmpi.pc)" "libhdf5-openmpi-dev")
+endif()
+
 find_package(ZLIB QUIET)
 if(NOT ZLIB_FOUND)
   pvr_missing("zlib" "zlib1g-dev")
@@ -96,4 +105,5 @@ endif()
 
 message(STATUS "PVR dependencies: OpenMP ${OpenMP_CXX_VERSION}, MPI ${MPI_CXX_VERSION}, "
                "OpenImageIO ${OpenImageIO_VERSION}, GLM, CGAL ${CGAL_VERSION}, CLI11, "
-               "nlohmann_json ${nlohmann_json_VERSION}, pugixml ${pugixml_VERSION}, zlib ${ZLIB_VERSION_STRING}, Tcl/Tk, TetGen, GoogleTest")
+               "nlohmann_json ${nlohmann_json_VERSION}, pugixml ${pugixml_VERSION}, zlib ${ZLIB_VERSION_STRING}, "
+               "HDF5 ${PVR_HDF5_VERSION}, Tcl/Tk, TetGen, GoogleTest")

@@ -23,8 +23,8 @@ import json, os, shutil, statistics, subprocess, sys
 pvr, load_bench, venv_python, out = sys.argv[1:5]
 quick = "--quick" in sys.argv[5:]
 root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-steps = 12 if quick else 64
-n = 128 if quick else 224
+steps = 12 if quick else 32
+n = 128 if quick else 192
 rounds = 1 if quick else 3
 size = "256x256" if quick else "384x384"
 work = os.path.join(os.path.dirname(pvr), "..", "bench-time-%d-%d" % (steps, n))
@@ -102,15 +102,12 @@ for r in range(rounds):
         alone = pvr_run([], [first] + args_tf + ["--rotate", "0,1,0", "0,1:%d" % steps], "alone")
         samples.setdefault((name, "render alone"), []).append(
             {"interval": alone["timing"]["steady_frame_seconds"], "latency": alone["timing"]["first_frame_latency_seconds"]})
-        # Read alone: a few cold steps read one at a time.
+        # Read alone: the first steps read one after another from a cold page cache, as a series reads them.
         files = sorted(os.path.join(os.path.dirname(series), f) for f in os.listdir(os.path.dirname(series))
                        if f.startswith("step_"))[: min(8, steps)]
-        reads = []
-        for f in files:
-            drop_caches()
-            lines = subprocess.run([load_bench, f, "--rounds", "1"], capture_output=True, text=True, check=True).stdout
-            row = lines.strip().splitlines()[-1].split(",")
-            reads.append((float(row[2]), int(row[3])))
+        drop_caches()
+        lines = subprocess.run([load_bench, *files, "--rounds", "1"], capture_output=True, text=True, check=True).stdout
+        reads = [(float(row.split(",")[2]), int(row.split(",")[3])) for row in lines.strip().splitlines()[1:]]
         samples.setdefault((name, "read alone"), []).append(
             {"interval": statistics.median(s for s, _ in reads), "bytes": reads[0][1]})
         for label, layout in LAYOUTS.items():
@@ -144,7 +141,9 @@ for name in DATA:
             row["bytes_per_step"] = samples[(name, label)][0]["bytes"]
         rows.append(row)
 os.makedirs(out, exist_ok=True)
-write_csv(out, "time_series.csv", rows)
+columns = ["dataset", "steps", "size", "layout", "frame_interval_ms", "target_ms", "ratio_to_target", "first_frame_s",
+           "partitions", "bytes_per_step"]
+write_csv(out, "time_series.csv", [{c: row.get(c, "") for c in columns} for row in rows])
 print("page cache dropped between runs" if cold else "page cache NOT dropped (not root): reads are warm")
 for row in rows:
     print(row)

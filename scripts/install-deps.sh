@@ -14,6 +14,7 @@ packages=(
   libgtest-dev                                   # tests
   libcli11-dev nlohmann-json3-dev                # command lines, JSON
   libpugixml-dev zlib1g-dev                      # VTK XML files: the XML, zlib-compressed arrays
+  libhdf5-openmpi-dev                            # XDMF's heavy data (HDF5, MPI build)
   xvfb imagemagick                               # headless Tk tests, GUI screenshots
   clang libclang-rt-14-dev                       # the libFuzzer target of the frame parser
   clang-format-14                                # the house style (scripts/format.sh, the clang_format ctest)

@@ -5,7 +5,7 @@ venv python): `make_bench_series.py DIR STEPS N`.
                            advected along a circle (raw appended data, so reading
                            is the disk's and the parser's, not zlib's); blobs.pvd
   DIR/wave/step_NNNN.vtu   STEPS steps of one tetrahedral mesh (vtkRTAnalyticSource
-                           on an (N/4)^3 grid, tetrahedralised) whose scalars change; wave.pvd
+                           on an (N/6 + 1)^3 grid, tetrahedralised) whose scalars change; wave.pvd
 """
 import math
 import os
@@ -57,7 +57,7 @@ def blobs():
 def wave():
     d = os.path.join(out, "wave")
     os.makedirs(d, exist_ok=True)
-    h = n // 8
+    h = n // 12
     src = vtk.vtkRTAnalyticSource()
     src.SetWholeExtent(-h, h, -h, h, -h, h)
     tets = vtk.vtkDataSetTriangleFilter()

@@ -43,6 +43,7 @@ set(pvr_data_sources
   io/base64.cpp
   io/vtk_xml_file.cpp
   io/vtk_xml_image.cpp
+  io/xdmf_file.cpp
   io/frame_sequence.cpp
   tin/tin_checker.cpp
   irregular/mesh/tet_mesh.cpp
@@ -50,6 +51,7 @@ set(pvr_data_sources
   irregular/mesh/mesh_readers.cpp
   irregular/mesh/cell_splitting.cpp
   irregular/mesh/vtk_xml_mesh.cpp
+  irregular/mesh/xdmf_mesh.cpp
   irregular/mesh/plot3d_reader.cpp
   irregular/sweep/mesh_camera.cpp
   irregular/integration/segment_integration.cpp
@@ -144,7 +146,7 @@ set_target_properties(pvr PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
 target_include_directories(pvr PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(pvr
   PUBLIC glm::glm OpenMP::OpenMP_CXX MPI::MPI_CXX nlohmann_json::nlohmann_json pugixml::pugixml
-  PRIVATE ZLIB::ZLIB ${CMAKE_DL_LIBS} ${PVR_CGAL_LINK_LIBRARIES})
+  PRIVATE ZLIB::ZLIB PkgConfig::PVR_HDF5 ${CMAKE_DL_LIBS} ${PVR_CGAL_LINK_LIBRARIES})
 
 # OpenImageIO in a plugin loaded on first use (include/pvr/io/oiio_plugin.hpp):
 # processes that write no image never pay for its 260 libraries.
@@ -210,7 +212,7 @@ if(PVR_SANITIZED_UNIT_TESTS AND NOT PVR_SANITIZE)
   target_include_directories(pvr_sanitized PUBLIC ${PROJECT_SOURCE_DIR}/include)
   target_link_libraries(pvr_sanitized
     PUBLIC glm::glm OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json pugixml::pugixml
-    PRIVATE ZLIB::ZLIB ${CMAKE_DL_LIBS} ${PVR_CGAL_LINK_LIBRARIES})
+    PRIVATE ZLIB::ZLIB PkgConfig::PVR_HDF5 ${CMAKE_DL_LIBS} ${PVR_CGAL_LINK_LIBRARIES})
   target_compile_definitions(pvr_sanitized PRIVATE PVR_OIIO_PLUGIN_PATH="$<TARGET_FILE:pvr_oiio>")
   # What links it links the sanitizers' runtimes; its own code need not be
   # instrumented (the tests' is not: the library is what is under test).

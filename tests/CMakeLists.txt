@@ -90,7 +90,7 @@ endif()
 function(pvr_clang_fuzzer target output)
   cmake_parse_arguments(F "" "" "SOURCES;LIBS" ${ARGN})
   set(flags -std=c++20 -O1 -gline-tables-only -fsanitize=address,undefined -fno-sanitize-recover=undefined -I${PROJECT_SOURCE_DIR}/include
-            ${OIIO_CFLAGS})
+            ${OIIO_CFLAGS} ${PVR_HDF5_CFLAGS})
   set(objects)
   foreach(source ${F_SOURCES})
     file(RELATIVE_PATH name ${PROJECT_SOURCE_DIR} ${source})
@@ -142,12 +142,12 @@ foreach(source core/volume.cpp core/memory_limit.cpp core/error.cpp core/strings
                irregular/mesh/vtk_unstructured_reader.cpp
                irregular/mesh/mesh_readers.cpp irregular/mesh/cell_splitting.cpp irregular/mesh/tet_mesh.cpp irregular/mesh/vertex_star.cpp irregular/mesh/plot3d_reader.cpp
                irregular/mesh/vtk_xml_mesh.cpp tin/tin_features.cpp io/oiio_loader.cpp
-               io/time_series.cpp core/time_selection.cpp core/frame_path.cpp)
+               io/time_series.cpp core/time_selection.cpp core/frame_path.cpp io/xdmf_file.cpp irregular/mesh/xdmf_mesh.cpp)
   list(APPEND readers_fuzz_sources ${PROJECT_SOURCE_DIR}/src/${source})
 endforeach()
 set(readers_fuzzer ${PROJECT_BINARY_DIR}/bin/pvr-readers-fuzzer)
 pvr_clang_fuzzer(pvr_readers_fuzzer ${readers_fuzzer} SOURCES ${readers_fuzz_sources}
-  LIBS -lpugixml -lz -ldl)
+  LIBS -lpugixml -lz -ldl ${PVR_HDF5_LDFLAGS})
 add_dependencies(pvr_readers_fuzzer pvr_oiio)
 set(readers_fuzz_dir ${PROJECT_BINARY_DIR}/fuzz-readers)
 add_test(NAME fuzz_reader_seeds COMMAND ${CMAKE_COMMAND} -E env sh -c

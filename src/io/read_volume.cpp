@@ -1,9 +1,12 @@
 // The volume formats' registry: one row a format.
+#include <cmath>
+
 #include "pvr/core/error.hpp"
 #include "pvr/io/procedural_volume.hpp"
 #include "pvr/io/time_series.hpp"
 #include "pvr/io/volume_readers.hpp"
 #include "pvr/io/vtk_xml_image.hpp"
+#include "pvr/io/xdmf_file.hpp"
 
 namespace pvr {
 namespace {
@@ -64,6 +67,17 @@ const FormatRegistry<Volume>& volume_formats() {
            vtk_image,
            {},
            {}},
+          {"XDMF",
+           {".xdmf", ".xmf"},
+           "XDMF 3 over HDF5: a 3DCoRectMesh or evenly spaced 3DRectMesh, its node scalars (--array); a temporal "
+           "collection is a time series",
+           kHoldsArrays | kHoldsTimeSteps,
+           [](const std::string& path, const std::string& array) { return read_xdmf_volume(path, 0, array); },
+           {},
+           [](const std::string& path) {
+             const XdmfFile f(path);
+             return f.grids().front().regular();
+           }},
           {"VTK XML parallel image",
            {".pvti"},
            "PImageData: pieces in .vti files, read in place by the ranks that need them",
@@ -76,9 +90,33 @@ const FormatRegistry<Volume>& volume_formats() {
   return registry;
 }
 
+Volume read_xdmf_volume(const std::string& path, int grid, const std::string& array) {
+  const XdmfFile f(path);
+  const XdmfGrid& g = f.grids().at(std::size_t(grid));
+  if (!g.regular())
+    throw f.error(g.offset,
+                  "grid \"" + g.name + "\" is a " + g.topology + " mesh, not a regular grid: render it as a mesh");
+  const XdmfAttribute& a = f.scalar(g, array);
+  const std::vector<double> values =
+      f.values(a.data, (long long)g.dims.x * g.dims.y * g.dims.z, "attribute \"" + a.name + "\"");
+  Volume v;
+  allocate_volume(v, g.dims, path);
+  v.spacing = g.spacing;
+  v.description = path + (f.temporal() ? " (grid " + std::to_string(grid) + ")" : std::string());
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    if (std::abs(values[i]) > 3.4e38)
+      throw f.error(a.data.offset, "a value of \"" + a.name + "\" does not fit a float");
+    v.values[i] = float(values[i]);
+  }
+  v.update_range();
+  check_volume_geometry(v, path);
+  return v;
+}
+
 Volume read_volume(const std::string& spec, const std::string& array) { return volume_formats().read(spec, array); }
 
 Volume read_volume_step(const TimeStep& step, const std::string& array) {
+  if (step.grid >= 0) return read_xdmf_volume(step.files.at(0), step.grid, array);
   if (step.files.size() == 1) return read_volume(step.files[0], array);
   const std::string name = step.describe();
   const VtkImageIndex index = read_vtk_image_parts_index(step.files, array, name);

@@ -20,11 +20,13 @@
 #include "pvr/core/frame_path.hpp"
 #include "pvr/core/number_parsing.hpp"
 #include "pvr/io/vtk_xml_file.hpp"
+#include "pvr/io/xdmf_file.hpp"
 
 namespace pvr {
 
 const char* const kTimeSeriesHelp =
-    "a time series: run/step_%04d.vti (printf), 'run/step_*.vti' (glob), a ParaView .pvd or a VTK .series";
+    "a time series: run/step_%04d.vti (printf), 'run/step_*.vti' (glob), a ParaView .pvd, a VTK .series or an "
+    "XDMF temporal collection";
 
 namespace fs = std::filesystem;
 
@@ -235,6 +237,7 @@ TimeSeries read_series_json(const std::string& spec) {
 }  // namespace
 
 std::string TimeStep::describe() const {
+  if (grid >= 0) return files.at(0) + " (grid " + std::to_string(grid) + ")";
   if (files.size() == 1) return files[0];
   return files.empty() ? "(no file)" : files[0] + " and " + std::to_string(files.size() - 1) + " more parts";
 }
@@ -243,6 +246,7 @@ bool is_time_series(const std::string& spec) {
   if (spec.rfind("gen:", 0) == 0) return false;
   const std::string ext = file_extension(spec);
   if (ext == ".pvd" || ext == ".series") return true;
+  if (is_xdmf_file(spec)) return is_xdmf_series(spec);
   return conversion_of(spec).first != std::string::npos || has_glob(spec);
 }
 
@@ -250,6 +254,12 @@ TimeSeries read_time_series(const std::string& spec) {
   const std::string ext = file_extension(spec);
   if (ext == ".pvd") return read_pvd(spec);
   if (ext == ".series") return read_series_json(spec);
+  if (is_xdmf_file(spec)) {
+    const XdmfFile f(spec);
+    TimeSeries s{spec, "XDMF temporal collection", {}};
+    for (std::size_t i = 0; i < f.grids().size(); ++i) s.steps.push_back({f.grids()[i].time, {spec}, int(i)});
+    return s;
+  }
   if (conversion_of(spec).first != std::string::npos) return read_pattern(spec);
   if (has_glob(spec)) return read_glob(spec);
   throw input_error(spec, std::string("not a time series: expected ") + kTimeSeriesHelp);

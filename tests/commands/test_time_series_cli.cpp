@@ -63,10 +63,52 @@ void expect_frames_equal_steps(const std::string& series, const std::string& ext
 
 TEST(TimeSeriesCli, EveryFrameIsItsStepRenderedAlone) {
   expect_frames_equal_steps("blob.pvd", "");
-  expect_frames_equal_steps("blob.series", "");
-  expect_frames_equal_steps("blob_%04d.vti", "");
   expect_frames_equal_steps("wave.pvd", "");
   expect_frames_equal_steps("remesh.pvd", "");
+}
+
+TEST(TimeSeriesCli, XdmfSeriesRenderAsTheVtkSeriesTheyHold) {
+  TempDir dir;
+  const std::string common = " --tf " + tf() + " --size 32x32 --quiet --rotate 0,1,0 0,120:1";
+  const std::string x = std::string(PVR_SOURCE_DIR) + "/tests/data/xdmf/";
+  for (const auto& [vtk, xdmf] : {std::pair{"blob.pvd", "blob.xdmf"}, std::pair{"wave.pvd", "wave.xdmf"}}) {
+    SCOPED_TRACE(xdmf);
+    ASSERT_EQ(pvr("render " + series_file(vtk) + common + " --out " + dir.file("v%d.png")).exit_code, 0);
+    const auto r =
+        pvr("render " + x + xdmf + common + " --out " + dir.file("x%d.png") + " --stats " + dir.file("s.json"));
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    for (int f = 0; f < 4; ++f) {
+      const ImageDifference d = compare_rgb8(read_image(dir.file("v" + std::to_string(f) + ".png")),
+                                             read_image(dir.file("x" + std::to_string(f) + ".png")));
+      EXPECT_LE(d.rms, 1.0 / 255) << "frame " << f;
+    }
+    EXPECT_EQ(read_json(dir.file("s.json"))["series"]["how"], "XDMF temporal collection");
+  }
+  ASSERT_EQ(
+      pvr("render " + x + "mixed.vtu --tf " + tf() + " --size 32x32 --quiet --out " + dir.file("mv.png")).exit_code, 0);
+  ASSERT_EQ(
+      pvr("render " + x + "mixed.xdmf --tf " + tf() + " --size 32x32 --quiet --out " + dir.file("mx.png")).exit_code,
+      0);
+  EXPECT_LE(compare_rgb8(read_image(dir.file("mv.png")), read_image(dir.file("mx.png"))).rms, 1.0 / 255);
+  const auto bad = pvr("render " + x + "bad_size.xdmf --tf " + tf() + " --quiet --out " + dir.file("b.png"));
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.output.find("mixed.h5:/short"), std::string::npos) << bad.output;
+}
+
+TEST(TimeSeriesCli, EveryNameOfASeriesGivesItsFrames) {
+  TempDir dir;
+  const std::string common = " --tf " + tf() + " --size 32x32 --quiet --rotate 0,1,0 0,120:1";
+  ASSERT_EQ(pvr("render " + series_file("blob.pvd") + common + " --out " + dir.file("pvd%d.png")).exit_code, 0);
+  for (const std::string name : {"blob.series", "blob_%04d.vti", "blob_[0-9]*.vti"}) {
+    SCOPED_TRACE(name);
+    const auto r = pvr("render '" + series_file(name) + "'" + common + " --out " + dir.file("f%d.png"));
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    for (int f = 0; f < 4; ++f) {
+      const ImageDifference d = compare_rgb8(read_image(dir.file("pvd" + std::to_string(f) + ".png")),
+                                             read_image(dir.file("f" + std::to_string(f) + ".png")));
+      EXPECT_EQ(d.max_abs, 0) << "frame " << f;
+    }
+  }
 }
 
 TEST(TimeSeriesCli, AStepInPartsRendersAsTheWholeStep) {

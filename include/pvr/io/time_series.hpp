@@ -1,7 +1,8 @@
 #pragma once
 // A time series named as one dataset (docs/formats.md, "Time series"): a
 // printf pattern (run/step_%04d.vti), a glob (run/step_*.vti), a ParaView
-// collection (.pvd: <DataSet timestep= part= file=>) or VTK's .series JSON.
+// collection (.pvd: <DataSet timestep= part= file=>), VTK's .series JSON, or an
+// XDMF file holding a temporal collection (io/xdmf_file).
 // Each step is one dataset of a format the volume or mesh registry reads, in
 // one file or in several parts (pieces of one grid or mesh). Only the names and
 // the times are read here; the steps' data is read when it is rendered.
@@ -15,6 +16,7 @@ namespace pvr {
 struct TimeStep {
   double time = 0;                 // the file's time value; patterns and globs: the number in the name
   std::vector<std::string> files;  // its parts, in part order (most steps have one)
+  int grid = -1;                   // an XDMF temporal collection's grid (files: the XDMF file); -1: none
   // "run/step_0003.vti", or "run.pvd step 3 (4 parts)", for messages.
   std::string describe() const;
 };

@@ -13,6 +13,8 @@ Volume read_slc(const std::string& path);                    // VolVis SLC, RLE 
 Volume read_nrrd(const std::string& path);                   // .nrrd (attached) or .nhdr (detached)
 Volume read_metaimage(const std::string& path);              // .mhd (detached) or .mha (local data)
 Volume read_vtk_structured_points(const std::string& path);  // legacy VTK, ASCII or BINARY
+// An XDMF file's regular grid `grid` (io/xdmf_file), its node scalar `array` (empty: the first).
+Volume read_xdmf_volume(const std::string& path, int grid, const std::string& array);
 
 // Every volume format, one row each (docs/formats.md): the procedural
 // gen:blobs:SIZE, SLC, NRRD, MetaImage, legacy VTK, VTK XML .vti and .pvti.

@@ -3,6 +3,7 @@
 
 #include "pvr/core/error.hpp"
 #include "pvr/io/time_series.hpp"
+#include "pvr/io/xdmf_file.hpp"
 #include "pvr/irregular/mesh/mesh_readers.hpp"
 #include "pvr/irregular/mesh/vtk_xml_mesh.hpp"
 
@@ -56,6 +57,14 @@ const FormatRegistry<TetMesh>& mesh_formats() {
                    read_vtk_mesh,
                    {},
                    {}},
+                  {"XDMF",
+                   {".xdmf", ".xmf"},
+                   "XDMF 3 over HDF5: Tetrahedron, Hexahedron, Wedge, Pyramid or Mixed cells, XYZ points, node "
+                   "scalars (--array); a temporal collection is a time series",
+                   kHoldsArrays | kHoldsTimeSteps,
+                   [](const std::string& path, const std::string& array) { return read_xdmf_mesh(path, 0, array); },
+                   {},
+                   [](const std::string& path) { return !XdmfFile(path).grids().front().regular(); }},
                   {"VTK XML parallel unstructured grid",
                    {".pvtu"},
                    "PUnstructuredGrid: pieces in .vtu files, read in place by the ranks that need them",

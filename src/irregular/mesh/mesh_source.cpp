@@ -49,6 +49,7 @@ namespace pvr {
 
 TetMesh load_mesh_step(const TimeStep& step, const std::string& array, const MeshSource& source) {
   if (!source.q_file.empty()) throw InputError("--q: a PLOT3D grid is one dataset, not a time series");
+  if (step.grid >= 0) return read_xdmf_mesh(step.files.at(0), step.grid, array);
   if (step.files.size() == 1) return load_mesh(step.files[0], array, source);
   VtkMeshIndex index;
   index.path = step.describe();

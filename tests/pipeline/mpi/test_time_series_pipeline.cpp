@@ -69,6 +69,7 @@ TEST(TimeSeriesPipeline, VolumeStepsMatchOneProcessWithAndWithoutCachingRanks) {
                                        {8, "--cluster cache,2 --cluster r,4 --compositing binary-swap"}};
   expect_pipeline_matches("blob.pvd", 4, layouts);
   expect_pipeline_matches("blob_parts.pvd", 4, {layouts[2]});
+  expect_pipeline_matches("../xdmf/blob.xdmf", 4, {layouts[2]});
 }
 
 TEST(TimeSeriesPipeline, AFixedMeshIsPartitionedOnceAndAChangedOneAgain) {
@@ -78,6 +79,7 @@ TEST(TimeSeriesPipeline, AFixedMeshIsPartitionedOnceAndAChangedOneAgain) {
   const nlohmann::json changed = expect_pipeline_matches("remesh.pvd", 3, layouts);
   EXPECT_EQ(changed["series"]["partitions"], 3);
   expect_pipeline_matches("wave.pvd", 4, {{7, "--cluster cache,1 --cluster r,4"}}, " --compositing binary-swap");
+  EXPECT_EQ(expect_pipeline_matches("../xdmf/wave.xdmf", 4, {layouts[1]})["series"]["partitions"], 1);
 }
 
 TEST(TimeSeriesPipeline, CameraPathsAndTranslationsMatchOneProcess) {

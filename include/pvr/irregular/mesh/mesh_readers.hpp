@@ -21,6 +21,8 @@ inline constexpr long long kMaxMeshElements = 1ll << 31;
 TetMesh read_tet_file(const std::string& path);
 TetMesh read_tetgen(const std::string& path);
 TetMesh read_vtk_unstructured(const std::string& path);
+// An XDMF file's unstructured grid `grid` (io/xdmf_file), its node scalar `array` (empty: the first).
+TetMesh read_xdmf_mesh(const std::string& path, int grid, const std::string& array);
 
 // Every mesh format read by name, one row each (PLOT3D grids come with their Q
 // file: read_plot3d, mesh_source.hpp).
