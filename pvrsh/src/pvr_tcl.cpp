@@ -184,7 +184,8 @@ int encode_command(ClientData, Tcl_Interp* interp, int objc, Tcl_Obj* const objv
     pvr::RenderMessage m;
     double v[5];
     int frames;
-    if (objc != 8 && objc != 9) return wrong_args(interp, objc, objv, 2, "x y z start end frames ?time?");
+    if (objc < 8 || objc > 11)
+      return wrong_args(interp, objc, objv, 2, "x y z start end frames ?time? ?path? ?translate?");
     for (int i = 0; i < 5; ++i) {
       if (Tcl_GetDoubleFromObj(interp, objv[2 + i], &v[i]) != TCL_OK) return TCL_ERROR;
     }
@@ -193,7 +194,9 @@ int encode_command(ClientData, Tcl_Interp* interp, int objc, Tcl_Obj* const objv
     m.start_degrees = v[3];
     m.end_degrees = v[4];
     m.frames = std::uint32_t(frames);
-    if (objc == 9) m.time = Tcl_GetString(objv[8]);
+    if (objc > 8) m.time = Tcl_GetString(objv[8]);
+    if (objc > 9) m.path = Tcl_GetString(objv[9]);
+    if (objc > 10) m.translate = Tcl_GetString(objv[10]);
     out = pvr::encode_render(m);
   }
   Tcl_SetObjResult(interp, bytes_obj(out));

@@ -61,7 +61,8 @@ XdmfFile::XdmfFile(const std::string& path) : path_(path) {
     temporal_ = true;
     for (pugi::xml_node g : top.children("Grid")) grids_.push_back(read_grid(g));
     if (grids_.empty()) throw error(top.offset_debug(), "the temporal collection holds no <Grid>");
-    std::stable_sort(grids_.begin(), grids_.end(), [](const XdmfGrid& a, const XdmfGrid& b) { return a.time < b.time; });
+    std::stable_sort(grids_.begin(), grids_.end(),
+                     [](const XdmfGrid& a, const XdmfGrid& b) { return a.time < b.time; });
     for (std::size_t i = 1; i < grids_.size(); ++i) {
       if (!(grids_[i].time > grids_[i - 1].time))
         throw error(grids_[i].offset, "two grids of the collection have the time " + format_real(grids_[i].time));
@@ -111,7 +112,8 @@ XdmfGrid XdmfFile::read_grid(pugi::xml_node grid) const {
   g.name = grid.attribute("Name").value();
   if (pugi::xml_node t = grid.child("Time")) {
     const auto v = parse_finite_real(t.attribute("Value").value());
-    if (!v) throw error(t.offset_debug(), std::string("<Time Value=\"") + t.attribute("Value").value() + "\">: not a number");
+    if (!v)
+      throw error(t.offset_debug(), std::string("<Time Value=\"") + t.attribute("Value").value() + "\">: not a number");
     g.time = *v;
   }
   const pugi::xml_node topology = part(grid, "Topology");
@@ -124,14 +126,16 @@ XdmfGrid XdmfFile::read_grid(pugi::xml_node grid) const {
   if (g.regular()) {
     const std::vector<long long> d = integers_of(topology.attribute("Dimensions").value());
     if (d.size() != 3 || std::any_of(d.begin(), d.end(), [](long long v) { return v < 2 || v > (1 << 20); }))
-      throw error(topology.offset_debug(), "a " + g.topology + "'s Dimensions must be 3 point counts (Z Y X), each 2 or more");
+      throw error(topology.offset_debug(),
+                  "a " + g.topology + "'s Dimensions must be 3 point counts (Z Y X), each 2 or more");
     g.dims = {int(d[2]), int(d[1]), int(d[0])};
     std::vector<pugi::xml_node> items;
     for (pugi::xml_node i : geometry.children("DataItem")) items.push_back(i);
     if (g.topology == "3DCoRectMesh") {
       if (geo != "ORIGIN_DXDYDZ" || items.size() != 2)
         throw error(geometry.offset_debug(), "a 3DCoRectMesh's geometry must be ORIGIN_DXDYDZ (two DataItems)");
-      const std::vector<double> o = values(read_item(items[0]), 3, "the origin"), s = values(read_item(items[1]), 3, "the spacing");
+      const std::vector<double> o = values(read_item(items[0]), 3, "the origin"),
+                                s = values(read_item(items[1]), 3, "the spacing");
       g.origin = {o[2], o[1], o[0]};
       g.spacing = {s[2], s[1], s[0]};
     } else {
@@ -142,8 +146,9 @@ XdmfGrid XdmfFile::read_grid(pugi::xml_node grid) const {
         const double step = (v.back() - v.front()) / double(v.size() - 1);
         for (std::size_t i = 1; i < v.size(); ++i) {
           if (!(std::abs(v[i] - v[i - 1] - step) <= 1e-6 * std::abs(step)) || !(step > 0))
-            throw error(items[std::size_t(a)].offset_debug(),
-                        "a 3DRectMesh is rendered when its coordinates are evenly spaced and increasing; these are not");
+            throw error(
+                items[std::size_t(a)].offset_debug(),
+                "a 3DRectMesh is rendered when its coordinates are evenly spaced and increasing; these are not");
         }
         g.origin[a] = v.front();
         g.spacing[a] = step;
@@ -154,7 +159,8 @@ XdmfGrid XdmfFile::read_grid(pugi::xml_node grid) const {
     const auto n = parse_integer(topology.attribute("NumberOfElements").value());
     g.connectivity = read_item(topology.child("DataItem"));
     g.elements = n ? *n : (g.topology == "Mixed" ? -1 : g.connectivity.dims.front());
-    if (geo != "XYZ") throw error(geometry.offset_debug(), "an unstructured grid's geometry must be XYZ, not \"" + geo + "\"");
+    if (geo != "XYZ")
+      throw error(geometry.offset_debug(), "an unstructured grid's geometry must be XYZ, not \"" + geo + "\"");
     g.points = read_item(geometry.child("DataItem"));
     if (g.points.count() % 3) throw error(g.points.offset, "XYZ points: the count is not a multiple of 3");
   } else {
@@ -199,8 +205,8 @@ std::vector<double> XdmfFile::values(const XdmfDataItem& item, long long count, 
       out.push_back(*v);
     }
     if ((long long)out.size() != count)
-      throw error(item.offset, what + ": " + std::to_string(out.size()) + " numbers where " + std::to_string(count) +
-                                   " are needed");
+      throw error(item.offset,
+                  what + ": " + std::to_string(out.size()) + " numbers where " + std::to_string(count) + " are needed");
     return out;
   }
   // HDF: "file.h5:/path/to/dataset", the file beside the XDMF file.
@@ -208,13 +214,15 @@ std::vector<double> XdmfFile::values(const XdmfDataItem& item, long long count, 
   text.erase(0, text.find_first_not_of(" \t\r\n"));
   text.erase(text.find_last_not_of(" \t\r\n") + 1);
   const auto colon = text.find(":/");
-  if (colon == std::string::npos) throw error(item.offset, what + ": expected FILE.h5:/DATASET, found \"" + text + "\"");
+  if (colon == std::string::npos)
+    throw error(item.offset, what + ": expected FILE.h5:/DATASET, found \"" + text + "\"");
   std::filesystem::path file = text.substr(0, colon);
   if (file.is_relative()) file = std::filesystem::path(path_).parent_path() / file;
   const std::string dataset = text.substr(colon + 1), where = file.string() + ":" + dataset;
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // errors are ours to report, not HDF5's to print
   const H5Handle f{H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose};
-  if (f.id < 0) throw input_error(file.string(), "cannot open it as an HDF5 file (" + what + ", named by " + path_ + ")");
+  if (f.id < 0)
+    throw input_error(file.string(), "cannot open it as an HDF5 file (" + what + ", named by " + path_ + ")");
   const H5Handle d{H5Dopen2(f.id, dataset.c_str(), H5P_DEFAULT), H5Dclose};
   if (d.id < 0) throw input_error(where, "no such HDF5 dataset (" + what + ", named by " + path_ + ")");
   const H5Handle space{H5Dget_space(d.id), H5Sclose};

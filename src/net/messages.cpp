@@ -100,7 +100,11 @@ OptionList decode_set(const Frame& f) {
 std::vector<std::uint8_t> encode_render(const RenderMessage& m) {
   PayloadWriter w;
   w.f64(m.axis[0]).f64(m.axis[1]).f64(m.axis[2]).f64(m.start_degrees).f64(m.end_degrees).u32(m.frames);
-  if (!m.time.empty()) w.string(m.time);
+  const std::string* trailing[] = {&m.time, &m.path, &m.translate};
+  int last = -1;
+  for (int i = 0; i < 3; ++i)
+    if (!trailing[i]->empty()) last = i;
+  for (int i = 0; i <= last; ++i) w.string(*trailing[i]);
   return std::move(w.result());
 }
 
@@ -111,16 +115,17 @@ RenderMessage decode_render(const Frame& f) {
   m.start_degrees = r.f64();
   m.end_degrees = r.f64();
   m.frames = r.u32();
-  if (r.remaining() > 0) {
-    m.time = r.string();
-    if (m.time.empty() || m.time.size() > 64) throw malformed(f, "the time steps are empty or longer than 64 bytes");
+  for (std::string* field : {&m.time, &m.path, &m.translate}) {
+    if (r.remaining() == 0) break;
+    *field = r.string();
+    if (field->size() > 4096) throw malformed(f, "a render option longer than 4096 bytes");
   }
   r.finish();
   for (double v : {m.axis[0], m.axis[1], m.axis[2], m.start_degrees, m.end_degrees}) {
     if (!std::isfinite(v)) throw malformed(f, "a rotation value is not a finite number");
   }
   if (m.axis[0] == 0 && m.axis[1] == 0 && m.axis[2] == 0) throw malformed(f, "the rotation axis is 0,0,0");
-  if (m.frames < 1 || m.frames > 1000000)
+  if ((m.frames < 1 && m.path.empty()) || m.frames > 1000000)
     throw malformed(f, "frame count " + std::to_string(m.frames) + " is not in 1..1000000");
   return m;
 }

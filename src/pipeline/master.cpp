@@ -55,8 +55,12 @@ void Master::configure(const FrameJob& job, std::shared_ptr<Scene> scene, const 
   if (!job.quiet) std::fprintf(stderr, "pvr: %d ranks: %s\n", world_, ctx_.layout.describe().c_str());
 }
 
-void Master::reframe(const Rotation& rotation, std::uint32_t image_request_id) {
+void Master::reframe(const FrameJob& job, std::uint32_t image_request_id) {
+  // The frames' views are the master's to make (each Render carries its own): the new animation replaces the last.
+  const Rotation& rotation = job.rotation;
   ctx_.job.rotation = rotation;
+  ctx_.job.path = job.path;
+  ctx_.job.translate = job.translate;
   ctx_.options.image_request_id = image_request_id;
   ctx_.generation = ctx_.generation % (kGenerations - 1) + 1;
   load_seconds_ = 0;

@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "pvr/core/camera_path.hpp"
 #include "pvr/net/messages.hpp"
 #include "pvr/net/token.hpp"
 #include "pvr/pipeline/cluster_layout.hpp"
@@ -277,12 +278,18 @@ class ClientSession {
     if (ranks > 1)
       (void)make_layout(settings_.pipeline.clusters, ranks,
                         settings_.pipeline.compositing);  // a clear error now, not a dead job later
+    // A camera path's frames: as many as the file (where the renderer runs, here too) gives.
+    std::uint32_t frames = m.frames;
+    if (frames == 0) {
+      const CameraPath path = read_camera_path(m.path);
+      frames = std::uint32_t(path.frames > 0 ? path.frames : int(path.keys.size()));
+    }
     if (renderer_ && renderer_->ranks() != ranks) stop_renderer();
     if (!renderer_) start_renderer(ranks);
     renderer_->control().send(f);
     // Frames kept where the renderer runs (-keep) or dropped (-discard) do not come: the STATUS is the reply.
     const bool frames_come = settings_.keep_dir.empty() && !settings_.pipeline.discard;
-    pending_[f.request_id].frames = frames_come ? m.frames : 0;
+    pending_[f.request_id].frames = frames_come ? frames : 0;
   }
 
   void start_renderer(int ranks) {

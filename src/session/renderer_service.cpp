@@ -153,19 +153,26 @@ class RendererService {
     job.rotation.axis = {m.axis[0], m.axis[1], m.axis[2]};
     job.rotation.start_degrees = m.start_degrees;
     job.rotation.end_degrees = m.end_degrees;
-    job.rotation.frames = int(m.frames);
+    job.rotation.frames = std::max(1, int(m.frames));
+    // `render path FILE` (the file here, where the renderer runs) and `render translate DX,DY,DZ N`.
+    if (!m.path.empty()) job.path = read_camera_path(m.path);
+    if (!m.translate.empty()) {
+      const auto space = m.translate.find(' ');
+      job.translate = parse_translation(m.translate.substr(0, space),
+                                        space == std::string::npos ? "" : m.translate.substr(space + 1));
+    }
     // `render time`: a series' steps, one frame a step, read as they come (never held between renders).
     job.time = m.time.empty() ? TimeSelection{} : parse_time_indices(m.time, "render time");
     FrameJob planned = job;
     const std::optional<SeriesPlan> plan = plan_series(planned);
-    if (plan && planned.rotation.frames != int(m.frames)) {
-      throw InputError("render time " + m.time + ": " + std::to_string(planned.rotation.frames) +
-                       " steps selected, but " + std::to_string(m.frames) + " frames asked for");
+    if (m.frames != 0 && planned.rotation.frames != int(m.frames)) {
+      throw InputError("render: " + std::to_string(planned.rotation.frames) +
+                       " frames (steps, path or translation), but " + std::to_string(m.frames) + " asked for");
     }
-    if (plan) job.rotation.frames = planned.rotation.frames;
+    job.rotation.frames = planned.rotation.frames;
     MeshRenderJob meshes = mesh_job(settings_);
     static_cast<FrameJob&>(meshes) = job;
-    nlohmann::json result = {{"frames", m.frames}, {"ranks", world_}};
+    nlohmann::json result = {{"frames", job.rotation.frames}, {"ranks", world_}};
     if (plan) {
       nlohmann::json steps = nlohmann::json::array();
       for (std::size_t f = 0; f < plan->steps.size(); ++f)
@@ -240,7 +247,7 @@ class RendererService {
           last_model_ = nullptr;
         } else {
           if (!reframe) master_->configure(job, std::move(scene), options);
-          if (reframe) master_->reframe(job.rotation, id);
+          if (reframe) master_->reframe(job, id);
           else master_->load();
           result["timing"] = master_->render();
           const nlohmann::json ranks = master_->finish();

@@ -70,23 +70,27 @@ TEST(Xdmf, BadFilesNameTheFileOrTheDataset) {
   test::expect_input_error([] { read_tet_mesh(xdmf("bad_type.xdmf")); }, {"mixed.h5:/names", "integers or floats"});
   test::TempDir dir;
   const std::string head = "<?xml version=\"1.0\"?>\n<Xdmf Version=\"3.0\"><Domain>\n";
-  dir.write("nofile.xdmf", head + "<Grid Name=\"g\"><Topology TopologyType=\"3DCoRectMesh\" Dimensions=\"2 2 2\"/>"
-                                  "<Geometry GeometryType=\"ORIGIN_DXDYDZ\"><DataItem Dimensions=\"3\">0 0 0</DataItem>"
-                                  "<DataItem Dimensions=\"3\">1 1 1</DataItem></Geometry><Attribute Name=\"a\">"
-                                  "<DataItem Dimensions=\"2 2 2\" Format=\"HDF\">gone.h5:/a</DataItem></Attribute>"
-                                  "</Grid></Domain></Xdmf>\n");
+  dir.write("nofile.xdmf", head +
+                               "<Grid Name=\"g\"><Topology TopologyType=\"3DCoRectMesh\" Dimensions=\"2 2 2\"/>"
+                               "<Geometry GeometryType=\"ORIGIN_DXDYDZ\"><DataItem Dimensions=\"3\">0 0 0</DataItem>"
+                               "<DataItem Dimensions=\"3\">1 1 1</DataItem></Geometry><Attribute Name=\"a\">"
+                               "<DataItem Dimensions=\"2 2 2\" Format=\"HDF\">gone.h5:/a</DataItem></Attribute>"
+                               "</Grid></Domain></Xdmf>\n");
   test::expect_input_error([&] { read_volume(dir.file("nofile.xdmf")); }, {"gone.h5", "cannot open"});
-  dir.write("poly.xdmf", head + "<Grid Name=\"g\"><Topology TopologyType=\"Polyvertex\"/><Geometry "
-                                "GeometryType=\"XYZ\"/></Grid></Domain></Xdmf>\n");
+  dir.write("poly.xdmf", head +
+                             "<Grid Name=\"g\"><Topology TopologyType=\"Polyvertex\"/><Geometry "
+                             "GeometryType=\"XYZ\"/></Grid></Domain></Xdmf>\n");
   test::expect_input_error([&] { read_volume(dir.file("poly.xdmf")); }, {"poly.xdmf", "offset", "Polyvertex"});
   dir.write("cut.xdmf", head + "<Grid Name=\"g\">");
   test::expect_input_error([&] { read_volume(dir.file("cut.xdmf")); }, {"cut.xdmf", "not well-formed"});
-  dir.write("rect.xdmf", head + "<Grid Name=\"g\"><Topology TopologyType=\"3DRectMesh\" Dimensions=\"2 2 3\"/>"
-                                "<Geometry GeometryType=\"VXVYVZ\"><DataItem Dimensions=\"3\">0 1 3</DataItem>"
-                                "<DataItem Dimensions=\"2\">0 1</DataItem><DataItem Dimensions=\"2\">0 1</DataItem>"
-                                "</Geometry></Grid></Domain></Xdmf>\n");
+  dir.write("rect.xdmf", head +
+                             "<Grid Name=\"g\"><Topology TopologyType=\"3DRectMesh\" Dimensions=\"2 2 3\"/>"
+                             "<Geometry GeometryType=\"VXVYVZ\"><DataItem Dimensions=\"3\">0 1 3</DataItem>"
+                             "<DataItem Dimensions=\"2\">0 1</DataItem><DataItem Dimensions=\"2\">0 1</DataItem>"
+                             "</Geometry></Grid></Domain></Xdmf>\n");
   test::expect_input_error([&] { read_volume(dir.file("rect.xdmf")); }, {"rect.xdmf", "evenly spaced"});
-  test::expect_input_error([] { read_xdmf_volume(xdmf("blob.xdmf"), 0, "pressure"); }, {"blob.xdmf", "pressure", "density"});
+  test::expect_input_error([] { read_xdmf_volume(xdmf("blob.xdmf"), 0, "pressure"); },
+                           {"blob.xdmf", "pressure", "density"});
 }
 
 }  // namespace

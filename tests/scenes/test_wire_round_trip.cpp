@@ -274,6 +274,19 @@ TEST(WireRoundTrip, ProtocolMessagesKeepEveryField) {
   EXPECT_EQ(render.start_degrees, -10);
   EXPECT_EQ(render.end_degrees, 350);
   EXPECT_EQ(render.frames, 12u);
+  EXPECT_TRUE(render.time.empty() && render.path.empty() && render.translate.empty());
+  // The trailing options, each alone and all at once; a path's frame count may be 0 (as the file gives).
+  for (const RenderMessage& m : {RenderMessage{{0, 1, 0}, 0, 90, 3, "1:3:1", "", ""},
+                                 RenderMessage{{0, 1, 0}, 0, 0, 0, "", "/p/flight.path", ""},
+                                 RenderMessage{{0, 1, 0}, 0, 0, 4, "", "", "1,2,3 4"},
+                                 RenderMessage{{1, 0, 0}, 5, 6, 2, "0:1:1", "/f.path", "0,0,1 2"}}) {
+    const RenderMessage back = decode_render(through(MessageType::Render, encode_render(m)));
+    EXPECT_EQ(back.time, m.time);
+    EXPECT_EQ(back.path, m.path);
+    EXPECT_EQ(back.translate, m.translate);
+    EXPECT_EQ(back.frames, m.frames);
+  }
+  EXPECT_THROW(decode_render(through(MessageType::Render, encode_render({{0, 1, 0}, 0, 0, 0}))), ProtocolFailure);
   const ErrorMessage error =
       decode_error(through(MessageType::Error, encode_error({ProtocolError::RequestFailed, "no dataset"})));
   EXPECT_EQ(error.code, ProtocolError::RequestFailed);

@@ -28,8 +28,10 @@ struct RenderMessage {
   double start_degrees = 0, end_degrees = 0;
   std::uint32_t frames = 1;
   // A time series' steps, as --time spells them (FIRST:LAST[:STRIDE]); empty: a
-  // rotation of one dataset. On the wire after the rotation, when not empty.
-  std::string time;
+  // rotation of one dataset. A camera path file where the renderer runs (frames
+  // 0: as many as the path gives), and a translation "DX,DY,DZ N". On the wire
+  // after the rotation, in this order, up to the last one given.
+  std::string time, path, translate;
 };
 
 enum class ImageEncoding : std::uint8_t { Rgb8 = 0, RleRgb8 = 1 };

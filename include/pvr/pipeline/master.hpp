@@ -19,9 +19,10 @@ class Master {
   // so a bad dataset is a reply, not a dead job) is partitioned from it.
   void configure(const FrameJob& job, std::shared_ptr<Scene> scene, const PipelineOptions& options);
   void load();
-  // The configuration as it stands with a new rotation (and image request id):
-  // no Configure and no Load, the ranks keep their data. Then render().
-  void reframe(const Rotation& rotation, std::uint32_t image_request_id);
+  // The configuration as it stands with a new animation (the job's rotation,
+  // camera path and translation) and image request id: no Configure and no
+  // Load, the ranks keep their data. Then render().
+  void reframe(const FrameJob& job, std::uint32_t image_request_id);
   // Every frame of the job's rotation (a series: one a step); per-frame timings.
   // A series' step that cannot keep the partition ends it early: the timings
   // then say "stopped_at_frame", where the caller configures again.

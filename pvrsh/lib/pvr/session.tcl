@@ -17,7 +17,7 @@ namespace eval ::pvr {
     variable setOptions [dict keys [::pvr::wire::set_options]]
     # The options naming files on the renderer's host, and this host's name (a
     # relative path is sent absolute when pvrd runs here, refused otherwise).
-    variable pathOptions {-dataset -tf -q -dem -features}
+    variable pathOptions {-dataset -tf -q -dem -features -path}
     # tin's options, from the table pvrd reads them with (session/tin_request.cpp):
     # name -> {kind choices to_pvrd expected help}; -out and -georef are pvrsh's own.
     variable tinSpecs [::pvr::wire::tin_options]
@@ -296,12 +296,39 @@ proc ::pvr::ResolvePaths {ns settings} {
 # FIRST to LAST (LAST included), one frame a step; a rotation spans them (frame
 # i at A0 + i (A1 - A0) / N). While it runs, ::pvr::result holds the step and
 # frame shown last; once done, the server's statistics with each frame's step and time.
+# render path FILE: a camera path's frames (the file where pvrd runs; its key
+# views interpolated, docs/user-guide.md). render translate DX,DY,DZ N: N frames
+# of the view moved by DX,DY,DZ in all.
 proc ::pvr::M_render {ns args} {
     upvar #0 ${ns}::name name ${ns}::sock sock ${ns}::renders renders
     set kind [lindex $args 0]
-    if {$kind ni {rotate rotation time}} {
-        if {[llength $args] == 0} { WrongArgs "$name render rotate X,Y,Z S,E:N | time FIRST,LAST?:STRIDE? ..." }
-        BadOption option $kind {rotate rotation time}
+    if {$kind ni {rotate rotation time path translate}} {
+        if {[llength $args] == 0} { WrongArgs "$name render rotate X,Y,Z S,E:N | time FIRST,LAST?:STRIDE? ... | path FILE | translate DX,DY,DZ N" }
+        BadOption option $kind {rotate rotation time path translate}
+    }
+    if {$kind in {path translate}} {
+        if {$kind eq "path" && [llength $args] != 2} { WrongArgs "$name render path FILE" }
+        if {$kind eq "translate" && [llength $args] != 3} { WrongArgs "$name render translate DX,DY,DZ N" }
+        if {$sock eq ""} { ::pvr::Fail STATE "$name is not open: $name open host:port first" }
+        if {$kind eq "path"} {
+            set file [lindex [ResolvePaths $ns [list -path [lindex $args 1]]] 1]
+            set frames 0  ;# as many as the path gives: pvrd reads it
+            set payload [::pvr::wire::encode render 0 1 0 0 0 0 "" $file]
+        } else {
+            lassign $args -> offset frames
+            set d [split $offset ,]
+            if {[llength $d] != 3 || ![string is double -strict [lindex $d 0]] || ![string is double -strict [lindex $d 1]] ||
+                ![string is double -strict [lindex $d 2]]} {
+                ::pvr::Fail VALUE "bad offset \"$offset\": must be DX,DY,DZ"
+            }
+            if {![string is integer -strict $frames] || $frames < 1} {
+                ::pvr::Fail VALUE "bad frame count \"$frames\": must be a positive integer"
+            }
+            set payload [::pvr::wire::encode render 0 1 0 0 0 $frames "" "" "$offset $frames"]
+        }
+        set id [Send $ns RENDER $payload]
+        dict set renders $id [dict create frames $frames received 0 started [clock milliseconds]]
+        return $id
     }
     set usage [expr {$kind eq "time" ? "$name render time FIRST,LAST?:STRIDE? ?rotate X,Y,Z A0,A1?"
                                      : "$name render $kind X,Y,Z S,E:N"}]

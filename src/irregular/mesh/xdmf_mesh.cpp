@@ -43,8 +43,8 @@ TetMesh read_xdmf_mesh(const std::string& path, int grid, const std::string& arr
   const std::vector<double> cells = f.values(g.connectivity, g.connectivity.count(), "the topology");
   const auto index = [&](double v) {
     if (!(v >= 0 && v < double(points)) || v != std::floor(v)) {
-      throw f.error(g.connectivity.offset, "the topology names point " + format_real(v) + " of " +
-                                               std::to_string(points));
+      throw f.error(g.connectivity.offset,
+                    "the topology names point " + format_real(v) + " of " + std::to_string(points));
     }
     return std::uint32_t(v);
   };
@@ -59,8 +59,9 @@ TetMesh read_xdmf_mesh(const std::string& path, int grid, const std::string& arr
     for (std::size_t at = 0; at < cells.size();) {
       const int vtk = vtk_type_of_code((long long)cells[at]);
       if (!vtk) {
-        throw f.error(g.connectivity.offset, "a Mixed topology's cell of type " + format_real(cells[at]) +
-                                                 " is not a 3-D cell (6 tetrahedron, 7 pyramid, 8 wedge, 9 hexahedron)");
+        throw f.error(g.connectivity.offset,
+                      "a Mixed topology's cell of type " + format_real(cells[at]) +
+                          " is not a 3-D cell (6 tetrahedron, 7 pyramid, 8 wedge, 9 hexahedron)");
       }
       if (at + 1 + std::size_t(vtk_cell_points(vtk)) > cells.size())
         throw f.error(g.connectivity.offset, "the Mixed topology ends inside a cell");
