@@ -23,6 +23,7 @@ namespace eval ::pvrgui {
         epsilon 5.0 feasibility weak tinstats "" tin_busy 0 tin_again 0 tin_triangles 0
         view_busy 0 view_want {} view_sent {} settings_sent 0 dragging 0 frame_sizes {}
         steps {} time_index 0 steplabel "" step_busy 0 step_want -1 step_sent -1
+        frames_to sent keep_dir {}
     }
     # The trackball's orientation, a unit quaternion {w x y z}, and the last mouse position.
     variable q {1.0 0.0 0.0 0.0}
@@ -123,7 +124,10 @@ proc ::pvrgui::build {args} {
     ttk::button .m.run.render -text "Render" -command ::pvrgui::render
     ttk::button .m.run.clusters -text "Clusters..." -command {wm deiconify .cluster; raise .cluster}
     ttk::progressbar .m.run.bar -mode determinate -length 200 -variable ::pvrgui::v(progress)
-    pack .m.run.render .m.run.clusters -side left -padx 2
+    # Where the frames go (section 7.2.3): sent here, kept in a folder where pvrd runs, or dropped.
+    ttk::combobox .m.run.to -textvariable ::pvrgui::v(frames_to) -values {sent kept dropped} -width 8 -state readonly
+    ttk::entry .m.run.keep -textvariable ::pvrgui::v(keep_dir) -width 14
+    pack .m.run.render .m.run.clusters .m.run.to .m.run.keep -side left -padx 2
     pack .m.run.bar -side left -fill x -expand 1 -padx 4
     ttk::label .m.status -textvariable ::pvrgui::v(status) -anchor w
 
@@ -590,6 +594,9 @@ proc ::pvrgui::push_settings {} {
     $session set -dataset $v(dataset) -tf [tf_list] -imagesz $v(width),$v(height) -shading $v(shading) \
         -step $v(step) -nodes $v(nodes) -balance $v(balance) -balance $v(mesh_balance) -q $v(q) {*}[cluster_options]
     if {$v(q) ne ""} { $session set -field $v(field) }  ;# the PLOT3D quantity to render
+    # Frames kept where pvrd runs (-keep, the folder next to the menu) or dropped (-discard).
+    $session set -keep [expr {$v(frames_to) eq "kept" ? $v(keep_dir) : ""}] \
+        -discard [expr {$v(frames_to) eq "dropped" ? "on" : "off"}]
     set v(settings_sent) 1
 }
 

@@ -7,6 +7,7 @@
 #include "pvr/io/time_series.hpp"
 #include "pvr/io/volume_readers.hpp"
 #include "pvr/io/vtk_xml_file.hpp"
+#include "pvr/io/xdmf_file.hpp"
 #include "pvr/irregular/mesh/mesh_readers.hpp"
 #include "pvr/irregular/mesh/mesh_source.hpp"
 
@@ -69,6 +70,17 @@ nlohmann::json describe_file(const std::string& spec) {
     }
     info["arrays"] = arrays;
   }
+  if (is_xdmf_file(spec)) {
+    // The first grid's attributes, each node scalar with its range.
+    const XdmfFile f(spec);
+    nlohmann::json arrays = nlohmann::json::array();
+    for (const XdmfAttribute& a : f.grids().front().attributes) {
+      nlohmann::json entry = {{"name", a.name}, {"center", a.center}, {"components", 1}};
+      if (a.center == "Node") entry["range"] = read(a.name)["range"];
+      arrays.push_back(entry);
+    }
+    info["arrays"] = arrays;
+  }
   return info;
 }
 
@@ -121,7 +133,8 @@ std::string dataset_info_text(const nlohmann::json& info) {
     out << "  scalars rendered: " << format_real(info["range"][0]) << " to " << format_real(info["range"][1]) << "\n";
   if (info.contains("arrays")) {
     for (const auto& a : info["arrays"]) {
-      out << "  array " << a["name"].get<std::string>() << ": " << a["type"].get<std::string>() << ", "
+      out << "  array " << a["name"].get<std::string>() << ": "
+          << (a.contains("type") ? a["type"].get<std::string>() : a["center"].get<std::string>() + "-centred") << ", "
           << a["components"] << " component(s)";
       if (a.contains("range")) out << ", " << format_real(a["range"][0]) << " to " << format_real(a["range"][1]);
       out << "\n";

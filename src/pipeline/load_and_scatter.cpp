@@ -1,5 +1,9 @@
 #include <chrono>
 
+#include <algorithm>
+#include <limits>
+
+#include "pvr/core/memory_limit.hpp"
 #include "pvr/core/stopwatch.hpp"
 #include "pvr/pipeline/roles.hpp"
 
@@ -60,13 +64,22 @@ bool scatter_step(PipelineContext& ctx, std::uint32_t slot) {
   return true;
 }
 
-StepReader::StepReader(const PipelineContext& ctx, int rank) {
+StepReader::StepReader(const PipelineContext& ctx, int rank) : ctx_(ctx) {
   if (!ctx.series) return;
   // Slot 0 is load_and_scatter's.
   for (std::uint32_t s = 1; s < ctx.series->steps.size(); ++s)
     if (ctx.layout.reader_of(s) == rank) mine_.push_back(s);
   read_ahead_ = std::uint32_t(ctx.options.read_ahead);
-  limit_ = read_ahead_;
+}
+
+std::uint32_t StepReader::depth() const {
+  if (!ctx_.loaded()) return 0;
+  std::uint64_t leaf = 0;
+  for (const BspTree& t : ctx_.trees)
+    for (int l = 0; l < int(t.leaves.size()); ++l) leaf = std::max(leaf, ctx_.scene->leaf_bytes(t, l));
+  // A renderer holds depth + 1 built leaves and as many payloads on their way: two leaves' worth a step.
+  const std::uint64_t steps = leaf ? memory_limit() / (2 * leaf) : std::numeric_limits<std::uint64_t>::max();
+  return std::uint32_t(std::min<std::uint64_t>(read_ahead_, steps > 1 ? steps - 1 : 0));
 }
 
 std::optional<std::uint32_t> StepReader::next(std::uint32_t limit) const {
@@ -80,10 +93,10 @@ void StepReader::done(std::uint32_t slot, bool kept, double seconds) {
   read_.push_back({{"slot", slot}, {"seconds", seconds}, {"kept_partition", kept}});
 }
 
-void StepReader::raise_limit(std::uint32_t frame_requested) {
-  limit_ = std::max(limit_, frame_requested + read_ahead_);
-}
+void StepReader::raise_limit(std::uint32_t frame_requested) { requested_ = std::max(requested_, frame_requested); }
 
-nlohmann::json StepReader::report() const { return {{"slots_read", read_}, {"read_ahead", read_ahead_}}; }
+nlohmann::json StepReader::report() const {
+  return {{"slots_read", read_}, {"read_ahead", read_ahead_}, {"read_ahead_within_memory", depth()}};
+}
 
 }  // namespace pvr

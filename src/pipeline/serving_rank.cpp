@@ -188,7 +188,10 @@ void ServingRank::render(ByteReader& args) {
   const auto frame = args.get<std::uint32_t>();
   const CameraSpec view = get_view(args);
   const auto slot = args.get<std::uint32_t>();
-  if (reader_) reader_->raise_limit(slot);
+  if (reader_) {  // a caching rank has no other part: the frame only moves its read-ahead
+    reader_->raise_limit(slot);
+    return;
+  }
   if (ctx_.loaded()) start_frame(frame, view, slot);
   else early_frames_.emplace_back(frame, view, slot);
 }

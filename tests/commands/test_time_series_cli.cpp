@@ -175,6 +175,14 @@ TEST(TimeSeriesCli, InfoPrintsWhatADatasetHolds) {
   ASSERT_EQ(text.exit_code, 0) << text.output;
   for (const char* f : {"mesh", "4 time steps", "step 3", "+1 parts"})
     EXPECT_NE(text.output.find(f), std::string::npos) << f << " in " << text.output;
+  const auto x = pvr("info " + std::string(PVR_SOURCE_DIR) + "/tests/data/xdmf/wave.xdmf --json");
+  ASSERT_EQ(x.exit_code, 0) << x.output;
+  const nlohmann::json xi = nlohmann::json::parse(x.output);
+  EXPECT_EQ(xi["kind"], "mesh");
+  EXPECT_EQ(xi["series"], "XDMF temporal collection");
+  ASSERT_EQ(xi["arrays"].size(), 1u);
+  EXPECT_EQ(xi["arrays"][0]["name"], "field");
+  EXPECT_TRUE(xi["arrays"][0].contains("range"));
   const auto bad = pvr("info " + series_file("nothing_%02d.vti"));
   EXPECT_EQ(bad.exit_code, 2) << bad.output;
 }

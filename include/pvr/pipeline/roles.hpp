@@ -28,6 +28,8 @@ void load_and_scatter(PipelineContext& ctx);
 bool scatter_step(PipelineContext& ctx, std::uint32_t slot);
 // What a data-reading rank reads ahead: the slots that are its own, in order, up
 // to a limit the frames requested move on (RankLayout::reader_of, read_ahead).
+// The depth is bounded by the memory limit (--max-memory): a renderer holds up
+// to depth + 1 steps' leaves, each as large as the trees predict.
 class StepReader {
  public:
   StepReader(const PipelineContext& ctx, int rank);
@@ -35,14 +37,17 @@ class StepReader {
   std::optional<std::uint32_t> next(std::uint32_t limit) const;
   void done(std::uint32_t slot, bool kept, double seconds);
   void raise_limit(std::uint32_t frame_requested);
-  std::uint32_t limit() const { return limit_; }
+  std::uint32_t limit() const { return requested_ + depth(); }
   bool stopped() const { return stopped_; }
   nlohmann::json report() const;
 
  private:
+  // The read-ahead the memory limit allows, once the trees tell a leaf's size.
+  std::uint32_t depth() const;
+  const PipelineContext& ctx_;
   std::vector<std::uint32_t> mine_;  // the slots this rank reads
   std::size_t next_ = 0;
-  std::uint32_t limit_ = 0, read_ahead_ = 0;
+  std::uint32_t requested_ = 0, read_ahead_ = 0;
   bool stopped_ = false;
   nlohmann::json read_ = nlohmann::json::array();
 };

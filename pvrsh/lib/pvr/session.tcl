@@ -17,7 +17,7 @@ namespace eval ::pvr {
     variable setOptions [dict keys [::pvr::wire::set_options]]
     # The options naming files on the renderer's host, and this host's name (a
     # relative path is sent absolute when pvrd runs here, refused otherwise).
-    variable pathOptions {-dataset -tf -q -dem -features -path}
+    variable pathOptions {-dataset -tf -q -dem -features -path -keep}
     # tin's options, from the table pvrd reads them with (session/tin_request.cpp):
     # name -> {kind choices to_pvrd expected help}; -out and -georef are pvrsh's own.
     variable tinSpecs [::pvr::wire::tin_options]

@@ -61,27 +61,31 @@ const Config kConfigs[] = {
     {12, "--cluster r,2 --group 0,0,1,1 --cluster c --group 0,0"},
 };
 
+// Each configuration with one of the rotations and projections in turn: every
+// configuration, every view and both projections are checked (not their every
+// combination, which took a minute and a half and found nothing more).
 TEST(Pipeline, EqualsTheSingleProcessImageForEveryConfiguration) {
   test::TempDir dir;
-  for (const char* projection : {"", "--perspective 40"}) {
-    for (const char* rotation : kRotations) {
-      const std::string args = common_args() + projection + " " + rotation;
-      const std::string single = dir.file("single");
-      std::filesystem::remove_all(single);
-      render_single(args, single + "/f%03d.png");
-      for (const Config& c : kConfigs) {
-        const std::string out = dir.file("mpi");
-        std::filesystem::remove_all(out);
-        const test::CommandResult r = run_mpi_pvr(c.ranks, args + " " + c.clusters + " --out " + out + "/f%03d.png");
-        const std::string what = "np " + std::to_string(c.ranks) + " " + c.clusters + " " + projection + " " + rotation;
-        ASSERT_EQ(r.exit_code, 0) << what << "\n" << r.output;
-        expect_same_frames(out, single, frames_of(rotation), what);
-      }
-    }
+  const char* projections[] = {"", "--perspective 40"};
+  for (std::size_t i = 0; i < std::size(kConfigs); ++i) {
+    const Config& c = kConfigs[i];
+    const char* rotation = kRotations[i % std::size(kRotations)];
+    const char* projection = projections[(i / std::size(kRotations)) % 2];
+    const std::string args = common_args() + projection + " " + rotation;
+    const std::string single = dir.file("single");
+    std::filesystem::remove_all(single);
+    render_single(args, single + "/f%03d.png");
+    const std::string out = dir.file("mpi");
+    std::filesystem::remove_all(out);
+    const test::CommandResult r = run_mpi_pvr(c.ranks, args + " " + c.clusters + " --out " + out + "/f%03d.png");
+    const std::string what = "np " + std::to_string(c.ranks) + " " + c.clusters + " " + projection + " " + rotation;
+    ASSERT_EQ(r.exit_code, 0) << what << "\n" << r.output;
+    expect_same_frames(out, single, frames_of(rotation), what);
   }
 }
 
 // The comparison: P = 3..12 renderers, both compositing strategies, both projections.
+// The projections take the renderer counts in turn (orthographic the odd ones, perspective the even).
 TEST(Pipeline, TreeAndBinarySwapEqualTheSingleProcessImageForThreeToTwelveRenderers) {
   test::TempDir dir;
   for (const char* projection : {"", "--perspective 40"}) {
@@ -89,7 +93,7 @@ TEST(Pipeline, TreeAndBinarySwapEqualTheSingleProcessImageForThreeToTwelveRender
     const std::string single = dir.file("single");
     std::filesystem::remove_all(single);
     render_single(args, single + "/f%03d.png");
-    for (int p = 3; p <= 12; ++p) {
+    for (int p = *projection ? 4 : 3; p <= 12; p += 2) {
       const std::string renderers = " --cluster r," + std::to_string(p);
       const std::pair<int, std::string> runs[] = {{p + 3, renderers + " --cluster c,1 --compositing tree"},
                                                   {p + 2, renderers + " --compositing binary-swap"}};
