@@ -26,6 +26,27 @@ build=${BUILD_DIR:-$root/build}
 suite=${1:-}
 shift || true
 
+# VTK 9.7.1 from PyPI in the benchmarks' own virtual environment ($venv): the peer, and the series' writer.
+vtk_venv() {
+  venv="$build/bench-venv"
+  if [ ! -x "$venv/bin/python" ] || ! "$venv/bin/python" -c "import vtk" 2>/dev/null; then
+    (python3 -m venv "$venv" && "$venv/bin/pip" install -q vtk==9.7.1 numpy) >/dev/null 2>&1 ||
+      { echo "bench: VTK 9.7.1 could not be installed from PyPI" >&2; exit 1; }
+  fi
+}
+
+# Debian's ParaView (pvbatch with MPI and IceT) under Xvfb, installed for the benchmark only.
+paraview_peer() {
+  if ! command -v pvbatch >/dev/null || ! command -v xvfb-run >/dev/null; then
+    if [ "$(id -u)" -eq 0 ]; then
+      DEBIAN_FRONTEND=noninteractive apt-get install -y -q paraview xvfb >/dev/null ||
+        echo "bench: ParaView could not be installed; its rows are left out" >&2
+    else
+      echo "bench: pvbatch missing (apt-get install paraview xvfb as root); its rows are left out" >&2
+    fi
+  fi
+}
+
 case "$suite" in
   all)
     for each in regular peers scaling irregular irregular-mpi pipeline session tin vtk-xml time; do
@@ -96,24 +117,13 @@ case "$suite" in
   irregular-mpi)
     "$root/scripts/build.sh"
     # The peer: Debian's ParaView (pvbatch with MPI and IceT) under Xvfb, installed for the benchmark only.
-    if ! command -v pvbatch >/dev/null || ! command -v xvfb-run >/dev/null; then
-      if [ "$(id -u)" -eq 0 ]; then
-        DEBIAN_FRONTEND=noninteractive apt-get install -y -q paraview xvfb >/dev/null ||
-          echo "bench: ParaView could not be installed; its rows are left out" >&2
-      else
-        echo "bench: pvbatch missing (apt-get install paraview xvfb as root); its rows are left out" >&2
-      fi
-    fi
+    paraview_peer
     /usr/bin/python3 "$root/scripts/bench_irregular_mpi.py" "$build/bin/pvr" "$root/../shared/data" "$root/docs/bench" "$@"
     ;;
   peers)
     "$root/scripts/build.sh"
     # The peer: VTK 9.7.1 from PyPI (its volume mappers render offscreen), in the benchmarks' own environment.
-    venv="$build/bench-venv"
-    if [ ! -x "$venv/bin/python" ] || ! "$venv/bin/python" -c "import vtk" 2>/dev/null; then
-      (python3 -m venv "$venv" && "$venv/bin/pip" install -q vtk==9.7.1 numpy) >/dev/null 2>&1 ||
-        { echo "bench: VTK 9.7.1 could not be installed from PyPI" >&2; exit 1; }
-    fi
+    vtk_venv
     /usr/bin/python3 "$root/scripts/bench_peers.py" "$build/bin/pvr" "$build/bin/pvr-bench" "$venv/bin/python" \
       "$root/../shared/data" "$root/docs/bench" "$@"
     ;;
@@ -124,29 +134,14 @@ case "$suite" in
   vtk-xml)
     "$root/scripts/build.sh"
     # The peer: VTK 9.7.1 from PyPI, in the benchmarks' own virtual environment.
-    venv="$build/bench-venv"
-    if [ ! -x "$venv/bin/python" ] || ! "$venv/bin/python" -c "import vtk" 2>/dev/null; then
-      (python3 -m venv "$venv" && "$venv/bin/pip" install -q vtk==9.7.1 numpy) >/dev/null 2>&1 ||
-        { echo "bench: VTK 9.7.1 could not be installed from PyPI" >&2; exit 1; }
-    fi
+    vtk_venv
     /usr/bin/python3 "$root/scripts/bench_vtk_xml.py" "$build/bin/pvr-load-bench" "$venv/bin/python" "$root/docs/bench" "$@"
     ;;
   time)
     "$root/scripts/build.sh"
     # VTK 9.7.1 writes the series (the benchmarks' own environment); ParaView plays it (Debian, installed here).
-    venv="$build/bench-venv"
-    if [ ! -x "$venv/bin/python" ] || ! "$venv/bin/python" -c "import vtk" 2>/dev/null; then
-      (python3 -m venv "$venv" && "$venv/bin/pip" install -q vtk==9.7.1 numpy) >/dev/null 2>&1 ||
-        { echo "bench: VTK 9.7.1 could not be installed from PyPI" >&2; exit 1; }
-    fi
-    if ! command -v pvbatch >/dev/null || ! command -v xvfb-run >/dev/null; then
-      if [ "$(id -u)" -eq 0 ]; then
-        DEBIAN_FRONTEND=noninteractive apt-get install -y -q paraview xvfb >/dev/null ||
-          echo "bench: ParaView could not be installed; its rows are left out" >&2
-      else
-        echo "bench: pvbatch missing (apt-get install paraview xvfb as root); its rows are left out" >&2
-      fi
-    fi
+    vtk_venv
+    paraview_peer
     /usr/bin/python3 "$root/scripts/bench_time.py" "$build/bin/pvr" "$build/bin/pvr-load-bench" "$venv/bin/python" \
       "$root/docs/bench" "$@"
     ;;

@@ -7,10 +7,8 @@
 
 namespace pvr {
 
-void validate_frame_pattern(const std::string& pattern, int frames) {
-  if (pattern.empty()) throw InputError("--out: empty output pattern");
-  int conversions = 0;
-  for (std::size_t i = 0; i < pattern.size(); ++i) {
+std::optional<FrameConversion> next_frame_conversion(const std::string& pattern, std::size_t from) {
+  for (std::size_t i = from; i < pattern.size(); ++i) {
     if (pattern[i] != '%') continue;
     if (i + 1 < pattern.size() && pattern[i + 1] == '%') {
       ++i;
@@ -20,11 +18,20 @@ void validate_frame_pattern(const std::string& pattern, int frames) {
     while (j < pattern.size() && (pattern[j] == '0' || pattern[j] == '-' || pattern[j] == '+' || pattern[j] == ' '))
       ++j;
     while (j < pattern.size() && std::isdigit(static_cast<unsigned char>(pattern[j]))) ++j;
-    if (j >= pattern.size() || (pattern[j] != 'd' && pattern[j] != 'i') || j - i > 6) {
+    const bool integer = j < pattern.size() && (pattern[j] == 'd' || pattern[j] == 'i') && j - i <= 6;
+    return FrameConversion{i, integer ? j + 1 : j, integer};
+  }
+  return std::nullopt;
+}
+
+void validate_frame_pattern(const std::string& pattern, int frames) {
+  if (pattern.empty()) throw InputError("--out: empty output pattern");
+  int conversions = 0;
+  for (auto c = next_frame_conversion(pattern); c; c = next_frame_conversion(pattern, c->end)) {
+    if (!c->integer) {
       throw InputError("--out '" + pattern + "': only one integer conversion such as %d or %03d is allowed");
     }
     ++conversions;
-    i = j;
   }
   if (conversions > 1) throw InputError("--out '" + pattern + "': more than one frame-number conversion");
   if (conversions == 0 && frames > 1) {

@@ -1,6 +1,6 @@
 // A job's time series and its frames (io/time_series.hpp: SeriesPlan).
+#include "pvr/io/series_plan.hpp"
 #include "pvr/core/error.hpp"
-#include "pvr/io/time_series.hpp"
 
 namespace pvr {
 

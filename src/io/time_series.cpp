@@ -32,20 +32,10 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// Where the one integer conversion of a printf pattern is: [begin, end), or npos.
+// Where the first integer conversion of a printf pattern is: [begin, end), or npos.
 std::pair<std::size_t, std::size_t> conversion_of(const std::string& pattern) {
-  for (std::size_t i = 0; i < pattern.size(); ++i) {
-    if (pattern[i] != '%') continue;
-    if (i + 1 < pattern.size() && pattern[i + 1] == '%') {
-      ++i;
-      continue;
-    }
-    std::size_t j = i + 1;
-    while (j < pattern.size() && (pattern[j] == '0' || pattern[j] == '-' || pattern[j] == '+' || pattern[j] == ' '))
-      ++j;
-    while (j < pattern.size() && std::isdigit(static_cast<unsigned char>(pattern[j]))) ++j;
-    if (j < pattern.size() && (pattern[j] == 'd' || pattern[j] == 'i')) return {i, j + 1};
-  }
+  for (auto c = next_frame_conversion(pattern); c; c = next_frame_conversion(pattern, c->end))
+    if (c->integer) return {c->begin, c->end};
   return {std::string::npos, std::string::npos};
 }
 

@@ -11,7 +11,7 @@
 #include "pvr/core/file_names.hpp"
 #include "pvr/core/stopwatch.hpp"
 #include "pvr/io/frame_sequence.hpp"
-#include "pvr/io/time_series.hpp"
+#include "pvr/io/series_plan.hpp"
 #include "pvr/irregular/mesh/mesh_readers.hpp"
 #include "pvr/irregular/sweep/mesh_camera.hpp"
 #include "pvr/irregular/sweep/naive_caster.hpp"

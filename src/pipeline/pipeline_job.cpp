@@ -12,7 +12,7 @@
 #include "pvr/core/progress.hpp"
 #include "pvr/core/stopwatch.hpp"
 #include "pvr/io/json_file.hpp"
-#include "pvr/io/time_series.hpp"
+#include "pvr/io/series_plan.hpp"
 #include "pvr/pipeline/master.hpp"
 #include "pvr/pipeline/performance_model.hpp"
 #include "pvr/pipeline/serving_rank.hpp"

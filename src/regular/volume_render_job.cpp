@@ -9,7 +9,7 @@
 #include "pvr/core/stopwatch.hpp"
 #include "pvr/core/transfer_function.hpp"
 #include "pvr/io/frame_sequence.hpp"
-#include "pvr/io/time_series.hpp"
+#include "pvr/io/series_plan.hpp"
 #include "pvr/io/volume_readers.hpp"
 #include "pvr/regular/ray_caster.hpp"
 

@@ -11,7 +11,7 @@
 #include "pvr/core/frame_path.hpp"
 #include "pvr/core/stopwatch.hpp"
 #include "pvr/io/image_io.hpp"
-#include "pvr/io/time_series.hpp"
+#include "pvr/io/series_plan.hpp"
 #include "pvr/io/volume_readers.hpp"
 #include "pvr/io/vtk_xml_image.hpp"
 #include "pvr/irregular/mesh_render_job.hpp"

@@ -6,7 +6,7 @@
 #include <filesystem>
 
 #include "pvr/core/time_selection.hpp"
-#include "pvr/io/time_series.hpp"
+#include "pvr/io/series_plan.hpp"
 #include "pvr/io/volume_readers.hpp"
 #include "pvr/irregular/mesh/mesh_source.hpp"
 #include "test_support.hpp"

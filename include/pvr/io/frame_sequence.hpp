@@ -10,7 +10,7 @@
 #include "pvr/core/camera.hpp"
 #include "pvr/core/frame_job.hpp"
 #include "pvr/core/image.hpp"
-#include "pvr/io/time_series.hpp"
+#include "pvr/io/series_plan.hpp"
 
 namespace pvr {
 

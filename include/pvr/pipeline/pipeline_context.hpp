@@ -14,7 +14,7 @@
 #include "pvr/core/frame_job.hpp"
 #include "pvr/core/image.hpp"
 #include "pvr/core/transfer_function.hpp"
-#include "pvr/io/time_series.hpp"
+#include "pvr/io/series_plan.hpp"
 #include "pvr/pipeline/cluster_layout.hpp"
 #include "pvr/pipeline/message.hpp"
 #include "pvr/pipeline/pipeline_options.hpp"
